@@ -1,0 +1,95 @@
+# One non-recursive Makefile for the engine library, the program, the
+# data, the manuals and the tests.
+
+AM_CFLAGS = $(WARN_CFLAGS)
+AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+
+# The engine: no I/O, no curses, no globals.  Installed with its header so
+# games and robots can embed it.
+lib_LIBRARIES = libpuppet.a
+include_HEADERS = src/engine/puppet.h
+libpuppet_a_SOURCES = \
+	src/engine/puppet.h \
+	src/engine/internal.h \
+	src/engine/params.c \
+	src/engine/features.c \
+	src/engine/haar.c \
+	src/engine/behavior.c \
+	src/engine/match.c \
+	src/engine/synth.c
+
+# What the program and the tests share: take files and the commands.
+noinst_LIBRARIES = libpmcore.a
+libpmcore_a_SOURCES = \
+	src/take.h src/take.c \
+	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
+	src/datadir.c
+
+bin_PROGRAMS = puppetmaster
+puppetmaster_SOURCES = src/main.c
+puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
+puppetmaster_LDADD = libpmcore.a libpuppet.a $(NCURSES_LIBS)
+
+dist_pkgdata_DATA = data/stalker.take
+dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
+
+# Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
+# 77 skip), each under a timeout.
+TEST_EXTENSIONS = .sh
+LOG_COMPILER = $(srcdir)/tests/run-test.sh
+SH_LOG_COMPILER = $(srcdir)/tests/run-test.sh
+AM_TESTS_ENVIRONMENT = \
+	PUPPETMASTER='$(abs_top_builddir)/puppetmaster'; \
+	TOP_SRCDIR='$(abs_top_srcdir)'; \
+	TOP_BUILDDIR='$(abs_top_builddir)'; \
+	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR;
+
+SHELL_TESTS = \
+	tests/cli.sh \
+	tests/bad-takes.sh \
+	tests/determinism.sh
+TESTS = $(SHELL_TESTS)
+check_PROGRAMS = tests/make-takes
+
+if HAVE_CMOCKA
+UNIT_TESTS = \
+	tests/test-features \
+	tests/test-haar \
+	tests/test-match \
+	tests/test-take \
+	tests/test-behaviour
+check_PROGRAMS += $(UNIT_TESTS)
+TESTS += $(UNIT_TESTS)
+TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
+TEST_LIBS = libpmcore.a libpuppet.a $(CMOCKA_LIBS)
+
+tests_test_features_SOURCES = tests/test-features.c
+tests_test_features_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_features_LDADD = $(TEST_LIBS)
+tests_test_haar_SOURCES = tests/test-haar.c
+tests_test_haar_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_haar_LDADD = $(TEST_LIBS)
+tests_test_match_SOURCES = tests/test-match.c tests/puppeteer.c tests/puppeteer.h
+tests_test_match_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_match_LDADD = $(TEST_LIBS)
+tests_test_take_SOURCES = tests/test-take.c
+tests_test_take_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_take_LDADD = $(TEST_LIBS)
+tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
+tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_behaviour_LDADD = $(TEST_LIBS)
+else
+# Without cmocka the unit tests cannot run: say so as a failure, not a skip.
+TESTS += tests/need-cmocka.sh
+endif
+
+# The scripted puppeteer that writes demonstration takes (tests and data/).
+tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
+tests_make_takes_LDADD = libpmcore.a libpuppet.a
+
+EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
+	tests/lib.sh tools/setup.sh README.md
+
+CLEANFILES = tests/*.tmp
+clean-local:
+	rm -rf tests/out

@@ -1,0 +1,63 @@
+# Puppet Master: behaviour by demonstration, in a terminal.
+AC_PREREQ([2.69])
+AC_INIT([puppetmaster], [0.1.0], [], [puppetmaster])
+AC_CONFIG_SRCDIR([src/engine/puppet.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror])
+AM_SILENT_RULES([yes])
+
+AC_PROG_CC
+AM_PROG_AR
+AC_PROG_RANLIB
+PKG_PROG_PKG_CONFIG
+
+# C11 with POSIX.1-2008, the same on gcc and clang.
+CFLAGS="$CFLAGS -std=c11"
+AC_DEFINE([_POSIX_C_SOURCE], [200809L], [POSIX.1-2008 interfaces])
+
+AC_SEARCH_LIBS([sqrt], [m])
+
+# The warnings every file is clean of; --enable-werror makes them fatal
+# (CI builds that way).
+WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"
+AC_ARG_ENABLE([werror],
+	[AS_HELP_STRING([--enable-werror], [treat warnings as errors])],
+	[], [enable_werror=no])
+AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
+AC_SUBST([WARN_CFLAGS])
+
+# The terminal program needs ncursesw; the engine does not.
+PKG_CHECK_MODULES([NCURSES], [ncursesw])
+
+# libgpiod: optional, for GPIO pucks and buttons.
+AC_ARG_WITH([libgpiod],
+	[AS_HELP_STRING([--with-libgpiod=check|yes|no],
+		[GPIO input through libgpiod (default: check)])],
+	[], [with_libgpiod=check])
+have_libgpiod=no
+AS_IF([test "x$with_libgpiod" != xno], [
+	PKG_CHECK_MODULES([GPIOD], [libgpiod], [have_libgpiod=yes], [
+		AS_IF([test "x$with_libgpiod" = xyes],
+			[AC_MSG_ERROR([--with-libgpiod=yes but libgpiod was not found (Debian: apt-get install libgpiod-dev)])])
+	])
+])
+AS_IF([test "x$have_libgpiod" = xyes],
+	[AC_DEFINE([HAVE_LIBGPIOD], [1], [libgpiod is available])])
+AM_CONDITIONAL([HAVE_LIBGPIOD], [test "x$have_libgpiod" = xyes])
+
+# cmocka runs the unit tests under make check.
+PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
+AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
+
+AC_CONFIG_FILES([Makefile])
+AC_OUTPUT
+
+AC_MSG_RESULT([
+  puppetmaster $VERSION
+    compiler:  $CC $CFLAGS
+    warnings:  $WARN_CFLAGS
+    ncursesw:  yes
+    libgpiod:  $have_libgpiod
+    cmocka:    $have_cmocka (make check)
+])

@@ -1,0 +1,187 @@
+/*
+ * puppet.h - the Puppet Master behaviour engine.
+ *
+ * The engine learns how a reacting character (the reactor) moves in
+ * relation to a main character from one demonstration, and then
+ * synthesises, one step at a time, the reactor's answer to a new path of
+ * the main character (Young, Igarashi, Sharlin et al., "Puppet Master",
+ * section 4).  It does no I/O, keeps no global state and is deterministic:
+ * the same behaviour and the same input poses give bit-identical output.
+ *
+ * Call order:
+ *
+ *	struct pm_params p;
+ *	pm_params_default(&p);			 paper's values
+ *	pm_behavior_new(&b, main, reactor, n, &p); train (allocates)
+ *	pm_synth_new(&s, b, NULL);		 one live reactor (allocates)
+ *	for each tick:
+ *		pm_synth_step(s, main_pose, &reactor_pose, &info);
+ *	pm_synth_free(s);
+ *	pm_behavior_free(b);
+ *
+ * pm_synth_step() never allocates, so it is safe in a real-time loop.  A
+ * behaviour is read-only after training and may be shared by any number of
+ * synthesisers, on any threads.
+ *
+ * World: x to the right, y up, directions in radians counter-clockwise
+ * from +x.  Any direction value is accepted and wrapped.  One step is one
+ * sample at params.rate Hz.
+ */
+#ifndef PUPPET_H
+#define PUPPET_H
+
+#include <stddef.h>
+
+#define PM_ENGINE_ABI 1
+
+/* A character's pose at one time step. */
+struct pm_pose {
+	double x, y;	/* position in world units */
+	double dir;	/* look direction, radians */
+};
+
+/*
+ * Every tunable of the engine.  pm_params_default() fills in the paper's
+ * values; times and speeds are in seconds and world units per second so
+ * they do not change meaning with the sample rate.
+ */
+struct pm_params {
+	double rate;		/* samples per second (40) */
+	int window;		/* movement-history neighbourhood n, samples (40) */
+
+	/*
+	 * Feature weights, applied after each feature is scaled by its
+	 * spread in the training data (so no unit dominates).
+	 */
+	double w_relpos;	/* relative position, both axes (1) */
+	double w_rellook;	/* relative look direction (1) */
+	double w_speed;		/* velocity magnitude (1) */
+	double w_normlook;	/* normalised look direction (1) */
+	double w_deltadir;	/* change of movement direction (1) */
+
+	/*
+	 * Dynamic balancing: coherence is chosen when its mean distance is
+	 * at most k times the situation's.  k moves by balance_step after
+	 * each step that had both choices, towards the target share of
+	 * situation matches (0.5 is the paper's 1:1).
+	 */
+	double balance_target;	/* wanted share of situation matches (0.5) */
+	double balance_k0;	/* initial k (1) */
+	double balance_step;	/* linear step of k per decision (0.02) */
+	double balance_kmax;	/* upper clamp of k (100) */
+
+	double still_speed;	/* below this (units/s) an entity stands still
+				   and keeps its last movement direction (0.5) */
+	int smooth;		/* moving-average length of the trajectory (3) */
+	double turn_rate;	/* limit on the world look direction's rate of
+				   change, radians/s; 0 = unlimited (6) */
+
+	int haar_levels;	/* Haar levels removed from the detail: cut at
+				   rate / 2^levels (4, i.e. fs/16) */
+	int detail_patch;	/* samples per detail patch (16) */
+	double detail_gain;	/* scale of the added detail; 0 = off (1) */
+};
+
+enum pm_error {
+	PM_OK = 0,
+	PM_ERR_NOMEM,		/* out of memory */
+	PM_ERR_PARAM,		/* a parameter is out of range */
+	PM_ERR_SHORT,		/* training is shorter than window + 1 */
+	PM_ERR_VALUE,		/* a pose is NaN or infinite */
+};
+
+/* Which metric chose a step's target. */
+enum pm_mode {
+	PM_MODE_START = 0,	/* the first pose: no match yet */
+	PM_MODE_SITUATION,	/* best situation similarity over the training */
+	PM_MODE_COHERENCE,	/* continuation of a recently used region */
+};
+
+/* What one step did, for tracing, the status line and tests. */
+struct pm_step_info {
+	enum pm_mode mode;
+	long source;		/* training row used as target; -1 at start */
+	double situation;	/* best mean situation distance */
+	double coherence;	/* best mean coherence distance; -1 if none */
+	double k;		/* balancing weight after this step */
+	long situation_count;	/* steps decided by each metric so far */
+	long coherence_count;
+};
+
+struct pm_behavior;
+struct pm_synth;
+
+/* Fill *p with the engine's defaults (the paper's values). */
+void pm_params_default(struct pm_params *p);
+
+/* Check a parameter set; PM_OK or PM_ERR_PARAM. */
+enum pm_error pm_params_check(const struct pm_params *p);
+
+/* A short English message for an error code; never NULL. */
+const char *pm_strerror(enum pm_error e);
+
+/*
+ * Train a behaviour from n paired poses of a demonstration: main[i] and
+ * reactor[i] at step i.  The poses are copied; p is copied too (NULL means
+ * defaults).  Needs n >= p->window + 1.  On success *out is set and PM_OK
+ * returned; on failure *out is NULL.
+ */
+enum pm_error pm_behavior_new(struct pm_behavior **out,
+    const struct pm_pose *main, const struct pm_pose *reactor, size_t n,
+    const struct pm_params *p);
+
+/* Free a behaviour; NULL is fine.  Free its synthesisers first. */
+void pm_behavior_free(struct pm_behavior *b);
+
+/* Number of training rows. */
+size_t pm_behavior_length(const struct pm_behavior *b);
+
+/* The parameters the behaviour was trained with. */
+const struct pm_params *pm_behavior_params(const struct pm_behavior *b);
+
+/*
+ * Start a live reactor on behaviour b.  If start is NULL the reactor
+ * begins, at the first step, in the same pose relative to the main
+ * character as in the first training sample; otherwise at *start.
+ */
+enum pm_error pm_synth_new(struct pm_synth **out,
+    const struct pm_behavior *b, const struct pm_pose *start);
+
+/* Free a synthesiser; NULL is fine. */
+void pm_synth_free(struct pm_synth *s);
+
+/*
+ * One time step: give the main character's pose now, get the reactor's
+ * pose now.  The reactor's pose is generated from the history up to the
+ * previous step (the paper's loop: new input is used from the next step
+ * on).  info may be NULL.  Never allocates.
+ */
+void pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
+    struct pm_pose *reactor, struct pm_step_info *info);
+
+/*
+ * Helpers the engine uses, exported for tests and tools.
+ */
+
+/* Wrap an angle to [-pi, pi). */
+double pm_wrap(double a);
+
+/*
+ * Multi-level Haar transform of n samples in place; n must be a multiple
+ * of 2^levels.  After pm_haar_forward, x[0 .. n>>levels) holds the
+ * averages and the rest the details of each level; pm_haar_inverse undoes
+ * it exactly (up to rounding).
+ */
+void pm_haar_forward(double *x, size_t n, int levels, double *tmp);
+void pm_haar_inverse(double *x, size_t n, int levels, double *tmp);
+
+/*
+ * The high-frequency part of x (n samples, any n): x minus its Haar
+ * reconstruction with the detail of all `levels` levels removed.  The tail
+ * that does not fill a block of 2^levels is padded with its last value.
+ * tmp needs room for 2 * (n rounded up to 2^levels) doubles.
+ */
+void pm_haar_highpass(const double *x, size_t n, int levels, double *out,
+    double *tmp);
+
+#endif

@@ -1,0 +1,78 @@
+/*
+ * take.h - take files: the CSV format of demonstrations, inputs and
+ * outputs (man puppetmaster-take(5)).
+ *
+ * A take is a run of evenly spaced rows, each with the main character's
+ * pose and, in a behaviour or an output, the reactor's.  take_read() finds
+ * columns by name and ignores unknown ones, so an output (with trace
+ * columns) reads back as a take.  take_write() writes atomically: a
+ * temporary file beside the target, fsync, rename; on failure the target
+ * is untouched.
+ */
+#ifndef TAKE_H
+#define TAKE_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "engine/puppet.h"
+
+#define TAKE_NAME_MAX	128		/* bytes of name, with the NUL */
+#define TAKE_LINE_MAX	4096		/* longest line accepted */
+#define TAKE_ROWS_MAX	(40L * 3600 * 24) /* a day at 40 Hz */
+#define TAKE_RATE_MIN	1.0
+#define TAKE_RATE_MAX	1000.0
+#define TAKE_STAGE_MAX	1e6		/* world units, each axis */
+
+struct take {
+	double rate;			/* Hz, default 40 */
+	double stage_w, stage_h;	/* world units, default 100 x 60 */
+	char name[TAKE_NAME_MAX];	/* "" if none */
+	double t0;			/* time of the first row, seconds */
+	size_t n;			/* rows */
+	struct pm_pose *main;		/* n poses */
+	struct pm_pose *reactor;	/* n poses, or NULL for an input */
+
+	/* Optional trace columns, written by take_write() when non-NULL. */
+	long *source;			/* training row used, -1 for none */
+	enum pm_mode *mode;
+};
+
+/* An empty take with the default metadata. */
+void take_init(struct take *t);
+
+/*
+ * Allocate room for n rows (main, and reactor if with_reactor) after
+ * take_init(); returns 0, or -1 with errno set.
+ */
+int take_alloc(struct take *t, size_t n, int with_reactor);
+
+/* Free what a take holds and make it empty again. */
+void take_free(struct take *t);
+
+/*
+ * Read the take file at path ("-" is standard input).  On success returns
+ * 0 and fills *t (take_free() it).  On failure returns -1, leaves *t empty
+ * and writes one line, without newline, to err: "PATH:LINE: what" or
+ * "PATH:LINE:COLUMN: what" where a line or column applies.
+ */
+int take_read(const char *path, struct take *t, char *err, size_t errlen);
+
+/* Same, from an open stream; path only names it in messages. */
+int take_read_stream(FILE *f, const char *path, struct take *t, char *err,
+    size_t errlen);
+
+/*
+ * Write t to path ("-" is standard output) atomically.  Returns 0, or -1
+ * with a one-line message in err.
+ */
+int take_write(const char *path, const struct take *t, char *err,
+    size_t errlen);
+
+/* Write t to an open stream; returns 0, or -1 if a write failed. */
+int take_write_stream(FILE *f, const struct take *t);
+
+/* The name of a mode as written in the trace column. */
+const char *take_mode_name(enum pm_mode m);
+
+#endif
