@@ -2,12 +2,14 @@
 # data, the manuals and the tests.
 
 AM_CFLAGS = $(WARN_CFLAGS)
-AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"' \
+	-DPM_SRCDATADIR='"$(abs_top_srcdir)/data"' -DPM_BUILDDIR='"$(abs_top_builddir)"'
 
 # The engine: no I/O, no curses, no globals.  Installed with its header so
 # games and robots can embed it.
 lib_LIBRARIES = libpuppet.a
 include_HEADERS = src/engine/puppet.h
+libpuppet_a_CPPFLAGS = -I$(srcdir)/src/engine
 libpuppet_a_SOURCES = \
 	src/engine/puppet.h \
 	src/engine/internal.h \
@@ -30,7 +32,7 @@ puppetmaster_SOURCES = src/main.c
 puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 puppetmaster_LDADD = libpmcore.a libpuppet.a $(NCURSES_LIBS)
 
-dist_pkgdata_DATA = data/stalker.take
+dist_pkgdata_DATA = data/stalker.take data/walk.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,

@@ -1,0 +1,100 @@
+/*
+ * cmd-demo.c - puppetmaster demo: the bundled (or a given) behaviour
+ * driven along the bundled walk, headless, with a report of what the
+ * reactor did.  It stands in for the terminal interface until that lands.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cmd.h"
+
+#define DEMO_INPUT "walk.take"
+#define RAD2DEG (180.0 / 3.14159265358979323846)
+
+/* Where the reactor stands as seen by the main character, in degrees. */
+static double
+bearing(const struct pm_pose *m, const struct pm_pose *r)
+{
+	return pm_wrap(atan2(r->y - m->y, r->x - m->x) - m->dir) * RAD2DEG;
+}
+
+static void
+report(const struct take *out)
+{
+	size_t every = (size_t)(out->rate + 0.5), behind = 0, nsit = 0;
+	double dist = 0;
+
+	printf("%7s  %-20s  %-20s  %6s  %7s  %s\n", "t (s)", "main x y dir",
+	    "reactor x y dir", "dist", "bearing", "mode");
+	for (size_t i = 0; i < out->n; i++) {
+		const struct pm_pose *m = &out->main[i], *r = &out->reactor[i];
+		double d = hypot(r->x - m->x, r->y - m->y);
+		double b = bearing(m, r);
+
+		dist += d;
+		behind += fabs(b) > 90;
+		nsit += out->mode[i] == PM_MODE_SITUATION;
+		if (i % every != 0)
+			continue;
+		printf("%7.2f  %6.1f %5.1f %6.0f  %6.1f %5.1f %6.0f  %6.1f  "
+		    "%7.0f  %s\n", out->t0 + (double)i / out->rate, m->x, m->y,
+		    pm_wrap(m->dir) * RAD2DEG, r->x, r->y,
+		    pm_wrap(r->dir) * RAD2DEG, d, b, take_mode_name(out->mode[i]));
+	}
+	printf("\n%zu steps: mean distance %.1f units, reactor behind the "
+	    "main character %.0f%% of the time;\nmatches: %.0f%% situation, "
+	    "%.0f%% coherence.\n", out->n, dist / (double)out->n,
+	    100.0 * (double)behind / (double)out->n,
+	    100.0 * (double)nsit / (double)(out->n - 1),
+	    100.0 * (double)(out->n - 1 - nsit) / (double)(out->n - 1));
+}
+
+int
+cmd_demo(int argc, char **argv)
+{
+	char behpath[4096], inpath[4096];
+	struct take beh, in, out;
+	int rc = 1;
+
+	if (argc > 2)
+		return cmd_usage_error("demo", "wants at most one BEHAVIOR, "
+		    "got %d", argc - 1);
+	if (argc == 2 && (strcmp(argv[1], "-h") == 0 ||
+	    strcmp(argv[1], "--help") == 0)) {
+		printf("Usage: puppetmaster demo [BEHAVIOR]\n");
+		return 0;
+	}
+	if (argc == 2 && argv[1][0] == '-' && argv[1][1] != '\0')
+		return cmd_usage_error("demo", "unknown option '%s'", argv[1]);
+	if (argc == 2)
+		snprintf(behpath, sizeof behpath, "%s", argv[1]);
+	else
+		datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
+	datadir_path(DEMO_INPUT, inpath, sizeof inpath);
+
+	if (cmd_load_behavior(behpath, &beh) != 0)
+		return 1;
+	if (cmd_load_input(inpath, &in) != 0) {
+		take_free(&beh);
+		return 1;
+	}
+	printf("Puppet Master demo: headless (the terminal interface is not "
+	    "built yet).\n");
+	printf("behaviour: %s (%s, %zu rows, %.1f s)\n",
+	    beh.name[0] ? beh.name : "unnamed", behpath, beh.n,
+	    (double)beh.n / beh.rate);
+	printf("input:     %s (%s, %zu rows, %.1f s)\n\n",
+	    in.name[0] ? in.name : "unnamed", inpath, in.n,
+	    (double)in.n / in.rate);
+	if (cmd_synthesize(&beh, behpath, &in, inpath, NULL, 1, &out) == 0) {
+		report(&out);
+		take_free(&out);
+		rc = 0;
+	}
+	take_free(&in);
+	take_free(&beh);
+	return rc;
+}

@@ -1,0 +1,57 @@
+/*
+ * cmd.h - the subcommands of puppetmaster(1).  Each takes the arguments
+ * after its name (argv[0] is the subcommand) and returns the exit status:
+ * 0 done, 1 bad input or failure (a one-line message already printed),
+ * 2 usage error.
+ */
+#ifndef CMD_H
+#define CMD_H
+
+#include <stddef.h>
+
+#include "take.h"
+
+#define EXIT_USAGE 2
+
+int cmd_synth(int argc, char **argv);
+int cmd_info(int argc, char **argv);
+int cmd_demo(int argc, char **argv);
+
+/* Print "puppetmaster: " and a formatted message on stderr. */
+void cmd_error(const char *fmt, ...)
+    __attribute__((format(printf, 1, 2)));
+
+/* A usage error for subcommand cmd: message, hint, returns EXIT_USAGE. */
+int cmd_usage_error(const char *cmd, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/*
+ * The path of a bundled data file: from data/ in the source tree when the
+ * program runs from its build tree, else from the installed data
+ * directory; $PUPPETMASTER_DATADIR overrides both.  Returns buf.
+ */
+char *datadir_path(const char *name, char *buf, size_t len);
+
+/*
+ * Read a take that must be a behaviour (reactor columns present) and
+ * with at least a window of rows; prints the error and returns -1.
+ */
+int cmd_load_behavior(const char *path, struct take *t);
+
+/* Read a take used as the main character's input; -1 on error. */
+int cmd_load_input(const char *path, struct take *t);
+
+/*
+ * Train on beh and drive the main character along in: fills out (rate,
+ * stage and times of in; name of beh; main of in; the reactor; the trace
+ * columns if trace).  start may be NULL.  Prints the error and returns
+ * -1 on failure.
+ */
+int cmd_synthesize(const struct take *beh, const char *beh_path,
+    const struct take *in, const char *in_path,
+    const struct pm_pose *start, int trace, struct take *out);
+
+/* The bundled default behaviour's file name in the data directory. */
+#define DEFAULT_BEHAVIOR "stalker.take"
+
+#endif

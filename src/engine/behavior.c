@@ -1,0 +1,200 @@
+/*
+ * behavior.c - training: the demonstration's features, their spreads and
+ * the high-frequency detail of the reactor's path.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+/*
+ * Smallest spread a feature is scaled by.  A feature that hardly varies in
+ * training would otherwise get a huge weight and drown the others in
+ * rounding; these floors are far below what a demonstration shows.
+ */
+#define SPREAD_MIN_LENGTH	0.5	/* world units */
+#define SPREAD_MIN_SPEED	0.25	/* world units per second */
+#define SPREAD_MIN_ANGLE	0.05	/* radians */
+
+static int
+pose_finite(const struct pm_pose *p)
+{
+	return isfinite(p->x) && isfinite(p->y) && isfinite(p->dir);
+}
+
+void
+pm_behavior_free(struct pm_behavior *b)
+{
+	if (b == NULL)
+		return;
+	for (int d = 0; d < PM_DIMS; d++) {
+		free(b->sit[d]);
+		free(b->coh[d]);
+	}
+	free(b->main);
+	free(b->reactor);
+	free(b->speed_reactor);
+	free(b->norm_look_reactor);
+	free(b->rel_look);
+	free(b->rel_fwd);
+	free(b->rel_left);
+	free(b->detail);
+	free(b);
+}
+
+size_t
+pm_behavior_length(const struct pm_behavior *b)
+{
+	return b->n;
+}
+
+const struct pm_params *
+pm_behavior_params(const struct pm_behavior *b)
+{
+	return &b->p;
+}
+
+/* Weights of one feature set: group weight over the squared spread. */
+static void
+set_weights(float w[PM_DIMS], float *const col[PM_DIMS], size_t n,
+    const int angle[PM_DIMS], const double group[PM_DIMS],
+    const double floor_[PM_DIMS], double *scratch)
+{
+	for (int d = 0; d < PM_DIMS; d++) {
+		double s;
+
+		for (size_t i = 0; i < n; i++)
+			scratch[i] = col[d][i];
+		s = pm_spread(scratch, n, angle[d]);
+		if (s < floor_[d])
+			s = floor_[d];
+		w[d] = (float)(group[d] / (s * s));
+	}
+}
+
+/* The reactor's movement direction, unwrapped, minus its smooth part. */
+static int
+make_detail(struct pm_behavior *b, const double *mdir)
+{
+	size_t n = b->n, block = (size_t)1 << b->p.haar_levels;
+	size_t padded = (n + block - 1) / block * block;
+	double *u = malloc(n * sizeof *u);
+	double *tmp = malloc(2 * padded * sizeof *tmp);
+
+	if (u == NULL || tmp == NULL) {
+		free(u);
+		free(tmp);
+		return -1;
+	}
+	/* Unwrap so a turn through +-pi is not a jump of 2 pi. */
+	u[0] = mdir[0];
+	for (size_t i = 1; i < n; i++)
+		u[i] = u[i - 1] + pm_wrap(mdir[i] - mdir[i - 1]);
+	pm_haar_highpass(u, n, b->p.haar_levels, b->detail, tmp);
+	free(u);
+	free(tmp);
+	return 0;
+}
+
+enum pm_error
+pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
+    const struct pm_pose *reactor, size_t n, const struct pm_params *p)
+{
+	struct pm_behavior *b;
+	struct pm_params defaults;
+	struct pm_track tm = { 0 }, tr = { 0 };
+	double *mdir = NULL, *scratch = NULL;
+	enum pm_error err = PM_ERR_NOMEM;
+
+	*out = NULL;
+	if (p == NULL) {
+		pm_params_default(&defaults);
+		p = &defaults;
+	}
+	if (pm_params_check(p) != PM_OK)
+		return PM_ERR_PARAM;
+	if (n < (size_t)p->window + 1)
+		return PM_ERR_SHORT;
+	for (size_t i = 0; i < n; i++)
+		if (!pose_finite(&main[i]) || !pose_finite(&reactor[i]))
+			return PM_ERR_VALUE;
+
+	if ((b = calloc(1, sizeof *b)) == NULL)
+		return PM_ERR_NOMEM;
+	b->p = *p;
+	b->n = n;
+	b->still_step = p->still_speed / p->rate;
+	b->main = malloc(n * sizeof *b->main);
+	b->reactor = malloc(n * sizeof *b->reactor);
+	b->speed_reactor = malloc(n * sizeof(double));
+	b->norm_look_reactor = malloc(n * sizeof(double));
+	b->rel_look = malloc(n * sizeof(double));
+	b->rel_fwd = malloc(n * sizeof(double));
+	b->rel_left = malloc(n * sizeof(double));
+	b->detail = malloc(n * sizeof(double));
+	mdir = malloc(n * sizeof *mdir);
+	scratch = malloc(n * sizeof *scratch);
+	if (b->main == NULL || b->reactor == NULL || b->speed_reactor == NULL ||
+	    b->norm_look_reactor == NULL || b->rel_look == NULL ||
+	    b->rel_fwd == NULL || b->rel_left == NULL || b->detail == NULL ||
+	    mdir == NULL || scratch == NULL)
+		goto fail;
+	for (int d = 0; d < PM_DIMS; d++) {
+		b->sit[d] = malloc(n * sizeof(float));
+		b->coh[d] = malloc(n * sizeof(float));
+		if (b->sit[d] == NULL || b->coh[d] == NULL)
+			goto fail;
+	}
+	memcpy(b->main, main, n * sizeof *main);
+	memcpy(b->reactor, reactor, n * sizeof *reactor);
+
+	for (size_t i = 0; i < n; i++) {
+		struct pm_frame f;
+		float vs[PM_DIMS], vc[PM_DIMS];
+
+		pm_frame_compute(&f, &main[i], &reactor[i], &tm, &tr,
+		    b->still_step);
+		pm_situation_vector(&f, vs);
+		pm_coherence_vector(&f, vc);
+		for (int d = 0; d < PM_DIMS; d++) {
+			b->sit[d][i] = vs[d];
+			b->coh[d][i] = vc[d];
+		}
+		b->speed_reactor[i] = f.speed_reactor;
+		b->norm_look_reactor[i] = f.norm_look_reactor;
+		b->rel_look[i] = f.rel_look;
+		b->rel_fwd[i] = f.rel_fwd;
+		b->rel_left[i] = f.rel_left;
+		mdir[i] = f.mdir_reactor;
+	}
+
+	{
+		double ms = SPREAD_MIN_SPEED / p->rate;
+		const double gs[PM_DIMS] = { p->w_relpos, p->w_relpos,
+		    p->w_rellook, p->w_speed, p->w_speed };
+		const double fs[PM_DIMS] = { SPREAD_MIN_LENGTH,
+		    SPREAD_MIN_LENGTH, SPREAD_MIN_ANGLE, ms, ms };
+		const double gc[PM_DIMS] = { p->w_normlook, p->w_deltadir,
+		    p->w_relpos, p->w_relpos, p->w_speed };
+		const double fc[PM_DIMS] = { SPREAD_MIN_ANGLE, SPREAD_MIN_ANGLE,
+		    SPREAD_MIN_LENGTH, SPREAD_MIN_LENGTH, ms };
+
+		set_weights(b->w_sit, b->sit, n, pm_situation_angle, gs, fs,
+		    scratch);
+		set_weights(b->w_coh, b->coh, n, pm_coherence_angle, gc, fc,
+		    scratch);
+	}
+	if (make_detail(b, mdir) != 0)
+		goto fail;
+
+	free(mdir);
+	free(scratch);
+	*out = b;
+	return PM_OK;
+fail:
+	free(mdir);
+	free(scratch);
+	pm_behavior_free(b);
+	return err;
+}

@@ -1,0 +1,122 @@
+/*
+ * features.c - the features of section 4.2, computed the same way for the
+ * training data and for the live history.
+ */
+#include <math.h>
+
+#include "internal.h"
+
+double
+pm_wrap(double a)
+{
+	if (!isfinite(a))
+		return 0.0;
+	a = fmod(a + PM_PI, PM_TWO_PI);
+	if (a < 0)
+		a += PM_TWO_PI;
+	a -= PM_PI;
+	/* fmod rounding can land exactly on +pi; keep the range half open. */
+	return a >= PM_PI ? -PM_PI : a;
+}
+
+void
+pm_track_step(struct pm_track *tr, const struct pm_pose *p, double still_step,
+    double *speed, double *mdir, double *ddir)
+{
+	double dx, dy, v, prev;
+
+	if (!tr->started) {
+		/* Nothing moved yet: the look is the best guess of a heading. */
+		tr->started = 1;
+		tr->x = p->x;
+		tr->y = p->y;
+		tr->mdir = pm_wrap(p->dir);
+		*speed = 0;
+		*mdir = tr->mdir;
+		*ddir = 0;
+		return;
+	}
+	dx = p->x - tr->x;
+	dy = p->y - tr->y;
+	v = sqrt(dx * dx + dy * dy);
+	prev = tr->mdir;
+	if (v > still_step)
+		tr->mdir = atan2(dy, dx);
+	tr->x = p->x;
+	tr->y = p->y;
+	*speed = v;
+	*mdir = tr->mdir;
+	*ddir = pm_wrap(tr->mdir - prev);
+}
+
+void
+pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
+    const struct pm_pose *reactor, struct pm_track *tm, struct pm_track *tr,
+    double still_step)
+{
+	double dx = reactor->x - main->x, dy = reactor->y - main->y;
+	double c = cos(main->dir), s = sin(main->dir);
+
+	pm_track_step(tm, main, still_step, &f->speed_main, &f->mdir_main,
+	    &f->ddir_main);
+	pm_track_step(tr, reactor, still_step, &f->speed_reactor,
+	    &f->mdir_reactor, &f->ddir_reactor);
+	/* Rotate the offset into the main character's look frame. */
+	f->rel_fwd = c * dx + s * dy;
+	f->rel_left = -s * dx + c * dy;
+	f->rel_look = pm_wrap(reactor->dir - main->dir);
+	f->norm_look_main = pm_wrap(main->dir - f->mdir_main);
+	f->norm_look_reactor = pm_wrap(reactor->dir - f->mdir_reactor);
+}
+
+const int pm_situation_angle[PM_DIMS] = { 0, 0, 1, 0, 0 };
+const int pm_coherence_angle[PM_DIMS] = { 1, 1, 0, 0, 0 };
+
+void
+pm_situation_vector(const struct pm_frame *f, float v[PM_DIMS])
+{
+	v[0] = (float)f->rel_fwd;
+	v[1] = (float)f->rel_left;
+	v[2] = (float)f->rel_look;
+	v[3] = (float)f->speed_main;
+	v[4] = (float)f->speed_reactor;
+}
+
+void
+pm_coherence_vector(const struct pm_frame *f, float v[PM_DIMS])
+{
+	v[0] = (float)f->norm_look_reactor;
+	v[1] = (float)f->ddir_reactor;
+	v[2] = (float)f->rel_fwd;
+	v[3] = (float)f->rel_left;
+	v[4] = (float)f->speed_reactor;
+}
+
+double
+pm_spread(const double *x, size_t n, int angle)
+{
+	double mean = 0, ss = 0;
+
+	if (n == 0)
+		return 0;
+	if (angle) {
+		double sc = 0, ss_ = 0;
+
+		for (size_t i = 0; i < n; i++) {
+			sc += cos(x[i]);
+			ss_ += sin(x[i]);
+		}
+		mean = atan2(ss_, sc);
+		for (size_t i = 0; i < n; i++) {
+			double d = pm_wrap(x[i] - mean);
+			ss += d * d;
+		}
+	} else {
+		for (size_t i = 0; i < n; i++)
+			mean += x[i];
+		mean /= (double)n;
+		for (size_t i = 0; i < n; i++)
+			ss += (x[i] - mean) * (x[i] - mean);
+	}
+	return sqrt(ss / (double)n);
+}

@@ -1,0 +1,131 @@
+/*
+ * internal.h - what the engine's files share; not part of the public API
+ * (tests include it to check the pieces one by one).
+ */
+#ifndef PUPPET_INTERNAL_H
+#define PUPPET_INTERNAL_H
+
+#include "puppet.h"
+
+#define PM_PI		3.14159265358979323846
+#define PM_TWO_PI	6.28318530717958647692
+
+/*
+ * The features of one time step of a pair (section 4.2).  Speeds are in
+ * world units per step; angles in radians, wrapped.
+ */
+struct pm_frame {
+	double speed_main, speed_reactor;	/* velocity magnitudes */
+	double mdir_main, mdir_reactor;		/* absolute movement direction */
+	double rel_fwd, rel_left;		/* reactor in the main's frame */
+	double rel_look;			/* reactor look - main look */
+	double norm_look_main, norm_look_reactor; /* look - movement dir */
+	double ddir_main, ddir_reactor;		/* change of movement dir */
+};
+
+/*
+ * One entity's memory between steps: where it was and which way it last
+ * moved (an entity that stands still keeps its last movement direction).
+ */
+struct pm_track {
+	int started;
+	double x, y, mdir;
+};
+
+/* Advance tr with pose p and return its speed, direction and change. */
+void pm_track_step(struct pm_track *tr, const struct pm_pose *p,
+    double still_step, double *speed, double *mdir, double *ddir);
+
+/* Features of a pair at one step, advancing both tracks. */
+void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
+    const struct pm_pose *reactor, struct pm_track *tm, struct pm_track *tr,
+    double still_step);
+
+/*
+ * The two feature sets the metrics compare, each PM_DIMS values per step.
+ * Situation: relative position (2), relative look, speed of main and of
+ * reactor.  Coherence: reactor's normalised look and change of direction,
+ * relative position (2), reactor speed.
+ */
+#define PM_DIMS 5
+void pm_situation_vector(const struct pm_frame *f, float v[PM_DIMS]);
+void pm_coherence_vector(const struct pm_frame *f, float v[PM_DIMS]);
+
+/* Which of the PM_DIMS are angles (compared as wrapped differences). */
+extern const int pm_situation_angle[PM_DIMS];
+extern const int pm_coherence_angle[PM_DIMS];
+
+/* Wrapped difference of two angles stored as floats. */
+static inline float
+pm_wrapf(float d)
+{
+	/* Stored angles lie in [-pi, pi), so one correction is enough. */
+	if (d >= (float)PM_PI)
+		d -= (float)PM_TWO_PI;
+	else if (d < -(float)PM_PI)
+		d += (float)PM_TWO_PI;
+	return d;
+}
+
+struct pm_behavior {
+	struct pm_params p;
+	size_t n;			/* training rows */
+	struct pm_pose *main, *reactor;	/* the demonstration */
+
+	/*
+	 * Feature tables, one flat array per dimension so the search runs
+	 * along contiguous memory: sit[d][i], coh[d][i].
+	 */
+	float *sit[PM_DIMS], *coh[PM_DIMS];
+	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
+
+	double *speed_reactor;		/* per step, for generation */
+	double *norm_look_reactor;
+	double *rel_look;
+	double *rel_fwd, *rel_left;
+	double *detail;			/* high-pass movement direction */
+	double still_step;		/* params.still_speed per step */
+};
+
+/* Spread of a feature column: standard deviation, circular for angles. */
+double pm_spread(const double *x, size_t n, int angle);
+
+#endif
+
+/*
+ * The live history a synthesiser keeps: the feature vectors of the last
+ * `cap` steps in a ring, and for each the training row it was generated
+ * from (-1 for the start pose).
+ */
+struct pm_history {
+	int cap;
+	long count;			/* steps pushed so far */
+	float (*sit)[PM_DIMS];
+	float (*coh)[PM_DIMS];
+	long *src;
+};
+
+/* Ring slot of the step `lag` steps back from the newest (lag < count). */
+static inline int
+pm_history_slot(const struct pm_history *h, int lag)
+{
+	return (int)((h->count - 1 - lag) % h->cap);
+}
+
+/*
+ * Situation similarity (section 4.3): compare the last len steps of the
+ * history with every training window of len rows and return the row that
+ * ends the best window; *best gets its mean distance per step.  acc needs
+ * room for b->n floats.
+ */
+long pm_match_situation(const struct pm_behavior *b,
+    const struct pm_history *h, int len, float *acc, double *best);
+
+/*
+ * Generated-path coherency: compare the last len steps with the training
+ * windows that continue the regions recent steps were generated from.
+ * Returns the row ending the best such window, or -1 if there is none;
+ * cand needs room for len longs.
+ */
+long pm_match_coherence(const struct pm_behavior *b,
+    const struct pm_history *h, int len, long *cand, double *best);

@@ -1,0 +1,256 @@
+/*
+ * synth.c - one live reactor: BestMatch with dynamic balancing (4.3) and
+ * output generation (4.4), one step per call, with no allocation.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "internal.h"
+
+struct pm_synth {
+	const struct pm_behavior *b;
+	struct pm_history h;
+	float *acc;			/* per training row, for the search */
+	long *cand;			/* coherence candidates */
+
+	int has_start;
+	struct pm_pose start;
+	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
+	struct pm_track tm, tr;
+
+	double (*raw)[2];		/* last `smooth` unsmoothed steps */
+	long nraw;
+
+	long patch_src;			/* detail patch being played */
+	int patch_pos;
+
+	double k;			/* balancing weight */
+	long n_situation, n_coherence;
+};
+
+void
+pm_synth_free(struct pm_synth *s)
+{
+	if (s == NULL)
+		return;
+	free(s->h.sit);
+	free(s->h.coh);
+	free(s->h.src);
+	free(s->acc);
+	free(s->cand);
+	free(s->raw);
+	free(s);
+}
+
+enum pm_error
+pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
+    const struct pm_pose *start)
+{
+	struct pm_synth *s;
+	int cap = b->p.window;
+
+	*out = NULL;
+	if (start != NULL && !(isfinite(start->x) && isfinite(start->y) &&
+	    isfinite(start->dir)))
+		return PM_ERR_VALUE;
+	if ((s = calloc(1, sizeof *s)) == NULL)
+		return PM_ERR_NOMEM;
+	s->b = b;
+	s->h.cap = cap;
+	s->h.sit = malloc((size_t)cap * sizeof *s->h.sit);
+	s->h.coh = malloc((size_t)cap * sizeof *s->h.coh);
+	s->h.src = malloc((size_t)cap * sizeof *s->h.src);
+	s->acc = malloc(b->n * sizeof *s->acc);
+	s->cand = malloc((size_t)cap * sizeof *s->cand);
+	s->raw = malloc((size_t)b->p.smooth * sizeof *s->raw);
+	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
+	    s->acc == NULL || s->cand == NULL || s->raw == NULL) {
+		pm_synth_free(s);
+		return PM_ERR_NOMEM;
+	}
+	if (start != NULL) {
+		s->has_start = 1;
+		s->start = *start;
+	}
+	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
+	s->k = b->p.balance_k0;
+	*out = s;
+	return PM_OK;
+}
+
+/* The first training pose of the reactor, moved to the main's first pose. */
+static struct pm_pose
+derived_start(const struct pm_behavior *b, const struct pm_pose *m)
+{
+	const struct pm_pose *ti = &b->main[0], *tr = &b->reactor[0];
+	double turn = m->dir - ti->dir, c = cos(turn), s = sin(turn);
+	double dx = tr->x - ti->x, dy = tr->y - ti->y;
+	struct pm_pose r;
+
+	r.x = m->x + c * dx - s * dy;
+	r.y = m->y + s * dx + c * dy;
+	r.dir = pm_wrap(tr->dir + turn);
+	return r;
+}
+
+/*
+ * Choose the target row: the best situation match, or the continuation of
+ * a recent region when its coherence distance is at most k times the
+ * situation's.  k moves linearly after each choice so that situation
+ * matches keep their target share over time (the paper's 1:1).
+ */
+static long
+best_match(struct pm_synth *s, struct pm_step_info *info)
+{
+	const struct pm_behavior *b = s->b;
+	const struct pm_params *p = &b->p;
+	int len = s->h.count < p->window ? (int)s->h.count : p->window;
+	double sd, cd;
+	long sj, cj;
+	int coherent;
+
+	sj = pm_match_situation(b, &s->h, len, s->acc, &sd);
+	cj = pm_match_coherence(b, &s->h, len, s->cand, &cd);
+	coherent = cj >= 0 && cd <= s->k * sd;
+	if (cj >= 0) {
+		double t = p->balance_target;
+
+		if (coherent)
+			s->k -= 2 * p->balance_step * t;
+		else
+			s->k += 2 * p->balance_step * (1 - t);
+		if (s->k < 0)
+			s->k = 0;
+		if (s->k > p->balance_kmax)
+			s->k = p->balance_kmax;
+	}
+	if (coherent)
+		s->n_coherence++;
+	else
+		s->n_situation++;
+	info->mode = coherent ? PM_MODE_COHERENCE : PM_MODE_SITUATION;
+	info->situation = sd;
+	info->coherence = cd;
+	return (coherent ? cj : sj) + 1;
+}
+
+/*
+ * Move towards the target's relative position, placed in the main
+ * character's current frame, at the target's speed; smooth; add the
+ * target's path detail; turn the look towards the target's, limited.
+ */
+static struct pm_pose
+generate(struct pm_synth *s, long g)
+{
+	const struct pm_behavior *b = s->b;
+	const struct pm_params *p = &b->p;
+	const struct pm_pose *m = &s->main_now, *r = &s->reactor_now;
+	double c = cos(m->dir), sn = sin(m->dir);
+	double tx = m->x + c * b->rel_fwd[g] - sn * b->rel_left[g];
+	double ty = m->y + sn * b->rel_fwd[g] + c * b->rel_left[g];
+	double ux = tx - r->x, uy = ty - r->y, dist = sqrt(ux * ux + uy * uy);
+	double v = b->speed_reactor[g], scale, sx = 0, sy = 0, detail = 0;
+	double speed, mdir, want, turn, limit;
+	long navg;
+	struct pm_pose out;
+
+	/* Never overshoot the target: that would only oscillate around it. */
+	scale = dist > v ? v / dist : 1.0;
+	s->raw[s->nraw % p->smooth][0] = ux * scale;
+	s->raw[s->nraw % p->smooth][1] = uy * scale;
+	s->nraw++;
+	navg = s->nraw < p->smooth ? s->nraw : p->smooth;
+	for (long i = 0; i < navg; i++) {
+		sx += s->raw[i][0];
+		sy += s->raw[i][1];
+	}
+	sx /= (double)navg;
+	sy /= (double)navg;
+
+	/* A detail patch, once chosen, plays to its end. */
+	if (s->patch_pos >= p->detail_patch) {
+		s->patch_src = g;
+		s->patch_pos = 0;
+	}
+	if (s->patch_src + s->patch_pos < (long)b->n)
+		detail = p->detail_gain * b->detail[s->patch_src + s->patch_pos];
+	s->patch_pos++;
+	if (detail != 0) {
+		double cd = cos(detail), sd = sin(detail);
+		double rx = cd * sx - sd * sy, ry = sd * sx + cd * sy;
+
+		sx = rx;
+		sy = ry;
+	}
+
+	out.x = r->x + sx;
+	out.y = r->y + sy;
+	speed = sqrt(sx * sx + sy * sy);
+	mdir = speed > b->still_step ? atan2(sy, sx) : s->tr.mdir;
+
+	/*
+	 * The look is the target's normalised look on our own heading.  A
+	 * target standing still has no heading to be relative to, so there
+	 * its look relative to the main character is used instead.
+	 */
+	if (v > b->still_step)
+		want = mdir + b->norm_look_reactor[g];
+	else
+		want = m->dir + b->rel_look[g];
+	turn = pm_wrap(want - r->dir);
+	limit = p->turn_rate / p->rate;
+	if (limit > 0 && turn > limit)
+		turn = limit;
+	else if (limit > 0 && turn < -limit)
+		turn = -limit;
+	out.dir = pm_wrap(r->dir + turn);
+	return out;
+}
+
+static void
+history_push(struct pm_synth *s, const struct pm_pose *m,
+    const struct pm_pose *r, long src)
+{
+	struct pm_frame f;
+	int slot = (int)(s->h.count % s->h.cap);
+
+	pm_frame_compute(&f, m, r, &s->tm, &s->tr, s->b->still_step);
+	pm_situation_vector(&f, s->h.sit[slot]);
+	pm_coherence_vector(&f, s->h.coh[slot]);
+	s->h.src[slot] = src;
+	s->h.count++;
+	s->main_now = *m;
+	s->reactor_now = *r;
+}
+
+void
+pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
+    struct pm_pose *reactor, struct pm_step_info *info)
+{
+	struct pm_step_info dummy;
+	struct pm_pose m = *main, r;
+	long src = -1;
+
+	if (info == NULL)
+		info = &dummy;
+	/* A lost or broken input pose: the main character holds still. */
+	if (!(isfinite(m.x) && isfinite(m.y) && isfinite(m.dir)))
+		m = s->h.count > 0 ? s->main_now : (struct pm_pose){ 0, 0, 0 };
+
+	if (s->h.count == 0) {
+		r = s->has_start ? s->start : derived_start(s->b, &m);
+		info->mode = PM_MODE_START;
+		info->situation = 0;
+		info->coherence = -1;
+	} else {
+		src = best_match(s, info);
+		r = generate(s, src);
+	}
+	history_push(s, &m, &r, src);
+
+	info->source = src;
+	info->k = s->k;
+	info->situation_count = s->n_situation;
+	info->coherence_count = s->n_coherence;
+	*reactor = r;
+}
