@@ -17,6 +17,9 @@
 #define SPREAD_MIN_SPEED	0.25	/* world units per second */
 #define SPREAD_MIN_ANGLE	0.05	/* radians */
 
+/* A learned turn limit is never below this, radians per step. */
+#define TURN_MIN_STEP		0.005
+
 static int
 pose_finite(const struct pm_pose *p)
 {
@@ -95,6 +98,33 @@ make_detail(struct pm_behavior *b, const double *mdir)
 	free(u);
 	free(tmp);
 	return 0;
+}
+
+static int
+cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+/*
+ * How fast the look may turn per step: as set, or as fast as the
+ * demonstrator turned it but for the fastest 5% of steps (tracker noise
+ * and flicks), so the output turns no more sharply than the training.
+ */
+static double
+turn_limit(const struct pm_behavior *b, double *scratch)
+{
+	size_t n = b->n - 1;
+
+	if (b->p.turn_rate > 0)
+		return b->p.turn_rate / b->p.rate;
+	for (size_t i = 0; i < n; i++)
+		scratch[i] = fabs(pm_wrap(b->reactor[i + 1].dir -
+		    b->reactor[i].dir));
+	qsort(scratch, n, sizeof *scratch, cmp_double);
+	return fmax(scratch[n * 95 / 100], TURN_MIN_STEP);
 }
 
 enum pm_error
@@ -185,6 +215,7 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 		set_weights(b->w_coh, b->coh, n, pm_coherence_angle, gc, fc,
 		    scratch);
 	}
+	b->turn_step = turn_limit(b, scratch);
 	if (make_detail(b, mdir) != 0)
 		goto fail;
 

@@ -85,6 +85,7 @@ struct pm_behavior {
 	double *rel_fwd, *rel_left;
 	double *detail;			/* high-pass movement direction */
 	double still_step;		/* params.still_speed per step */
+	double turn_step;		/* look turn limit per step */
 };
 
 /* Spread of a feature column: standard deviation, circular for angles. */

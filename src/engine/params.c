@@ -24,7 +24,8 @@ pm_params_default(struct pm_params *p)
 
 	p->still_speed = 0.5;
 	p->smooth = 3;
-	p->turn_rate = 6.0;
+	p->turn_rate = 0.0;
+	p->look_heading_speed = 5.0;
 
 	p->haar_levels = 4;
 	p->detail_patch = 16;
@@ -54,6 +55,7 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->still_speed, 0, 1e6) ||
 	    p->smooth < 1 || p->smooth > 64 ||
 	    !finite_in(p->turn_rate, 0, 1e6) ||
+	    !finite_in(p->look_heading_speed, 1e-6, 1e6) ||
 	    p->haar_levels < 0 || p->haar_levels > 10 ||
 	    p->detail_patch < 1 || p->detail_patch > 4096 ||
 	    !finite_in(p->detail_gain, 0, 100))

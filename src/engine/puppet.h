@@ -74,7 +74,13 @@ struct pm_params {
 				   and keeps its last movement direction (0.5) */
 	int smooth;		/* moving-average length of the trajectory (3) */
 	double turn_rate;	/* limit on the world look direction's rate of
-				   change, radians/s; 0 = unlimited (6) */
+				   change, radians/s; 0 = learn it from the
+				   demonstration: the 95th percentile of the
+				   reactor's own turning (0) */
+	double look_heading_speed; /* target speed (units/s) from which the
+				   look follows the heading (normalised look)
+				   alone; slower targets blend towards their
+				   look relative to the main character (5) */
 
 	int haar_levels;	/* Haar levels removed from the detail: cut at
 				   rate / 2^levels (4, i.e. fs/16) */

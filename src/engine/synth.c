@@ -19,6 +19,7 @@ struct pm_synth {
 	struct pm_track tm, tr;
 
 	double (*raw)[2];		/* last `smooth` unsmoothed steps */
+	double (*look)[2];		/* and wanted looks, as unit vectors */
 	long nraw;
 
 	long patch_src;			/* detail patch being played */
@@ -39,6 +40,7 @@ pm_synth_free(struct pm_synth *s)
 	free(s->acc);
 	free(s->cand);
 	free(s->raw);
+	free(s->look);
 	free(s);
 }
 
@@ -63,8 +65,10 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->acc = malloc(b->n * sizeof *s->acc);
 	s->cand = malloc((size_t)cap * sizeof *s->cand);
 	s->raw = malloc((size_t)b->p.smooth * sizeof *s->raw);
+	s->look = malloc((size_t)b->p.smooth * sizeof *s->look);
 	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
-	    s->acc == NULL || s->cand == NULL || s->raw == NULL) {
+	    s->acc == NULL || s->cand == NULL || s->raw == NULL ||
+	    s->look == NULL) {
 		pm_synth_free(s);
 		return PM_ERR_NOMEM;
 	}
@@ -150,14 +154,15 @@ generate(struct pm_synth *s, long g)
 	double ty = m->y + sn * b->rel_fwd[g] + c * b->rel_left[g];
 	double ux = tx - r->x, uy = ty - r->y, dist = sqrt(ux * ux + uy * uy);
 	double v = b->speed_reactor[g], scale, sx = 0, sy = 0, detail = 0;
-	double speed, mdir, want, turn, limit;
-	long navg;
+	double speed, mdir, want, turn, limit, lx = 0, ly = 0;
+	long navg, slot;
 	struct pm_pose out;
 
 	/* Never overshoot the target: that would only oscillate around it. */
 	scale = dist > v ? v / dist : 1.0;
-	s->raw[s->nraw % p->smooth][0] = ux * scale;
-	s->raw[s->nraw % p->smooth][1] = uy * scale;
+	slot = s->nraw % p->smooth;
+	s->raw[slot][0] = ux * scale;
+	s->raw[slot][1] = uy * scale;
 	s->nraw++;
 	navg = s->nraw < p->smooth ? s->nraw : p->smooth;
 	for (long i = 0; i < navg; i++) {
@@ -190,18 +195,34 @@ generate(struct pm_synth *s, long g)
 
 	/*
 	 * The look is the target's normalised look on our own heading.  A
-	 * target standing still has no heading to be relative to, so there
-	 * its look relative to the main character is used instead.
+	 * slow target has hardly a heading to be relative to, so as its speed
+	 * falls towards standing, its look relative to the main character
+	 * takes over.
 	 */
-	if (v > b->still_step)
-		want = mdir + b->norm_look_reactor[g];
-	else
-		want = m->dir + b->rel_look[g];
+	{
+		double wh = v / (p->look_heading_speed / p->rate);
+		double a = mdir + b->norm_look_reactor[g];
+		double c2 = m->dir + b->rel_look[g];
+
+		if (wh > 1)
+			wh = 1;
+		want = atan2(wh * sin(a) + (1 - wh) * sin(c2),
+		    wh * cos(a) + (1 - wh) * cos(c2));
+	}
+	/* Smoothed like the trajectory: the mean direction of the last few. */
+	s->look[slot][0] = cos(want);
+	s->look[slot][1] = sin(want);
+	for (long i = 0; i < navg; i++) {
+		lx += s->look[i][0];
+		ly += s->look[i][1];
+	}
+	if (lx * lx + ly * ly > 1e-12)
+		want = atan2(ly, lx);
 	turn = pm_wrap(want - r->dir);
-	limit = p->turn_rate / p->rate;
-	if (limit > 0 && turn > limit)
+	limit = b->turn_step;
+	if (turn > limit)
 		turn = limit;
-	else if (limit > 0 && turn < -limit)
+	else if (turn < -limit)
 		turn = -limit;
 	out.dir = pm_wrap(r->dir + turn);
 	return out;

@@ -1,0 +1,150 @@
+/*
+ * test-behaviour.c - train on scripted demonstrations and check, on a
+ * new main path, that the reaction keeps the demonstrated relation
+ * (distance, side, facing) and is not a replay of the training path.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "engine/internal.h"
+#include "puppeteer.h"
+
+#define RATE	40.0
+#define TRAIN_N	(60 * 40)
+#define RUN_N	(45 * 40)
+#define SKIP	(2 * 40)	/* start-up not measured */
+
+struct run {
+	struct relation_stats engine;	/* synthesised reactor, new path */
+	struct relation_stats blind;	/* training reactor against new path */
+	double off_training;		/* mean |R_out[i] - R_train[i]| */
+	size_t outside;			/* poses not finite or off stage */
+};
+
+/* Demonstrate kind on wander(train_seed), react to wander(run_seed). */
+static void
+play(enum puppeteer_kind kind, uint64_t train_seed, uint64_t run_seed,
+    struct run *out)
+{
+	struct pm_pose *tm = malloc(TRAIN_N * sizeof *tm);
+	struct pm_pose *tr = malloc(TRAIN_N * sizeof *tr);
+	struct pm_pose *im = malloc(RUN_N * sizeof *im);
+	struct pm_pose *ir = malloc(RUN_N * sizeof *ir);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	double off = 0;
+
+	assert_non_null(tm);
+	assert_non_null(tr);
+	assert_non_null(im);
+	assert_non_null(ir);
+	path_wander(tm, TRAIN_N, RATE, 100, 60, train_seed);
+	puppeteer_react(kind, tm, TRAIN_N, RATE, NULL, train_seed + 100, tr);
+	path_wander(im, RUN_N, RATE, 100, 60, run_seed);
+
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, NULL), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < RUN_N; i++)
+		pm_synth_step(s, &im[i], &ir[i], NULL);
+	for (size_t i = 0; i < RUN_N; i++)
+		off += hypot(ir[i].x - tr[i].x, ir[i].y - tr[i].y);
+	out->off_training = off / RUN_N;
+	out->outside = 0;
+	for (size_t i = 0; i < RUN_N; i++)
+		out->outside += !(isfinite(ir[i].x) && isfinite(ir[i].y) &&
+		    isfinite(ir[i].dir));
+	relation_measure(im, ir, SKIP, RUN_N, RATE, &out->engine);
+	relation_measure(im, tr, SKIP, RUN_N, RATE, &out->blind);
+
+	print_message("%-8s seeds %llu/%llu: dist %.1f (blind %.1f) behind %.2f "
+	    "(blind %.2f) facing main %.2f motion %.2f ccw %.2f orbit %.2f "
+	    "off-training %.1f\n", puppeteer_name(kind),
+	    (unsigned long long)train_seed, (unsigned long long)run_seed,
+	    out->engine.mean_dist, out->blind.mean_dist, out->engine.behind,
+	    out->blind.behind, out->engine.facing_main,
+	    out->engine.facing_motion, out->engine.ccw,
+	    out->engine.orbit_rate, out->off_training);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	free(tm);
+	free(tr);
+	free(im);
+	free(ir);
+}
+
+static const uint64_t seeds[][2] = { { 1, 7 }, { 3, 9 } };
+
+/* Keeps behind the main character, close, looking at it. */
+static void
+test_follower(void **state)
+{
+	(void)state;
+	for (size_t i = 0; i < 2; i++) {
+		struct run r;
+
+		play(PUP_FOLLOWER, seeds[i][0], seeds[i][1], &r);
+		assert_int_equal(r.outside, 0);
+		assert_true(r.engine.behind > 0.9);
+		assert_true(r.blind.behind < 0.75);	/* replay would not */
+		assert_true(r.engine.mean_dist > 5 && r.engine.mean_dist < 14);
+		assert_true(r.blind.mean_dist > 20);
+		assert_true(r.engine.facing_main > 0.5);
+		assert_true(r.off_training > 15);	/* not a copy */
+	}
+}
+
+/* Keeps its distance. */
+static void
+test_avoider(void **state)
+{
+	(void)state;
+	for (size_t i = 0; i < 2; i++) {
+		struct run r;
+
+		play(PUP_AVOIDER, seeds[i][0], seeds[i][1], &r);
+		assert_int_equal(r.outside, 0);
+		assert_true(r.engine.mean_dist > 20);
+		assert_true(r.engine.min_dist > 3);
+		assert_true(r.engine.facing_main > 0.3);
+		assert_true(r.off_training > 10);
+	}
+}
+
+/* Orbits counter-clockwise at about 12 units, facing where it goes. */
+static void
+test_circler(void **state)
+{
+	(void)state;
+	for (size_t i = 0; i < 2; i++) {
+		struct run r;
+
+		play(PUP_CIRCLER, seeds[i][0], seeds[i][1], &r);
+		assert_int_equal(r.outside, 0);
+		assert_true(r.engine.mean_dist > 7 && r.engine.mean_dist < 18);
+		assert_true(r.blind.mean_dist > 20);
+		assert_true(r.engine.ccw > 0.6);
+		assert_true(r.engine.orbit_rate > 0.3);
+		assert_true(fabs(r.blind.orbit_rate) < 0.3);
+		assert_true(r.engine.facing_motion > 0.5);
+		assert_true(r.off_training > 15);
+	}
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_follower),
+		cmocka_unit_test(test_avoider),
+		cmocka_unit_test(test_circler),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
