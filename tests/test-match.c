@@ -1,0 +1,342 @@
+/*
+ * test-match.c - BestMatch: the balancer, coherence continuing recent
+ * regions, the start, and an independent check of the situation search.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "engine/internal.h"
+#include "puppeteer.h"
+
+#define RATE 40.0
+
+struct fixture {
+	size_t nt, ni;
+	struct pm_pose *tm, *tr, *im;
+};
+
+static struct fixture *
+fixture_new(enum puppeteer_kind kind, size_t nt, size_t ni)
+{
+	struct fixture *f = calloc(1, sizeof *f);
+
+	assert_non_null(f);
+	f->nt = nt;
+	f->ni = ni;
+	f->tm = malloc(nt * sizeof *f->tm);
+	f->tr = malloc(nt * sizeof *f->tr);
+	f->im = malloc(ni * sizeof *f->im);
+	assert_true(f->tm && f->tr && f->im);
+	path_wander(f->tm, nt, RATE, 100, 60, 5);
+	puppeteer_react(kind, f->tm, nt, RATE, NULL, 6, f->tr);
+	path_wander(f->im, ni, RATE, 100, 60, 8);
+	return f;
+}
+
+static void
+fixture_free(struct fixture *f)
+{
+	free(f->tm);
+	free(f->tr);
+	free(f->im);
+	free(f);
+}
+
+/* Share of situation matches over steps [from, to). */
+static double
+situation_share(const struct pm_params *p, struct fixture *f, size_t from,
+    size_t to)
+{
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_pose r;
+	long nsit = 0;
+
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < to; i++) {
+		struct pm_step_info info;
+
+		pm_synth_step(s, &f->im[i], &r, &info);
+		if (i >= from)
+			nsit += info.mode == PM_MODE_SITUATION;
+		assert_true(info.k >= 0 && info.k <= p->balance_kmax);
+	}
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	return (double)nsit / (double)(to - from);
+}
+
+/* Over a long run, situation and coherence share the steps 1:1. */
+static void
+test_balance_holds_ratio(void **state)
+{
+	struct fixture *f = fixture_new(PUP_CIRCLER, 60 * 40, 240 * 40);
+	struct pm_params p;
+	double all, late, quarter;
+
+	(void)state;
+	pm_params_default(&p);
+	all = situation_share(&p, f, 1, f->ni);
+	late = situation_share(&p, f, f->ni / 2, f->ni);
+	print_message("situation share: %.3f overall, %.3f second half\n", all,
+	    late);
+	assert_true(fabs(all - 0.5) < 0.03);
+	assert_true(fabs(late - 0.5) < 0.03);
+
+	/* The target is a parameter: 1:3 is held as well. */
+	p.balance_target = 0.25;
+	quarter = situation_share(&p, f, 1, f->ni);
+	print_message("with target 0.25: %.3f\n", quarter);
+	assert_true(fabs(quarter - 0.25) < 0.03);
+	fixture_free(f);
+}
+
+/*
+ * Every coherence step continues a region that a recent step was
+ * generated from: its source is that step's source carried forward.
+ * When a patch is kept, consecutive coherence steps play the training
+ * rows in order.
+ */
+static void
+test_coherence_continues_recent_regions(void **state)
+{
+	struct fixture *f = fixture_new(PUP_FOLLOWER, 40 * 40, 60 * 40);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_params p;
+	long *src = malloc(f->ni * sizeof *src);
+	enum pm_mode *mode = malloc(f->ni * sizeof *mode);
+	long ncoh = 0, runs = 0, in_order = 0;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, &p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < f->ni; i++) {
+		struct pm_step_info info;
+		struct pm_pose r;
+
+		pm_synth_step(s, &f->im[i], &r, &info);
+		src[i] = info.source;
+		mode[i] = info.mode;
+		if (i == 0) {
+			assert_int_equal(info.mode, PM_MODE_START);
+			assert_int_equal(info.source, -1);
+			continue;
+		}
+		assert_true(info.source >= 1 && info.source < (long)f->nt);
+		if (info.mode != PM_MODE_COHERENCE)
+			continue;
+		ncoh++;
+		/* One of the last `window` steps, carried forward to now. */
+		{
+			int found = 0;
+
+			for (size_t lag = 1; lag <= (size_t)p.window && lag <= i &&
+			    !found; lag++)
+				found = src[i - lag] >= 0 &&
+				    src[i - lag] + (long)lag == info.source;
+			assert_true(found);
+		}
+		if (mode[i - 1] == PM_MODE_COHERENCE) {
+			runs++;
+			in_order += src[i] == src[i - 1] + 1;
+		}
+	}
+	print_message("%ld coherence steps, %ld of %ld consecutive pairs in "
+	    "order\n", ncoh, in_order, runs);
+	assert_true(ncoh > (long)f->ni / 4);
+	assert_true(runs > 0 && in_order > runs / 2);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	free(src);
+	free(mode);
+	fixture_free(f);
+}
+
+/*
+ * A weak situation match: the main character stands frozen far from
+ * anything the training showed.  With the balance held still (tiny
+ * step), coherence carries the reactor on through the training, patch
+ * after patch, instead of jumping to the poor situation match.
+ */
+static void
+test_coherence_when_situation_weak(void **state)
+{
+	struct fixture *f = fixture_new(PUP_CIRCLER, 40 * 40, 10 * 40);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_params p;
+	long ncoh = 0, nsteps = 0, normal_coh = 0;
+	double sit_sum = 0, normal_sit = 0;
+
+	(void)state;
+	pm_params_default(&p);
+	p.balance_step = 1e-9;
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, &p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < f->ni; i++) {
+		struct pm_step_info info;
+		struct pm_pose r, m = f->im[i];
+
+		/* After 5 s, the main character jumps off and freezes. */
+		if (i >= 200)
+			m = (struct pm_pose){ 500, 500, 0 };
+		pm_synth_step(s, &m, &r, &info);
+		if (i > 40 && i < 200) {
+			normal_sit += info.situation / 159.0;
+			normal_coh += info.mode == PM_MODE_COHERENCE;
+		}
+		if (i >= 240) {
+			nsteps++;
+			ncoh += info.mode == PM_MODE_COHERENCE;
+			sit_sum += info.situation;
+		}
+	}
+	print_message("situation distance %.1f normally, %.1f when frozen; "
+	    "coherence %ld of 159 steps normally, %ld of %ld frozen\n",
+	    normal_sit, sit_sum / nsteps, normal_coh, ncoh, nsteps);
+	assert_true(sit_sum / nsteps > 10 * normal_sit);
+	assert_true((double)ncoh / nsteps > 0.6);
+	assert_true((double)ncoh / nsteps > normal_coh / 159.0 + 0.15);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	fixture_free(f);
+}
+
+/*
+ * The situation search against a direct evaluation of the metric as the
+ * paper states it: the best window minimises the sum over the window of
+ * scaled squared distances of I vs It and R vs Rt.
+ */
+static void
+test_situation_matches_direct_search(void **state)
+{
+	struct fixture *f = fixture_new(PUP_AVOIDER, 20 * 40, 20 * 40);
+	struct pm_behavior *b;
+	struct pm_history h;
+	struct pm_track tm = { 0 }, tr = { 0 };
+	float *acc;
+	int n = 40;
+
+	(void)state;
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, NULL),
+	    PM_OK);
+	acc = malloc(f->nt * sizeof *acc);
+	h.cap = n;
+	h.count = 0;
+	h.sit = malloc((size_t)n * sizeof *h.sit);
+	h.coh = malloc((size_t)n * sizeof *h.coh);
+	h.src = malloc((size_t)n * sizeof *h.src);
+	/* Live history: the new main path with the puppeteer's own answer. */
+	{
+		struct pm_pose *rr = malloc(f->ni * sizeof *rr);
+
+		puppeteer_react(PUP_AVOIDER, f->im, f->ni, RATE, NULL, 77, rr);
+		for (size_t i = 0; i < f->ni; i++) {
+			struct pm_frame fr;
+			int slot = (int)(h.count % h.cap);
+			double best, want = DBL_MAX;
+			long got, arg = -1;
+
+			pm_frame_compute(&fr, &f->im[i], &rr[i], &tm, &tr,
+			    b->still_step);
+			pm_situation_vector(&fr, h.sit[slot]);
+			h.src[slot] = -1;
+			h.count++;
+			if (i % 97 != 0 || h.count < (long)n)
+				continue;
+			got = pm_match_situation(b, &h, n, acc, &best);
+			for (long j = n - 1; j <= (long)f->nt - 2; j++) {
+				double sum = 0;
+
+				for (int k = 0; k < n; k++) {
+					const float *v =
+					    h.sit[pm_history_slot(&h, k)];
+
+					for (int d = 0; d < PM_DIMS; d++) {
+						double e = v[d] - b->sit[d][j - k];
+
+						if (pm_situation_angle[d])
+							e = pm_wrap(e);
+						sum += b->w_sit[d] * e * e;
+					}
+				}
+				if (sum < want) {
+					want = sum;
+					arg = j;
+				}
+			}
+			/* Same window, or a tie within float rounding. */
+			assert_true(got == arg ||
+			    fabs(acc[got] - want) <= 1e-4 * want);
+			assert_true(fabs(best * n - want) <= 1e-4 * want + 1e-6);
+		}
+		free(rr);
+	}
+	free(h.sit);
+	free(h.coh);
+	free(h.src);
+	free(acc);
+	pm_behavior_free(b);
+	fixture_free(f);
+}
+
+/* The start: given, or the training's first relative pose. */
+static void
+test_start_pose(void **state)
+{
+	struct fixture *f = fixture_new(PUP_FOLLOWER, 10 * 40, 2);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_pose r, m, start = { 1, 2, 3 };
+	double dx, dy, turn;
+
+	(void)state;
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, NULL),
+	    PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, &start), PM_OK);
+	pm_synth_step(s, &f->im[0], &r, NULL);
+	assert_true(r.x == 1 && r.y == 2 && r.dir == 3);
+	pm_synth_free(s);
+
+	/* Main at (20, 10) turned by +1 rad from the training's start. */
+	m = (struct pm_pose){ 20, 10, f->tm[0].dir + 1 };
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	pm_synth_step(s, &m, &r, NULL);
+	dx = f->tr[0].x - f->tm[0].x;
+	dy = f->tr[0].y - f->tm[0].y;
+	turn = 1;
+	assert_true(fabs(r.x - (20 + cos(turn) * dx - sin(turn) * dy)) < 1e-9);
+	assert_true(fabs(r.y - (10 + sin(turn) * dx + cos(turn) * dy)) < 1e-9);
+	assert_true(fabs(pm_wrap(r.dir - (f->tr[0].dir + 1))) < 1e-9);
+	pm_synth_free(s);
+
+	start.x = NAN;
+	assert_int_equal(pm_synth_new(&s, b, &start), PM_ERR_VALUE);
+	pm_behavior_free(b);
+	fixture_free(f);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_balance_holds_ratio),
+		cmocka_unit_test(test_coherence_continues_recent_regions),
+		cmocka_unit_test(test_coherence_when_situation_weak),
+		cmocka_unit_test(test_situation_matches_direct_search),
+		cmocka_unit_test(test_start_pose),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
