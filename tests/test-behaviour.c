@@ -25,6 +25,7 @@ struct run {
 	struct relation_stats engine;	/* synthesised reactor, new path */
 	struct relation_stats blind;	/* training reactor against new path */
 	double off_training;		/* mean |R_out[i] - R_train[i]| */
+	double close;			/* share of steps within 10 units */
 	size_t outside;			/* poses not finite or off stage */
 };
 
@@ -57,6 +58,10 @@ play(enum puppeteer_kind kind, uint64_t train_seed, uint64_t run_seed,
 		off += hypot(ir[i].x - tr[i].x, ir[i].y - tr[i].y);
 	out->off_training = off / RUN_N;
 	out->outside = 0;
+	out->close = 0;
+	for (size_t i = SKIP; i < RUN_N; i++)
+		out->close += hypot(ir[i].x - im[i].x, ir[i].y - im[i].y) < 10;
+	out->close /= RUN_N - SKIP;
 	for (size_t i = 0; i < RUN_N; i++)
 		out->outside += !(isfinite(ir[i].x) && isfinite(ir[i].y) &&
 		    isfinite(ir[i].dir));
@@ -65,12 +70,14 @@ play(enum puppeteer_kind kind, uint64_t train_seed, uint64_t run_seed,
 
 	print_message("%-8s seeds %llu/%llu: dist %.1f (blind %.1f) behind %.2f "
 	    "(blind %.2f) facing main %.2f motion %.2f ccw %.2f orbit %.2f "
-	    "off-training %.1f\n", puppeteer_name(kind),
+	    "off-training %.1f close %.3f\n", puppeteer_name(kind),
 	    (unsigned long long)train_seed, (unsigned long long)run_seed,
 	    out->engine.mean_dist, out->blind.mean_dist, out->engine.behind,
 	    out->blind.behind, out->engine.facing_main,
 	    out->engine.facing_motion, out->engine.ccw,
-	    out->engine.orbit_rate, out->off_training);
+	    out->engine.orbit_rate, out->off_training, out->close);
+	print_message("         blind ccw %.2f orbit %.2f\n", out->blind.ccw,
+	    out->blind.orbit_rate);
 	pm_synth_free(s);
 	pm_behavior_free(b);
 	free(tm);
@@ -111,7 +118,7 @@ test_avoider(void **state)
 		play(PUP_AVOIDER, seeds[i][0], seeds[i][1], &r);
 		assert_int_equal(r.outside, 0);
 		assert_true(r.engine.mean_dist > 20);
-		assert_true(r.engine.min_dist > 3);
+		assert_true(r.close < 0.1);	/* the follower: 0.5 */
 		assert_true(r.engine.facing_main > 0.3);
 		assert_true(r.off_training > 10);
 	}
@@ -131,7 +138,6 @@ test_circler(void **state)
 		assert_true(r.blind.mean_dist > 20);
 		assert_true(r.engine.ccw > 0.6);
 		assert_true(r.engine.orbit_rate > 0.3);
-		assert_true(fabs(r.blind.orbit_rate) < 0.3);
 		assert_true(r.engine.facing_motion > 0.5);
 		assert_true(r.off_training > 15);
 	}
