@@ -2,9 +2,11 @@
  * make-takes.c - write a demonstration take played by a scripted
  * puppeteer: a wandering main character and a rule-based reactor.
  *
- *	make-takes KIND SECONDS SEED [OUTPUT]
+ *	make-takes [-n NAME] KIND SECONDS SEED [OUTPUT]
  *
- * KIND is a puppeteer_name() ("follower", "avoider", "circler"), SECONDS
+ * KIND is a puppeteer_name() ("follower", "avoider", "circler"), or
+ * "path" for an input with the main character's path alone; NAME the
+ * take's name (default: the kind's).  SECONDS
  * the length, SEED an unsigned decimal number that picks the path and the
  * reactor's quirks, OUTPUT the take file ("-", the default, is standard
  * output).  The same arguments always write the same file.  Exit status:
@@ -31,8 +33,8 @@ usage(void)
 {
 	enum puppeteer_kind k;
 
-	fprintf(stderr, "usage: make-takes KIND SECONDS SEED [OUTPUT]\n"
-	    "KIND is one of:");
+	fprintf(stderr, "usage: make-takes [-n NAME] KIND SECONDS SEED "
+	    "[OUTPUT]\nKIND is path (main character only) or one of:");
 	for (k = 0; k < PUP_KIND_COUNT; k++)
 		fprintf(stderr, " %s", puppeteer_name(k));
 	fprintf(stderr, "\n");
@@ -77,16 +79,23 @@ parse_rows(const char *s, size_t *out)
 int
 main(int argc, char **argv)
 {
-	enum puppeteer_kind kind;
+	enum puppeteer_kind kind = PUP_FOLLOWER;
 	struct take t;
-	const char *output;
+	const char *output, *name = NULL;
+	int path_only;
 	char err[512];
 	uint64_t seed;
 	size_t n;
 
+	if (argc > 2 && strcmp(argv[1], "-n") == 0) {
+		name = argv[2];
+		argc -= 2;
+		argv += 2;
+	}
 	if (argc < 4 || argc > 5)
 		usage();
-	if (puppeteer_from_name(argv[1], &kind) != 0) {
+	path_only = strcmp(argv[1], "path") == 0;
+	if (!path_only && puppeteer_from_name(argv[1], &kind) != 0) {
 		fprintf(stderr, "make-takes: unknown kind: %s\n", argv[1]);
 		usage();
 	}
@@ -106,14 +115,16 @@ main(int argc, char **argv)
 	t.rate = RATE;
 	t.stage_w = PUP_STAGE_W;
 	t.stage_h = PUP_STAGE_H;
-	snprintf(t.name, sizeof t.name, "%s", puppeteer_name(kind));
-	if (take_alloc(&t, n, 1) != 0) {
+	snprintf(t.name, sizeof t.name, "%s", name != NULL ? name :
+	    path_only ? "path" : puppeteer_name(kind));
+	if (take_alloc(&t, n, !path_only) != 0) {
 		fprintf(stderr, "make-takes: %s\n", strerror(errno));
 		return 1;
 	}
 	path_wander(t.main, n, t.rate, t.stage_w, t.stage_h, seed);
-	puppeteer_react_stage(kind, t.main, n, t.rate, t.stage_w, t.stage_h,
-	    NULL, seed, t.reactor);
+	if (!path_only)
+		puppeteer_react_stage(kind, t.main, n, t.rate, t.stage_w,
+		    t.stage_h, NULL, seed, t.reactor);
 
 	if (take_write(output, &t, err, sizeof err) != 0) {
 		fprintf(stderr, "make-takes: %s\n", err);

@@ -1,0 +1,128 @@
+#!/bin/sh
+# The command line: options, exit statuses, synth's output and start pose.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+"$MAKE_TAKES" follower 30 11 "$TMP/beh.take" || exit 1
+"$MAKE_TAKES" follower 20 12 "$TMP/other.take" || exit 1
+input_of "$TMP/other.take" "$TMP/in.take"
+
+begin help
+run "$PM" --help
+[ $rc -eq 0 ] && grep -q 'synth' "$TMP/out" && grep -q 'info' "$TMP/out" \
+    && ok || fail "--help: rc $rc"
+
+begin version
+run "$PM" --version
+[ $rc -eq 0 ] && grep -q '^puppetmaster [0-9]' "$TMP/out" && ok ||
+    fail "--version: rc $rc, '$(cat "$TMP/out")'"
+
+begin usage-errors-exit-2
+bad=
+for args in "frobnicate" "synth" "synth $TMP/beh.take" \
+    "synth --bogus $TMP/beh.take $TMP/in.take" \
+    "synth --start 1,2 $TMP/beh.take $TMP/in.take" \
+    "synth --start 1,2,x $TMP/beh.take $TMP/in.take" \
+    "synth -o" "info" "info a b" "info --bogus" "demo a b"; do
+	# shellcheck disable=SC2086
+	run "$PM" $args
+	if [ $rc -ne 2 ] || [ ! -s "$TMP/err" ]; then
+		bad="$bad [$args: rc $rc]"
+	fi
+done
+[ -z "$bad" ] && ok || fail "not exit 2 with a message:$bad"
+
+begin synth-writes-every-input-row
+run "$PM" synth -o "$TMP/out.take" "$TMP/beh.take" "$TMP/in.take"
+rows_in=$(grep -vc '^#' "$TMP/in.take")
+rows_out=$(grep -vc '^#' "$TMP/out.take")
+header=$(grep -v '^#' "$TMP/out.take" | head -n 1)
+t_in=$(grep -v '^#' "$TMP/in.take" | cut -d, -f1-4 | md5sum)
+t_out=$(grep -v '^#' "$TMP/out.take" | cut -d, -f1-4 | md5sum)
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$rows_in" != "$rows_out" ]; then fail "rows $rows_in in, $rows_out out"
+elif [ "$header" != "t,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir" ]
+then fail "header '$header'"
+elif [ "$t_in" != "$t_out" ]; then fail "main columns changed"
+elif [ -s "$TMP/out" ]; then fail "wrote to stdout with -o"
+else ok; fi
+
+begin synth-stdout-equals-file
+run "$PM" synth "$TMP/beh.take" "$TMP/in.take"
+cmp -s "$TMP/out" "$TMP/out.take" && ok || fail "stdout differs from -o file"
+
+begin output-reads-back-as-take
+run "$PM" info "$TMP/out.take"
+[ $rc -eq 0 ] && grep -q 'behaviour' "$TMP/out" && ok ||
+    fail "info on output: rc $rc $(cat "$TMP/err")"
+
+begin trace-columns
+run "$PM" synth --trace "$TMP/beh.take" "$TMP/in.take"
+h=$(grep -v '^#' "$TMP/out" | head -n 1)
+modes=$(grep -v '^#' "$TMP/out" | tail -n +2 | awk -F, '{ print $9 }' |
+    sort | uniq -c | awk '{ print $2 }' | tr '\n' ' ')
+first=$(grep -v '^#' "$TMP/out" | sed -n 2p | cut -d, -f8,9)
+srcs_ok=$(grep -v '^#' "$TMP/out" | tail -n +3 | awk -F, -v n=1200 \
+    '$8 < 1 || $8 >= n { bad++ } END { print bad + 0 }')
+if [ "$h" != "t,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir,source,mode" ]
+then fail "header '$h'"
+elif [ "$first" != "-1,start" ]; then fail "first row '$first'"
+elif [ "$modes" != "coherence situation start " ]; then fail "modes '$modes'"
+elif [ "$srcs_ok" != 0 ]; then fail "$srcs_ok source rows out of range"
+else ok; fi
+
+begin start-option
+run "$PM" synth --start 10,20,1.5 "$TMP/beh.take" "$TMP/in.take"
+r0=$(grep -v '^#' "$TMP/out" | sed -n 2p | cut -d, -f5-7)
+[ "$r0" = "10.0000,20.0000,1.50000" ] && ok || fail "first reactor pose '$r0'"
+
+# Without --start: the training's first relative pose, on the input's
+# first main pose (the same pose if both start alike).
+begin default-start-relative-to-training
+awk -F, 'BEGIN { OFS = "," } /^#/ { print; next }
+    NR > 0 && $1 != "t" { $2 += 5; $3 -= 4 } { print }' "$TMP/beh.take" \
+    >"$TMP/shifted.take"
+input_of "$TMP/shifted.take" "$TMP/shifted-in.take"
+run "$PM" synth "$TMP/beh.take" "$TMP/shifted-in.take"
+want=$(grep -v '^#' "$TMP/beh.take" | sed -n 2p |
+    awk -F, '{ printf "%.4f,%.4f", $5 + 5, $6 - 4 }')
+got=$(grep -v '^#' "$TMP/out" | sed -n 2p | cut -d, -f5,6)
+[ "$got" = "$want" ] && ok || fail "start '$got', want '$want'"
+
+begin info-summary
+run "$PM" info "$TMP/beh.take"
+if [ $rc -ne 0 ]; then fail "rc $rc"
+elif ! grep -q '^rows: *1200$' "$TMP/out"; then fail "rows: $(cat "$TMP/out")"
+elif ! grep -q '^duration: *30.000 s' "$TMP/out"; then fail "duration"
+elif ! grep -q '^rate: *40 Hz' "$TMP/out"; then fail "rate"
+elif ! grep -q '^stage: *100 x 60' "$TMP/out"; then fail "stage"
+elif ! grep -q '^name: *follower' "$TMP/out"; then fail "name"
+elif ! grep -q '^main: *speed mean' "$TMP/out"; then fail "speeds"
+else ok; fi
+
+begin not-a-behaviour
+run "$PM" synth "$TMP/in.take" "$TMP/in.take"
+[ $rc -eq 1 ] && grep -q "in.take: not a behaviour" "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+begin behaviour-shorter-than-window
+head -n 45 "$TMP/beh.take" >"$TMP/short.take"
+run "$PM" synth "$TMP/short.take" "$TMP/in.take"
+[ $rc -eq 1 ] && grep -q "short.take: behaviour has 40 rows, needs at least 41" \
+    "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
+
+begin rates-must-agree
+sed 's/^# rate: 40$/# rate: 20/' "$TMP/in.take" |
+    awk -F, 'BEGIN { OFS = "," } /^#/ || $1 == "t" { print; next }
+    { $1 = sprintf("%.3f", $1 * 2); print }' >"$TMP/in20.take"
+run "$PM" synth "$TMP/beh.take" "$TMP/in20.take"
+[ $rc -eq 1 ] && grep -q "in20.take: rate 20 Hz differs" "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+begin demo-runs-headless
+run "$PM" demo
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q 'headless' "$TMP/out"; then fail "no headless note"
+elif ! grep -q 'mean distance' "$TMP/out"; then fail "no summary"
+else ok; fi
+
+finish

@@ -1,0 +1,21 @@
+#!/bin/sh
+# The same behaviour and input give byte-identical output on every run.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+for kind in follower avoider circler; do
+	"$MAKE_TAKES" "$kind" 40 21 "$TMP/$kind.take" || exit 1
+	"$MAKE_TAKES" "$kind" 25 22 "$TMP/$kind-other.take" || exit 1
+	input_of "$TMP/$kind-other.take" "$TMP/$kind-in.take"
+
+	begin "deterministic-$kind"
+	"$PM" synth --trace "$TMP/$kind.take" "$TMP/$kind-in.take" >"$TMP/a" &&
+	"$PM" synth --trace "$TMP/$kind.take" "$TMP/$kind-in.take" >"$TMP/b" &&
+	"$PM" synth --trace -o "$TMP/c" "$TMP/$kind.take" "$TMP/$kind-in.take"
+	if [ $? -ne 0 ]; then fail "synth failed"
+	elif ! cmp -s "$TMP/a" "$TMP/b" || ! cmp -s "$TMP/a" "$TMP/c"; then
+		fail "outputs differ"
+	elif [ "$(grep -vc '^#' "$TMP/a")" -lt 1000 ]; then fail "short output"
+	else ok; fi
+done
+
+finish

@@ -1,0 +1,53 @@
+# lib.sh - sourced by the shell tests.  Each case prints cmocka-style
+# "[ RUN ]" and "[ OK ]" / "[ FAILED ]" lines, so the summary counts the
+# cases of shell tests and cmocka programs alike.
+set -u
+
+PM=${PUPPETMASTER:?run through make check}
+MAKE_TAKES=${TOP_BUILDDIR:?}/tests/make-takes
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/pm-test.XXXXXX")
+trap 'rm -rf "$TMP"' EXIT
+failures=0
+case_name=
+
+# begin NAME: start a case.
+begin() {
+	case_name=$1
+	echo "[ RUN      ] $case_name"
+}
+
+# ok: the case passed (unless it already failed).
+ok() {
+	echo "[       OK ] $case_name"
+}
+
+# fail MESSAGE: the case failed; say why.
+fail() {
+	echo "[  FAILED  ] $case_name: $*"
+	failures=$((failures + 1))
+}
+
+# run CMD...: run with stdout in $TMP/out, stderr in $TMP/err, status in rc.
+run() {
+	"$@" >"$TMP/out" 2>"$TMP/err"
+	rc=$?
+}
+
+# check COND-CMD... MESSAGE-IF-FALSE: helper for one-line assertions.
+expect() {
+	msg=$1
+	shift
+	if "$@"; then :; else fail "$msg"; return 1; fi
+}
+
+# input_of TAKE OUT: a copy of a take with only the t and main_* columns.
+input_of() {
+	awk -F, '/^#/ { print; next } { print $1 "," $2 "," $3 "," $4 }' \
+	    "$1" >"$2"
+}
+
+finish() {
+	[ "$failures" -eq 0 ] && exit 0
+	echo "$failures case(s) failed"
+	exit 1
+}
