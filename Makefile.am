@@ -59,7 +59,8 @@ UNIT_TESTS = \
 	tests/test-haar \
 	tests/test-match \
 	tests/test-take \
-	tests/test-behaviour
+	tests/test-behaviour \
+	tests/test-noalloc
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -80,6 +81,11 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
+tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_noalloc_LDADD = $(TEST_LIBS)
+tests_test_noalloc_LDFLAGS = -Wl,--wrap=malloc -Wl,--wrap=calloc \
+	-Wl,--wrap=realloc -Wl,--wrap=free
 else
 # Without cmocka the unit tests cannot run: say so as a failure, not a skip.
 TESTS += tests/need-cmocka.sh

@@ -613,6 +613,11 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 	struct pm_pose *m, *r = NULL;
 	size_t k = n > 0 ? n : 1;	/* calloc(0) may return NULL */
 
+	/* No take is longer than the reader accepts. */
+	if (n > (size_t)TAKE_ROWS_MAX) {
+		errno = ENOMEM;
+		return -1;
+	}
 	m = calloc(k, sizeof *m);
 	if (m == NULL || (with_reactor && (r = calloc(k, sizeof *r)) == NULL)) {
 		free(m);

@@ -875,7 +875,7 @@ fuzz_mutations(void **state)
 			pos = (size_t)lcg(&seed, 0, (double)len);
 			switch ((int)lcg(&seed, 0, 4)) {
 			case 0:		/* any byte */
-				buf[pos] = (char)lcg(&seed, 0, 256);
+				buf[pos] = (char)(unsigned char)lcg(&seed, 0, 256);
 				break;
 			case 1:		/* a byte of the format */
 				buf[pos] = ",\n\r#.-e :"[(int)lcg(&seed, 0, 9)];
