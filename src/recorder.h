@@ -1,0 +1,55 @@
+/*
+ * recorder.h - a take written to disk as it is recorded.
+ *
+ * Rows are kept in memory and written, whole rows only, with write(2) at
+ * least once a second, so a dropped connection, a signal or a crash loses
+ * at most the last second and leaves a file that reads as a take.
+ */
+#ifndef RECORDER_H
+#define RECORDER_H
+
+#include <stddef.h>
+
+#include "take.h"
+
+struct recorder;
+
+/*
+ * Start a recording at path (created, must not exist) with meta's rate,
+ * stage and name; with_reactor says whether rows carry the reactor.
+ * 0 and *out set, or -1 with a message in err.
+ */
+int recorder_open(struct recorder **out, const char *path,
+    const struct take *meta, int with_reactor, char *err, size_t errlen);
+
+/*
+ * Add one row (reactor ignored unless the recording has it).  Writes the
+ * pending rows when a second's worth has gathered.  0, or -1 if a write
+ * failed (the recording goes on in memory; recorder_error() says why).
+ */
+int recorder_add(struct recorder *r, const struct pm_pose *main,
+    const struct pm_pose *reactor);
+
+/* Write the pending rows now.  0 or -1. */
+int recorder_flush(struct recorder *r);
+
+/* Rows added so far. */
+size_t recorder_rows(const struct recorder *r);
+
+/* The path being written. */
+const char *recorder_path(const struct recorder *r);
+
+/* The last write error, or NULL. */
+const char *recorder_error(const struct recorder *r);
+
+/*
+ * Finish: flush, fsync, close and free.  If t is non-NULL, *t receives
+ * the whole recording (take_free() it).  0, or -1 with a message.
+ */
+int recorder_close(struct recorder *r, struct take *t, char *err,
+    size_t errlen);
+
+/* Stop and delete the file (a discarded recording); frees r. */
+void recorder_discard(struct recorder *r);
+
+#endif
