@@ -25,12 +25,22 @@ noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
 	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
-	src/datadir.c
+	src/datadir.c \
+	src/store.h src/store.c src/recorder.h src/recorder.c \
+	src/app.h src/app.c
+
+# The terminal interface: curses only draws and reads keys.
+noinst_LIBRARIES += libpmui.a
+libpmui_a_SOURCES = \
+	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
+	src/input.h src/input.c src/input-curses.c \
+	src/cmd-ui.c
+libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 
 bin_PROGRAMS = puppetmaster
 puppetmaster_SOURCES = src/main.c
 puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
-puppetmaster_LDADD = libpmcore.a libpuppet.a $(NCURSES_LIBS)
+puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS)
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
@@ -60,7 +70,8 @@ UNIT_TESTS = \
 	tests/test-match \
 	tests/test-take \
 	tests/test-behaviour \
-	tests/test-noalloc
+	tests/test-noalloc \
+	tests/test-app
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -81,6 +92,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h
+tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
 tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_noalloc_LDADD = $(TEST_LIBS)

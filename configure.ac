@@ -12,9 +12,9 @@ AM_PROG_AR
 AC_PROG_RANLIB
 PKG_PROG_PKG_CONFIG
 
-# C11 with POSIX.1-2008, the same on gcc and clang.
+# C11 with POSIX.1-2008, the same on gcc and clang, for every file.
 CFLAGS="$CFLAGS -std=c11"
-AC_DEFINE([_POSIX_C_SOURCE], [200809L], [POSIX.1-2008 interfaces])
+CPPFLAGS="$CPPFLAGS -D_POSIX_C_SOURCE=200809L"
 
 AC_SEARCH_LIBS([sqrt], [m])
 

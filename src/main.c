@@ -24,8 +24,18 @@ static void
 usage(FILE *f)
 {
 	fprintf(f,
-	    "Usage: puppetmaster [COMMAND] [OPTIONS] [ARGS]\n"
+	    "Usage: puppetmaster [--ascii] [--no-color] [--takes-dir DIR] "
+	    "[BEHAVIOR]\n"
+	    "       puppetmaster COMMAND [OPTIONS] [ARGS]\n"
 	    "Design how a character reacts to another by showing it.\n"
+	    "\n"
+	    "Without a command: the terminal interface, on BEHAVIOR or the\n"
+	    "bundled default (press ? in it for its keys).\n"
+	    "  --ascii          ASCII glyphs only (also under LANG=C, "
+	    "TERM=vt100)\n"
+	    "  --no-color       no colour (also when NO_COLOR is set)\n"
+	    "  --takes-dir DIR  where takes are saved (default\n"
+	    "                   $XDG_DATA_HOME/puppetmaster/takes)\n"
 	    "\n"
 	    "Commands:\n"
 	    "  synth [--start X,Y,DIR] [--trace] [-o FILE] BEHAVIOR INPUT\n"
@@ -36,9 +46,7 @@ usage(FILE *f)
 	    "        drive the bundled (or given) behaviour along a bundled\n"
 	    "        path, headless, and print what the reactor did\n"
 	    "\n"
-	    "With no command, puppetmaster runs the demo (the terminal\n"
-	    "interface is not built yet).\n"
-	    "\n"
+
 	    "  -h, --help     show this help\n"
 	    "  -V, --version  show the version\n"
 	    "\n"
@@ -74,11 +82,8 @@ cmd_usage_error(const char *cmd, const char *fmt, ...)
 int
 main(int argc, char **argv)
 {
-	if (argc < 2) {
-		char *demo[] = { "demo", NULL };
-
-		return cmd_demo(1, demo);
-	}
+	if (argc < 2)
+		return cmd_ui(argc, argv);
 	if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
 		usage(stdout);
 		return 0;
@@ -90,7 +95,6 @@ main(int argc, char **argv)
 	for (const struct command *c = commands; c->name != NULL; c++)
 		if (strcmp(argv[1], c->name) == 0)
 			return c->run(argc - 1, argv + 1);
-	fprintf(stderr, "puppetmaster: unknown command '%s'\n"
-	    "Try 'puppetmaster --help'.\n", argv[1]);
-	return EXIT_USAGE;
+	/* Not a command: options and a behaviour for the interface. */
+	return cmd_ui(argc, argv);
 }

@@ -18,7 +18,7 @@ run "$PM" --version
 
 begin usage-errors-exit-2
 bad=
-for args in "frobnicate" "synth" "synth $TMP/beh.take" \
+for args in "--frobnicate" "synth" "synth $TMP/beh.take" \
     "synth --bogus $TMP/beh.take $TMP/in.take" \
     "synth --start 1,2 $TMP/beh.take $TMP/in.take" \
     "synth --start 1,2,x $TMP/beh.take $TMP/in.take" \

@@ -1,0 +1,1019 @@
+/*
+ * app.c - modes, the record/replay panel, the takes list and the user's
+ * characters, as plain C (see app.h).
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "app.h"
+
+#define DRIVE_SPEED	20.0	/* keyboard walking speed, units/s */
+#define POINTER_SPEED	30.0	/* fastest walk to the pointer, units/s */
+#define KEY_HOLD	0.30	/* s of full speed after a key (bridges the
+				   terminal's delay before auto-repeat) */
+#define KEY_DECAY	0.80	/* speed kept per step once the hold ends */
+#define TURN_STEP	(3.14159265358979323846 / 8)
+
+static void
+app_say(struct app *a, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+static void
+app_say(struct app *a, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(a->message, sizeof a->message, fmt, ap);
+	va_end(ap);
+}
+
+const char *
+app_mode_name(enum app_mode m)
+{
+	switch (m) {
+	case MODE_PLAY:
+		return "PLAY";
+	case MODE_RECORD:
+		return "RECORD";
+	case MODE_REPLAY:
+		return "REPLAY";
+	case MODE_TAKES:
+		return "TAKES";
+	}
+	return "?";
+}
+
+const char *
+app_phase_text(const struct app *a)
+{
+	int seq = a->rec_kind == REC_SEQUENTIAL;
+
+	switch (a->rec_phase) {
+	case REC_READY:
+		return seq ? "sequential: ready to record the main path" :
+		    "simultaneous: ready to record both";
+	case REC_MAIN:
+		return "recording the main character's path";
+	case REC_READY_REACTOR:
+		return "path recorded: ready to perform the reactor";
+	case REC_REACTOR:
+		return "recording the reactor (path replaying)";
+	case REC_BOTH:
+		return "recording both characters";
+	case REC_REVIEW:
+		return "recorded: accept, retry, save or discard";
+	}
+	return "";
+}
+
+/* The stage clamps every character. */
+static void
+clamp_pose(const struct app *a, struct pm_pose *p)
+{
+	p->x = p->x < 0 ? 0 : p->x > a->stage_w ? a->stage_w : p->x;
+	p->y = p->y < 0 ? 0 : p->y > a->stage_h ? a->stage_h : p->y;
+	p->dir = pm_wrap(p->dir);
+}
+
+static void
+drive_place(struct drive *d, double x, double y, double dir)
+{
+	memset(d, 0, sizeof *d);
+	d->pose.x = x;
+	d->pose.y = y;
+	d->pose.dir = dir;
+}
+
+/* A movement key: walk that way for a moment. */
+static void
+drive_push(struct drive *d, double dir)
+{
+	d->vx = DRIVE_SPEED * cos(dir);
+	d->vy = DRIVE_SPEED * sin(dir);
+	d->hold = KEY_HOLD;
+	d->has_target = 0;
+}
+
+static void
+drive_turn(struct drive *d, double by)
+{
+	d->look_offset = pm_wrap(d->look_offset + by);
+	d->pose.dir = pm_wrap(d->pose.dir + by);
+}
+
+static void
+drive_step(const struct app *a, struct drive *d)
+{
+	double dt = 1.0 / a->rate, vx, vy, v;
+
+	if (d->has_target) {
+		double dx = d->tx - d->pose.x, dy = d->ty - d->pose.y;
+		double dist = sqrt(dx * dx + dy * dy), step = POINTER_SPEED * dt;
+
+		if (dist <= step) {
+			vx = dx / dt;
+			vy = dy / dt;
+			d->has_target = 0;
+		} else {
+			vx = dx / dist * POINTER_SPEED;
+			vy = dy / dist * POINTER_SPEED;
+		}
+	} else {
+		if (d->hold > 0) {
+			d->hold -= dt;
+		} else {
+			d->vx *= KEY_DECAY;
+			d->vy *= KEY_DECAY;
+			if (d->vx * d->vx + d->vy * d->vy < 0.01)
+				d->vx = d->vy = 0;
+		}
+		vx = d->vx;
+		vy = d->vy;
+	}
+	d->pose.x += vx * dt;
+	d->pose.y += vy * dt;
+	v = sqrt(vx * vx + vy * vy);
+	/* It looks where it goes (turned by Q/E); standing, it keeps its look. */
+	if (v > 0.5)
+		d->pose.dir = atan2(vy, vx) + d->look_offset;
+	clamp_pose(a, &d->pose);
+}
+
+/* The direction a movement key stands for, or -1 if key is none. */
+static int
+move_key(int key, int arrows, int wasd, double *dir)
+{
+	const double pi = 3.14159265358979323846;
+
+	if (arrows) {
+		switch (key) {
+		case KEY_APP_RIGHT: *dir = 0; return 1;
+		case KEY_APP_UP: *dir = pi / 2; return 1;
+		case KEY_APP_LEFT: *dir = pi; return 1;
+		case KEY_APP_DOWN: *dir = -pi / 2; return 1;
+		}
+	}
+	if (wasd) {
+		switch (key) {
+		case 'd': *dir = 0; return 1;
+		case 'w': *dir = pi / 2; return 1;
+		case 'a': *dir = pi; return 1;
+		case 's': *dir = -pi / 2; return 1;
+		}
+	}
+	return 0;
+}
+
+/*
+ * Drive with the keys: arrows and WASD move d, Q/E turn it; with split
+ * set (simultaneous recording) WASD+Q/E drive main and arrows plus , and
+ * . drive the reactor.  Returns 1 if the key was used.
+ */
+static int
+drive_key(struct app *a, int key, struct drive *d, int split)
+{
+	double dir;
+
+	if (split) {
+		if (move_key(key, 0, 1, &dir)) {
+			drive_push(&a->dmain, dir);
+			return 1;
+		}
+		if (move_key(key, 1, 0, &dir)) {
+			drive_push(&a->dreactor, dir);
+			return 1;
+		}
+		switch (key) {
+		case 'q': drive_turn(&a->dmain, TURN_STEP); return 1;
+		case 'e': drive_turn(&a->dmain, -TURN_STEP); return 1;
+		case ',': drive_turn(&a->dreactor, TURN_STEP); return 1;
+		case '.': drive_turn(&a->dreactor, -TURN_STEP); return 1;
+		}
+		return 0;
+	}
+	if (move_key(key, 1, 1, &dir)) {
+		drive_push(d, dir);
+		return 1;
+	}
+	if (key == 'q' || key == 'e') {
+		drive_turn(d, key == 'q' ? TURN_STEP : -TURN_STEP);
+		return 1;
+	}
+	return 0;
+}
+
+/* A fresh live reactor for the active behaviour, at the main's pose. */
+static void
+restart_synth(struct app *a)
+{
+	pm_synth_free(a->synth);
+	a->synth = NULL;
+	a->has_reactor = 0;
+	memset(&a->info, 0, sizeof a->info);
+	if (a->beh != NULL && pm_synth_new(&a->synth, a->beh, NULL) == PM_OK)
+		a->has_reactor = 1;
+}
+
+static void
+trail_reset(struct app *a)
+{
+	a->trail_len = 0;
+}
+
+static void
+trail_push(struct app *a)
+{
+	if (a->ticks % 2 != 0)
+		return;
+	memmove(a->trail_main + 1, a->trail_main,
+	    (APP_TRAIL - 1) * sizeof *a->trail_main);
+	memmove(a->trail_reactor + 1, a->trail_reactor,
+	    (APP_TRAIL - 1) * sizeof *a->trail_reactor);
+	a->trail_main[0] = a->main;
+	a->trail_reactor[0] = a->reactor;
+	if (a->trail_len < APP_TRAIL)
+		a->trail_len++;
+}
+
+static void
+enter_mode(struct app *a, enum app_mode m)
+{
+	a->mode = m;
+	a->t = 0;
+	a->help = 0;
+	trail_reset(a);
+}
+
+static void
+start_play(struct app *a)
+{
+	enter_mode(a, MODE_PLAY);
+	drive_place(&a->dmain, a->dmain.pose.x, a->dmain.pose.y,
+	    a->dmain.pose.dir);
+	a->main = a->dmain.pose;
+	restart_synth(a);
+	if (a->beh == NULL)
+		app_say(a, "no behaviour yet: press r to record one");
+}
+
+int
+app_activate(struct app *a, struct take *t, const char *name)
+{
+	struct pm_params p;
+	struct pm_behavior *b = NULL;
+	enum pm_error e;
+
+	if (t->reactor == NULL) {
+		app_say(a, "'%s' has no reactor: not a behaviour", name);
+		return -1;
+	}
+	pm_params_default(&p);
+	p.rate = t->rate;
+	e = pm_behavior_new(&b, t->main, t->reactor, t->n, &p);
+	if (e != PM_OK) {
+		app_say(a, "'%s': %s%s", name, pm_strerror(e),
+		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
+		return -1;
+	}
+	pm_synth_free(a->synth);
+	a->synth = NULL;
+	pm_behavior_free(a->beh);
+	take_free(&a->active);
+	a->beh = b;
+	a->active = *t;
+	take_init(t);
+	snprintf(a->active_from, sizeof a->active_from, "%s", name);
+	if (a->active.name[0] == '\0')
+		snprintf(a->active.name, sizeof a->active.name, "%s", name);
+	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s)",
+	    a->active.name, a->active.n, (double)a->active.n / a->active.rate);
+	return 0;
+}
+
+int
+app_init(struct app *a, struct store *store, struct take *behaviour,
+    const char *name)
+{
+	memset(a, 0, sizeof *a);
+	a->rate = 40;
+	a->stage_w = 100;
+	a->stage_h = 60;
+	a->store = store;
+	a->replay_speed = 1;
+	take_init(&a->active);
+	take_init(&a->rec_path);
+	take_init(&a->review);
+	take_init(&a->replay);
+	if (behaviour != NULL) {
+		a->rate = behaviour->rate;
+		a->stage_w = behaviour->stage_w;
+		a->stage_h = behaviour->stage_h;
+	}
+	drive_place(&a->dmain, a->stage_w / 2, a->stage_h / 2, 0);
+	drive_place(&a->dreactor, a->stage_w * 0.75, a->stage_h / 2,
+	    3.14159265358979323846);
+	a->main = a->dmain.pose;
+	a->reactor = a->dreactor.pose;
+	if (behaviour != NULL && app_activate(a, behaviour, name) != 0)
+		return -1;
+	start_play(a);
+	return 0;
+}
+
+/* Close any recording; what was recorded stays on disk. */
+static void
+stop_recorder(struct app *a, struct take *into)
+{
+	char err[256];
+
+	if (a->rec == NULL)
+		return;
+	if (recorder_close(a->rec, into, err, sizeof err) != 0)
+		app_say(a, "%s", err);
+	a->rec = NULL;
+}
+
+void
+app_finish(struct app *a)
+{
+	stop_recorder(a, NULL);
+	pm_synth_free(a->synth);
+	pm_behavior_free(a->beh);
+	take_free(&a->active);
+	take_free(&a->rec_path);
+	take_free(&a->review);
+	take_free(&a->replay);
+	free(a->entries);
+	a->synth = NULL;
+	a->beh = NULL;
+	a->entries = NULL;
+}
+
+/* A new store name for a recording: rec-YYYYMMDD-HHMMSS[-N]. */
+static void
+recording_name(struct app *a, char *buf, size_t len)
+{
+	time_t now = time(NULL);
+	struct tm tm;
+	char stamp[32], path[PATH_MAX];
+	FILE *f;
+
+	localtime_r(&now, &tm);
+	strftime(stamp, sizeof stamp, "rec-%Y%m%d-%H%M%S", &tm);
+	snprintf(buf, len, "%s", stamp);
+	for (int i = 2; i < 100; i++) {
+		store_path(a->store, buf, path, sizeof path);
+		if ((f = fopen(path, "r")) == NULL)
+			return;
+		fclose(f);
+		snprintf(buf, len, "%s-%d", stamp, i);
+	}
+}
+
+static int
+open_recorder(struct app *a, const char *name, int with_reactor)
+{
+	struct take meta;
+	char path[PATH_MAX], err[256];
+
+	if (a->store == NULL) {
+		app_say(a, "no takes directory: cannot record");
+		return -1;
+	}
+	take_init(&meta);
+	meta.rate = a->rate;
+	meta.stage_w = a->stage_w;
+	meta.stage_h = a->stage_h;
+	snprintf(meta.name, sizeof meta.name, "%s", name);
+	store_path(a->store, name, path, sizeof path);
+	if (recorder_open(&a->rec, path, &meta, with_reactor, err,
+	    sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return -1;
+	}
+	return 0;
+}
+
+static void
+start_record_mode(struct app *a)
+{
+	stop_recorder(a, NULL);
+	take_free(&a->rec_path);
+	take_free(&a->review);
+	pm_synth_free(a->synth);
+	a->synth = NULL;
+	enter_mode(a, MODE_RECORD);
+	a->rec_phase = REC_READY;
+	a->path_name[0] = '\0';
+	a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
+	drive_place(&a->dreactor, a->reactor.x, a->reactor.y, a->reactor.dir);
+	clamp_pose(a, &a->dreactor.pose);
+	a->message[0] = '\0';
+}
+
+/* Space in RECORD: start or stop the current pass. */
+static void
+record_space(struct app *a)
+{
+	char name[STORE_NAME_MAX];
+
+	switch (a->rec_phase) {
+	case REC_READY:
+		recording_name(a, name, sizeof name);
+		if (a->rec_kind == REC_SIMULTANEOUS) {
+			if (open_recorder(a, name, 1) != 0)
+				return;
+			snprintf(a->review_name, sizeof a->review_name, "%s",
+			    name);
+			a->rec_phase = REC_BOTH;
+		} else {
+			snprintf(a->path_name, sizeof a->path_name, "%.50s-path",
+			    name);
+			snprintf(a->review_name, sizeof a->review_name, "%s",
+			    name);
+			if (open_recorder(a, a->path_name, 0) != 0)
+				return;
+			a->rec_phase = REC_MAIN;
+		}
+		a->t = 0;
+		trail_reset(a);
+		app_say(a, "recording to %s", a->rec_phase == REC_MAIN ?
+		    a->path_name : a->review_name);
+		break;
+	case REC_MAIN:
+		stop_recorder(a, &a->rec_path);
+		if (a->rec_path.n < 2) {
+			app_say(a, "the path is too short; press Space to "
+			    "record again");
+			a->rec_phase = REC_READY;
+			break;
+		}
+		a->rec_phase = REC_READY_REACTOR;
+		a->has_reactor = 1;
+		a->main = a->rec_path.main[0];
+		a->dmain.pose = a->main;
+		app_say(a, "path of %.1f s recorded; Space: perform the "
+		    "reactor while it replays", (double)a->rec_path.n /
+		    a->rate);
+		break;
+	case REC_READY_REACTOR:
+		if (open_recorder(a, a->review_name, 1) != 0)
+			return;
+		a->rec_pos = 0;
+		a->rec_phase = REC_REACTOR;
+		a->t = 0;
+		trail_reset(a);
+		break;
+	case REC_REACTOR:
+	case REC_BOTH:
+		stop_recorder(a, &a->review);
+		a->rec_phase = REC_REVIEW;
+		if (a->path_name[0] != '\0') {
+			char err[256];
+
+			/* The full take has the path too; drop its copy. */
+			store_delete(a->store, a->path_name, err, sizeof err);
+			a->path_name[0] = '\0';
+		}
+		app_say(a, "recorded %.1f s as %s", (double)a->review.n /
+		    a->rate, a->review_name);
+		break;
+	case REC_REVIEW:
+		break;
+	}
+}
+
+static void
+review_accept(struct app *a)
+{
+	struct take t = a->review;
+
+	take_init(&a->review);
+	if (app_activate(a, &t, a->review_name) != 0) {
+		a->review = t;		/* keep it for a save or a retry */
+		return;
+	}
+	start_play(a);
+	app_say(a, "accepted %s: play against it (saved as %s)",
+	    a->active.name, a->review_name);
+}
+
+static void
+review_discard(struct app *a)
+{
+	char err[256];
+
+	if (store_delete(a->store, a->review_name, err, sizeof err) != 0)
+		app_say(a, "%s", err);
+	else
+		app_say(a, "discarded %s", a->review_name);
+	take_free(&a->review);
+	a->review_name[0] = '\0';
+}
+
+static void
+start_replay(struct app *a, struct take *t, const char *name)
+{
+	if (t->n == 0) {
+		app_say(a, "nothing to replay");
+		return;
+	}
+	take_free(&a->replay);
+	a->replay = *t;
+	take_init(t);
+	enter_mode(a, MODE_REPLAY);
+	a->replay_pos = 0;
+	a->replay_paused = 0;
+	a->has_reactor = a->replay.reactor != NULL;
+	app_say(a, "replaying %s", name);
+}
+
+/* Replay a copy of the active behaviour. */
+static void
+replay_active(struct app *a)
+{
+	struct take copy;
+
+	if (a->active.n == 0) {
+		app_say(a, "no behaviour to replay");
+		return;
+	}
+	take_init(&copy);
+	copy.rate = a->active.rate;
+	copy.stage_w = a->active.stage_w;
+	copy.stage_h = a->active.stage_h;
+	memcpy(copy.name, a->active.name, sizeof copy.name);
+	if (take_alloc(&copy, a->active.n, 1) != 0) {
+		app_say(a, "out of memory");
+		return;
+	}
+	memcpy(copy.main, a->active.main, copy.n * sizeof *copy.main);
+	memcpy(copy.reactor, a->active.reactor, copy.n * sizeof *copy.reactor);
+	start_replay(a, &copy, a->active.name);
+}
+
+void
+app_refresh_takes(struct app *a)
+{
+	char err[256];
+
+	free(a->entries);
+	a->entries = NULL;
+	a->nentries = 0;
+	if (a->store == NULL)
+		return;
+	if (store_list(a->store, &a->entries, &a->nentries, err,
+	    sizeof err) != 0)
+		app_say(a, "%s", err);
+	if (a->sel >= a->nentries)
+		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
+}
+
+static const struct store_entry *
+selected(const struct app *a)
+{
+	return a->sel < a->nentries ? &a->entries[a->sel] : NULL;
+}
+
+static void
+start_prompt(struct app *a, enum prompt_for what, const char *initial)
+{
+	a->prompt = what;
+	snprintf(a->prompt_buf, sizeof a->prompt_buf, "%s", initial);
+	a->prompt_len = strlen(a->prompt_buf);
+}
+
+/* Act on a finished prompt. */
+static void
+prompt_done(struct app *a)
+{
+	const struct store_entry *e = selected(a);
+	const char *text = a->prompt_buf;
+	enum prompt_for what = a->prompt;
+	char err[256];
+	struct take t;
+
+	a->prompt = PROMPT_NONE;
+	switch (what) {
+	case PROMPT_SAVE:
+		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW) {
+			if (store_rename(a->store, a->review_name, text, err,
+			    sizeof err) != 0) {
+				app_say(a, "%s", err);
+				return;
+			}
+			/* The store took the name, so it fits. */
+			snprintf(a->review_name, sizeof a->review_name, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			snprintf(a->review.name, sizeof a->review.name, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			app_say(a, "saved as %s", text);
+		} else if (store_save(a->store, text, &a->active, 0, err,
+		    sizeof err) != 0) {
+			app_say(a, "%s", err);
+		} else {
+			snprintf(a->active_from, sizeof a->active_from, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			snprintf(a->active.name, sizeof a->active.name, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			app_say(a, "saved the active behaviour as %s", text);
+		}
+		break;
+	case PROMPT_RENAME:
+		if (e == NULL)
+			break;
+		if (store_rename(a->store, e->name, text, err,
+		    sizeof err) != 0)
+			app_say(a, "%s", err);
+		else
+			app_say(a, "renamed %s to %s", e->name, text);
+		break;
+	case PROMPT_DELETE:
+		if (e == NULL || (text[0] != 'y' && text[0] != 'Y')) {
+			app_say(a, "not deleted");
+			break;
+		}
+		if (store_delete(a->store, e->name, err, sizeof err) != 0)
+			app_say(a, "%s", err);
+		else
+			app_say(a, "deleted %s", e->name);
+		break;
+	case PROMPT_LOAD:
+		if (take_read(text, &t, err, sizeof err) != 0) {
+			app_say(a, "%s", err);
+			break;
+		}
+		if (app_activate(a, &t, t.name[0] ? t.name : "loaded") == 0)
+			start_play(a);
+		take_free(&t);
+		break;
+	case PROMPT_NONE:
+		break;
+	}
+	if (a->mode == MODE_TAKES)
+		app_refresh_takes(a);
+}
+
+static void
+prompt_key(struct app *a, int key)
+{
+	if (key == KEY_APP_ESC) {
+		a->prompt = PROMPT_NONE;
+		app_say(a, "cancelled");
+	} else if (key == KEY_APP_ENTER) {
+		prompt_done(a);
+	} else if (key == KEY_APP_BACKSPACE) {
+		if (a->prompt_len > 0)
+			a->prompt_buf[--a->prompt_len] = '\0';
+	} else if (key >= 0x20 && key < 0x7f &&
+	    a->prompt_len + 1 < sizeof a->prompt_buf) {
+		a->prompt_buf[a->prompt_len++] = (char)key;
+		a->prompt_buf[a->prompt_len] = '\0';
+		/* A yes/no question needs one key only. */
+		if (a->prompt == PROMPT_DELETE)
+			prompt_done(a);
+	}
+}
+
+/* Keys of the takes list; returns 1 if key was one. */
+static int
+takes_key(struct app *a, int key)
+{
+	const struct store_entry *e = selected(a);
+	char err[256];
+	struct take t;
+
+	switch (key) {
+	case KEY_APP_UP:
+		if (a->sel > 0)
+			a->sel--;
+		break;
+	case KEY_APP_DOWN:
+		if (a->sel + 1 < a->nentries)
+			a->sel++;
+		break;
+	case KEY_APP_ENTER:
+	case 'v':
+		if (e == NULL)
+			break;
+		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
+			app_say(a, "%s", err);
+			break;
+		}
+		if (key == 'v')
+			start_replay(a, &t, e->name);
+		else if (app_activate(a, &t, e->name) == 0)
+			start_play(a);
+		take_free(&t);
+		break;
+	case 's':
+		if (a->active.n == 0)
+			app_say(a, "no active behaviour to save");
+		else
+			start_prompt(a, PROMPT_SAVE, a->active.name);
+		break;
+	case 'n':
+		if (e != NULL)
+			start_prompt(a, PROMPT_RENAME, e->name);
+		break;
+	case 'x':
+	case KEY_APP_DELETE:
+		if (e != NULL)
+			start_prompt(a, PROMPT_DELETE, "");
+		break;
+	case 'l':
+		start_prompt(a, PROMPT_LOAD, "");
+		break;
+	default:
+		return 0;
+	}
+	return 1;
+}
+
+static void
+replay_key(struct app *a, int key)
+{
+	double last = a->replay.n > 0 ? (double)(a->replay.n - 1) : 0;
+
+	switch (key) {
+	case ' ':
+		a->replay_paused = !a->replay_paused;
+		if (!a->replay_paused && a->replay_pos >= last)
+			a->replay_pos = 0;
+		break;
+	case '.':
+		a->replay_paused = 1;
+		a->replay_pos = floor(a->replay_pos) + 1;
+		break;
+	case ',':
+		a->replay_paused = 1;
+		a->replay_pos = ceil(a->replay_pos) - 1;
+		break;
+	case '+':
+	case '=':
+		a->replay_speed = fmin(4, a->replay_speed * 2);
+		break;
+	case '-':
+		a->replay_speed = fmax(0.25, a->replay_speed / 2);
+		break;
+	case KEY_APP_RIGHT:
+		a->replay_pos += a->replay.rate;
+		break;
+	case KEY_APP_LEFT:
+		a->replay_pos -= a->replay.rate;
+		break;
+	case KEY_APP_HOME:
+		a->replay_pos = 0;
+		break;
+	case KEY_APP_END:
+		a->replay_pos = last;
+		break;
+	}
+	a->replay_pos = a->replay_pos < 0 ? 0 : a->replay_pos > last ? last :
+	    a->replay_pos;
+}
+
+static void
+record_key(struct app *a, int key)
+{
+	enum rec_phase ph = a->rec_phase;
+
+	if (ph == REC_REVIEW) {
+		switch (key) {
+		case KEY_APP_ENTER:
+			review_accept(a);
+			break;
+		case 's':
+			start_prompt(a, PROMPT_SAVE, "");
+			break;
+		case 'x':
+			review_discard(a);
+			start_record_mode(a);
+			break;
+		case 'r':
+			review_discard(a);
+			start_record_mode(a);
+			app_say(a, "retry: Space to record again");
+			break;
+		}
+		return;
+	}
+	if (key == ' ') {
+		record_space(a);
+		return;
+	}
+	if (key == KEY_APP_TAB && ph == REC_READY) {
+		a->rec_kind = a->rec_kind == REC_SEQUENTIAL ?
+		    REC_SIMULTANEOUS : REC_SEQUENTIAL;
+		a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
+		return;
+	}
+	if (a->rec_kind == REC_SIMULTANEOUS)
+		drive_key(a, key, NULL, 1);
+	else if (ph == REC_READY || ph == REC_MAIN)
+		drive_key(a, key, &a->dmain, 0);
+	else
+		drive_key(a, key, &a->dreactor, 0);
+}
+
+/* Keys that mean the same in every mode. */
+static int
+global_key(struct app *a, int key)
+{
+	int recording = a->mode == MODE_RECORD && a->rec != NULL;
+
+	switch (key) {
+	case '?':
+	case KEY_APP_F1:
+		a->help = !a->help;
+		return 1;
+	case 'X':
+	case KEY_APP_F10:
+		a->quit = 1;
+		return 1;
+	case 'T':
+		a->trail_on = !a->trail_on;
+		trail_reset(a);
+		return 1;
+	}
+	/* While recording, the mode keys wait: stop with Space first. */
+	if (recording)
+		return 0;
+	switch (key) {
+	case 'p':
+	case '1':
+	case KEY_APP_ESC:
+		start_play(a);
+		return 1;
+	case 'r':
+	case '2':
+		start_record_mode(a);
+		return 1;
+	case 'v':
+	case '3':
+		replay_active(a);
+		return 1;
+	case 't':
+	case '4':
+		enter_mode(a, MODE_TAKES);
+		app_refresh_takes(a);
+		return 1;
+	}
+	return 0;
+}
+
+void
+app_key(struct app *a, int key)
+{
+	if (a->prompt != PROMPT_NONE) {
+		prompt_key(a, key);
+		return;
+	}
+	if (a->help && key != '?' && key != KEY_APP_F1) {
+		a->help = 0;
+		return;
+	}
+	/* A mode's own meaning of a key comes first. */
+	switch (a->mode) {
+	case MODE_TAKES:
+		if (takes_key(a, key))
+			return;
+		break;
+	case MODE_REPLAY:
+		if (strchr(" .,+=-", key) != NULL || key == KEY_APP_LEFT ||
+		    key == KEY_APP_RIGHT || key == KEY_APP_HOME ||
+		    key == KEY_APP_END) {
+			replay_key(a, key);
+			return;
+		}
+		break;
+	case MODE_RECORD:
+		if (a->rec_phase == REC_REVIEW &&
+		    (key == KEY_APP_ENTER || key == 's' || key == 'x' ||
+		    key == 'r')) {
+			record_key(a, key);
+			return;
+		}
+		if (global_key(a, key))
+			return;
+		record_key(a, key);
+		return;
+	case MODE_PLAY:
+		if (drive_key(a, key, &a->dmain, 0))
+			return;
+		if (key == ' ') {
+			start_play(a);
+			return;
+		}
+		break;
+	}
+	global_key(a, key);
+}
+
+void
+app_pointer(struct app *a, double x, double y)
+{
+	struct drive *d = &a->dmain;
+
+	if (a->mode == MODE_RECORD && (a->rec_phase == REC_READY_REACTOR ||
+	    a->rec_phase == REC_REACTOR))
+		d = &a->dreactor;
+	else if (a->mode != MODE_PLAY && a->mode != MODE_RECORD)
+		return;
+	d->has_target = 1;
+	d->tx = x < 0 ? 0 : x > a->stage_w ? a->stage_w : x;
+	d->ty = y < 0 ? 0 : y > a->stage_h ? a->stage_h : y;
+	d->hold = 0;
+	d->vx = d->vy = 0;
+}
+
+static void
+tick_record(struct app *a)
+{
+	switch (a->rec_phase) {
+	case REC_READY:
+	case REC_MAIN:
+		drive_step(a, &a->dmain);
+		a->main = a->dmain.pose;
+		if (a->rec_kind == REC_SIMULTANEOUS) {
+			drive_step(a, &a->dreactor);
+			a->reactor = a->dreactor.pose;
+		}
+		if (a->rec_phase == REC_MAIN)
+			recorder_add(a->rec, &a->main, NULL);
+		break;
+	case REC_READY_REACTOR:
+		drive_step(a, &a->dreactor);
+		a->reactor = a->dreactor.pose;
+		break;
+	case REC_REACTOR:
+		drive_step(a, &a->dreactor);
+		a->reactor = a->dreactor.pose;
+		a->main = a->rec_path.main[a->rec_pos];
+		recorder_add(a->rec, &a->main, &a->reactor);
+		if (++a->rec_pos >= a->rec_path.n)
+			record_space(a);	/* the path is over */
+		break;
+	case REC_BOTH:
+		drive_step(a, &a->dmain);
+		drive_step(a, &a->dreactor);
+		a->main = a->dmain.pose;
+		a->reactor = a->dreactor.pose;
+		recorder_add(a->rec, &a->main, &a->reactor);
+		break;
+	case REC_REVIEW:
+		break;
+	}
+	if (a->rec != NULL && recorder_error(a->rec) != NULL)
+		app_say(a, "%s", recorder_error(a->rec));
+}
+
+static void
+tick_replay(struct app *a)
+{
+	size_t i;
+	double last = (double)(a->replay.n - 1);
+
+	if (!a->replay_paused) {
+		a->replay_pos += a->replay_speed;
+		if (a->replay_pos >= last) {
+			a->replay_pos = last;
+			a->replay_paused = 1;
+		}
+	}
+	i = (size_t)a->replay_pos;
+	a->main = a->replay.main[i];
+	if (a->replay.reactor != NULL)
+		a->reactor = a->replay.reactor[i];
+}
+
+void
+app_tick(struct app *a)
+{
+	a->ticks++;
+	a->t += 1.0 / a->rate;
+	switch (a->mode) {
+	case MODE_PLAY:
+		drive_step(a, &a->dmain);
+		a->main = a->dmain.pose;
+		if (a->synth != NULL)
+			pm_synth_step(a->synth, &a->main, &a->reactor,
+			    &a->info);
+		break;
+	case MODE_RECORD:
+		tick_record(a);
+		break;
+	case MODE_REPLAY:
+		tick_replay(a);
+		break;
+	case MODE_TAKES:
+		break;
+	}
+	if (a->trail_on)
+		trail_push(a);
+}

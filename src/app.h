@@ -1,0 +1,162 @@
+/*
+ * app.h - the interactive program's state and logic, without a terminal.
+ *
+ * The front end (ui.c) turns what the user does into app_key() and
+ * app_pointer() calls, calls app_tick() 40 times a second, and draws what
+ * the app holds.  Everything here is plain C that the tests drive
+ * directly: modes, the record/replay panel, the takes list, prompts, and
+ * the characters' motion under keys and mouse.
+ *
+ * Call order:
+ *	app_init(&a, &store, behaviour_take_or_NULL, path);
+ *	loop: app_key() / app_pointer() as input comes, app_tick() each 1/40 s
+ *	app_finish(&a);		closes a recording so nothing is lost
+ */
+#ifndef APP_H
+#define APP_H
+
+#include <stddef.h>
+
+#include "engine/puppet.h"
+#include "recorder.h"
+#include "store.h"
+#include "take.h"
+
+enum app_mode {
+	MODE_PLAY,		/* user drives main, reactor synthesised */
+	MODE_RECORD,		/* demonstrate a behaviour */
+	MODE_REPLAY,		/* play a take back */
+	MODE_TAKES,		/* the list of takes */
+};
+
+enum rec_kind {
+	REC_SEQUENTIAL,		/* main's path first, then the reactor */
+	REC_SIMULTANEOUS,	/* both at once, one set of keys each */
+};
+
+enum rec_phase {
+	REC_READY,		/* waiting for Space to start */
+	REC_MAIN,		/* sequential pass 1: recording main's path */
+	REC_READY_REACTOR,	/* pass 1 done, waiting to start pass 2 */
+	REC_REACTOR,		/* pass 2: main replays, user is the reactor */
+	REC_BOTH,		/* simultaneous: recording both */
+	REC_REVIEW,		/* done: accept, retry, save or discard */
+};
+
+/* What a prompt's answer is for. */
+enum prompt_for {
+	PROMPT_NONE,
+	PROMPT_SAVE,		/* save the take under review or the active one */
+	PROMPT_RENAME,		/* rename the selected take */
+	PROMPT_LOAD,		/* load a take file from a path */
+	PROMPT_DELETE,		/* confirm deleting the selected take (y/n) */
+};
+
+/* Keys beyond plain characters, as the front end reports them. */
+enum app_keycode {
+	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
+	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
+	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
+};
+
+/*
+ * A character moved by the user.  Terminals send no key releases: a key
+ * press sets a velocity that holds for a moment (bridging the gap until
+ * the key repeats) and then decays.  A pointer sets a target the
+ * character walks to.
+ */
+struct drive {
+	struct pm_pose pose;
+	double vx, vy;		/* world units per second */
+	double hold;		/* seconds of full speed left */
+	double look_offset;	/* look relative to the way it moves (Q/E) */
+	int has_target;		/* pointer target */
+	double tx, ty;
+};
+
+#define APP_TRAIL 24		/* trail length, samples */
+#define APP_MSG_MAX 160
+
+struct app {
+	double rate;			/* 40 */
+	double stage_w, stage_h;
+	enum app_mode mode;
+	double t;			/* seconds since the mode began */
+	long ticks;
+
+	struct pm_pose main, reactor;	/* what is drawn */
+	int has_reactor;		/* reactor shown at all */
+	struct drive dmain, dreactor;
+	struct pm_pose trail_main[APP_TRAIL], trail_reactor[APP_TRAIL];
+	int trail_len, trail_on;
+
+	/* The active behaviour and its live synthesiser. */
+	struct take active;
+	char active_from[STORE_NAME_MAX];	/* store name, or "" */
+	struct pm_behavior *beh;
+	struct pm_synth *synth;
+	struct pm_step_info info;
+
+	/* Recording. */
+	struct store *store;
+	enum rec_kind rec_kind;
+	enum rec_phase rec_phase;
+	struct recorder *rec;
+	struct take rec_path;		/* sequential pass 1, main only */
+	size_t rec_pos;			/* pass 2: row of the path replayed */
+	struct take review;		/* the finished recording */
+	char review_name[STORE_NAME_MAX]; /* its store name (rec-...) */
+	char path_name[STORE_NAME_MAX];	/* pass 1 file's store name */
+
+	/* Replay. */
+	struct take replay;
+	double replay_pos;		/* row, fractional */
+	double replay_speed;		/* 0.25 .. 4 */
+	int replay_paused;
+
+	/* Takes list. */
+	struct store_entry *entries;
+	size_t nentries, sel;
+
+	/* Prompt: a one-line editor in the panel. */
+	enum prompt_for prompt;
+	char prompt_buf[256];
+	size_t prompt_len;
+
+	char message[APP_MSG_MAX];	/* shown in the panel */
+	int help;			/* help overlay shown */
+	int quit;			/* the user asked to leave */
+};
+
+/*
+ * Set up: stage and rate from behaviour (if non-NULL, made active; name
+ * names it) or the defaults.  The app takes ownership of *behaviour (it
+ * is moved, and *behaviour left empty).  store may be NULL (no saving).
+ * Returns 0, or -1 with a message in a->message.
+ */
+int app_init(struct app *a, struct store *store, struct take *behaviour,
+    const char *name);
+
+/* Close a recording in progress (it stays on disk) and free everything. */
+void app_finish(struct app *a);
+
+/* One key (a character or an enum app_keycode). */
+void app_key(struct app *a, int key);
+
+/* The pointer is at world position (x, y). */
+void app_pointer(struct app *a, double x, double y);
+
+/* Advance one time step (1 / rate seconds). */
+void app_tick(struct app *a);
+
+/* Make take t the active behaviour (moved in, like app_init).  0 or -1. */
+int app_activate(struct app *a, struct take *t, const char *name);
+
+/* Re-read the takes list from the store. */
+void app_refresh_takes(struct app *a);
+
+/* Short names, for the status line and panel. */
+const char *app_mode_name(enum app_mode m);
+const char *app_phase_text(const struct app *a);
+
+#endif

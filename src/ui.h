@@ -1,0 +1,53 @@
+/*
+ * ui.h - the curses front end: the main loop (ui.c) and the drawing of
+ * each screen part (ui-draw.c).  The curses code only draws and reads;
+ * what the keys mean is app.c.
+ */
+#ifndef UI_H
+#define UI_H
+
+#include "app.h"
+
+struct ui_options {
+	int ascii;		/* force ASCII glyphs */
+	int no_color;		/* force monochrome */
+};
+
+/* Where the stage is on the screen; recomputed on every resize. */
+struct ui_layout {
+	int too_small;		/* the terminal cannot hold the stage */
+	int top, left;		/* first inner cell of the stage */
+	int rows, cols;		/* inner size, cells */
+	double sx, sy;		/* world units per column and per row */
+	int panel_top;		/* first panel line */
+};
+
+struct ui {
+	struct ui_options opt;
+	int unicode, color;
+	struct ui_layout lay;
+	double fps;
+};
+
+#define UI_MIN_COLS 40
+#define UI_MIN_ROWS 12
+
+/* Run the interface on app until the user quits or a signal asks to. */
+int ui_run(struct app *a, const struct ui_options *opt);
+
+/* Fit the stage of a into a cols x rows terminal. */
+void ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows);
+
+/* World position of a screen cell's centre, and the cell of a position. */
+void ui_cell_to_world(const struct ui_layout *l, const struct app *a,
+    int col, int row, double *x, double *y);
+void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
+    double x, double y, int *col, int *row);
+
+/* Which of 8 glyphs shows direction dir: 0 east, counter-clockwise. */
+int ui_octant(double dir);
+
+/* Draw everything (curses). */
+void ui_draw(struct ui *u, const struct app *a);
+
+#endif

@@ -1,0 +1,494 @@
+/*
+ * test-app.c - the interface's logic without a terminal: driving with
+ * keys and pointer, play, the record/accept/play cycle, replay, the
+ * takes list and its prompts, and the stage layout.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "app.h"
+#include "puppeteer.h"
+#include "ui.h"
+
+struct fx {
+	char dir[64];
+	struct store store;
+	struct app a;
+};
+
+/* A behaviour take: a follower demonstrated on a wandering path. */
+static void
+make_behaviour(struct take *t, size_t n)
+{
+	take_init(t);
+	snprintf(t->name, sizeof t->name, "follower");
+	assert_int_equal(take_alloc(t, n, 1), 0);
+	path_wander(t->main, n, 40, 100, 60, 4);
+	puppeteer_react(PUP_FOLLOWER, t->main, n, 40, NULL, 5, t->reactor);
+}
+
+static int
+setup(void **state)
+{
+	struct fx *fx = calloc(1, sizeof *fx);
+	char err[256];
+	struct take t;
+
+	snprintf(fx->dir, sizeof fx->dir, "/tmp/pm-app.XXXXXX");
+	if (mkdtemp(fx->dir) == NULL)
+		return -1;
+	if (store_open(&fx->store, fx->dir, err, sizeof err) != 0)
+		return -1;
+	make_behaviour(&t, 20 * 40);
+	if (app_init(&fx->a, &fx->store, &t, "follower") != 0)
+		return -1;
+	*state = fx;
+	return 0;
+}
+
+static int
+teardown(void **state)
+{
+	struct fx *fx = *state;
+	char cmd[128];
+
+	app_finish(&fx->a);
+	snprintf(cmd, sizeof cmd, "rm -rf '%s'", fx->dir);
+	if (system(cmd) != 0)
+		return -1;
+	free(fx);
+	return 0;
+}
+
+static void
+ticks(struct app *a, int n)
+{
+	while (n-- > 0)
+		app_tick(a);
+}
+
+/* Hold a key down as a terminal repeats it: every 2 ticks, n times. */
+static void
+hold(struct app *a, int key, int n)
+{
+	for (int i = 0; i < n; i++) {
+		app_key(a, key);
+		ticks(a, 2);
+	}
+}
+
+static size_t
+count_takes(struct fx *fx, int behaviours)
+{
+	struct store_entry *e;
+	size_t n, k = 0;
+	char err[256];
+
+	assert_int_equal(store_list(&fx->store, &e, &n, err, sizeof err), 0);
+	for (size_t i = 0; i < n; i++)
+		k += !e[i].broken && (!behaviours || e[i].behaviour);
+	free(e);
+	return k;
+}
+
+static void
+test_starts_playing(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_true(a->has_reactor);
+	assert_string_equal(a->active.name, "follower");
+	assert_true(a->main.x == 50 && a->main.y == 30);
+	ticks(a, 80);
+	assert_int_equal(a->info.situation_count + a->info.coherence_count,
+	    79);
+}
+
+/* Keys move the main character; the reactor answers and follows. */
+static void
+test_keys_move_and_reactor_answers(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	double x0 = a->main.x, y0;
+
+	ticks(a, 40);
+	hold(a, KEY_APP_RIGHT, 40);		/* 2 s walking east */
+	assert_true(a->main.x > x0 + 25);
+	assert_true(fabs(a->main.dir) < 0.01);	/* looks where it goes */
+	y0 = a->main.y;
+	hold(a, 'w', 20);			/* WASD too: north */
+	assert_true(a->main.y > y0 + 10);
+	/* The follower ends up behind and near. */
+	hold(a, KEY_APP_LEFT, 60);
+	{
+		double dx = a->reactor.x - a->main.x;
+		double dy = a->reactor.y - a->main.y;
+
+		assert_true(sqrt(dx * dx + dy * dy) < 20);
+		assert_true(dx > 0);		/* behind a westward walker */
+	}
+	/* No key: it glides briefly, then stands. */
+	x0 = a->main.x;
+	ticks(a, 4);
+	assert_true(a->main.x < x0);
+	ticks(a, 40);
+	x0 = a->main.x;
+	ticks(a, 10);
+	assert_true(a->main.x == x0);
+	/* Q turns the look while standing. */
+	{
+		double d0 = a->main.dir;
+
+		app_key(a, 'q');
+		assert_true(fabs(pm_wrap(a->main.dir - d0) -
+		    3.14159265358979 / 8) < 1e-6 ||
+		    fabs(pm_wrap(a->dmain.pose.dir - d0) -
+		    3.14159265358979 / 8) < 1e-6);
+	}
+}
+
+static void
+test_pointer_walks_there(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_pointer(a, 80, 10);
+	ticks(a, 10);
+	assert_true(a->main.x > 50 && a->main.y < 30);
+	assert_true(fabs(pm_wrap(a->main.dir - atan2(-20, 30))) < 0.05);
+	ticks(a, 80);
+	assert_true(fabs(a->main.x - 80) < 1e-6 && fabs(a->main.y - 10) < 1e-6);
+	/* Off the stage: clamped to its edge. */
+	app_pointer(a, 500, -5);
+	ticks(a, 200);
+	assert_true(a->main.x == 100 && a->main.y == 0);
+}
+
+/* Sequential: path, then reactor, review, accept, play against it. */
+static void
+test_record_accept_play(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	size_t before = count_takes(fx, 1);
+
+	app_key(a, 'r');
+	assert_int_equal(a->mode, MODE_RECORD);
+	assert_int_equal(a->rec_phase, REC_READY);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_MAIN);
+	hold(a, KEY_APP_RIGHT, 30);
+	hold(a, KEY_APP_UP, 20);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_READY_REACTOR);
+	assert_true(a->rec_path.n >= 95 && a->rec_path.n <= 105);
+	/* The path file is on disk meanwhile, as an input take. */
+	assert_int_equal(count_takes(fx, 0) - count_takes(fx, 1), 1);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_REACTOR);
+	/* Be the reactor until the path has replayed: it ends by itself. */
+	for (int i = 0; i < 80 && a->rec_phase == REC_REACTOR; i++)
+		hold(a, KEY_APP_DOWN, 1);
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_int_equal(a->review.n, a->rec_path.n);
+	assert_non_null(a->review.reactor);
+	/* The main character in the take is the recorded path. */
+	assert_true(a->review.main[50].x == a->rec_path.main[50].x);
+	/* The path copy is gone; the full take is in the store. */
+	assert_int_equal(count_takes(fx, 0), count_takes(fx, 1));
+	assert_int_equal(count_takes(fx, 1), before + 1);
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
+	assert_int_equal(a->active.n, a->rec_path.n);
+	ticks(a, 40);
+	assert_true(a->has_reactor);
+	assert_true(a->info.situation_count > 0);
+}
+
+/* Simultaneous recording with a key set each; discard removes it. */
+static void
+test_record_simultaneous_discard(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	size_t before = count_takes(fx, 0);
+	double rx;
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	assert_int_equal(a->rec_kind, REC_SIMULTANEOUS);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_BOTH);
+	rx = a->reactor.x;
+	for (int i = 0; i < 30; i++) {
+		app_key(a, 'd');		/* main east */
+		app_key(a, KEY_APP_LEFT);	/* reactor west */
+		ticks(a, 2);
+	}
+	assert_true(a->main.x > 60 && a->reactor.x < rx - 10);
+	app_key(a, 'p');			/* mode keys wait while recording */
+	assert_int_equal(a->mode, MODE_RECORD);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_int_equal(count_takes(fx, 0), before + 1);
+	app_key(a, 'x');
+	assert_int_equal(count_takes(fx, 0), before);
+	assert_int_equal(a->rec_phase, REC_READY);
+}
+
+/* Too short to be a behaviour: refused, kept for a retry or a save. */
+static void
+test_short_recording_refused(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	ticks(a, 10);
+	app_key(a, ' ');
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_RECORD);
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_non_null(strstr(a->message, "shorter than the window"));
+	assert_string_equal(a->active.name, "follower");
+}
+
+/* Save the reviewed take under a name of one's own. */
+static void
+test_save_as_after_recording(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct take t;
+	char err[256];
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	ticks(a, 60);
+	app_key(a, ' ');
+	app_key(a, 's');
+	assert_int_equal(a->prompt, PROMPT_SAVE);
+	for (const char *c = "shy-one"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_int_equal(store_load(&fx->store, "shy-one", &t, err,
+	    sizeof err), 0);
+	assert_string_equal(t.name, "shy-one");
+	assert_int_equal(t.n, a->review.n);
+	take_free(&t);
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_string_equal(a->active_from, "shy-one");
+}
+
+static void
+test_replay_controls(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, 'v');
+	assert_int_equal(a->mode, MODE_REPLAY);
+	ticks(a, 10);
+	assert_true(a->replay_pos == 10);
+	assert_true(a->main.x == a->active.main[10].x);
+	assert_true(a->reactor.y == a->active.reactor[10].y);
+	app_key(a, ' ');			/* pause */
+	ticks(a, 10);
+	assert_true(a->replay_pos == 10);
+	app_key(a, '.');
+	app_key(a, '.');
+	assert_true(a->replay_pos == 12);
+	app_key(a, ',');
+	assert_true(a->replay_pos == 11);
+	app_key(a, KEY_APP_RIGHT);		/* one second on */
+	assert_true(a->replay_pos == 51);
+	app_key(a, KEY_APP_LEFT);
+	app_key(a, KEY_APP_LEFT);
+	assert_true(a->replay_pos == 0);
+	app_key(a, '+');
+	app_key(a, ' ');
+	ticks(a, 5);
+	assert_true(a->replay_pos == 10);	/* twice as fast */
+	app_key(a, KEY_APP_END);
+	ticks(a, 3);
+	assert_true(a->replay_paused);		/* stops at the end */
+	assert_true(a->replay_pos == (double)(a->active.n - 1));
+}
+
+/* The takes list: save the active one, rename, use, delete. */
+static void
+test_takes_list(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, 't');
+	assert_int_equal(a->mode, MODE_TAKES);
+	assert_int_equal(a->nentries, 0);
+	app_key(a, 's');
+	assert_int_equal(a->prompt, PROMPT_SAVE);
+	assert_string_equal(a->prompt_buf, "follower");
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->nentries, 1);
+	assert_string_equal(a->entries[0].name, "follower");
+	assert_true(a->entries[0].behaviour);
+	/* A bad name is refused with a message; the take stays. */
+	app_key(a, 'n');
+	app_key(a, KEY_APP_BACKSPACE);
+	app_key(a, '/');
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->nentries, 1);
+	assert_string_equal(a->entries[0].name, "follower");
+	assert_true(a->message[0] != '\0');
+	app_key(a, 'n');
+	for (int i = 0; i < 8; i++)
+		app_key(a, KEY_APP_BACKSPACE);
+	for (const char *c = "stalky"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_string_equal(a->entries[0].name, "stalky");
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_string_equal(a->active_from, "stalky");
+	app_key(a, 't');
+	app_key(a, 'x');
+	assert_int_equal(a->prompt, PROMPT_DELETE);
+	app_key(a, 'n');			/* no: kept */
+	assert_int_equal(a->nentries, 1);
+	app_key(a, 'x');
+	app_key(a, 'y');
+	assert_int_equal(a->nentries, 0);
+	/* Esc cancels a prompt; a load of a missing file says why. */
+	app_key(a, 'l');
+	for (const char *c = "/nonexistent.take"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_non_null(strstr(a->message, "No such file"));
+	app_key(a, 'l');
+	app_key(a, KEY_APP_ESC);
+	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_int_equal(a->mode, MODE_TAKES);
+}
+
+static void
+test_help_and_quit(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, '?');
+	assert_true(a->help);
+	app_key(a, 'z');			/* any key closes it */
+	assert_false(a->help);
+	assert_false(a->quit);
+	app_key(a, 'X');
+	assert_true(a->quit);
+}
+
+/* A recording interrupted (the program stops): its rows are on disk. */
+static void
+test_finish_keeps_recording(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct store_entry *e;
+	size_t n, rows = 0;
+	char err[256];
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	ticks(a, 100);
+	app_finish(a);
+	assert_int_equal(store_list(&fx->store, &e, &n, err, sizeof err), 0);
+	for (size_t i = 0; i < n; i++)
+		rows += e[i].rows;
+	free(e);
+	assert_int_equal(n, 1);
+	assert_int_equal(rows, 100);
+	app_init(a, &fx->store, NULL, NULL);	/* for teardown */
+}
+
+static void
+test_layout(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct ui_layout l;
+	int c, r;
+	double x, y;
+
+	ui_layout(&l, a, 80, 24);
+	assert_false(l.too_small);
+	assert_int_equal(l.cols, 60);
+	assert_int_equal(l.rows, 18);
+	/* Square world units: a row is twice a column's height. */
+	assert_true(fabs(l.sy - 2 * l.sx) < 1e-12);
+	assert_true(l.top >= 2 && l.top + l.rows < l.panel_top);
+	assert_true(l.left >= 1 && l.left + l.cols < 80);
+	ui_world_to_cell(&l, a, 0, 60, &c, &r);
+	assert_int_equal(c, l.left);
+	assert_int_equal(r, l.top);
+	ui_world_to_cell(&l, a, 100, 0, &c, &r);
+	assert_int_equal(c, l.left + l.cols - 1);
+	assert_int_equal(r, l.top + l.rows - 1);
+	ui_cell_to_world(&l, a, l.left + 30, l.top + 9, &x, &y);
+	ui_world_to_cell(&l, a, x, y, &c, &r);
+	assert_int_equal(c, l.left + 30);
+	assert_int_equal(r, l.top + 9);
+	/* A wide terminal: height bounds it. */
+	ui_layout(&l, a, 200, 30);
+	assert_int_equal(l.rows, 24);
+	assert_int_equal(l.cols, 80);
+	ui_layout(&l, a, 39, 24);
+	assert_true(l.too_small);
+	ui_layout(&l, a, 80, 11);
+	assert_true(l.too_small);
+	assert_int_equal(ui_octant(0), 0);
+	assert_int_equal(ui_octant(3.14159265 / 2), 2);
+	assert_int_equal(ui_octant(-3.14159265 / 2), 6);
+	assert_int_equal(ui_octant(3.14159265), 4);
+	assert_int_equal(ui_octant(-0.3), 0);
+	assert_int_equal(ui_octant(-0.5), 7);
+}
+
+int
+main(void)
+{
+#define T(f) cmocka_unit_test_setup_teardown(f, setup, teardown)
+	const struct CMUnitTest tests[] = {
+		T(test_starts_playing),
+		T(test_keys_move_and_reactor_answers),
+		T(test_pointer_walks_there),
+		T(test_record_accept_play),
+		T(test_record_simultaneous_discard),
+		T(test_short_recording_refused),
+		T(test_save_as_after_recording),
+		T(test_replay_controls),
+		T(test_takes_list),
+		T(test_help_and_quit),
+		T(test_finish_keeps_recording),
+		T(test_layout),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
