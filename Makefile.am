@@ -59,7 +59,8 @@ AM_TESTS_ENVIRONMENT = \
 SHELL_TESTS = \
 	tests/cli.sh \
 	tests/bad-takes.sh \
-	tests/determinism.sh
+	tests/determinism.sh \
+	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes
 
@@ -110,7 +111,7 @@ tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.
 tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
-	tests/lib.sh tools/setup.sh README.md
+	tests/lib.sh tests/ui-lib.sh tools/setup.sh tools/bandwidth.sh README.md
 
 CLEANFILES = tests/*.tmp
 clean-local:

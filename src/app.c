@@ -51,22 +51,20 @@ app_mode_name(enum app_mode m)
 const char *
 app_phase_text(const struct app *a)
 {
-	int seq = a->rec_kind == REC_SEQUENTIAL;
-
 	switch (a->rec_phase) {
 	case REC_READY:
-		return seq ? "sequential: ready to record the main path" :
-		    "simultaneous: ready to record both";
+		return a->rec_kind == REC_SEQUENTIAL ? "ready (sequential)" :
+		    "ready (simultaneous)";
 	case REC_MAIN:
-		return "recording the main character's path";
+		return "recording the path";
 	case REC_READY_REACTOR:
-		return "path recorded: ready to perform the reactor";
+		return "path done, ready for the reactor";
 	case REC_REACTOR:
-		return "recording the reactor (path replaying)";
+		return "recording the reactor";
 	case REC_BOTH:
-		return "recording both characters";
+		return "recording both";
 	case REC_REVIEW:
-		return "recorded: accept, retry, save or discard";
+		return "review";
 	}
 	return "";
 }

@@ -40,7 +40,7 @@ put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
 static void
 draw_status(const struct ui *u, const struct app *a)
 {
-	char line[256], bal[64] = "";
+	char line[256], bal[64] = "", phase[64] = "";
 	const char *name = a->active.n > 0 ? a->active.name : "no behaviour";
 	long ns = a->info.situation_count, nc = a->info.coherence_count;
 
@@ -48,8 +48,11 @@ draw_status(const struct ui *u, const struct app *a)
 		snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f",
 		    (100 * ns + (ns + nc) / 2) / (ns + nc),
 		    (100 * nc + (ns + nc) / 2) / (ns + nc), a->info.k);
-	snprintf(line, sizeof line, " %s  %s  %5.1fs  %2.0f fps%s",
-	    name, app_mode_name(a->mode), a->t, u->fps, bal);
+	if (a->mode == MODE_RECORD)
+		snprintf(phase, sizeof phase, ": %s%s", app_phase_text(a),
+		    a->rec != NULL ? "  [REC]" : "");
+	snprintf(line, sizeof line, " %s  %s%s  %5.1fs  %2.0f fps%s",
+	    name, app_mode_name(a->mode), phase, a->t, u->fps, bal);
 	attr_set(A_REVERSE, u->color ? PAIR_STATUS : 0, NULL);
 	mvhline(0, 0, ' ', COLS);
 	mvaddnstr(0, 0, line, COLS);
@@ -230,11 +233,6 @@ draw_panel(const struct ui *u, const struct app *a)
 	}
 	if (col < COLS)
 		mvaddnstr(row, col, "? help  X quit", COLS - col);
-	if (a->mode == MODE_RECORD && a->rec_phase != REC_REVIEW &&
-	    col + 16 < COLS) {
-		snprintf(line, sizeof line, "  [%s]", app_phase_text(a));
-		mvaddnstr(row, col + 14, line, COLS - col - 14);
-	}
 	mvhline(row + 1, 0, ' ', COLS);
 	mvaddnstr(row + 1, 0, panel_keys(a), COLS);
 	mvhline(row + 2, 0, ' ', COLS);

@@ -167,11 +167,13 @@ ui_run(struct app *a, const struct ui_options *opt)
 	while (!a->quit && !stop_signal) {
 		struct pollfd pfd = { .fd = in.ops->fd(&in), .events = POLLIN };
 		double t = now();
-		int wait = (int)((next - t) * 1000) + 1, n;
+		int wait = (int)((next - t) * 1000) + 1, n, ready;
 
 		if (wait < 0)
 			wait = 0;
-		if (poll(&pfd, 1, t >= next ? 0 : wait) > 0) {
+		ready = poll(&pfd, 1, t >= next ? 0 : wait);
+		/* A signal (SIGWINCH) too: curses reports it as a key. */
+		if (ready > 0 || (ready < 0 && errno == EINTR)) {
 			n = in.ops->read(&in, ev, 64);
 			for (int i = 0; i < n; i++)
 				handle(&u, a, &ev[i]);

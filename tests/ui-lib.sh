@@ -1,0 +1,66 @@
+# ui-lib.sh - sourced by the end-to-end tests: the real program in tmux
+# on a private server, a fixed size, keys with send-keys, the screen with
+# capture-pane, and polling with a deadline rather than sleeping.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skip"; exit 77; }
+
+SOCK="pm-test-$$"
+TAKES="$TMP/takes"
+T() { tmux -L "$SOCK" "$@"; }
+trap 'T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
+
+# start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane.
+start() {
+	envs=
+	while [ "$1" != "--" ]; do envs="$envs $1"; shift; done
+	shift
+	stop_server
+	T -f /dev/null new-session -d -s pm -x 80 -y 24 \
+	    "env LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; echo EXITED \$?; sleep 60"
+	T set -g remain-on-exit on
+}
+
+screen() { T capture-pane -p -t pm 2>/dev/null; }
+
+# stop_server: end the tmux server (and so the program: SIGHUP) and wait
+# until it has gone, so the next one can start.
+stop_server() {
+	T kill-server 2>/dev/null
+	i=0
+	while T has-session 2>/dev/null && [ "$i" -lt 50 ]; do
+		sleep 0.1
+		i=$((i + 1))
+	done
+	sleep 0.2
+}
+
+# wait_for REGEX [SECONDS]: until the screen matches (grep -E), or fail.
+wait_for() {
+	deadline=$(( $(date +%s) + ${2:-10} ))
+	while [ "$(date +%s)" -le "$deadline" ]; do
+		screen | grep -Eq -- "$1" && return 0
+		sleep 0.1
+	done
+	echo "--- screen, waiting for '$1':"
+	screen
+	return 1
+}
+
+keys() { T send-keys -t pm "$@"; }
+
+# press KEY N: N presses, as a held key repeats (about 30 a second).
+press() {
+	i=0
+	while [ "$i" -lt "$2" ]; do keys "$1"; sleep 0.03; i=$((i + 1)); done
+}
+
+# Positions "col row" of what is drawn inside the stage (ASCII mode; on
+# 80x24 the stage is columns 10..69, rows 2..19, counted from 0).
+glyphs() {
+	screen | LC_ALL=C awk 'NR >= 3 && NR <= 20 {
+	    for (i = 11; i <= 70; i++) {
+		c = substr($0, i, 1)
+		if (c != " " && c != "") print i - 1, NR - 1
+	    } }'
+}

@@ -1,0 +1,143 @@
+#!/bin/sh
+# End to end: the real interface in tmux, read off the screen.
+. "${TOP_SRCDIR:?}/tests/ui-lib.sh"
+
+begin startup-screen
+start -- --ascii
+if wait_for 'stalker  PLAY' && wait_for 'p play  r record  v replay  t takes' &&
+    wait_for 'arrows/WASD move' && wait_for "behaviour 'stalker' is active" &&
+    screen | grep -q '^         +-----'; then
+	[ "$(glyphs | wc -l)" -eq 2 ] && ok || fail "want 2 glyphs: $(glyphs)"
+else fail "start-up screen"; fi
+
+begin keys-move-main-reactor-answers
+before=$(glyphs)
+press Right 40
+sleep 0.5
+after=$(glyphs)
+# The rightmost glyph is the main character walking east; the reactor
+# came along behind it (both moved, and they stay close).
+bx=$(echo "$before" | sort -n | tail -n 1 | cut -d' ' -f1)
+ax=$(echo "$after" | sort -n | tail -n 1 | cut -d' ' -f1)
+rx0=$(echo "$before" | sort -n | head -n 1 | cut -d' ' -f1)
+rx1=$(echo "$after" | sort -n | head -n 1 | cut -d' ' -f1)
+if [ "$(echo "$after" | wc -l)" -ne 2 ]; then fail "glyphs: $after"
+elif [ "$ax" -le $((bx + 10)) ]; then fail "main did not move: $bx -> $ax"
+elif [ "$rx1" -le $((rx0 + 5)) ]; then fail "reactor did not follow: $rx0 -> $rx1"
+elif [ $((ax - rx1)) -gt 15 ]; then fail "reactor left behind: $ax vs $rx1"
+else ok; fi
+
+begin help-overlay
+keys '?'
+if wait_for 'Puppet Master keys' && wait_for 'any key closes'; then
+	keys z
+	wait_for 'arrows/WASD move' && ! screen | grep -q 'Puppet Master keys' \
+	    && ok || fail "help did not close"
+else fail "no help"; fi
+
+begin record-accept-play
+keys r
+wait_for 'RECORD: ready \(sequential\)' || fail "no record mode"
+keys Space
+wait_for 'recording the path' || fail "not recording"
+press Up 30
+press Left 30
+keys Space
+wait_for 'path done, ready for the reactor' || fail "no pass 2"
+keys Space
+wait_for 'recording the reactor' || fail "reactor pass"
+press Down 40
+if wait_for 'Enter accept and play' 15; then
+	keys Enter
+	if wait_for 'rec-[0-9-]*  PLAY' && wait_for 'accepted'; then
+		n=$(ls "$TAKES" | grep -c '^rec-.*\.take$')
+		press Right 20
+		sleep 0.3
+		[ "$n" -eq 1 ] && [ "$(glyphs | wc -l)" -eq 2 ] && ok ||
+		    fail "takes: $(ls "$TAKES"), glyphs: $(glyphs)"
+	else fail "not playing the new take"; fi
+else fail "no review"; fi
+
+begin takes-list-save-and-load
+keys t
+if wait_for 'TAKES' && wait_for 'rec-[0-9-]* +behaviour'; then
+	keys s
+	wait_for 'save as: ' || fail "no prompt"
+	keys C-u
+	for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22; do
+		keys BSpace
+	done
+	keys -l 'shy-one'
+	keys Enter
+	if wait_for 'shy-one +behaviour' && [ -f "$TAKES/shy-one.take" ]; then
+		keys Down
+		keys Up
+		keys Enter
+		wait_for 'PLAY' && ok || fail "could not use the saved take"
+	else fail "not saved: $(ls "$TAKES")"; fi
+else fail "takes list"; fi
+
+begin quit-restores
+keys X
+wait_for 'EXITED 0' && ok || fail "did not exit cleanly"
+
+# A dropped connection during a recording: the take stays on disk.
+begin sighup-keeps-recording
+rm -rf "$TAKES"
+start -- --ascii
+wait_for 'PLAY' || fail "start"
+keys r
+keys Tab
+wait_for 'ready \(simultaneous\)' || fail "simultaneous"
+keys Space
+wait_for 'recording both' || fail "recording"
+press d 40
+press Left 40
+sleep 1.2
+pid=$(T list-panes -t pm -F '#{pane_pid}')
+stop_server		# the terminal goes away: SIGHUP
+sleep 1
+f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
+if [ -z "$f" ]; then fail "no take on disk: $(ls "$TAKES")"
+else
+	run "$PM" info "$f"
+	rows=$(sed -n 's/^rows: *//p' "$TMP/out")
+	if [ $rc -ne 0 ]; then fail "take does not read: $(cat "$TMP/err")"
+	elif ! grep -q 'behaviour' "$TMP/out"; then fail "no reactor in it"
+	elif [ "${rows:-0}" -lt 80 ]; then fail "only ${rows:-0} rows"
+	else ok; fi
+fi
+[ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && fail "still running"
+
+begin resize-relayout
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 100 -y 30
+if wait_for '^ {5,}\+-{80}\+$'; then
+	T resize-window -t pm -x 30 -y 10
+	if wait_for 'Terminal too small: 30x10'; then
+		T resize-window -t pm -x 80 -y 24
+		wait_for '^         \+-{60}\+$' && wait_for 'p play' && ok ||
+		    fail "not back"
+	else fail "no too-small message"; fi
+else fail "no wider stage"; fi
+
+begin ascii-under-lang-c
+start LANG=C -- 
+if wait_for 'PLAY'; then
+	if screen | grep -q '+------' && ! screen | LC_ALL=C grep -aq "$(printf '\342')"; then
+		ok
+	else fail "not ASCII: $(screen | head -n 3)"; fi
+else fail start; fi
+
+begin unicode-arrows
+start -- 
+if wait_for 'PLAY' && screen | LC_ALL=C grep -aq "$(printf '\342\206')"; then ok
+else fail "no arrows"; fi
+
+begin vt100-is-ascii
+start TERM=vt100 -- 
+wait_for 'PLAY' && ! screen | LC_ALL=C grep -aq "$(printf '\342\206')" && ok ||
+    fail "arrows on a vt100"
+
+finish
