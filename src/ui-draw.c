@@ -37,25 +37,35 @@ put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
 	attr_set(A_NORMAL, 0, NULL);
 }
 
+#define STATUS_EVERY 10	/* frames between refreshes of the figures */
+
 static void
-draw_status(const struct ui *u, const struct app *a)
+draw_status(struct ui *u, const struct app *a)
 {
-	char line[256], bal[64] = "", phase[64] = "";
+	char bal[64] = "", phase[64] = "";
 	const char *name = a->active.n > 0 ? a->active.name : "no behaviour";
 	long ns = a->info.situation_count, nc = a->info.coherence_count;
 
-	if (a->mode == MODE_PLAY && ns + nc > 0)
-		snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f",
-		    (100 * ns + (ns + nc) / 2) / (ns + nc),
-		    (100 * nc + (ns + nc) / 2) / (ns + nc), a->info.k);
-	if (a->mode == MODE_RECORD)
-		snprintf(phase, sizeof phase, ": %s%s", app_phase_text(a),
-		    a->rec != NULL ? "  [REC]" : "");
-	snprintf(line, sizeof line, " %s  %s%s  %5.1fs  %2.0f fps%s",
-	    name, app_mode_name(a->mode), phase, a->t, u->fps, bal);
+	if (u->status[0] == '\0' || a->ticks - u->status_tick >= STATUS_EVERY ||
+	    a->ticks < u->status_tick || u->status_mode != a->mode ||
+	    a->mode == MODE_RECORD) {
+		if (a->mode == MODE_PLAY && ns + nc > 0)
+			snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f",
+			    (100 * ns + (ns + nc) / 2) / (ns + nc),
+			    (100 * nc + (ns + nc) / 2) / (ns + nc), a->info.k);
+		if (a->mode == MODE_RECORD)
+			snprintf(phase, sizeof phase, ": %s%s",
+			    app_phase_text(a), a->rec != NULL ? "  [REC]" : "");
+		snprintf(u->status, sizeof u->status,
+		    " %s  %s%s  %5.1fs  %2.0f fps%s", name,
+		    app_mode_name(a->mode), phase,
+		    floor(a->t * 4) / 4, u->fps, bal);
+		u->status_tick = a->ticks;
+		u->status_mode = a->mode;
+	}
 	attr_set(A_REVERSE, u->color ? PAIR_STATUS : 0, NULL);
 	mvhline(0, 0, ' ', COLS);
-	mvaddnstr(0, 0, line, COLS);
+	mvaddnstr(0, 0, u->status, COLS);
 	attr_set(A_NORMAL, 0, NULL);
 }
 

@@ -27,6 +27,11 @@ struct ui {
 	int unicode, color;
 	struct ui_layout lay;
 	double fps;
+	/* The status line's figures, refreshed 4 times a second: redrawing
+	   them each frame would cost an SSH session more than the stage. */
+	char status[256];
+	long status_tick;
+	enum app_mode status_mode;
 };
 
 #define UI_MIN_COLS 40
