@@ -910,34 +910,100 @@ put_exact(FILE *f, const char *sep, double v)
 	return fprintf(f, "%s%s", sep, buf) < 0 ? -1 : 0;
 }
 
-/* Fixed decimals, and "0.0000" where printf would say "-0.0000". */
-static int
-put_fixed(FILE *f, int prec, double v)
+/*
+ * Append v with prec decimals at *off in buf, and "0.0000" where printf
+ * would say "-0.0000".  *off counts what would be written, as snprintf()
+ * does, so the caller sees truncation; buf stays NUL-terminated.
+ */
+static void
+append_fixed(char *buf, size_t len, size_t *off, int prec, double v)
 {
 	/* Room for DBL_MAX in %f: 309 digits, the sign, point, decimals. */
-	char buf[400];
-	const char *p = buf;
+	char num[400];
+	const char *p = num;
+	size_t n, room;
 
-	snprintf(buf, sizeof buf, "%.*f", prec, v);
-	if (buf[0] == '-' && strspn(buf + 1, "0.") == strlen(buf + 1))
+	snprintf(num, sizeof num, "%.*f", prec, v);
+	if (num[0] == '-' && strspn(num + 1, "0.") == strlen(num + 1))
 		p++;
-	return fputs(p, f) == EOF ? -1 : 0;
+	n = strlen(p);
+	if (*off < len) {
+		room = len - 1 - *off;
+		memcpy(buf + *off, p, n < room ? n : room);
+		buf[*off + (n < room ? n : room)] = '\0';
+	}
+	*off += n;
 }
 
-static int
-put_pose(FILE *f, const struct pm_pose *p)
+static void
+append_char(char *buf, size_t len, size_t *off, char c)
 {
-	if (putc_unlocked(',', f) == EOF || put_fixed(f, 4, p->x) != 0 ||
-	    putc_unlocked(',', f) == EOF || put_fixed(f, 4, p->y) != 0 ||
-	    putc_unlocked(',', f) == EOF ||
-	    put_fixed(f, 5, pm_wrap(p->dir)) != 0)
+	if (*off + 1 < len) {
+		buf[*off] = c;
+		buf[*off + 1] = '\0';
+	}
+	(*off)++;
+}
+
+/* One pose: a comma before each of x, y and the wrapped direction. */
+static void
+append_pose(char *buf, size_t len, size_t *off, const struct pm_pose *p)
+{
+	append_char(buf, len, off, ',');
+	append_fixed(buf, len, off, 4, p->x);
+	append_char(buf, len, off, ',');
+	append_fixed(buf, len, off, 4, p->y);
+	append_char(buf, len, off, ',');
+	append_fixed(buf, len, off, 5, pm_wrap(p->dir));
+}
+
+/*
+ * Row i of a take with meta's t0 and rate, without trace columns or
+ * newline, in whatever LC_NUMERIC is current: the callers settle that.
+ */
+static size_t
+format_row(char *buf, size_t len, const struct take *meta, size_t i,
+    const struct pm_pose *main, const struct pm_pose *reactor)
+{
+	size_t off = 0;
+
+	if (len > 0)
+		buf[0] = '\0';
+	append_fixed(buf, len, &off, 3, meta->t0 + (double)i / meta->rate);
+	append_pose(buf, len, &off, main);
+	if (reactor != NULL)
+		append_pose(buf, len, &off, reactor);
+	return off;
+}
+
+int
+take_format_row(char *buf, size_t len, const struct take *meta, size_t i,
+    const struct pm_pose *main, const struct pm_pose *reactor)
+{
+	struct c_numeric cn;
+	size_t n;
+
+	/* What take_check() would refuse must not reach a file either. */
+	if (!(meta->rate >= TAKE_RATE_MIN && meta->rate <= TAKE_RATE_MAX) ||
+	    !isfinite(meta->t0) || pose_not_finite(main) != NULL ||
+	    (reactor != NULL && pose_not_finite(reactor) != NULL)) {
+		errno = EINVAL;
 		return -1;
-	return 0;
+	}
+	c_numeric_enter(&cn);
+	n = format_row(buf, len, meta, i, main, reactor);
+	c_numeric_leave(&cn);
+	if (n >= len) {
+		errno = ENOBUFS;
+		return -1;
+	}
+	return (int)n;
 }
 
 static int
 write_rows(FILE *f, const struct take *t)
 {
+	char row[TAKE_LINE_MAX + 1];
 	size_t i;
 
 	if (fputs("# puppetmaster take " TAKE_VERSION "\n", f) == EOF ||
@@ -954,9 +1020,13 @@ write_rows(FILE *f, const struct take *t)
 	    t->mode != NULL ? ",mode" : "") < 0)
 		return -1;
 	for (i = 0; i < t->n; i++) {
-		if (put_fixed(f, 3, t->t0 + (double)i / t->rate) != 0 ||
-		    put_pose(f, &t->main[i]) != 0 ||
-		    (t->reactor != NULL && put_pose(f, &t->reactor[i]) != 0) ||
+		/* Finite values take well under TAKE_LINE_MAX bytes. */
+		if (format_row(row, sizeof row, t, i, &t->main[i],
+		    t->reactor != NULL ? &t->reactor[i] : NULL) >= sizeof row) {
+			errno = ENOBUFS;
+			return -1;
+		}
+		if (fputs(row, f) == EOF ||
 		    (t->source != NULL &&
 		    fprintf(f, ",%ld", t->source[i]) < 0) ||
 		    (t->mode != NULL &&

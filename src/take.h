@@ -72,6 +72,17 @@ int take_write(const char *path, const struct take *t, char *err,
 /* Write t to an open stream; returns 0, or -1 if a write failed. */
 int take_write_stream(FILE *f, const struct take *t);
 
+/*
+ * Format row i of a take with meta's t0 and rate, as take_write() writes
+ * it but without trace columns or newline: "t,main_x,main_y,main_dir"
+ * and, if reactor is non-NULL, the reactor's three, in the C locale.
+ * Returns the length, or -1 with errno EINVAL (meta's rate or t0, or a
+ * pose, is not one take_write() accepts) or ENOBUFS (len too small; a
+ * row is always shorter than TAKE_LINE_MAX bytes).
+ */
+int take_format_row(char *buf, size_t len, const struct take *meta,
+    size_t i, const struct pm_pose *main, const struct pm_pose *reactor);
+
 /* The name of a mode as written in the trace column. */
 const char *take_mode_name(enum pm_mode m);
 

@@ -5,6 +5,7 @@
 # main character round a square for about 10 s (the reactor follows).
 #
 #   sh tools/bandwidth.sh [PUPPETMASTER] [extra options, e.g. --ascii]
+#   BW_KEYS=T sh tools/bandwidth.sh     (keys sent first: T = trail on)
 #
 # Prints the bytes, the program's own elapsed time and frame count (from
 # its status line), bytes per second and per frame.
@@ -20,6 +21,7 @@ trap 'T kill-server 2>/dev/null; rm -rf "$out" "$takes"' EXIT
 T -f /dev/null new-session -d -s bw -x 80 -y 24 \
     "env LANG=C.UTF-8 TERM=tmux-256color $pm --takes-dir $takes $*; sleep 30"
 sleep 1
+[ -n "${BW_KEYS:-}" ] && T send-keys -t bw "$BW_KEYS"
 T pipe-pane -t bw "cat >> $out"
 sleep 0.2
 start=$(wc -c <"$out")
