@@ -1,7 +1,7 @@
 /*
  * cmd-demo.c - puppetmaster demo: the bundled (or a given) behaviour
  * driven along the bundled walk, headless, with a report of what the
- * reactor did.  It stands in for the terminal interface until that lands.
+ * reactor did: a look at the engine where there is no terminal.
  */
 #include "config.h"
 
@@ -81,8 +81,8 @@ cmd_demo(int argc, char **argv)
 		take_free(&beh);
 		return 1;
 	}
-	printf("Puppet Master demo: headless (the terminal interface is not "
-	    "built yet).\n");
+	printf("Puppet Master demo, headless (run puppetmaster with no "
+	    "command for the terminal interface).\n");
 	printf("behaviour: %s (%s, %zu rows, %.1f s)\n",
 	    beh.name[0] ? beh.name : "unnamed", behpath, beh.n,
 	    (double)beh.n / beh.rate);
