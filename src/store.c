@@ -1,0 +1,544 @@
+/*
+ * store.c - the takes directory.
+ *
+ * A take's name is its file name less ".take", kept to a small safe
+ * alphabet so it can never leave the directory or need quoting.  Writes
+ * go through take_write(), which replaces a file only by rename(2); a
+ * take that must not replace another is first written under a private
+ * name and then link(2)ed into place, which fails if the name is taken,
+ * so two programs saving the same name cannot overwrite each other.
+ */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include "store.h"
+
+#include <sys/stat.h>
+#include <sys/types.h>
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#if defined(__GNUC__)
+#define STORE_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define STORE_PRINTF(f, a)
+#endif
+
+#define SUFFIX		".take"
+#define SUFFIX_LEN	(sizeof SUFFIX - 1)
+#define QUOTE_MAX	32		/* bytes of a bad name quoted */
+
+/*
+ * Bytes a path in the store may add to the directory: "/", a name, the
+ * suffix, and what take_write() and write_new() put on temporaries.
+ */
+#define PATH_EXTRA	(1 + (STORE_NAME_MAX - 1) + SUFFIX_LEN + 1 + 7 + 11)
+
+/* Control bytes become '?', so a message stays one line. */
+static void
+one_line(char *s)
+{
+	for (; *s != '\0'; s++) {
+		if ((unsigned char)*s < 0x20 || *s == 0x7f)
+			*s = '?';
+	}
+}
+
+static void STORE_PRINTF(3, 4)
+set_error(char *err, size_t errlen, const char *fmt, ...)
+{
+	va_list ap;
+
+	if (err == NULL || errlen == 0)
+		return;
+	va_start(ap, fmt);
+	vsnprintf(err, errlen, fmt, ap);
+	va_end(ap);
+	one_line(err);
+}
+
+/* A name for a message: shortened so a huge argument cannot drown it. */
+static const char *
+quote(char *buf, size_t len, const char *s)
+{
+	if (strlen(s) <= QUOTE_MAX)
+		snprintf(buf, len, "%s", s);
+	else
+		snprintf(buf, len, "%.*s...", QUOTE_MAX, s);
+	return buf;
+}
+
+/* Refuse a bad name with a message saying what a good one is. */
+static int
+check_name(const char *name, char *err, size_t errlen)
+{
+	char q[QUOTE_MAX + 4];
+
+	if (store_name_ok(name))
+		return 0;
+	if (name[0] == '\0')
+		set_error(err, errlen, "a take needs a name");
+	else
+		set_error(err, errlen, "'%s' is not a take name: use up to %d "
+		    "letters, digits, '-', '_' and '.', not starting with '.'",
+		    quote(q, sizeof q, name), STORE_NAME_MAX - 1);
+	return -1;
+}
+
+int
+store_name_ok(const char *name)
+{
+	size_t i;
+	char c;
+
+	if (name == NULL || name[0] == '\0' || name[0] == '.')
+		return 0;
+	for (i = 0; (c = name[i]) != '\0'; i++) {
+		if (i == STORE_NAME_MAX - 1)
+			return 0;
+		if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+		    (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.'))
+			return 0;
+	}
+	return 1;
+}
+
+/* Whether anything, a dangling link too, is at path. */
+static int
+exists(const char *path)
+{
+	struct stat st;
+
+	return lstat(path, &st) == 0;
+}
+
+/*
+ * mkdir -p, each new directory 0755 less the umask.  On failure err
+ * names the directory wanted and, if another, the one at fault.
+ */
+static int
+make_dirs(const char *dir, char *err, size_t errlen)
+{
+	char part[PATH_MAX];
+	struct stat st;
+	size_t i, n = strlen(dir);
+	int e;
+
+	memcpy(part, dir, n + 1);
+	for (i = 1; i <= n; i++) {
+		if (part[i] != '/' && part[i] != '\0')
+			continue;
+		part[i] = '\0';
+		/*
+		 * mkdir() may say EACCES or EROFS for what already exists,
+		 * so look; for what is not there, mkdir()'s reason stands.
+		 */
+		if (mkdir(part, 0755) != 0) {
+			e = errno;
+			if (stat(part, &st) == 0)
+				e = S_ISDIR(st.st_mode) ? 0 : ENOTDIR;
+		} else
+			e = 0;
+		if (e != 0) {
+			if (i == n && e == ENOTDIR)
+				set_error(err, errlen, "%s: not a directory, "
+				    "cannot hold takes", dir);
+			else if (i == n)
+				set_error(err, errlen, "%s: cannot create the "
+				    "takes directory: %s", dir, strerror(e));
+			else
+				set_error(err, errlen, "%s: cannot create the "
+				    "takes directory: %s: %s", dir, part,
+				    strerror(e));
+			return -1;
+		}
+		part[i] = dir[i];
+	}
+	return 0;
+}
+
+int
+store_open(struct store *s, const char *dir, char *err, size_t errlen)
+{
+	const char *base, *home;
+	size_t n;
+	int len;
+
+	s->dir[0] = '\0';
+	if (dir != NULL) {
+		len = snprintf(s->dir, sizeof s->dir, "%s", dir);
+	} else if ((base = getenv("XDG_DATA_HOME")) != NULL &&
+	    base[0] == '/') {
+		/* The XDG spec: a relative value is invalid, ignore it. */
+		len = snprintf(s->dir, sizeof s->dir, "%s/puppetmaster/takes",
+		    base);
+	} else if ((home = getenv("HOME")) != NULL && home[0] != '\0') {
+		len = snprintf(s->dir, sizeof s->dir,
+		    "%s/.local/share/puppetmaster/takes", home);
+	} else {
+		set_error(err, errlen, "cannot find the takes directory: "
+		    "neither XDG_DATA_HOME nor HOME is set");
+		return -1;
+	}
+	if (len < 0 || (size_t)len + PATH_EXTRA >= sizeof s->dir) {
+		set_error(err, errlen, "%.64s...: takes directory path is too "
+		    "long", s->dir);
+		s->dir[0] = '\0';
+		return -1;
+	}
+	if (s->dir[0] == '\0') {
+		set_error(err, errlen, "the takes directory path is empty");
+		return -1;
+	}
+	/* "a/b/" and "a/b" are the same directory; keep "/" as it is. */
+	n = strlen(s->dir);
+	while (n > 1 && s->dir[n - 1] == '/')
+		s->dir[--n] = '\0';
+	if (make_dirs(s->dir, err, errlen) != 0) {
+		s->dir[0] = '\0';
+		return -1;
+	}
+	return 0;
+}
+
+char *
+store_path(const struct store *s, const char *name, char *buf, size_t len)
+{
+	int n;
+
+	if (len == 0)
+		return buf;
+	/* "//x.take" from the root would still work, but reads badly. */
+	n = snprintf(buf, len, "%s/%s" SUFFIX, strcmp(s->dir, "/") == 0 ? "" :
+	    s->dir, name);
+	/* A cut path could name another file: give none instead. */
+	if (n < 0 || (size_t)n >= len)
+		buf[0] = '\0';
+	return buf;
+}
+
+/* Check name and put its path in buf (PATH_MAX bytes).  0, or -1. */
+static int
+name_path(const struct store *s, const char *name, char *buf, char *err,
+    size_t errlen)
+{
+	if (check_name(name, err, errlen) != 0)
+		return -1;
+	if (store_path(s, name, buf, PATH_MAX)[0] == '\0') {
+		set_error(err, errlen, "%.64s...: %s", s->dir,
+		    strerror(ENAMETOOLONG));
+		return -1;
+	}
+	return 0;
+}
+
+/* Make a rename, link or unlink in the directory durable. */
+static void
+sync_dir(const struct store *s)
+{
+	int fd = open(s->dir, O_RDONLY);
+
+	if (fd >= 0) {
+		(void)fsync(fd);	/* some file systems refuse; fine */
+		close(fd);
+	}
+}
+
+/* The message when take name is not there, or another stat() failure. */
+static void
+missing_error(const char *name, const char *path, int e, char *err,
+    size_t errlen)
+{
+	if (e == ENOENT)
+		set_error(err, errlen, "take '%s' does not exist", name);
+	else
+		set_error(err, errlen, "%s: %s", path, strerror(e));
+}
+
+/*
+ * take_read() names the whole path in its messages; in a listing the
+ * directory is known, so keep "NAME.take:LINE: what" and room for it.
+ */
+static void
+entry_error(const struct store *s, struct store_entry *e, const char *msg)
+{
+	size_t n = strlen(s->dir);
+
+	if (strncmp(msg, s->dir, n) == 0 && msg[n] == '/')
+		msg += n + 1;
+	n = strlen(msg);
+	if (n >= sizeof e->error)
+		n = sizeof e->error - 1;
+	memcpy(e->error, msg, n);
+	e->error[n] = '\0';
+}
+
+/* Fill e from directory entry fname; 0 if it is a take, 1 to skip it. */
+static int
+list_one(const struct store *s, const char *fname, struct store_entry *e)
+{
+	char err[PATH_MAX + 256];
+	struct take t;
+	struct stat st;
+	size_t n = strlen(fname), stem;
+	int len;
+
+	/* Hidden files, our temporaries among them, are not takes. */
+	if (fname[0] == '.' || n <= SUFFIX_LEN ||
+	    strcmp(fname + n - SUFFIX_LEN, SUFFIX) != 0)
+		return 1;
+	memset(e, 0, sizeof *e);
+	len = snprintf(e->path, sizeof e->path, "%s/%s",
+	    strcmp(s->dir, "/") == 0 ? "" : s->dir, fname);
+	if (len < 0 || (size_t)len >= sizeof e->path)
+		return 1;
+	/* Follows links: a take linked in from elsewhere is a take. */
+	if (stat(e->path, &st) != 0 || !S_ISREG(st.st_mode))
+		return 1;
+	e->mtime = st.st_mtime;
+
+	stem = n - SUFFIX_LEN;
+	if (stem < STORE_NAME_MAX) {
+		memcpy(e->name, fname, stem);
+		e->name[stem] = '\0';
+	} else {
+		/* '~' is no name character: nothing can act on a wrong one. */
+		memcpy(e->name, fname, STORE_NAME_MAX - 2);
+		e->name[STORE_NAME_MAX - 2] = '~';
+		e->name[STORE_NAME_MAX - 1] = '\0';
+	}
+	if (!store_name_ok(e->name)) {
+		/* Listed so it is seen, but the store cannot act on it. */
+		e->broken = 1;
+		snprintf(e->error, sizeof e->error, "%s: not a take name; "
+		    "rename the file (letters, digits, '-', '_', '.')", fname);
+		one_line(e->error);
+		return 0;
+	}
+	if (take_read(e->path, &t, err, sizeof err) != 0) {
+		e->broken = 1;
+		entry_error(s, e, err);
+		return 0;
+	}
+	e->rows = t.n;
+	e->behaviour = t.reactor != NULL;
+	take_free(&t);
+	return 0;
+}
+
+static int
+entry_cmp(const void *a, const void *b)
+{
+	const struct store_entry *x = a, *y = b;
+
+	return strcmp(x->name, y->name);
+}
+
+int
+store_list(const struct store *s, struct store_entry **out, size_t *n,
+    char *err, size_t errlen)
+{
+	struct store_entry *v = NULL, *p;
+	struct dirent *d;
+	size_t len = 0, cap = 0, ncap;
+	DIR *dp;
+	int e;
+
+	*out = NULL;
+	*n = 0;
+	dp = opendir(s->dir);
+	if (dp == NULL) {
+		set_error(err, errlen, "%s: %s", s->dir, strerror(errno));
+		return -1;
+	}
+	for (;;) {
+		errno = 0;
+		if ((d = readdir(dp)) == NULL)
+			break;
+		if (len == cap) {
+			ncap = cap > 0 ? cap * 2 : 16;
+			p = realloc(v, ncap * sizeof *p);
+			if (p == NULL) {
+				errno = ENOMEM;
+				break;
+			}
+			v = p;
+			cap = ncap;
+		}
+		if (list_one(s, d->d_name, &v[len]) == 0)
+			len++;
+	}
+	e = errno;
+	closedir(dp);
+	if (e != 0) {
+		set_error(err, errlen, "%s: %s", s->dir, strerror(e));
+		free(v);
+		return -1;
+	}
+	if (len > 0)
+		qsort(v, len, sizeof *v, entry_cmp);
+	*out = v;
+	*n = len;
+	return 0;
+}
+
+int
+store_load(const struct store *s, const char *name, struct take *t,
+    char *err, size_t errlen)
+{
+	char path[PATH_MAX];
+	struct stat st;
+
+	take_init(t);
+	if (name_path(s, name, path, err, errlen) != 0)
+		return -1;
+	if (stat(path, &st) != 0) {
+		missing_error(name, path, errno, err, errlen);
+		return -1;
+	}
+	return take_read(path, t, err, errlen);
+}
+
+/*
+ * Write t as a new file path that must not exist: take_write() to a
+ * private name beside it, then link(2), which refuses an existing
+ * target.  A file system without hard links gets a check and rename(2),
+ * which a racing writer could slip through.
+ */
+static int
+write_new(const struct store *s, const char *name, const char *path,
+    const struct take *t, char *err, size_t errlen)
+{
+	char tmp[PATH_MAX];
+	int fd, e, len;
+
+	len = snprintf(tmp, sizeof tmp, "%s/.%s" SUFFIX ".XXXXXX",
+	    strcmp(s->dir, "/") == 0 ? "" : s->dir, name);
+	/* store_open() left room for this; a store made by hand may not. */
+	if (len < 0 || (size_t)len >= sizeof tmp) {
+		set_error(err, errlen, "%s: %s", path, strerror(ENAMETOOLONG));
+		return -1;
+	}
+	fd = mkstemp(tmp);
+	if (fd < 0) {
+		set_error(err, errlen, "%s: %s", path, strerror(errno));
+		return -1;
+	}
+	close(fd);
+	/* take_write() renames its own temporary over the placeholder. */
+	if (take_write(tmp, t, err, errlen) != 0) {
+		unlink(tmp);
+		return -1;
+	}
+	if (link(tmp, path) == 0) {
+		unlink(tmp);
+		sync_dir(s);
+		return 0;
+	}
+	e = errno;
+	if (e == EEXIST) {
+		unlink(tmp);
+		set_error(err, errlen, "take '%s' already exists", name);
+		return -1;
+	}
+	if (e == EPERM || e == ENOTSUP || e == EOPNOTSUPP || e == ENOSYS ||
+	    e == EMLINK) {
+		if (exists(path)) {
+			unlink(tmp);
+			set_error(err, errlen, "take '%s' already exists",
+			    name);
+			return -1;
+		}
+		if (rename(tmp, path) == 0) {
+			sync_dir(s);
+			return 0;
+		}
+		e = errno;
+	}
+	unlink(tmp);
+	set_error(err, errlen, "%s: %s", path, strerror(e));
+	return -1;
+}
+
+int
+store_save(const struct store *s, const char *name, const struct take *t,
+    int replace, char *err, size_t errlen)
+{
+	char path[PATH_MAX];
+	struct take named;
+
+	if (name_path(s, name, path, err, errlen) != 0)
+		return -1;
+	/* The rows are borrowed, only the metadata differs. */
+	named = *t;
+	snprintf(named.name, sizeof named.name, "%s", name);
+	if (replace)
+		return take_write(path, &named, err, errlen);
+	/* Say so before writing a large take only to find the name taken. */
+	if (exists(path)) {
+		set_error(err, errlen, "take '%s' already exists", name);
+		return -1;
+	}
+	return write_new(s, name, path, &named, err, errlen);
+}
+
+int
+store_rename(const struct store *s, const char *from, const char *to,
+    char *err, size_t errlen)
+{
+	char from_path[PATH_MAX], to_path[PATH_MAX];
+	struct take t;
+	int rc;
+
+	if (name_path(s, from, from_path, err, errlen) != 0 ||
+	    name_path(s, to, to_path, err, errlen) != 0)
+		return -1;
+	if (!exists(from_path)) {
+		missing_error(from, from_path, errno, err, errlen);
+		return -1;
+	}
+	if (exists(to_path)) {
+		set_error(err, errlen, "take '%s' already exists", to);
+		return -1;
+	}
+	/* The name is inside the file too, so the take is written anew. */
+	if (take_read(from_path, &t, err, errlen) != 0)
+		return -1;
+	snprintf(t.name, sizeof t.name, "%s", to);
+	rc = write_new(s, to, to_path, &t, err, errlen);
+	take_free(&t);
+	if (rc != 0)
+		return -1;
+	/* Only now that the new copy is complete does the old one go. */
+	if (unlink(from_path) != 0) {
+		set_error(err, errlen, "%s: saved as '%s' but the old file "
+		    "stays: %s", from_path, to, strerror(errno));
+		return -1;
+	}
+	sync_dir(s);
+	return 0;
+}
+
+int
+store_delete(const struct store *s, const char *name, char *err,
+    size_t errlen)
+{
+	char path[PATH_MAX];
+
+	if (name_path(s, name, path, err, errlen) != 0)
+		return -1;
+	if (unlink(path) != 0) {
+		missing_error(name, path, errno, err, errlen);
+		return -1;
+	}
+	sync_dir(s);
+	return 0;
+}
