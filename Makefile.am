@@ -72,7 +72,9 @@ UNIT_TESTS = \
 	tests/test-take \
 	tests/test-behaviour \
 	tests/test-noalloc \
-	tests/test-app
+	tests/test-app \
+	tests/test-store \
+	tests/test-recorder
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -93,6 +95,12 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_store_SOURCES = tests/test-store.c
+tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_store_LDADD = $(TEST_LIBS)
+tests_test_recorder_SOURCES = tests/test-recorder.c
+tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_recorder_LDADD = $(TEST_LIBS)
 tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS)

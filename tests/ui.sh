@@ -94,7 +94,6 @@ wait_for 'recording both' || fail "recording"
 press d 40
 press Left 40
 sleep 1.2
-pid=$(T list-panes -t pm -F '#{pane_pid}')
 stop_server		# the terminal goes away: SIGHUP
 sleep 1
 f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
@@ -105,9 +104,11 @@ else
 	if [ $rc -ne 0 ]; then fail "take does not read: $(cat "$TMP/err")"
 	elif ! grep -q 'behaviour' "$TMP/out"; then fail "no reactor in it"
 	elif [ "${rows:-0}" -lt 80 ]; then fail "only ${rows:-0} rows"
+	# The program itself is gone (a zombie has no command line to match).
+	elif pgrep -f -- "--takes-dir $TAKES" >/dev/null; then
+		fail "still running"
 	else ok; fi
 fi
-[ -n "$pid" ] && kill -0 "$pid" 2>/dev/null && fail "still running"
 
 begin resize-relayout
 start -- --ascii
