@@ -27,6 +27,20 @@ elif [ "$rx1" -le $((rx0 + 5)) ]; then fail "reactor did not follow: $rx0 -> $rx
 elif [ $((ax - rx1)) -gt 15 ]; then fail "reactor left behind: $ax vs $rx1"
 else ok; fi
 
+# The pointer, as xterm's any-motion tracking reports it (X10 encoding:
+# ESC [ M, 32 + 35 for "moved, no button", 33 + column, 33 + row).
+begin mouse-pointer-leads
+mouse=$(printf '\033[M%b%b%b' '\0103' "\\0$(printf %o $((33 + 65)))" \
+    "\\0$(printf %o $((33 + 4)))")
+keys -l "$mouse"
+deadline=$(( $(date +%s) + 10 ))
+hit=
+while [ "$(date +%s)" -le "$deadline" ] && [ -z "$hit" ]; do
+	hit=$(glyphs | awk '$1 >= 64 && $1 <= 66 && $2 >= 3 && $2 <= 5')
+	sleep 0.1
+done
+[ -n "$hit" ] && ok || fail "nothing reached the pointer: $(glyphs)"
+
 begin help-overlay
 keys '?'
 if wait_for 'Puppet Master keys' && wait_for 'any key closes'; then
@@ -135,6 +149,16 @@ begin unicode-arrows
 start -- 
 if wait_for 'PLAY' && screen | LC_ALL=C grep -aq "$(printf '\342\206')"; then ok
 else fail "no arrows"; fi
+
+begin colour-unless-no-color
+start -- 
+wait_for 'PLAY' || fail start
+with=$(T capture-pane -p -e -t pm | grep -c "$(printf '\033')\[[0-9;]*3[36]m")
+start NO_COLOR=1 -- 
+wait_for 'PLAY' || fail start
+without=$(T capture-pane -p -e -t pm | grep -c "$(printf '\033')\[[0-9;]*3[36]m")
+[ "$with" -gt 0 ] && [ "$without" -eq 0 ] && ok ||
+    fail "coloured lines: $with by default, $without with NO_COLOR"
 
 begin vt100-is-ascii
 start TERM=vt100 -- 
