@@ -119,10 +119,35 @@ else
 	elif ! grep -q 'behaviour' "$TMP/out"; then fail "no reactor in it"
 	elif [ "${rows:-0}" -lt 80 ]; then fail "only ${rows:-0} rows"
 	# The program itself is gone (a zombie has no command line to match).
-	elif pgrep -f -- "--takes-dir $TAKES" >/dev/null; then
+	elif pgrep -f -- "^$PM --takes-dir $TAKES" >/dev/null; then
 		fail "still running"
 	else ok; fi
 fi
+
+# SIGTERM ends cleanly; a crash (SIGSEGV) loses at most the last second.
+for sig in TERM SEGV; do
+	begin "sig$sig-keeps-recording"
+	rm -rf "$TAKES"
+	start -- --ascii
+	wait_for 'PLAY' || fail start
+	keys r
+	keys Tab
+	keys Space
+	wait_for 'recording both' || fail "recording"
+	press d 50
+	sleep 0.5
+	pkill "-$sig" -f -- "^$PM --takes-dir $TAKES"
+	want=$([ $sig = TERM ] && echo 143 || echo 139)
+	if wait_for "EXITED $want"; then
+		f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
+		run "$PM" info "${f:-none}"
+		rows=$(sed -n 's/^rows: *//p' "$TMP/out")
+		# The terminal is back to its main screen: no stage left.
+		if screen | grep -q '^ *+------'; then fail "screen not restored"
+		elif [ $rc -eq 0 ] && [ "${rows:-0}" -ge 40 ]; then ok
+		else fail "take: rc $rc rows ${rows:-0} $(cat "$TMP/err")"; fi
+	else fail "exit status"; fi
+done
 
 begin resize-relayout
 start -- --ascii
