@@ -10,6 +10,7 @@ AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"' \
 lib_LIBRARIES = libpuppet.a
 include_HEADERS = src/engine/puppet.h
 libpuppet_a_CPPFLAGS = -I$(srcdir)/src/engine
+libpuppet_a_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
 libpuppet_a_SOURCES = \
 	src/engine/puppet.h \
 	src/engine/internal.h \
@@ -89,19 +90,19 @@ tests_test_haar_LDADD = $(TEST_LIBS)
 tests_test_match_SOURCES = tests/test-match.c tests/puppeteer.c tests/puppeteer.h
 tests_test_match_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_match_LDADD = $(TEST_LIBS)
-tests_test_take_SOURCES = tests/test-take.c
+tests_test_take_SOURCES = tests/test-take.c tests/testutil.c tests/testutil.h
 tests_test_take_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
-tests_test_store_SOURCES = tests/test-store.c
+tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)
-tests_test_recorder_SOURCES = tests/test-recorder.c
+tests_test_recorder_SOURCES = tests/test-recorder.c tests/testutil.c tests/testutil.h
 tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_recorder_LDADD = $(TEST_LIBS)
-tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h
+tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h

@@ -17,6 +17,7 @@
 
 #include "app.h"
 #include "puppeteer.h"
+#include "testutil.h"
 #include "ui.h"
 
 struct fx {
@@ -43,8 +44,7 @@ setup(void **state)
 	char err[256];
 	struct take t;
 
-	snprintf(fx->dir, sizeof fx->dir, "/tmp/pm-app.XXXXXX");
-	if (mkdtemp(fx->dir) == NULL)
+	if (make_temp_dir(fx->dir, sizeof fx->dir, "pm-app") != 0)
 		return -1;
 	if (store_open(&fx->store, fx->dir, err, sizeof err) != 0)
 		return -1;
@@ -59,11 +59,9 @@ static int
 teardown(void **state)
 {
 	struct fx *fx = *state;
-	char cmd[128];
 
 	app_finish(&fx->a);
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", fx->dir);
-	if (system(cmd) != 0)
+	if (remove_tree(fx->dir) != 0)
 		return -1;
 	free(fx);
 	return 0;

@@ -12,16 +12,15 @@
 #endif
 
 #include "recorder.h"
+#include "testutil.h"
 
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 
-#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
-#include <locale.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -54,8 +53,7 @@ setup(void **state)
 
 	if (fx == NULL)
 		return -1;
-	snprintf(fx->dir, sizeof fx->dir, "/tmp/test-recorder.XXXXXX");
-	if (mkdtemp(fx->dir) == NULL) {
+	if (make_temp_dir(fx->dir, sizeof fx->dir, "test-recorder") != 0) {
 		free(fx);
 		return -1;
 	}
@@ -63,30 +61,6 @@ setup(void **state)
 	snprintf(fx->other, sizeof fx->other, "%s/other.take", fx->dir);
 	*state = fx;
 	return 0;
-}
-
-static void
-remove_tree(const char *path)
-{
-	struct stat st;
-	struct dirent *de;
-	DIR *d;
-	char sub[1024];
-
-	if (lstat(path, &st) != 0)
-		return;
-	if (S_ISDIR(st.st_mode) && (d = opendir(path)) != NULL) {
-		while ((de = readdir(d)) != NULL) {
-			if (strcmp(de->d_name, ".") == 0 ||
-			    strcmp(de->d_name, "..") == 0)
-				continue;
-			snprintf(sub, sizeof sub, "%s/%s", path, de->d_name);
-			remove_tree(sub);
-		}
-		closedir(d);
-		rmdir(path);
-	} else
-		unlink(path);
 }
 
 static int
@@ -99,23 +73,6 @@ teardown(void **state)
 	return 0;
 }
 
-/* The whole file, NUL-terminated; the caller frees it. */
-static char *
-slurp(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	char *buf;
-	size_t n;
-
-	assert_non_null(f);
-	buf = malloc(1 << 20);
-	assert_non_null(buf);
-	n = fread(buf, 1, (1 << 20) - 1, f);
-	buf[n] = '\0';
-	fclose(f);
-	return buf;
-}
-
 static off_t
 file_size(const char *path)
 {
@@ -123,14 +80,6 @@ file_size(const char *path)
 
 	assert_int_equal(stat(path, &st), 0);
 	return st.st_size;
-}
-
-/* A deterministic stream for test data: no rand(), same on every host. */
-static double
-lcg(uint64_t *s, double lo, double hi)
-{
-	*s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-	return lo + (hi - lo) * (double)(*s >> 11) / 9007199254740992.0;
 }
 
 /*
@@ -712,28 +661,14 @@ static void
 locale_decimal_comma(void **state)
 {
 	struct fx *fx = *state;
-	static const char *const names[] = { "de_DE.UTF-8", "de_DE.utf8",
-	    "fr_FR.UTF-8", "nl_NL.UTF-8", NULL };
 	struct recorder *r;
 	char *saved;
-	int i;
 
-	saved = setlocale(LC_NUMERIC, NULL);
-	assert_non_null(saved);
-	saved = strdup(saved);
-	for (i = 0; names[i] != NULL; i++) {
-		if (setlocale(LC_NUMERIC, names[i]) != NULL)
-			break;
-	}
-	if (names[i] == NULL) {
-		free(saved);
-		skip();		/* none installed */
-	}
+	saved = use_comma_locale();	/* or skip: none installed */
 	r = start(fx, 40, 1);
 	add_rows(r, 0, 40);
 	assert_int_equal(recorder_close(r, NULL, fx->err, sizeof fx->err), 0);
-	setlocale(LC_NUMERIC, saved);
-	free(saved);
+	restore_locale(saved);
 	reads_back(fx, 40, 1);
 }
 

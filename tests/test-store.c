@@ -10,12 +10,12 @@
 #endif
 
 #include "store.h"
+#include "testutil.h"
 
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 
-#include <dirent.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -44,8 +44,7 @@ setup(void **state)
 
 	if (fx == NULL)
 		return -1;
-	snprintf(fx->dir, sizeof fx->dir, "/tmp/test-store.XXXXXX");
-	if (mkdtemp(fx->dir) == NULL) {
+	if (make_temp_dir(fx->dir, sizeof fx->dir, "test-store") != 0) {
 		free(fx);
 		return -1;
 	}
@@ -61,30 +60,6 @@ setup(void **state)
 	return 0;
 }
 
-static void
-remove_tree(const char *path)
-{
-	struct stat st;
-	struct dirent *de;
-	DIR *d;
-	char sub[1024];
-
-	if (lstat(path, &st) != 0)
-		return;
-	if (S_ISDIR(st.st_mode) && (d = opendir(path)) != NULL) {
-		while ((de = readdir(d)) != NULL) {
-			if (strcmp(de->d_name, ".") == 0 ||
-			    strcmp(de->d_name, "..") == 0)
-				continue;
-			snprintf(sub, sizeof sub, "%s/%s", path, de->d_name);
-			remove_tree(sub);
-		}
-		closedir(d);
-		rmdir(path);
-	} else
-		unlink(path);
-}
-
 static int
 teardown(void **state)
 {
@@ -93,51 +68,6 @@ teardown(void **state)
 	remove_tree(fx->dir);
 	free(fx);
 	return 0;
-}
-
-static void
-write_file(const char *path, const char *data)
-{
-	FILE *f = fopen(path, "wb");
-
-	assert_non_null(f);
-	assert_int_equal(fputs(data, f) >= 0, 1);
-	assert_int_equal(fclose(f), 0);
-}
-
-/* The whole file, NUL-terminated; the caller frees it. */
-static char *
-slurp(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	char *buf;
-	size_t n;
-
-	assert_non_null(f);
-	buf = malloc(1 << 20);
-	assert_non_null(buf);
-	n = fread(buf, 1, (1 << 20) - 1, f);
-	buf[n] = '\0';
-	fclose(f);
-	return buf;
-}
-
-/* Entries in dir other than "." and "..": no temporaries left behind. */
-static int
-entries(const char *dir)
-{
-	struct dirent *de;
-	DIR *d = opendir(dir);
-	int n = 0;
-
-	assert_non_null(d);
-	while ((de = readdir(d)) != NULL) {
-		if (strcmp(de->d_name, ".") != 0 &&
-		    strcmp(de->d_name, "..") != 0)
-			n++;
-	}
-	closedir(d);
-	return n;
 }
 
 static int
@@ -267,7 +197,7 @@ open_not_a_directory(void **state)
 	char file[256];
 
 	snprintf(file, sizeof file, "%s/plain", fx->dir);
-	write_file(file, "not a directory\n");
+	write_text(file, "not a directory\n");
 	assert_int_equal(store_open(&s, file, fx->err, sizeof fx->err), -1);
 	snprintf(fx->want, sizeof fx->want, "%s: not a directory, cannot "
 	    "hold takes", file);
@@ -351,19 +281,19 @@ list_sorted(void **state)
 	save(fx, "C", 2, 1, 3);
 	save(fx, "a.2", 7, 1, 4);
 	snprintf(sub, sizeof sub, "%s/broken.take", fx->s.dir);
-	write_file(sub, "hello\n");
+	write_text(sub, "hello\n");
 	/* Not takes: another suffix, hidden, a directory. */
 	snprintf(sub, sizeof sub, "%s/notes.txt", fx->s.dir);
-	write_file(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
 	snprintf(sub, sizeof sub, "%s/.hidden.take", fx->s.dir);
-	write_file(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
 	snprintf(sub, sizeof sub, "%s/.take", fx->s.dir);
-	write_file(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
 	snprintf(sub, sizeof sub, "%s/dir.take", fx->s.dir);
 	assert_int_equal(mkdir(sub, 0755), 0);
 	/* A take put there by hand under a name the store cannot use. */
 	snprintf(sub, sizeof sub, "%s/my take.take", fx->s.dir);
-	write_file(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
 
 	assert_int_equal(store_list(&fx->s, &v, &n, fx->err, sizeof fx->err),
 	    0);
@@ -414,7 +344,7 @@ list_long_file_name(void **state)
 	memset(name, 'x', 80);
 	name[80] = '\0';
 	snprintf(sub, sizeof sub, "%s/%s.take", fx->s.dir, name);
-	write_file(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
 	assert_int_equal(store_list(&fx->s, &v, &n, fx->err, sizeof fx->err),
 	    0);
 	assert_int_equal(n, 1);
@@ -592,7 +522,7 @@ rename_broken(void **state)
 	struct fx *fx = *state;
 
 	store_path(&fx->s, "junk", fx->path, sizeof fx->path);
-	write_file(fx->path, "hello\n");
+	write_text(fx->path, "hello\n");
 	assert_int_equal(store_rename(&fx->s, "junk", "fine", fx->err,
 	    sizeof fx->err), -1);
 	snprintf(fx->want, sizeof fx->want, "%s:1: missing column 't'",

@@ -10,16 +10,15 @@
 #endif
 
 #include "take.h"
+#include "testutil.h"
 
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 
-#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
-#include <locale.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -61,37 +60,12 @@ setup(void **state)
 
 	if (fx == NULL)
 		return -1;
-	snprintf(fx->dir, sizeof fx->dir, "/tmp/test-take.XXXXXX");
-	if (mkdtemp(fx->dir) == NULL) {
+	if (make_temp_dir(fx->dir, sizeof fx->dir, "test-take") != 0) {
 		free(fx);
 		return -1;
 	}
 	*state = fx;
 	return 0;
-}
-
-static void
-remove_tree(const char *path)
-{
-	struct stat st;
-	struct dirent *de;
-	DIR *d;
-	char sub[1024];
-
-	if (lstat(path, &st) != 0)
-		return;
-	if (S_ISDIR(st.st_mode) && (d = opendir(path)) != NULL) {
-		while ((de = readdir(d)) != NULL) {
-			if (strcmp(de->d_name, ".") == 0 ||
-			    strcmp(de->d_name, "..") == 0)
-				continue;
-			snprintf(sub, sizeof sub, "%s/%s", path, de->d_name);
-			remove_tree(sub);
-		}
-		closedir(d);
-		rmdir(path);
-	} else
-		unlink(path);
 }
 
 static int
@@ -109,50 +83,6 @@ path_of(struct fx *fx, const char *name)
 {
 	snprintf(fx->path, sizeof fx->path, "%s/%s", fx->dir, name);
 	return fx->path;
-}
-
-static void
-write_file(const char *path, const char *data, size_t len)
-{
-	FILE *f = fopen(path, "wb");
-
-	assert_non_null(f);
-	assert_int_equal(fwrite(data, 1, len, f), len);
-	assert_int_equal(fclose(f), 0);
-}
-
-/* The whole file, NUL-terminated; the caller frees it. */
-static char *
-slurp(const char *path)
-{
-	FILE *f = fopen(path, "rb");
-	char *buf;
-	size_t n;
-
-	assert_non_null(f);
-	buf = malloc(1 << 20);
-	assert_non_null(buf);
-	n = fread(buf, 1, (1 << 20) - 1, f);
-	buf[n] = '\0';
-	fclose(f);
-	return buf;
-}
-
-static int
-entries(const char *dir)
-{
-	struct dirent *de;
-	DIR *d = opendir(dir);
-	int n = 0;
-
-	assert_non_null(d);
-	while ((de = readdir(d)) != NULL) {
-		if (strcmp(de->d_name, ".") != 0 &&
-		    strcmp(de->d_name, "..") != 0)
-			n++;
-	}
-	closedir(d);
-	return n;
 }
 
 static int
@@ -213,14 +143,6 @@ assert_near(double a, double b, double tol)
 {
 	if (!(fabs(a - b) <= tol))
 		fail_msg("%.9g and %.9g differ by more than %g", a, b, tol);
-}
-
-/* A deterministic stream for test data: no rand(), same on every host. */
-static double
-lcg(uint64_t *s, double lo, double hi)
-{
-	*s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
-	return lo + (hi - lo) * (double)(*s >> 11) / 9007199254740992.0;
 }
 
 /* --- reading good takes --- */
@@ -1365,23 +1287,10 @@ static void
 locale_decimal_comma(void **state)
 {
 	struct fx *fx = *state;
-	static const char *const names[] = { "de_DE.UTF-8", "de_DE.utf8",
-	    "fr_FR.UTF-8", "nl_NL.UTF-8", NULL };
 	struct take t, back;
 	char *saved, *text;
-	int i;
 
-	saved = setlocale(LC_NUMERIC, NULL);
-	assert_non_null(saved);
-	saved = strdup(saved);
-	for (i = 0; names[i] != NULL; i++) {
-		if (setlocale(LC_NUMERIC, names[i]) != NULL)
-			break;
-	}
-	if (names[i] == NULL) {
-		free(saved);
-		skip();		/* none installed */
-	}
+	saved = use_comma_locale();	/* or skip: none installed */
 	take_init(&t);
 	t.rate = 29.97;
 	fill(&t, 3, 1, 11);
@@ -1389,8 +1298,7 @@ locale_decimal_comma(void **state)
 	assert_int_equal(take_write(fx->path, &t, fx->err, sizeof fx->err), 0);
 	assert_int_equal(take_read(fx->path, &back, fx->err, sizeof fx->err),
 	    0);
-	setlocale(LC_NUMERIC, saved);
-	free(saved);
+	restore_locale(saved);
 	text = slurp(fx->path);
 	assert_non_null(strstr(text, "# rate: 29.97\n"));
 	free(text);
