@@ -18,6 +18,19 @@ CPPFLAGS="$CPPFLAGS -D_POSIX_C_SOURCE=200809L"
 
 AC_SEARCH_LIBS([sqrt], [m])
 
+# The engine's search loops are written to vectorise.  gcc's -O2 does so
+# only when no scalar remainder is left; ask for its usual cost model.
+# (clang vectorises them at -O2 as it is.)
+ENGINE_CFLAGS=
+AC_MSG_CHECKING([whether $CC takes -fvect-cost-model=dynamic])
+save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -Werror -ftree-vectorize -fvect-cost-model=dynamic"
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+	[ENGINE_CFLAGS="-ftree-vectorize -fvect-cost-model=dynamic"
+	 AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no])])
+CFLAGS=$save_CFLAGS
+AC_SUBST([ENGINE_CFLAGS])
+
 # The warnings every file is clean of; --enable-werror makes them fatal
 # (CI builds that way).
 WARN_CFLAGS="-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes"

@@ -255,7 +255,7 @@ test_situation_matches_direct_search(void **state)
 			h.count++;
 			if (i % 97 != 0 || h.count < (long)n)
 				continue;
-			got = pm_match_situation(b, &h, n, acc, &best);
+			got = pm_match_situation_plain(b, &h, n, acc, &best);
 			for (long j = n - 1; j <= (long)f->nt - 2; j++) {
 				double sum = 0;
 

@@ -35,13 +35,6 @@ pm_behavior_free(struct pm_behavior *b)
 		free(b->sit[d]);
 		free(b->coh[d]);
 	}
-	free(b->main);
-	free(b->reactor);
-	free(b->speed_reactor);
-	free(b->norm_look_reactor);
-	free(b->rel_look);
-	free(b->rel_fwd);
-	free(b->rel_left);
 	free(b->detail);
 	free(b);
 }
@@ -82,7 +75,7 @@ make_detail(struct pm_behavior *b, const double *mdir)
 {
 	size_t n = b->n, block = (size_t)1 << b->p.haar_levels;
 	size_t padded = (n + block - 1) / block * block;
-	double *u = malloc(n * sizeof *u);
+	double *u = malloc(2 * n * sizeof *u);
 	double *tmp = malloc(2 * padded * sizeof *tmp);
 
 	if (u == NULL || tmp == NULL) {
@@ -94,7 +87,9 @@ make_detail(struct pm_behavior *b, const double *mdir)
 	u[0] = mdir[0];
 	for (size_t i = 1; i < n; i++)
 		u[i] = u[i - 1] + pm_wrap(mdir[i] - mdir[i - 1]);
-	pm_haar_highpass(u, n, b->p.haar_levels, b->detail, tmp);
+	pm_haar_highpass(u, n, b->p.haar_levels, u + n, tmp);
+	for (size_t i = 0; i < n; i++)
+		b->detail[i] = (float)u[n + i];
 	free(u);
 	free(tmp);
 	return 0;
@@ -114,15 +109,16 @@ cmp_double(const void *a, const void *b)
  * and flicks), so the output turns no more sharply than the training.
  */
 static double
-turn_limit(const struct pm_behavior *b, double *scratch)
+turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
+    double *scratch)
 {
 	size_t n = b->n - 1;
 
 	if (b->p.turn_rate > 0)
 		return b->p.turn_rate / b->p.rate;
 	for (size_t i = 0; i < n; i++)
-		scratch[i] = fabs(pm_wrap(b->reactor[i + 1].dir -
-		    b->reactor[i].dir));
+		scratch[i] = fabs(pm_wrap(reactor[i + 1].dir -
+		    reactor[i].dir));
 	qsort(scratch, n, sizeof *scratch, cmp_double);
 	return fmax(scratch[n * 95 / 100], TURN_MIN_STEP);
 }
@@ -155,20 +151,12 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 	b->p = *p;
 	b->n = n;
 	b->still_step = p->still_speed / p->rate;
-	b->main = malloc(n * sizeof *b->main);
-	b->reactor = malloc(n * sizeof *b->reactor);
-	b->speed_reactor = malloc(n * sizeof(double));
-	b->norm_look_reactor = malloc(n * sizeof(double));
-	b->rel_look = malloc(n * sizeof(double));
-	b->rel_fwd = malloc(n * sizeof(double));
-	b->rel_left = malloc(n * sizeof(double));
-	b->detail = malloc(n * sizeof(double));
+	b->main0 = main[0];
+	b->reactor0 = reactor[0];
+	b->detail = malloc(n * sizeof *b->detail);
 	mdir = malloc(n * sizeof *mdir);
 	scratch = malloc(n * sizeof *scratch);
-	if (b->main == NULL || b->reactor == NULL || b->speed_reactor == NULL ||
-	    b->norm_look_reactor == NULL || b->rel_look == NULL ||
-	    b->rel_fwd == NULL || b->rel_left == NULL || b->detail == NULL ||
-	    mdir == NULL || scratch == NULL)
+	if (b->detail == NULL || mdir == NULL || scratch == NULL)
 		goto fail;
 	for (int d = 0; d < PM_DIMS; d++) {
 		b->sit[d] = malloc(n * sizeof(float));
@@ -176,8 +164,6 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 		if (b->sit[d] == NULL || b->coh[d] == NULL)
 			goto fail;
 	}
-	memcpy(b->main, main, n * sizeof *main);
-	memcpy(b->reactor, reactor, n * sizeof *reactor);
 
 	for (size_t i = 0; i < n; i++) {
 		struct pm_frame f;
@@ -191,11 +177,6 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 			b->sit[d][i] = vs[d];
 			b->coh[d][i] = vc[d];
 		}
-		b->speed_reactor[i] = f.speed_reactor;
-		b->norm_look_reactor[i] = f.norm_look_reactor;
-		b->rel_look[i] = f.rel_look;
-		b->rel_fwd[i] = f.rel_fwd;
-		b->rel_left[i] = f.rel_left;
 		mdir[i] = f.mdir_reactor;
 	}
 
@@ -215,7 +196,7 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 		set_weights(b->w_coh, b->coh, n, pm_coherence_angle, gc, fc,
 		    scratch);
 	}
-	b->turn_step = turn_limit(b, scratch);
+	b->turn_step = turn_limit(b, reactor, scratch);
 	if (make_detail(b, mdir) != 0)
 		goto fail;
 

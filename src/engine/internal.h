@@ -70,28 +70,32 @@ pm_wrapf(float d)
 struct pm_behavior {
 	struct pm_params p;
 	size_t n;			/* training rows */
-	struct pm_pose *main, *reactor;	/* the demonstration */
+	struct pm_pose main0, reactor0;	/* the first poses, for the start */
 
 	/*
 	 * Feature tables, one flat array per dimension so the search runs
-	 * along contiguous memory: sit[d][i], coh[d][i].
+	 * along contiguous memory: sit[d][i], coh[d][i].  Generation reads
+	 * its targets from them too (relative position, relative look and
+	 * speed from sit, normalised look from coh), so a training row
+	 * costs 10 floats here and one for the detail: 44 bytes.
 	 */
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
-
-	double *speed_reactor;		/* per step, for generation */
-	double *norm_look_reactor;
-	double *rel_look;
-	double *rel_fwd, *rel_left;
-	double *detail;			/* high-pass movement direction */
+	float *detail;			/* high-pass movement direction */
 	double still_step;		/* params.still_speed per step */
 	double turn_step;		/* look turn limit per step */
 };
 
+/* Where generation finds a target row's features. */
+#define PM_SIT_FWD	0
+#define PM_SIT_LEFT	1
+#define PM_SIT_LOOK	2
+#define PM_SIT_SPEED_R	4
+#define PM_COH_NLOOK	0
+
 /* Spread of a feature column: standard deviation, circular for angles. */
 double pm_spread(const double *x, size_t n, int angle);
 
-#endif
 
 /*
  * The live history a synthesiser keeps: the feature vectors of the last
@@ -116,17 +120,53 @@ pm_history_slot(const struct pm_history *h, int lag)
 /*
  * Situation similarity (section 4.3): compare the last len steps of the
  * history with every training window of len rows and return the row that
- * ends the best window; *best gets its mean distance per step.  acc needs
- * room for b->n floats.
+ * ends the best window; *best gets its mean distance per step.
+ *
+ * The plain search sums every window afresh each step: rows x len x
+ * features.  The incremental one carries each window's sum from the step
+ * before along its diagonal, adding the newest pair and dropping the one
+ * that left the window: rows x features x 2.  It keeps its sums in a
+ * struct pm_situation, which must see every step's history exactly once.
  */
-long pm_match_situation(const struct pm_behavior *b,
+long pm_match_situation_plain(const struct pm_behavior *b,
     const struct pm_history *h, int len, float *acc, double *best);
+
+struct pm_situation {
+	double *sum[2];		/* window sums by end row, this step and last */
+	long steps;		/* history frames taken in */
+};
+
+int pm_situation_init(struct pm_situation *st, size_t rows);
+void pm_situation_free(struct pm_situation *st);
+long pm_match_situation(const struct pm_behavior *b,
+    const struct pm_history *h, int len, struct pm_situation *st,
+    double *best);
 
 /*
  * Generated-path coherency: compare the last len steps with the training
  * windows that continue the regions recent steps were generated from.
- * Returns the row ending the best such window, or -1 if there is none;
- * cand needs room for len longs.
+ * Returns the row ending the best such window, or -1 if there is none.
+ * The plain version sums each candidate window afresh; the cached one
+ * carries the sums of last step's candidates on (a continued region is
+ * the same diagonal as before), so only a new region costs a full window.
  */
+struct pm_coherence_entry {
+	long diag;		/* training row minus live step */
+	long step;		/* live step the sum is for */
+	int len;		/* pairs in it */
+	double sum;
+};
+
+struct pm_coherence {
+	struct pm_coherence_entry *e, *next;	/* this step's, the next */
+	int n;
+	long *cand;		/* candidates, room for the window */
+};
+
+int pm_coherence_init(struct pm_coherence *co, int window);
+void pm_coherence_free(struct pm_coherence *co);
 long pm_match_coherence(const struct pm_behavior *b,
-    const struct pm_history *h, int len, long *cand, double *best);
+    const struct pm_history *h, int len, struct pm_coherence *co,
+    int plain, double *best);
+
+#endif

@@ -30,6 +30,7 @@ pm_params_default(struct pm_params *p)
 	p->haar_levels = 4;
 	p->detail_patch = 16;
 	p->detail_gain = 1.0;
+	p->plain_search = 0;
 }
 
 static int
@@ -58,7 +59,8 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->look_heading_speed, 1e-6, 1e6) ||
 	    p->haar_levels < 0 || p->haar_levels > 10 ||
 	    p->detail_patch < 1 || p->detail_patch > 4096 ||
-	    !finite_in(p->detail_gain, 0, 100))
+	    !finite_in(p->detail_gain, 0, 100) ||
+	    (p->plain_search != 0 && p->plain_search != 1))
 		return PM_ERR_PARAM;
 	return PM_OK;
 }

@@ -86,6 +86,11 @@ struct pm_params {
 				   rate / 2^levels (4, i.e. fs/16) */
 	int detail_patch;	/* samples per detail patch (16) */
 	double detail_gain;	/* scale of the added detail; 0 = off (1) */
+
+	int plain_search;	/* 1: sum every window afresh each step, as
+				   the paper states it, instead of carrying
+				   the sums on (same choices, much slower;
+				   for checks and benchmarks) (0) */
 };
 
 enum pm_error {

@@ -10,8 +10,9 @@
 struct pm_synth {
 	const struct pm_behavior *b;
 	struct pm_history h;
-	float *acc;			/* per training row, for the search */
-	long *cand;			/* coherence candidates */
+	struct pm_situation sit;	/* carried window sums */
+	struct pm_coherence coh;
+	float *acc;			/* per training row, plain search only */
 
 	int has_start;
 	struct pm_pose start;
@@ -37,8 +38,9 @@ pm_synth_free(struct pm_synth *s)
 	free(s->h.sit);
 	free(s->h.coh);
 	free(s->h.src);
+	pm_situation_free(&s->sit);
+	pm_coherence_free(&s->coh);
 	free(s->acc);
-	free(s->cand);
 	free(s->raw);
 	free(s->look);
 	free(s);
@@ -49,7 +51,8 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
     const struct pm_pose *start)
 {
 	struct pm_synth *s;
-	int cap = b->p.window;
+	/* The window, and the step that has just left it. */
+	int cap = b->p.window + 1;
 
 	*out = NULL;
 	if (start != NULL && !(isfinite(start->x) && isfinite(start->y) &&
@@ -62,13 +65,13 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->h.sit = malloc((size_t)cap * sizeof *s->h.sit);
 	s->h.coh = malloc((size_t)cap * sizeof *s->h.coh);
 	s->h.src = malloc((size_t)cap * sizeof *s->h.src);
-	s->acc = malloc(b->n * sizeof *s->acc);
-	s->cand = malloc((size_t)cap * sizeof *s->cand);
+	s->acc = malloc((b->p.plain_search ? b->n : 1) * sizeof *s->acc);
 	s->raw = malloc((size_t)b->p.smooth * sizeof *s->raw);
 	s->look = malloc((size_t)b->p.smooth * sizeof *s->look);
 	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
-	    s->acc == NULL || s->cand == NULL || s->raw == NULL ||
-	    s->look == NULL) {
+	    s->acc == NULL || s->raw == NULL || s->look == NULL ||
+	    pm_situation_init(&s->sit, b->n) != 0 ||
+	    pm_coherence_init(&s->coh, cap) != 0) {
 		pm_synth_free(s);
 		return PM_ERR_NOMEM;
 	}
@@ -86,7 +89,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 static struct pm_pose
 derived_start(const struct pm_behavior *b, const struct pm_pose *m)
 {
-	const struct pm_pose *ti = &b->main[0], *tr = &b->reactor[0];
+	const struct pm_pose *ti = &b->main0, *tr = &b->reactor0;
 	double turn = m->dir - ti->dir, c = cos(turn), s = sin(turn);
 	double dx = tr->x - ti->x, dy = tr->y - ti->y;
 	struct pm_pose r;
@@ -113,8 +116,11 @@ best_match(struct pm_synth *s, struct pm_step_info *info)
 	long sj, cj;
 	int coherent;
 
-	sj = pm_match_situation(b, &s->h, len, s->acc, &sd);
-	cj = pm_match_coherence(b, &s->h, len, s->cand, &cd);
+	if (p->plain_search)
+		sj = pm_match_situation_plain(b, &s->h, len, s->acc, &sd);
+	else
+		sj = pm_match_situation(b, &s->h, len, &s->sit, &sd);
+	cj = pm_match_coherence(b, &s->h, len, &s->coh, p->plain_search, &cd);
 	coherent = cj >= 0 && cd <= s->k * sd;
 	if (cj >= 0) {
 		double t = p->balance_target;
@@ -150,10 +156,12 @@ generate(struct pm_synth *s, long g)
 	const struct pm_params *p = &b->p;
 	const struct pm_pose *m = &s->main_now, *r = &s->reactor_now;
 	double c = cos(m->dir), sn = sin(m->dir);
-	double tx = m->x + c * b->rel_fwd[g] - sn * b->rel_left[g];
-	double ty = m->y + sn * b->rel_fwd[g] + c * b->rel_left[g];
+	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
+	double tx = m->x + c * fwd - sn * left;
+	double ty = m->y + sn * fwd + c * left;
 	double ux = tx - r->x, uy = ty - r->y, dist = sqrt(ux * ux + uy * uy);
-	double v = b->speed_reactor[g], scale, sx = 0, sy = 0, detail = 0;
+	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
+	double detail = 0;
 	double speed, mdir, want, turn, limit, lx = 0, ly = 0;
 	long navg, slot;
 	struct pm_pose out;
@@ -201,8 +209,8 @@ generate(struct pm_synth *s, long g)
 	 */
 	{
 		double wh = v / (p->look_heading_speed / p->rate);
-		double a = mdir + b->norm_look_reactor[g];
-		double c2 = m->dir + b->rel_look[g];
+		double a = mdir + b->coh[PM_COH_NLOOK][g];
+		double c2 = m->dir + b->sit[PM_SIT_LOOK][g];
 
 		if (wh > 1)
 			wh = 1;
