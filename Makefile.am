@@ -26,6 +26,7 @@ noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
 	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
+	src/cmd-bench.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c
@@ -75,7 +76,8 @@ UNIT_TESTS = \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
-	tests/test-recorder
+	tests/test-recorder \
+	tests/test-search
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -96,6 +98,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
+tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_search_LDADD = $(TEST_LIBS)
 tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)
@@ -121,6 +126,11 @@ tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tools/setup.sh tools/bandwidth.sh README.md
+
+# The engine's benchmark (figures for the notes; never a timed test).
+bench: puppetmaster
+	./puppetmaster bench
+.PHONY: bench
 
 CLEANFILES = tests/*.tmp
 clean-local:

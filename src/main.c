@@ -17,6 +17,7 @@ static const struct command {
 	{ "synth", cmd_synth, "synthesise a reaction to an input path" },
 	{ "info", cmd_info, "summarise a take file" },
 	{ "demo", cmd_demo, "run the bundled behaviour headless and report" },
+	{ "bench", cmd_bench, "measure the engine's cost per step" },
 	{ NULL, NULL, NULL }
 };
 
@@ -45,6 +46,9 @@ usage(FILE *f)
 	    "  demo [BEHAVIOR]\n"
 	    "        drive the bundled (or given) behaviour along a bundled\n"
 	    "        path, headless, and print what the reactor did\n"
+	    "  bench [--quick]\n"
+	    "        time the engine: cost per step by length of training\n"
+	    "        beside the plain search, N reactors per tick, memory\n"
 	    "\n"
 
 	    "  -h, --help     show this help\n"

@@ -125,4 +125,12 @@ elif ! grep -q 'headless' "$TMP/out"; then fail "no headless note"
 elif ! grep -q 'mean distance' "$TMP/out"; then fail "no summary"
 else ok; fi
 
+begin bench-quick-prints-its-table
+run "$PM" bench --quick
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -Eq '^  80 s +3200 +[0-9.]+ us +[0-9.]+ us +[0-9.]+x$' "$TMP/out"
+then fail "no 80 s row: $(cat "$TMP/out")"
+elif ! grep -Eq '^ +100 +[0-9.]+ ms' "$TMP/out"; then fail "no reactor rows"
+else ok; fi
+
 finish

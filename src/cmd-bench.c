@@ -1,0 +1,270 @@
+/*
+ * cmd-bench.c - puppetmaster bench: what a step of the engine costs.
+ *
+ * For 80 s, 10 min and 60 min of training it times the engine's step
+ * with the carried-on search beside the plain search (every window summed
+ * afresh, params.plain_search) in the same run, with the ratio; then one
+ * 40 Hz tick of N reactors on an 80 s behaviour; then the memory a
+ * behaviour and a reactor hold per training row.  The training is the
+ * bundled behaviour tiled to length, each tile turned about the stage
+ * centre so no two windows are alike; the input is the bundled walk.
+ * Wall-clock figures on a shared machine are noisy: compare the ratios
+ * of one run, or count instructions with valgrind --tool=callgrind.
+ */
+#include "config.h"
+
+#include <malloc.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cmd.h"
+
+static double
+now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
+}
+
+/*
+ * Bytes the allocator has handed out and not had back.  The resident set
+ * is no measure here: freed training scratch stays resident and is
+ * reused, which would hide what the engine keeps.
+ */
+static long
+held(void)
+{
+#ifdef __GLIBC__
+	struct mallinfo2 mi = mallinfo2();
+
+	return (long)(mi.uordblks + mi.hblkhd);
+#else
+	return 0;
+#endif
+}
+
+static void
+turn_about(struct pm_pose *p, const struct pm_pose *q, double cx, double cy,
+    double a)
+{
+	double c = cos(a), s = sin(a), dx = q->x - cx, dy = q->y - cy;
+
+	p->x = cx + c * dx - s * dy;
+	p->y = cy + s * dx + c * dy;
+	p->dir = q->dir + a;
+}
+
+/* rows of training: the behaviour's rows, tile after turned tile. */
+static int
+tile(const struct take *src, size_t rows, struct pm_pose **m,
+    struct pm_pose **r)
+{
+	double cx = src->stage_w / 2, cy = src->stage_h / 2;
+
+	*m = malloc(rows * sizeof **m);
+	*r = malloc(rows * sizeof **r);
+	if (*m == NULL || *r == NULL)
+		return -1;
+	for (size_t i = 0; i < rows; i++) {
+		size_t k = i / src->n, j = i % src->n;
+		double a = 0.7 * (double)k;
+
+		turn_about(&(*m)[i], &src->main[j], cx, cy, a);
+		turn_about(&(*r)[i], &src->reactor[j], cx, cy, a);
+	}
+	return 0;
+}
+
+/* Microseconds a step of one synthesiser takes over steps input rows. */
+static double
+time_steps(const struct pm_behavior *b, const struct take *in, size_t steps)
+{
+	struct pm_synth *s;
+	struct pm_pose r;
+	double t0, t1;
+
+	if (pm_synth_new(&s, b, NULL) != PM_OK)
+		return -1;
+	t0 = now();
+	for (size_t i = 0; i < steps; i++)
+		pm_synth_step(s, &in->main[i % in->n], &r, NULL);
+	t1 = now();
+	pm_synth_free(s);
+	return (t1 - t0) / (double)steps * 1e6;
+}
+
+static int
+bench_training(const struct take *beh, const struct take *in, int quick)
+{
+	static const struct { const char *name; double seconds; } sizes[] = {
+		{ "80 s", 80 }, { "10 min", 600 }, { "60 min", 3600 }
+	};
+
+	printf("Cost of one step, by length of training (%zu input steps):\n",
+	    in->n);
+	printf("  %-8s %8s %14s %14s %8s\n", "training", "rows",
+	    "carried on", "plain search", "ratio");
+	for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+		size_t rows = (size_t)(sizes[k].seconds * beh->rate);
+		struct pm_pose *m, *r;
+		struct pm_behavior *bi, *bp;
+		struct pm_params p;
+		double ti, tp;
+		/* The plain search is slow at length: time fewer steps. */
+		size_t plain_steps = rows > 10000 ? 60 : 600;
+
+		if (quick && k > 0)
+			break;
+		if (tile(beh, rows, &m, &r) != 0)
+			return -1;
+		pm_params_default(&p);
+		p.rate = beh->rate;
+		if (pm_behavior_new(&bi, m, r, rows, &p) != PM_OK)
+			return -1;
+		p.plain_search = 1;
+		if (pm_behavior_new(&bp, m, r, rows, &p) != PM_OK)
+			return -1;
+		ti = time_steps(bi, in, quick ? 200 : in->n);
+		tp = time_steps(bp, in, quick ? 20 : plain_steps);
+		printf("  %-8s %8zu %11.1f us %11.1f us %7.1fx\n",
+		    sizes[k].name, rows, ti, tp, tp / ti);
+		fflush(stdout);
+		pm_behavior_free(bi);
+		pm_behavior_free(bp);
+		free(m);
+		free(r);
+	}
+	return 0;
+}
+
+static int
+bench_crowd(const struct take *beh, const struct take *in, int quick)
+{
+	static const int counts[] = { 1, 10, 100, 1000 };
+	size_t rows = (size_t)(80 * beh->rate);
+	struct pm_pose *m, *r;
+	struct pm_behavior *b;
+	struct pm_params p;
+
+	if (tile(beh, rows, &m, &r) != 0)
+		return -1;
+	pm_params_default(&p);
+	p.rate = beh->rate;
+	if (pm_behavior_new(&b, m, r, rows, &p) != PM_OK)
+		return -1;
+	printf("\nOne 40 Hz tick of N reactors, 80 s behaviour, one core "
+	    "(the frame is 25 ms):\n");
+	printf("  %8s %12s %10s\n", "reactors", "tick", "of frame");
+	for (size_t k = 0; k < sizeof counts / sizeof counts[0]; k++) {
+		int n = counts[k], ticks = quick ? 5 : n >= 1000 ? 120 : 400;
+		struct pm_synth **s = calloc((size_t)n, sizeof *s);
+		struct pm_pose pose;
+		double t0, dt;
+
+		if (quick && n > 100)
+			break;
+		for (int i = 0; i < n; i++)
+			if (pm_synth_new(&s[i], b, NULL) != PM_OK)
+				return -1;
+		/* Warm up past the start, then time whole ticks. */
+		for (int t = 0; t < 60; t++)
+			for (int i = 0; i < n; i++)
+				pm_synth_step(s[i], &in->main[t], &pose, NULL);
+		t0 = now();
+		for (int t = 0; t < ticks; t++)
+			for (int i = 0; i < n; i++)
+				pm_synth_step(s[i],
+				    &in->main[(size_t)(60 + t) % in->n], &pose,
+				    NULL);
+		dt = (now() - t0) / ticks;
+		printf("  %8d %9.3f ms %9.1f%%\n", n, dt * 1e3,
+		    100 * dt / 0.025);
+		fflush(stdout);
+		for (int i = 0; i < n; i++)
+			pm_synth_free(s[i]);
+		free(s);
+	}
+	pm_behavior_free(b);
+	free(m);
+	free(r);
+	return 0;
+}
+
+static int
+bench_memory(const struct take *beh)
+{
+	size_t rows = (size_t)(3600 * beh->rate);
+	struct pm_pose *m, *r;
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	long before, trained, live;
+
+	if (tile(beh, rows, &m, &r) != 0)
+		return -1;
+	before = held();
+	if (pm_behavior_new(&b, m, r, rows, NULL) != PM_OK)
+		return -1;
+	trained = held();
+	if (pm_synth_new(&s, b, NULL) != PM_OK)
+		return -1;
+	for (size_t i = 0; i < 100; i++) {
+		struct pm_pose out;
+
+		pm_synth_step(s, &m[i], &out, NULL);
+	}
+	live = held();
+	printf("\nMemory the engine holds per training row, 60 min behaviour "
+	    "(%zu rows;\nthe loader's poses, not counted: %zu bytes a row):\n",
+	    rows, 2 * sizeof(struct pm_pose));
+	printf("  behaviour %.1f bytes, one reactor %.1f bytes, together "
+	    "%.1f bytes\n", (double)(trained - before) / (double)rows,
+	    (double)(live - trained) / (double)rows,
+	    (double)(live - before) / (double)rows);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	free(m);
+	free(r);
+	return 0;
+}
+
+int
+cmd_bench(int argc, char **argv)
+{
+	char behpath[4096], inpath[4096];
+	struct take beh, in;
+	int quick = 0, rc = 0;
+
+	for (int i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--quick") == 0)
+			quick = 1;
+		else if (strcmp(argv[i], "-h") == 0 ||
+		    strcmp(argv[i], "--help") == 0) {
+			printf("Usage: puppetmaster bench [--quick]\n");
+			return 0;
+		} else
+			return cmd_usage_error("bench", "unknown argument '%s'",
+			    argv[i]);
+	}
+	datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
+	datadir_path("walk.take", inpath, sizeof inpath);
+	if (cmd_load_behavior(behpath, &beh) != 0)
+		return 1;
+	if (cmd_load_input(inpath, &in) != 0) {
+		take_free(&beh);
+		return 1;
+	}
+	if (bench_training(&beh, &in, quick) != 0 ||
+	    bench_crowd(&beh, &in, quick) != 0 ||
+	    (!quick && bench_memory(&beh) != 0)) {
+		cmd_error("bench: out of memory");
+		rc = 1;
+	}
+	take_free(&in);
+	take_free(&beh);
+	return rc;
+}

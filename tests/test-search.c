@@ -1,0 +1,233 @@
+/*
+ * test-search.c - the carried-on searches choose what the plain ones
+ * choose, step after step over long runs (ties aside: where two windows
+ * are equal to rounding, either may win).
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "engine/internal.h"
+#include "puppeteer.h"
+
+#define RATE 40.0
+
+/* Same row, or the plain distances of both rows tie within rounding. */
+static int
+same_or_tie(long got, double got_d, long want, double want_d)
+{
+	return got == want || fabs(got_d - want_d) <= 1e-5 * fabs(want_d) +
+	    1e-9;
+}
+
+/*
+ * Situation: a live history of `steps` frames (a new main path with the
+ * puppeteer's own answer) against `rows` of training, compared at every
+ * step.
+ */
+static void
+check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
+{
+	struct pm_pose *tm = malloc(rows * sizeof *tm);
+	struct pm_pose *tr = malloc(rows * sizeof *tr);
+	struct pm_pose *im = malloc(steps * sizeof *im);
+	struct pm_pose *ir = malloc(steps * sizeof *ir);
+	struct pm_behavior *b;
+	struct pm_situation st;
+	struct pm_history h;
+	struct pm_track tmk = { 0 }, trk = { 0 };
+	float *acc = malloc(rows * sizeof *acc);
+	int n = 40;
+	long differ = 0;
+
+	path_wander(tm, rows, RATE, 100, 60, 11);
+	puppeteer_react(kind, tm, rows, RATE, NULL, 12, tr);
+	path_wander(im, steps, RATE, 100, 60, 13);
+	puppeteer_react(kind, im, steps, RATE, NULL, 14, ir);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, rows, NULL), PM_OK);
+	assert_int_equal(pm_situation_init(&st, rows), 0);
+	h.cap = n + 1;
+	h.count = 0;
+	h.sit = malloc((size_t)h.cap * sizeof *h.sit);
+	h.coh = malloc((size_t)h.cap * sizeof *h.coh);
+	h.src = malloc((size_t)h.cap * sizeof *h.src);
+	for (size_t i = 0; i < steps; i++) {
+		struct pm_frame f;
+		int slot = (int)(h.count % h.cap);
+		int len = h.count + 1 < n ? (int)h.count + 1 : n;
+		double dp, di;
+		long jp, ji;
+
+		pm_frame_compute(&f, &im[i], &ir[i], &tmk, &trk,
+		    b->still_step);
+		pm_situation_vector(&f, h.sit[slot]);
+		h.src[slot] = -1;
+		h.count++;
+		ji = pm_match_situation(b, &h, len, &st, &di);
+		jp = pm_match_situation_plain(b, &h, len, acc, &dp);
+		if (ji != jp)
+			differ++;
+		if (!same_or_tie(ji, acc[ji], jp, acc[jp]))
+			fail_msg("step %zu: incremental row %ld (%.9g), plain "
+			    "row %ld (%.9g)", i, ji, acc[ji], jp, acc[jp]);
+		assert_true(fabs(di - dp) <= 1e-4 * dp + 1e-9);
+	}
+	print_message("%s: %zu steps against %zu rows, %ld ties decided "
+	    "differently\n", puppeteer_name(kind), steps, rows, differ);
+	free(h.sit);
+	free(h.coh);
+	free(h.src);
+	free(acc);
+	pm_situation_free(&st);
+	pm_behavior_free(b);
+	free(tm);
+	free(tr);
+	free(im);
+	free(ir);
+}
+
+static void
+test_situation_long_runs(void **state)
+{
+	(void)state;
+	check_situation(PUP_CIRCLER, 80 * 40, 6000);
+	check_situation(PUP_FOLLOWER, 30 * 40, 20000);
+}
+
+/*
+ * Coherence: the cached sums against a fresh sum of every candidate, on
+ * the history and sources of a real run.
+ */
+static void
+test_coherence_long_run(void **state)
+{
+	enum { ROWS = 60 * 40, STEPS = 12000 };
+	struct pm_pose *tm = malloc(ROWS * sizeof *tm);
+	struct pm_pose *tr = malloc(ROWS * sizeof *tr);
+	struct pm_pose *im = malloc(STEPS * sizeof *im);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_coherence cached, plain;
+	struct pm_history h;
+	struct pm_track tmk = { 0 }, trk = { 0 };
+	long with = 0, carried = 0;
+	int n = 40;
+
+	(void)state;
+	path_wander(tm, ROWS, RATE, 100, 60, 21);
+	puppeteer_react(PUP_AVOIDER, tm, ROWS, RATE, NULL, 22, tr);
+	path_wander(im, STEPS, RATE, 100, 60, 23);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, ROWS, NULL), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	assert_int_equal(pm_coherence_init(&cached, n + 1), 0);
+	assert_int_equal(pm_coherence_init(&plain, n + 1), 0);
+	h.cap = n + 1;
+	h.count = 0;
+	h.sit = malloc((size_t)h.cap * sizeof *h.sit);
+	h.coh = malloc((size_t)h.cap * sizeof *h.coh);
+	h.src = malloc((size_t)h.cap * sizeof *h.src);
+	for (size_t i = 0; i < STEPS; i++) {
+		struct pm_step_info info;
+		struct pm_pose r;
+		struct pm_frame f;
+		int slot, len;
+		double dc, dp;
+		long jc, jp;
+
+		/* The real run supplies the reactor and its sources. */
+		pm_synth_step(s, &im[i], &r, &info);
+		pm_frame_compute(&f, &im[i], &r, &tmk, &trk, b->still_step);
+		slot = (int)(h.count % h.cap);
+		pm_situation_vector(&f, h.sit[slot]);
+		pm_coherence_vector(&f, h.coh[slot]);
+		h.src[slot] = info.source;
+		h.count++;
+		len = h.count < n ? (int)h.count : n;
+		jc = pm_match_coherence(b, &h, len, &cached, 0, &dc);
+		jp = pm_match_coherence(b, &h, len, &plain, 1, &dp);
+		assert_true((jc < 0) == (jp < 0));
+		if (jp < 0)
+			continue;
+		with++;
+		carried += cached.n;
+		assert_true(jc == jp || fabs(dc - dp) <= 1e-6 * dp + 1e-12);
+		assert_true(fabs(dc - dp) <= 1e-6 * dp + 1e-12);
+	}
+	print_message("coherence: %ld steps with candidates, %.1f candidates "
+	    "a step on average\n", with, (double)carried / (double)with);
+	assert_true(with > STEPS / 2);
+	pm_coherence_free(&cached);
+	pm_coherence_free(&plain);
+	free(h.sit);
+	free(h.coh);
+	free(h.src);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	free(tm);
+	free(tr);
+	free(im);
+}
+
+/* Whole runs: a synthesiser with each search makes the same reaction. */
+static void
+test_same_reaction(void **state)
+{
+	enum { ROWS = 80 * 40, STEPS = 4000 };
+	struct pm_pose *tm = malloc(ROWS * sizeof *tm);
+	struct pm_pose *tr = malloc(ROWS * sizeof *tr);
+	struct pm_pose *im = malloc(STEPS * sizeof *im);
+	struct pm_behavior *b[2];
+	struct pm_synth *s[2];
+	struct pm_params p;
+	long same = 0;
+
+	(void)state;
+	path_wander(tm, ROWS, RATE, 100, 60, 31);
+	puppeteer_react(PUP_CIRCLER, tm, ROWS, RATE, NULL, 32, tr);
+	path_wander(im, STEPS, RATE, 100, 60, 33);
+	pm_params_default(&p);
+	for (int q = 0; q < 2; q++) {
+		p.plain_search = q;
+		assert_int_equal(pm_behavior_new(&b[q], tm, tr, ROWS, &p),
+		    PM_OK);
+		assert_int_equal(pm_synth_new(&s[q], b[q], NULL), PM_OK);
+	}
+	for (size_t i = 0; i < STEPS; i++) {
+		struct pm_step_info info[2];
+		struct pm_pose r[2];
+
+		for (int q = 0; q < 2; q++)
+			pm_synth_step(s[q], &im[i], &r[q], &info[q]);
+		if (info[0].source != info[1].source)
+			break;
+		assert_true(r[0].x == r[1].x && r[0].y == r[1].y);
+		same++;
+	}
+	print_message("identical for %ld of %d steps\n", same, STEPS);
+	/* A tie may part them eventually, but not early on. */
+	assert_true(same >= STEPS / 2);
+	for (int q = 0; q < 2; q++) {
+		pm_synth_free(s[q]);
+		pm_behavior_free(b[q]);
+	}
+	free(tm);
+	free(tr);
+	free(im);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_situation_long_runs),
+		cmocka_unit_test(test_coherence_long_run),
+		cmocka_unit_test(test_same_reaction),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
