@@ -19,7 +19,8 @@ libpuppet_a_SOURCES = \
 	src/engine/haar.c \
 	src/engine/behavior.c \
 	src/engine/match.c \
-	src/engine/synth.c
+	src/engine/synth.c \
+	src/engine/crowd.c
 
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
@@ -77,7 +78,8 @@ UNIT_TESTS = \
 	tests/test-app \
 	tests/test-store \
 	tests/test-recorder \
-	tests/test-search
+	tests/test-search \
+	tests/test-crowd
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -98,6 +100,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_crowd_SOURCES = tests/test-crowd.c tests/puppeteer.c tests/puppeteer.h
+tests_test_crowd_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_crowd_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)

@@ -205,7 +205,7 @@ drive_key(struct app *a, int key, struct drive *d, int split)
 	return 0;
 }
 
-/* A fresh live reactor for the active behaviour, at the main's pose. */
+/* Fresh live reactors for the active behaviour and the others. */
 static void
 restart_synth(struct app *a)
 {
@@ -215,6 +215,78 @@ restart_synth(struct app *a)
 	memset(&a->info, 0, sizeof a->info);
 	if (a->beh != NULL && pm_synth_new(&a->synth, a->beh, NULL) == PM_OK)
 		a->has_reactor = 1;
+	for (size_t i = 0; i < a->nextra; i++) {
+		struct app_extra *e = &a->extra[i];
+
+		pm_synth_free(e->synth);
+		if (pm_synth_new(&e->synth, e->beh, NULL) != PM_OK)
+			e->synth = NULL;
+	}
+}
+
+int
+app_add_reactor(struct app *a, const struct take *t, const char *name)
+{
+	struct app_extra *e = &a->extra[a->nextra];
+	struct pm_params p;
+	enum pm_error err;
+
+	if (a->nextra >= APP_EXTRA_MAX) {
+		app_say(a, "at most %d more reactors", APP_EXTRA_MAX);
+		return -1;
+	}
+	if (t->reactor == NULL) {
+		app_say(a, "'%s' has no reactor: not a behaviour", name);
+		return -1;
+	}
+	if (a->crowd == NULL &&
+	    pm_crowd_new(&a->crowd, APP_EXTRA_MAX + 1) != PM_OK) {
+		app_say(a, "out of memory");
+		return -1;
+	}
+	pm_params_default(&p);
+	p.rate = t->rate;
+	memset(e, 0, sizeof *e);
+	err = pm_behavior_new(&e->beh, t->main, t->reactor, t->n, &p);
+	if (err == PM_OK)
+		err = pm_synth_new(&e->synth, e->beh, NULL);
+	if (err != PM_OK) {
+		app_say(a, "'%s': %s", name, pm_strerror(err));
+		pm_behavior_free(e->beh);
+		e->beh = NULL;
+		return -1;
+	}
+	snprintf(e->name, sizeof e->name, "%s", name);
+	a->nextra++;
+	return 0;
+}
+
+/* One PLAY step of every reactor: propose, keep apart, commit. */
+static void
+step_reactors(struct app *a)
+{
+	struct pm_pose pose[APP_EXTRA_MAX + 1];
+	size_t n = 0;
+
+	if (a->synth != NULL)
+		pm_synth_propose(a->synth, &a->main, &pose[n++], &a->info);
+	for (size_t i = 0; i < a->nextra; i++)
+		if (a->extra[i].synth != NULL)
+			pm_synth_propose(a->extra[i].synth, &a->main,
+			    &pose[n++], NULL);
+	if (n > 1)
+		pm_crowd_separate(a->crowd, pose, n, APP_SPACING);
+	n = 0;
+	if (a->synth != NULL) {
+		pm_synth_commit(a->synth, &pose[n]);
+		a->reactor = pose[n++];
+	}
+	for (size_t i = 0; i < a->nextra; i++) {
+		if (a->extra[i].synth == NULL)
+			continue;
+		pm_synth_commit(a->extra[i].synth, &pose[n]);
+		a->extra[i].pose = pose[n++];
+	}
 }
 
 static void
@@ -342,6 +414,13 @@ app_finish(struct app *a)
 	stop_recorder(a, NULL);
 	pm_synth_free(a->synth);
 	pm_behavior_free(a->beh);
+	for (size_t i = 0; i < a->nextra; i++) {
+		pm_synth_free(a->extra[i].synth);
+		pm_behavior_free(a->extra[i].beh);
+	}
+	a->nextra = 0;
+	pm_crowd_free(a->crowd);
+	a->crowd = NULL;
 	take_free(&a->active);
 	take_free(&a->rec_path);
 	take_free(&a->review);
@@ -999,9 +1078,7 @@ app_tick(struct app *a)
 	case MODE_PLAY:
 		drive_step(a, &a->dmain);
 		a->main = a->dmain.pose;
-		if (a->synth != NULL)
-			pm_synth_step(a->synth, &a->main, &a->reactor,
-			    &a->info);
+		step_reactors(a);
 		break;
 	case MODE_RECORD:
 		tick_record(a);

@@ -75,6 +75,16 @@ struct drive {
 };
 
 #define APP_TRAIL 24		/* trail length, samples */
+#define APP_EXTRA_MAX 8		/* reactors besides the active behaviour's */
+#define APP_SPACING 3.0		/* reactors keep this far apart, units */
+
+/* A further reactor, with its own behaviour, answering the same main. */
+struct app_extra {
+	char name[TAKE_NAME_MAX];
+	struct pm_behavior *beh;
+	struct pm_synth *synth;
+	struct pm_pose pose;
+};
 #define APP_MSG_MAX 160
 
 struct app {
@@ -96,6 +106,9 @@ struct app {
 	struct pm_behavior *beh;
 	struct pm_synth *synth;
 	struct pm_step_info info;
+	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
+	size_t nextra;
+	struct pm_crowd *crowd;		/* keeps them from overlapping */
 
 	/* Recording. */
 	struct store *store;
@@ -151,6 +164,12 @@ void app_tick(struct app *a);
 
 /* Make take t the active behaviour (moved in, like app_init).  0 or -1. */
 int app_activate(struct app *a, struct take *t, const char *name);
+
+/*
+ * Add a further reactor playing behaviour t (trained here; t is left as
+ * it is) in PLAY.  0, or -1 with a message in a->message.
+ */
+int app_add_reactor(struct app *a, const struct take *t, const char *name);
 
 /* Re-read the takes list from the store. */
 void app_refresh_takes(struct app *a);

@@ -89,7 +89,8 @@ cmd_demo(int argc, char **argv)
 	printf("input:     %s (%s, %zu rows, %.1f s)\n\n",
 	    in.name[0] ? in.name : "unnamed", inpath, in.n,
 	    (double)in.n / in.rate);
-	if (cmd_synthesize(&beh, behpath, &in, inpath, NULL, 1, &out) == 0) {
+	if (cmd_synthesize(&beh, (const char *const[]){ behpath }, 1, &in,
+	    inpath, NULL, 1, DEFAULT_SPACING, &out) == 0) {
 		report(&out);
 		take_free(&out);
 		rc = 0;

@@ -47,59 +47,127 @@ cmd_load_behavior(const char *path, struct take *t)
 	return 0;
 }
 
-int
-cmd_synthesize(const struct take *beh, const char *beh_path,
-    const struct take *in, const char *in_path,
-    const struct pm_pose *start, int trace, struct take *out)
+/* What a run of several reactors holds. */
+struct cast {
+	size_t n;
+	struct pm_behavior *beh[TAKE_EXTRA_MAX + 1];
+	struct pm_synth *syn[TAKE_EXTRA_MAX + 1];
+	struct pm_crowd *crowd;
+};
+
+static void
+cast_free(struct cast *c)
+{
+	for (size_t i = 0; i < c->n; i++) {
+		pm_synth_free(c->syn[i]);
+		pm_behavior_free(c->beh[i]);
+	}
+	pm_crowd_free(c->crowd);
+}
+
+static int
+cast_new(struct cast *c, const struct take *beh, const char *const *path,
+    size_t nbeh, const struct take *in, const char *in_path,
+    const struct pm_pose *start)
 {
 	struct pm_params p;
-	struct pm_behavior *b = NULL;
-	struct pm_synth *s = NULL;
-	enum pm_error e;
+	enum pm_error e = PM_OK;
 
-	if (fabs(beh->rate - in->rate) > 1e-9) {
-		cmd_error("%s: rate %g Hz differs from the behaviour's %g Hz "
-		    "(%s)", in_path, in->rate, beh->rate, beh_path);
+	memset(c, 0, sizeof *c);
+	for (size_t i = 0; i < nbeh; i++) {
+		if (fabs(beh[i].rate - in->rate) > 1e-9) {
+			cmd_error("%s: rate %g Hz differs from the behaviour's "
+			    "%g Hz (%s)", in_path, in->rate, beh[i].rate,
+			    path[i]);
+			cast_free(c);
+			return -1;
+		}
+		pm_params_default(&p);
+		p.rate = beh[i].rate;
+		c->n = i + 1;
+		e = pm_behavior_new(&c->beh[i], beh[i].main, beh[i].reactor,
+		    beh[i].n, &p);
+		if (e == PM_OK)
+			e = pm_synth_new(&c->syn[i], c->beh[i],
+			    i == 0 ? start : NULL);
+		if (e != PM_OK) {
+			cmd_error("%s: %s", path[i], pm_strerror(e));
+			cast_free(c);
+			return -1;
+		}
+	}
+	if (nbeh > 1 && pm_crowd_new(&c->crowd, nbeh) != PM_OK) {
+		cmd_error("out of memory");
+		cast_free(c);
 		return -1;
 	}
-	pm_params_default(&p);
-	p.rate = beh->rate;
-	e = pm_behavior_new(&b, beh->main, beh->reactor, beh->n, &p);
-	if (e == PM_OK)
-		e = pm_synth_new(&s, b, start);
-	if (e != PM_OK) {
-		cmd_error("%s: %s", beh_path, pm_strerror(e));
-		pm_behavior_free(b);
+	return 0;
+}
+
+int
+cmd_synthesize(const struct take *beh, const char *const *beh_path,
+    size_t nbeh, const struct take *in, const char *in_path,
+    const struct pm_pose *start, int trace, double spacing,
+    struct take *out)
+{
+	struct cast c;
+	int bad = 0;
+
+	if (nbeh < 1 || nbeh > TAKE_EXTRA_MAX + 1) {
+		cmd_error("%zu reactors: between 1 and %d", nbeh,
+		    TAKE_EXTRA_MAX + 1);
 		return -1;
 	}
-
+	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start) != 0)
+		return -1;
 	take_init(out);
 	out->rate = in->rate;
 	out->stage_w = in->stage_w;
 	out->stage_h = in->stage_h;
 	out->t0 = in->t0;
-	memcpy(out->name, beh->name, sizeof out->name);
-	if (take_alloc(out, in->n, 1) != 0 ||
-	    (trace && ((out->source = malloc(in->n * sizeof *out->source)) ==
-	    NULL || (out->mode = malloc(in->n * sizeof *out->mode)) == NULL))) {
+	memcpy(out->name, beh[0].name, sizeof out->name);
+	if (take_alloc(out, in->n, 1) != 0)
+		bad = 1;
+	for (size_t k = 1; k < nbeh && !bad; k++) {
+		if ((out->extra[k - 1] = malloc(in->n * sizeof(struct pm_pose))) ==
+		    NULL)
+			bad = 1;
+		else
+			out->nextra = k;
+	}
+	if (!bad && trace && ((out->source = malloc(in->n *
+	    sizeof *out->source)) == NULL || (out->mode = malloc(in->n *
+	    sizeof *out->mode)) == NULL))
+		bad = 1;
+	if (bad) {
 		cmd_error("out of memory for %zu rows", in->n);
 		take_free(out);
-		pm_synth_free(s);
-		pm_behavior_free(b);
+		cast_free(&c);
 		return -1;
 	}
 	for (size_t i = 0; i < in->n; i++) {
+		struct pm_pose pose[TAKE_EXTRA_MAX + 1];
 		struct pm_step_info info;
 
 		out->main[i] = in->main[i];
-		pm_synth_step(s, &in->main[i], &out->reactor[i], &info);
+		for (size_t k = 0; k < nbeh; k++)
+			pm_synth_propose(c.syn[k], &in->main[i], &pose[k],
+			    k == 0 ? &info : NULL);
+		if (nbeh > 1)
+			pm_crowd_separate(c.crowd, pose, nbeh, spacing);
+		for (size_t k = 0; k < nbeh; k++) {
+			pm_synth_commit(c.syn[k], &pose[k]);
+			if (k == 0)
+				out->reactor[i] = pose[0];
+			else
+				out->extra[k - 1][i] = pose[k];
+		}
 		if (trace) {
 			out->source[i] = info.source;
 			out->mode[i] = info.mode;
 		}
 	}
-	pm_synth_free(s);
-	pm_behavior_free(b);
+	cast_free(&c);
 	return 0;
 }
 
@@ -134,13 +202,15 @@ cmd_synth(int argc, char **argv)
 		{ "start", required_argument, NULL, 's' },
 		{ "trace", no_argument, NULL, 't' },
 		{ "output", required_argument, NULL, 'o' },
+		{ "reactor", required_argument, NULL, 'r' },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct pm_pose start;
-	struct take beh, in, out;
-	const char *output = "-";
+	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
+	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
 	int has_start = 0, trace = 0, c, rc = 1;
+	size_t nbeh = 1, loaded = 0;
 	char err[512];
 
 	opterr = 0;
@@ -159,9 +229,16 @@ cmd_synth(int argc, char **argv)
 		case 'o':
 			output = optarg;
 			break;
+		case 'r':
+			if (nbeh > TAKE_EXTRA_MAX)
+				return cmd_usage_error("synth", "at most %d "
+				    "reactors", TAKE_EXTRA_MAX + 1);
+			path[nbeh++] = optarg;
+			break;
 		case 'h':
 			printf("Usage: puppetmaster synth [--start X,Y,DIR] "
-			    "[--trace] [-o FILE] BEHAVIOR INPUT\n");
+			    "[--trace] [--reactor BEHAVIOR]... [-o FILE] "
+			    "BEHAVIOR INPUT\n");
 			return 0;
 		case ':':
 			return cmd_usage_error("synth", "option '%s' needs an "
@@ -176,14 +253,14 @@ cmd_synth(int argc, char **argv)
 		    "got %d file argument%s", argc - optind,
 		    argc - optind == 1 ? "" : "s");
 
-	if (cmd_load_behavior(argv[optind], &beh) != 0)
-		return 1;
-	if (cmd_load_input(argv[optind + 1], &in) != 0) {
-		take_free(&beh);
-		return 1;
-	}
-	if (cmd_synthesize(&beh, argv[optind], &in, argv[optind + 1],
-	    has_start ? &start : NULL, trace, &out) == 0) {
+	path[0] = argv[optind];
+	for (; loaded < nbeh; loaded++)
+		if (cmd_load_behavior(path[loaded], &beh[loaded]) != 0)
+			goto done;
+	if (cmd_load_input(argv[optind + 1], &in) != 0)
+		goto done;
+	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
+	    has_start ? &start : NULL, trace, DEFAULT_SPACING, &out) == 0) {
 		if (take_write(output, &out, err, sizeof err) == 0)
 			rc = 0;
 		else
@@ -191,6 +268,8 @@ cmd_synth(int argc, char **argv)
 		take_free(&out);
 	}
 	take_free(&in);
-	take_free(&beh);
+done:
+	for (size_t i = 0; i < loaded; i++)
+		take_free(&beh[i]);
 	return rc;
 }

@@ -18,10 +18,12 @@ cmd_ui(int argc, char **argv)
 		{ "ascii", no_argument, NULL, 'a' },
 		{ "no-color", no_argument, NULL, 'C' },
 		{ "takes-dir", required_argument, NULL, 'd' },
+		{ "reactor", required_argument, NULL, 'r' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct ui_options opt = { 0 };
-	const char *dir = NULL, *path;
+	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
+	size_t nmore = 0;
 	char def[4096], err[512];
 	struct store store;
 	struct take t;
@@ -40,6 +42,12 @@ cmd_ui(int argc, char **argv)
 			break;
 		case 'd':
 			dir = optarg;
+			break;
+		case 'r':
+			if (nmore >= APP_EXTRA_MAX)
+				return cmd_usage_error("interface", "at most %d "
+				    "--reactor", APP_EXTRA_MAX);
+			more[nmore++] = optarg;
 			break;
 		case ':':
 			return cmd_usage_error("interface", "option '%s' needs "
@@ -66,6 +74,21 @@ cmd_ui(int argc, char **argv)
 		take_free(&t);
 		app_finish(&a);
 		return 1;
+	}
+	for (size_t i = 0; i < nmore; i++) {
+		struct take m;
+
+		if (cmd_load_behavior(more[i], &m) != 0) {
+			app_finish(&a);
+			return 1;
+		}
+		rc = app_add_reactor(&a, &m, m.name[0] ? m.name : more[i]);
+		take_free(&m);
+		if (rc != 0) {
+			cmd_error("%s: %s", more[i], a.message);
+			app_finish(&a);
+			return 1;
+		}
 	}
 	rc = ui_run(&a, &opt);
 	app_finish(&a);

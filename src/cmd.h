@@ -44,14 +44,20 @@ int cmd_load_behavior(const char *path, struct take *t);
 int cmd_load_input(const char *path, struct take *t);
 
 /*
- * Train on beh and drive the main character along in: fills out (rate,
- * stage and times of in; name of beh; main of in; the reactor; the trace
- * columns if trace).  start may be NULL.  Prints the error and returns
- * -1 on failure.
+ * Train on each of the nbeh behaviours and drive the main character
+ * along in: fills out (rate, stage and times of in; name of the first
+ * behaviour; main of in; the first reactor, and the others as extra
+ * reactors; the first's trace columns if trace).  start, if not NULL,
+ * places the first reactor.  Several reactors are kept spacing world
+ * units apart.  Prints the error and returns -1 on failure.
  */
-int cmd_synthesize(const struct take *beh, const char *beh_path,
-    const struct take *in, const char *in_path,
-    const struct pm_pose *start, int trace, struct take *out);
+int cmd_synthesize(const struct take *beh, const char *const *beh_path,
+    size_t nbeh, const struct take *in, const char *in_path,
+    const struct pm_pose *start, int trace, double spacing,
+    struct take *out);
+
+/* Reactors closer than this are pushed apart, world units. */
+#define DEFAULT_SPACING 3.0
 
 /* The bundled default behaviour's file name in the data directory. */
 #define DEFAULT_BEHAVIOR "stalker.take"

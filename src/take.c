@@ -605,6 +605,7 @@ take_init(struct take *t)
 	t->reactor = NULL;
 	t->source = NULL;
 	t->mode = NULL;
+	t->nextra = 0;
 }
 
 int
@@ -629,6 +630,9 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 	free(t->reactor);
 	free(t->source);
 	free(t->mode);
+	for (size_t e = 0; e < t->nextra; e++)
+		free(t->extra[e]);
+	t->nextra = 0;
 	t->main = m;
 	t->reactor = r;
 	t->source = NULL;
@@ -644,6 +648,8 @@ take_free(struct take *t)
 	free(t->reactor);
 	free(t->source);
 	free(t->mode);
+	for (size_t k = 0; k < t->nextra; k++)
+		free(t->extra[k]);
 	take_init(t);
 }
 
@@ -875,6 +881,11 @@ take_check(const struct take *t, char *why, size_t len)
 		snprintf(why, len, "%zu rows but no main poses", t->n);
 		return -1;
 	}
+	if (t->nextra > TAKE_EXTRA_MAX || (t->nextra > 0 && t->reactor == NULL)) {
+		snprintf(why, len, "%zu more reactors: at most %d, and only "
+		    "beside a first", t->nextra, TAKE_EXTRA_MAX);
+		return -1;
+	}
 	for (i = 0; i < t->n; i++) {
 		if ((bad = pose_not_finite(&t->main[i])) != NULL) {
 			snprintf(why, len, "row %zu: main_%s is not a finite "
@@ -886,6 +897,13 @@ take_check(const struct take *t, char *why, size_t len)
 			snprintf(why, len, "row %zu: reactor_%s is not a "
 			    "finite number", i + 1, bad);
 			return -1;
+		}
+		for (size_t k = 0; k < t->nextra; k++) {
+			if ((bad = pose_not_finite(&t->extra[k][i])) != NULL) {
+				snprintf(why, len, "row %zu: reactor%zu_%s is "
+				    "not a finite number", i + 1, k + 2, bad);
+				return -1;
+			}
 		}
 	}
 	return 0;
@@ -1014,15 +1032,25 @@ write_rows(FILE *f, const struct take *t)
 		return -1;
 	if (t->name[0] != '\0' && fprintf(f, "# name: %s\n", t->name) < 0)
 		return -1;
-	if (fprintf(f, "t,main_x,main_y,main_dir%s%s%s\n",
-	    t->reactor != NULL ? ",reactor_x,reactor_y,reactor_dir" : "",
-	    t->source != NULL ? ",source" : "",
+	if (fprintf(f, "t,main_x,main_y,main_dir%s",
+	    t->reactor != NULL ? ",reactor_x,reactor_y,reactor_dir" : "") < 0)
+		return -1;
+	for (size_t k = 0; k < t->nextra; k++)
+		if (fprintf(f, ",reactor%zu_x,reactor%zu_y,reactor%zu_dir", k + 2,
+		    k + 2, k + 2) < 0)
+			return -1;
+	if (fprintf(f, "%s%s\n", t->source != NULL ? ",source" : "",
 	    t->mode != NULL ? ",mode" : "") < 0)
 		return -1;
 	for (i = 0; i < t->n; i++) {
+		size_t off;
+
 		/* Finite values take well under TAKE_LINE_MAX bytes. */
-		if (format_row(row, sizeof row, t, i, &t->main[i],
-		    t->reactor != NULL ? &t->reactor[i] : NULL) >= sizeof row) {
+		off = format_row(row, sizeof row, t, i, &t->main[i],
+		    t->reactor != NULL ? &t->reactor[i] : NULL);
+		for (size_t k = 0; k < t->nextra && off < sizeof row; k++)
+			append_pose(row, sizeof row, &off, &t->extra[k][i]);
+		if (off >= sizeof row) {
 			errno = ENOBUFS;
 			return -1;
 		}

@@ -23,6 +23,7 @@
 #define TAKE_RATE_MIN	1.0
 #define TAKE_RATE_MAX	1000.0
 #define TAKE_STAGE_MAX	1e6		/* world units, each axis */
+#define TAKE_EXTRA_MAX	31		/* reactors beyond the first */
 
 struct take {
 	double rate;			/* Hz, default 40 */
@@ -36,6 +37,14 @@ struct take {
 	/* Optional trace columns, written by take_write() when non-NULL. */
 	long *source;			/* training row used, -1 for none */
 	enum pm_mode *mode;
+
+	/*
+	 * More reactors, written after the first as reactor2_x, reactor2_y,
+	 * reactor2_dir, reactor3_x ... (an output of several reactors).
+	 * take_read() leaves them out, like any column it does not know.
+	 */
+	size_t nextra;
+	struct pm_pose *extra[TAKE_EXTRA_MAX];	/* n poses each, malloc'd */
 };
 
 /* An empty take with the default metadata. */

@@ -13,7 +13,8 @@
 
 #include "ui.h"
 
-enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS };
+enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS, PAIR_EXTRA };
+#define EXTRA_COLOURS 4		/* pairs PAIR_EXTRA .. PAIR_EXTRA + 3 */
 
 /* Eight look directions, east first, counter-clockwise. */
 static const char *const arrows_utf8[8] = {
@@ -56,6 +57,8 @@ draw_status(struct ui *u, const struct app *a)
 		if (a->mode == MODE_RECORD)
 			snprintf(phase, sizeof phase, ": %s%s",
 			    app_phase_text(a), a->rec != NULL ? "  [REC]" : "");
+		if (a->mode == MODE_PLAY && a->nextra > 0)
+			snprintf(phase, sizeof phase, " +%zu", a->nextra);
 		snprintf(u->status, sizeof u->status,
 		    " %s  %s%s  %5.1fs  %2.0f fps%s", name,
 		    app_mode_name(a->mode), phase,
@@ -125,6 +128,15 @@ draw_stage(const struct ui *u, const struct app *a)
 	draw_border(u);
 	if (a->trail_on)
 		draw_trail(u, a);
+	if (a->mode == MODE_PLAY) {
+		for (size_t i = 0; i < a->nextra; i++) {
+			const struct pm_pose *p = &a->extra[i].pose;
+
+			ui_world_to_cell(&u->lay, a, p->x, p->y, &c, &r);
+			put_glyph(u, r, c, p->dir, u->color ? A_BOLD :
+			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS));
+		}
+	}
 	if (a->has_reactor) {
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,

@@ -99,6 +99,10 @@ init_colors(struct ui *u)
 	init_pair(2, COLOR_CYAN, -1);		/* reactor */
 	init_pair(3, COLOR_BLUE, -1);		/* trail */
 	init_pair(4, COLOR_BLACK, COLOR_WHITE);	/* status line */
+	init_pair(5, COLOR_MAGENTA, -1);	/* further reactors */
+	init_pair(6, COLOR_GREEN, -1);
+	init_pair(7, COLOR_RED, -1);
+	init_pair(8, COLOR_WHITE, -1);
 }
 
 static void

@@ -125,6 +125,25 @@ elif ! grep -q 'headless' "$TMP/out"; then fail "no headless note"
 elif ! grep -q 'mean distance' "$TMP/out"; then fail "no summary"
 else ok; fi
 
+begin several-reactors
+"$MAKE_TAKES" avoider 30 13 "$TMP/avoid.take" || exit 1
+"$MAKE_TAKES" circler 30 14 "$TMP/circle.take" || exit 1
+run "$PM" synth --reactor "$TMP/avoid.take" --reactor "$TMP/circle.take" \
+    "$TMP/beh.take" "$TMP/in.take"
+h=$(grep -v '^#' "$TMP/out" | head -n 1)
+closest=$(grep -v '^#' "$TMP/out" | tail -n +2 | awk -F, '
+    function d(a, b, c, e) { return sqrt((a - c) ^ 2 + (b - e) ^ 2) }
+    { m = d($5, $6, $8, $9); if (d($5, $6, $11, $12) < m) m = d($5, $6, $11, $12)
+      if (d($8, $9, $11, $12) < m) m = d($8, $9, $11, $12)
+      if (NR == 1 || m < min) min = m }
+    END { printf "%.3f", min }')
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$h" != "t,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir,reactor2_x,reactor2_y,reactor2_dir,reactor3_x,reactor3_y,reactor3_dir" ]
+then fail "header '$h'"
+elif awk -v c="$closest" 'BEGIN { exit !(c < 2.99) }'; then
+	fail "reactors $closest apart"
+else ok; fi
+
 begin bench-quick-prints-its-table
 run "$PM" bench --quick
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"

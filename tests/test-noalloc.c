@@ -89,6 +89,29 @@ test_step_does_not_allocate(void **state)
 	counting = 0;
 	assert_int_equal(calls, 0);
 
+	/* Two reactors in halves, kept apart: no allocation either. */
+	{
+		struct pm_synth *s2;
+		struct pm_crowd *c;
+
+		assert_int_equal(pm_synth_new(&s2, b, NULL), PM_OK);
+		assert_int_equal(pm_crowd_new(&c, 2), PM_OK);
+		counting = 1;
+		for (size_t i = 0; i < NI; i++) {
+			struct pm_pose p[2];
+
+			pm_synth_propose(s, &im[i], &p[0], NULL);
+			pm_synth_propose(s2, &im[i], &p[1], NULL);
+			pm_crowd_separate(c, p, 2, 3);
+			pm_synth_commit(s, &p[0]);
+			pm_synth_commit(s2, &p[1]);
+		}
+		counting = 0;
+		assert_int_equal(calls, 0);
+		pm_crowd_free(c);
+		pm_synth_free(s2);
+	}
+
 	pm_synth_free(s);
 	pm_behavior_free(b);
 	free(tm);

@@ -175,6 +175,15 @@ start --
 if wait_for 'PLAY' && screen | LC_ALL=C grep -aq "$(printf '\342\206')"; then ok
 else fail "no arrows"; fi
 
+begin further-reactors
+"$MAKE_TAKES" circler 20 5 "$TMP/circle.take" || exit 1
+start -- --ascii --reactor "$TMP/circle.take"
+if wait_for 'stalker  PLAY \+1'; then
+	press Right 20
+	sleep 0.3
+	[ "$(glyphs | wc -l)" -eq 3 ] && ok || fail "glyphs: $(glyphs)"
+else fail "no second reactor"; fi
+
 begin colour-unless-no-color
 start -- 
 wait_for 'PLAY' || fail start

@@ -171,6 +171,33 @@ void pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
     struct pm_pose *reactor, struct pm_step_info *info);
 
 /*
+ * pm_synth_step() in two halves, for several reactors at once: propose
+ * this step's pose, adjust it if need be (pm_crowd_separate()), then
+ * commit the pose the reactor really took.  Exactly one commit follows
+ * each propose, with no other call on s between.  Never allocate.
+ */
+void pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
+    struct pm_pose *reactor, struct pm_step_info *info);
+void pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor);
+
+/*
+ * Keeping a crowd of reactors from walking through each other.  A crowd
+ * holds scratch for up to capacity poses, so separating never allocates.
+ */
+struct pm_crowd;
+
+enum pm_error pm_crowd_new(struct pm_crowd **out, size_t capacity);
+void pm_crowd_free(struct pm_crowd *c);
+
+/*
+ * Push apart, half each way, every two of the n poses (n <= capacity)
+ * whose centres are closer than radius world units, in a few rounds.
+ * Looks are untouched.  Deterministic; no allocation.
+ */
+void pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
+    double radius);
+
+/*
  * Helpers the engine uses, exported for tests and tools.
  */
 

@@ -28,6 +28,9 @@ struct pm_synth {
 
 	double k;			/* balancing weight */
 	long n_situation, n_coherence;
+
+	struct pm_pose pending_main;	/* between propose and commit */
+	long pending_src;
 };
 
 void
@@ -253,7 +256,7 @@ history_push(struct pm_synth *s, const struct pm_pose *m,
 }
 
 void
-pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
+pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
     struct pm_pose *reactor, struct pm_step_info *info)
 {
 	struct pm_step_info dummy;
@@ -275,11 +278,30 @@ pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
 		src = best_match(s, info);
 		r = generate(s, src);
 	}
-	history_push(s, &m, &r, src);
+	s->pending_main = m;
+	s->pending_src = src;
 
 	info->source = src;
 	info->k = s->k;
 	info->situation_count = s->n_situation;
 	info->coherence_count = s->n_coherence;
 	*reactor = r;
+}
+
+void
+pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
+{
+	struct pm_pose r = *reactor;
+
+	if (!(isfinite(r.x) && isfinite(r.y) && isfinite(r.dir)))
+		r = s->h.count > 0 ? s->reactor_now : s->pending_main;
+	history_push(s, &s->pending_main, &r, s->pending_src);
+}
+
+void
+pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
+    struct pm_pose *reactor, struct pm_step_info *info)
+{
+	pm_synth_propose(s, main, reactor, info);
+	pm_synth_commit(s, reactor);
 }

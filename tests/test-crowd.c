@@ -1,0 +1,151 @@
+/*
+ * test-crowd.c - several reactors at once: they keep apart, and each
+ * still plays its own behaviour.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "engine/puppet.h"
+#include "puppeteer.h"
+
+static double
+closest_pair(const struct pm_pose *p, size_t n)
+{
+	double best = INFINITY;
+
+	for (size_t i = 0; i < n; i++)
+		for (size_t j = i + 1; j < n; j++)
+			best = fmin(best, hypot(p[i].x - p[j].x,
+			    p[i].y - p[j].y));
+	return best;
+}
+
+static void
+test_two_on_one_spot(void **state)
+{
+	struct pm_crowd *c;
+	struct pm_pose p[2] = { { 10, 10, 1 }, { 10, 10, 2 } }, q[2];
+
+	(void)state;
+	assert_int_equal(pm_crowd_new(&c, 2), PM_OK);
+	memcpy(q, p, sizeof p);
+	pm_crowd_separate(c, p, 2, 3);
+	assert_true(fabs(closest_pair(p, 2) - 3) < 1e-9);
+	/* Each moved half the way; looks untouched; the same every time. */
+	assert_true(fabs(hypot(p[0].x - 10, p[0].y - 10) - 1.5) < 1e-9);
+	assert_true(p[0].dir == 1 && p[1].dir == 2);
+	pm_crowd_separate(c, q, 2, 3);
+	assert_memory_equal(p, q, sizeof p);
+	/* Apart already: left alone. */
+	p[1].x = p[0].x + 5;
+	memcpy(q, p, sizeof p);
+	pm_crowd_separate(c, p, 2, 3);
+	assert_memory_equal(p, q, sizeof p);
+	pm_crowd_free(c);
+}
+
+/* A dense crowd spreads out over a few steps. */
+static void
+test_dense_crowd(void **state)
+{
+	enum { N = 100 };
+	struct pm_crowd *c;
+	struct pm_pose p[N];
+	struct pup_rng rng;
+	double before;
+
+	(void)state;
+	pup_rng_init(&rng, 5);
+	for (int i = 0; i < N; i++)
+		p[i] = (struct pm_pose){ pup_rng_range(&rng, 0, 30),
+		    pup_rng_range(&rng, 0, 30), (double)i };
+	before = closest_pair(p, N);
+	assert_int_equal(pm_crowd_new(&c, N), PM_OK);
+	for (int step = 0; step < 20; step++)
+		pm_crowd_separate(c, p, N, 3);
+	print_message("closest pair %.3f before, %.3f after\n", before,
+	    closest_pair(p, N));
+	assert_true(before < 1);
+	assert_true(closest_pair(p, N) > 2.7);
+	for (int i = 0; i < N; i++)
+		assert_true(isfinite(p[i].x) && isfinite(p[i].y) &&
+		    p[i].dir == (double)i);
+	pm_crowd_free(c);
+}
+
+/*
+ * Three behaviours answer one main character: no two reactors come
+ * closer than the spacing, and the follower still follows.
+ */
+static void
+test_three_reactors(void **state)
+{
+	enum { NT = 40 * 40, NI = 60 * 40, K = 3 };
+	const enum puppeteer_kind kind[K] = { PUP_FOLLOWER, PUP_AVOIDER,
+	    PUP_CIRCLER };
+	struct pm_pose *tm = malloc(NT * sizeof *tm);
+	struct pm_pose *tr = malloc(NT * sizeof *tr);
+	struct pm_pose *im = malloc(NI * sizeof *im);
+	struct pm_pose *fr = malloc(NI * sizeof *fr);
+	struct pm_behavior *b[K];
+	struct pm_synth *s[K];
+	struct pm_crowd *c;
+	struct relation_stats rs;
+	double closest = INFINITY;
+
+	(void)state;
+	path_wander(tm, NT, 40, 100, 60, 41);
+	path_wander(im, NI, 40, 100, 60, 42);
+	for (int k = 0; k < K; k++) {
+		puppeteer_react(kind[k], tm, NT, 40, NULL, 43 + (uint64_t)k,
+		    tr);
+		assert_int_equal(pm_behavior_new(&b[k], tm, tr, NT, NULL),
+		    PM_OK);
+		assert_int_equal(pm_synth_new(&s[k], b[k], NULL), PM_OK);
+	}
+	assert_int_equal(pm_crowd_new(&c, K), PM_OK);
+	for (size_t i = 0; i < NI; i++) {
+		struct pm_pose p[K];
+
+		for (int k = 0; k < K; k++)
+			pm_synth_propose(s[k], &im[i], &p[k], NULL);
+		pm_crowd_separate(c, p, K, 3);
+		for (int k = 0; k < K; k++)
+			pm_synth_commit(s[k], &p[k]);
+		closest = fmin(closest, closest_pair(p, K));
+		fr[i] = p[0];
+	}
+	relation_measure(im, fr, 80, NI, 40, &rs);
+	print_message("closest pair %.3f; follower behind %.2f, distance "
+	    "%.1f\n", closest, rs.behind, rs.mean_dist);
+	assert_true(closest > 3 - 1e-6);
+	assert_true(rs.behind > 0.8 && rs.mean_dist < 15);
+	for (int k = 0; k < K; k++) {
+		pm_synth_free(s[k]);
+		pm_behavior_free(b[k]);
+	}
+	pm_crowd_free(c);
+	free(tm);
+	free(tr);
+	free(im);
+	free(fr);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_two_on_one_spot),
+		cmocka_unit_test(test_dense_crowd),
+		cmocka_unit_test(test_three_reactors),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
