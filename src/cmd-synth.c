@@ -68,7 +68,7 @@ cast_free(struct cast *c)
 static int
 cast_new(struct cast *c, const struct take *beh, const char *const *path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start)
+    const struct pm_pose *start, int plain)
 {
 	struct pm_params p;
 	enum pm_error e = PM_OK;
@@ -84,6 +84,7 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 		}
 		pm_params_default(&p);
 		p.rate = beh[i].rate;
+		p.plain_search = plain;
 		c->n = i + 1;
 		e = pm_behavior_new(&c->beh[i], beh[i].main, beh[i].reactor,
 		    beh[i].n, &p);
@@ -107,7 +108,7 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 int
 cmd_synthesize(const struct take *beh, const char *const *beh_path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, int trace, double spacing,
+    const struct pm_pose *start, int trace, double spacing, int plain,
     struct take *out)
 {
 	struct cast c;
@@ -118,7 +119,7 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 		    TAKE_EXTRA_MAX + 1);
 		return -1;
 	}
-	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start) != 0)
+	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start, plain) != 0)
 		return -1;
 	take_init(out);
 	out->rate = in->rate;
@@ -203,13 +204,14 @@ cmd_synth(int argc, char **argv)
 		{ "trace", no_argument, NULL, 't' },
 		{ "output", required_argument, NULL, 'o' },
 		{ "reactor", required_argument, NULL, 'r' },
+		{ "plain-search", no_argument, NULL, 'P' },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
-	int has_start = 0, trace = 0, c, rc = 1;
+	int has_start = 0, trace = 0, plain = 0, c, rc = 1;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
 
@@ -229,6 +231,9 @@ cmd_synth(int argc, char **argv)
 		case 'o':
 			output = optarg;
 			break;
+		case 'P':
+			plain = 1;
+			break;
 		case 'r':
 			if (nbeh > TAKE_EXTRA_MAX)
 				return cmd_usage_error("synth", "at most %d "
@@ -237,8 +242,8 @@ cmd_synth(int argc, char **argv)
 			break;
 		case 'h':
 			printf("Usage: puppetmaster synth [--start X,Y,DIR] "
-			    "[--trace] [--reactor BEHAVIOR]... [-o FILE] "
-			    "BEHAVIOR INPUT\n");
+			    "[--trace] [--reactor BEHAVIOR]... [--plain-search] "
+			    "[-o FILE] BEHAVIOR INPUT\n");
 			return 0;
 		case ':':
 			return cmd_usage_error("synth", "option '%s' needs an "
@@ -260,7 +265,8 @@ cmd_synth(int argc, char **argv)
 	if (cmd_load_input(argv[optind + 1], &in) != 0)
 		goto done;
 	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
-	    has_start ? &start : NULL, trace, DEFAULT_SPACING, &out) == 0) {
+	    has_start ? &start : NULL, trace, DEFAULT_SPACING, plain,
+	    &out) == 0) {
 		if (take_write(output, &out, err, sizeof err) == 0)
 			rc = 0;
 		else

@@ -18,4 +18,13 @@ for kind in follower avoider circler; do
 	else ok; fi
 done
 
+# The plain search (every window summed afresh) gives the same output.
+begin plain-search-same-output
+"$PM" synth --trace "$TMP/circler.take" "$TMP/circler-in.take" >"$TMP/a" &&
+"$PM" synth --trace --plain-search "$TMP/circler.take" "$TMP/circler-in.take" \
+    >"$TMP/b"
+if [ $? -ne 0 ]; then fail "synth failed"
+elif ! cmp -s "$TMP/a" "$TMP/b"; then fail "outputs differ"
+else ok; fi
+
 finish
