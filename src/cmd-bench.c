@@ -162,13 +162,15 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 	printf("  %8s %12s %10s\n", "reactors", "tick", "of frame");
 	for (size_t k = 0; k < sizeof counts / sizeof counts[0]; k++) {
 		int n = counts[k], ticks = quick ? 5 : n >= 1000 ? 120 : 400;
-		struct pm_synth **s = calloc((size_t)n, sizeof *s);
-		struct pm_pose *pose = calloc((size_t)n, sizeof *pose);
+		struct pm_synth **s;
+		struct pm_pose *pose;
 		struct pm_crowd *crowd;
 		double t0, dt;
 
 		if (quick && n > 100)
 			break;
+		s = calloc((size_t)n, sizeof *s);
+		pose = calloc((size_t)n, sizeof *pose);
 		if (s == NULL || pose == NULL ||
 		    pm_crowd_new(&crowd, (size_t)n) != PM_OK)
 			return -1;
