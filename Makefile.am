@@ -32,11 +32,14 @@ libpmcore_a_SOURCES = \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c
 
-# The terminal interface: curses only draws and reads keys.
+# The live side: the input backends, the real-time loop, the terminal
+# interface (curses only draws and reads keys) and the headless mode.
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
 	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
-	src/input.h src/input.c src/input-curses.c \
+	src/input.h src/input.c src/input-curses.c src/input-script.c \
+	src/input-lines.c \
+	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c
 libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 
@@ -63,6 +66,7 @@ SHELL_TESTS = \
 	tests/cli.sh \
 	tests/bad-takes.sh \
 	tests/determinism.sh \
+	tests/live.sh \
 	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes

@@ -993,6 +993,104 @@ app_key(struct app *a, int key)
 }
 
 void
+app_pose(struct app *a, int reactor, const struct pm_pose *p)
+{
+	struct drive *d = reactor ? &a->dreactor : &a->dmain;
+
+	/* While playing, the reactor is the engine's. */
+	if (reactor && a->mode == MODE_PLAY)
+		return;
+	if (!(isfinite(p->x) && isfinite(p->y) && isfinite(p->dir)))
+		return;
+	a->lost[reactor != 0] = 0;
+	d->pose = *p;
+	clamp_pose(a, &d->pose);
+	d->vx = d->vy = 0;
+	d->hold = 0;
+	d->has_target = 0;
+	d->look_offset = 0;
+}
+
+void
+app_lost(struct app *a, int reactor)
+{
+	struct drive *d = reactor ? &a->dreactor : &a->dmain;
+
+	/* Held where it was last seen, standing. */
+	a->lost[reactor != 0] = 1;
+	d->vx = d->vy = 0;
+	d->hold = 0;
+	d->has_target = 0;
+}
+
+/* The take after the active one in the store, made active. */
+static void
+next_take(struct app *a)
+{
+	size_t start = 0;
+	char err[256];
+
+	app_refresh_takes(a);
+	if (a->nentries == 0) {
+		app_say(a, "no saved takes");
+		return;
+	}
+	for (size_t i = 0; i < a->nentries; i++)
+		if (strcmp(a->entries[i].name, a->active_from) == 0)
+			start = i + 1;
+	for (size_t k = 0; k < a->nentries; k++) {
+		const struct store_entry *e =
+		    &a->entries[(start + k) % a->nentries];
+		struct take t;
+
+		if (e->broken || !e->behaviour)
+			continue;
+		if (store_load(a->store, e->name, &t, err, sizeof err) != 0)
+			continue;
+		if (app_activate(a, &t, e->name) == 0) {
+			take_free(&t);
+			start_play(a);
+			return;
+		}
+		take_free(&t);
+	}
+	app_say(a, "no other behaviour to use");
+}
+
+void
+app_command(struct app *a, int command)
+{
+	switch (command) {
+	case 0:			/* record: the mode, then start */
+		if (a->mode != MODE_RECORD || a->rec_phase == REC_REVIEW)
+			start_record_mode(a);
+		else if (a->rec == NULL)
+			record_space(a);
+		break;
+	case 1:			/* play: accept what was recorded, or play */
+		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW)
+			review_accept(a);
+		else if (a->rec == NULL)
+			start_play(a);
+		break;
+	case 2:			/* stop a recording */
+		if (a->rec != NULL)
+			record_space(a);
+		break;
+	case 3:
+		if (a->rec == NULL)
+			next_take(a);
+		break;
+	}
+}
+
+void
+app_input_ended(struct app *a, const char *name)
+{
+	app_say(a, "input %s ended", name);
+}
+
+void
 app_pointer(struct app *a, double x, double y)
 {
 	struct drive *d = &a->dmain;

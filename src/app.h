@@ -136,6 +136,9 @@ struct app {
 	char prompt_buf[256];
 	size_t prompt_len;
 
+	int lost[2];			/* main, reactor: lost to a tracker */
+	long bad_inputs;		/* dropped as malformed, all inputs */
+
 	char message[APP_MSG_MAX];	/* shown in the panel */
 	int help;			/* help overlay shown */
 	int quit;			/* the user asked to leave */
@@ -170,6 +173,20 @@ int app_activate(struct app *a, struct take *t, const char *name);
  * it is) in PLAY.  0, or -1 with a message in a->message.
  */
 int app_add_reactor(struct app *a, const struct take *t, const char *name);
+
+/*
+ * A tracker or device placed a character (reactor: 0 main, 1 reactor),
+ * or lost it (it then holds its last pose and is drawn as lost).  In
+ * PLAY the reactor is synthesised, so poses for it are ignored there.
+ */
+void app_pose(struct app *a, int reactor, const struct pm_pose *p);
+void app_lost(struct app *a, int reactor);
+
+/* A command from a device or script: an enum input_command. */
+void app_command(struct app *a, int command);
+
+/* An input other than the terminal ended. */
+void app_input_ended(struct app *a, const char *name);
 
 /* Re-read the takes list from the store. */
 void app_refresh_takes(struct app *a);

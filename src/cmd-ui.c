@@ -7,9 +7,32 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <stdlib.h>
+
 #include "app.h"
 #include "cmd.h"
+#include "input.h"
+#include "live.h"
 #include "ui.h"
+
+static void
+list_inputs(void)
+{
+	printf("Inputs built in (--input NAME[:OPTIONS]):\n");
+	for (const struct input_ops *const *b = input_backends; *b != NULL;
+	    b++)
+		printf("  %-8s %s\n", (*b)->name, (*b)->help);
+}
+
+/* A duration in seconds: a finite number above 0. */
+static int
+parse_seconds(const char *s, double *out)
+{
+	char *end;
+
+	*out = strtod(s, &end);
+	return end != s && *end == '\0' && *out > 0 && *out < 1e7 ? 0 : -1;
+}
 
 int
 cmd_ui(int argc, char **argv)
@@ -19,8 +42,15 @@ cmd_ui(int argc, char **argv)
 		{ "no-color", no_argument, NULL, 'C' },
 		{ "takes-dir", required_argument, NULL, 'd' },
 		{ "reactor", required_argument, NULL, 'r' },
+		{ "input", required_argument, NULL, 'i' },
+		{ "list-inputs", no_argument, NULL, 'L' },
+		{ "headless", no_argument, NULL, 'H' },
+		{ "duration", required_argument, NULL, 'D' },
+		{ "record", required_argument, NULL, 'R' },
 		{ NULL, 0, NULL, 0 }
 	};
+	struct live_options live = { .ninputs = 0 };
+	int headless = 0;
 	struct ui_options opt = { 0 };
 	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
 	size_t nmore = 0;
@@ -43,6 +73,26 @@ cmd_ui(int argc, char **argv)
 		case 'd':
 			dir = optarg;
 			break;
+		case 'i':
+			if (live.ninputs >= LOOP_INPUTS_MAX - 1)
+				return cmd_usage_error("interface", "at most %d "
+				    "--input", LOOP_INPUTS_MAX - 1);
+			live.inputs[live.ninputs++] = optarg;
+			break;
+		case 'L':
+			list_inputs();
+			return 0;
+		case 'H':
+			headless = 1;
+			break;
+		case 'D':
+			if (parse_seconds(optarg, &live.duration) != 0)
+				return cmd_usage_error("interface", "--duration "
+				    "wants seconds above 0, not '%s'", optarg);
+			break;
+		case 'R':
+			live.record = optarg;
+			break;
 		case 'r':
 			if (nmore >= APP_EXTRA_MAX)
 				return cmd_usage_error("interface", "at most %d "
@@ -62,6 +112,23 @@ cmd_ui(int argc, char **argv)
 		    "BEHAVIOR, got %d", argc - optind);
 	path = optind < argc ? argv[optind] :
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
+
+	if (headless) {
+		if (live.ninputs == 0)
+			return cmd_usage_error("interface", "--headless wants "
+			    "at least one --input");
+		/* No behaviour named: the inputs drive both characters. */
+		if (optind >= argc)
+			return live_run(&live, NULL);
+		if (cmd_load_behavior(path, &t) != 0)
+			return 1;
+		rc = live_run(&live, &t);
+		take_free(&t);
+		return rc;
+	}
+	if (live.duration > 0 || live.record != NULL)
+		return cmd_usage_error("interface", "--duration and --record "
+		    "go with --headless");
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);
@@ -90,7 +157,7 @@ cmd_ui(int argc, char **argv)
 			return 1;
 		}
 	}
-	rc = ui_run(&a, &opt);
+	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
 	app_finish(&a);
 	return rc;
 }

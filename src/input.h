@@ -4,40 +4,71 @@
  * An input backend is a const struct input_ops registered in the
  * NULL-terminated input_backends[] table (input.c); an optional backend is
  * one #ifdef line there.  The front end opens the backends it was asked
- * for, polls each one's file descriptor with the 40 Hz tick, and calls
- * read when it is readable.  No backend call may block.
+ * for (--input NAME[:OPTIONS], several allowed), polls each one's file
+ * descriptor with the 40 Hz tick, and calls read when it is readable, or
+ * on every tick for a backend without a descriptor.  No backend call may
+ * block.
  *
- * Call order: open, then fd and read as often as needed, then close.
+ * Call order: fill in ops, stage_w, stage_h and rate, then open; then fd
+ * and read as often as needed; then close.
  */
 #ifndef INPUT_H
 #define INPUT_H
 
 #include <stddef.h>
 
+#include "engine/puppet.h"
+
 enum input_event_type {
 	INPUT_KEY,	/* key: a character or an enum app_keycode */
 	INPUT_POINTER,	/* col, row: the pointer moved over a cell */
 	INPUT_RESIZE,	/* the terminal changed size */
 	INPUT_END,	/* the input ended (end of file, device gone) */
+	INPUT_POSE,	/* who is at pose (world units, radians) */
+	INPUT_LOST,	/* who is lost to the tracker */
+	INPUT_COMMAND,	/* command: a button or a scripted command */
+};
+
+/* Whose pose an event carries. */
+enum input_who {
+	INPUT_MAIN,
+	INPUT_REACTOR,
+};
+
+enum input_command {
+	INPUT_CMD_RECORD,
+	INPUT_CMD_PLAY,
+	INPUT_CMD_STOP,
+	INPUT_CMD_NEXT,		/* next take */
 };
 
 struct input_event {
 	enum input_event_type type;
-	int key;
-	int col, row;
+	int key;			/* INPUT_KEY */
+	int col, row;			/* INPUT_POINTER */
+	enum input_who who;		/* INPUT_POSE, INPUT_LOST */
+	struct pm_pose pose;		/* INPUT_POSE */
+	enum input_command command;	/* INPUT_COMMAND */
 };
 
 struct input;
 
 struct input_ops {
 	const char *name;	/* as given to --input */
-	const char *help;	/* one line for --list-inputs */
-	/* Open with an option string (may be ""); 0, or -1 and a message. */
+	const char *help;	/* one line for --list-inputs, with options */
+	/*
+	 * Open with an option string, "key=value,key=value" or "" (see
+	 * input_option()); 0, or -1 with a one-line message in err.
+	 */
 	int (*open)(struct input *in, const char *options, char *err,
 	    size_t errlen);
-	/* The descriptor to poll for reading, or -1 for none. */
+	/* The descriptor to poll for reading, or -1: read on every tick. */
 	int (*fd)(struct input *in);
-	/* Read up to max pending events without blocking; the count. */
+	/*
+	 * Read up to max pending events without blocking; the count.  What
+	 * cannot be understood (a bad packet, a garbage line) is dropped
+	 * and counted in in->bad, never fatal.
+	 */
 	int (*read)(struct input *in, struct input_event *ev, int max);
 	/* Close and free what open made.  May be NULL. */
 	void (*close)(struct input *in);
@@ -46,6 +77,9 @@ struct input_ops {
 struct input {
 	const struct input_ops *ops;
 	void *priv;		/* the backend's own state */
+	double stage_w, stage_h;	/* to map device units to the stage */
+	double rate;		/* the tick, Hz */
+	long bad;		/* inputs dropped as malformed */
 };
 
 /* The backends built in, NULL-terminated. */
@@ -54,6 +88,33 @@ extern const struct input_ops *const input_backends[];
 /* The backend called name, or NULL. */
 const struct input_ops *input_find(const char *name);
 
+/*
+ * Open the backend a spec names, "NAME" or "NAME:OPTIONS", on a stage of
+ * stage_w x stage_h at rate Hz.  0, or -1 with "NAME: what" in err.
+ */
+int input_open_spec(struct input *in, const char *spec, double stage_w,
+    double stage_h, double rate, char *err, size_t errlen);
+
+/*
+ * The value of key in an option string "k=v,k=v" into buf (a key alone
+ * has the value "1").  Returns 1 if found, 0 if not, -1 if the value does
+ * not fit in buf.
+ */
+int input_option(const char *options, const char *key, char *buf,
+    size_t len);
+
+/*
+ * Check that options names only keys in the NULL-terminated known list;
+ * 0, or -1 with "unknown option 'k'" in err.
+ */
+int input_options_check(const char *options, const char *const *known,
+    char *err, size_t errlen);
+
 extern const struct input_ops input_curses_ops;
+extern const struct input_ops input_script_ops;
+extern const struct input_ops input_lines_ops;
+/* Optional backends: built when configure found their library. */
+extern const struct input_ops input_tuio_ops;
+extern const struct input_ops input_gpio_ops;
 
 #endif

@@ -24,14 +24,17 @@ static const char *const arrows_utf8[8] = {
 static const char arrows_ascii[8] = { '>', '/', '^', '\\', '<', '/', 'v',
 	'\\' };
 
+/* A character's glyph; a character lost to its tracker is a '?'. */
 static void
 put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
-    short pair)
+    short pair, int lost)
 {
 	int o = ui_octant(dir);
 
 	attr_set(attr, u->color ? pair : 0, NULL);
-	if (u->unicode)
+	if (lost)
+		mvaddch(row, col, '?');
+	else if (u->unicode)
 		mvaddstr(row, col, arrows_utf8[o]);
 	else
 		mvaddch(row, col, (chtype)arrows_ascii[o]);
@@ -59,6 +62,12 @@ draw_status(struct ui *u, const struct app *a)
 			    app_phase_text(a), a->rec != NULL ? "  [REC]" : "");
 		if (a->mode == MODE_PLAY && a->nextra > 0)
 			snprintf(phase, sizeof phase, " +%zu", a->nextra);
+		if (a->bad_inputs > 0) {
+			size_t l = strlen(bal);
+
+			snprintf(bal + l, sizeof bal - l, "  bad %ld",
+			    a->bad_inputs);
+		}
 		snprintf(u->status, sizeof u->status,
 		    " %s  %s%s  %5.1fs  %2.0f fps%s", name,
 		    app_mode_name(a->mode), phase,
@@ -134,16 +143,18 @@ draw_stage(const struct ui *u, const struct app *a)
 
 			ui_world_to_cell(&u->lay, a, p->x, p->y, &c, &r);
 			put_glyph(u, r, c, p->dir, u->color ? A_BOLD :
-			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS));
+			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS),
+			    0);
 		}
 	}
 	if (a->has_reactor) {
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,
-		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR);
+		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
+		    a->lost[1] && a->mode != MODE_PLAY);
 	}
 	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
-	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN);
+	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0]);
 }
 
 static void

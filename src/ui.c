@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "input.h"
+#include "loop.h"
 #include "ui.h"
 
 static volatile sig_atomic_t stop_signal;
@@ -61,15 +62,6 @@ set_signals(void)
 	signal(SIGPIPE, SIG_IGN);
 }
 
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
-
 /* Unicode arrows only where the locale and the terminal can show them. */
 static int
 can_unicode(const struct ui_options *opt)
@@ -105,9 +97,16 @@ init_colors(struct ui *u)
 	init_pair(8, COLOR_WHITE, -1);
 }
 
+struct ui_ctx {
+	struct ui *u;
+	struct app *a;
+};
+
 static void
-handle(struct ui *u, struct app *a, const struct input_event *ev)
+handle(void *ctx, struct input *in, const struct input_event *ev)
 {
+	struct ui *u = ((struct ui_ctx *)ctx)->u;
+	struct app *a = ((struct ui_ctx *)ctx)->a;
 	double x, y;
 
 	switch (ev->type) {
@@ -123,32 +122,55 @@ handle(struct ui *u, struct app *a, const struct input_event *ev)
 	case INPUT_RESIZE:
 		ui_layout(&u->lay, a, COLS, LINES);
 		break;
+	case INPUT_POSE:
+		app_pose(a, ev->who == INPUT_REACTOR, &ev->pose);
+		break;
+	case INPUT_LOST:
+		app_lost(a, ev->who == INPUT_REACTOR);
+		break;
+	case INPUT_COMMAND:
+		app_command(a, (int)ev->command);
+		break;
 	case INPUT_END:
-		a->quit = 1;
+		app_input_ended(a, in->ops->name);
 		break;
 	}
 }
 
 int
-ui_run(struct app *a, const struct ui_options *opt)
+ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
+    int nspecs)
 {
 	struct ui u = { .opt = *opt };
-	struct input in = { .ops = &input_curses_ops };
-	struct input_event ev[64];
+	struct ui_ctx ctx = { &u, a };
+	struct input in[LOOP_INPUTS_MAX];
 	SCREEN *scr;
-	char err[256];
+	char err[512];
 	double period = 1.0 / a->rate, next, fps_t;
-	int frames = 0;
+	int frames = 0, nin = 0;
 
 	setlocale(LC_ALL, "");
 	if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {
 		fprintf(stderr, "puppetmaster: the interface needs a terminal; "
-		    "for no terminal use 'puppetmaster demo' or 'synth'\n");
+		    "for no terminal use --headless, 'demo' or 'synth'\n");
 		return 1;
+	}
+	/* Other inputs first: their errors are easier read without curses. */
+	for (int i = 0; i < nspecs; i++) {
+		if (strncmp(specs[i], "curses", 6) == 0)
+			continue;	/* always there */
+		if (input_open_spec(&in[1 + nin], specs[i], a->stage_w,
+		    a->stage_h, a->rate, err, sizeof err) != 0) {
+			fprintf(stderr, "puppetmaster: %s\n", err);
+			loop_close(in + 1, nin);
+			return 1;
+		}
+		nin++;
 	}
 	if ((scr = newterm(NULL, stdout, stdin)) == NULL) {
 		fprintf(stderr, "puppetmaster: cannot drive terminal type "
 		    "'%s'\n", getenv("TERM") ? getenv("TERM") : "(unset)");
+		loop_close(in + 1, nin);
 		return 1;
 	}
 	set_signals();
@@ -159,32 +181,26 @@ ui_run(struct app *a, const struct ui_options *opt)
 	curs_set(0);
 	set_escdelay(25);
 	init_colors(&u);
-	if (in.ops->open(&in, "", err, sizeof err) != 0) {
-		endwin();
-		delscreen(scr);
-		fprintf(stderr, "puppetmaster: %s: %s\n", in.ops->name, err);
-		return 1;
-	}
+	in[0] = (struct input){ .ops = &input_curses_ops, .stage_w = a->stage_w,
+	    .stage_h = a->stage_h, .rate = a->rate };
+	in[0].ops->open(&in[0], "", err, sizeof err);
+	nin++;
 	ui_layout(&u.lay, a, COLS, LINES);
 
-	next = fps_t = now();
+	next = fps_t = loop_now();
 	while (!a->quit && !stop_signal) {
-		struct pollfd pfd = { .fd = in.ops->fd(&in), .events = POLLIN };
-		double t = now();
-		int wait = (int)((next - t) * 1000) + 1, n, ready;
+		double t;
+		long bad = 0;
 
-		if (wait < 0)
-			wait = 0;
-		ready = poll(&pfd, 1, t >= next ? 0 : wait);
-		/* A signal (SIGWINCH) too: curses reports it as a key. */
-		if (ready > 0 || (ready < 0 && errno == EINTR)) {
-			n = in.ops->read(&in, ev, 64);
-			for (int i = 0; i < n; i++)
-				handle(&u, a, &ev[i]);
-		}
-		if ((t = now()) < next)
-			continue;
+		loop_pump(in, nin, next, &stop_signal, handle, &ctx);
+		loop_read_ticked(in, nin, handle, &ctx);
+		if (a->quit || stop_signal)
+			break;
+		for (int i = 0; i < nin; i++)
+			bad += in[i].bad;
+		a->bad_inputs = bad;
 		app_tick(a);
+		t = loop_now();
 		next += period;
 		/* Far behind (suspended, slow terminal): do not catch up. */
 		if (t - next > 0.5)
@@ -198,8 +214,7 @@ ui_run(struct app *a, const struct ui_options *opt)
 		}
 	}
 
-	if (in.ops->close != NULL)
-		in.ops->close(&in);
+	loop_close(in, nin);
 	endwin();
 	delscreen(scr);
 	return stop_signal == SIGINT || stop_signal == 0 ? 0 : 128 +

@@ -37,8 +37,13 @@ struct ui {
 #define UI_MIN_COLS 40
 #define UI_MIN_ROWS 12
 
-/* Run the interface on app until the user quits or a signal asks to. */
-int ui_run(struct app *a, const struct ui_options *opt);
+/*
+ * Run the interface on app until the user quits or a signal asks to.
+ * Besides the terminal's keys and mouse, the nspecs --input specs drive
+ * the characters.
+ */
+int ui_run(struct app *a, const struct ui_options *opt,
+    const char *const *specs, int nspecs);
 
 /* Fit the stage of a into a cols x rows terminal. */
 void ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows);

@@ -47,6 +47,18 @@ wait_for() {
 	return 1
 }
 
+# wait_stage REGEX [SECONDS]: like wait_for, inside the stage rows only.
+wait_stage() {
+	deadline=$(( $(date +%s) + ${2:-10} ))
+	while [ "$(date +%s)" -le "$deadline" ]; do
+		screen | sed -n 3,20p | grep -Eq -- "$1" && return 0
+		sleep 0.1
+	done
+	echo "--- stage, waiting for '$1':"
+	screen
+	return 1
+}
+
 keys() { T send-keys -t pm "$@"; }
 
 # press KEY N: N presses, as a held key repeats (about 30 a second).

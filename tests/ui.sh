@@ -184,6 +184,24 @@ if wait_for 'stalker  PLAY \+1'; then
 	[ "$(glyphs | wc -l)" -eq 3 ] && ok || fail "glyphs: $(glyphs)"
 else fail "no second reactor"; fi
 
+# Another program drives the main character through a named pipe while
+# the interface runs: poses move it, "lost" shows it as lost, garbage is
+# counted on the status line.
+begin lines-input-in-the-interface
+mkfifo "$TMP/ui-fifo"
+start -- --ascii --input "lines:path=$TMP/ui-fifo,keep"
+wait_for 'PLAY' || fail start
+exec 7<>"$TMP/ui-fifo"
+echo "main 90 55 0" >&7
+if ! wait_for '^ +\| .{45,}> *\| *$'; then fail "main not moved to the top right"
+else
+	echo "main lost" >&7
+	echo "nonsense" >&7
+	if wait_stage '\?' && wait_for 'bad 1'; then ok
+	else fail "lost not shown or bad not counted"; fi
+fi
+exec 7>&-
+
 begin colour-unless-no-color
 start -- 
 wait_for 'PLAY' || fail start

@@ -1,0 +1,213 @@
+/*
+ * cmd-live.c - puppetmaster --headless: the real-time loop with no
+ * terminal.  Inputs drive the main character (and the reactor, if no
+ * behaviour synthesises it) at 40 Hz until the duration passes, an input
+ * ends or a signal comes; the session is then written as a take.
+ *
+ * With script: input and a behaviour, each tick takes one row of the
+ * script and steps the engine once, so the session is exactly what
+ * `puppetmaster synth` makes of the same path.
+ */
+#include "config.h"
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "live.h"
+#include "loop.h"
+
+static volatile sig_atomic_t live_stop;
+
+static void
+on_signal(int sig)
+{
+	live_stop = sig;
+}
+
+struct live {
+	struct live_options *opt;
+	struct pm_synth *synth;
+	struct pm_pose main, reactor;
+	int have_main, have_reactor;
+	int fresh;			/* a pose came since the last row */
+	int lost[2];			/* by enum input_who */
+	int ended;
+	long commands;
+	struct take rec;		/* the session so far */
+	size_t cap;
+};
+
+static void
+on_event(void *ctx, struct input *in, const struct input_event *ev)
+{
+	struct live *l = ctx;
+
+	(void)in;
+	switch (ev->type) {
+	case INPUT_POSE:
+		l->lost[ev->who] = 0;
+		l->fresh = 1;
+		if (ev->who == INPUT_MAIN) {
+			l->main = ev->pose;
+			l->have_main = 1;
+		} else {
+			l->reactor = ev->pose;
+			l->have_reactor = 1;
+		}
+		break;
+	case INPUT_LOST:
+		/* Held where it was last seen. */
+		l->lost[ev->who] = 1;
+		break;
+	case INPUT_END:
+		l->ended = 1;
+		break;
+	case INPUT_COMMAND:
+		l->commands++;
+		break;
+	case INPUT_KEY:
+	case INPUT_POINTER:
+	case INPUT_RESIZE:
+		break;
+	}
+}
+
+/* Append one row, growing the arrays geometrically. */
+static int
+append(struct live *l)
+{
+	struct take *t = &l->rec;
+
+	if (t->n == l->cap) {
+		size_t cap = l->cap ? 2 * l->cap : 1024;
+		struct pm_pose *m = realloc(t->main, cap * sizeof *m);
+		struct pm_pose *r;
+
+		if (m == NULL)
+			return -1;
+		t->main = m;
+		if ((r = realloc(t->reactor, cap * sizeof *r)) == NULL)
+			return -1;
+		t->reactor = r;
+		l->cap = cap;
+	}
+	t->main[t->n] = l->main;
+	t->reactor[t->n] = l->reactor;
+	t->n++;
+	return 0;
+}
+
+int
+live_run(struct live_options *opt, struct take *beh)
+{
+	struct input in[LOOP_INPUTS_MAX];
+	struct pm_behavior *b = NULL;
+	struct live l = { .opt = opt };
+	struct sigaction sa;
+	char err[512];
+	double period, next;
+	long ticks = 0, bad = 0;
+	int nin = 0, rc = 1;
+
+	take_init(&l.rec);
+	l.rec.rate = beh != NULL ? beh->rate : 40;
+	l.rec.stage_w = beh != NULL ? beh->stage_w : 100;
+	l.rec.stage_h = beh != NULL ? beh->stage_h : 60;
+	if (beh != NULL)
+		memcpy(l.rec.name, beh->name, sizeof l.rec.name);
+	else
+		snprintf(l.rec.name, sizeof l.rec.name, "session");
+	period = 1.0 / l.rec.rate;
+
+	for (int i = 0; i < opt->ninputs; i++) {
+		if (strncmp(opt->inputs[i], "curses", 6) == 0) {
+			cmd_error("--input curses needs the terminal interface, "
+			    "not --headless");
+			goto out;
+		}
+		if (input_open_spec(&in[nin], opt->inputs[i], l.rec.stage_w,
+		    l.rec.stage_h, l.rec.rate, err, sizeof err) != 0) {
+			cmd_error("%s", err);
+			goto out;
+		}
+		nin++;
+	}
+	if (beh != NULL) {
+		struct pm_params p;
+		enum pm_error e;
+
+		pm_params_default(&p);
+		p.rate = beh->rate;
+		e = pm_behavior_new(&b, beh->main, beh->reactor, beh->n, &p);
+		if (e == PM_OK)
+			e = pm_synth_new(&l.synth, b, NULL);
+		if (e != PM_OK) {
+			cmd_error("%s", pm_strerror(e));
+			goto out;
+		}
+	}
+
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = on_signal;
+	sigaction(SIGINT, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
+	sigaction(SIGHUP, &sa, NULL);
+	signal(SIGPIPE, SIG_IGN);
+
+	next = loop_now();
+	while (!live_stop && !l.ended &&
+	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
+		loop_pump(in, nin, next, &live_stop, on_event, &l);
+		loop_read_ticked(in, nin, on_event, &l);
+		/* An input that ends with a pose still has it recorded. */
+		if (live_stop || (l.ended && !l.fresh))
+			break;
+		next += period;
+		if (loop_now() - next > 0.5)
+			next = loop_now() + period;
+		ticks++;
+		if (!l.have_main)
+			continue;	/* nothing to record before the first pose */
+		if (l.synth != NULL) {
+			pm_synth_step(l.synth, &l.main, &l.reactor, NULL);
+			l.have_reactor = 1;
+		}
+		if (!l.have_reactor)
+			l.reactor = l.main;	/* not seen yet: shown on main */
+		if (append(&l) != 0) {
+			cmd_error("out of memory after %zu rows", l.rec.n);
+			goto out;
+		}
+		l.fresh = 0;
+	}
+
+	for (int i = 0; i < nin; i++)
+		bad += in[i].bad;
+	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
+	    "ignored, %ld command%s%s\n", l.rec.n, (double)l.rec.n * period,
+	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s",
+	    live_stop ? ", stopped by a signal" : "");
+	rc = 0;
+	if (opt->record != NULL) {
+		if (l.rec.n == 0) {
+			cmd_error("%s: not written: no rows (no main pose came)",
+			    opt->record);
+			rc = 1;
+		} else if (take_write(opt->record, &l.rec, err,
+		    sizeof err) != 0) {
+			cmd_error("%s", err);
+			rc = 1;
+		}
+	}
+out:
+	loop_close(in, nin);
+	pm_synth_free(l.synth);
+	pm_behavior_free(b);
+	take_free(&l.rec);
+	return rc;
+}

@@ -1,0 +1,214 @@
+/*
+ * input-lines.c - a text protocol for other programs, on standard input
+ * or a named pipe, one command a line:
+ *
+ *	main X Y DIR		reactor X Y DIR		(world units, radians)
+ *	main lost		reactor lost
+ *	record			play		stop		next
+ *
+ * Blank lines and lines starting with # are skipped; anything else, or a
+ * position off the stage, is counted as bad and skipped.
+ *
+ *	--input lines			standard input
+ *	--input lines:path=FIFO[,keep]	a named pipe; keep: carry on when
+ *					the writer goes (else the input ends)
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "input.h"
+
+#define LINE_MAX_BYTES 256
+
+struct lines {
+	char path[4096];	/* "" for standard input */
+	int fd, own, keep, ended;
+	char buf[LINE_MAX_BYTES + 1];
+	size_t len;
+	int skipping;		/* in a line too long: drop to its end */
+};
+
+static int
+lines_open(struct input *in, const char *options, char *err, size_t errlen)
+{
+	static const char *const known[] = { "path", "keep", NULL };
+	char path[4096], flag[8];
+	struct lines *l;
+	int found;
+
+	if (input_options_check(options, known, err, errlen) != 0)
+		return -1;
+	if ((found = input_option(options, "path", path, sizeof path)) < 0) {
+		snprintf(err, errlen, "path is too long");
+		return -1;
+	}
+	if ((l = calloc(1, sizeof *l)) == NULL) {
+		snprintf(err, errlen, "out of memory");
+		return -1;
+	}
+	l->keep = input_option(options, "keep", flag, sizeof flag) == 1;
+	if (found) {
+		snprintf(l->path, sizeof l->path, "%s", path);
+		/* O_NONBLOCK: a pipe with no writer yet must not hang us. */
+		if ((l->fd = open(path, O_RDONLY | O_NONBLOCK)) < 0) {
+			snprintf(err, errlen, "%s: %s", path, strerror(errno));
+			free(l);
+			return -1;
+		}
+		l->own = 1;
+	} else {
+		l->fd = STDIN_FILENO;
+		fcntl(l->fd, F_SETFL, fcntl(l->fd, F_GETFL) | O_NONBLOCK);
+	}
+	in->priv = l;
+	return 0;
+}
+
+static int
+lines_fd(struct input *in)
+{
+	struct lines *l = in->priv;
+
+	return l->ended ? -1 : l->fd;
+}
+
+/* A finite number that is the whole word. */
+static int
+number(const char *w, double *v)
+{
+	char *end;
+
+	if (w == NULL)
+		return -1;
+	*v = strtod(w, &end);
+	return end != w && *end == '\0' && isfinite(*v) ? 0 : -1;
+}
+
+/* One line into at most one event; 1 if it made one, 0 if none. */
+static int
+parse(struct input *in, char *line, struct input_event *ev)
+{
+	static const char *const cmds[] = { "record", "play", "stop", "next" };
+	char *save = NULL, *w[5];
+	int n = 0;
+
+	for (char *t = strtok_r(line, " \t\r", &save); t != NULL;
+	    t = strtok_r(NULL, " \t\r", &save))
+		if (n < 5)
+			w[n++] = t;
+		else
+			n++;
+	if (n == 0 || w[0][0] == '#')
+		return 0;
+	for (int c = 0; c < 4; c++) {
+		if (n == 1 && strcmp(w[0], cmds[c]) == 0) {
+			*ev = (struct input_event){ .type = INPUT_COMMAND,
+			    .command = (enum input_command)c };
+			return 1;
+		}
+	}
+	if (strcmp(w[0], "main") == 0 || strcmp(w[0], "reactor") == 0) {
+		enum input_who who = w[0][0] == 'm' ? INPUT_MAIN :
+		    INPUT_REACTOR;
+		double x, y, d;
+
+		if (n == 2 && strcmp(w[1], "lost") == 0) {
+			*ev = (struct input_event){ .type = INPUT_LOST,
+			    .who = who };
+			return 1;
+		}
+		if (n == 4 && number(w[1], &x) == 0 && number(w[2], &y) == 0 &&
+		    number(w[3], &d) == 0 && x >= 0 && x <= in->stage_w &&
+		    y >= 0 && y <= in->stage_h) {
+			*ev = (struct input_event){ .type = INPUT_POSE,
+			    .who = who, .pose = { x, y, d } };
+			return 1;
+		}
+	}
+	in->bad++;
+	return 0;
+}
+
+static int
+lines_read(struct input *in, struct input_event *ev, int max)
+{
+	struct lines *l = in->priv;
+	int n = 0;
+
+	while (n < max && !l->ended) {
+		char *nl;
+		ssize_t got;
+
+		/* Whole lines already in the buffer first. */
+		while (n < max && (nl = memchr(l->buf, '\n', l->len)) != NULL) {
+			size_t used = (size_t)(nl - l->buf) + 1;
+
+			*nl = '\0';
+			if (l->skipping)
+				l->skipping = 0;
+			else
+				n += parse(in, l->buf, &ev[n]);
+			memmove(l->buf, l->buf + used, l->len - used);
+			l->len -= used;
+		}
+		if (n >= max)
+			break;
+		if (l->len == LINE_MAX_BYTES) {
+			/* Too long to be a command: bad, skip to its end. */
+			if (!l->skipping)
+				in->bad++;
+			l->skipping = 1;
+			l->len = 0;
+		}
+		got = read(l->fd, l->buf + l->len, LINE_MAX_BYTES - l->len);
+		if (got > 0) {
+			l->len += (size_t)got;
+		} else if (got == 0) {
+			int fd;
+
+			/* The writer went: wait for the next one, if asked. */
+			if (l->keep && l->own &&
+			    (fd = open(l->path, O_RDONLY | O_NONBLOCK)) >= 0) {
+				close(l->fd);
+				l->fd = fd;
+				break;
+			}
+			l->ended = 1;
+			ev[n++] = (struct input_event){ .type = INPUT_END };
+		} else if (errno == EINTR) {
+			continue;
+		} else {
+			break;		/* EAGAIN: nothing more for now */
+		}
+	}
+	return n;
+}
+
+static void
+lines_close(struct input *in)
+{
+	struct lines *l = in->priv;
+
+	if (l == NULL)
+		return;
+	if (l->own)
+		close(l->fd);
+	free(l);
+	in->priv = NULL;
+}
+
+const struct input_ops input_lines_ops = {
+	.name = "lines",
+	.help = "lines[:path=FIFO][,keep]  'main X Y DIR', 'reactor X Y DIR', "
+	    "'main lost', record/play/stop/next, one a line (stdin by "
+	    "default)",
+	.open = lines_open,
+	.fd = lines_fd,
+	.read = lines_read,
+	.close = lines_close,
+};

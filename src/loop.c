@@ -1,0 +1,76 @@
+/*
+ * loop.c - poll the inputs up to the next tick (see loop.h).
+ */
+#include <errno.h>
+#include <poll.h>
+#include <time.h>
+
+#include "loop.h"
+
+double
+loop_now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
+}
+
+static void
+read_one(struct input *in, loop_handler *handler, void *ctx)
+{
+	struct input_event ev[64];
+	int got = in->ops->read(in, ev, 64);
+
+	for (int i = 0; i < got; i++)
+		handler(ctx, in, &ev[i]);
+}
+
+void
+loop_pump(struct input *in, int n, double deadline,
+    volatile sig_atomic_t *stop, loop_handler *handler, void *ctx)
+{
+	struct pollfd pfd[LOOP_INPUTS_MAX];
+	int who[LOOP_INPUTS_MAX];
+
+	while (!*stop) {
+		double left = deadline - loop_now();
+		int np = 0, ready;
+
+		if (left <= 0)
+			return;
+		for (int i = 0; i < n; i++) {
+			int fd = in[i].ops->fd(&in[i]);
+
+			if (fd < 0)
+				continue;
+			pfd[np] = (struct pollfd){ .fd = fd, .events = POLLIN };
+			who[np++] = i;
+		}
+		ready = poll(pfd, (nfds_t)np, (int)(left * 1000) + 1);
+		if (ready < 0 && errno == EINTR) {
+			for (int i = 0; i < np; i++)
+				read_one(&in[who[i]], handler, ctx);
+			continue;
+		}
+		for (int i = 0; ready > 0 && i < np; i++)
+			if (pfd[i].revents != 0)
+				read_one(&in[who[i]], handler, ctx);
+	}
+}
+
+void
+loop_read_ticked(struct input *in, int n, loop_handler *handler, void *ctx)
+{
+	for (int i = 0; i < n; i++)
+		if (in[i].ops->fd(&in[i]) < 0)
+			read_one(&in[i], handler, ctx);
+}
+
+void
+loop_close(struct input *in, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (in[i].ops->close != NULL)
+			in[i].ops->close(&in[i]);
+}

@@ -1,0 +1,37 @@
+/*
+ * loop.h - the real-time loop's input half, shared by the terminal
+ * interface and the headless mode: one poll() over every input's
+ * descriptor with the next 40 Hz tick as its deadline.
+ */
+#ifndef LOOP_H
+#define LOOP_H
+
+#include <signal.h>
+
+#include "input.h"
+
+#define LOOP_INPUTS_MAX 8
+
+typedef void loop_handler(void *ctx, struct input *in,
+    const struct input_event *ev);
+
+/* Seconds on the monotonic clock. */
+double loop_now(void);
+
+/*
+ * Wait until deadline (loop_now() seconds), handing every event of the
+ * polled inputs to handler as it comes; returns early if *stop is set.
+ * A signal wakes it too, and every input is then read once (curses
+ * reports a resize as a key).
+ */
+void loop_pump(struct input *in, int n, double deadline,
+    volatile sig_atomic_t *stop, loop_handler *handler, void *ctx);
+
+/* Read the inputs that have no descriptor: once a tick. */
+void loop_read_ticked(struct input *in, int n, loop_handler *handler,
+    void *ctx);
+
+/* Close every input. */
+void loop_close(struct input *in, int n);
+
+#endif

@@ -1,0 +1,125 @@
+#!/bin/sh
+# The input layer's script and lines backends, end to end through the
+# headless mode; and the headless mode's options and errors.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+"$MAKE_TAKES" follower 30 51 "$TMP/beh.take" || exit 1
+"$MAKE_TAKES" circler 30 52 "$TMP/circ.take" || exit 1
+"$MAKE_TAKES" path 4 53 "$TMP/path.take" || exit 1
+
+begin list-inputs
+run "$PM" --list-inputs
+[ $rc -eq 0 ] && grep -q '^  curses ' "$TMP/out" && grep -q '^  script ' \
+    "$TMP/out" && grep -q '^  lines ' "$TMP/out" && ok ||
+    fail "rc $rc: $(cat "$TMP/out")"
+
+# A script-driven headless run is exactly what synth makes of the path.
+for b in beh circ; do
+	begin "headless-script-equals-synth-$b"
+	run "$PM" --headless --input "script:$TMP/path.take" \
+	    --record "$TMP/live-$b.take" "$TMP/$b.take"
+	"$PM" synth "$TMP/$b.take" "$TMP/path.take" >"$TMP/synth-$b.take"
+	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+	elif ! cmp -s "$TMP/live-$b.take" "$TMP/synth-$b.take"; then
+		fail "differs: $(cmp "$TMP/live-$b.take" "$TMP/synth-$b.take")"
+	elif ! grep -q '^puppetmaster: 160 rows' "$TMP/err"; then
+		fail "summary: $(cat "$TMP/err")"
+	else ok; fi
+done
+
+# Poses sent a tick or more apart are all recorded; garbage is counted.
+begin headless-lines-records-what-was-sent
+{
+	for i in 1 2 3 4 5 6; do
+		echo "main $((i * 10)) $((i * 5)) 0.25"
+		sleep 0.06
+	done
+	echo "this is not a command"
+	echo "main 500 20 0"
+	echo "main 1 2"
+	echo "main nan 2 3"
+	echo "# a comment"
+	echo "reactor 7 8 1.5"
+	sleep 0.06
+	echo "main lost"
+	sleep 0.06
+} | "$PM" --headless --input lines --record "$TMP/lines.take" \
+    >"$TMP/out" 2>"$TMP/err"
+rc=$?
+missing=
+for i in 1 2 3 4 5 6; do
+	grep -q "^[0-9.]*,$((i * 10)).0000,$((i * 5)).0000,0.25000," \
+	    "$TMP/lines.take" || missing="$missing $i"
+done
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ -n "$missing" ]; then fail "poses not recorded:$missing"
+elif ! grep -q ',7.0000,8.0000,1.50000$' "$TMP/lines.take"; then
+	fail "reactor pose not recorded"
+elif ! grep -q ' 4 bad inputs ignored' "$TMP/err"; then
+	fail "bad count: $(cat "$TMP/err")"
+else ok; fi
+
+begin headless-lines-survives-garbage
+head -c 20000 /dev/urandom >"$TMP/noise"
+run sh -c "cat '$TMP/noise' | '$PM' --headless --input lines"
+[ $rc -eq 0 ] && grep -q 'bad inputs ignored' "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+begin headless-lines-named-pipe-and-duration
+mkfifo "$TMP/fifo"
+( sleep 0.2; echo "main 33 22 1" >"$TMP/fifo"; sleep 0.2;
+  echo "main 44 22 1" >"$TMP/fifo" ) &
+run "$PM" --headless --input "lines:path=$TMP/fifo,keep" --duration 1 \
+    --record "$TMP/fifo.take"
+wait
+rows=$(grep -vc '^#' "$TMP/fifo.take")
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q ',33.0000,22.0000,' "$TMP/fifo.take" ||
+    ! grep -q ',44.0000,22.0000,' "$TMP/fifo.take"; then
+	fail "poses missing"
+elif [ "$rows" -gt 42 ]; then fail "$rows rows in a 1 s run"
+else ok; fi
+
+begin headless-errors
+bad=
+check() {
+	want=$1 pattern=$2
+	shift 2
+	run "$@"
+	if [ $rc -ne "$want" ] || ! grep -q -- "$pattern" "$TMP/err"; then
+		bad="$bad [$*: rc $rc: $(head -n 1 "$TMP/err")]"
+	fi
+	if [ "$(wc -l <"$TMP/err")" -gt 2 ]; then bad="$bad [$*: long error]"; fi
+}
+check 2 'wants at least one --input' "$PM" --headless
+check 1 'frob: no such input' "$PM" --headless --input frob
+check 1 'script: .*nope.take: No such file' "$PM" --headless \
+    --input "script:$TMP/nope.take"
+check 1 "lines: unknown option 'colour'" "$PM" --headless --input lines:colour=1
+check 1 'lines: .*nofifo: No such file' "$PM" --headless \
+    --input "lines:path=$TMP/nofifo"
+check 1 'needs the terminal interface' "$PM" --headless --input curses
+check 2 'duration' "$PM" --headless --input lines --duration -1
+check 2 'go with --headless' "$PM" --duration 2
+check 1 'script: .*no reactor columns' "$PM" --headless \
+    --input "script:file=$TMP/path.take,reactor"
+[ -z "$bad" ] && ok || fail "$bad"
+
+begin headless-sigterm-writes-the-session
+mkfifo "$TMP/fifo2"
+"$PM" --headless --input "lines:path=$TMP/fifo2,keep" \
+    --record "$TMP/term.take" "$TMP/beh.take" 2>"$TMP/err" &
+pid=$!
+sleep 0.3
+echo "main 50 30 0" >"$TMP/fifo2"
+sleep 0.5
+kill -TERM $pid
+wait $pid
+rc=$?
+rows=$(grep -vc '^#' "$TMP/term.take" 2>/dev/null)
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "${rows:-0}" -lt 10 ]; then fail "only ${rows:-0} rows"
+elif ! grep -q 'stopped by a signal' "$TMP/err"; then fail "$(cat "$TMP/err")"
+else ok; fi
+
+finish
