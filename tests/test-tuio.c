@@ -1,0 +1,811 @@
+/*
+ * test-tuio.c - the TUIO input backend, fed real OSC packets over
+ * loopback with liblo: poses and losses from frames, late frames and
+ * unknown fiducials ignored, malformed packets counted, options.
+ *
+ * Every wait polls the backend's descriptor against a deadline; the
+ * packets of one sender arrive over loopback in the order sent, so a
+ * frame sent after a dropped one shows that the dropped one was read.
+ *
+ * "test-tuio --listen PORT N" is a helper for tests/tuio-oscsend.sh:
+ * it opens the backend on PORT (a 100 x 60 stage), prints "listening",
+ * then a line per event ("pose main X Y DIR", "lost reactor", and
+ * "bad N" when the count of bad packets grows), and exits 0 after N
+ * lines, 1 after 5 s, 3 if it cannot open.
+ */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include "input.h"
+
+#include <sys/types.h>
+#include <sys/socket.h>
+#include <netinet/in.h>
+#include <arpa/inet.h>
+
+#include <errno.h>
+#include <math.h>
+#include <poll.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <lo/lo.h>
+
+#include <setjmp.h>
+#include <cmocka.h>
+
+#define STAGE_W		100.0
+#define STAGE_H		60.0
+#define WAIT_MS		2000	/* for what must arrive */
+#define EPS		1e-4	/* poses went through float32 */
+#define PI		3.14159265358979323846
+
+struct fx {
+	struct input in;
+	int port;
+	lo_address to;
+	struct input_event ev[64];
+	int nev;
+};
+
+/* An object in a frame. */
+struct obj {
+	int32_t session, fiducial;
+	float x, y, a;
+};
+
+static double
+now_ms(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
+}
+
+static int
+open_at(struct input *in, const char *options, char *err, size_t errlen)
+{
+	memset(in, 0, sizeof *in);
+	in->ops = &input_tuio_ops;
+	in->stage_w = STAGE_W;
+	in->stage_h = STAGE_H;
+	in->rate = 40;
+	return in->ops->open(in, options, err, errlen);
+}
+
+/* Open on a free port near 39000 + pid, with extra options; the port. */
+static int
+open_free(struct input *in, const char *extra)
+{
+	char opts[128], err[256] = "";
+
+	for (int i = 0; i < 200; i++) {
+		int port = 39000 + (int)((getpid() + i * 7) % 1000);
+
+		snprintf(opts, sizeof opts, "port=%d%s%s", port,
+		    *extra != '\0' ? "," : "", extra);
+		if (open_at(in, opts, err, sizeof err) == 0)
+			return port;
+	}
+	fail_msg("no free port: %s", err);
+	return -1;
+}
+
+static int
+setup(void **state)
+{
+	struct fx *fx = calloc(1, sizeof *fx);
+	char port[16];
+
+	assert_non_null(fx);
+	fx->port = open_free(&fx->in, "");
+	snprintf(port, sizeof port, "%d", fx->port);
+	fx->to = lo_address_new("127.0.0.1", port);
+	assert_non_null(fx->to);
+	*state = fx;
+	return 0;
+}
+
+static int
+teardown(void **state)
+{
+	struct fx *fx = *state;
+
+	fx->in.ops->close(&fx->in);
+	lo_address_free(fx->to);
+	free(fx);
+	return 0;
+}
+
+/* Read until done(fx) or the deadline; what done said last. */
+static int
+wait_until(struct fx *fx, int (*done)(struct fx *, long), long arg, int ms)
+{
+	double end = now_ms() + ms;
+
+	while (!done(fx, arg)) {
+		struct pollfd p = { .fd = fx->in.ops->fd(&fx->in),
+		    .events = POLLIN };
+		double left = end - now_ms();
+		int n;
+
+		if (left <= 0)
+			return 0;
+		if (poll(&p, 1, left > 50 ? 50 : (int)left + 1) > 0) {
+			int room = (int)(sizeof fx->ev / sizeof fx->ev[0]) -
+			    fx->nev;
+
+			assert_true(room > 0);
+			n = fx->in.ops->read(&fx->in, fx->ev + fx->nev, room);
+			assert_in_range(n, 0, room);
+			fx->nev += n;
+		}
+	}
+	return 1;
+}
+
+static int
+have_events(struct fx *fx, long n)
+{
+	return fx->nev >= n;
+}
+
+static int
+have_bad(struct fx *fx, long n)
+{
+	return fx->in.bad >= n;
+}
+
+static void
+wait_events(struct fx *fx, int n)
+{
+	if (!wait_until(fx, have_events, n, WAIT_MS))
+		fail_msg("%d event(s) after %d ms, wanted %d", fx->nev,
+		    WAIT_MS, n);
+}
+
+static void
+wait_bad(struct fx *fx, long n)
+{
+	if (!wait_until(fx, have_bad, n, WAIT_MS))
+		fail_msg("bad %ld after %d ms, wanted %ld", fx->in.bad,
+		    WAIT_MS, n);
+}
+
+static lo_message
+msg_set(const struct obj *o)
+{
+	lo_message m = lo_message_new();
+
+	lo_message_add_string(m, "set");
+	lo_message_add_int32(m, o->session);
+	lo_message_add_int32(m, o->fiducial);
+	lo_message_add_float(m, o->x);
+	lo_message_add_float(m, o->y);
+	lo_message_add_float(m, o->a);
+	for (int i = 0; i < 5; i++)	/* X Y A m r */
+		lo_message_add_float(m, 0);
+	return m;
+}
+
+static lo_message
+msg_fseq(int32_t f)
+{
+	lo_message m = lo_message_new();
+
+	lo_message_add_string(m, "fseq");
+	lo_message_add_int32(m, f);
+	return m;
+}
+
+/*
+ * Send a frame as TUIO does: one bundle of source, alive (the sessions
+ * given, or those of the objects when nalive is -1), sets, fseq.
+ */
+static void
+send_frame(struct fx *fx, int32_t fseq, const struct obj *o, int n,
+    const int32_t *alive, int nalive)
+{
+	lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+	lo_message m;
+
+	m = lo_message_new();
+	lo_message_add_string(m, "source");
+	lo_message_add_string(m, "test-tuio@127.0.0.1");
+	lo_bundle_add_message(b, "/tuio/2Dobj", m);
+	m = lo_message_new();
+	lo_message_add_string(m, "alive");
+	if (nalive < 0)
+		for (int i = 0; i < n; i++)
+			lo_message_add_int32(m, o[i].session);
+	for (int i = 0; i < nalive; i++)
+		lo_message_add_int32(m, alive[i]);
+	lo_bundle_add_message(b, "/tuio/2Dobj", m);
+	for (int i = 0; i < n; i++)
+		lo_bundle_add_message(b, "/tuio/2Dobj", msg_set(&o[i]));
+	lo_bundle_add_message(b, "/tuio/2Dobj", msg_fseq(fseq));
+	assert_true(lo_send_bundle(fx->to, b) > 0);
+	lo_bundle_free_recursive(b);
+}
+
+/* Send one message, not in a bundle. */
+static void
+send_msg(struct fx *fx, const char *path, lo_message m)
+{
+	assert_true(lo_send_message(fx->to, path, m) > 0);
+	lo_message_free(m);
+}
+
+static void
+send_raw(struct fx *fx, const void *data, size_t len)
+{
+	struct sockaddr_in sin = { .sin_family = AF_INET };
+	int s = socket(AF_INET, SOCK_DGRAM, 0);
+
+	assert_true(s >= 0);
+	sin.sin_port = htons((uint16_t)fx->port);
+	sin.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+	assert_int_equal(sendto(s, data, len, 0, (struct sockaddr *)&sin,
+	    sizeof sin), (ssize_t)len);
+	close(s);
+}
+
+static void
+assert_pose(const struct input_event *ev, enum input_who who, double x,
+    double y, double dir)
+{
+	assert_int_equal(ev->type, INPUT_POSE);
+	assert_int_equal(ev->who, who);
+	if (fabs(ev->pose.x - x) > EPS || fabs(ev->pose.y - y) > EPS ||
+	    fabs(ev->pose.dir - dir) > EPS)
+		fail_msg("pose %g %g %g, wanted %g %g %g", ev->pose.x,
+		    ev->pose.y, ev->pose.dir, x, y, dir);
+}
+
+/* The first event for who, or NULL. */
+static const struct input_event *
+event_of(const struct fx *fx, enum input_who who)
+{
+	for (int i = 0; i < fx->nev; i++)
+		if (fx->ev[i].who == who)
+			return &fx->ev[i];
+	return NULL;
+}
+
+static void
+test_frame_gives_poses(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o[] = {
+		{ 10, 0, 0.25f, 0.5f, 0.5f },
+		{ 11, 1, 0.75f, 0.25f, -1.0f },
+	};
+
+	send_frame(fx, 1, o, 2, NULL, -1);
+	wait_events(fx, 2);
+	assert_int_equal(fx->nev, 2);
+	assert_non_null(event_of(fx, INPUT_MAIN));
+	assert_non_null(event_of(fx, INPUT_REACTOR));
+	/* x * w, (1 - y) * h, and the angle turned counter-clockwise. */
+	assert_pose(event_of(fx, INPUT_MAIN), INPUT_MAIN, 25, 30, -0.5);
+	assert_pose(event_of(fx, INPUT_REACTOR), INPUT_REACTOR, 75, 45, 1.0);
+	assert_int_equal(fx->in.bad, 0);
+}
+
+static void
+test_angle_wrapped(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o = { 3, 0, 0, 1, 4.0f };	/* -4 rad: 2pi - 4 */
+
+	send_frame(fx, 1, &o, 1, NULL, -1);
+	wait_events(fx, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 0, 0, 2 * PI - 4.0);
+}
+
+static void
+test_gone_from_alive_is_lost(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o[] = {
+		{ 10, 0, 0.5f, 0.5f, 0 },
+		{ 11, 1, 0.5f, 0.5f, 0 },
+	};
+	const int32_t still[] = { 11 };
+
+	send_frame(fx, 1, o, 2, NULL, -1);
+	wait_events(fx, 2);
+	fx->nev = 0;
+	/* The main character's object leaves; the reactor's stays put. */
+	send_frame(fx, 2, NULL, 0, still, 1);
+	wait_events(fx, 1);
+	assert_int_equal(fx->ev[0].type, INPUT_LOST);
+	assert_int_equal(fx->ev[0].who, INPUT_MAIN);
+	/* Then the reactor's, and nothing is lost twice. */
+	send_frame(fx, 3, NULL, 0, NULL, 0);
+	wait_events(fx, 2);
+	assert_int_equal(fx->ev[1].type, INPUT_LOST);
+	assert_int_equal(fx->ev[1].who, INPUT_REACTOR);
+	send_frame(fx, 4, NULL, 0, NULL, 0);
+	send_frame(fx, 5, &o[0], 1, NULL, -1);
+	wait_events(fx, 3);
+	assert_int_equal(fx->nev, 3);
+	assert_pose(&fx->ev[2], INPUT_MAIN, 50, 30, 0);
+}
+
+static void
+test_new_object_takes_over(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj first = { 10, 0, 0.1f, 0.1f, 0 };
+	const struct obj again = { 12, 0, 0.2f, 0.2f, 0 };
+
+	send_frame(fx, 1, &first, 1, NULL, -1);
+	wait_events(fx, 1);
+	/* The marker was lost and found again in one frame: no loss. */
+	send_frame(fx, 2, &again, 1, NULL, -1);
+	wait_events(fx, 2);
+	assert_pose(&fx->ev[1], INPUT_MAIN, 20, 48, 0);
+	/* A second copy of fiducial 0 does not steal the character. */
+	const struct obj copy = { 13, 0, 0.9f, 0.9f, 0 };
+	const struct obj both[] = { again, copy };
+	struct obj moved = again;
+
+	send_frame(fx, 3, both, 2, NULL, -1);
+	moved.x = 0.3f;
+	send_frame(fx, 4, &moved, 1, (const int32_t[]){ 12, 13 }, 2);
+	wait_events(fx, 4);
+	assert_int_equal(fx->nev, 4);
+	assert_pose(&fx->ev[2], INPUT_MAIN, 20, 48, 0);
+	assert_pose(&fx->ev[3], INPUT_MAIN, 30, 48, 0);
+}
+
+static void
+test_late_frame_dropped(void **state)
+{
+	struct fx *fx = *state;
+	struct obj o = { 10, 0, 0.1f, 0.5f, 0 };
+
+	send_frame(fx, 10, &o, 1, NULL, -1);
+	o.x = 0.2f;
+	send_frame(fx, 9, &o, 1, NULL, -1);	/* late: dropped */
+	o.x = 0.3f;
+	send_frame(fx, 10, &o, 1, NULL, -1);	/* the same: taken */
+	o.x = 0.4f;
+	send_frame(fx, -1, &o, 1, NULL, -1);	/* no sequence: taken */
+	o.x = 0.5f;
+	send_frame(fx, 11, &o, 1, NULL, -1);
+	wait_events(fx, 4);
+	assert_int_equal(fx->nev, 4);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 10, 30, 0);
+	assert_pose(&fx->ev[1], INPUT_MAIN, 30, 30, 0);
+	assert_pose(&fx->ev[2], INPUT_MAIN, 40, 30, 0);
+	assert_pose(&fx->ev[3], INPUT_MAIN, 50, 30, 0);
+	/* A late frame's alive is dropped too: no loss from it. */
+	send_frame(fx, 5, NULL, 0, NULL, 0);
+	o.x = 0.6f;
+	send_frame(fx, 12, &o, 1, NULL, -1);
+	wait_events(fx, 5);
+	assert_int_equal(fx->nev, 5);
+	assert_pose(&fx->ev[4], INPUT_MAIN, 60, 30, 0);
+	assert_int_equal(fx->in.bad, 0);
+}
+
+static void
+test_tracker_restart_accepted(void **state)
+{
+	struct fx *fx = *state;
+	struct obj o = { 10, 0, 0.1f, 0.5f, 0 };
+
+	send_frame(fx, 5000, &o, 1, NULL, -1);
+	o.x = 0.2f;
+	send_frame(fx, 1, &o, 1, NULL, -1);	/* far back: a new run */
+	o.x = 0.3f;
+	send_frame(fx, 2, &o, 1, NULL, -1);
+	wait_events(fx, 3);
+	assert_pose(&fx->ev[1], INPUT_MAIN, 20, 30, 0);
+	assert_pose(&fx->ev[2], INPUT_MAIN, 30, 30, 0);
+}
+
+static void
+test_unknown_fiducial_ignored(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj other = { 20, 7, 0.5f, 0.5f, 0 };
+	const struct obj o = { 21, 1, 1, 0, 0 };
+
+	send_frame(fx, 1, &other, 1, NULL, -1);
+	send_frame(fx, 2, &o, 1, (const int32_t[]){ 20, 21 }, 2);
+	wait_events(fx, 1);
+	assert_int_equal(fx->nev, 1);
+	assert_pose(&fx->ev[0], INPUT_REACTOR, 100, 60, 0);
+	assert_int_equal(fx->in.bad, 0);
+}
+
+static void
+test_loose_messages_framed_by_fseq(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+	lo_message m = lo_message_new();
+
+	lo_message_add_string(m, "alive");
+	lo_message_add_int32(m, 10);
+	send_msg(fx, "/tuio/2Dobj", m);
+	send_msg(fx, "/tuio/2Dobj", msg_set(&o));
+	/* Not yet: a marker (a bad packet) shows the set was read. */
+	send_msg(fx, "/not/tuio", lo_message_new());
+	wait_bad(fx, 1);
+	assert_int_equal(fx->nev, 0);
+	send_msg(fx, "/tuio/2Dobj", msg_fseq(1));
+	wait_events(fx, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 50, 30, 0);
+}
+
+static void
+test_bundle_without_fseq_dropped(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+	struct obj p = o;
+	lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+
+	lo_bundle_add_message(b, "/tuio/2Dobj", msg_set(&o));
+	assert_true(lo_send_bundle(fx->to, b) > 0);
+	lo_bundle_free_recursive(b);
+	wait_bad(fx, 1);
+	p.x = 0.25f;
+	send_frame(fx, 1, &p, 1, NULL, -1);
+	wait_events(fx, 1);
+	assert_int_equal(fx->nev, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 25, 30, 0);
+	assert_int_equal(fx->in.bad, 1);
+}
+
+static void
+test_other_profiles_ignored(void **state)
+{
+	struct fx *fx = *state;
+	lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+	lo_message m = lo_message_new();
+	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+
+	/* reacTIVision sends finger (2Dcur) frames beside the objects. */
+	lo_message_add_string(m, "alive");
+	lo_message_add_int32(m, 99);
+	lo_bundle_add_message(b, "/tuio/2Dcur", m);
+	lo_bundle_add_message(b, "/tuio/2Dcur", msg_fseq(1));
+	assert_true(lo_send_bundle(fx->to, b) > 0);
+	lo_bundle_free_recursive(b);
+	send_frame(fx, 1, &o, 1, NULL, -1);
+	wait_events(fx, 1);
+	assert_int_equal(fx->nev, 1);
+	assert_int_equal(fx->in.bad, 0);
+}
+
+/* Send each malformed packet; each is one bad, none an event. */
+static void
+test_malformed_counted(void **state)
+{
+	struct fx *fx = *state;
+	unsigned char junk[256];
+	uint32_t r = 12345;
+	lo_message m;
+	struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+	long bad = 0;
+
+	for (size_t i = 0; i < sizeof junk; i++) {
+		r = r * 1103515245u + 12345u;
+		junk[i] = (unsigned char)(r >> 16);
+	}
+	junk[0] = 0xff;		/* neither an address nor "#bundle" */
+	send_raw(fx, junk, sizeof junk);
+	wait_bad(fx, ++bad);
+	send_raw(fx, "#bundle", 8);	/* no time tag */
+	wait_bad(fx, ++bad);
+	send_raw(fx, "/tuio/2Dobj\0,s\0\0", 16);	/* string missing */
+	wait_bad(fx, ++bad);
+
+	send_msg(fx, "/some/where", msg_fseq(1));	/* unknown address */
+	wait_bad(fx, ++bad);
+
+	m = lo_message_new();			/* "sis" for a set */
+	lo_message_add_string(m, "set");
+	lo_message_add_int32(m, 10);
+	lo_message_add_string(m, "0.5");
+	send_msg(fx, "/tuio/2Dobj", m);
+	wait_bad(fx, ++bad);
+
+	m = lo_message_new();			/* doubles for floats */
+	lo_message_add_string(m, "set");
+	lo_message_add_int32(m, 10);
+	lo_message_add_int32(m, 0);
+	for (int i = 0; i < 8; i++)
+		lo_message_add_double(m, 0.5);
+	send_msg(fx, "/tuio/2Dobj", m);
+	wait_bad(fx, ++bad);
+
+	m = lo_message_new();			/* an unknown command */
+	lo_message_add_string(m, "jump");
+	send_msg(fx, "/tuio/2Dobj", m);
+	wait_bad(fx, ++bad);
+
+	m = lo_message_new();			/* alive with a string */
+	lo_message_add_string(m, "alive");
+	lo_message_add_string(m, "10");
+	send_msg(fx, "/tuio/2Dobj", m);
+	wait_bad(fx, ++bad);
+
+	m = lo_message_new();			/* fseq with no number */
+	lo_message_add_string(m, "fseq");
+	send_msg(fx, "/tuio/2Dobj", m);
+	wait_bad(fx, ++bad);
+
+	send_msg(fx, "/tuio/2Dobj", lo_message_new());	/* no command */
+	wait_bad(fx, ++bad);
+
+	/* Out of range and not finite, each in an otherwise good frame. */
+	const float nasty[][3] = {
+		{ 1.5f, 0.5f, 0 }, { -0.1f, 0.5f, 0 }, { 0.5f, 1.01f, 0 },
+		{ NAN, 0.5f, 0 }, { 0.5f, INFINITY, 0 }, { 0.5f, 0.5f, NAN },
+		{ 0.5f, 0.5f, -INFINITY },
+	};
+	for (size_t i = 0; i < sizeof nasty / sizeof nasty[0]; i++) {
+		struct obj n = { 10, 0, nasty[i][0], nasty[i][1],
+		    nasty[i][2] };
+
+		send_frame(fx, (int32_t)i + 1, &n, 1, NULL, -1);
+		wait_bad(fx, ++bad);
+	}
+	assert_int_equal(fx->nev, 0);
+	assert_int_equal(fx->in.bad, bad);
+
+	/* And the backend still works. */
+	o.x = 0.75f;
+	send_frame(fx, 100, &o, 1, NULL, -1);
+	wait_events(fx, 1);
+	assert_int_equal(fx->nev, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 75, 30, 0);
+	assert_int_equal(fx->in.bad, bad);
+}
+
+static void
+test_flood_does_not_stick(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+	struct input_event ev[8];
+	double end;
+	int n;
+
+	/* More than one read takes, fewer than the socket holds. */
+	for (int i = 0; i < 150; i++)
+		send_raw(fx, "garbage", 7);
+	send_frame(fx, 1, &o, 1, NULL, -1);
+	/* Each read returns; all are read in a bounded number of calls. */
+	end = now_ms() + WAIT_MS;
+	do {
+		n = fx->in.ops->read(&fx->in, ev, 8);
+		assert_in_range(n, 0, 1);
+		if (n == 1)
+			break;
+		poll(&(struct pollfd){ .fd = fx->in.ops->fd(&fx->in),
+		    .events = POLLIN }, 1, 50);
+	} while (now_ms() < end);
+	assert_int_equal(n, 1);
+	assert_int_equal(fx->in.bad, 150);
+	/* Nothing pending: read returns at once with nothing. */
+	assert_int_equal(fx->in.ops->read(&fx->in, ev, 8), 0);
+}
+
+static void
+test_read_small_max(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o[] = {
+		{ 10, 0, 0.5f, 0.5f, 0 },
+		{ 11, 1, 0.5f, 0.5f, 0 },
+	};
+	struct input_event ev;
+	double end = now_ms() + WAIT_MS;
+	int got = 0;
+
+	send_frame(fx, 1, o, 2, NULL, -1);
+	while (got == 0 && now_ms() < end) {
+		poll(&(struct pollfd){ .fd = fx->in.ops->fd(&fx->in),
+		    .events = POLLIN }, 1, 50);
+		got = fx->in.ops->read(&fx->in, &ev, 1);
+	}
+	assert_int_equal(got, 1);
+	assert_int_equal(fx->in.ops->read(&fx->in, &ev, 1), 1);
+	assert_int_equal(fx->in.ops->read(&fx->in, &ev, 1), 0);
+}
+
+/* The message of an open that must fail. */
+static const char *
+open_fails(const char *options)
+{
+	static char err[256];
+	struct input in;
+
+	err[0] = '\0';
+	if (open_at(&in, options, err, sizeof err) == 0) {
+		in.ops->close(&in);
+		fail_msg("'%s' opened", options);
+	}
+	assert_null(in.priv);
+	assert_true(err[0] != '\0');
+	assert_null(strchr(err, '\n'));
+	return err;
+}
+
+static void
+test_options_refused(void **state)
+{
+	(void)state;
+	assert_string_equal(open_fails("port=39999,colour=red"),
+	    "unknown option 'colour'");
+	assert_non_null(strstr(open_fails("port=0"), "port '0'"));
+	assert_non_null(strstr(open_fails("port=65536"), "port '65536'"));
+	assert_non_null(strstr(open_fails("port=33x"), "port '33x'"));
+	assert_non_null(strstr(open_fails("port="), "port ''"));
+	assert_non_null(strstr(open_fails("port=39999,bind=300.1.2.3"),
+	    "bind '300.1.2.3'"));
+	assert_non_null(strstr(open_fails("port=39999,bind=localhost"),
+	    "bind 'localhost'"));
+	assert_non_null(strstr(open_fails("port=39999,main=-1"),
+	    "main '-1'"));
+	assert_non_null(strstr(open_fails("port=39999,reactor=x"),
+	    "reactor 'x'"));
+	assert_non_null(strstr(open_fails("port=39999,main=2,reactor=2"),
+	    "both fiducial 2"));
+	assert_non_null(strstr(open_fails("bind=127.0.0.1234567890123456789"
+	    "0123456789012345678901234567890"), "too long"));
+}
+
+static void
+test_port_in_use(void **state)
+{
+	struct fx *fx = *state;
+	char opts[32];
+	const char *err;
+
+	snprintf(opts, sizeof opts, "port=%d", fx->port);
+	err = open_fails(opts);
+	assert_non_null(strstr(err, "in use"));
+	assert_non_null(strstr(err, "127.0.0.1"));
+}
+
+static void
+bound_to(int fd, char *addr, size_t len, int *port)
+{
+	struct sockaddr_storage ss;
+	socklen_t sl = sizeof ss;
+
+	assert_int_equal(getsockname(fd, (struct sockaddr *)&ss, &sl), 0);
+	assert_int_equal(ss.ss_family, AF_INET);
+	assert_non_null(inet_ntop(AF_INET,
+	    &((struct sockaddr_in *)&ss)->sin_addr, addr, (socklen_t)len));
+	*port = ntohs(((struct sockaddr_in *)&ss)->sin_port);
+}
+
+static void
+test_bind_default_loopback(void **state)
+{
+	struct fx *fx = *state;
+	char addr[INET_ADDRSTRLEN];
+	struct input all;
+	int port;
+
+	bound_to(fx->in.ops->fd(&fx->in), addr, sizeof addr, &port);
+	assert_string_equal(addr, "127.0.0.1");
+	assert_int_equal(port, fx->port);
+	/* Every address only when asked. */
+	port = open_free(&all, "bind=0.0.0.0");
+	bound_to(all.ops->fd(&all), addr, sizeof addr, &port);
+	assert_string_equal(addr, "0.0.0.0");
+	all.ops->close(&all);
+}
+
+static void
+test_registered(void **state)
+{
+	(void)state;
+	assert_ptr_equal(input_find("tuio"), &input_tuio_ops);
+	assert_non_null(strstr(input_tuio_ops.help, "port="));
+	assert_non_null(input_tuio_ops.close);
+}
+
+/* The helper for tests/tuio-oscsend.sh; see the top of the file. */
+static int
+listen_main(const char *port, const char *count)
+{
+	static const char *const who[] = { "main", "reactor" };
+	struct input in;
+	struct input_event ev[16];
+	char opts[64], err[256];
+	double end = now_ms() + 5000;
+	long want = atol(count), lines = 0, bad = 0;
+
+	snprintf(opts, sizeof opts, "port=%s", port);
+	if (open_at(&in, opts, err, sizeof err) != 0) {
+		fprintf(stderr, "test-tuio: %s\n", err);
+		return 3;
+	}
+	printf("listening\n");
+	fflush(stdout);
+	while (lines < want && now_ms() < end) {
+		struct pollfd p = { .fd = in.ops->fd(&in), .events = POLLIN };
+		int n;
+
+		if (poll(&p, 1, 50) <= 0)
+			continue;
+		n = in.ops->read(&in, ev, 16);
+		for (int i = 0; i < n; i++, lines++)
+			if (ev[i].type == INPUT_POSE)
+				printf("pose %s %.4f %.4f %.4f\n",
+				    who[ev[i].who], ev[i].pose.x, ev[i].pose.y,
+				    ev[i].pose.dir);
+			else
+				printf("lost %s\n", who[ev[i].who]);
+		if (in.bad != bad) {
+			bad = in.bad;
+			printf("bad %ld\n", bad);
+			lines++;
+		}
+		fflush(stdout);
+	}
+	in.ops->close(&in);
+	return lines >= want ? 0 : 1;
+}
+
+int
+main(int argc, char **argv)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test_setup_teardown(test_frame_gives_poses,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_angle_wrapped,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_gone_from_alive_is_lost,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_new_object_takes_over,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_late_frame_dropped,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_tracker_restart_accepted,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_unknown_fiducial_ignored,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_loose_messages_framed_by_fseq, setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_bundle_without_fseq_dropped, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_other_profiles_ignored,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_malformed_counted,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_flood_does_not_stick,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_read_small_max,
+		    setup, teardown),
+		cmocka_unit_test(test_options_refused),
+		cmocka_unit_test_setup_teardown(test_port_in_use,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_bind_default_loopback,
+		    setup, teardown),
+		cmocka_unit_test(test_registered),
+	};
+
+	if (argc == 4 && strcmp(argv[1], "--listen") == 0)
+		return listen_main(argv[2], argv[3]);
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
