@@ -41,12 +41,16 @@ libpmui_a_SOURCES = \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c
-libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
+if HAVE_LIBLO
+libpmui_a_SOURCES += src/input-tuio.c
+endif
+libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS) $(LIBLO_CFLAGS)
 
 bin_PROGRAMS = puppetmaster
 puppetmaster_SOURCES = src/main.c
 puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
-puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS)
+puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS) \
+	$(LIBLO_LIBS)
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
@@ -84,6 +88,13 @@ UNIT_TESTS = \
 	tests/test-recorder \
 	tests/test-search \
 	tests/test-crowd
+if HAVE_LIBLO
+UNIT_TESTS += tests/test-tuio
+TESTS += tests/tuio-oscsend.sh
+tests_test_tuio_SOURCES = tests/test-tuio.c
+tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
+tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
+endif
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
@@ -118,7 +129,7 @@ tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_recorder_LDADD = $(TEST_LIBS)
 tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS)
+tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
 tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_noalloc_LDADD = $(TEST_LIBS)
@@ -134,7 +145,8 @@ tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.
 tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
-	tests/lib.sh tests/ui-lib.sh tools/setup.sh tools/bandwidth.sh README.md
+	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
+	tools/bandwidth.sh README.md
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster

@@ -59,6 +59,23 @@ AS_IF([test "x$have_libgpiod" = xyes],
 	[AC_DEFINE([HAVE_LIBGPIOD], [1], [libgpiod is available])])
 AM_CONDITIONAL([HAVE_LIBGPIOD], [test "x$have_libgpiod" = xyes])
 
+# liblo: optional, for TUIO trackers (reacTIVision).
+AC_ARG_WITH([liblo],
+	[AS_HELP_STRING([--with-liblo=check|yes|no],
+		[TUIO input through liblo (default: check)])],
+	[], [with_liblo=check])
+have_liblo=no
+AS_IF([test "x$with_liblo" != xno], [
+	PKG_CHECK_MODULES([LIBLO], [liblo], [have_liblo=yes], [
+		AS_IF([test "x$with_liblo" = xyes],
+			[AC_MSG_ERROR([--with-liblo=yes but liblo was not found (Debian: apt-get install liblo-dev)])])
+	])
+])
+AS_IF([test "x$have_liblo" = xyes],
+	[AC_DEFINE([HAVE_LIBLO], [1], [liblo is available])
+	 AC_DEFINE([HAVE_INPUT_TUIO], [1], [the tuio input backend is built])])
+AM_CONDITIONAL([HAVE_LIBLO], [test "x$have_liblo" = xyes])
+
 # cmocka runs the unit tests under make check.
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
 AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
@@ -72,5 +89,6 @@ AC_MSG_RESULT([
     warnings:  $WARN_CFLAGS
     ncursesw:  yes
     libgpiod:  $have_libgpiod
+    liblo:     $have_liblo (tuio input)
     cmocka:    $have_cmocka (make check)
 ])

@@ -39,6 +39,7 @@ struct recorder {
 	int with_reactor;
 
 	struct pm_pose *main, *reactor;	/* n rows of cap */
+	unsigned char *lost;		/* with the reactor: the lost column */
 	size_t n, cap;
 
 	char *buf;		/* formatted rows not yet written */
@@ -140,8 +141,9 @@ write_header(struct recorder *r)
 
 	hdr.n = 0;
 	hdr.main = &dummy;
-	/* With no rows, only whether reactor is set matters. */
+	/* With no rows, only whether reactor and lost are set matters. */
 	hdr.reactor = r->with_reactor ? &dummy : NULL;
+	hdr.lost = r->with_reactor ? (unsigned char *)"" : NULL;
 	f = open_memstream(&text, &len);
 	if (f == NULL)
 		return -1;
@@ -211,6 +213,7 @@ static int
 grow_rows(struct recorder *r)
 {
 	struct pm_pose *p;
+	unsigned char *l;
 	size_t ncap;
 
 	if (r->n < r->cap)
@@ -231,6 +234,9 @@ grow_rows(struct recorder *r)
 		if (p == NULL)
 			return -1;
 		r->reactor = p;
+		if ((l = realloc(r->lost, ncap)) == NULL)
+			return -1;
+		r->lost = l;
 	}
 	r->cap = ncap;
 	return 0;
@@ -260,6 +266,13 @@ int
 recorder_add(struct recorder *r, const struct pm_pose *main,
     const struct pm_pose *reactor)
 {
+	return recorder_add_lost(r, main, reactor, 0);
+}
+
+int
+recorder_add_lost(struct recorder *r, const struct pm_pose *main,
+    const struct pm_pose *reactor, unsigned lost)
+{
 	char row[TAKE_LINE_MAX + 1];
 	int len;
 
@@ -274,14 +287,20 @@ recorder_add(struct recorder *r, const struct pm_pose *main,
 	    reactor);
 	if (len < 0)
 		return -1;
+	if (r->with_reactor)
+		len += snprintf(row + len, sizeof row - (size_t)len - 1, ",%u",
+		    lost & (TAKE_LOST_MAIN | TAKE_LOST_REACTOR));
 	row[len++] = '\n';
 	if (grow_rows(r) != 0 || grow_buf(r, (size_t)len) != 0)
 		return -1;
 	memcpy(r->buf + r->len, row, (size_t)len);
 	r->len += (size_t)len;
 	r->main[r->n] = *main;
-	if (r->with_reactor)
+	if (r->with_reactor) {
 		r->reactor[r->n] = *reactor;
+		r->lost[r->n] = (unsigned char)(lost & (TAKE_LOST_MAIN |
+		    TAKE_LOST_REACTOR));
+	}
 	r->n++;
 	/* After a failed write, wait another second before trying again. */
 	if (++r->since >= r->every)
@@ -368,9 +387,13 @@ release(struct recorder *r, struct take *t)
 		if (r->n > 0 && t->reactor != NULL &&
 		    (p = realloc(t->reactor, r->n * sizeof *p)) != NULL)
 			t->reactor = p;
+		t->lost = r->lost;
+		if (r->with_reactor && t->lost == NULL)
+			t->lost = calloc(1, 1);
 	} else {
 		free(r->main);
 		free(r->reactor);
+		free(r->lost);
 	}
 	free(r->buf);
 	free(r->path);

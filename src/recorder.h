@@ -30,6 +30,14 @@ int recorder_open(struct recorder **out, const char *path,
 int recorder_add(struct recorder *r, const struct pm_pose *main,
     const struct pm_pose *reactor);
 
+/*
+ * The same, marking the row with lost (TAKE_LOST_MAIN, TAKE_LOST_REACTOR:
+ * a tracker had lost that character); recordings with the reactor carry
+ * the take's lost column.
+ */
+int recorder_add_lost(struct recorder *r, const struct pm_pose *main,
+    const struct pm_pose *reactor, unsigned lost);
+
 /* Write the pending rows now.  0 or -1. */
 int recorder_flush(struct recorder *r);
 

@@ -42,12 +42,13 @@ enum column {
 	COL_REACTOR_X,
 	COL_REACTOR_Y,
 	COL_REACTOR_DIR,
+	COL_LOST,		/* optional */
 	NCOLUMNS
 };
 
 static const char *const column_names[NCOLUMNS] = {
 	"t", "main_x", "main_y", "main_dir",
-	"reactor_x", "reactor_y", "reactor_dir",
+	"reactor_x", "reactor_y", "reactor_dir", "lost",
 };
 
 struct reader {
@@ -549,15 +550,23 @@ parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 		}
 		if (c == COL_T)
 			*t_text = f;
+		if (c == COL_LOST && (v[c] != floor(v[c]) || v[c] < 0 ||
+		    v[c] > (TAKE_LOST_MAIN | TAKE_LOST_REACTOR))) {
+			read_error(r, r->lineno, (long)i + 1,
+			    "lost: '%s' is not 0, 1, 2 or 3",
+			    quote(q, sizeof q, f));
+			return -1;
+		}
 	}
 	return 0;
 }
 
 /* Room for one more row: double the arrays when full. */
 static int
-grow(struct take *t, size_t *cap, int with_reactor)
+grow(struct take *t, size_t *cap, int with_reactor, int with_lost)
 {
 	struct pm_pose *p;
+	unsigned char *l;
 	size_t ncap;
 
 	if (t->n < *cap)
@@ -575,6 +584,11 @@ grow(struct take *t, size_t *cap, int with_reactor)
 			return -1;
 		t->reactor = p;
 	}
+	if (with_lost) {
+		if ((l = realloc(t->lost, ncap)) == NULL)
+			return -1;
+		t->lost = l;
+	}
 	*cap = ncap;
 	return 0;
 }
@@ -590,6 +604,12 @@ shrink(struct take *t)
 	if (t->reactor != NULL &&
 	    (p = realloc(t->reactor, t->n * sizeof *p)) != NULL)
 		t->reactor = p;
+	if (t->lost != NULL) {
+		unsigned char *l = realloc(t->lost, t->n);
+
+		if (l != NULL)
+			t->lost = l;
+	}
 }
 
 void
@@ -605,6 +625,7 @@ take_init(struct take *t)
 	t->reactor = NULL;
 	t->source = NULL;
 	t->mode = NULL;
+	t->lost = NULL;
 	t->nextra = 0;
 }
 
@@ -630,6 +651,8 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 	free(t->reactor);
 	free(t->source);
 	free(t->mode);
+	free(t->lost);
+	t->lost = NULL;
 	for (size_t e = 0; e < t->nextra; e++)
 		free(t->extra[e]);
 	t->nextra = 0;
@@ -648,6 +671,7 @@ take_free(struct take *t)
 	free(t->reactor);
 	free(t->source);
 	free(t->mode);
+	free(t->lost);
 	for (size_t k = 0; k < t->nextra; k++)
 		free(t->extra[k]);
 	take_init(t);
@@ -699,7 +723,7 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 	double v[NCOLUMNS], expected, prev = 0, tol = 0;
 	size_t cap = 0;
 	long header_line = 0;
-	int got, comments = 0, reactor = 0, rc = -1;
+	int got, comments = 0, reactor = 0, lost = 0, rc = -1;
 
 	if (path == NULL)
 		path = "<stream>";
@@ -747,6 +771,7 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			header_line = r->lineno;
 			/* parse_header() saw all three or none. */
 			reactor = r->col[COL_REACTOR_X] >= 0;
+			lost = r->col[COL_LOST] >= 0;
 			continue;
 		}
 
@@ -783,7 +808,7 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 		prev = v[COL_T];
 		quote(prev_t, sizeof prev_t, t_text);
 
-		if (grow(&t, &cap, reactor) != 0) {
+		if (grow(&t, &cap, reactor, lost) != 0) {
 			read_error(r, r->lineno, 0, "%s", strerror(ENOMEM));
 			goto out;
 		}
@@ -795,6 +820,8 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			t.reactor[t.n].y = v[COL_REACTOR_Y];
 			t.reactor[t.n].dir = v[COL_REACTOR_DIR];
 		}
+		if (lost)
+			t.lost[t.n] = (unsigned char)v[COL_LOST];
 		t.n++;
 	}
 
@@ -1039,7 +1066,8 @@ write_rows(FILE *f, const struct take *t)
 		if (fprintf(f, ",reactor%zu_x,reactor%zu_y,reactor%zu_dir", k + 2,
 		    k + 2, k + 2) < 0)
 			return -1;
-	if (fprintf(f, "%s%s\n", t->source != NULL ? ",source" : "",
+	if (fprintf(f, "%s%s%s\n", t->lost != NULL ? ",lost" : "",
+	    t->source != NULL ? ",source" : "",
 	    t->mode != NULL ? ",mode" : "") < 0)
 		return -1;
 	for (i = 0; i < t->n; i++) {
@@ -1055,6 +1083,7 @@ write_rows(FILE *f, const struct take *t)
 			return -1;
 		}
 		if (fputs(row, f) == EOF ||
+		    (t->lost != NULL && fprintf(f, ",%u", t->lost[i]) < 0) ||
 		    (t->source != NULL &&
 		    fprintf(f, ",%ld", t->source[i]) < 0) ||
 		    (t->mode != NULL &&

@@ -24,6 +24,8 @@
 #define TAKE_RATE_MAX	1000.0
 #define TAKE_STAGE_MAX	1e6		/* world units, each axis */
 #define TAKE_EXTRA_MAX	31		/* reactors beyond the first */
+#define TAKE_LOST_MAIN		1
+#define TAKE_LOST_REACTOR	2
 
 struct take {
 	double rate;			/* Hz, default 40 */
@@ -33,6 +35,14 @@ struct take {
 	size_t n;			/* rows */
 	struct pm_pose *main;		/* n poses */
 	struct pm_pose *reactor;	/* n poses, or NULL for an input */
+
+	/*
+	 * Optional column `lost`: per row, TAKE_LOST_MAIN and/or
+	 * TAKE_LOST_REACTOR where a tracker had lost that character for
+	 * longer than a short gap (rows not to be learned), else 0.  Read
+	 * when the column is there, written when non-NULL.
+	 */
+	unsigned char *lost;
 
 	/* Optional trace columns, written by take_write() when non-NULL. */
 	long *source;			/* training row used, -1 for none */

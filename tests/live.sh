@@ -80,6 +80,35 @@ elif ! grep -q ',33.0000,22.0000,' "$TMP/fifo.take" ||
 elif [ "$rows" -gt 42 ]; then fail "$rows rows in a 1 s run"
 else ok; fi
 
+# A tracker over loopback TUIO (liblo's oscsend plays reacTIVision).
+begin headless-tuio-records-what-was-sent
+if ! command -v oscsend >/dev/null 2>&1 ||
+    ! "$PM" --list-inputs | grep -q '^  tuio '; then
+	echo "no oscsend or no tuio input: skipped"
+	ok
+else
+	port=$((40000 + $$ % 2000))
+	"$PM" --headless --input "tuio:port=$port" --duration 2 \
+	    --record "$TMP/tuio.take" 2>"$TMP/err" &
+	pid=$!
+	sleep 0.5
+	oscsend 127.0.0.1 $port /tuio/2Dobj siiffffffff set 7 0 0.25 0.5 \
+	    1.5708 0 0 0 0 0
+	oscsend 127.0.0.1 $port /tuio/2Dobj siiffffffff set 8 1 0.75 0.25 \
+	    0 0 0 0 0 0
+	oscsend 127.0.0.1 $port /tuio/2Dobj si fseq 1
+	oscsend 127.0.0.1 $port /tuio/2Dobj s bogus
+	wait $pid
+	rc=$?
+	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+	elif ! grep -q ',25.0000,30.0000,-1.57080,75.0000,45.0000,0.00000$' \
+	    "$TMP/tuio.take"; then
+		fail "poses not recorded: $(grep -v '^#' "$TMP/tuio.take" | tail -n 2)"
+	elif ! grep -q ' 1 bad input ignored' "$TMP/err"; then
+		fail "bad count: $(cat "$TMP/err")"
+	else ok; fi
+fi
+
 begin headless-errors
 bad=
 check() {

@@ -36,7 +36,7 @@
 
 #define HEADER7 "# puppetmaster take v1\n# rate: 40\n# stage: 100 60\n" \
 	"# name: rec\n" \
-	"t,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir\n"
+	"t,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir,lost\n"
 
 struct fx {
 	char dir[64];
