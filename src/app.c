@@ -247,7 +247,8 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 	pm_params_default(&p);
 	p.rate = t->rate;
 	memset(e, 0, sizeof *e);
-	err = pm_behavior_new(&e->beh, t->main, t->reactor, t->n, &p);
+	err = pm_behavior_new_masked(&e->beh, t->main, t->reactor, t->lost,
+	    t->n, &p);
 	if (err == PM_OK)
 		err = pm_synth_new(&e->synth, e->beh, NULL);
 	if (err != PM_OK) {
@@ -344,7 +345,8 @@ app_activate(struct app *a, struct take *t, const char *name)
 	}
 	pm_params_default(&p);
 	p.rate = t->rate;
-	e = pm_behavior_new(&b, t->main, t->reactor, t->n, &p);
+	e = pm_behavior_new_masked(&b, t->main, t->reactor, t->lost, t->n,
+	    &p);
 	if (e != PM_OK) {
 		app_say(a, "'%s': %s%s", name, pm_strerror(e),
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
@@ -395,6 +397,9 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	return 0;
 }
 
+static void gap_flush(struct app *a, int interpolate, const struct pm_pose *m,
+    const struct pm_pose *r);
+
 /* Close any recording; what was recorded stays on disk. */
 static void
 stop_recorder(struct app *a, struct take *into)
@@ -403,6 +408,10 @@ stop_recorder(struct app *a, struct take *into)
 
 	if (a->rec == NULL)
 		return;
+	/* A dropout still open when the recording stops stays marked. */
+	if (a->gap_n > 0)
+		gap_flush(a, 0, &a->main, &a->reactor);
+	a->gap_long = 0;
 	if (recorder_close(a->rec, into, err, sizeof err) != 0)
 		app_say(a, "%s", err);
 	a->rec = NULL;
@@ -1107,6 +1116,86 @@ app_pointer(struct app *a, double x, double y)
 	d->vx = d->vy = 0;
 }
 
+/* The pose a fraction f of the way from p to q (look the short way). */
+static struct pm_pose
+between(const struct pm_pose *p, const struct pm_pose *q, double f)
+{
+	struct pm_pose r;
+
+	r.x = p->x + f * (q->x - p->x);
+	r.y = p->y + f * (q->y - p->y);
+	r.dir = pm_wrap(p->dir + f * pm_wrap(q->dir - p->dir));
+	return r;
+}
+
+static void
+rec_write(struct app *a, const struct pm_pose *m, const struct pm_pose *r,
+    unsigned lost)
+{
+	if (recorder_add_lost(a->rec, m, r, lost) == 0) {
+		a->last_main = *m;
+		if (r != NULL)
+			a->last_reactor = *r;
+	}
+}
+
+/* Write the held-back rows: interpolated if ok, else marked lost. */
+static void
+gap_flush(struct app *a, int interpolate, const struct pm_pose *m,
+    const struct pm_pose *r)
+{
+	int with_reactor = a->rec_phase != REC_MAIN;
+	struct pm_pose from_m = a->last_main, from_r = a->last_reactor;
+
+	for (int i = 0; i < a->gap_n; i++) {
+		struct pm_pose gm = a->gap_main[i], gr = a->gap_reactor[i];
+		double f = (double)(i + 1) / (a->gap_n + 1);
+
+		if (interpolate && (a->gap_lost[i] & TAKE_LOST_MAIN))
+			gm = between(&from_m, m, f);
+		if (interpolate && (a->gap_lost[i] & TAKE_LOST_REACTOR))
+			gr = between(&from_r, r, f);
+		rec_write(a, &gm, with_reactor ? &gr : NULL,
+		    interpolate ? 0 : a->gap_lost[i]);
+	}
+	a->gap_n = 0;
+}
+
+/*
+ * One recorded row.  A tracker's dropout is not learned as the character
+ * standing still: short gaps are bridged by interpolation once it is
+ * seen again, long ones are marked lost in the take.
+ */
+static void
+rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
+{
+	unsigned lost = 0;
+
+	if (a->rec_phase != REC_REACTOR && a->lost[0])
+		lost |= TAKE_LOST_MAIN;
+	if (a->rec_phase != REC_MAIN && a->lost[1])
+		lost |= TAKE_LOST_REACTOR;
+	if (lost == 0) {
+		if (a->gap_n > 0)
+			gap_flush(a, 1, m, r != NULL ? r : m);
+		a->gap_long = 0;
+		rec_write(a, m, r, 0);
+		return;
+	}
+	if (a->gap_long || (recorder_rows(a->rec) == 0 && a->gap_n == 0)) {
+		/* Long gone (or lost from the start): mark as it comes. */
+		rec_write(a, m, r, lost);
+		return;
+	}
+	a->gap_main[a->gap_n] = *m;
+	a->gap_reactor[a->gap_n] = r != NULL ? *r : *m;
+	a->gap_lost[a->gap_n++] = (unsigned char)lost;
+	if (a->gap_n == APP_GAP_ROWS) {
+		gap_flush(a, 0, m, r);
+		a->gap_long = 1;
+	}
+}
+
 static void
 tick_record(struct app *a)
 {
@@ -1120,7 +1209,7 @@ tick_record(struct app *a)
 			a->reactor = a->dreactor.pose;
 		}
 		if (a->rec_phase == REC_MAIN)
-			recorder_add(a->rec, &a->main, NULL);
+			rec_row(a, &a->main, NULL);
 		break;
 	case REC_READY_REACTOR:
 		drive_step(a, &a->dreactor);
@@ -1130,7 +1219,7 @@ tick_record(struct app *a)
 		drive_step(a, &a->dreactor);
 		a->reactor = a->dreactor.pose;
 		a->main = a->rec_path.main[a->rec_pos];
-		recorder_add(a->rec, &a->main, &a->reactor);
+		rec_row(a, &a->main, &a->reactor);
 		if (++a->rec_pos >= a->rec_path.n)
 			record_space(a);	/* the path is over */
 		break;
@@ -1139,7 +1228,7 @@ tick_record(struct app *a)
 		drive_step(a, &a->dreactor);
 		a->main = a->dmain.pose;
 		a->reactor = a->dreactor.pose;
-		recorder_add(a->rec, &a->main, &a->reactor);
+		rec_row(a, &a->main, &a->reactor);
 		break;
 	case REC_REVIEW:
 		break;

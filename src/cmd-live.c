@@ -142,7 +142,8 @@ live_run(struct live_options *opt, struct take *beh)
 
 		pm_params_default(&p);
 		p.rate = beh->rate;
-		e = pm_behavior_new(&b, beh->main, beh->reactor, beh->n, &p);
+		e = pm_behavior_new_masked(&b, beh->main, beh->reactor, beh->lost,
+		    beh->n, &p);
 		if (e == PM_OK)
 			e = pm_synth_new(&l.synth, b, NULL);
 		if (e != PM_OK) {

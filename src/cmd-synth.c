@@ -86,8 +86,9 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 		p.rate = beh[i].rate;
 		p.plain_search = plain;
 		c->n = i + 1;
-		e = pm_behavior_new(&c->beh[i], beh[i].main, beh[i].reactor,
-		    beh[i].n, &p);
+		/* Rows a tracker lost are not learned. */
+		e = pm_behavior_new_masked(&c->beh[i], beh[i].main,
+		    beh[i].reactor, beh[i].lost, beh[i].n, &p);
 		if (e == PM_OK)
 			e = pm_synth_new(&c->syn[i], c->beh[i],
 			    i == 0 ? start : NULL);

@@ -826,7 +826,8 @@ encoder_step(struct input *in, struct gpio *g, int what)
  * an invalid transition (counted in in->bad, no step).
  */
 static void
-edges_apply(struct input *in, struct gpio *g, const struct edge *e, int n)
+edges_apply(struct input *in, struct gpio *g, const struct edge *e, int n,
+    uint64_t now)
 {
 	for (int i = 0; i < n; i++) {
 		struct line *l = &g->lines[e[i].line];
@@ -840,8 +841,9 @@ edges_apply(struct input *in, struct gpio *g, const struct edge *e, int n)
 #endif
 		if (l->level == e[i].level)
 			changed = 0;
+		/* A stamp from another clock (old kernels) counts as now. */
 		if (changed && l->role == ROLE_JOY)
-			joy_advance(in, g, e[i].t_ns);
+			joy_advance(in, g, e[i].t_ns < now ? e[i].t_ns : now);
 		if (changed)
 			l->level = e[i].level;
 		if (enc != NULL) {
@@ -990,7 +992,7 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 {
 	struct gpio *g = in->priv;
 	struct edge edges[EDGE_BATCH];
-	uint64_t ticks;
+	uint64_t ticks, now = now_ns();
 	int n = 0, k, room;
 
 	if (g->dead)
@@ -1023,9 +1025,9 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 			}
 			return 0;
 		}
-		edges_apply(in, g, edges, k);
+		edges_apply(in, g, edges, k, now);
 	}
-	joy_advance(in, g, now_ns());
+	joy_advance(in, g, now);
 
 	k = 0;
 	while (n < max && k < g->ncmds) {

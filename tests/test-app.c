@@ -387,6 +387,70 @@ test_takes_list(void **state)
 	assert_int_equal(a->mode, MODE_TAKES);
 }
 
+/*
+ * A tracker loses the main character while recording: a short gap is
+ * bridged by a straight line once it is seen again; a long one is
+ * written marked lost, not as the character standing still.
+ */
+static void
+test_dropout_while_recording(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct pm_pose p = { 20, 30, 0 };
+	struct take t;
+	size_t lost_rows = 0, i0;
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	for (int i = 0; i < 10; i++) {		/* seen, walking east */
+		p.x += 0.5;
+		app_pose(a, 0, &p);
+		app_tick(a);
+	}
+	app_lost(a, 0);
+	ticks(a, 9);				/* short: 9 rows */
+	p.x += 5;				/* seen again further on */
+	app_pose(a, 0, &p);
+	app_tick(a);
+	app_lost(a, 0);
+	ticks(a, 30);				/* long: 30 rows */
+	app_pose(a, 0, &p);
+	app_tick(a);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	t = a->review;
+	assert_int_equal(t.n, 10 + 9 + 1 + 30 + 1);
+	assert_non_null(t.lost);
+	/* The short gap: evenly spaced from 25 to 30, nothing marked. */
+	i0 = 9;
+	for (size_t k = 1; k <= 10; k++) {
+		double want = 25 + 5.0 * (double)k / 10;
+
+		assert_true(fabs(t.main[i0 + k].x - want) < 1e-9);
+		assert_int_equal(t.lost[i0 + k], 0);
+	}
+	/* The long one: held and marked. */
+	for (size_t k = 20; k < 50; k++) {
+		lost_rows += t.lost[k] == TAKE_LOST_MAIN;
+		assert_true(t.main[k].x == 30);
+	}
+	assert_int_equal(lost_rows, 30);
+	assert_int_equal(t.lost[50], 0);
+	/* And so the file says. */
+	{
+		struct take back;
+		char err[256];
+
+		assert_int_equal(store_load(&fx->store, a->review_name, &back,
+		    err, sizeof err), 0);
+		assert_non_null(back.lost);
+		assert_memory_equal(back.lost, t.lost, t.n);
+		take_free(&back);
+	}
+}
+
 static void
 test_help_and_quit(void **state)
 {
@@ -483,6 +547,7 @@ main(void)
 		T(test_save_as_after_recording),
 		T(test_replay_controls),
 		T(test_takes_list),
+		T(test_dropout_while_recording),
 		T(test_help_and_quit),
 		T(test_finish_keeps_recording),
 		T(test_layout),

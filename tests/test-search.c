@@ -220,10 +220,70 @@ test_same_reaction(void **state)
 	free(im);
 }
 
+/*
+ * Rows marked as not seen (a tracker lost the character) are never in a
+ * chosen window nor its target, with either search.
+ */
+static void
+test_skipped_rows_never_chosen(void **state)
+{
+	enum { ROWS = 40 * 40, STEPS = 3000, N = 40 };
+	struct pm_pose *tm = malloc(ROWS * sizeof *tm);
+	struct pm_pose *tr = malloc(ROWS * sizeof *tr);
+	struct pm_pose *im = malloc(STEPS * sizeof *im);
+	unsigned char skip[ROWS] = { 0 };
+	struct pm_params p;
+	long used_near = 0;
+
+	(void)state;
+	path_wander(tm, ROWS, RATE, 100, 60, 61);
+	puppeteer_react(PUP_FOLLOWER, tm, ROWS, RATE, NULL, 62, tr);
+	/* Drive along the training's own path: it would want those rows. */
+	for (size_t i = 0; i < STEPS; i++)
+		im[i] = tm[i % ROWS];
+	for (int i = 400; i < 800; i++)
+		skip[i] = 1;
+	pm_params_default(&p);
+	for (int plain = 0; plain < 2; plain++) {
+		struct pm_behavior *b;
+		struct pm_synth *s;
+
+		p.plain_search = plain;
+		assert_int_equal(pm_behavior_new_masked(&b, tm, tr, skip, ROWS,
+		    &p), PM_OK);
+		assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+		for (size_t i = 0; i < STEPS; i++) {
+			struct pm_step_info info;
+			struct pm_pose r;
+
+			pm_synth_step(s, &im[i], &r, &info);
+			if (info.source < 0 || i < N)
+				continue;
+			/* The window is rows source - N .. source - 1, then
+			   the target: none of them skipped. */
+			for (long k = info.source - N; k <= info.source; k++)
+				if (skip[k])
+					fail_msg("step %zu (%s): source %ld uses "
+					    "skipped row %ld", i, plain ?
+					    "plain" : "carried", info.source, k);
+			used_near += info.source >= 350 && info.source < 850;
+		}
+		pm_synth_free(s);
+		pm_behavior_free(b);
+	}
+	print_message("%ld choices next to the skipped stretch\n", used_near);
+	/* The stretch is avoided, not everything near it. */
+	assert_true(used_near > 0);
+	free(tm);
+	free(tr);
+	free(im);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_skipped_rows_never_chosen),
 		cmocka_unit_test(test_situation_long_runs),
 		cmocka_unit_test(test_coherence_long_run),
 		cmocka_unit_test(test_same_reaction),

@@ -36,6 +36,7 @@ pm_behavior_free(struct pm_behavior *b)
 		free(b->coh[d]);
 	}
 	free(b->detail);
+	free(b->skipped);
 	free(b);
 }
 
@@ -127,6 +128,32 @@ enum pm_error
 pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
     const struct pm_pose *reactor, size_t n, const struct pm_params *p)
 {
+	return pm_behavior_new_masked(out, main, reactor, NULL, n, p);
+}
+
+/* Prefix counts of skipped rows, or NULL (and 0) if none is skipped. */
+static int
+count_skipped(struct pm_behavior *b, const unsigned char *skip)
+{
+	size_t n = b->n, any = 0;
+
+	for (size_t i = 0; skip != NULL && i < n; i++)
+		any += skip[i] != 0;
+	if (any == 0)
+		return 0;
+	if ((b->skipped = malloc((n + 1) * sizeof *b->skipped)) == NULL)
+		return -1;
+	b->skipped[0] = 0;
+	for (size_t i = 0; i < n; i++)
+		b->skipped[i + 1] = b->skipped[i] + (skip[i] != 0);
+	return 0;
+}
+
+enum pm_error
+pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
+    const struct pm_pose *reactor, const unsigned char *skip, size_t n,
+    const struct pm_params *p)
+{
 	struct pm_behavior *b;
 	struct pm_params defaults;
 	struct pm_track tm = { 0 }, tr = { 0 };
@@ -197,6 +224,8 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 		    scratch);
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
+	if (count_skipped(b, skip) != 0)
+		goto fail;
 	if (make_detail(b, mdir) != 0)
 		goto fail;
 

@@ -82,6 +82,8 @@ struct pm_behavior {
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
 	float *detail;			/* high-pass movement direction */
+	unsigned *skipped;		/* rows skipped before row i (n + 1
+					   counts), or NULL if none are */
 	double still_step;		/* params.still_speed per step */
 	double turn_step;		/* look turn limit per step */
 };
@@ -92,6 +94,17 @@ struct pm_behavior {
 #define PM_SIT_LOOK	2
 #define PM_SIT_SPEED_R	4
 #define PM_COH_NLOOK	0
+
+/*
+ * Whether the window of len rows ending at row j, and its target j + 1,
+ * hold no skipped row.
+ */
+static inline int
+pm_window_ok(const struct pm_behavior *b, long j, int len)
+{
+	return b->skipped == NULL ||
+	    b->skipped[j + 2] == b->skipped[j + 1 - len];
+}
 
 /* Spread of a feature column: standard deviation, circular for angles. */
 double pm_spread(const double *x, size_t n, int angle);

@@ -83,7 +83,7 @@ pm_match_situation_plain(const struct pm_behavior *b,
 	}
 	/* Strictly smaller wins, so ties go to the earliest row. */
 	for (long j = first; j <= last; j++) {
-		if (acc[j] < min) {
+		if (acc[j] < min && pm_window_ok(b, j, len)) {
 			min = acc[j];
 			arg = j;
 		}
@@ -165,7 +165,7 @@ pm_match_situation(const struct pm_behavior *b, const struct pm_history *h,
 	situation_advance(b, h, st);
 	sum = st->sum[st->steps & 1];
 	for (long j = first; j <= last; j++) {
-		if (sum[j] < min) {
+		if (sum[j] < min && pm_window_ok(b, j, len)) {
 			min = sum[j];
 			arg = j;
 		}
@@ -271,7 +271,7 @@ pm_match_coherence(const struct pm_behavior *b, const struct pm_history *h,
 		if (src < 0)
 			continue;
 		c = src + lag;
-		if (c < len - 1 || c > (long)b->n - 2)
+		if (c < len - 1 || c > (long)b->n - 2 || !pm_window_ok(b, c, len))
 			continue;
 		for (int i = 0; i < ncand && !seen; i++)
 			seen = cand[i] == c;

@@ -141,6 +141,15 @@ enum pm_error pm_behavior_new(struct pm_behavior **out,
     const struct pm_pose *main, const struct pm_pose *reactor, size_t n,
     const struct pm_params *p);
 
+/*
+ * The same, with skip (NULL for none): skip[i] non-zero marks row i as not
+ * seen (a tracker had lost a character for long), so no window that
+ * holds it, and no target at it, is ever chosen.
+ */
+enum pm_error pm_behavior_new_masked(struct pm_behavior **out,
+    const struct pm_pose *main, const struct pm_pose *reactor,
+    const unsigned char *skip, size_t n, const struct pm_params *p);
+
 /* Free a behaviour; NULL is fine.  Free its synthesisers first. */
 void pm_behavior_free(struct pm_behavior *b);
 
