@@ -945,8 +945,14 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 	else
 		snprintf(path, sizeof path, "/dev/%s", g->chip_name);
 	if ((g->chip = gpiod_chip_open(path)) == NULL) {
-		snprintf(err, errlen, "cannot open chip %s (%s): %s",
-		    g->chip_name, path, strerror(errno));
+		int e = errno;
+
+		if (strcmp(path, g->chip_name) == 0)
+			snprintf(err, errlen, "cannot open chip %s: %s",
+			    g->chip_name, strerror(e));
+		else
+			snprintf(err, errlen, "cannot open chip %s (%s): %s",
+			    g->chip_name, path, strerror(e));
 		goto fail;
 	}
 	for (int i = 0; i < g->nlines; i++) {

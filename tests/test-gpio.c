@@ -10,6 +10,8 @@
  * joystick lines move by a known time.  As the kernel does in 2.x, the fake
  * debounces edges itself with the period the request asked for.
  */
+#include "config.h"
+
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
