@@ -30,7 +30,7 @@ libpmcore_a_SOURCES = \
 	src/cmd-bench.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
-	src/app.h src/app.c
+	src/app.h src/app.c src/gap.h src/gap.c
 
 # The live side: the input backends, the real-time loop, the terminal
 # interface (curses only draws and reads keys) and the headless mode.

@@ -397,8 +397,8 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	return 0;
 }
 
-static void gap_flush(struct app *a, int interpolate, const struct pm_pose *m,
-    const struct pm_pose *r);
+static void rec_emit(void *ctx, const struct pm_pose *m,
+    const struct pm_pose *r, unsigned lost);
 
 /* Close any recording; what was recorded stays on disk. */
 static void
@@ -409,9 +409,7 @@ stop_recorder(struct app *a, struct take *into)
 	if (a->rec == NULL)
 		return;
 	/* A dropout still open when the recording stops stays marked. */
-	if (a->gap_n > 0)
-		gap_flush(a, 0, &a->main, &a->reactor);
-	a->gap_long = 0;
+	gap_finish(&a->gap, rec_emit, a);
 	if (recorder_close(a->rec, into, err, sizeof err) != 0)
 		app_say(a, "%s", err);
 	a->rec = NULL;
@@ -482,6 +480,7 @@ open_recorder(struct app *a, const char *name, int with_reactor)
 		app_say(a, "%s", err);
 		return -1;
 	}
+	gap_init(&a->gap);
 	return 0;
 }
 
@@ -1116,55 +1115,19 @@ app_pointer(struct app *a, double x, double y)
 	d->vx = d->vy = 0;
 }
 
-/* The pose a fraction f of the way from p to q (look the short way). */
-static struct pm_pose
-between(const struct pm_pose *p, const struct pm_pose *q, double f)
-{
-	struct pm_pose r;
-
-	r.x = p->x + f * (q->x - p->x);
-	r.y = p->y + f * (q->y - p->y);
-	r.dir = pm_wrap(p->dir + f * pm_wrap(q->dir - p->dir));
-	return r;
-}
-
 static void
-rec_write(struct app *a, const struct pm_pose *m, const struct pm_pose *r,
+rec_emit(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
     unsigned lost)
 {
-	if (recorder_add_lost(a->rec, m, r, lost) == 0) {
-		a->last_main = *m;
-		if (r != NULL)
-			a->last_reactor = *r;
-	}
-}
+	struct app *a = ctx;
 
-/* Write the held-back rows: interpolated if ok, else marked lost. */
-static void
-gap_flush(struct app *a, int interpolate, const struct pm_pose *m,
-    const struct pm_pose *r)
-{
-	int with_reactor = a->rec_phase != REC_MAIN;
-	struct pm_pose from_m = a->last_main, from_r = a->last_reactor;
-
-	for (int i = 0; i < a->gap_n; i++) {
-		struct pm_pose gm = a->gap_main[i], gr = a->gap_reactor[i];
-		double f = (double)(i + 1) / (a->gap_n + 1);
-
-		if (interpolate && (a->gap_lost[i] & TAKE_LOST_MAIN))
-			gm = between(&from_m, m, f);
-		if (interpolate && (a->gap_lost[i] & TAKE_LOST_REACTOR))
-			gr = between(&from_r, r, f);
-		rec_write(a, &gm, with_reactor ? &gr : NULL,
-		    interpolate ? 0 : a->gap_lost[i]);
-	}
-	a->gap_n = 0;
+	recorder_add_lost(a->rec, m, r, lost);
 }
 
 /*
  * One recorded row.  A tracker's dropout is not learned as the character
- * standing still: short gaps are bridged by interpolation once it is
- * seen again, long ones are marked lost in the take.
+ * standing still (gap.h): short gaps are bridged once it is seen again,
+ * long ones are marked lost in the take.
  */
 static void
 rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
@@ -1175,25 +1138,7 @@ rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 		lost |= TAKE_LOST_MAIN;
 	if (a->rec_phase != REC_MAIN && a->lost[1])
 		lost |= TAKE_LOST_REACTOR;
-	if (lost == 0) {
-		if (a->gap_n > 0)
-			gap_flush(a, 1, m, r != NULL ? r : m);
-		a->gap_long = 0;
-		rec_write(a, m, r, 0);
-		return;
-	}
-	if (a->gap_long || (recorder_rows(a->rec) == 0 && a->gap_n == 0)) {
-		/* Long gone (or lost from the start): mark as it comes. */
-		rec_write(a, m, r, lost);
-		return;
-	}
-	a->gap_main[a->gap_n] = *m;
-	a->gap_reactor[a->gap_n] = r != NULL ? *r : *m;
-	a->gap_lost[a->gap_n++] = (unsigned char)lost;
-	if (a->gap_n == APP_GAP_ROWS) {
-		gap_flush(a, 0, m, r);
-		a->gap_long = 1;
-	}
+	gap_row(&a->gap, m, r, lost, rec_emit, a);
 }
 
 static void

@@ -18,6 +18,7 @@
 #include <stddef.h>
 
 #include "engine/puppet.h"
+#include "gap.h"
 #include "recorder.h"
 #include "store.h"
 #include "take.h"
@@ -77,7 +78,6 @@ struct drive {
 #define APP_TRAIL 24		/* trail length, samples */
 #define APP_EXTRA_MAX 8		/* reactors besides the active behaviour's */
 #define APP_SPACING 3.0		/* reactors keep this far apart, units */
-#define APP_GAP_ROWS 20		/* a short dropout: up to 0.5 s at 40 Hz */
 
 /* A further reactor, with its own behaviour, answering the same main. */
 struct app_extra {
@@ -139,15 +139,7 @@ struct app {
 
 	int lost[2];			/* main, reactor: lost to a tracker */
 
-	/*
-	 * A dropout while recording: rows held back until the character is
-	 * seen again.  Back within APP_GAP_ROWS, the gap is interpolated;
-	 * longer, its rows are written marked lost (not to be learned).
-	 */
-	struct pm_pose gap_main[APP_GAP_ROWS], gap_reactor[APP_GAP_ROWS];
-	unsigned char gap_lost[APP_GAP_ROWS];
-	int gap_n, gap_long;
-	struct pm_pose last_main, last_reactor;	/* last row written */
+	struct gap gap;			/* dropouts while recording */
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
 	char message[APP_MSG_MAX];	/* shown in the panel */

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "gap.h"
 #include "live.h"
 #include "loop.h"
 
@@ -39,6 +40,10 @@ struct live {
 	long commands;
 	struct take rec;		/* the session so far */
 	size_t cap;
+	unsigned char *row_lost;	/* per row, kept if any is marked */
+	int any_lost;
+	struct gap gap;
+	int failed;
 };
 
 static void
@@ -77,28 +82,38 @@ on_event(void *ctx, struct input *in, const struct input_event *ev)
 }
 
 /* Append one row, growing the arrays geometrically. */
-static int
-append(struct live *l)
+static void
+append(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
+    unsigned lost)
 {
+	struct live *l = ctx;
 	struct take *t = &l->rec;
 
+	if (l->failed)
+		return;
 	if (t->n == l->cap) {
 		size_t cap = l->cap ? 2 * l->cap : 1024;
-		struct pm_pose *m = realloc(t->main, cap * sizeof *m);
-		struct pm_pose *r;
+		struct pm_pose *pm = realloc(t->main, cap * sizeof *pm), *pr;
+		unsigned char *pl;
 
-		if (m == NULL)
-			return -1;
-		t->main = m;
-		if ((r = realloc(t->reactor, cap * sizeof *r)) == NULL)
-			return -1;
-		t->reactor = r;
+		if (pm == NULL) {
+			l->failed = 1;
+			return;
+		}
+		t->main = pm;
+		if ((pr = realloc(t->reactor, cap * sizeof *pr)) == NULL ||
+		    (t->reactor = pr, (pl = realloc(l->row_lost, cap)) == NULL)) {
+			l->failed = 1;
+			return;
+		}
+		l->row_lost = pl;
 		l->cap = cap;
 	}
-	t->main[t->n] = l->main;
-	t->reactor[t->n] = l->reactor;
+	t->main[t->n] = *m;
+	t->reactor[t->n] = r != NULL ? *r : *m;
+	l->row_lost[t->n] = (unsigned char)lost;
+	l->any_lost |= lost != 0;
 	t->n++;
-	return 0;
 }
 
 int
@@ -114,6 +129,7 @@ live_run(struct live_options *opt, struct take *beh)
 	int nin = 0, rc = 1;
 
 	take_init(&l.rec);
+	gap_init(&l.gap);
 	l.rec.rate = beh != NULL ? beh->rate : 40;
 	l.rec.stage_w = beh != NULL ? beh->stage_w : 100;
 	l.rec.stage_h = beh != NULL ? beh->stage_h : 60;
@@ -180,11 +196,22 @@ live_run(struct live_options *opt, struct take *beh)
 		}
 		if (!l.have_reactor)
 			l.reactor = l.main;	/* not seen yet: shown on main */
-		if (append(&l) != 0) {
+		/* A dropout is bridged or marked, as when recording. */
+		gap_row(&l.gap, &l.main, &l.reactor,
+		    (l.lost[INPUT_MAIN] ? TAKE_LOST_MAIN : 0) |
+		    (l.synth == NULL && l.lost[INPUT_REACTOR] ?
+		    TAKE_LOST_REACTOR : 0), append, &l);
+		if (l.failed) {
 			cmd_error("out of memory after %zu rows", l.rec.n);
 			goto out;
 		}
 		l.fresh = 0;
+	}
+	gap_finish(&l.gap, append, &l);
+	/* The lost column only where there is something to say. */
+	if (l.any_lost) {
+		l.rec.lost = l.row_lost;
+		l.row_lost = NULL;
 	}
 
 	for (int i = 0; i < nin; i++)
@@ -210,5 +237,6 @@ out:
 	pm_synth_free(l.synth);
 	pm_behavior_free(b);
 	take_free(&l.rec);
+	free(l.row_lost);
 	return rc;
 }

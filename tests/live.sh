@@ -53,10 +53,28 @@ for i in 1 2 3 4 5 6; do
 done
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ -n "$missing" ]; then fail "poses not recorded:$missing"
-elif ! grep -q ',7.0000,8.0000,1.50000$' "$TMP/lines.take"; then
+elif ! grep -Eq ',7.0000,8.0000,1.50000,0$' "$TMP/lines.take"; then
 	fail "reactor pose not recorded"
+elif [ "$(tail -n 1 "$TMP/lines.take" | cut -d, -f8)" != 1 ]; then
+	# The main character was lost to the end: marked, not learned.
+	fail "last rows not marked lost: $(tail -n 1 "$TMP/lines.take")"
 elif ! grep -q ' 4 bad inputs ignored' "$TMP/err"; then
 	fail "bad count: $(cat "$TMP/err")"
+else ok; fi
+
+# A short dropout is bridged, not recorded as standing still.
+begin headless-short-dropout-bridged
+{
+	echo "main 10 10 0"; sleep 0.1
+	echo "main lost"; sleep 0.2
+	echo "main 30 10 0"; sleep 0.1
+} | "$PM" --headless --input lines --record "$TMP/gap.take" 2>"$TMP/err"
+rc=$?
+xs=$(grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f2 | uniq)
+steps=$(echo "$xs" | awk 'NR > 1 && $1 > p { up++ } { p = $1 } END { print up + 0 }')
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif grep -q 'lost' "$TMP/gap.take"; then fail "short gap marked lost"
+elif [ "$steps" -lt 4 ]; then fail "not bridged: x went $(echo $xs)"
 else ok; fi
 
 begin headless-lines-survives-garbage
