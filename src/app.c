@@ -377,6 +377,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_h = 60;
 	a->store = store;
 	a->replay_speed = 1;
+	a->hold = 2;
 	take_init(&a->active);
 	take_init(&a->rec_path);
 	take_init(&a->review);
@@ -1011,6 +1012,7 @@ app_pose(struct app *a, int reactor, const struct pm_pose *p)
 	if (!(isfinite(p->x) && isfinite(p->y) && isfinite(p->dir)))
 		return;
 	a->lost[reactor != 0] = 0;
+	a->lost_for[reactor != 0] = 0;
 	d->pose = *p;
 	clamp_pose(a, &d->pose);
 	d->vx = d->vy = 0;
@@ -1025,6 +1027,8 @@ app_lost(struct app *a, int reactor)
 	struct drive *d = reactor ? &a->dreactor : &a->dmain;
 
 	/* Held where it was last seen, standing. */
+	if (!a->lost[reactor != 0])
+		a->lost_for[reactor != 0] = 0;
 	a->lost[reactor != 0] = 1;
 	d->vx = d->vy = 0;
 	d->hold = 0;
@@ -1201,11 +1205,20 @@ tick_replay(struct app *a)
 		a->reactor = a->replay.reactor[i];
 }
 
+int
+app_hidden(const struct app *a, int reactor)
+{
+	return a->lost[reactor != 0] && a->lost_for[reactor != 0] >= a->hold;
+}
+
 void
 app_tick(struct app *a)
 {
 	a->ticks++;
 	a->t += 1.0 / a->rate;
+	for (int w = 0; w < 2; w++)
+		if (a->lost[w])
+			a->lost_for[w] += 1.0 / a->rate;
 	switch (a->mode) {
 	case MODE_PLAY:
 		drive_step(a, &a->dmain);

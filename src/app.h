@@ -138,6 +138,9 @@ struct app {
 	size_t prompt_len;
 
 	int lost[2];			/* main, reactor: lost to a tracker */
+	double lost_for[2];		/* seconds since */
+	double hold;			/* a lost one is shown this long (2 s),
+					   holding its last pose, then hidden */
 
 	struct gap gap;			/* dropouts while recording */
 	long bad_inputs;		/* dropped as malformed, all inputs */
@@ -184,6 +187,9 @@ int app_add_reactor(struct app *a, const struct take *t, const char *name);
  */
 void app_pose(struct app *a, int reactor, const struct pm_pose *p);
 void app_lost(struct app *a, int reactor);
+
+/* Whether character (0 main, 1 reactor) is lost and no longer shown. */
+int app_hidden(const struct app *a, int reactor);
 
 /* A command from a device or script: an enum input_command. */
 void app_command(struct app *a, int command);

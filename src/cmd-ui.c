@@ -47,10 +47,12 @@ cmd_ui(int argc, char **argv)
 		{ "headless", no_argument, NULL, 'H' },
 		{ "duration", required_argument, NULL, 'D' },
 		{ "record", required_argument, NULL, 'R' },
+		{ "hold", required_argument, NULL, 'O' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct live_options live = { .ninputs = 0 };
 	int headless = 0;
+	double hold = 2;
 	struct ui_options opt = { 0 };
 	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
 	size_t nmore = 0;
@@ -92,6 +94,11 @@ cmd_ui(int argc, char **argv)
 			break;
 		case 'R':
 			live.record = optarg;
+			break;
+		case 'O':
+			if (parse_seconds(optarg, &hold) != 0)
+				return cmd_usage_error("interface", "--hold "
+				    "wants seconds above 0, not '%s'", optarg);
 			break;
 		case 'r':
 			if (nmore >= APP_EXTRA_MAX)
@@ -157,6 +164,7 @@ cmd_ui(int argc, char **argv)
 			return 1;
 		}
 	}
+	a.hold = hold;
 	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
 	app_finish(&a);
 	return rc;

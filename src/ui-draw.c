@@ -147,12 +147,14 @@ draw_stage(const struct ui *u, const struct app *a)
 			    0);
 		}
 	}
-	if (a->has_reactor) {
+	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,
 		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
 		    a->lost[1] && a->mode != MODE_PLAY);
 	}
+	if (app_hidden(a, 0))
+		return;
 	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
 	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0]);
 }

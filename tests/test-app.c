@@ -451,6 +451,28 @@ test_dropout_while_recording(void **state)
 	}
 }
 
+/* A lost character is shown as lost for the hold time, then hidden. */
+static void
+test_lost_hold(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct pm_pose p = { 40, 20, 1 };
+
+	app_pose(a, 0, &p);
+	app_tick(a);
+	assert_false(a->lost[0]);
+	app_lost(a, 0);
+	ticks(a, 40);
+	assert_true(a->lost[0] && !app_hidden(a, 0));
+	assert_true(a->main.x == 40 && a->main.y == 20);	/* held */
+	ticks(a, 41);
+	assert_true(app_hidden(a, 0));
+	app_pose(a, 0, &p);
+	assert_false(a->lost[0]);
+	assert_false(app_hidden(a, 0));
+}
+
 static void
 test_help_and_quit(void **state)
 {
@@ -548,6 +570,7 @@ main(void)
 		T(test_replay_controls),
 		T(test_takes_list),
 		T(test_dropout_while_recording),
+		T(test_lost_hold),
 		T(test_help_and_quit),
 		T(test_finish_keeps_recording),
 		T(test_layout),
