@@ -46,10 +46,11 @@ static const char *const known_options[] = {
 	"chip", "main-x", "main-y", "main-dir", "main-joy",
 	"reactor-x", "reactor-y", "reactor-dir", "reactor-joy",
 	"record", "play", "stop", "scale", "turn", "speed", "debounce",
-	"active-low", "config", NULL
+	"active-low", "bias", "config", NULL
 };
 
 enum axis { AXIS_X, AXIS_Y, AXIS_DIR };
+enum bias { BIAS_AS_IS, BIAS_PULL_UP, BIAS_PULL_DOWN, BIAS_DISABLE };
 enum joy { JOY_UP, JOY_DOWN, JOY_LEFT, JOY_RIGHT };
 
 enum role {
@@ -104,6 +105,7 @@ struct gpio {
 	double scale, turn, speed;
 	uint32_t debounce_us;
 	int active_low;
+	enum bias bias;
 
 	struct pm_pose pose[2];
 	int dirty[2];
@@ -300,6 +302,19 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 		return -1;
 	}
 	g->active_low = r > 0 && strcmp(buf, "1") == 0;
+	r = input_option(opts, "bias", buf, sizeof buf);
+	g->bias = BIAS_AS_IS;
+	if (r > 0 && strcmp(buf, "pull-up") == 0)
+		g->bias = BIAS_PULL_UP;
+	else if (r > 0 && strcmp(buf, "pull-down") == 0)
+		g->bias = BIAS_PULL_DOWN;
+	else if (r > 0 && strcmp(buf, "disable") == 0)
+		g->bias = BIAS_DISABLE;
+	else if (r != 0 && (r < 0 || strcmp(buf, "as-is") != 0)) {
+		snprintf(err, errlen, "bias: '%s' is not pull-up, pull-down, "
+		    "disable or as-is", r < 0 ? "(too long)" : buf);
+		return -1;
+	}
 	if (parse_character(g, opts, INPUT_MAIN, err, errlen) != 0 ||
 	    parse_character(g, opts, INPUT_REACTOR, err, errlen) != 0)
 		return -1;
@@ -331,7 +346,7 @@ read_config(const char *path, const char *opts, char *err, size_t errlen)
 		"chip", "main-x", "main-y", "main-dir", "main-joy",
 		"reactor-x", "reactor-y", "reactor-dir", "reactor-joy",
 		"record", "play", "stop", "scale", "turn", "speed",
-		"debounce", "active-low", NULL
+		"debounce", "active-low", "bias", NULL
 	};
 	FILE *f = fopen(path, "r");
 	char line[256], why[128], *all;
@@ -501,6 +516,12 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 	struct gpiod_line_settings *ls = gpiod_line_settings_new();
 	struct gpiod_line_config *lc = gpiod_line_config_new();
 	struct gpiod_request_config *rc = gpiod_request_config_new();
+	static const enum gpiod_line_bias bias[] = {
+		[BIAS_AS_IS] = GPIOD_LINE_BIAS_AS_IS,
+		[BIAS_PULL_UP] = GPIOD_LINE_BIAS_PULL_UP,
+		[BIAS_PULL_DOWN] = GPIOD_LINE_BIAS_PULL_DOWN,
+		[BIAS_DISABLE] = GPIOD_LINE_BIAS_DISABLED,
+	};
 	struct epoll_event ev = { .events = EPOLLIN };
 	unsigned offsets[MAX_LINES];
 	int rv = -1, saved;
@@ -511,7 +532,8 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 	    gpiod_line_settings_set_direction(ls,
 	    GPIOD_LINE_DIRECTION_INPUT) != 0 ||
 	    gpiod_line_settings_set_edge_detection(ls,
-	    GPIOD_LINE_EDGE_BOTH) != 0) {
+	    GPIOD_LINE_EDGE_BOTH) != 0 ||
+	    gpiod_line_settings_set_bias(ls, bias[g->bias]) != 0) {
 		snprintf(err, errlen, "chip %s: cannot set up a request: %s",
 		    g->chip_name, strerror(errno));
 		goto out;
@@ -642,10 +664,17 @@ hw_resolve(struct gpio *g, struct line *l, char *err, size_t errlen)
 static int
 hw_request(struct gpio *g, char *err, size_t errlen)
 {
+	static const int bias[] = {
+		[BIAS_AS_IS] = 0,
+		[BIAS_PULL_UP] = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP,
+		[BIAS_PULL_DOWN] = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN,
+		[BIAS_DISABLE] = GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE,
+	};
 	struct gpiod_line_request_config rc = {
 		.consumer = CONSUMER,
 		.request_type = GPIOD_LINE_REQUEST_EVENT_BOTH_EDGES,
-		.flags = g->active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0,
+		.flags = bias[g->bias] |
+		    (g->active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0),
 	};
 
 	for (int i = 0; i < g->nlines; i++) {
@@ -1080,7 +1109,7 @@ const struct input_ops input_gpio_ops = {
 	.help = "GPIO encoders and buttons: chip=gpiochip0,main-x=A/B,"
 	    "main-y=A/B,main-dir=A/B|main-joy=U/D/L/R,reactor-...,record=L,"
 	    "play=L,stop=L,scale=0.5,turn=0.13,speed=20,debounce=2000,"
-	    "active-low,config=FILE",
+	    "active-low,bias=pull-up,config=FILE",
 	.open = gpio_open,
 	.fd = gpio_fd,
 	.read = gpio_read,

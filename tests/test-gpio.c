@@ -68,6 +68,7 @@ static struct {
 	unsigned long debounce_us;
 	int active_low;
 	int both_edges;
+	int bias;			/* 0 as-is, or the API's own value */
 	/* 2.x: the kernel's debounce, per line. */
 	uint64_t last_edge_ns[NLINES];
 	int edge_seen[NLINES];
@@ -194,7 +195,7 @@ struct gpiod_line_info {
 };
 
 struct gpiod_line_settings {
-	int input, both_edges, active_low;
+	int input, both_edges, active_low, bias;
 	unsigned long debounce_us;
 };
 
@@ -241,6 +242,8 @@ int __wrap_gpiod_line_settings_set_edge_detection(
     struct gpiod_line_settings *s, enum gpiod_line_edge e);
 void __wrap_gpiod_line_settings_set_active_low(struct gpiod_line_settings *s,
     bool active_low);
+int __wrap_gpiod_line_settings_set_bias(struct gpiod_line_settings *s,
+    enum gpiod_line_bias bias);
 void __wrap_gpiod_line_settings_set_debounce_period_us(
     struct gpiod_line_settings *s, unsigned long period);
 struct gpiod_line_config *__wrap_gpiod_line_config_new(void);
@@ -381,6 +384,14 @@ __wrap_gpiod_line_settings_set_active_low(struct gpiod_line_settings *s,
 	s->active_low = active_low;
 }
 
+int
+__wrap_gpiod_line_settings_set_bias(struct gpiod_line_settings *s,
+    enum gpiod_line_bias bias)
+{
+	s->bias = bias == GPIOD_LINE_BIAS_AS_IS ? 0 : (int)bias;
+	return 0;
+}
+
 void
 __wrap_gpiod_line_settings_set_debounce_period_us(
     struct gpiod_line_settings *s, unsigned long period)
@@ -452,6 +463,7 @@ __wrap_gpiod_chip_request_lines(struct gpiod_chip *chip,
 	fake.debounce_us = lc->settings.debounce_us;
 	fake.active_low = lc->settings.active_low;
 	fake.both_edges = lc->settings.both_edges;
+	fake.bias = lc->settings.bias;
 	assert_int_equal(pipe(fake.req_pipe), 0);
 	return r;
 }
@@ -629,6 +641,9 @@ __wrap_gpiod_line_request(struct gpiod_line *line,
 	fake.both_edges = 1;
 	fake.active_low = (config->flags &
 	    GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW) != 0;
+	fake.bias = config->flags & (GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP |
+	    GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN |
+	    GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE);
 	snprintf(fake.consumer, sizeof fake.consumer, "%s", config->consumer);
 	assert_int_equal(pipe(fake.pipe[off]), 0);
 	fake.requested[off] = 1;
@@ -1066,8 +1081,40 @@ test_active_low(void **state)
 	(void)state;
 	open_ok("record=BTN_REC,active-low");
 	assert_true(fake.active_low);
+	assert_int_equal(fake.bias, 0);
 	close_it();
 	open_fails("record=BTN_REC,active-low=maybe", "active-low", NULL);
+}
+
+/* bias= asks for the pull resistors in the request. */
+static void
+test_bias(void **state)
+{
+#ifdef HAVE_LIBGPIOD_V2
+	static const int up = GPIOD_LINE_BIAS_PULL_UP;
+	static const int down = GPIOD_LINE_BIAS_PULL_DOWN;
+	static const int off = GPIOD_LINE_BIAS_DISABLED;
+#else
+	static const int up = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP;
+	static const int down = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN;
+	static const int off = GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE;
+#endif
+
+	(void)state;
+	open_ok("record=BTN_REC,bias=pull-up,active-low");
+	assert_int_equal(fake.bias, up);
+	assert_true(fake.active_low);
+	close_it();
+	open_ok("record=BTN_REC,bias=pull-down");
+	assert_int_equal(fake.bias, down);
+	close_it();
+	open_ok("record=BTN_REC,bias=disable");
+	assert_int_equal(fake.bias, off);
+	close_it();
+	open_ok("record=BTN_REC,bias=as-is");
+	assert_int_equal(fake.bias, 0);
+	close_it();
+	open_fails("record=BTN_REC,bias=strong", "bias", "strong");
 }
 
 static void
@@ -1208,6 +1255,7 @@ main(void)
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_active_low, setup,
 		    teardown),
+		cmocka_unit_test_setup_teardown(test_bias, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_missing_chip, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_unknown_line, setup,
