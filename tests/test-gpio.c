@@ -1199,12 +1199,16 @@ test_config_file(void **state)
 	    "main-x = MX_A/MX_B   # A on pin 11, B on pin 13\n"
 	    "\tmain-dir=2/3\n"
 	    "record=BTN_REC\n"
+	    "active-low\n"
+	    "bias = pull-up\n"
 	    "scale=1\n");
 	/* The command line wins over the file. */
 	snprintf(opts, sizeof opts, "config=%s,scale=2", path);
 	open_ok(opts);
 	assert_true(fake.requested[MX_A] && fake.requested[MD_B] &&
 	    fake.requested[B_REC]);
+	assert_true(fake.active_low);
+	assert_int_not_equal(fake.bias, 0);
 	turn(MX_A, MX_B, 3, 2000000);
 	edge(B_REC, 1, 2100000);
 	int n = read_events(ev, 8);
