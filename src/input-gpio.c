@@ -11,10 +11,12 @@
  * Every edge is read from the kernel with its timestamp.  In 2.x the
  * kernel debounces (the line settings' debounce period); in 1.6 a software
  * filter drops an edge within the debounce time of that line's last kept
- * one (quadrature.c).  What read returns is one descriptor, an epoll set
- * of the line descriptors (one per line in 1.6, one per request in 2.x)
- * and a timer that ticks at the front end's rate while a joystick line is
- * held, so held lines move the character without edges.
+ * one (quadrature.c).  The descriptor fd returns is an epoll set of the
+ * line descriptors (one a line in 1.6, one for the request in 2.x) and a
+ * timer that ticks at the front end's rate while a joystick line is held
+ * (or events wait for room), so held lines move the character without
+ * edges.  A line bouncing into a level the 1.6 filter then hides is put
+ * right by that line's next kept edge.
  */
 #include "config.h"
 
