@@ -30,7 +30,8 @@ libpmcore_a_SOURCES = \
 	src/cmd-bench.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
-	src/app.h src/app.c src/gap.h src/gap.c
+	src/app.h src/app.c src/gap.h src/gap.c \
+	src/quadrature.h src/quadrature.c
 
 # The live side: the input backends, the real-time loop, the terminal
 # interface (curses only draws and reads keys) and the headless mode.
@@ -44,13 +45,17 @@ libpmui_a_SOURCES = \
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
-libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS) $(LIBLO_CFLAGS)
+if HAVE_LIBGPIOD
+libpmui_a_SOURCES += src/input-gpio.c
+endif
+libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS) $(LIBLO_CFLAGS) \
+	$(GPIOD_CFLAGS)
 
 bin_PROGRAMS = puppetmaster
 puppetmaster_SOURCES = src/main.c
 puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS) \
-	$(LIBLO_LIBS)
+	$(LIBLO_LIBS) $(GPIOD_LIBS)
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
@@ -93,7 +98,66 @@ UNIT_TESTS += tests/test-tuio
 TESTS += tests/tuio-oscsend.sh
 tests_test_tuio_SOURCES = tests/test-tuio.c
 tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
-tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
+tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
+	$(GPIOD_LIBS)
+endif
+UNIT_TESTS += tests/test-quadrature
+tests_test_quadrature_SOURCES = tests/test-quadrature.c
+tests_test_quadrature_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_quadrature_LDADD = $(TEST_LIBS)
+if HAVE_LIBGPIOD
+# Every libgpiod call is wrapped by a fake chip; no -lgpiod, so a call
+# without a wrapper fails to link instead of reaching real hardware.
+UNIT_TESTS += tests/test-gpio
+tests_test_gpio_SOURCES = tests/test-gpio.c
+tests_test_gpio_CPPFLAGS = $(TEST_CPPFLAGS) $(GPIOD_CFLAGS)
+tests_test_gpio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
+tests_test_gpio_LDFLAGS = -Wl,--wrap=clock_gettime \
+	-Wl,--wrap=gpiod_chip_open -Wl,--wrap=gpiod_chip_close
+if HAVE_LIBGPIOD_V2
+tests_test_gpio_LDFLAGS += \
+	-Wl,--wrap=gpiod_chip_get_info \
+	-Wl,--wrap=gpiod_chip_info_get_num_lines \
+	-Wl,--wrap=gpiod_chip_info_free \
+	-Wl,--wrap=gpiod_chip_get_line_offset_from_name \
+	-Wl,--wrap=gpiod_chip_get_line_info \
+	-Wl,--wrap=gpiod_line_info_is_used \
+	-Wl,--wrap=gpiod_line_info_get_consumer \
+	-Wl,--wrap=gpiod_line_info_free \
+	-Wl,--wrap=gpiod_line_settings_new \
+	-Wl,--wrap=gpiod_line_settings_free \
+	-Wl,--wrap=gpiod_line_settings_set_direction \
+	-Wl,--wrap=gpiod_line_settings_set_edge_detection \
+	-Wl,--wrap=gpiod_line_settings_set_active_low \
+	-Wl,--wrap=gpiod_line_settings_set_bias \
+	-Wl,--wrap=gpiod_line_settings_set_debounce_period_us \
+	-Wl,--wrap=gpiod_line_config_new \
+	-Wl,--wrap=gpiod_line_config_free \
+	-Wl,--wrap=gpiod_line_config_add_line_settings \
+	-Wl,--wrap=gpiod_request_config_new \
+	-Wl,--wrap=gpiod_request_config_free \
+	-Wl,--wrap=gpiod_request_config_set_consumer \
+	-Wl,--wrap=gpiod_chip_request_lines \
+	-Wl,--wrap=gpiod_line_request_release \
+	-Wl,--wrap=gpiod_line_request_get_fd \
+	-Wl,--wrap=gpiod_line_request_get_value \
+	-Wl,--wrap=gpiod_line_request_read_edge_events \
+	-Wl,--wrap=gpiod_edge_event_buffer_new \
+	-Wl,--wrap=gpiod_edge_event_buffer_free \
+	-Wl,--wrap=gpiod_edge_event_buffer_get_event \
+	-Wl,--wrap=gpiod_edge_event_get_event_type \
+	-Wl,--wrap=gpiod_edge_event_get_timestamp_ns \
+	-Wl,--wrap=gpiod_edge_event_get_line_offset
+else
+tests_test_gpio_LDFLAGS += \
+	-Wl,--wrap=gpiod_chip_get_line \
+	-Wl,--wrap=gpiod_chip_find_line \
+	-Wl,--wrap=gpiod_line_offset \
+	-Wl,--wrap=gpiod_line_request \
+	-Wl,--wrap=gpiod_line_get_value \
+	-Wl,--wrap=gpiod_line_event_get_fd \
+	-Wl,--wrap=gpiod_line_event_read
+endif
 endif
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
@@ -129,7 +193,8 @@ tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_recorder_LDADD = $(TEST_LIBS)
 tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
+tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
+	$(GPIOD_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
 tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_noalloc_LDADD = $(TEST_LIBS)

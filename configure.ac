@@ -55,9 +55,25 @@ AS_IF([test "x$with_libgpiod" != xno], [
 			[AC_MSG_ERROR([--with-libgpiod=yes but libgpiod was not found (Debian: apt-get install libgpiod-dev)])])
 	])
 ])
-AS_IF([test "x$have_libgpiod" = xyes],
-	[AC_DEFINE([HAVE_LIBGPIOD], [1], [libgpiod is available])])
+# libgpiod 2.x (Debian 13, bookworm-backports) is another API: tell them
+# apart by the header that will be compiled, so GPIOD_CFLAGS=... works.
+have_libgpiod_v2=no
+AS_IF([test "x$have_libgpiod" = xyes], [
+	AC_DEFINE([HAVE_LIBGPIOD], [1], [libgpiod is available])
+	AC_DEFINE([HAVE_INPUT_GPIO], [1], [the gpio input backend is built])
+	AC_MSG_CHECKING([whether libgpiod has the 2.x API])
+	save_CPPFLAGS=$CPPFLAGS
+	CPPFLAGS="$CPPFLAGS $GPIOD_CFLAGS"
+	AC_COMPILE_IFELSE([AC_LANG_PROGRAM([[#include <gpiod.h>]],
+		[[enum gpiod_line_value v = GPIOD_LINE_VALUE_ACTIVE; return (int)v;]])],
+		[have_libgpiod_v2=yes])
+	CPPFLAGS=$save_CPPFLAGS
+	AC_MSG_RESULT([$have_libgpiod_v2])
+])
+AS_IF([test "x$have_libgpiod_v2" = xyes],
+	[AC_DEFINE([HAVE_LIBGPIOD_V2], [1], [libgpiod has the 2.x API])])
 AM_CONDITIONAL([HAVE_LIBGPIOD], [test "x$have_libgpiod" = xyes])
+AM_CONDITIONAL([HAVE_LIBGPIOD_V2], [test "x$have_libgpiod_v2" = xyes])
 
 # liblo: optional, for TUIO trackers (reacTIVision).
 AC_ARG_WITH([liblo],
@@ -88,7 +104,7 @@ AC_MSG_RESULT([
     compiler:  $CC $CFLAGS
     warnings:  $WARN_CFLAGS
     ncursesw:  yes
-    libgpiod:  $have_libgpiod
+    libgpiod:  $have_libgpiod (2.x API: $have_libgpiod_v2; gpio input)
     liblo:     $have_liblo (tuio input)
     cmocka:    $have_cmocka (make check)
 ])
