@@ -33,6 +33,8 @@ autoreconf -fi
 mkdir -p build-gpiod2
 cd build-gpiod2
 "$src/configure" --enable-werror --with-libgpiod=yes \
+	GPIOD_CFLAGS="-I$GPIOD2/root/usr/include" \
+	GPIOD_LIBS="-L$lib -Wl,-rpath,$lib -lgpiod"
 grep -q '^#define HAVE_LIBGPIOD_V2 1' config.h
 make -j"$(nproc)"
 make -j"$(nproc)" check TESTS="tests/test-gpio tests/test-quadrature"
