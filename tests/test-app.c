@@ -473,6 +473,41 @@ test_lost_hold(void **state)
 	assert_false(app_hidden(a, 0));
 }
 
+/* Buttons or a script: record, stop, play (accept), next take. */
+static void
+test_commands(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_command(a, 0);			/* record: the mode */
+	assert_int_equal(a->mode, MODE_RECORD);
+	app_key(a, KEY_APP_TAB);
+	app_command(a, 0);			/* record: start */
+	assert_int_equal(a->rec_phase, REC_BOTH);
+	ticks(a, 60);
+	app_command(a, 1);			/* play waits while recording */
+	assert_int_equal(a->rec_phase, REC_BOTH);
+	app_command(a, 2);			/* stop */
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	app_command(a, 1);			/* play: accept */
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
+	/* next: back to another saved behaviour (the follower, saved). */
+	app_key(a, 't');
+	app_key(a, 's');
+	for (int i = 0; i < 40; i++)
+		app_key(a, KEY_APP_BACKSPACE);
+	for (const char *c = "saved"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	app_command(a, 3);
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
+	app_command(a, 3);
+	assert_string_equal(a->active_from, "saved");
+}
+
 static void
 test_help_and_quit(void **state)
 {
@@ -571,6 +606,7 @@ main(void)
 		T(test_takes_list),
 		T(test_dropout_while_recording),
 		T(test_lost_hold),
+		T(test_commands),
 		T(test_help_and_quit),
 		T(test_finish_keeps_recording),
 		T(test_layout),
