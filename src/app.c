@@ -228,7 +228,6 @@ int
 app_add_reactor(struct app *a, const struct take *t, const char *name)
 {
 	struct app_extra *e = &a->extra[a->nextra];
-	struct pm_params p;
 	enum pm_error err;
 
 	if (a->nextra >= APP_EXTRA_MAX) {
@@ -244,11 +243,8 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 		app_say(a, "out of memory");
 		return -1;
 	}
-	pm_params_default(&p);
-	p.rate = t->rate;
 	memset(e, 0, sizeof *e);
-	err = pm_behavior_new_masked(&e->beh, t->main, t->reactor, t->lost,
-	    t->n, &p);
+	err = take_train(t, 0, &e->beh);
 	if (err == PM_OK)
 		err = pm_synth_new(&e->synth, e->beh, NULL);
 	if (err != PM_OK) {
@@ -335,7 +331,6 @@ start_play(struct app *a)
 int
 app_activate(struct app *a, struct take *t, const char *name)
 {
-	struct pm_params p;
 	struct pm_behavior *b = NULL;
 	enum pm_error e;
 
@@ -343,10 +338,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 		app_say(a, "'%s' has no reactor: not a behaviour", name);
 		return -1;
 	}
-	pm_params_default(&p);
-	p.rate = t->rate;
-	e = pm_behavior_new_masked(&b, t->main, t->reactor, t->lost, t->n,
-	    &p);
+	e = take_train(t, 0, &b);
 	if (e != PM_OK) {
 		app_say(a, "'%s': %s%s", name, pm_strerror(e),
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");

@@ -21,14 +21,6 @@
 #include "live.h"
 #include "loop.h"
 
-static volatile sig_atomic_t live_stop;
-
-static void
-on_signal(int sig)
-{
-	live_stop = sig;
-}
-
 struct live {
 	struct live_options *opt;
 	struct pm_synth *synth;
@@ -122,7 +114,6 @@ live_run(struct live_options *opt, struct take *beh)
 	struct input in[LOOP_INPUTS_MAX];
 	struct pm_behavior *b = NULL;
 	struct live l = { .opt = opt };
-	struct sigaction sa;
 	char err[512];
 	double period, next;
 	long ticks = 0, bad = 0;
@@ -153,13 +144,9 @@ live_run(struct live_options *opt, struct take *beh)
 		nin++;
 	}
 	if (beh != NULL) {
-		struct pm_params p;
 		enum pm_error e;
 
-		pm_params_default(&p);
-		p.rate = beh->rate;
-		e = pm_behavior_new_masked(&b, beh->main, beh->reactor, beh->lost,
-		    beh->n, &p);
+		e = take_train(beh, 0, &b);
 		if (e == PM_OK)
 			e = pm_synth_new(&l.synth, b, NULL);
 		if (e != PM_OK) {
@@ -168,21 +155,15 @@ live_run(struct live_options *opt, struct take *beh)
 		}
 	}
 
-	memset(&sa, 0, sizeof sa);
-	sigemptyset(&sa.sa_mask);
-	sa.sa_handler = on_signal;
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGHUP, &sa, NULL);
-	signal(SIGPIPE, SIG_IGN);
+	loop_catch_stop();
 
 	next = loop_now();
-	while (!live_stop && !l.ended &&
+	while (!loop_stop && !l.ended &&
 	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
-		loop_pump(in, nin, next, &live_stop, on_event, &l);
+		loop_pump(in, nin, next, &loop_stop, on_event, &l);
 		loop_read_ticked(in, nin, on_event, &l);
 		/* An input that ends with a pose still has it recorded. */
-		if (live_stop || (l.ended && !l.fresh))
+		if (loop_stop || (l.ended && !l.fresh))
 			break;
 		next += period;
 		if (loop_now() - next > 0.5)
@@ -219,7 +200,7 @@ live_run(struct live_options *opt, struct take *beh)
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
 	    "ignored, %ld command%s%s\n", l.rec.n, (double)l.rec.n * period,
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s",
-	    live_stop ? ", stopped by a signal" : "");
+	    loop_stop ? ", stopped by a signal" : "");
 	rc = 0;
 	if (opt->record != NULL) {
 		if (l.rec.n == 0) {

@@ -70,7 +70,6 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
     size_t nbeh, const struct take *in, const char *in_path,
     const struct pm_pose *start, int plain)
 {
-	struct pm_params p;
 	enum pm_error e = PM_OK;
 
 	memset(c, 0, sizeof *c);
@@ -82,13 +81,8 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 			cast_free(c);
 			return -1;
 		}
-		pm_params_default(&p);
-		p.rate = beh[i].rate;
-		p.plain_search = plain;
 		c->n = i + 1;
-		/* Rows a tracker lost are not learned. */
-		e = pm_behavior_new_masked(&c->beh[i], beh[i].main,
-		    beh[i].reactor, beh[i].lost, beh[i].n, &p);
+		e = take_train(&beh[i], plain, &c->beh[i]);
 		if (e == PM_OK)
 			e = pm_synth_new(&c->syn[i], c->beh[i],
 			    i == 0 ? start : NULL);

@@ -15,6 +15,14 @@
 typedef void loop_handler(void *ctx, struct input *in,
     const struct input_event *ev);
 
+/*
+ * The signal that asked the loop to stop (SIGHUP, SIGTERM, SIGINT), or 0;
+ * loop_catch_stop() installs the handler that sets it and ignores
+ * SIGPIPE.  The handler only sets the flag; the loop then finishes.
+ */
+extern volatile sig_atomic_t loop_stop;
+void loop_catch_stop(void);
+
 /* Seconds on the monotonic clock. */
 double loop_now(void);
 

@@ -677,6 +677,18 @@ take_free(struct take *t)
 	take_init(t);
 }
 
+enum pm_error
+take_train(const struct take *t, int plain_search, struct pm_behavior **out)
+{
+	struct pm_params p;
+
+	pm_params_default(&p);
+	p.rate = t->rate;
+	p.plain_search = plain_search;
+	return pm_behavior_new_masked(out, t->main, t->reactor, t->lost, t->n,
+	    &p);
+}
+
 const char *
 take_mode_name(enum pm_mode m)
 {

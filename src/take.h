@@ -102,6 +102,14 @@ int take_write_stream(FILE *f, const struct take *t);
 int take_format_row(char *buf, size_t len, const struct take *meta,
     size_t i, const struct pm_pose *main, const struct pm_pose *reactor);
 
+/*
+ * Train a behaviour on take t (which needs its reactor) at the take's
+ * rate, with the engine's defaults but for plain_search; rows the take
+ * marks lost are not learned.  As pm_behavior_new_masked().
+ */
+enum pm_error take_train(const struct take *t, int plain_search,
+    struct pm_behavior **out);
+
 /* The name of a mode as written in the trace column. */
 const char *take_mode_name(enum pm_mode m);
 

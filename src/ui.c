@@ -18,14 +18,6 @@
 #include "loop.h"
 #include "ui.h"
 
-static volatile sig_atomic_t stop_signal;
-
-static void
-on_stop(int sig)
-{
-	stop_signal = sig;
-}
-
 /*
  * A crash: the recording is already on disk up to its last second; put
  * the terminal back (mouse off, main screen, cursor on) and die as the
@@ -47,19 +39,15 @@ set_signals(void)
 {
 	struct sigaction sa;
 
+	loop_catch_stop();
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
-	sa.sa_handler = on_stop;
-	sigaction(SIGHUP, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	sigaction(SIGINT, &sa, NULL);
 	sa.sa_handler = on_fatal;
 	sa.sa_flags = SA_RESETHAND;
 	sigaction(SIGSEGV, &sa, NULL);
 	sigaction(SIGBUS, &sa, NULL);
 	sigaction(SIGFPE, &sa, NULL);
 	sigaction(SIGABRT, &sa, NULL);
-	signal(SIGPIPE, SIG_IGN);
 }
 
 /* Unicode arrows only where the locale and the terminal can show them. */
@@ -188,13 +176,13 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	ui_layout(&u.lay, a, COLS, LINES);
 
 	next = fps_t = loop_now();
-	while (!a->quit && !stop_signal) {
+	while (!a->quit && !loop_stop) {
 		double t;
 		long bad = 0;
 
-		loop_pump(in, nin, next, &stop_signal, handle, &ctx);
+		loop_pump(in, nin, next, &loop_stop, handle, &ctx);
 		loop_read_ticked(in, nin, handle, &ctx);
-		if (a->quit || stop_signal)
+		if (a->quit || loop_stop)
 			break;
 		for (int i = 0; i < nin; i++)
 			bad += in[i].bad;
@@ -217,6 +205,6 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	loop_close(in, nin);
 	endwin();
 	delscreen(scr);
-	return stop_signal == SIGINT || stop_signal == 0 ? 0 : 128 +
-	    stop_signal;
+	return loop_stop == SIGINT || loop_stop == 0 ? 0 : 128 +
+	    loop_stop;
 }
