@@ -147,6 +147,15 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	for (int i = 0; i < nspecs; i++) {
 		if (strncmp(specs[i], "curses", 6) == 0)
 			continue;	/* always there */
+		/* Standard input is the terminal's here. */
+		if (strncmp(specs[i], "lines", 5) == 0 &&
+		    strstr(specs[i], "path=") == NULL) {
+			fprintf(stderr, "puppetmaster: lines: standard input is "
+			    "the terminal's; give lines:path=FIFO, or use "
+			    "--headless\n");
+			loop_close(in + 1, nin);
+			return 1;
+		}
 		if (input_open_spec(&in[1 + nin], specs[i], a->stage_w,
 		    a->stage_h, a->rate, err, sizeof err) != 0) {
 			fprintf(stderr, "puppetmaster: %s\n", err);

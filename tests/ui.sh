@@ -202,6 +202,11 @@ else
 fi
 exec 7>&-
 
+begin lines-on-stdin-refused
+start -- --input lines
+wait_for 'EXITED 1' && wait_for "standard input is the terminal's" && ok ||
+    fail "not refused"
+
 begin colour-unless-no-color
 start -- 
 wait_for 'PLAY' || fail start
