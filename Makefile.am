@@ -27,7 +27,7 @@ noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
 	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
-	src/cmd-bench.c \
+	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/gap.h src/gap.c \
@@ -92,7 +92,8 @@ UNIT_TESTS = \
 	tests/test-store \
 	tests/test-recorder \
 	tests/test-search \
-	tests/test-crowd
+	tests/test-crowd \
+	tests/test-trim
 if HAVE_LIBLO
 UNIT_TESTS += tests/test-tuio
 TESTS += tests/tuio-oscsend.sh
@@ -179,6 +180,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_trim_SOURCES = tests/test-trim.c
+tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_trim_LDADD = $(TEST_LIBS)
 tests_test_crowd_SOURCES = tests/test-crowd.c tests/puppeteer.c tests/puppeteer.h
 tests_test_crowd_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_crowd_LDADD = $(TEST_LIBS)

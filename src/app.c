@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "app.h"
+#include "trim.h"
 
 #define DRIVE_SPEED	20.0	/* keyboard walking speed, units/s */
 #define POINTER_SPEED	30.0	/* fastest walk to the pointer, units/s */
@@ -581,6 +582,28 @@ review_accept(struct app *a)
 	    a->active.name, a->review_name);
 }
 
+/* Take the pauses out of t, saved in the store as name (replaced). */
+static void
+trim_take(struct app *a, struct take *t, const char *name)
+{
+	struct trim_result res;
+	char err[256];
+
+	take_trim_idle(t, TRIM_IDLE, TRIM_KEEP, TRIM_STILL_SPEED,
+	    TRIM_STILL_TURN, &res);
+	if (res.stretches == 0) {
+		app_say(a, "no pause longer than %g s in %s", TRIM_IDLE, name);
+		return;
+	}
+	if (store_save(a->store, name, t, 1, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return;
+	}
+	app_say(a, "%s: %zu pause%s trimmed, %.1f s taken out", name,
+	    res.stretches, res.stretches == 1 ? "" : "s",
+	    (double)res.rows / t->rate);
+}
+
 static void
 review_discard(struct app *a)
 {
@@ -807,6 +830,17 @@ takes_key(struct app *a, int key)
 	case 'l':
 		start_prompt(a, PROMPT_LOAD, "");
 		break;
+	case 'i':
+		if (e == NULL)
+			break;
+		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
+			app_say(a, "%s", err);
+			break;
+		}
+		trim_take(a, &t, e->name);
+		take_free(&t);
+		app_refresh_takes(a);
+		break;
 	default:
 		return 0;
 	}
@@ -872,6 +906,9 @@ record_key(struct app *a, int key)
 		case 'x':
 			review_discard(a);
 			start_record_mode(a);
+			break;
+		case 'i':
+			trim_take(a, &a->review, a->review_name);
 			break;
 		case 'r':
 			review_discard(a);
@@ -973,7 +1010,7 @@ app_key(struct app *a, int key)
 	case MODE_RECORD:
 		if (a->rec_phase == REC_REVIEW &&
 		    (key == KEY_APP_ENTER || key == 's' || key == 'x' ||
-		    key == 'r')) {
+		    key == 'r' || key == 'i')) {
 			record_key(a, key);
 			return;
 		}

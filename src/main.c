@@ -18,6 +18,7 @@ static const struct command {
 	{ "info", cmd_info, "summarise a take file" },
 	{ "demo", cmd_demo, "run the bundled behaviour headless and report" },
 	{ "bench", cmd_bench, "measure the engine's cost per step" },
+	{ "trim", cmd_trim, "take the pauses out of a take" },
 	{ NULL, NULL, NULL }
 };
 
@@ -46,6 +47,8 @@ usage(FILE *f)
 	    "  demo [BEHAVIOR]\n"
 	    "        drive the bundled (or given) behaviour along a bundled\n"
 	    "        path, headless, and print what the reactor did\n"
+	    "  trim [--idle SECONDS] [--keep SECONDS] [-o FILE] TAKE\n"
+	    "        shorten stretches where both characters stand still\n"
 	    "  bench [--quick]\n"
 	    "        time the engine: cost per step by length of training\n"
 	    "        beside the plain search, N reactors per tick, memory\n"

@@ -224,15 +224,15 @@ panel_keys(const struct app *a)
 			    "Space stop";
 		case REC_REVIEW:
 			return "Enter accept and play  r retry  s save as  "
-			    "x discard";
+			    "x discard  i trim pauses";
 		}
 		break;
 	case MODE_REPLAY:
 		return "Space pause  ,/. step  +/- speed  Left/Right 1s  "
 		    "Home/End";
 	case MODE_TAKES:
-		return "Up/Down  Enter use  v replay  s save active  n rename"
-		    "  x delete  l load";
+		return "Up/Down Enter use v replay s save active n rename "
+		    "x delete l load i trim";
 	}
 	return "";
 }
@@ -306,11 +306,12 @@ static const char *const help_lines[] = {
 	"Record    Space start/stop; Tab: sequential <-> simultaneous",
 	"          sequential: record the path, then be the reactor",
 	"          simultaneous: WASD+Q/E main, arrows+,/. reactor",
-	"          after: Enter accept, r retry, s save as, x discard",
+	"          after: Enter accept, r retry, s save as, x discard,",
+	"          i trim pauses (both still for over 1 s)",
 	"Replay    Space pause, , . step, + - speed, Left/Right 1 s,",
 	"          Home End",
 	"Takes     Up/Down, Enter use, v replay, s save active,",
-	"          n rename, x delete, l load a file",
+	"          n rename, x delete, l load a file, i trim pauses",
 	"",
 	"any key closes this help",
 };

@@ -144,6 +144,25 @@ elif awk -v c="$closest" 'BEGIN { exit !(c < 2.99) }'; then
 	fail "reactors $closest apart"
 else ok; fi
 
+begin trim-takes-out-pauses
+# Freeze both characters for 3 s in the middle of a 10 s take.
+"$MAKE_TAKES" follower 10 15 "$TMP/t10.take" || exit 1
+awk -F, 'BEGIN { OFS = "," } /^#/ || $1 == "t" { print; next }
+    { n++; if (n == 101) for (i = 2; i <= 7; i++) h[i] = $i
+      if (n > 100 && n <= 220) for (i = 2; i <= 7; i++) $i = h[i]; print }' \
+    "$TMP/t10.take" >"$TMP/paused.take"
+cp "$TMP/paused.take" "$TMP/before.take"
+run "$PM" trim -o "$TMP/paused.take" "$TMP/paused.take"
+rows=$(grep -vc '^#' "$TMP/paused.take")
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '1 idle stretch shortened, 2.75 s taken out' "$TMP/err"; then
+	fail "$(cat "$TMP/err")"
+elif [ "$rows" -ne 291 ]; then fail "$rows lines"
+else
+	run "$PM" trim --keep 2 --idle 1 "$TMP/before.take"
+	[ $rc -eq 2 ] && ok || fail "--keep over --idle: rc $rc"
+fi
+
 begin bench-quick-prints-its-table
 run "$PM" bench --quick
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"

@@ -300,6 +300,10 @@ static const char *const kind_names[PUP_KIND_COUNT] = {
 	[PUP_FOLLOWER] = "follower",
 	[PUP_AVOIDER] = "avoider",
 	[PUP_CIRCLER] = "circler",
+	[PUP_LOVER] = "lover",
+	[PUP_BULLY] = "bully",
+	[PUP_FRIEND] = "friend",
+	[PUP_AFRAID] = "afraid",
 };
 
 const char *
@@ -354,6 +358,30 @@ puppeteer_from_name(const char *name, enum puppeteer_kind *out)
 #define CIRCLE_SPEED		12.0	/* tangential speed around the main */
 #define CIRCLE_GAIN		2.5	/* 1/s: radial error correction */
 #define IDLE_SPEED		1.5	/* drifting while nothing happens */
+#define LOVER_DIST		4.5	/* close by the main character */
+#define LOVER_GAIN		5.0	/* 1/s: eager to close the distance */
+#define LOVER_ORBIT		1.5	/* units/s round a standing main */
+#define LOVER_STAND		3.0	/* main speed it counts as standing */
+#define BULLY_NEAR		2.5	/* in its face, in front of its look */
+#define BULLY_BACK_MIN		6.0	/* backs off to between these */
+#define BULLY_BACK_MAX		9.0
+#define BULLY_BACK_SPEED	7.0	/* backing off is slow */
+#define BULLY_GAIN		6.0	/* 1/s: a charge is all out */
+#define FRIEND_DIST_MIN		8.0	/* bounces about between these */
+#define FRIEND_DIST_MAX		15.0
+#define FRIEND_AHEAD_P		0.2	/* chance a new goal is running ahead */
+#define FRIEND_AHEAD		22.0	/* how far ahead it runs */
+#define FRIEND_GAIN		3.0	/* 1/s: to its goal */
+#define FRIEND_SPEED		24.0	/* its top speed */
+#define FRIEND_ZIG		10.0	/* sideways speed of a zigzag */
+#define FRIEND_HOP		14.0	/* speed of a hop */
+#define AFRAID_FAR		32.0	/* withdraws until this far */
+#define AFRAID_NEAR		20.0	/* flees in earnest inside this */
+#define AFRAID_SEEN		0.45	/* rad: looked at within this angle */
+#define AFRAID_SEEN_RANGE	50.0	/* ... and this distance */
+#define AFRAID_WITHDRAW		7.0	/* speed of withdrawing, units/s */
+#define AFRAID_CORNER		8.0	/* walls this near make a corner */
+#define AFRAID_TREMBLE		0.5	/* sd of its trembling look, rad */
 #define STILL_SPEED		1.0	/* the main "stands" below this */
 
 /* The main character as the reactor perceives it. */
@@ -379,7 +407,22 @@ struct puppeteer {
 	double idle_dir;		/* the avoider's drift heading */
 	double heading;			/* main's last seen heading */
 	int settled;			/* standing at its place */
+	int phase;			/* the bully's and friend's mode */
+	double phase_t;			/* s left in the phase */
+	double goal_a, goal_r;		/* the friend's place, main's frame */
+	double goal_f;			/* the bully's back-off distance */
+	double zig, zig_t;		/* the friend's zigzag: side, s left */
+	double hop_x, hop_y, hop_t;	/* the friend's hop: velocity, s left */
+	double hop_next;		/* s to the friend's next hop */
+	double orbit;			/* the lover's way round: +1 ccw, -1 cw */
+	int standing;			/* the lover saw main stand */
 };
+
+/* The bully's phases. */
+enum { BULLY_CHARGE, BULLY_GLARE, BULLY_RETREAT };
+
+/* The friend's phases. */
+enum { FRIEND_ABOUT, FRIEND_AHEAD_RUN };
 
 /* Mean velocity of path m from sample a to b > a, units/s. */
 static void

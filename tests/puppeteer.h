@@ -105,10 +105,25 @@ enum puppeteer_kind {
 			   or flees when approached, idles when far */
 	PUP_CIRCLER,	/* orbits the main character at about 12 units,
 			   counter-clockwise, facing where it goes */
+	PUP_LOVER,	/* keeps close, about 4.5 units, facing it; circles
+			   slowly round it while it stands and follows
+			   eagerly when it walks away */
+	PUP_BULLY,	/* charges into its face (about 2.5 units in front
+			   of its look), stands there glaring, backs off a
+			   little and charges again: blocks its way */
+	PUP_FRIEND,	/* "playful friend": bounces about it at 8-15 units
+			   in quick zigzags and hops, now and then runs
+			   ahead of it and comes back */
+	PUP_AFRAID,	/* keeps beyond about 30 units, flees fast when
+			   looked at or nearer than about 20, trembles when
+			   cornered, faces it from afar */
 	PUP_KIND_COUNT
 };
 
-/* The kind's lower-case name ("follower", ...); "?" if out of range. */
+/*
+ * The kind's lower-case name ("follower", "avoider", "circler", "lover",
+ * "bully", "friend", "afraid"); "?" if out of range.
+ */
 const char *puppeteer_name(enum puppeteer_kind k);
 
 /* Find a kind by name; 0 and *out set, or -1 if there is none. */
@@ -118,8 +133,9 @@ int puppeteer_from_name(const char *name, enum puppeteer_kind *out);
  * Play reactor kind k against the n main poses in main (sampled at rate
  * Hz) on the default stage, writing n reactor poses.  reactor[0] is
  * *start, or if start is NULL a pose that suits the kind (behind the main
- * character for the follower, well away for the avoider, on the orbit for
- * the circler).
+ * character for the follower, well away for the avoider and the afraid,
+ * on the orbit for the circler, some way off for the lover and the bully
+ * to come closer, at its side for the friend).
  *
  * The puppeteer is causal and human-like: a reaction time of 150-250 ms
  * (so step i sees main[0 .. i - latency] only), speed at most 30 units/s,

@@ -473,6 +473,35 @@ test_lost_hold(void **state)
 	assert_false(app_hidden(a, 0));
 }
 
+/* i in the review trims the pauses of the take, on disk too. */
+static void
+test_trim_in_review(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct take back;
+	char err[256];
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	hold(a, 'd', 20);			/* walk 1 s */
+	ticks(a, 160);				/* stop: stand 4 s */
+	hold(a, 'd', 20);
+	app_key(a, ' ');
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_true(a->review.n > 230);
+	app_key(a, 'i');
+	assert_non_null(strstr(a->message, "1 pause trimmed"));
+	assert_true(a->review.n < 120);
+	assert_int_equal(store_load(&fx->store, a->review_name, &back, err,
+	    sizeof err), 0);
+	assert_int_equal(back.n, a->review.n);
+	take_free(&back);
+	app_key(a, 'i');			/* nothing more to trim */
+	assert_non_null(strstr(a->message, "no pause"));
+}
+
 /* Buttons or a script: record, stop, play (accept), next take. */
 static void
 test_commands(void **state)
@@ -607,6 +636,7 @@ main(void)
 		T(test_dropout_while_recording),
 		T(test_lost_hold),
 		T(test_commands),
+		T(test_trim_in_review),
 		T(test_help_and_quit),
 		T(test_finish_keeps_recording),
 		T(test_layout),
