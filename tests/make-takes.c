@@ -4,13 +4,13 @@
  *
  *	make-takes [-n NAME] KIND SECONDS SEED [OUTPUT]
  *
- * KIND is a puppeteer_name() ("follower", "avoider", "circler"), or
- * "path" for an input with the main character's path alone; NAME the
- * take's name (default: the kind's).  SECONDS
- * the length, SEED an unsigned decimal number that picks the path and the
- * reactor's quirks, OUTPUT the take file ("-", the default, is standard
- * output).  The same arguments always write the same file.  Exit status:
- * 0 written, 1 could not write, 2 usage.
+ * KIND is a puppeteer_name() ("follower", "avoider", "circler", "lover",
+ * "bully", "friend", "afraid"), or "path" for an input with the main
+ * character's path alone; NAME the take's name (default: the kind's).
+ * SECONDS the length, SEED an unsigned decimal number that picks the path
+ * and the reactor's quirks, OUTPUT the take file ("-", the default, is
+ * standard output).  The same arguments always write the same file.  Exit
+ * status: 0 written, 1 could not write, 2 usage.
  */
 #ifdef HAVE_CONFIG_H
 #include "config.h"

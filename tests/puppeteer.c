@@ -358,6 +358,7 @@ puppeteer_from_name(const char *name, enum puppeteer_kind *out)
 #define CIRCLE_SPEED		12.0	/* tangential speed around the main */
 #define CIRCLE_GAIN		2.5	/* 1/s: radial error correction */
 #define IDLE_SPEED		1.5	/* drifting while nothing happens */
+#define HAND_BRAKE		40.0	/* units/s^2 a hand plans to stop with */
 #define LOVER_DIST		4.5	/* close by the main character */
 #define LOVER_GAIN		5.0	/* 1/s: eager to close the distance */
 #define LOVER_ORBIT		1.5	/* units/s round a standing main */
@@ -369,7 +370,7 @@ puppeteer_from_name(const char *name, enum puppeteer_kind *out)
 #define BULLY_GAIN		6.0	/* 1/s: a charge is all out */
 #define FRIEND_DIST_MIN		8.0	/* bounces about between these */
 #define FRIEND_DIST_MAX		15.0
-#define FRIEND_AHEAD_P		0.2	/* chance a new goal is running ahead */
+#define FRIEND_AHEAD_P		0.3	/* chance a new goal is running ahead */
 #define FRIEND_AHEAD		22.0	/* how far ahead it runs */
 #define FRIEND_GAIN		3.0	/* 1/s: to its goal */
 #define FRIEND_SPEED		24.0	/* its top speed */
@@ -391,6 +392,7 @@ struct percept {
 	double heading;		/* its movement direction then, or the last
 				   one seen if it stands */
 	double px, py;		/* where the reactor guesses it is now */
+	double dir_rate;	/* how fast its look turned then, rad/s */
 };
 
 /* One running puppeteer. */
@@ -454,8 +456,12 @@ perceive(struct puppeteer *p, const struct pm_pose *main, size_t i,
 	m->y = main[j].y;
 	m->dir = main[j].dir;
 	m->vx = m->vy = 0;
-	if (j >= win)
+	m->dir_rate = 0;
+	if (j >= win) {
 		mean_velocity(main, j - win, j, p->rate, &m->vx, &m->vy);
+		m->dir_rate = pm_wrap(main[j].dir - main[j - win].dir) *
+		    p->rate / (double)win;
+	}
 	m->speed = hypot(m->vx, m->vy);
 	if (m->speed > STILL_SPEED)
 		p->heading = atan2(m->vy, m->vx);
@@ -632,6 +638,305 @@ want_circle(const struct puppeteer *p, const struct percept *m, double *wvx,
 	*wlook = v > 2.0 ? atan2(p->vy, p->vx) : p->look;
 }
 
+/*
+ * The most a hand closes a gap of e units at, so as to stop on the spot
+ * rather than overshoot it.
+ */
+static double
+brake_speed(double e)
+{
+	return sqrt(2.0 * HAND_BRAKE * fmax(e, 0));
+}
+
+/*
+ * The lover: close by, looking at the main character.  Round a standing
+ * main it circles slowly, one way or the other as the fancy takes it; a
+ * main walking away it follows at once, a little faster than it goes.
+ */
+static void
+want_lover(struct puppeteer *p, const struct percept *m, double *wvx,
+    double *wvy, double *wlook)
+{
+	double rx, ry, d, err, t, away;
+
+	rx = p->x - m->px;
+	ry = p->y - m->py;
+	d = hypot(rx, ry);
+	if (d < 1e-6) {
+		rx = -cos(m->heading);
+		ry = -sin(m->heading);
+		d = 1;
+	}
+	rx /= d;
+	ry /= d;
+	/* Main's velocity plus a radial fix towards its distance. */
+	err = LOVER_DIST - d;
+	t = LOVER_GAIN * err;
+	if (t < 0)
+		t = -fmin(-t, brake_speed(-err));
+	*wvx = m->vx + t * rx;
+	*wvy = m->vy + t * ry;
+	if (m->speed < LOVER_STAND) {
+		if (!p->standing) {
+			p->standing = 1;
+			p->orbit = pup_rng_uniform(&p->rng) < 0.5 ? -1 : 1;
+		}
+		/* Round it on the tangent, once near enough. */
+		t = p->orbit * LOVER_ORBIT *
+		    clamp(1 - fabs(err) / LOVER_DIST, 0, 1);
+		*wvx -= t * ry;
+		*wvy += t * rx;
+	} else {
+		p->standing = 0;
+		/* Walking away from it: hurry after. */
+		away = -(m->vx * rx + m->vy * ry);
+		if (away > 0) {
+			*wvx += 0.3 * m->vx;
+			*wvy += 0.3 * m->vy;
+		}
+	}
+	*wlook = atan2(-ry, -rx);
+}
+
+/*
+ * The bully: charge at a place just in front of the main character's
+ * look, glare there for a moment, back off a few steps still facing it,
+ * and charge again.  Its place moves with the main character, so it
+ * stays in the way.
+ */
+static void
+want_bully(struct puppeteer *p, const struct percept *m, double *wvx,
+    double *wvy, double *wlook)
+{
+	double c, s, f, gx, gy, ex, ey, ax, ay, g, rx, ry, d, push;
+
+	/* Where it will be looking by now, turning on as it turns. */
+	c = cos(m->dir + m->dir_rate * p->lead);
+	s = sin(m->dir + m->dir_rate * p->lead);
+	f = p->phase == BULLY_RETREAT ? p->goal_f : BULLY_NEAR;
+	gx = clamp(m->px + f * c, HAND_WALL_GAP, p->w - HAND_WALL_GAP);
+	gy = clamp(m->py + f * s, HAND_WALL_GAP, p->h - HAND_WALL_GAP);
+	ex = gx - (p->x + m->vx * p->dt);
+	ey = gy - (p->y + m->vy * p->dt);
+
+	p->phase_t -= p->dt;
+	switch (p->phase) {
+	case BULLY_CHARGE:
+		if (hypot(ex, ey) < 1.0) {
+			p->phase = BULLY_GLARE;
+			p->phase_t = pup_rng_range(&p->rng, 0.5, 1.3);
+		}
+		break;
+	case BULLY_GLARE:
+		if (p->phase_t <= 0) {
+			p->phase = BULLY_RETREAT;
+			p->goal_f = pup_rng_range(&p->rng, BULLY_BACK_MIN,
+			    BULLY_BACK_MAX);
+			p->phase_t = 1.5;
+		}
+		break;
+	case BULLY_RETREAT:
+	default:
+		/* Backed off, or thrown off by a turn: charge. */
+		if (hypot(ex, ey) < 1.0 || hypot(ex, ey) > BULLY_BACK_MAX ||
+		    p->phase_t <= 0)
+			p->phase = BULLY_CHARGE;
+		break;
+	}
+
+	g = p->phase == BULLY_RETREAT ? KEEP_GAIN : BULLY_GAIN;
+	ax = g * ex;
+	ay = g * ey;
+	if (p->phase == BULLY_RETREAT)
+		limit(&ax, &ay, BULLY_BACK_SPEED);
+	else
+		limit(&ax, &ay, brake_speed(hypot(ex, ey)));
+	*wvx = m->vx + ax;
+	*wvy = m->vy + ay;
+
+	/* Charging from behind, it goes round the main, not through. */
+	rx = p->x - m->px;
+	ry = p->y - m->py;
+	d = hypot(rx, ry);
+	if (d < BULLY_NEAR - 0.5) {
+		if (d < 1e-6) {
+			rx = c;
+			ry = s;
+			d = 1;
+		}
+		push = HAND_SPEED_MAX * (BULLY_NEAR - 0.5 - d) /
+		    (BULLY_NEAR - 0.5);
+		*wvx += push * (rx - 0.5 * ry) / d;
+		*wvy += push * (ry + 0.5 * rx) / d;
+	}
+	*wlook = d > 0.5 ? atan2(-ry, -rx) : p->look;
+}
+
+/* The friend picks its next place: about the main, or ahead of it. */
+static void
+friend_goal(struct puppeteer *p, const struct percept *m)
+{
+	double side;
+
+	if (p->phase != FRIEND_AHEAD_RUN && m->speed > 5.0 &&
+	    pup_rng_uniform(&p->rng) < FRIEND_AHEAD_P) {
+		p->phase = FRIEND_AHEAD_RUN;
+		p->goal_a = pup_rng_range(&p->rng, -0.3, 0.3);
+		p->goal_r = FRIEND_AHEAD;
+		p->phase_t = pup_rng_range(&p->rng, 1.5, 2.5);
+	} else {
+		if (p->phase == FRIEND_AHEAD_RUN)
+			p->goal_a = pup_rng_range(&p->rng, -M_PI, M_PI);
+		else {
+			/* A bounce to somewhere else round it. */
+			side = pup_rng_uniform(&p->rng) < 0.5 ? -1 : 1;
+			p->goal_a = pm_wrap(p->goal_a + side *
+			    pup_rng_range(&p->rng, 0.6, 1.8));
+		}
+		p->phase = FRIEND_ABOUT;
+		p->goal_r = pup_rng_range(&p->rng, FRIEND_DIST_MIN,
+		    FRIEND_DIST_MAX);
+		p->phase_t = pup_rng_range(&p->rng, 0.5, 1.4);
+	}
+}
+
+/*
+ * The playful friend: bounces from place to place about the main
+ * character, in zigzags and little hops, and now and then runs ahead of
+ * a walking main and comes back.  It looks where it goes when it runs,
+ * at the main character otherwise.
+ */
+static void
+want_friend(struct puppeteer *p, const struct percept *m, double *wvx,
+    double *wvy, double *wlook)
+{
+	double a, gx, gy, ex, ey, ux, uy, sp, rx, ry;
+
+	p->phase_t -= p->dt;
+	if (p->phase_t <= 0)
+		friend_goal(p, m);
+	a = m->heading + p->goal_a;
+	gx = clamp(m->px + p->goal_r * cos(a), 2.0, p->w - 2.0);
+	gy = clamp(m->py + p->goal_r * sin(a), 2.0, p->h - 2.0);
+	ex = gx - (p->x + m->vx * p->dt);
+	ey = gy - (p->y + m->vy * p->dt);
+	*wvx = m->vx + FRIEND_GAIN * ex;
+	*wvy = m->vy + FRIEND_GAIN * ey;
+	/* Running ahead it goes all out. */
+	limit(wvx, wvy, p->phase == FRIEND_AHEAD_RUN ? HAND_SPEED_MAX :
+	    FRIEND_SPEED);
+
+	/* Zigzag across the way it goes, or round the main if it idles. */
+	p->zig_t -= p->dt;
+	if (p->zig_t <= 0) {
+		p->zig = p->zig > 0 ? -1 : 1;
+		p->zig_t = pup_rng_range(&p->rng, 0.15, 0.3);
+	}
+	rx = p->x - m->px;
+	ry = p->y - m->py;
+	sp = hypot(*wvx, *wvy);
+	if (sp > 3.0) {
+		ux = *wvx / sp;
+		uy = *wvy / sp;
+	} else {
+		sp = fmax(hypot(rx, ry), 1e-6);
+		ux = -ry / sp;
+		uy = rx / sp;
+	}
+	*wvx -= p->zig * FRIEND_ZIG * uy;
+	*wvy += p->zig * FRIEND_ZIG * ux;
+
+	/* A hop: a short dash in any direction. */
+	p->hop_next -= p->dt;
+	if (p->hop_next <= 0) {
+		a = pup_rng_range(&p->rng, -M_PI, M_PI);
+		p->hop_x = FRIEND_HOP * cos(a);
+		p->hop_y = FRIEND_HOP * sin(a);
+		p->hop_t = 0.15;
+		p->hop_next = pup_rng_range(&p->rng, 0.6, 1.5);
+	}
+	if (p->hop_t > 0) {
+		p->hop_t -= p->dt;
+		*wvx += p->hop_x;
+		*wvy += p->hop_y;
+	}
+
+	if (hypot(p->vx, p->vy) > 8.0)
+		*wlook = atan2(p->vy, p->vx);
+	else
+		*wlook = hypot(rx, ry) > 0.5 ? atan2(-ry, -rx) : p->look;
+}
+
+/*
+ * The afraid: keeps well away and watches the main character from
+ * there; withdraws when it comes nearer than AFRAID_FAR, runs when it
+ * comes within AFRAID_NEAR or looks its way, and trembles when a wall
+ * leaves it nowhere to go.  It flees along the best of a fan of
+ * directions, as the avoider does.
+ */
+static void
+want_afraid(struct puppeteer *p, const struct percept *m, double *wvx,
+    double *wvy, double *wlook)
+{
+	double rx, ry, d, dn, speed, going, best, best_a, a, score, wx, wy;
+	double room;
+	int k, seen, cornered;
+
+	rx = p->x - m->px;
+	ry = p->y - m->py;
+	d = hypot(rx, ry);
+	dn = fmin(d, hypot(p->x - (m->px + 0.5 * m->vx),
+	    p->y - (m->py + 0.5 * m->vy)));
+	seen = d > 1e-6 && d < AFRAID_SEEN_RANGE &&
+	    cos(atan2(ry, rx) - m->dir) > cos(AFRAID_SEEN);
+	room = fmin(fmin(p->x, p->w - p->x), fmin(p->y, p->h - p->y));
+	cornered = room < AFRAID_CORNER && dn < AFRAID_FAR;
+
+	if (dn < AFRAID_NEAR)
+		speed = 22.0 + (HAND_SPEED_MAX - 22.0) *
+		    clamp((AFRAID_NEAR - dn) / 10.0, 0, 1);
+	else if (seen)
+		speed = d < AFRAID_FAR ? 22.0 : 16.0;
+	else if (d < AFRAID_FAR)
+		speed = AFRAID_WITHDRAW;
+	else
+		speed = 0;
+
+	*wlook = d > 0.5 ? atan2(-ry, -rx) : p->look;
+	if (speed > 0) {
+		going = hypot(p->vx, p->vy) > 1 ? atan2(p->vy, p->vx) :
+		    atan2(ry, rx);
+		best = -INFINITY;
+		best_a = going;
+		for (k = 0; k < AVOID_FAN; k++) {
+			a = 2.0 * M_PI * k / AVOID_FAN;
+			score = escape_score(p, m, a, speed) -
+			    AVOID_TURN_COST * (1 - cos(a - going));
+			if (score > best) {
+				best = score;
+				best_a = a;
+			}
+		}
+		*wvx = speed * cos(best_a);
+		*wvy = speed * sin(best_a);
+		/* Running, it looks where it runs. */
+		if (speed > 20.0 && !cornered)
+			*wlook = best_a;
+	} else {
+		wall_push(p->x, p->y, p->w, p->h, AVOID_WALL_RANGE, &wx, &wy);
+		p->idle_dir = pm_wrap(p->idle_dir + 0.8 * sqrt(p->dt) *
+		    pup_rng_gauss(&p->rng));
+		*wvx = IDLE_SPEED * cos(p->idle_dir) + 4.0 * wx;
+		*wvy = IDLE_SPEED * sin(p->idle_dir) + 4.0 * wy;
+	}
+	if (cornered) {
+		/* Its eyes dart back and forth, its body shivers. */
+		*wlook += AFRAID_TREMBLE * pup_rng_gauss(&p->rng);
+		*wvx += 3.0 * pup_rng_gauss(&p->rng);
+		*wvy += 3.0 * pup_rng_gauss(&p->rng);
+	}
+}
+
 /* Move the body one step towards the wanted velocity and look. */
 static void
 body_step(struct puppeteer *p, double wvx, double wvy, double wlook)
@@ -660,34 +965,66 @@ body_step(struct puppeteer *p, double wvx, double wvy, double wlook)
 	p->look = turn_towards(p->look, wlook, HAND_TURN_MAX * p->dt);
 }
 
+/*
+ * A place dist away from main pose m, in whichever direction has the most
+ * room, looking at m.
+ */
+static void
+start_away(const struct puppeteer *p, const struct pm_pose *m, double dist,
+    struct pm_pose *out)
+{
+	double best, a, x, y, room;
+	int i;
+
+	best = -1e300;
+	out->x = m->x;
+	out->y = m->y;
+	for (i = 0; i < 16; i++) {
+		a = 2.0 * M_PI * i / 16;
+		x = m->x + dist * cos(a);
+		y = m->y + dist * sin(a);
+		room = fmin(fmin(x, p->w - x), fmin(y, p->h - y));
+		if (room > best) {
+			best = room;
+			out->x = x;
+			out->y = y;
+		}
+	}
+	out->dir = atan2(m->y - out->y, m->x - out->x);
+}
+
 /* A sensible first pose for kind k against main pose m. */
 static void
 default_start(const struct puppeteer *p, const struct pm_pose *m,
     struct pm_pose *out)
 {
-	double c, s, best, a, x, y, room;
-	int i;
+	double c, s;
 
 	c = cos(m->dir);
 	s = sin(m->dir);
 	switch (p->kind) {
 	case PUP_AVOIDER:
 		/* Well away, in whichever direction has the most room. */
-		best = -1e300;
-		out->x = m->x;
-		out->y = m->y;
-		for (i = 0; i < 16; i++) {
-			a = 2.0 * M_PI * i / 16;
-			x = m->x + AVOID_CALM * cos(a);
-			y = m->y + AVOID_CALM * sin(a);
-			room = fmin(fmin(x, p->w - x), fmin(y, p->h - y));
-			if (room > best) {
-				best = room;
-				out->x = x;
-				out->y = y;
-			}
-		}
-		out->dir = atan2(m->y - out->y, m->x - out->x);
+		start_away(p, m, AVOID_CALM, out);
+		break;
+	case PUP_AFRAID:
+		start_away(p, m, AFRAID_FAR + 4.0, out);
+		break;
+	case PUP_LOVER:
+		/* Some way off, to come close. */
+		start_away(p, m, 3 * LOVER_DIST, out);
+		break;
+	case PUP_BULLY:
+		/* Some way in front, to charge from. */
+		out->x = m->x + 3 * BULLY_BACK_MAX * c;
+		out->y = m->y + 3 * BULLY_BACK_MAX * s;
+		out->dir = pm_wrap(m->dir + M_PI);
+		break;
+	case PUP_FRIEND:
+		/* At its left, looking the same way. */
+		out->x = m->x - FRIEND_DIST_MIN * s;
+		out->y = m->y + FRIEND_DIST_MIN * c;
+		out->dir = m->dir;
 		break;
 	case PUP_CIRCLER:
 		/* On the orbit at the main character's right, heading on. */
@@ -759,6 +1096,18 @@ puppeteer_react_stage(enum puppeteer_kind k, const struct pm_pose *main,
 			break;
 		case PUP_CIRCLER:
 			want_circle(&p, &m, &wvx, &wvy, &wlook);
+			break;
+		case PUP_LOVER:
+			want_lover(&p, &m, &wvx, &wvy, &wlook);
+			break;
+		case PUP_BULLY:
+			want_bully(&p, &m, &wvx, &wvy, &wlook);
+			break;
+		case PUP_FRIEND:
+			want_friend(&p, &m, &wvx, &wvy, &wlook);
+			break;
+		case PUP_AFRAID:
+			want_afraid(&p, &m, &wvx, &wvy, &wlook);
 			break;
 		case PUP_FOLLOWER:
 		default:
