@@ -57,7 +57,8 @@ puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
 puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS) \
 	$(LIBLO_LIBS) $(GPIOD_LIBS)
 
-dist_pkgdata_DATA = data/stalker.take data/walk.take
+dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
+	data/bully.take data/friend.take data/afraid.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
@@ -215,7 +216,7 @@ tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
-	tools/bandwidth.sh README.md
+	tools/bandwidth.sh README.md data/README.md
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster
