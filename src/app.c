@@ -274,6 +274,7 @@ step_reactors(struct app *a)
 			    &pose[n++], NULL);
 	if (n > 1)
 		pm_crowd_separate(a->crowd, pose, n, APP_SPACING);
+	pm_keep_on_stage(pose, n, a->stage_w, a->stage_h);
 	n = 0;
 	if (a->synth != NULL) {
 		pm_synth_commit(a->synth, &pose[n]);

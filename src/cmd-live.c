@@ -172,7 +172,10 @@ live_run(struct live_options *opt, struct take *beh)
 		if (!l.have_main)
 			continue;	/* nothing to record before the first pose */
 		if (l.synth != NULL) {
-			pm_synth_step(l.synth, &l.main, &l.reactor, NULL);
+			pm_synth_propose(l.synth, &l.main, &l.reactor, NULL);
+			pm_keep_on_stage(&l.reactor, 1, l.rec.stage_w,
+			    l.rec.stage_h);
+			pm_synth_commit(l.synth, &l.reactor);
 			l.have_reactor = 1;
 		}
 		if (!l.have_reactor)

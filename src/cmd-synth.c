@@ -151,6 +151,7 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 			    k == 0 ? &info : NULL);
 		if (nbeh > 1)
 			pm_crowd_separate(c.crowd, pose, nbeh, spacing);
+		pm_keep_on_stage(pose, nbeh, in->stage_w, in->stage_h);
 		for (size_t k = 0; k < nbeh; k++) {
 			pm_synth_commit(c.syn[k], &pose[k]);
 			if (k == 0)

@@ -144,6 +144,18 @@ elif awk -v c="$closest" 'BEGIN { exit !(c < 2.99) }'; then
 	fail "reactors $closest apart"
 else ok; fi
 
+# The bundled behaviours, each against the bundled walk: the reactor
+# answers and stays on the stage (a demonstration shows it no walls).
+begin study-behaviours-stay-on-stage
+bad=
+for b in stalker lover bully friend afraid; do
+	run "$PM" synth "$TOP_SRCDIR/data/$b.take" "$TOP_SRCDIR/data/walk.take"
+	off=$(grep -v '^#' "$TMP/out" | tail -n +2 | awk -F, \
+	    '$5 < 0 || $5 > 100 || $6 < 0 || $6 > 60 { n++ } END { print n + 0 }')
+	[ $rc -eq 0 ] && [ "$off" -eq 0 ] || bad="$bad $b(rc $rc, $off off)"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
 begin trim-takes-out-pauses
 # Freeze both characters for 3 s in the middle of a 10 s take.
 "$MAKE_TAKES" follower 10 15 "$TMP/t10.take" || exit 1

@@ -138,11 +138,24 @@ test_three_reactors(void **state)
 	free(fr);
 }
 
+static void
+test_keep_on_stage(void **state)
+{
+	struct pm_pose p[3] = { { -5, 30, 1 }, { 50, 70, 2 }, { 20, 20, 3 } };
+
+	(void)state;
+	pm_keep_on_stage(p, 3, 100, 60);
+	assert_true(p[0].x == 0 && p[0].y == 30 && p[0].dir == 1);
+	assert_true(p[1].x == 50 && p[1].y == 60 && p[1].dir == 2);
+	assert_true(p[2].x == 20 && p[2].y == 20 && p[2].dir == 3);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_two_on_one_spot),
+		cmocka_unit_test(test_keep_on_stage),
 		cmocka_unit_test(test_dense_crowd),
 		cmocka_unit_test(test_three_reactors),
 	};

@@ -114,3 +114,14 @@ pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
 		}
 	}
 }
+
+void
+pm_keep_on_stage(struct pm_pose *poses, size_t n, double w, double h)
+{
+	for (size_t i = 0; i < n; i++) {
+		struct pm_pose *p = &poses[i];
+
+		p->x = p->x < 0 ? 0 : p->x > w ? w : p->x;
+		p->y = p->y < 0 ? 0 : p->y > h ? h : p->y;
+	}
+}

@@ -207,6 +207,13 @@ void pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
     double radius);
 
 /*
+ * Keep the n poses on a w x h stage (from 0,0): a reactor's demonstration
+ * never showed it walls, so the caller puts them in, between propose and
+ * commit.  Looks are untouched.
+ */
+void pm_keep_on_stage(struct pm_pose *poses, size_t n, double w, double h);
+
+/*
  * Helpers the engine uses, exported for tests and tools.
  */
 
