@@ -77,6 +77,7 @@ SHELL_TESTS = \
 	tests/bad-takes.sh \
 	tests/determinism.sh \
 	tests/live.sh \
+	tests/fidelity.sh \
 	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes
@@ -214,6 +215,11 @@ endif
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
+# The fidelity benchmark: the engine against the scripted puppeteers.
+check_PROGRAMS += tests/fidelity
+tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
+tests_fidelity_LDADD = libpuppet.a
+
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
 	tools/bandwidth.sh README.md data/README.md
@@ -222,6 +228,11 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 bench: puppetmaster
 	./puppetmaster bench
 .PHONY: bench
+
+# The full fidelity benchmark (make check runs the quick one with floors).
+fidelity: tests/fidelity
+	tests/fidelity
+.PHONY: fidelity
 
 CLEANFILES = tests/*.tmp
 clean-local:

@@ -16,7 +16,9 @@ PKG_PROG_PKG_CONFIG
 CFLAGS="$CFLAGS -std=c11"
 CPPFLAGS="$CPPFLAGS -D_POSIX_C_SOURCE=200809L"
 
-AC_SEARCH_LIBS([sqrt], [m])
+# libm by name: with optimisation a test call of sqrt() is folded away and
+# a search would wrongly find it needs no library.
+AC_CHECK_LIB([m], [cos])
 
 # The engine's search loops are written to vectorise.  gcc's -O2 does so
 # only when no scalar remainder is left; ask for its usual cost model.
