@@ -422,6 +422,9 @@ struct kind_result {
 	double score_engine, score_again, score_blind;
 };
 
+/* The engine's parameters for the run (--look, --detail). */
+static struct pm_params engine_params;
+
 /* Run kind k on the shared paths; 0, or -1 if the engine refused. */
 static int
 kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
@@ -435,7 +438,7 @@ kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
 	size_t i;
 
 	puppeteer_react(k, ma, na, RATE, NULL, SEED_REACT_A + (uint64_t)k, ra);
-	e = pm_behavior_new(&b, ma, ra, na, NULL);
+	e = pm_behavior_new(&b, ma, ra, na, &engine_params);
 	if (e == PM_OK) {
 		e = pm_synth_new(&s, b, NULL);
 		if (e != PM_OK)
@@ -498,7 +501,8 @@ kind_print(enum puppeteer_kind k, const struct kind_result *res)
 static void
 usage(void)
 {
-	fprintf(stderr, "usage: fidelity [--quick] [--floor]\n");
+	fprintf(stderr, "usage: fidelity [--quick] [--floor] "
+	    "[--look normalised|bearing] [--detail GAIN]\n");
 	exit(2);
 }
 
@@ -605,14 +609,25 @@ main(int argc, char **argv)
 	size_t na, nb;
 	int floor_ = 0, i, k, correct, ref, failed = 0;
 
+	pm_params_default(&engine_params);
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--quick") == 0)
 			cf = &config_quick;
 		else if (strcmp(argv[i], "--floor") == 0)
 			floor_ = 1;
+		else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc &&
+		    (strcmp(argv[i + 1], "bearing") == 0 ||
+		    strcmp(argv[i + 1], "normalised") == 0))
+			engine_params.look_mode = strcmp(argv[++i],
+			    "bearing") == 0 ? PM_LOOK_BEARING :
+			    PM_LOOK_NORMALISED;
+		else if (strcmp(argv[i], "--detail") == 0 && i + 1 < argc)
+			engine_params.detail_gain = atof(argv[++i]);
 		else
 			usage();
 	}
+	if (pm_params_check(&engine_params) != PM_OK)
+		usage();
 
 	na = (size_t)(cf->train_s * RATE);
 	nb = (size_t)(cf->test_s * RATE);

@@ -13,4 +13,14 @@ else
 	fail "rc $rc: $(grep '^FLOOR' "$TMP/out" | tr '\n' ' ')$(cat "$TMP/err")"
 fi
 
+# The look taken relative to the way to the main character (an option of
+# the engine, params.look_mode) holds the floors too.
+begin fidelity-floor-bearing-look
+run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --look bearing --detail 0.6
+if [ $rc -eq 0 ]; then
+	ok
+else
+	fail "rc $rc: $(grep '^FLOOR' "$TMP/out" | tr '\n' ' ')$(cat "$TMP/err")"
+fi
+
 finish

@@ -36,6 +36,7 @@ pm_behavior_free(struct pm_behavior *b)
 		free(b->coh[d]);
 	}
 	free(b->detail);
+	free(b->bear_look);
 	free(b->skipped);
 	free(b);
 }
@@ -181,9 +182,11 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->main0 = main[0];
 	b->reactor0 = reactor[0];
 	b->detail = malloc(n * sizeof *b->detail);
+	b->bear_look = malloc(n * sizeof *b->bear_look);
 	mdir = malloc(n * sizeof *mdir);
 	scratch = malloc(n * sizeof *scratch);
-	if (b->detail == NULL || mdir == NULL || scratch == NULL)
+	if (b->detail == NULL || b->bear_look == NULL || mdir == NULL ||
+	    scratch == NULL)
 		goto fail;
 	for (int d = 0; d < PM_DIMS; d++) {
 		b->sit[d] = malloc(n * sizeof(float));
@@ -205,6 +208,8 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 			b->coh[d][i] = vc[d];
 		}
 		mdir[i] = f.mdir_reactor;
+		b->bear_look[i] = (float)pm_wrap(reactor[i].dir -
+		    atan2(main[i].y - reactor[i].y, main[i].x - reactor[i].x));
 	}
 
 	{

@@ -77,11 +77,13 @@ struct pm_behavior {
 	 * along contiguous memory: sit[d][i], coh[d][i].  Generation reads
 	 * its targets from them too (relative position, relative look and
 	 * speed from sit, normalised look from coh), so a training row
-	 * costs 10 floats here and one for the detail: 44 bytes.
+	 * costs 10 floats here, one for the detail and one for the look
+	 * relative to the way to the main character: 48 bytes.
 	 */
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
 	float *detail;			/* high-pass movement direction */
+	float *bear_look;		/* look relative to the way to main */
 	unsigned *skipped;		/* rows skipped before row i (n + 1
 					   counts), or NULL if none are */
 	double still_step;		/* params.still_speed per step */

@@ -25,6 +25,7 @@ pm_params_default(struct pm_params *p)
 	p->still_speed = 0.5;
 	p->smooth = 3;
 	p->turn_rate = 0.0;
+	p->look_mode = PM_LOOK_NORMALISED;
 	p->look_heading_speed = 5.0;
 
 	p->haar_levels = 4;
@@ -56,6 +57,8 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->still_speed, 0, 1e6) ||
 	    p->smooth < 1 || p->smooth > 64 ||
 	    !finite_in(p->turn_rate, 0, 1e6) ||
+	    (p->look_mode != PM_LOOK_BEARING &&
+	    p->look_mode != PM_LOOK_NORMALISED) ||
 	    !finite_in(p->look_heading_speed, 1e-6, 1e6) ||
 	    p->haar_levels < 0 || p->haar_levels > 10 ||
 	    p->detail_patch < 1 || p->detail_patch > 4096 ||

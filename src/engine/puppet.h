@@ -77,10 +77,12 @@ struct pm_params {
 				   change, radians/s; 0 = learn it from the
 				   demonstration: the 95th percentile of the
 				   reactor's own turning (0) */
-	double look_heading_speed; /* target speed (units/s) from which the
-				   look follows the heading (normalised look)
-				   alone; slower targets blend towards their
-				   look relative to the main character (5) */
+	int look_mode;		/* where the look comes from (PM_LOOK_NORMALISED,
+				   the paper's; see enum pm_look) */
+	double look_heading_speed; /* PM_LOOK_NORMALISED: target speed
+				   (units/s) from which the look follows the
+				   heading alone; slower targets blend towards
+				   their look relative to the main (5) */
 
 	int haar_levels;	/* Haar levels removed from the detail: cut at
 				   rate / 2^levels (4, i.e. fs/16) */
@@ -91,6 +93,20 @@ struct pm_params {
 				   the paper states it, instead of carrying
 				   the sums on (same choices, much slower;
 				   for checks and benchmarks) (0) */
+};
+
+/* How the reactor's look is made (params.look_mode). */
+enum pm_look {
+	/* The paper's: the target's normalised look on our own heading. */
+	PM_LOOK_NORMALISED,
+	/*
+	 * The target's look relative to the direction towards the main
+	 * character, turned to where the main character now is: what an
+	 * onlooker reads as facing, looking away, glancing.  In the fidelity
+	 * benchmark it follows the demonstrations closer, with about a third
+	 * of the look jitter (tests/fidelity --look bearing).
+	 */
+	PM_LOOK_BEARING,
 };
 
 enum pm_error {

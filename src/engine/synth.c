@@ -204,13 +204,16 @@ generate(struct pm_synth *s, long g)
 	speed = sqrt(sx * sx + sy * sy);
 	mdir = speed > b->still_step ? atan2(sy, sx) : s->tr.mdir;
 
-	/*
-	 * The look is the target's normalised look on our own heading.  A
-	 * slow target has hardly a heading to be relative to, so as its speed
-	 * falls towards standing, its look relative to the main character
-	 * takes over.
-	 */
-	{
+	if (p->look_mode == PM_LOOK_BEARING) {
+		/* Facing as the target faced: relative to the way to main. */
+		want = atan2(m->y - out.y, m->x - out.x) + b->bear_look[g];
+	} else {
+		/*
+		 * The target's normalised look on our own heading.  A slow
+		 * target has hardly a heading to be relative to, so as its
+		 * speed falls towards standing, its look relative to the
+		 * main character takes over.
+		 */
 		double wh = v / (p->look_heading_speed / p->rate);
 		double a = mdir + b->coh[PM_COH_NLOOK][g];
 		double c2 = m->dir + b->sit[PM_SIT_LOOK][g];
