@@ -47,6 +47,18 @@ wait_for() {
 	return 1
 }
 
+# wait_gone REGEX [SECONDS]: until the screen no longer matches, or fail.
+wait_gone() {
+	deadline=$(( $(date +%s) + ${2:-10} ))
+	while [ "$(date +%s)" -le "$deadline" ]; do
+		screen | grep -Eq -- "$1" || return 0
+		sleep 0.1
+	done
+	echo "--- screen, waiting for '$1' to go:"
+	screen
+	return 1
+}
+
 # wait_stage REGEX [SECONDS]: like wait_for, inside the stage rows only.
 wait_stage() {
 	deadline=$(( $(date +%s) + ${2:-10} ))

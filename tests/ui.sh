@@ -45,8 +45,8 @@ begin help-overlay
 keys '?'
 if wait_for 'Puppet Master keys' && wait_for 'any key closes'; then
 	keys z
-	wait_for 'arrows/WASD move' && ! screen | grep -q 'Puppet Master keys' \
-	    && ok || fail "help did not close"
+	wait_gone 'Puppet Master keys' && wait_for 'arrows/WASD move' && ok ||
+	    fail "help did not close"
 else fail "no help"; fi
 
 begin record-accept-play
