@@ -88,3 +88,14 @@ glyphs() {
 		if (c != " " && c != "") print i - 1, NR - 1
 	    } }'
 }
+
+# wait_glyphs N [SECONDS]: until exactly N things are drawn on the stage
+# (characters can share a cell for a moment).
+wait_glyphs() {
+	deadline=$(( $(date +%s) + ${2:-10} ))
+	while [ "$(date +%s)" -le "$deadline" ]; do
+		[ "$(glyphs | wc -l)" -eq "$1" ] && return 0
+		sleep 0.1
+	done
+	return 1
+}

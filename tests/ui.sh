@@ -66,8 +66,7 @@ if wait_for 'Enter accept and play' 15; then
 	if wait_for 'rec-[0-9-]*  PLAY' && wait_for 'accepted'; then
 		n=$(ls "$TAKES" | grep -c '^rec-.*\.take$')
 		press Right 20
-		sleep 0.3
-		[ "$n" -eq 1 ] && [ "$(glyphs | wc -l)" -eq 2 ] && ok ||
+		[ "$n" -eq 1 ] && wait_glyphs 2 && ok ||
 		    fail "takes: $(ls "$TAKES"), glyphs: $(glyphs)"
 	else fail "not playing the new take"; fi
 else fail "no review"; fi
@@ -180,8 +179,7 @@ begin further-reactors
 start -- --ascii --reactor "$TMP/circle.take"
 if wait_for 'stalker  PLAY \+1'; then
 	press Right 20
-	sleep 0.3
-	[ "$(glyphs | wc -l)" -eq 3 ] && ok || fail "glyphs: $(glyphs)"
+	wait_glyphs 3 && ok || fail "glyphs: $(glyphs)"
 else fail "no second reactor"; fi
 
 # Another program drives the main character through a named pipe while
