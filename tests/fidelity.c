@@ -600,6 +600,77 @@ check_floors(const struct kind_result *res, int correct, int ref)
 	return failed;
 }
 
+/* Mean speed (units/s) of poses r over rows from .. n-1. */
+static double
+mean_speed(const struct pm_pose *r, size_t from, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = from + 1; i < n; i++)
+		sum += hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y) * RATE;
+	return n > from + 1 ? sum / (double)(n - from - 1) : 0;
+}
+
+/*
+ * Two things the main table does not show, printed for the record (no
+ * floor yet): how much the reactor moves while the user stands still
+ * (the main character walks path B for 20 s, then stands 10 s; measured
+ * over the last 8 s), beside the puppeteer; and the longest stretch the
+ * engine plays straight from the training (consecutive target rows), a
+ * sign of coherence loops.
+ */
+static void
+extras_print(const struct pm_pose *ma, size_t na, const struct pm_pose *mb,
+    size_t nb)
+{
+	size_t nc = (size_t)(30 * RATE), walk = (size_t)(20 * RATE);
+	struct pm_pose *mc = xcalloc(nc, sizeof *mc);
+	struct pm_pose *ra = xcalloc(na, sizeof *ra);
+	struct pm_pose *rc = xcalloc(nc, sizeof *rc);
+
+	for (size_t i = 0; i < nc; i++)
+		mc[i] = mb[i < walk ? i % nb : (walk - 1) % nb];
+	printf("\nwhile the user stands still (reactor speed, units/s, last "
+	    "8 s of a 10 s stand), and the longest stretch replayed straight "
+	    "from the training:\n");
+	printf("  %-9s %8s %10s %14s\n", "kind", "engine", "puppeteer",
+	    "longest (s)");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		struct pm_behavior *b;
+		struct pm_synth *s;
+		long prev = -2, run = 0, longest = 0;
+
+		puppeteer_react(k, ma, na, RATE, NULL,
+		    SEED_REACT_A + (uint64_t)k, ra);
+		if (pm_behavior_new(&b, ma, ra, na, &engine_params) != PM_OK)
+			continue;
+		if (pm_synth_new(&s, b, NULL) != PM_OK) {
+			pm_behavior_free(b);
+			continue;
+		}
+		for (size_t i = 0; i < nc; i++) {
+			struct pm_step_info info;
+
+			pm_synth_step(s, &mc[i], &rc[i], &info);
+			run = info.source == prev + 1 ? run + 1 : 0;
+			if (run > longest)
+				longest = run;
+			prev = info.source;
+		}
+		printf("  %-9s %8.2f", puppeteer_name(k),
+		    mean_speed(rc, nc - (size_t)(8 * RATE), nc));
+		puppeteer_react(k, mc, nc, RATE, NULL,
+		    SEED_REACT_C + (uint64_t)k, rc);
+		printf(" %10.2f %14.2f\n", mean_speed(rc, nc - (size_t)(8 *
+		    RATE), nc), (double)longest / RATE);
+		pm_synth_free(s);
+		pm_behavior_free(b);
+	}
+	free(mc);
+	free(ra);
+	free(rc);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -649,6 +720,8 @@ main(int argc, char **argv)
 			return 1;
 		kind_print(k, &res[k]);
 	}
+	if (cf == &config_full)
+		extras_print(ma, na, mb, nb);
 	correct = recognition(cf, res, &ref);
 	if (floor_)
 		failed = check_floors(res, correct, ref);
