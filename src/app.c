@@ -74,8 +74,7 @@ app_phase_text(const struct app *a)
 static void
 clamp_pose(const struct app *a, struct pm_pose *p)
 {
-	p->x = p->x < 0 ? 0 : p->x > a->stage_w ? a->stage_w : p->x;
-	p->y = p->y < 0 ? 0 : p->y > a->stage_h ? a->stage_h : p->y;
+	pm_keep_on_stage(p, 1, a->stage_w, a->stage_h);
 	p->dir = pm_wrap(p->dir);
 }
 

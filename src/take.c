@@ -629,6 +629,24 @@ take_init(struct take *t)
 	t->nextra = 0;
 }
 
+/* Free every row array a take holds; its metadata stays. */
+static void
+free_rows(struct take *t)
+{
+	free(t->main);
+	free(t->reactor);
+	free(t->source);
+	free(t->mode);
+	free(t->lost);
+	for (size_t k = 0; k < t->nextra; k++)
+		free(t->extra[k]);
+	t->main = t->reactor = NULL;
+	t->source = NULL;
+	t->mode = NULL;
+	t->lost = NULL;
+	t->nextra = 0;
+}
+
 int
 take_alloc(struct take *t, size_t n, int with_reactor)
 {
@@ -647,19 +665,9 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 		return -1;
 	}
 	/* Rows are replaced, metadata kept: callers set it first. */
-	free(t->main);
-	free(t->reactor);
-	free(t->source);
-	free(t->mode);
-	free(t->lost);
-	t->lost = NULL;
-	for (size_t e = 0; e < t->nextra; e++)
-		free(t->extra[e]);
-	t->nextra = 0;
+	free_rows(t);
 	t->main = m;
 	t->reactor = r;
-	t->source = NULL;
-	t->mode = NULL;
 	t->n = n;
 	return 0;
 }
@@ -667,13 +675,7 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 void
 take_free(struct take *t)
 {
-	free(t->main);
-	free(t->reactor);
-	free(t->source);
-	free(t->mode);
-	free(t->lost);
-	for (size_t k = 0; k < t->nextra; k++)
-		free(t->extra[k]);
+	free_rows(t);
 	take_init(t);
 }
 
