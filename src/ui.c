@@ -1,17 +1,14 @@
 /*
- * ui.c - the curses front end's main loop: one poll() over the inputs
- * with the 40 Hz tick as its deadline, and signals that only set a flag.
+ * ui.c - the curses front end: the terminal set up, then the real-time
+ * loop of loop.c with drawing on each 40 Hz tick; signals only set flags.
  */
 #include <curses.h>
-#include <errno.h>
 #include <langinfo.h>
 #include <locale.h>
-#include <poll.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "input.h"
