@@ -2,27 +2,31 @@
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.
  *
- *	tests/fidelity [--quick] [--floor]
+ *	tests/fidelity [--quick] [--floor] [--paper] [engine options]
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
  * (path A, the puppeteer's reaction is the training), drive the engine
- * along another path (B), and compare what it did with what the
+ * along PATHS_B other paths (B), and compare what it did with what the
  * puppeteer itself does on B (seed C).  Two references on B frame the
  * numbers: the puppeteer again with other noise (seed D, as good as it
  * gets) and a blind replay of the training reaction, row by row, that
  * ignores the main character.
  *
- * Each measure is a distribution (a histogram with fixed bins); two
- * reactions are compared by the 1-D earth mover's distance between their
- * histograms (circular for angles), divided by the puppeteer's own spread
- * of that measure, so 1 means "off by a typical variation".  Jitter is a
- * ratio to the puppeteer's own.  Then a nearest-centroid classifier,
- * built from puppeteer runs only, says which kind each engine reaction
- * looks like.
+ * Each measure is a distribution (a histogram with fixed bins, pooled
+ * over the paths); two reactions are compared by the 1-D earth mover's
+ * distance between their histograms (circular for angles), divided by
+ * the puppeteer's own spread of that measure, so 1 means "off by a
+ * typical variation".  Turning (mean change of look and heading per
+ * step) and jitter (mean change of that change: tremor and twitches,
+ * not deliberate turns) are ratios to the puppeteer's own.  Then come
+ * the start, coherence loops and standing still (extras_print()), and a
+ * nearest-centroid classifier, built from puppeteer runs only, says
+ * which kind each engine reaction looks like, path by path.
  *
  * --quick trains the classifier on fewer, shorter runs (for make check);
- * --floor exits 1 if the engine is not clearly closer than the blind
- * replay, or if too few kinds are recognised (FLOOR_* below).
+ * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
+ * engine with the paper's parameters (pm_params_paper()); --look,
+ * --detail, --smooth, --look-lag and --present set one parameter each.
  * Everything is a pure function of the fixed seeds below: the output is
  * the same on every run.
  */
@@ -31,6 +35,7 @@
 #endif
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,7 +53,8 @@
 
 /* Fixed seeds: main paths, and the puppeteer's noise per kind. */
 #define SEED_PATH_A	11	/* demonstration path */
-#define SEED_PATH_B	12	/* the new path the engine is driven on */
+#define SEED_PATH_B	12	/* + j: the new paths the engine is driven on */
+#define PATHS_B		4	/* how many */
 #define SEED_PATH_CLS	100	/* classifier paths: + run number */
 #define SEED_REACT_A	1000	/* + kind: the demonstration's reactor */
 #define SEED_REACT_C	3000	/* + kind: the puppeteer on path B */
@@ -97,8 +103,10 @@ enum feature {
 struct profile {
 	double hist[M_COUNT][MAX_BINS];	/* normalised to sum 1 */
 	double spread[M_COUNT];		/* sd, or circular sd for angles */
-	double look_jitter;		/* mean |d look| per step, rad */
-	double path_jitter;		/* mean |d heading| per step, rad */
+	double look_turn;		/* mean |d look| per step, rad */
+	double path_turn;		/* mean |d heading| per step, rad */
+	double look_jitter;		/* mean |d2 look| per step, rad */
+	double path_jitter;		/* mean |d2 heading| per step, rad */
 	double feat[F_COUNT];
 };
 
@@ -120,26 +128,37 @@ static const struct config config_quick = { 60, 45, 4, 30 };
 
 /*
  * The floors, set from what the engine measured when they were written
- * (see the commit message).  A reaction is compared with the blind
- * replay by the ratio of their overall scores.  Where the puppeteer
- * keeps far off (avoider, afraid) its distributions hardly depend on the
- * path, a blind replay is a strong baseline and the engine loses to it
- * today (ratios up to 1.6), so no kind may do worse than
- * FLOOR_KIND_RATIO times the blind replay, and the median over kinds must
- * stay below FLOOR_MEDIAN_RATIO (0.23 today).  An engine that ignores
- * the main character still beats a blind replay a little (staying put is
- * nearer than wandering off on another path): median 0.76.
+ * (tests/fidelity --quick, 4 paths of 45 s), with room for a change of
+ * compiler but not of behaviour:
  *
- * Recognition: the engine's reactions are recognised in 5 of 7 kinds
- * today (its bully keeps off and does not face the main character, its
- * avoider is taken for the afraid one), one that ignores the main
- * character in 2 or 3; so all but FLOOR_UNRECOGNISED kinds must be, and
- * at most all but one of those the classifier recognises from the
- * puppeteer's own reaction on path B (seed D).
+ * - Distributions: the engine's overall score over the blind replay's,
+ *   per kind below FLOOR_KIND_RATIO (measured: 0.07-0.66; the avoider
+ *   and the afraid keep far off, where a blind replay is a strong
+ *   baseline) and in the median below FLOOR_MEDIAN_RATIO (measured
+ *   0.10).  The paper's settings (--paper) score 0.08-1.43, median 0.19.
+ * - The start, the first WARMUP seconds before the window has filled:
+ *   engine over blind below FLOOR_START_RATIO per kind (measured
+ *   0.12-0.58).
+ * - Jitter (second differences of look and heading) at most
+ *   FLOOR_JITTER times the puppeteer's own (measured 0.07-1.00; the
+ *   paper's settings 1.2-3.6).
+ * - Standing still: the engine's speed during a stand at most
+ *   FLOOR_STAND_TIMES the puppeteer's or FLOOR_STAND_PLUS above it,
+ *   whichever is more (measured: the follower 1.2 against 0.33 units/s;
+ *   the paper's settings 4.4).
+ * - Recognition: all but FLOOR_UNRECOGNISED kinds, and at most one fewer
+ *   than the classifier recognises from the puppeteer's own reactions.
+ *   The avoider and the afraid both keep far off and face the main
+ *   character; even the puppeteer's own runs are told apart only on
+ *   some of the paths.
  */
-#define FLOOR_KIND_RATIO	2.0	/* engine / blind, any kind */
-#define FLOOR_MEDIAN_RATIO	0.5	/* engine / blind, median over kinds */
-#define FLOOR_UNRECOGNISED	2	/* kinds the classifier may miss */
+#define FLOOR_KIND_RATIO	0.8	/* engine / blind, any kind */
+#define FLOOR_MEDIAN_RATIO	0.2	/* engine / blind, median over kinds */
+#define FLOOR_START_RATIO	0.8	/* engine / blind in the first seconds */
+#define FLOOR_JITTER		1.25	/* engine / puppeteer, look and path */
+#define FLOOR_STAND_TIMES	2.0	/* engine / puppeteer standing, or */
+#define FLOOR_STAND_PLUS	2.0	/* ... engine - puppeteer, units/s */
+#define FLOOR_UNRECOGNISED	1	/* kinds the classifier may miss */
 
 static int
 measure_bins(enum measure m)
@@ -186,32 +205,29 @@ measure_bin(enum measure m, double v)
 	return b < 0 ? 0 : b >= nb ? nb - 1 : b;
 }
 
+/* Sums of the measures over one or more runs, before profile_finish(). */
+struct accum {
+	double hist[M_COUNT][MAX_BINS];
+	double sum[M_COUNT], sum2[M_COUNT], c[M_COUNT], s[M_COUNT];
+	double look, path, look2, path2;
+	size_t count, nlook, npath, npath2;
+};
+
 /*
- * Measure reactor r against main m, n samples at RATE, leaving out the
- * warm-up.  Velocities are backward differences.
+ * Add reactor r against main m, rows from .. to-1 (at least 3), to a.
+ * Velocities are backward differences.
  */
 static void
-profile_measure(const struct pm_pose *m, const struct pm_pose *r, size_t n,
-    struct profile *p)
+accum_add(struct accum *a, const struct pm_pose *m, const struct pm_pose *r,
+    size_t from, size_t to)
 {
-	double sum[M_COUNT], sum2[M_COUNT], c[M_COUNT], s[M_COUNT];
-	double v[M_COUNT], dx, dy, d, vx, vy, pvx, pvy, sp, psp, R;
-	double look = 0, path = 0;
-	size_t i, from, count = 0, nlook = 0, npath = 0;
+	double v[M_COUNT], dx, dy, vx, vy, pvx, pvy, ppvx, ppvy, sp, psp;
+	double dl, dh;
 	int k;
 
-	memset(p, 0, sizeof *p);
-	memset(sum, 0, sizeof sum);
-	memset(sum2, 0, sizeof sum2);
-	memset(c, 0, sizeof c);
-	memset(s, 0, sizeof s);
-	from = (size_t)(WARMUP * RATE);
-	if (from < 2)
-		from = 2;
-	for (i = from; i < n; i++) {
+	for (size_t i = from < 3 ? 3 : from; i < to; i++) {
 		dx = r[i].x - m[i].x;
 		dy = r[i].y - m[i].y;
-		d = hypot(dx, dy);
 		vx = (r[i].x - r[i - 1].x) * RATE;
 		vy = (r[i].y - r[i - 1].y) * RATE;
 		pvx = (r[i - 1].x - r[i - 2].x) * RATE;
@@ -219,53 +235,88 @@ profile_measure(const struct pm_pose *m, const struct pm_pose *r, size_t n,
 		sp = hypot(vx, vy);
 		psp = hypot(pvx, pvy);
 
-		v[M_DIST] = d;
+		v[M_DIST] = hypot(dx, dy);
 		v[M_BEARING] = atan2(dy, dx) - m[i].dir;
 		v[M_FACING] = r[i].dir - atan2(-dy, -dx);
 		v[M_SPEED] = sp;
 		for (k = 0; k < M_COUNT; k++) {
-			p->hist[k][measure_bin(k, v[k])] += 1;
-			sum[k] += v[k];
-			sum2[k] += v[k] * v[k];
-			c[k] += cos(v[k]);
-			s[k] += sin(v[k]);
+			a->hist[k][measure_bin(k, v[k])] += 1;
+			a->sum[k] += v[k];
+			a->sum2[k] += v[k] * v[k];
+			a->c[k] += cos(v[k]);
+			a->s[k] += sin(v[k]);
 		}
-		count++;
+		a->count++;
 
-		look += fabs(pm_wrap(r[i].dir - r[i - 1].dir));
-		nlook++;
+		/* Turning is the first difference; jitter the second. */
+		dl = pm_wrap(r[i].dir - r[i - 1].dir);
+		a->look += fabs(dl);
+		a->look2 += fabs(dl - pm_wrap(r[i - 1].dir - r[i - 2].dir));
+		a->nlook++;
 		if (sp > MOVING && psp > MOVING) {
-			path += fabs(pm_wrap(atan2(vy, vx) -
-			    atan2(pvy, pvx)));
-			npath++;
+			dh = pm_wrap(atan2(vy, vx) - atan2(pvy, pvx));
+			a->path += fabs(dh);
+			a->npath++;
+			ppvx = r[i - 2].x - r[i - 3].x;
+			ppvy = r[i - 2].y - r[i - 3].y;
+			if (hypot(ppvx, ppvy) * RATE > MOVING) {
+				a->path2 += fabs(dh - pm_wrap(atan2(pvy, pvx) -
+				    atan2(ppvy, ppvx)));
+				a->npath2++;
+			}
 		}
 	}
-	if (count == 0)
+}
+
+/* The profile of what a holds. */
+static void
+profile_finish(const struct accum *a, struct profile *p)
+{
+	double mean[M_COUNT], R;
+	size_t n = a->count;
+	int k;
+
+	memset(p, 0, sizeof *p);
+	if (n == 0)
 		return;
 	for (k = 0; k < M_COUNT; k++) {
-		for (i = 0; i < (size_t)measure_bins(k); i++)
-			p->hist[k][i] /= (double)count;
+		for (int i = 0; i < measure_bins(k); i++)
+			p->hist[k][i] = a->hist[k][i] / (double)n;
+		mean[k] = a->sum[k] / (double)n;
 		if (measure_is_angle(k)) {
-			R = hypot(c[k], s[k]) / (double)count;
+			R = hypot(a->c[k], a->s[k]) / (double)n;
 			p->spread[k] = R > 0 ? sqrt(-2 * log(fmin(R, 1))) :
 			    M_PI;
 		} else {
-			sum[k] /= (double)count;
-			p->spread[k] = sqrt(fmax(0, sum2[k] / (double)count -
-			    sum[k] * sum[k]));
+			p->spread[k] = sqrt(fmax(0, a->sum2[k] / (double)n -
+			    mean[k] * mean[k]));
 		}
 	}
-	p->look_jitter = look / (double)nlook;
-	p->path_jitter = npath > 0 ? path / (double)npath : 0;
+	p->look_turn = a->nlook > 0 ? a->look / (double)a->nlook : 0;
+	p->path_turn = a->npath > 0 ? a->path / (double)a->npath : 0;
+	p->look_jitter = a->nlook > 0 ? a->look2 / (double)a->nlook : 0;
+	p->path_jitter = a->npath2 > 0 ? a->path2 / (double)a->npath2 : 0;
 
-	p->feat[F_DIST_MEAN] = sum[M_DIST];
+	p->feat[F_DIST_MEAN] = mean[M_DIST];
 	p->feat[F_DIST_SD] = p->spread[M_DIST];
-	p->feat[F_BEAR_COS] = c[M_BEARING] / (double)count;
-	p->feat[F_BEAR_SIN] = s[M_BEARING] / (double)count;
-	p->feat[F_FACE_COS] = c[M_FACING] / (double)count;
-	p->feat[F_FACE_SIN] = s[M_FACING] / (double)count;
-	p->feat[F_SPEED_MEAN] = sum[M_SPEED];
+	p->feat[F_BEAR_COS] = a->c[M_BEARING] / (double)n;
+	p->feat[F_BEAR_SIN] = a->s[M_BEARING] / (double)n;
+	p->feat[F_FACE_COS] = a->c[M_FACING] / (double)n;
+	p->feat[F_FACE_SIN] = a->s[M_FACING] / (double)n;
+	p->feat[F_SPEED_MEAN] = mean[M_SPEED];
 	p->feat[F_SPEED_SD] = p->spread[M_SPEED];
+}
+
+/* Measure one run, leaving out the warm-up. */
+static void
+profile_measure(const struct pm_pose *m, const struct pm_pose *r, size_t n,
+    struct profile *p)
+{
+	struct accum a;
+
+	memset(&a, 0, sizeof a);
+	accum_add(&a, m, r, (size_t)(WARMUP * RATE), n);
+	profile_finish(&a, p);
 }
 
 static int
@@ -413,64 +464,228 @@ classifier_classify(const struct classifier *cl, const struct profile *p)
 	return arg;
 }
 
-/* The profiles of one kind on path B. */
+/* The profiles of one kind on the new paths. */
 struct kind_result {
-	struct profile truth;	/* the puppeteer, seed C */
+	struct profile truth;	/* the puppeteer, seed C, all paths */
 	struct profile engine;
 	struct profile again;	/* the puppeteer, seed D */
 	struct profile blind;	/* the training reaction replayed */
 	double score_engine, score_again, score_blind;
+	/* Each path on its own, for the classifier. */
+	struct profile engine_path[PATHS_B], again_path[PATHS_B];
+	/* The first WARMUP seconds, before the window has filled. */
+	double score_start_engine, score_start_blind;
+	/* Coherence loops: see loops_measure(). */
+	double longest_s, reuse;
+	/* Standing still: see stand_measure(). */
+	double stand_engine, stand_truth;
 };
 
 /* The engine's parameters for the run (--look, --detail). */
 static struct pm_params engine_params;
 
-/* Run kind k on the shared paths; 0, or -1 if the engine refused. */
-static int
-kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
-    const struct pm_pose *mb, size_t nb, struct kind_result *res)
+/* A behaviour and one synthesiser on it, or exit with a message. */
+static struct pm_behavior *
+train(enum puppeteer_kind k, const struct pm_pose *ma,
+    const struct pm_pose *ra, size_t na)
 {
-	struct pm_pose *ra = xcalloc(na, sizeof *ra);
-	struct pm_pose *rb = xcalloc(nb, sizeof *rb);
 	struct pm_behavior *b;
-	struct pm_synth *s;
-	enum pm_error e;
-	size_t i;
+	enum pm_error e = pm_behavior_new(&b, ma, ra, na, &engine_params);
 
-	puppeteer_react(k, ma, na, RATE, NULL, SEED_REACT_A + (uint64_t)k, ra);
-	e = pm_behavior_new(&b, ma, ra, na, &engine_params);
-	if (e == PM_OK) {
-		e = pm_synth_new(&s, b, NULL);
-		if (e != PM_OK)
-			pm_behavior_free(b);
-	}
 	if (e != PM_OK) {
 		fprintf(stderr, "fidelity: %s: %s\n", puppeteer_name(k),
 		    pm_strerror(e));
-		free(rb);
-		free(ra);
-		return -1;
+		exit(1);
 	}
-	for (i = 0; i < nb; i++)
-		pm_synth_step(s, &mb[i], &rb[i], NULL);
+	return b;
+}
+
+/* Drive behaviour b along m (n rows) into r; src gets the target rows. */
+static void
+drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
+    struct pm_pose *r, long *src)
+{
+	struct pm_synth *s;
+	struct pm_step_info info;
+
+	if (pm_synth_new(&s, b, NULL) != PM_OK) {
+		fprintf(stderr, "fidelity: out of memory\n");
+		exit(2);
+	}
+	for (size_t i = 0; i < n; i++) {
+		pm_synth_step(s, &m[i], &r[i], &info);
+		if (src != NULL)
+			src[i] = info.source;
+	}
 	pm_synth_free(s);
-	pm_behavior_free(b);
-	profile_measure(mb, rb, nb, &res->engine);
+}
 
-	/* The blind replay: the training reaction, ignoring path B. */
-	profile_measure(mb, ra, nb, &res->blind);
+/* Mean speed (units/s) of poses r over rows from .. n-1. */
+static double
+mean_speed(const struct pm_pose *r, size_t from, size_t n)
+{
+	double sum = 0;
 
-	puppeteer_react(k, mb, nb, RATE, NULL, SEED_REACT_C + (uint64_t)k, rb);
-	profile_measure(mb, rb, nb, &res->truth);
-	puppeteer_react(k, mb, nb, RATE, NULL, SEED_REACT_D + (uint64_t)k, rb);
-	profile_measure(mb, rb, nb, &res->again);
+	for (size_t i = from + 1; i < n; i++)
+		sum += hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y) * RATE;
+	return n > from + 1 ? sum / (double)(n - from - 1) : 0;
+}
+
+/*
+ * Coherence loops, from the training rows a run used as targets (src, n
+ * steps, training of na rows): the longest stretch played straight on
+ * (consecutive rows), in seconds, and the share of steps whose target is
+ * within LOOP_NEAR rows of one used LOOP_MIN_S .. LOOP_MAX_S before: the
+ * engine cycling back through a stretch it has just played.
+ */
+#define LOOP_NEAR	4
+#define LOOP_MIN_S	1.0
+#define LOOP_MAX_S	10.0
+static void
+loops_measure(const long *src, size_t n, size_t na, double *longest_s,
+    double *reuse)
+{
+	long *last = xcalloc(na, sizeof *last);
+	long run = 0, longest = 0, lo = (long)(LOOP_MIN_S * RATE);
+	long hi = (long)(LOOP_MAX_S * RATE);
+	size_t reused = 0, counted = 0;
+
+	for (size_t g = 0; g < na; g++)
+		last[g] = -hi - 1;
+	for (size_t i = 1; i < n; i++) {
+		long g = src[i], t = (long)i;
+		int hit = 0;
+
+		run = g == src[i - 1] + 1 ? run + 1 : 0;
+		if (run > longest)
+			longest = run;
+		if (g < 0 || g >= (long)na)
+			continue;
+		for (long d = -LOOP_NEAR; d <= LOOP_NEAR; d++)
+			if (g + d >= 0 && g + d < (long)na &&
+			    t - last[g + d] >= lo && t - last[g + d] <= hi)
+				hit = 1;
+		reused += hit;
+		counted++;
+		last[g] = t;
+	}
+	*longest_s = (double)longest / RATE;
+	*reuse = counted > 0 ? (double)reused / (double)counted : 0;
+	free(last);
+}
+
+/*
+ * Standing still: the main character walks path m for STAND_WALK_S, then
+ * stands for STAND_S; the reactor's mean speed over the last
+ * STAND_MEASURE_S, for the engine and for the puppeteer (seed C).
+ */
+#define STAND_WALK_S	20.0
+#define STAND_S		10.0
+#define STAND_MEASURE_S	8.0
+static void
+stand_measure(enum puppeteer_kind k, const struct pm_behavior *b,
+    const struct pm_pose *m, size_t nm, uint64_t seed, double *engine,
+    double *truth)
+{
+	size_t walk = (size_t)(STAND_WALK_S * RATE);
+	size_t n = walk + (size_t)(STAND_S * RATE);
+	size_t from = n - (size_t)(STAND_MEASURE_S * RATE);
+	struct pm_pose *mc = xcalloc(n, sizeof *mc);
+	struct pm_pose *rc = xcalloc(n, sizeof *rc);
+
+	for (size_t i = 0; i < n; i++)
+		mc[i] = m[(i < walk ? i : walk - 1) % nm];
+	drive(b, mc, n, rc, NULL);
+	*engine = mean_speed(rc, from, n);
+	puppeteer_react(k, mc, n, RATE, NULL, seed, rc);
+	*truth = mean_speed(rc, from, n);
+	free(mc);
+	free(rc);
+}
+
+/* What kind_run() sums: the whole runs, and their first seconds. */
+enum {
+	A_ENGINE, A_BLIND, A_TRUTH, A_AGAIN,
+	A_START_TRUTH, A_START_ENGINE, A_START_BLIND,
+	A_COUNT
+};
+
+/* Run kind k on the shared paths. */
+static void
+kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
+    struct pm_pose *const mb[PATHS_B], size_t nb, struct kind_result *res)
+{
+	struct pm_pose *ra = xcalloc(na, sizeof *ra);
+	struct pm_pose *rb = xcalloc(nb, sizeof *rb);
+	struct pm_pose *rt = xcalloc(nb, sizeof *rt);
+	struct accum *acc = xcalloc(A_COUNT, sizeof *acc);
+	struct profile *start = xcalloc(3, sizeof *start);
+	long *src = xcalloc(nb, sizeof *src);
+	struct pm_behavior *b;
+	size_t warm = (size_t)(WARMUP * RATE);
+
+	puppeteer_react(k, ma, na, RATE, NULL, SEED_REACT_A + (uint64_t)k, ra);
+	b = train(k, ma, ra, na);
+	for (int j = 0; j < PATHS_B; j++) {
+		const struct pm_pose *m = mb[j];
+		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
+
+		double longest, reuse, se, st;
+
+		drive(b, m, nb, rb, src);
+		loops_measure(src, nb, na, &longest, &reuse);
+		res->longest_s = fmax(res->longest_s, longest);
+		res->reuse += reuse / PATHS_B;
+		stand_measure(k, b, m, nb, SEED_REACT_C + seed, &se, &st);
+		res->stand_engine += se / PATHS_B;
+		res->stand_truth += st / PATHS_B;
+		accum_add(&acc[A_ENGINE], m, rb, warm, nb);
+		accum_add(&acc[A_START_ENGINE], m, rb, 0, warm);
+		profile_measure(m, rb, nb, &res->engine_path[j]);
+
+		/* The blind replay: the training reaction, ignoring m. */
+		accum_add(&acc[A_BLIND], m, ra, warm, nb);
+		accum_add(&acc[A_START_BLIND], m, ra, 0, warm);
+
+		puppeteer_react(k, m, nb, RATE, NULL, SEED_REACT_C + seed, rt);
+		accum_add(&acc[A_TRUTH], m, rt, warm, nb);
+		accum_add(&acc[A_START_TRUTH], m, rt, 0, warm);
+		puppeteer_react(k, m, nb, RATE, NULL, SEED_REACT_D + seed, rb);
+		accum_add(&acc[A_AGAIN], m, rb, warm, nb);
+		profile_measure(m, rb, nb, &res->again_path[j]);
+	}
+	profile_finish(&acc[A_ENGINE], &res->engine);
+	profile_finish(&acc[A_BLIND], &res->blind);
+	profile_finish(&acc[A_TRUTH], &res->truth);
+	profile_finish(&acc[A_AGAIN], &res->again);
+	profile_finish(&acc[A_START_TRUTH], &start[0]);
+	profile_finish(&acc[A_START_ENGINE], &start[1]);
+	profile_finish(&acc[A_START_BLIND], &start[2]);
 
 	res->score_engine = overall(&res->engine, &res->truth);
 	res->score_again = overall(&res->again, &res->truth);
 	res->score_blind = overall(&res->blind, &res->truth);
+	res->score_start_engine = overall(&start[1], &start[0]);
+	res->score_start_blind = overall(&start[2], &start[0]);
+	pm_behavior_free(b);
+	free(src);
+	free(start);
+	free(acc);
+	free(rt);
 	free(rb);
 	free(ra);
-	return 0;
+}
+
+/* One line of ratios to the puppeteer's own: the profile field at off. */
+static void
+ratios_print(const char *label, const struct kind_result *res, size_t off)
+{
+#define FIELD(p) (*(const double *)(const void *)((const char *)(p) + off))
+	printf("  %-18s %8.2f %8.2f %8.2f\n", label,
+	    ratio(FIELD(&res->engine), FIELD(&res->truth)),
+	    ratio(FIELD(&res->again), FIELD(&res->truth)),
+	    ratio(FIELD(&res->blind), FIELD(&res->truth)));
+#undef FIELD
 }
 
 static void
@@ -488,28 +703,30 @@ kind_print(enum puppeteer_kind k, const struct kind_result *res)
 		    normalised_distance(m, &res->blind, t));
 	printf("  %-18s %8.3f %8.3f %8.3f\n", "overall", res->score_engine,
 	    res->score_again, res->score_blind);
-	printf("  %-18s %8.2f %8.2f %8.2f\n", "look jitter ratio",
-	    ratio(res->engine.look_jitter, t->look_jitter),
-	    ratio(res->again.look_jitter, t->look_jitter),
-	    ratio(res->blind.look_jitter, t->look_jitter));
-	printf("  %-18s %8.2f %8.2f %8.2f\n", "path jitter ratio",
-	    ratio(res->engine.path_jitter, t->path_jitter),
-	    ratio(res->again.path_jitter, t->path_jitter),
-	    ratio(res->blind.path_jitter, t->path_jitter));
+	ratios_print("look turning ratio", res, offsetof(struct profile,
+	    look_turn));
+	ratios_print("path turning ratio", res, offsetof(struct profile,
+	    path_turn));
+	ratios_print("look jitter ratio", res, offsetof(struct profile,
+	    look_jitter));
+	ratios_print("path jitter ratio", res, offsetof(struct profile,
+	    path_jitter));
 }
 
 static void
 usage(void)
 {
-	fprintf(stderr, "usage: fidelity [--quick] [--floor] "
-	    "[--look normalised|bearing] [--detail GAIN]\n");
+	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
+	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
+	    "[--look-lag S] [--present W]\n");
 	exit(2);
 }
 
 /*
- * Classify the engine's reaction of every kind; print the confusion.
- * Returns the number recognised; *ref_out is how many of the puppeteer's
- * own reactions on path B (seed D) the classifier recognises.
+ * Classify the engine's reaction of every kind on every new path; print
+ * the confusion.  A kind is recognised when most of its paths are.
+ * Returns the number of kinds recognised; *ref_out is how many the
+ * classifier recognises from the puppeteer's own reactions (seed D).
  */
 static int
 recognition(const struct config *cf, const struct kind_result *res,
@@ -517,20 +734,25 @@ recognition(const struct config *cf, const struct kind_result *res,
 {
 	struct classifier *cl = xcalloc(1, sizeof *cl);
 	int confusion[PUP_KIND_COUNT][PUP_KIND_COUNT];
-	int got[PUP_KIND_COUNT];
 	int k, j, correct = 0, ref = 0;
 
 	classifier_train(cl, cf);
 	memset(confusion, 0, sizeof confusion);
 	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		got[k] = classifier_classify(cl, &res[k].engine);
-		confusion[k][got[k]]++;
-		correct += got[k] == k;
-		ref += classifier_classify(cl, &res[k].again) == k;
+		int again = 0;
+
+		for (j = 0; j < PATHS_B; j++) {
+			confusion[k][classifier_classify(cl,
+			    &res[k].engine_path[j])]++;
+			again += classifier_classify(cl,
+			    &res[k].again_path[j]) == k;
+		}
+		correct += 2 * confusion[k][k] > PATHS_B;
+		ref += 2 * again > PATHS_B;
 	}
-	printf("\nrecognition of the engine's reactions (nearest centroid "
-	    "on %d puppeteer runs of %.0f s per kind)\n", cf->cls_runs,
-	    cf->cls_s);
+	printf("\nrecognition of the engine's reactions, %d paths per kind "
+	    "(nearest centroid on %d puppeteer runs of %.0f s per kind)\n",
+	    PATHS_B, cf->cls_runs, cf->cls_s);
 	printf("  %-10s", "true\\got");
 	for (j = 0; j < PUP_KIND_COUNT; j++)
 		printf(" %8.8s", puppeteer_name(j));
@@ -541,11 +763,45 @@ recognition(const struct config *cf, const struct kind_result *res,
 			printf(" %8d", confusion[k][j]);
 		printf("\n");
 	}
-	printf("engine recognised %d of %d; the puppeteer again (seed D) "
-	    "%d of %d\n", correct, PUP_KIND_COUNT, ref, PUP_KIND_COUNT);
+	printf("engine recognised %d of %d kinds (most of their paths); the "
+	    "puppeteer again (seed D) %d of %d\n", correct, PUP_KIND_COUNT,
+	    ref, PUP_KIND_COUNT);
 	free(cl);
 	*ref_out = ref;
 	return correct;
+}
+
+/* The per-kind floors but the distributions; print what failed. */
+static int
+floor_kind(const struct kind_result *res, int k)
+{
+	const struct kind_result *r = &res[k];
+	const char *name = puppeteer_name(k);
+	double lj = ratio(r->engine.look_jitter, r->truth.look_jitter);
+	double pj = ratio(r->engine.path_jitter, r->truth.path_jitter);
+	double stand = fmax(FLOOR_STAND_TIMES * r->stand_truth,
+	    r->stand_truth + FLOOR_STAND_PLUS);
+	int failed = 0;
+
+	if (!(r->score_start_engine < FLOOR_START_RATIO *
+	    r->score_start_blind)) {
+		printf("FLOOR: %s: the start %.3f not below %.1f times the "
+		    "blind replay's %.3f\n", name, r->score_start_engine,
+		    FLOOR_START_RATIO, r->score_start_blind);
+		failed = 1;
+	}
+	if (!(lj <= FLOOR_JITTER && pj <= FLOOR_JITTER)) {
+		printf("FLOOR: %s: jitter %.2f (look), %.2f (path) times the "
+		    "puppeteer's, limit %.2f\n", name, lj, pj, FLOOR_JITTER);
+		failed = 1;
+	}
+	if (!(r->stand_engine <= stand)) {
+		printf("FLOOR: %s: moves %.2f units/s while the user stands "
+		    "still (the puppeteer %.2f), limit %.2f\n", name,
+		    r->stand_engine, r->stand_truth, stand);
+		failed = 1;
+	}
+	return failed;
 }
 
 /* Check the floors; print what failed.  0 passed, 1 failed. */
@@ -563,12 +819,13 @@ check_floors(const struct kind_result *res, int correct, int ref)
 			    "blind replay %.3f\n", puppeteer_name(k),
 			    res[k].score_engine, res[k].score_blind);
 		if (!(ratios[k] < FLOOR_KIND_RATIO)) {
-			printf("FLOOR: %s: engine %.3f not below %.1f times "
+			printf("FLOOR: %s: engine %.3f not below %.2f times "
 			    "the blind replay %.3f\n", puppeteer_name(k),
 			    res[k].score_engine, FLOOR_KIND_RATIO,
 			    res[k].score_blind);
 			failed = 1;
 		}
+		failed |= floor_kind(res, k);
 	}
 	qsort(ratios, PUP_KIND_COUNT, sizeof *ratios, cmp_double);
 	median = PUP_KIND_COUNT % 2 ? ratios[PUP_KIND_COUNT / 2] :
@@ -600,75 +857,23 @@ check_floors(const struct kind_result *res, int correct, int ref)
 	return failed;
 }
 
-/* Mean speed (units/s) of poses r over rows from .. n-1. */
-static double
-mean_speed(const struct pm_pose *r, size_t from, size_t n)
-{
-	double sum = 0;
-
-	for (size_t i = from + 1; i < n; i++)
-		sum += hypot(r[i].x - r[i - 1].x, r[i].y - r[i - 1].y) * RATE;
-	return n > from + 1 ? sum / (double)(n - from - 1) : 0;
-}
-
-/*
- * Two things the main table does not show, printed for the record (no
- * floor yet): how much the reactor moves while the user stands still
- * (the main character walks path B for 20 s, then stands 10 s; measured
- * over the last 8 s), beside the puppeteer; and the longest stretch the
- * engine plays straight from the training (consecutive target rows), a
- * sign of coherence loops.
- */
+/* The start, loops and standing still, a line per kind. */
 static void
-extras_print(const struct pm_pose *ma, size_t na, const struct pm_pose *mb,
-    size_t nb)
+extras_print(const struct kind_result *res)
 {
-	size_t nc = (size_t)(30 * RATE), walk = (size_t)(20 * RATE);
-	struct pm_pose *mc = xcalloc(nc, sizeof *mc);
-	struct pm_pose *ra = xcalloc(na, sizeof *ra);
-	struct pm_pose *rc = xcalloc(nc, sizeof *rc);
-
-	for (size_t i = 0; i < nc; i++)
-		mc[i] = mb[i < walk ? i % nb : (walk - 1) % nb];
-	printf("\nwhile the user stands still (reactor speed, units/s, last "
-	    "8 s of a 10 s stand), and the longest stretch replayed straight "
-	    "from the training:\n");
-	printf("  %-9s %8s %10s %14s\n", "kind", "engine", "puppeteer",
-	    "longest (s)");
-	for (int k = 0; k < PUP_KIND_COUNT; k++) {
-		struct pm_behavior *b;
-		struct pm_synth *s;
-		long prev = -2, run = 0, longest = 0;
-
-		puppeteer_react(k, ma, na, RATE, NULL,
-		    SEED_REACT_A + (uint64_t)k, ra);
-		if (pm_behavior_new(&b, ma, ra, na, &engine_params) != PM_OK)
-			continue;
-		if (pm_synth_new(&s, b, NULL) != PM_OK) {
-			pm_behavior_free(b);
-			continue;
-		}
-		for (size_t i = 0; i < nc; i++) {
-			struct pm_step_info info;
-
-			pm_synth_step(s, &mc[i], &rc[i], &info);
-			run = info.source == prev + 1 ? run + 1 : 0;
-			if (run > longest)
-				longest = run;
-			prev = info.source;
-		}
-		printf("  %-9s %8.2f", puppeteer_name(k),
-		    mean_speed(rc, nc - (size_t)(8 * RATE), nc));
-		puppeteer_react(k, mc, nc, RATE, NULL,
-		    SEED_REACT_C + (uint64_t)k, rc);
-		printf(" %10.2f %14.2f\n", mean_speed(rc, nc - (size_t)(8 *
-		    RATE), nc), (double)longest / RATE);
-		pm_synth_free(s);
-		pm_behavior_free(b);
-	}
-	free(mc);
-	free(ra);
-	free(rc);
+	printf("\nthe start (first %.0f s, overall distance), coherence loops "
+	    "(longest stretch played straight on, share of steps going back "
+	    "%.0f-%.0f s), and standing still (reactor speed, units/s, the "
+	    "last %.0f s of a %.0f s stand):\n", WARMUP, LOOP_MIN_S,
+	    LOOP_MAX_S, STAND_MEASURE_S, STAND_S);
+	printf("  %-9s %7s %7s %9s %7s %8s %9s\n", "kind", "start", "blind",
+	    "longest", "back", "stand", "puppeteer");
+	for (int k = 0; k < PUP_KIND_COUNT; k++)
+		printf("  %-9s %7.3f %7.3f %8.2fs %6.1f%% %8.2f %9.2f\n",
+		    puppeteer_name(k), res[k].score_start_engine,
+		    res[k].score_start_blind, res[k].longest_s,
+		    100 * res[k].reuse, res[k].stand_engine,
+		    res[k].stand_truth);
 }
 
 int
@@ -676,7 +881,7 @@ main(int argc, char **argv)
 {
 	const struct config *cf = &config_full;
 	struct kind_result *res;
-	struct pm_pose *ma, *mb;
+	struct pm_pose *ma, *mb[PATHS_B];
 	size_t na, nb;
 	int floor_ = 0, i, k, correct, ref, failed = 0;
 
@@ -684,14 +889,27 @@ main(int argc, char **argv)
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--quick") == 0)
 			cf = &config_quick;
+		else if (strcmp(argv[i], "--paper") == 0)
+			pm_params_paper(&engine_params);
 		else if (strcmp(argv[i], "--floor") == 0)
 			floor_ = 1;
-		else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc &&
-		    (strcmp(argv[i + 1], "bearing") == 0 ||
-		    strcmp(argv[i + 1], "normalised") == 0))
-			engine_params.look_mode = strcmp(argv[++i],
-			    "bearing") == 0 ? PM_LOOK_BEARING :
-			    PM_LOOK_NORMALISED;
+		else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc) {
+			i++;
+			if (strcmp(argv[i], "bearing") == 0)
+				engine_params.look_mode = PM_LOOK_BEARING;
+			else if (strcmp(argv[i], "normalised") == 0)
+				engine_params.look_mode = PM_LOOK_NORMALISED;
+			else if (strcmp(argv[i], "auto") == 0)
+				engine_params.look_mode = PM_LOOK_AUTO;
+			else
+				usage();
+		}
+		else if (strcmp(argv[i], "--look-lag") == 0 && i + 1 < argc)
+			engine_params.look_lag = atof(argv[++i]);
+		else if (strcmp(argv[i], "--smooth") == 0 && i + 1 < argc)
+			engine_params.smooth = atoi(argv[++i]);
+		else if (strcmp(argv[i], "--present") == 0 && i + 1 < argc)
+			engine_params.w_present = atof(argv[++i]);
 		else if (strcmp(argv[i], "--detail") == 0 && i + 1 < argc)
 			engine_params.detail_gain = atof(argv[++i]);
 		else
@@ -703,30 +921,32 @@ main(int argc, char **argv)
 	na = (size_t)(cf->train_s * RATE);
 	nb = (size_t)(cf->test_s * RATE);
 	ma = xcalloc(na, sizeof *ma);
-	mb = xcalloc(nb, sizeof *mb);
+	for (i = 0; i < PATHS_B; i++)
+		mb[i] = xcalloc(nb, sizeof *mb[i]);
 	res = xcalloc(PUP_KIND_COUNT, sizeof *res);
 	path_wander(ma, na, RATE, PUP_STAGE_W, PUP_STAGE_H, SEED_PATH_A);
-	path_wander(mb, nb, RATE, PUP_STAGE_W, PUP_STAGE_H, SEED_PATH_B);
+	for (i = 0; i < PATHS_B; i++)
+		path_wander(mb[i], nb, RATE, PUP_STAGE_W, PUP_STAGE_H,
+		    SEED_PATH_B + i);
 
-	printf("fidelity: demonstration %.0f s (path seed %d), new path "
-	    "%.0f s (seed %d), %d kinds\n", cf->train_s, SEED_PATH_A,
-	    cf->test_s, SEED_PATH_B, PUP_KIND_COUNT);
+	printf("fidelity: demonstration %.0f s (path seed %d), %d new paths "
+	    "of %.0f s (seeds %d..), %d kinds\n", cf->train_s, SEED_PATH_A,
+	    PATHS_B, cf->test_s, SEED_PATH_B, PUP_KIND_COUNT);
 	printf("distances: earth mover's between histograms / the "
 	    "puppeteer's own spread; lower is closer\n");
 	printf("columns: engine, the puppeteer again (other noise), blind "
 	    "replay of the training\n\n");
 	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		if (kind_run(k, ma, na, mb, nb, &res[k]) != 0)
-			return 1;
+		kind_run(k, ma, na, mb, nb, &res[k]);
 		kind_print(k, &res[k]);
 	}
-	if (cf == &config_full)
-		extras_print(ma, na, mb, nb);
+	extras_print(res);
 	correct = recognition(cf, res, &ref);
 	if (floor_)
 		failed = check_floors(res, correct, ref);
 	free(res);
-	free(mb);
+	for (i = 0; i < PATHS_B; i++)
+		free(mb[i]);
 	free(ma);
 	return failed;
 }

@@ -1,7 +1,8 @@
 #!/bin/sh
 # The fidelity benchmark, quick, with its floors: the engine's reactions
-# must stay clearly nearer the puppeteers than a blind replay, and be
-# recognised as the kinds they were trained on.
+# must stay clearly nearer the puppeteers than a blind replay, start well,
+# keep still when the user does, jitter no more than the puppeteers, and
+# be recognised as the kinds they were trained on.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 begin fidelity-floor
@@ -13,14 +14,24 @@ else
 	fail "rc $rc: $(grep '^FLOOR' "$TMP/out" | tr '\n' ' ')$(cat "$TMP/err")"
 fi
 
-# The look taken relative to the way to the main character (an option of
-# the engine, params.look_mode) holds the floors too.
-begin fidelity-floor-bearing-look
-run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --look bearing --detail 0.6
-if [ $rc -eq 0 ]; then
-	ok
+# The floors can fail: with the paper's own parameters the engine jitters
+# and keeps walking while the user stands still, and they say so.
+begin fidelity-floor-trips-on-paper-settings
+run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --paper
+if [ $rc -ne 1 ]; then
+	fail "rc $rc, wanted 1: $(cat "$TMP/err")"
+elif ! grep -q '^FLOOR: follower: moves .* while the user stands still' \
+    "$TMP/out"; then
+	fail "no standing-still floor: $(grep '^FLOOR' "$TMP/out" | head -3)"
+elif ! grep -q '^FLOOR: .*: jitter' "$TMP/out"; then
+	fail "no jitter floor"
 else
-	fail "rc $rc: $(grep '^FLOOR' "$TMP/out" | tr '\n' ' ')$(cat "$TMP/err")"
+	ok
 fi
+
+# Bad options are refused.
+begin fidelity-bad-option
+run "$TOP_BUILDDIR/tests/fidelity" --look sideways
+[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
 
 finish

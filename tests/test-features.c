@@ -235,9 +235,24 @@ test_params(void **state)
 	assert_int_equal(p.window, 40);
 	close_to(p.rate, 40, 0);
 	close_to(p.balance_target, 0.5, 0);
-	assert_int_equal(p.smooth, 3);
+	assert_int_equal(p.smooth, 5);
+	assert_int_equal(p.look_mode, PM_LOOK_AUTO);
 	assert_int_equal(p.haar_levels, 4);
 	assert_int_equal(p.detail_patch, 16);
+	/* The paper's own values, where the defaults depart from them. */
+	pm_params_paper(&p);
+	assert_int_equal(pm_params_check(&p), PM_OK);
+	assert_int_equal(p.window, 40);
+	assert_int_equal(p.smooth, 3);
+	assert_int_equal(p.look_mode, PM_LOOK_NORMALISED);
+	close_to(p.detail_gain, 1, 0);
+	close_to(p.look_lag, 0, 0);
+	close_to(p.w_present, 0, 0);
+	p.look_lag = -1;
+	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
+	pm_params_paper(&p);
+	p.w_present = NAN;
+	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
 	p.window = 0;
 	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
 	pm_params_default(&p);

@@ -216,10 +216,12 @@ test_coherence_when_situation_weak(void **state)
 /*
  * The situation search against a direct evaluation of the metric as the
  * paper states it: the best window minimises the sum over the window of
- * scaled squared distances of I vs It and R vs Rt.
+ * scaled squared distances of I vs It and R vs Rt; with w_present, the
+ * newest pair counts w_present windows more in the choice (the distance
+ * reported stays the window's own mean).
  */
 static void
-test_situation_matches_direct_search(void **state)
+check_direct_search(const struct pm_params *p)
 {
 	struct fixture *f = fixture_new(PUP_AVOIDER, 20 * 40, 20 * 40);
 	struct pm_behavior *b;
@@ -227,10 +229,9 @@ test_situation_matches_direct_search(void **state)
 	struct pm_track tm = { 0 }, tr = { 0 };
 	float *acc;
 	int n = 40;
+	struct pm_pose *rr = malloc(f->ni * sizeof *rr);
 
-	(void)state;
-	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, NULL),
-	    PM_OK);
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, p), PM_OK);
 	acc = malloc(f->nt * sizeof *acc);
 	h.cap = n;
 	h.count = 0;
@@ -238,57 +239,70 @@ test_situation_matches_direct_search(void **state)
 	h.coh = malloc((size_t)n * sizeof *h.coh);
 	h.src = malloc((size_t)n * sizeof *h.src);
 	/* Live history: the new main path with the puppeteer's own answer. */
-	{
-		struct pm_pose *rr = malloc(f->ni * sizeof *rr);
+	puppeteer_react(PUP_AVOIDER, f->im, f->ni, RATE, NULL, 77, rr);
+	for (size_t i = 0; i < f->ni; i++) {
+		struct pm_frame fr;
+		int slot = (int)(h.count % h.cap);
+		double best, want = DBL_MAX, pure_got = 0;
+		long got, arg = -1;
 
-		puppeteer_react(PUP_AVOIDER, f->im, f->ni, RATE, NULL, 77, rr);
-		for (size_t i = 0; i < f->ni; i++) {
-			struct pm_frame fr;
-			int slot = (int)(h.count % h.cap);
-			double best, want = DBL_MAX;
-			long got, arg = -1;
+		pm_frame_compute(&fr, &f->im[i], &rr[i], &tm, &tr,
+		    b->still_step);
+		pm_situation_vector(&fr, h.sit[slot]);
+		h.src[slot] = -1;
+		h.count++;
+		if (i % 97 != 0 || h.count < (long)n)
+			continue;
+		got = pm_match_situation_plain(b, &h, n, acc, &best);
+		for (long j = n - 1; j <= (long)f->nt - 2; j++) {
+			double sum = 0, pure = 0;
 
-			pm_frame_compute(&fr, &f->im[i], &rr[i], &tm, &tr,
-			    b->still_step);
-			pm_situation_vector(&fr, h.sit[slot]);
-			h.src[slot] = -1;
-			h.count++;
-			if (i % 97 != 0 || h.count < (long)n)
-				continue;
-			got = pm_match_situation_plain(b, &h, n, acc, &best);
-			for (long j = n - 1; j <= (long)f->nt - 2; j++) {
-				double sum = 0;
+			for (int k = 0; k < n; k++) {
+				const float *v = h.sit[pm_history_slot(&h, k)];
+				double pair = 0;
 
-				for (int k = 0; k < n; k++) {
-					const float *v =
-					    h.sit[pm_history_slot(&h, k)];
+				for (int d = 0; d < PM_DIMS; d++) {
+					double e = v[d] - b->sit[d][j - k];
 
-					for (int d = 0; d < PM_DIMS; d++) {
-						double e = v[d] - b->sit[d][j - k];
-
-						if (pm_situation_angle[d])
-							e = pm_wrap(e);
-						sum += b->w_sit[d] * e * e;
-					}
+					if (pm_situation_angle[d])
+						e = pm_wrap(e);
+					pair += b->w_sit[d] * e * e;
 				}
-				if (sum < want) {
-					want = sum;
-					arg = j;
-				}
+				pure += pair;
+				sum += pair * (k == 0 ? 1 + p->w_present * n :
+				    1);
 			}
-			/* Same window, or a tie within float rounding. */
-			assert_true(got == arg ||
-			    fabs(acc[got] - want) <= 1e-4 * want);
-			assert_true(fabs(best * n - want) <= 1e-4 * want + 1e-6);
+			if (sum < want) {
+				want = sum;
+				arg = j;
+			}
+			if (j == got)
+				pure_got = pure;
 		}
-		free(rr);
+		/* Same window, or a tie within float rounding. */
+		assert_true(got == arg || fabs(acc[got] - want) <= 1e-4 * want);
+		assert_true(fabs(best * n - pure_got) <= 1e-4 * want + 1e-6);
 	}
+	free(rr);
 	free(h.sit);
 	free(h.coh);
 	free(h.src);
 	free(acc);
 	pm_behavior_free(b);
 	fixture_free(f);
+}
+
+static void
+test_situation_matches_direct_search(void **state)
+{
+	struct pm_params p;
+
+	(void)state;
+	pm_params_paper(&p);
+	check_direct_search(&p);
+	pm_params_default(&p);
+	assert_true(p.w_present > 0);
+	check_direct_search(&p);
 }
 
 /* The start: given, or the training's first relative pose. */

@@ -125,6 +125,39 @@ turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
 	return fmax(scratch[n * 95 / 100], TURN_MIN_STEP);
 }
 
+/*
+ * PM_LOOK_AUTO: the frame the demonstrator's look was steadiest in, the
+ * way to the main character or its own heading (rows where it stood
+ * still have no heading of their own and are left out of both).
+ */
+static int
+resolve_look(const struct pm_behavior *b, double *scratch)
+{
+	size_t n = 0;
+	double bearing, heading;
+
+	if (b->p.look_mode != PM_LOOK_AUTO)
+		return b->p.look_mode;
+	for (size_t i = 1; i < b->n; i++)
+		if (b->sit[PM_SIT_SPEED_R][i] > b->still_step)
+			scratch[n++] = b->bear_look[i];
+	if (n < 2)
+		return PM_LOOK_BEARING;
+	bearing = pm_spread(scratch, n, 1);
+	n = 0;
+	for (size_t i = 1; i < b->n; i++)
+		if (b->sit[PM_SIT_SPEED_R][i] > b->still_step)
+			scratch[n++] = b->coh[PM_COH_NLOOK][i];
+	heading = pm_spread(scratch, n, 1);
+	return heading < bearing ? PM_LOOK_NORMALISED : PM_LOOK_BEARING;
+}
+
+int
+pm_behavior_look_mode(const struct pm_behavior *b)
+{
+	return b->look_mode;
+}
+
 enum pm_error
 pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
     const struct pm_pose *reactor, size_t n, const struct pm_params *p)
@@ -229,6 +262,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		    scratch);
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
+	b->look_mode = resolve_look(b, scratch);
 	if (count_skipped(b, skip) != 0)
 		goto fail;
 	if (make_detail(b, mdir) != 0)

@@ -11,7 +11,11 @@
 
 #include "internal.h"
 
-#define ROUNDS 3	/* relaxation passes per step */
+/*
+ * Relaxation passes per step, at most: parting one pair can push another
+ * together, so passes repeat until one moves nobody.
+ */
+#define ROUNDS 16
 
 struct pm_crowd {
 	size_t cap;
@@ -60,8 +64,11 @@ sort_by_x(size_t *o, size_t n, const struct pm_pose *p)
 	}
 }
 
-/* Push a and b apart to distance radius along the line between them. */
-static void
+/*
+ * Push a and b apart to distance radius along the line between them;
+ * 1 if they had to be moved.
+ */
+static int
 push_apart(struct pm_pose *a, struct pm_pose *b, size_t ia, size_t ib,
     double radius)
 {
@@ -69,7 +76,7 @@ push_apart(struct pm_pose *a, struct pm_pose *b, size_t ia, size_t ib,
 	double half;
 
 	if (d >= radius)
-		return;
+		return 0;
 	if (d < 1e-9) {
 		/* On top of each other: part them along a fixed direction. */
 		double ang = (double)((ia * 7 + ib * 13) % 16) * (PM_PI / 8);
@@ -86,6 +93,7 @@ push_apart(struct pm_pose *a, struct pm_pose *b, size_t ia, size_t ib,
 	a->y -= dy * half;
 	b->x += dx * half;
 	b->y += dy * half;
+	return 1;
 }
 
 void
@@ -99,7 +107,8 @@ pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
 			c->order[i] = i;
 		c->n = n;
 	}
-	for (int round = 0; round < ROUNDS; round++) {
+	for (int round = 0, moved = 1; round < ROUNDS && moved; round++) {
+		moved = 0;
 		sort_by_x(c->order, n, poses);
 		for (size_t i = 0; i < n; i++) {
 			size_t a = c->order[i];
@@ -109,7 +118,8 @@ pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
 
 				if (poses[b].x - poses[a].x >= radius)
 					break;
-				push_apart(&poses[a], &poses[b], a, b, radius);
+				moved |= push_apart(&poses[a], &poses[b], a, b,
+				    radius);
 			}
 		}
 	}

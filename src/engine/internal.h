@@ -87,6 +87,7 @@ struct pm_behavior {
 	unsigned *skipped;		/* rows skipped before row i (n + 1
 					   counts), or NULL if none are */
 	double still_step;		/* params.still_speed per step */
+	int look_mode;			/* params.look_mode, AUTO resolved */
 	double turn_step;		/* look turn limit per step */
 };
 

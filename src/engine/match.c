@@ -57,6 +57,8 @@ pm_match_situation_plain(const struct pm_behavior *b,
 	float min = FLT_MAX;
 	long m = last - first + 1;
 	float *a = acc + first;
+	/* The newest step counts w_present windows more (see puppet.h). */
+	float present = (float)(1 + b->p.w_present * len);
 
 	for (long i = 0; i < m; i++)
 		a[i] = 0;
@@ -66,7 +68,8 @@ pm_match_situation_plain(const struct pm_behavior *b,
 		for (int d = 0; d < PM_DIMS; d++) {
 			/* col[i] is training row first + i - k, aligned with lag k. */
 			const float *col = b->sit[d] + (first - k);
-			float w = b->w_sit[d], v = live[d];
+			float w = b->w_sit[d] * (k == 0 ? present : 1.0f);
+			float v = live[d];
 
 			if (pm_situation_angle[d]) {
 				for (long i = 0; i < m; i++) {
@@ -87,6 +90,13 @@ pm_match_situation_plain(const struct pm_behavior *b,
 			min = acc[j];
 			arg = j;
 		}
+	}
+	if (b->p.w_present > 0) {
+		struct sit_cols sc;
+
+		sit_cols_of(b, &sc);
+		min -= (present - 1) * sit_dist(&sc,
+		    h->sit[pm_history_slot(h, 0)], (size_t)arg);
 	}
 	*best = (double)min / len;
 	return arg;
@@ -164,12 +174,31 @@ pm_match_situation(const struct pm_behavior *b, const struct pm_history *h,
 
 	situation_advance(b, h, st);
 	sum = st->sum[st->steps & 1];
-	for (long j = first; j <= last; j++) {
-		if (sum[j] < min && pm_window_ok(b, j, len)) {
-			min = sum[j];
-			arg = j;
+	if (b->p.w_present > 0) {
+		/* The newest step counts w_present windows more. */
+		const float *vn = h->sit[pm_history_slot(h, 0)];
+		double c = b->p.w_present * len, score = DBL_MAX;
+		struct sit_cols sc;
+
+		sit_cols_of(b, &sc);
+		for (long j = first; j <= last; j++) {
+			double x = sum[j] + c * sit_dist(&sc, vn, j);
+
+			if (x < score && pm_window_ok(b, j, len)) {
+				score = x;
+				min = sum[j];
+				arg = j;
+			}
+		}
+	} else {
+		for (long j = first; j <= last; j++) {
+			if (sum[j] < min && pm_window_ok(b, j, len)) {
+				min = sum[j];
+				arg = j;
+			}
 		}
 	}
+	/* The window's own mean, without the extra: what balancing weighs. */
 	*best = min / len;
 	return arg;
 }

@@ -1,5 +1,6 @@
 /*
- * params.c - the engine's parameters, with the paper's values as defaults.
+ * params.c - the engine's parameters: the defaults, tuned with the
+ * fidelity benchmark (tests/fidelity.c), and the paper's own values.
  */
 #include <math.h>
 
@@ -14,6 +15,7 @@ pm_params_default(struct pm_params *p)
 	p->w_relpos = 1.0;
 	p->w_rellook = 1.0;
 	p->w_speed = 1.0;
+	p->w_present = 1.0;
 	p->w_normlook = 1.0;
 	p->w_deltadir = 1.0;
 
@@ -23,15 +25,27 @@ pm_params_default(struct pm_params *p)
 	p->balance_kmax = 100.0;
 
 	p->still_speed = 0.5;
-	p->smooth = 3;
+	p->smooth = 5;
+	p->look_lag = 0.15;
 	p->turn_rate = 0.0;
-	p->look_mode = PM_LOOK_NORMALISED;
+	p->look_mode = PM_LOOK_AUTO;
 	p->look_heading_speed = 5.0;
 
 	p->haar_levels = 4;
 	p->detail_patch = 16;
-	p->detail_gain = 1.0;
+	p->detail_gain = 0.3;
 	p->plain_search = 0;
+}
+
+void
+pm_params_paper(struct pm_params *p)
+{
+	pm_params_default(p);
+	p->w_present = 0.0;
+	p->smooth = 3;
+	p->look_lag = 0.0;
+	p->look_mode = PM_LOOK_NORMALISED;
+	p->detail_gain = 1.0;
 }
 
 static int
@@ -48,6 +62,7 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->w_relpos, 0, 1e6) ||
 	    !finite_in(p->w_rellook, 0, 1e6) ||
 	    !finite_in(p->w_speed, 0, 1e6) ||
+	    !finite_in(p->w_present, 0, 1e6) ||
 	    !finite_in(p->w_normlook, 0, 1e6) ||
 	    !finite_in(p->w_deltadir, 0, 1e6) ||
 	    !(p->balance_target > 0 && p->balance_target < 1) ||
@@ -56,9 +71,11 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->balance_step, 1e-9, 1e9) ||
 	    !finite_in(p->still_speed, 0, 1e6) ||
 	    p->smooth < 1 || p->smooth > 64 ||
+	    !finite_in(p->look_lag, 0, 60) ||
 	    !finite_in(p->turn_rate, 0, 1e6) ||
 	    (p->look_mode != PM_LOOK_BEARING &&
-	    p->look_mode != PM_LOOK_NORMALISED) ||
+	    p->look_mode != PM_LOOK_NORMALISED &&
+	    p->look_mode != PM_LOOK_AUTO) ||
 	    !finite_in(p->look_heading_speed, 1e-6, 1e6) ||
 	    p->haar_levels < 0 || p->haar_levels > 10 ||
 	    p->detail_patch < 1 || p->detail_patch > 4096 ||

@@ -41,9 +41,11 @@ struct pm_pose {
 };
 
 /*
- * Every tunable of the engine.  pm_params_default() fills in the paper's
- * values; times and speeds are in seconds and world units per second so
- * they do not change meaning with the sample rate.
+ * Every tunable of the engine.  pm_params_default() fills in the
+ * defaults, pm_params_paper() the paper's values; each comment gives the
+ * default, and the paper's where it differs.  Times and speeds are in
+ * seconds and world units per second so they do not change meaning with
+ * the sample rate.
  */
 struct pm_params {
 	double rate;		/* samples per second (40) */
@@ -56,6 +58,10 @@ struct pm_params {
 	double w_relpos;	/* relative position, both axes (1) */
 	double w_rellook;	/* relative look direction (1) */
 	double w_speed;		/* velocity magnitude (1) */
+	double w_present;	/* the newest step counts this many windows
+				   more in the situation metric, so a user
+				   who has just stopped is matched with a
+				   demonstration that stood (1; paper 0) */
 	double w_normlook;	/* normalised look direction (1) */
 	double w_deltadir;	/* change of movement direction (1) */
 
@@ -72,13 +78,18 @@ struct pm_params {
 
 	double still_speed;	/* below this (units/s) an entity stands still
 				   and keeps its last movement direction (0.5) */
-	int smooth;		/* moving-average length of the trajectory (3) */
+	int smooth;		/* moving-average length of the trajectory
+				   and of the wanted look (5; paper 3) */
+	double look_lag;	/* s: the look eases towards the wanted one
+				   with this time constant, as a body turns;
+				   0 = at once (0.15; paper 0) */
 	double turn_rate;	/* limit on the world look direction's rate of
 				   change, radians/s; 0 = learn it from the
 				   demonstration: the 95th percentile of the
 				   reactor's own turning (0) */
-	int look_mode;		/* where the look comes from (PM_LOOK_NORMALISED,
-				   the paper's; see enum pm_look) */
+	int look_mode;		/* where the look comes from (PM_LOOK_BEARING;
+				   the paper's is PM_LOOK_NORMALISED; see
+				   enum pm_look) */
 	double look_heading_speed; /* PM_LOOK_NORMALISED: target speed
 				   (units/s) from which the look follows the
 				   heading alone; slower targets blend towards
@@ -87,7 +98,8 @@ struct pm_params {
 	int haar_levels;	/* Haar levels removed from the detail: cut at
 				   rate / 2^levels (4, i.e. fs/16) */
 	int detail_patch;	/* samples per detail patch (16) */
-	double detail_gain;	/* scale of the added detail; 0 = off (1) */
+	double detail_gain;	/* scale of the added detail; 0 = off
+				   (0.3; paper 1) */
 
 	int plain_search;	/* 1: sum every window afresh each step, as
 				   the paper states it, instead of carrying
@@ -103,10 +115,17 @@ enum pm_look {
 	 * The target's look relative to the direction towards the main
 	 * character, turned to where the main character now is: what an
 	 * onlooker reads as facing, looking away, glancing.  In the fidelity
-	 * benchmark it follows the demonstrations closer, with about a third
-	 * of the look jitter (tests/fidelity --look bearing).
+	 * benchmark it follows the demonstrations closer on every kind, and
+	 * the facing measure most (tests/fidelity --paper --look bearing).
 	 */
 	PM_LOOK_BEARING,
+	/*
+	 * Whichever of the two the demonstration holds steadier (the
+	 * smaller circular spread over the training): a reactor that faced
+	 * the main character gets PM_LOOK_BEARING, one that looked where
+	 * it went PM_LOOK_NORMALISED.  See pm_behavior_look_mode().
+	 */
+	PM_LOOK_AUTO,
 };
 
 enum pm_error {
@@ -138,8 +157,16 @@ struct pm_step_info {
 struct pm_behavior;
 struct pm_synth;
 
-/* Fill *p with the engine's defaults (the paper's values). */
+/*
+ * Fill *p with the engine's defaults: the paper's values but for five
+ * (look_mode, smooth, look_lag, w_present, detail_gain), which were
+ * tuned with the fidelity benchmark and are closer to the demonstrations
+ * on every behaviour it measures.
+ */
 void pm_params_default(struct pm_params *p);
+
+/* Fill *p with section 4 as the paper gives it (PM_LOOK_NORMALISED...). */
+void pm_params_paper(struct pm_params *p);
 
 /* Check a parameter set; PM_OK or PM_ERR_PARAM. */
 enum pm_error pm_params_check(const struct pm_params *p);
@@ -171,6 +198,9 @@ void pm_behavior_free(struct pm_behavior *b);
 
 /* Number of training rows. */
 size_t pm_behavior_length(const struct pm_behavior *b);
+
+/* The look mode a behaviour uses: params.look_mode, AUTO resolved. */
+int pm_behavior_look_mode(const struct pm_behavior *b);
 
 /* The parameters the behaviour was trained with. */
 const struct pm_params *pm_behavior_params(const struct pm_behavior *b);

@@ -204,7 +204,7 @@ generate(struct pm_synth *s, long g)
 	speed = sqrt(sx * sx + sy * sy);
 	mdir = speed > b->still_step ? atan2(sy, sx) : s->tr.mdir;
 
-	if (p->look_mode == PM_LOOK_BEARING) {
+	if (b->look_mode == PM_LOOK_BEARING) {
 		/* Facing as the target faced: relative to the way to main. */
 		want = atan2(m->y - out.y, m->x - out.x) + b->bear_look[g];
 	} else {
@@ -233,6 +233,8 @@ generate(struct pm_synth *s, long g)
 	if (lx * lx + ly * ly > 1e-12)
 		want = atan2(ly, lx);
 	turn = pm_wrap(want - r->dir);
+	if (p->look_lag > 0)
+		turn *= 1 - exp(-1 / (p->look_lag * p->rate));
 	limit = b->turn_step;
 	if (turn > limit)
 		turn = limit;
