@@ -9,16 +9,22 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include "input.h"
 #include "loop.h"
 #include "ui.h"
 
+/* The terminal's modes before curses changed them, for on_fatal(). */
+static struct termios saved_tty;
+static int have_saved_tty;
+
 /*
  * A crash: the recording is already on disk up to its last second; put
- * the terminal back (mouse off, main screen, cursor on) and die as the
- * signal would.  Only write(2) here: it is all that is safe.
+ * the terminal back (mouse off, main screen, cursor on, the line modes
+ * it had) and die as the signal would.  Only write(2) and tcsetattr(3)
+ * here: they are safe in a signal handler, curses is not.
  */
 static void
 on_fatal(int sig)
@@ -27,6 +33,8 @@ on_fatal(int sig)
 	    "\033[?25h\033[0m\r\n";
 
 	(void)!write(STDOUT_FILENO, reset, sizeof reset - 1);
+	if (have_saved_tty)
+		(void)tcsetattr(STDIN_FILENO, TCSANOW, &saved_tty);
 	signal(sig, SIG_DFL);
 	raise(sig);
 }
@@ -161,6 +169,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		}
 		nin++;
 	}
+	have_saved_tty = tcgetattr(STDIN_FILENO, &saved_tty) == 0;
 	if ((scr = newterm(NULL, stdout, stdin)) == NULL) {
 		fprintf(stderr, "puppetmaster: cannot drive terminal type "
 		    "'%s'\n", getenv("TERM") ? getenv("TERM") : "(unset)");

@@ -12,14 +12,16 @@ trap 'T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
 
 # start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane.
 # No core dumps: where a machine writes or pipes them, a killed program
-# can take longer to die than any wait here.
+# can take longer to die than any wait here.  EXITED goes on a line of
+# its own: the shell's "Segmentation fault ... COMMAND" before it wraps
+# at a point that depends on the length of the build's path.
 start() {
 	envs=
 	while [ "$1" != "--" ]; do envs="$envs $1"; shift; done
 	shift
 	stop_server
 	T -f /dev/null new-session -d -s pm -x 80 -y 24 \
-	    "ulimit -c 0; env LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; echo EXITED \$?; sleep 60"
+	    "ulimit -c 0; env LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; rc=\$?; echo; echo EXITED \$rc; sleep 60"
 	T set -g remain-on-exit on
 }
 

@@ -137,7 +137,8 @@ for sig in TERM SEGV; do
 	sleep 0.5
 	pkill "-$sig" -f -- "^$PM --takes-dir $TAKES"
 	want=$([ $sig = TERM ] && echo 143 || echo 139)
-	if wait_for "EXITED $want" 30; then
+	# At the start of its line: the terminal's line modes are back too.
+	if wait_for "^EXITED $want" 30; then
 		f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
 		run "$PM" info "${f:-none}"
 		rows=$(sed -n 's/^rows: *//p' "$TMP/out")

@@ -149,6 +149,7 @@ long pm_match_situation_plain(const struct pm_behavior *b,
 
 struct pm_situation {
 	double *sum[2];		/* window sums by end row, this step and last */
+	float *now;		/* the newest pair's distance by row */
 	long steps;		/* history frames taken in */
 };
 

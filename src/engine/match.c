@@ -108,7 +108,8 @@ pm_situation_init(struct pm_situation *st, size_t rows)
 	memset(st, 0, sizeof *st);
 	st->sum[0] = malloc(rows * sizeof *st->sum[0]);
 	st->sum[1] = malloc(rows * sizeof *st->sum[1]);
-	if (st->sum[0] == NULL || st->sum[1] == NULL) {
+	st->now = malloc(rows * sizeof *st->now);
+	if (st->sum[0] == NULL || st->sum[1] == NULL || st->now == NULL) {
 		pm_situation_free(st);
 		return -1;
 	}
@@ -120,6 +121,7 @@ pm_situation_free(struct pm_situation *st)
 {
 	free(st->sum[0]);
 	free(st->sum[1]);
+	free(st->now);
 	memset(st, 0, sizeof *st);
 }
 
@@ -139,26 +141,30 @@ situation_advance(const struct pm_behavior *b, const struct pm_history *h,
 	const double *restrict prev = st->sum[st->steps & 1];
 	double *restrict next = st->sum[(st->steps + 1) & 1];
 	const float *vn = h->sit[pm_history_slot(h, 0)], *vo;
+	float *restrict now = st->now;
 	struct sit_cols sc;
 
+	/* The newest pair's distances, kept for w_present too. */
 	sit_cols_of(b, &sc);
+	for (j = 0; j < rows; j++)
+		now[j] = sit_dist(&sc, vn, j);
 	if (st->steps == 0) {
 		for (j = 0; j < rows; j++)
-			next[j] = sit_dist(&sc, vn, j);
+			next[j] = now[j];
 		st->steps++;
 		return;
 	}
-	next[0] = sit_dist(&sc, vn, 0);
+	next[0] = now[0];
 	for (j = 1; j < n && j < rows; j++)
-		next[j] = prev[j - 1] + sit_dist(&sc, vn, j);
+		next[j] = prev[j - 1] + now[j];
 	if ((size_t)st->steps < n) {
 		for (; j < rows; j++)
-			next[j] = prev[j - 1] + sit_dist(&sc, vn, j);
+			next[j] = prev[j - 1] + now[j];
 	} else {
 		/* The pair n steps back leaves: live t - n with row j - n. */
 		vo = h->sit[pm_history_slot(h, (int)n)];
 		for (; j < rows; j++)
-			next[j] = prev[j - 1] + sit_dist(&sc, vn, j) -
+			next[j] = prev[j - 1] + now[j] -
 			    sit_dist(&sc, vo, j - n);
 	}
 	st->steps++;
@@ -176,13 +182,11 @@ pm_match_situation(const struct pm_behavior *b, const struct pm_history *h,
 	sum = st->sum[st->steps & 1];
 	if (b->p.w_present > 0) {
 		/* The newest step counts w_present windows more. */
-		const float *vn = h->sit[pm_history_slot(h, 0)];
+		const float *now = st->now;
 		double c = b->p.w_present * len, score = DBL_MAX;
-		struct sit_cols sc;
 
-		sit_cols_of(b, &sc);
 		for (long j = first; j <= last; j++) {
-			double x = sum[j] + c * sit_dist(&sc, vn, j);
+			double x = sum[j] + c * now[j];
 
 			if (x < score && pm_window_ok(b, j, len)) {
 				score = x;
