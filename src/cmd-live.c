@@ -146,7 +146,7 @@ live_run(struct live_options *opt, struct take *beh)
 	if (beh != NULL) {
 		enum pm_error e;
 
-		e = take_train(beh, 0, &b);
+		e = take_train(beh, opt->train_flags, &b);
 		if (e == PM_OK)
 			e = pm_synth_new(&l.synth, b, NULL);
 		if (e != PM_OK) {

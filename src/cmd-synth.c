@@ -68,7 +68,7 @@ cast_free(struct cast *c)
 static int
 cast_new(struct cast *c, const struct take *beh, const char *const *path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, int plain)
+    const struct pm_pose *start, unsigned train_flags)
 {
 	enum pm_error e = PM_OK;
 
@@ -82,7 +82,7 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 			return -1;
 		}
 		c->n = i + 1;
-		e = take_train(&beh[i], plain, &c->beh[i]);
+		e = take_train(&beh[i], train_flags, &c->beh[i]);
 		if (e == PM_OK)
 			e = pm_synth_new(&c->syn[i], c->beh[i],
 			    i == 0 ? start : NULL);
@@ -103,7 +103,8 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 int
 cmd_synthesize(const struct take *beh, const char *const *beh_path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, int trace, double spacing, int plain,
+    const struct pm_pose *start, int trace, double spacing,
+    unsigned train_flags,
     struct take *out)
 {
 	struct cast c;
@@ -114,7 +115,8 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 		    TAKE_EXTRA_MAX + 1);
 		return -1;
 	}
-	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start, plain) != 0)
+	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start,
+	    train_flags) != 0)
 		return -1;
 	take_init(out);
 	out->rate = in->rate;
@@ -201,13 +203,15 @@ cmd_synth(int argc, char **argv)
 		{ "output", required_argument, NULL, 'o' },
 		{ "reactor", required_argument, NULL, 'r' },
 		{ "plain-search", no_argument, NULL, 'P' },
+		{ "paper", no_argument, NULL, 'p' },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
-	int has_start = 0, trace = 0, plain = 0, c, rc = 1;
+	int has_start = 0, trace = 0, c, rc = 1;
+	unsigned flags = 0;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
 
@@ -228,7 +232,10 @@ cmd_synth(int argc, char **argv)
 			output = optarg;
 			break;
 		case 'P':
-			plain = 1;
+			flags |= TAKE_TRAIN_PLAIN;
+			break;
+		case 'p':
+			flags |= TAKE_TRAIN_PAPER;
 			break;
 		case 'r':
 			if (nbeh > TAKE_EXTRA_MAX)
@@ -239,7 +246,7 @@ cmd_synth(int argc, char **argv)
 		case 'h':
 			printf("Usage: puppetmaster synth [--start X,Y,DIR] "
 			    "[--trace] [--reactor BEHAVIOR]... [--plain-search] "
-			    "[-o FILE] BEHAVIOR INPUT\n");
+			    "[--paper] [-o FILE] BEHAVIOR INPUT\n");
 			return 0;
 		case ':':
 			return cmd_usage_error("synth", "option '%s' needs an "
@@ -261,7 +268,7 @@ cmd_synth(int argc, char **argv)
 	if (cmd_load_input(argv[optind + 1], &in) != 0)
 		goto done;
 	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
-	    has_start ? &start : NULL, trace, DEFAULT_SPACING, plain,
+	    has_start ? &start : NULL, trace, DEFAULT_SPACING, flags,
 	    &out) == 0) {
 		if (take_write(output, &out, err, sizeof err) == 0)
 			rc = 0;

@@ -48,6 +48,7 @@ cmd_ui(int argc, char **argv)
 		{ "duration", required_argument, NULL, 'D' },
 		{ "record", required_argument, NULL, 'R' },
 		{ "hold", required_argument, NULL, 'O' },
+		{ "paper", no_argument, NULL, 'p' },
 		{ NULL, 0, NULL, 0 }
 	};
 	struct live_options live = { .ninputs = 0 };
@@ -95,6 +96,9 @@ cmd_ui(int argc, char **argv)
 		case 'R':
 			live.record = optarg;
 			break;
+		case 'p':
+			live.train_flags |= TAKE_TRAIN_PAPER;
+			break;
 		case 'O':
 			if (parse_seconds(optarg, &hold) != 0)
 				return cmd_usage_error("interface", "--hold "
@@ -133,9 +137,9 @@ cmd_ui(int argc, char **argv)
 		take_free(&t);
 		return rc;
 	}
-	if (live.duration > 0 || live.record != NULL)
-		return cmd_usage_error("interface", "--duration and --record "
-		    "go with --headless");
+	if (live.duration > 0 || live.record != NULL || live.train_flags)
+		return cmd_usage_error("interface", "--duration, --record and "
+		    "--paper go with --headless");
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);

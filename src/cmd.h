@@ -50,12 +50,14 @@ int cmd_load_input(const char *path, struct take *t);
  * behaviour; main of in; the first reactor, and the others as extra
  * reactors; the first's trace columns if trace).  start, if not NULL,
  * places the first reactor.  Several reactors are kept spacing world
- * units apart.  plain chooses the engine's plain search (params.
- * plain_search).  Prints the error and returns -1 on failure.
+ * units apart.  train_flags are take_train()'s (TAKE_TRAIN_PLAIN for the
+ * plain search, TAKE_TRAIN_PAPER for the paper's parameters).  Prints the
+ * error and returns -1 on failure.
  */
 int cmd_synthesize(const struct take *beh, const char *const *beh_path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, int trace, double spacing, int plain,
+    const struct pm_pose *start, int trace, double spacing,
+    unsigned train_flags,
     struct take *out);
 
 /* Reactors closer than this are pushed apart, world units. */

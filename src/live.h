@@ -12,6 +12,7 @@ struct live_options {
 	int ninputs;
 	double duration;	/* seconds; 0 = until an input ends */
 	const char *record;	/* take to write, or NULL */
+	unsigned train_flags;	/* take_train()'s (--paper) */
 };
 
 /*

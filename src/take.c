@@ -680,13 +680,16 @@ take_free(struct take *t)
 }
 
 enum pm_error
-take_train(const struct take *t, int plain_search, struct pm_behavior **out)
+take_train(const struct take *t, unsigned flags, struct pm_behavior **out)
 {
 	struct pm_params p;
 
-	pm_params_default(&p);
+	if (flags & TAKE_TRAIN_PAPER)
+		pm_params_paper(&p);
+	else
+		pm_params_default(&p);
 	p.rate = t->rate;
-	p.plain_search = plain_search;
+	p.plain_search = (flags & TAKE_TRAIN_PLAIN) != 0;
 	return pm_behavior_new_masked(out, t->main, t->reactor, t->lost, t->n,
 	    &p);
 }

@@ -102,12 +102,17 @@ int take_write_stream(FILE *f, const struct take *t);
 int take_format_row(char *buf, size_t len, const struct take *meta,
     size_t i, const struct pm_pose *main, const struct pm_pose *reactor);
 
+/* take_train() flags. */
+#define TAKE_TRAIN_PLAIN	1	/* params.plain_search */
+#define TAKE_TRAIN_PAPER	2	/* pm_params_paper(), not the defaults */
+
 /*
  * Train a behaviour on take t (which needs its reactor) at the take's
- * rate, with the engine's defaults but for plain_search; rows the take
- * marks lost are not learned.  As pm_behavior_new_masked().
+ * rate, with the engine's defaults (or the paper's) and the search the
+ * flags ask for; rows the take marks lost are not learned.  As
+ * pm_behavior_new_masked().
  */
-enum pm_error take_train(const struct take *t, int plain_search,
+enum pm_error take_train(const struct take *t, unsigned flags,
     struct pm_behavior **out);
 
 /* The name of a mode as written in the trace column. */

@@ -27,4 +27,17 @@ if [ $? -ne 0 ]; then fail "synth failed"
 elif ! cmp -s "$TMP/a" "$TMP/b"; then fail "outputs differ"
 else ok; fi
 
+# The paper's parameters (--paper) make another reaction, the same with
+# either search and on every run.
+begin paper-parameters
+"$PM" synth --trace --paper "$TMP/follower.take" "$TMP/follower-in.take" \
+    >"$TMP/a" &&
+"$PM" synth --trace --paper --plain-search "$TMP/follower.take" \
+    "$TMP/follower-in.take" >"$TMP/b" &&
+"$PM" synth --trace "$TMP/follower.take" "$TMP/follower-in.take" >"$TMP/c"
+if [ $? -ne 0 ]; then fail "synth failed"
+elif ! cmp -s "$TMP/a" "$TMP/b"; then fail "plain search differs"
+elif cmp -s "$TMP/a" "$TMP/c"; then fail "same as the defaults"
+else ok; fi
+
 finish

@@ -27,6 +27,24 @@ for b in beh circ; do
 	else ok; fi
 done
 
+# --paper reaches the headless mode too: what synth --paper makes.
+begin headless-paper-equals-synth-paper
+run "$PM" --headless --paper --input "script:$TMP/path.take" \
+    --record "$TMP/live-paper.take" "$TMP/beh.take"
+"$PM" synth --paper "$TMP/beh.take" "$TMP/path.take" >"$TMP/synth-paper.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/live-paper.take" "$TMP/synth-paper.take"; then
+	fail "differs from synth --paper"
+elif cmp -s "$TMP/live-paper.take" "$TMP/live-beh.take"; then
+	fail "same as the defaults"
+else ok; fi
+
+# --paper is for the engine of --headless and synth only.
+begin paper-without-headless-refused
+run "$PM" --paper "$TMP/beh.take"
+[ $rc -eq 2 ] && grep -q -- '--paper go with --headless' "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
 # Poses sent a tick or more apart are all recorded; garbage is counted.
 begin headless-lines-records-what-was-sent
 {

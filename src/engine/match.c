@@ -144,7 +144,10 @@ situation_advance(const struct pm_behavior *b, const struct pm_history *h,
 	float *restrict now = st->now;
 	struct sit_cols sc;
 
-	/* The newest pair's distances, kept for w_present too. */
+	/*
+	 * The newest pair's distances first, kept for w_present: a loop of
+	 * their own vectorises where one with two widths of store did not.
+	 */
 	sit_cols_of(b, &sc);
 	for (j = 0; j < rows; j++)
 		now[j] = sit_dist(&sc, vn, j);
@@ -186,8 +189,12 @@ pm_match_situation(const struct pm_behavior *b, const struct pm_history *h,
 		double c = b->p.w_present * len, score = DBL_MAX;
 
 		for (long j = first; j <= last; j++) {
-			double x = sum[j] + c * now[j];
+			double x;
 
+			/* The extra is never negative: most rows lose here. */
+			if (sum[j] >= score)
+				continue;
+			x = sum[j] + c * now[j];
 			if (x < score && pm_window_ok(b, j, len)) {
 				score = x;
 				min = sum[j];
