@@ -12,11 +12,12 @@
  * gets) and a blind replay of the training reaction, row by row, that
  * ignores the main character.
  *
- * Each measure is a distribution (a histogram with fixed bins, pooled
- * over the paths); two reactions are compared by the 1-D earth mover's
- * distance between their histograms (circular for angles), divided by
- * the puppeteer's own spread of that measure, so 1 means "off by a
- * typical variation".  Turning (mean change of look and heading per
+ * Each measure (distance, bearing, facing, speed, and orbit: how fast the
+ * reactor goes round the main character) is a distribution (a histogram
+ * with fixed bins, pooled over the paths); two reactions are compared by
+ * the 1-D earth mover's distance between their histograms (circular for
+ * angles), divided by the puppeteer's own spread of that measure, so 1
+ * means "off by a typical variation".  Turning (mean change of look and heading per
  * step) and jitter (mean change of that change: tremor and twitches,
  * not deliberate turns) are ratios to the puppeteer's own.  Then come
  * the start, coherence loops and standing still (extras_print()), and a
@@ -67,11 +68,13 @@
 #define ANGLE_BINS	36	/* -pi .. pi, 10 degrees wide */
 #define SPEED_BINS	80	/* 0 .. 40 units/s, 0.5 wide */
 #define SPEED_MAX	40.0
+#define ORBIT_BINS	80	/* -4 .. 4 rad/s, 0.1 wide */
+#define ORBIT_MAX	4.0
 #define MAX_BINS	100
 
 /* Smallest spreads used as normalisers, so a still puppeteer can't blow up. */
 #define MIN_SPREAD_LIN	1.0	/* units, units/s */
-#define MIN_SPREAD_ANG	0.1	/* rad */
+#define MIN_SPREAD_ANG	0.1	/* rad, rad/s */
 #define MIN_JITTER	1e-6	/* rad per step */
 
 /* The four distribution measures. */
@@ -80,6 +83,7 @@ enum measure {
 	M_BEARING,		/* where R is in M's frame, rad, 0 = ahead */
 	M_FACING,		/* R's look minus the direction to M, rad */
 	M_SPEED,		/* |v_R|, units/s */
+	M_ORBIT,		/* R going round M, rad/s, + counter-clockwise */
 	M_COUNT
 };
 
@@ -88,6 +92,7 @@ static const char *const measure_names[M_COUNT] = {
 	[M_BEARING] = "bearing",
 	[M_FACING] = "facing",
 	[M_SPEED] = "speed",
+	[M_ORBIT] = "orbit",
 };
 
 /* Feature vector of the classifier: means and spreads of the measures. */
@@ -132,13 +137,13 @@ static const struct config config_quick = { 60, 45, 4, 30 };
  * compiler but not of behaviour:
  *
  * - Distributions: the engine's overall score over the blind replay's,
- *   per kind below FLOOR_KIND_RATIO (measured: 0.07-0.66; the avoider
+ *   per kind below FLOOR_KIND_RATIO (measured: 0.08-0.63; the avoider
  *   and the afraid keep far off, where a blind replay is a strong
  *   baseline) and in the median below FLOOR_MEDIAN_RATIO (measured
- *   0.10).  The paper's settings (--paper) score 0.08-1.43, median 0.19.
+ *   0.14).  The paper's settings (--paper) score 0.10-1.28, median 0.19.
  * - The start, the first WARMUP seconds before the window has filled:
  *   engine over blind below FLOOR_START_RATIO per kind (measured
- *   0.12-0.58).
+ *   0.12-0.60).
  * - Jitter (second differences of look and heading) at most
  *   FLOOR_JITTER times the puppeteer's own (measured 0.07-1.00; the
  *   paper's settings 1.2-3.6).
@@ -168,6 +173,8 @@ measure_bins(enum measure m)
 		return DIST_BINS;
 	case M_SPEED:
 		return SPEED_BINS;
+	case M_ORBIT:
+		return ORBIT_BINS;
 	default:
 		return ANGLE_BINS;
 	}
@@ -188,6 +195,8 @@ measure_width(enum measure m)
 		return DIST_MAX / DIST_BINS;
 	case M_SPEED:
 		return SPEED_MAX / SPEED_BINS;
+	case M_ORBIT:
+		return 2 * ORBIT_MAX / ORBIT_BINS;
 	default:
 		return 2 * M_PI / ANGLE_BINS;
 	}
@@ -201,6 +210,8 @@ measure_bin(enum measure m, double v)
 
 	if (measure_is_angle(m))
 		v = pm_wrap(v) + M_PI;
+	else if (m == M_ORBIT)
+		v += ORBIT_MAX;
 	b = (int)floor(v / measure_width(m));
 	return b < 0 ? 0 : b >= nb ? nb - 1 : b;
 }
@@ -239,6 +250,8 @@ accum_add(struct accum *a, const struct pm_pose *m, const struct pm_pose *r,
 		v[M_BEARING] = atan2(dy, dx) - m[i].dir;
 		v[M_FACING] = r[i].dir - atan2(-dy, -dx);
 		v[M_SPEED] = sp;
+		v[M_ORBIT] = pm_wrap(atan2(dy, dx) - atan2(r[i - 1].y -
+		    m[i - 1].y, r[i - 1].x - m[i - 1].x)) * RATE;
 		for (k = 0; k < M_COUNT; k++) {
 			a->hist[k][measure_bin(k, v[k])] += 1;
 			a->sum[k] += v[k];
@@ -359,7 +372,8 @@ normalised_distance(enum measure m, const struct profile *x,
     const struct profile *ref)
 {
 	double spread = ref->spread[m];
-	double floor_ = measure_is_angle(m) ? MIN_SPREAD_ANG : MIN_SPREAD_LIN;
+	double floor_ = measure_is_angle(m) || m == M_ORBIT ? MIN_SPREAD_ANG :
+	    MIN_SPREAD_LIN;
 
 	return emd(m, x->hist[m], ref->hist[m]) / fmax(spread, floor_);
 }
