@@ -272,8 +272,10 @@ step_reactors(struct app *a)
 			pm_synth_propose(a->extra[i].synth, &a->main,
 			    &pose[n++], NULL);
 	if (n > 1)
-		pm_crowd_separate(a->crowd, pose, n, APP_SPACING);
-	pm_keep_on_stage(pose, n, a->stage_w, a->stage_h);
+		pm_crowd_separate_on_stage(a->crowd, pose, n, APP_SPACING,
+		    a->stage_w, a->stage_h);
+	else
+		pm_keep_on_stage(pose, n, a->stage_w, a->stage_h);
 	n = 0;
 	if (a->synth != NULL) {
 		pm_synth_commit(a->synth, &pose[n]);

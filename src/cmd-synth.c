@@ -152,8 +152,11 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 			pm_synth_propose(c.syn[k], &in->main[i], &pose[k],
 			    k == 0 ? &info : NULL);
 		if (nbeh > 1)
-			pm_crowd_separate(c.crowd, pose, nbeh, spacing);
-		pm_keep_on_stage(pose, nbeh, in->stage_w, in->stage_h);
+			pm_crowd_separate_on_stage(c.crowd, pose, nbeh,
+			    spacing, in->stage_w, in->stage_h);
+		else
+			pm_keep_on_stage(pose, nbeh, in->stage_w,
+			    in->stage_h);
 		for (size_t k = 0; k < nbeh; k++) {
 			pm_synth_commit(c.syn[k], &pose[k]);
 			if (k == 0)

@@ -137,19 +137,19 @@ static const struct config config_quick = { 60, 45, 4, 30 };
  * compiler but not of behaviour:
  *
  * - Distributions: the engine's overall score over the blind replay's,
- *   per kind below FLOOR_KIND_RATIO (measured: 0.08-0.63; the avoider
+ *   per kind below FLOOR_KIND_RATIO (measured: 0.07-0.65; the avoider
  *   and the afraid keep far off, where a blind replay is a strong
  *   baseline) and in the median below FLOOR_MEDIAN_RATIO (measured
- *   0.14).  The paper's settings (--paper) score 0.10-1.28, median 0.19.
+ *   0.13).  The paper's settings (--paper) score 0.10-1.28, median 0.19.
  * - The start, the first WARMUP seconds before the window has filled:
  *   engine over blind below FLOOR_START_RATIO per kind (measured
- *   0.12-0.60).
+ *   0.09-0.57).
  * - Jitter (second differences of look and heading) at most
  *   FLOOR_JITTER times the puppeteer's own (measured 0.07-1.00; the
  *   paper's settings 1.2-3.6).
  * - Standing still: the engine's speed during a stand at most
  *   FLOOR_STAND_TIMES the puppeteer's or FLOOR_STAND_PLUS above it,
- *   whichever is more (measured: the follower 1.2 against 0.33 units/s;
+ *   whichever is more (measured: the follower 0.80 against 0.33 units/s;
  *   the paper's settings 4.4).
  * - Recognition: all but FLOOR_UNRECOGNISED kinds, and at most one fewer
  *   than the classifier recognises from the puppeteer's own reactions.
@@ -922,6 +922,8 @@ main(int argc, char **argv)
 			engine_params.look_lag = atof(argv[++i]);
 		else if (strcmp(argv[i], "--smooth") == 0 && i + 1 < argc)
 			engine_params.smooth = atoi(argv[++i]);
+		else if (strcmp(argv[i], "--near") == 0 && i + 1 < argc)
+			engine_params.near_scale = atof(argv[++i]);
 		else if (strcmp(argv[i], "--present") == 0 && i + 1 < argc)
 			engine_params.w_present = atof(argv[++i]);
 		else if (strcmp(argv[i], "--detail") == 0 && i + 1 < argc)

@@ -119,11 +119,10 @@ test_avoider(void **state)
 		assert_int_equal(r.outside, 0);
 		assert_true(r.engine.mean_dist > 20);
 		/*
-		 * Seldom near: 0.02 and 0.10 of the time on these seeds
-		 * (the follower: 0.72 and 0.50).  A chaser can still corner
-		 * it now and then (see the README's fidelity section).
+		 * Seldom near: 0.02 and 0.04 of the time on these seeds
+		 * (the follower: 0.48 and 0.40).
 		 */
-		assert_true(r.close < 0.15);
+		assert_true(r.close < 0.1);
 		assert_true(r.engine.facing_main > 0.3);
 		assert_true(r.off_training > 10);
 	}

@@ -150,12 +150,43 @@ test_keep_on_stage(void **state)
 	assert_true(p[2].x == 20 && p[2].y == 20 && p[2].dir == 3);
 }
 
+/*
+ * Pressed into a corner of the stage, reactors still end apart, and on
+ * the stage: separating, then keeping on the stage, would not (the wall
+ * puts back whoever was pushed through it, onto its neighbour).
+ */
+static void
+test_apart_in_a_corner(void **state)
+{
+	struct pm_pose p[4], q[4];
+	struct pm_crowd *c;
+
+	(void)state;
+	for (int i = 0; i < 4; i++)
+		p[i] = (struct pm_pose){ 0.2 * i, 0.1, 0 };
+	memcpy(q, p, sizeof p);
+	assert_int_equal(pm_crowd_new(&c, 4), PM_OK);
+	pm_crowd_separate(c, q, 4, 3);
+	pm_keep_on_stage(q, 4, 100, 60);
+	print_message("in a corner: %.3f apart separated then clamped, ",
+	    closest_pair(q, 4));
+	assert_true(closest_pair(q, 4) < 3 - 1e-3);
+	pm_crowd_separate_on_stage(c, p, 4, 3, 100, 60);
+	print_message("%.3f on the stage\n", closest_pair(p, 4));
+	assert_true(closest_pair(p, 4) > 3 - 1e-3);
+	for (int i = 0; i < 4; i++)
+		assert_true(p[i].x >= 0 && p[i].x <= 100 && p[i].y >= 0 &&
+		    p[i].y <= 60);
+	pm_crowd_free(c);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_two_on_one_spot),
 		cmocka_unit_test(test_keep_on_stage),
+		cmocka_unit_test(test_apart_in_a_corner),
 		cmocka_unit_test(test_dense_crowd),
 		cmocka_unit_test(test_three_reactors),
 	};

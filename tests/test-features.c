@@ -162,7 +162,7 @@ test_vectors(void **state)
 	float s[PM_DIMS], c[PM_DIMS];
 
 	(void)state;
-	pm_situation_vector(&f, s);
+	pm_situation_vector(&f, 0, s);
 	pm_coherence_vector(&f, c);
 	assert_true(s[0] == 3 && s[1] == 4 && s[2] == 0.5f && s[3] == 1 &&
 	    s[4] == 2);
@@ -196,6 +196,7 @@ test_spread(void **state)
  * Training scales each feature by its spread: a reactor that swings 2
  * units ahead and behind weighs relative position by 1/4, whatever the
  * unit, and a feature that never varies gets its floor, not infinity.
+ * (Relative positions as they are: near_scale 0.)
  */
 static void
 test_training_scales(void **state)
@@ -203,13 +204,16 @@ test_training_scales(void **state)
 	enum { N = 200 };
 	struct pm_pose m[N], r[N];
 	struct pm_behavior *b;
+	struct pm_params p;
 
 	(void)state;
 	for (int i = 0; i < N; i++) {
 		m[i] = (struct pm_pose){ 50, 30, 0 };
 		r[i] = (struct pm_pose){ 50 + (i % 2 ? 2 : -2), 30, 0 };
 	}
-	assert_int_equal(pm_behavior_new(&b, m, r, N, NULL), PM_OK);
+	pm_params_default(&p);
+	p.near_scale = 0;
+	assert_int_equal(pm_behavior_new(&b, m, r, N, &p), PM_OK);
 	close_to(b->w_sit[0], 0.25, 1e-6);	/* rel_fwd: sd 2 */
 	close_to(b->w_sit[1], 1 / 0.25, 1e-6);	/* rel_left: floor 0.5 */
 	close_to(b->w_sit[2], 1 / 0.0025, 1e-3); /* rel_look: floor 0.05 */
@@ -222,6 +226,50 @@ test_training_scales(void **state)
 	r[7].dir = NAN;
 	assert_int_equal(pm_behavior_new(&b, m, r, N, NULL), PM_ERR_VALUE);
 	assert_null(b);
+}
+
+/* How far ahead an offset d straight ahead is matched, near_scale 5. */
+static double
+drawn_in(double d)
+{
+	struct pm_frame f = { .rel_fwd = d };
+	float v[PM_DIMS];
+
+	pm_situation_vector(&f, 5, v);
+	return v[0];
+}
+
+/*
+ * near_scale draws relative positions in, d to d * s / (s + d), keeping
+ * their direction, and pm_near_expand() gives them back; 0 leaves them.
+ */
+static void
+test_near_scale(void **state)
+{
+	struct pm_frame f = { .rel_fwd = 6, .rel_left = 8 };	/* d = 10 */
+	float v[PM_DIMS];
+	double fwd, left;
+
+	(void)state;
+	pm_situation_vector(&f, 5, v);
+	close_to(v[0], 6 * 5.0 / 15, 1e-6);
+	close_to(v[1], 8 * 5.0 / 15, 1e-6);
+	fwd = v[0];
+	left = v[1];
+	pm_near_expand(5, &fwd, &left);
+	close_to(fwd, 6, 1e-5);
+	close_to(left, 8, 1e-5);
+	/* One unit nearer counts for more near than far. */
+	assert_true(drawn_in(3) - drawn_in(2) > 10 * (drawn_in(41) -
+	    drawn_in(40)));
+	f.rel_fwd = 41;
+	f.rel_left = 0;
+	pm_situation_vector(&f, 0, v);
+	assert_true(v[0] == 41 && v[1] == 0);
+	fwd = 3;
+	left = -4;
+	pm_near_expand(0, &fwd, &left);
+	assert_true(fwd == 3 && left == -4);
 }
 
 static void
@@ -276,6 +324,7 @@ main(void)
 		cmocka_unit_test(test_vectors),
 		cmocka_unit_test(test_spread),
 		cmocka_unit_test(test_training_scales),
+		cmocka_unit_test(test_near_scale),
 		cmocka_unit_test(test_params),
 	};
 

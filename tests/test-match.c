@@ -164,8 +164,8 @@ test_coherence_continues_recent_regions(void **state)
 }
 
 /*
- * A weak situation match: the main character stands frozen far from
- * anything the training showed.  With the balance held still (tiny
+ * A weak situation match: the main character shakes on the spot far
+ * faster than anything the training showed.  With the balance held still (tiny
  * step), coherence carries the reactor on through the training, patch
  * after patch, instead of jumping to the poor situation match.
  */
@@ -188,9 +188,14 @@ test_coherence_when_situation_weak(void **state)
 		struct pm_step_info info;
 		struct pm_pose r, m = f->im[i];
 
-		/* After 5 s, the main character jumps off and freezes. */
+		/*
+		 * After 5 s, the main character shakes on the spot, 2 units
+		 * a step each way: a speed of 160 units/s, far past anything
+		 * in the training, where it is.
+		 */
 		if (i >= 200)
-			m = (struct pm_pose){ 500, 500, 0 };
+			m = (struct pm_pose){ f->im[199].x + (i % 2 ? 2 : -2),
+			    f->im[199].y, f->im[199].dir };
 		pm_synth_step(s, &m, &r, &info);
 		if (i > 40 && i < 200) {
 			normal_sit += info.situation / 159.0;
@@ -202,8 +207,8 @@ test_coherence_when_situation_weak(void **state)
 			sit_sum += info.situation;
 		}
 	}
-	print_message("situation distance %.1f normally, %.1f when frozen; "
-	    "coherence %ld of 159 steps normally, %ld of %ld frozen\n",
+	print_message("situation distance %.1f normally, %.1f shaking; "
+	    "coherence %ld of 159 steps normally, %ld of %ld shaking\n",
 	    normal_sit, sit_sum / nsteps, normal_coh, ncoh, nsteps);
 	assert_true(sit_sum / nsteps > 10 * normal_sit);
 	assert_true((double)ncoh / nsteps > 0.6);
@@ -248,7 +253,7 @@ check_direct_search(const struct pm_params *p)
 
 		pm_frame_compute(&fr, &f->im[i], &rr[i], &tm, &tr,
 		    b->still_step);
-		pm_situation_vector(&fr, h.sit[slot]);
+		pm_situation_vector(&fr, b->p.near_scale, h.sit[slot]);
 		h.src[slot] = -1;
 		h.count++;
 		if (i % 97 != 0 || h.count < (long)n)

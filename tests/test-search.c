@@ -65,7 +65,7 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 
 		pm_frame_compute(&f, &im[i], &ir[i], &tmk, &trk,
 		    b->still_step);
-		pm_situation_vector(&f, h.sit[slot]);
+		pm_situation_vector(&f, b->p.near_scale, h.sit[slot]);
 		h.src[slot] = -1;
 		h.count++;
 		ji = pm_match_situation(b, &h, len, &st, &di);
@@ -75,7 +75,13 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 		if (!same_or_tie(ji, acc[ji], jp, acc[jp]))
 			fail_msg("step %zu: incremental row %ld (%.9g), plain "
 			    "row %ld (%.9g)", i, ji, acc[ji], jp, acc[jp]);
-		assert_true(fabs(di - dp) <= 1e-4 * dp + 1e-9);
+		/*
+		 * The same row reports the same window mean.  (Two rows tied
+		 * in the choice, which w_present weighs, can have windows of
+		 * their own that differ.)
+		 */
+		if (ji == jp)
+			assert_true(fabs(di - dp) <= 1e-4 * dp + 1e-9);
 	}
 	print_message("%s: %zu steps against %zu rows, %ld ties decided "
 	    "differently\n", puppeteer_name(kind), steps, rows, differ);
@@ -143,7 +149,7 @@ test_coherence_long_run(void **state)
 		pm_synth_step(s, &im[i], &r, &info);
 		pm_frame_compute(&f, &im[i], &r, &tmk, &trk, b->still_step);
 		slot = (int)(h.count % h.cap);
-		pm_situation_vector(&f, h.sit[slot]);
+		pm_situation_vector(&f, b->p.near_scale, h.sit[slot]);
 		pm_coherence_vector(&f, h.coh[slot]);
 		h.src[slot] = info.source;
 		h.count++;

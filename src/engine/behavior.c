@@ -234,7 +234,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 
 		pm_frame_compute(&f, &main[i], &reactor[i], &tm, &tr,
 		    b->still_step);
-		pm_situation_vector(&f, vs);
+		pm_situation_vector(&f, p->near_scale, vs);
 		pm_coherence_vector(&f, vc);
 		for (int d = 0; d < PM_DIMS; d++) {
 			b->sit[d][i] = vs[d];

@@ -15,7 +15,7 @@
  * Relaxation passes per step, at most: parting one pair can push another
  * together, so passes repeat until one moves nobody.
  */
-#define ROUNDS 16
+#define ROUNDS 64
 
 struct pm_crowd {
 	size_t cap;
@@ -96,9 +96,10 @@ push_apart(struct pm_pose *a, struct pm_pose *b, size_t ia, size_t ib,
 	return 1;
 }
 
-void
-pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
-    double radius)
+/* Relax until no pair is closer than radius; on the stage if bounded. */
+static void
+separate(struct pm_crowd *c, struct pm_pose *poses, size_t n, double radius,
+    int bounded, double w, double h)
 {
 	if (n > c->cap)
 		n = c->cap;
@@ -122,7 +123,24 @@ pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
 				    radius);
 			}
 		}
+		if (bounded && moved)
+			pm_keep_on_stage(poses, n, w, h);
 	}
+}
+
+void
+pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
+    double radius)
+{
+	separate(c, poses, n, radius, 0, 0, 0);
+}
+
+void
+pm_crowd_separate_on_stage(struct pm_crowd *c, struct pm_pose *poses,
+    size_t n, double radius, double w, double h)
+{
+	pm_keep_on_stage(poses, n, w, h);
+	separate(c, poses, n, radius, 1, w, h);
 }
 
 void

@@ -73,13 +73,32 @@ const int pm_situation_angle[PM_DIMS] = { 0, 0, 1, 0, 0 };
 const int pm_coherence_angle[PM_DIMS] = { 1, 1, 0, 0, 0 };
 
 void
-pm_situation_vector(const struct pm_frame *f, float v[PM_DIMS])
+pm_situation_vector(const struct pm_frame *f, double near_scale,
+    float v[PM_DIMS])
 {
-	v[0] = (float)f->rel_fwd;
-	v[1] = (float)f->rel_left;
+	double g = near_scale > 0 ? near_scale / (near_scale +
+	    sqrt(f->rel_fwd * f->rel_fwd + f->rel_left * f->rel_left)) : 1;
+
+	v[0] = (float)(f->rel_fwd * g);
+	v[1] = (float)(f->rel_left * g);
 	v[2] = (float)f->rel_look;
 	v[3] = (float)f->speed_main;
 	v[4] = (float)f->speed_reactor;
+}
+
+void
+pm_near_expand(double near_scale, double *fwd, double *left)
+{
+	double d = sqrt(*fwd * *fwd + *left * *left), u;
+
+	if (near_scale <= 0)
+		return;
+	/* Stored offsets are all nearer than s; rounding could reach it. */
+	if (d > 0.999 * near_scale)
+		d = 0.999 * near_scale;
+	u = near_scale / (near_scale - d);
+	*fwd *= u;
+	*left *= u;
 }
 
 void

@@ -43,12 +43,21 @@ void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
 
 /*
  * The two feature sets the metrics compare, each PM_DIMS values per step.
- * Situation: relative position (2), relative look, speed of main and of
- * reactor.  Coherence: reactor's normalised look and change of direction,
- * relative position (2), reactor speed.
+ * Situation: relative position (2, drawn in by near_scale, below),
+ * relative look, speed of main and of reactor.  Coherence: reactor's
+ * normalised look and change of direction, relative position (2),
+ * reactor speed.
  */
 #define PM_DIMS 5
-void pm_situation_vector(const struct pm_frame *f, float v[PM_DIMS]);
+void pm_situation_vector(const struct pm_frame *f, double near_scale,
+    float v[PM_DIMS]);
+
+/*
+ * params.near_scale: a relative offset at distance d is matched as one
+ * at d * s / (s + d), so that near the main character a unit counts for
+ * more than far off; pm_near_expand() undoes it.  s = 0: unchanged.
+ */
+void pm_near_expand(double near_scale, double *fwd, double *left);
 void pm_coherence_vector(const struct pm_frame *f, float v[PM_DIMS]);
 
 /* Which of the PM_DIMS are angles (compared as wrapped differences). */
@@ -75,8 +84,9 @@ struct pm_behavior {
 	/*
 	 * Feature tables, one flat array per dimension so the search runs
 	 * along contiguous memory: sit[d][i], coh[d][i].  Generation reads
-	 * its targets from them too (relative position, relative look and
-	 * speed from sit, normalised look from coh), so a training row
+	 * its targets from them too (relative position, drawn in, undone
+	 * by pm_near_expand(); relative look and speed from sit; normalised
+	 * look from coh), so a training row
 	 * costs 10 floats here, one for the detail and one for the look
 	 * relative to the way to the main character: 48 bytes.
 	 */

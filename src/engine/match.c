@@ -92,11 +92,19 @@ pm_match_situation_plain(const struct pm_behavior *b,
 		}
 	}
 	if (b->p.w_present > 0) {
+		/*
+		 * The window's own sum, for balancing: taking the extra back
+		 * out of a float sum would lose the digits that matter.
+		 */
 		struct sit_cols sc;
+		double sum = 0;
 
 		sit_cols_of(b, &sc);
-		min -= (present - 1) * sit_dist(&sc,
-		    h->sit[pm_history_slot(h, 0)], (size_t)arg);
+		for (int k = 0; k < len; k++)
+			sum += sit_dist(&sc, h->sit[pm_history_slot(h, k)],
+			    (size_t)(arg - k));
+		*best = sum / len;
+		return arg;
 	}
 	*best = (double)min / len;
 	return arg;

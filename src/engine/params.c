@@ -16,6 +16,7 @@ pm_params_default(struct pm_params *p)
 	p->w_rellook = 1.0;
 	p->w_speed = 1.0;
 	p->w_present = 1.0;
+	p->near_scale = 5.0;
 	p->w_normlook = 1.0;
 	p->w_deltadir = 1.0;
 
@@ -42,6 +43,7 @@ pm_params_paper(struct pm_params *p)
 {
 	pm_params_default(p);
 	p->w_present = 0.0;
+	p->near_scale = 0.0;
 	p->smooth = 3;
 	p->look_lag = 0.0;
 	p->look_mode = PM_LOOK_NORMALISED;
@@ -63,6 +65,7 @@ pm_params_check(const struct pm_params *p)
 	    !finite_in(p->w_rellook, 0, 1e6) ||
 	    !finite_in(p->w_speed, 0, 1e6) ||
 	    !finite_in(p->w_present, 0, 1e6) ||
+	    !finite_in(p->near_scale, 0, 1e6) ||
 	    !finite_in(p->w_normlook, 0, 1e6) ||
 	    !finite_in(p->w_deltadir, 0, 1e6) ||
 	    !(p->balance_target > 0 && p->balance_target < 1) ||

@@ -58,6 +58,11 @@ struct pm_params {
 	double w_relpos;	/* relative position, both axes (1) */
 	double w_rellook;	/* relative look direction (1) */
 	double w_speed;		/* velocity magnitude (1) */
+	double near_scale;	/* units: relative positions are matched as
+				   if drawn in, an offset d as d * s / (s +
+				   d), so a unit counts for more near the
+				   main character than far off (5; paper 0,
+				   as they are) */
 	double w_present;	/* the newest step counts this many windows
 				   more in the situation metric, so a user
 				   who has just stopped is matched with a
@@ -158,10 +163,10 @@ struct pm_behavior;
 struct pm_synth;
 
 /*
- * Fill *p with the engine's defaults: the paper's values but for five
- * (look_mode, smooth, look_lag, w_present, detail_gain), which were
- * tuned with the fidelity benchmark and are closer to the demonstrations
- * on every behaviour it measures.
+ * Fill *p with the engine's defaults: the paper's values but for six
+ * (look_mode, smooth, look_lag, near_scale, w_present, detail_gain),
+ * which were tuned with the fidelity benchmark (tests/fidelity.c) and
+ * bring the engine closer to its scripted demonstrators.
  */
 void pm_params_default(struct pm_params *p);
 
@@ -246,11 +251,21 @@ void pm_crowd_free(struct pm_crowd *c);
 
 /*
  * Push apart, half each way, every two of the n poses (n <= capacity)
- * whose centres are closer than radius world units, in a few rounds.
- * Looks are untouched.  Deterministic; no allocation.
+ * whose centres are closer than radius world units, round after round
+ * until none are (at most 64 rounds).  Looks are untouched.
+ * Deterministic; no allocation.
  */
 void pm_crowd_separate(struct pm_crowd *c, struct pm_pose *poses, size_t n,
     double radius);
+
+/*
+ * The same on a w x h stage (from 0,0): each round also puts back on the
+ * stage whoever a push took off it, so two pressed against a wall or
+ * into a corner end radius apart there too (separating first and
+ * keeping on the stage after could bring them together again).
+ */
+void pm_crowd_separate_on_stage(struct pm_crowd *c, struct pm_pose *poses,
+    size_t n, double radius, double w, double h);
 
 /*
  * Keep the n poses on a w x h stage (from 0,0): a reactor's demonstration

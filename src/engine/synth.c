@@ -160,15 +160,19 @@ generate(struct pm_synth *s, long g)
 	const struct pm_pose *m = &s->main_now, *r = &s->reactor_now;
 	double c = cos(m->dir), sn = sin(m->dir);
 	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
-	double tx = m->x + c * fwd - sn * left;
-	double ty = m->y + sn * fwd + c * left;
-	double ux = tx - r->x, uy = ty - r->y, dist = sqrt(ux * ux + uy * uy);
+	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
 	double detail = 0;
 	double speed, mdir, want, turn, limit, lx = 0, ly = 0;
 	long navg, slot;
 	struct pm_pose out;
 
+	pm_near_expand(p->near_scale, &fwd, &left);
+	tx = m->x + c * fwd - sn * left;
+	ty = m->y + sn * fwd + c * left;
+	ux = tx - r->x;
+	uy = ty - r->y;
+	dist = sqrt(ux * ux + uy * uy);
 	/* Never overshoot the target: that would only oscillate around it. */
 	scale = dist > v ? v / dist : 1.0;
 	slot = s->nraw % p->smooth;
@@ -252,7 +256,7 @@ history_push(struct pm_synth *s, const struct pm_pose *m,
 	int slot = (int)(s->h.count % s->h.cap);
 
 	pm_frame_compute(&f, m, r, &s->tm, &s->tr, s->b->still_step);
-	pm_situation_vector(&f, s->h.sit[slot]);
+	pm_situation_vector(&f, s->b->p.near_scale, s->h.sit[slot]);
 	pm_coherence_vector(&f, s->h.coh[slot]);
 	s->h.src[slot] = src;
 	s->h.count++;
