@@ -27,7 +27,9 @@
  * --quick trains the classifier on fewer, shorter runs (for make check);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
- * --detail, --smooth, --look-lag and --present set one parameter each.
+ * --detail, --smooth, --look-lag, --present, --near and --target set one
+ * parameter each (look_mode, detail_gain, smooth, look_lag, w_present,
+ * near_scale, balance_target).
  * Everything is a pure function of the fixed seeds below: the output is
  * the same on every run.
  */
@@ -732,7 +734,7 @@ usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
-	    "[--look-lag S] [--present W]\n");
+	    "[--look-lag S] [--present W] [--near S] [--target SHARE]\n");
 	exit(2);
 }
 
@@ -922,6 +924,8 @@ main(int argc, char **argv)
 			engine_params.look_lag = atof(argv[++i]);
 		else if (strcmp(argv[i], "--smooth") == 0 && i + 1 < argc)
 			engine_params.smooth = atoi(argv[++i]);
+		else if (strcmp(argv[i], "--target") == 0 && i + 1 < argc)
+			engine_params.balance_target = atof(argv[++i]);
 		else if (strcmp(argv[i], "--near") == 0 && i + 1 < argc)
 			engine_params.near_scale = atof(argv[++i]);
 		else if (strcmp(argv[i], "--present") == 0 && i + 1 < argc)
