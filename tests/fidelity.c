@@ -147,17 +147,16 @@ static const struct config config_quick = { 60, 45, 4, 30 };
  *   engine over blind below FLOOR_START_RATIO per kind (measured
  *   0.09-0.57).
  * - Jitter (second differences of look and heading) at most
- *   FLOOR_JITTER times the puppeteer's own (measured 0.07-1.00; the
- *   paper's settings 1.2-3.6).
+ *   FLOOR_JITTER times the puppeteer's own (measured 0.03-0.95; the
+ *   paper's settings up to 3.6).
  * - Standing still: the engine's speed during a stand at most
  *   FLOOR_STAND_TIMES the puppeteer's or FLOOR_STAND_PLUS above it,
  *   whichever is more (measured: the follower 0.80 against 0.33 units/s;
  *   the paper's settings 4.4).
  * - Recognition: all but FLOOR_UNRECOGNISED kinds, and at most one fewer
- *   than the classifier recognises from the puppeteer's own reactions.
- *   The avoider and the afraid both keep far off and face the main
- *   character; even the puppeteer's own runs are told apart only on
- *   some of the paths.
+ *   than the classifier recognises from the puppeteer's own reactions
+ *   (measured 6, the puppeteer's own 7: the engine's avoider is taken
+ *   for the afraid on 2 of its 4 paths; both keep far off).
  */
 #define FLOOR_KIND_RATIO	0.8	/* engine / blind, any kind */
 #define FLOOR_MEDIAN_RATIO	0.2	/* engine / blind, median over kinds */

@@ -869,7 +869,7 @@ want_friend(struct puppeteer *p, const struct percept *m, double *wvx,
 
 /*
  * The afraid: keeps well away and watches the main character from
- * there; withdraws when it comes nearer than AFRAID_FAR, runs when it
+ * there, never turning its back on it; withdraws when it comes nearer than AFRAID_FAR, runs when it
  * comes within AFRAID_NEAR or looks its way, and trembles when a wall
  * leaves it nowhere to go.  It flees along the best of a fan of
  * directions, as the avoider does.
@@ -919,9 +919,7 @@ want_afraid(struct puppeteer *p, const struct percept *m, double *wvx,
 		}
 		*wvx = speed * cos(best_a);
 		*wvy = speed * sin(best_a);
-		/* Running, it looks where it runs. */
-		if (speed > 20.0 && !cornered)
-			*wlook = best_a;
+		/* Even running it never takes its eyes off the threat. */
 	} else {
 		wall_push(p->x, p->y, p->w, p->h, AVOID_WALL_RANGE, &wx, &wy);
 		p->idle_dir = pm_wrap(p->idle_dir + 0.8 * sqrt(p->dt) *

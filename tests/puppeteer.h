@@ -116,7 +116,8 @@ enum puppeteer_kind {
 			   ahead of it and comes back */
 	PUP_AFRAID,	/* keeps beyond about 30 units, flees fast when
 			   looked at or nearer than about 20, trembles when
-			   cornered, faces it from afar */
+			   cornered, and never takes its eyes off it, even
+			   running (the avoider turns and runs) */
 	PUP_KIND_COUNT
 };
 
