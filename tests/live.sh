@@ -127,7 +127,14 @@ else
 	"$PM" --headless --input "tuio:port=$port" --duration 2 \
 	    --record "$TMP/tuio.take" 2>"$TMP/err" &
 	pid=$!
-	sleep 0.5
+	# Send once the program has its port (a loaded machine is slow).
+	hex=$(printf '%04X' "$port")
+	i=0
+	while ! grep -q "^ *[0-9]*: 0100007F:$hex " /proc/net/udp &&
+	    [ $i -lt 100 ]; do
+		sleep 0.05
+		i=$((i + 1))
+	done
 	oscsend 127.0.0.1 $port /tuio/2Dobj siiffffffff set 7 0 0.25 0.5 \
 	    1.5708 0 0 0 0 0
 	oscsend 127.0.0.1 $port /tuio/2Dobj siiffffffff set 8 1 0.75 0.25 \

@@ -25,6 +25,11 @@ listen() {
 	tries=0
 	while [ $tries -lt 20 ]; do
 		port=$((39000 + ($$ + tries * 13) % 1000))
+		# The shell empties the file only once the helper's process
+		# runs: without this, the last case's "listening" could be
+		# read before the new helper has its port, and the first
+		# messages sent to nobody.
+		rm -f "$TMP/events"
 		"$HELPER" --listen "$port" "$1" >"$TMP/events" \
 		    2>"$TMP/listen.err" &
 		pid=$!
