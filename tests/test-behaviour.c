@@ -147,6 +147,112 @@ test_circler(void **state)
 	}
 }
 
+/*
+ * PM_LOOK_AUTO takes the look in the frame the demonstrator kept it
+ * steadiest in: the way to the main character for those that face it,
+ * the own heading for those that look where they go.  A mode given
+ * outright is kept.
+ */
+static void
+test_look_mode_from_demonstration(void **state)
+{
+	static const struct {
+		enum puppeteer_kind kind;
+		int mode;
+	} want[] = {
+		{ PUP_FOLLOWER, PM_LOOK_BEARING },
+		{ PUP_LOVER, PM_LOOK_BEARING },
+		{ PUP_BULLY, PM_LOOK_BEARING },
+		{ PUP_AFRAID, PM_LOOK_BEARING },
+		{ PUP_CIRCLER, PM_LOOK_NORMALISED },
+		{ PUP_FRIEND, PM_LOOK_NORMALISED },
+	};
+	struct pm_pose *tm = malloc(TRAIN_N * sizeof *tm);
+	struct pm_pose *tr = malloc(TRAIN_N * sizeof *tr);
+	struct pm_behavior *b;
+	struct pm_params p;
+
+	(void)state;
+	assert_non_null(tm);
+	assert_non_null(tr);
+	path_wander(tm, TRAIN_N, RATE, 100, 60, 1);
+	for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+		puppeteer_react(want[i].kind, tm, TRAIN_N, RATE, NULL, 101, tr);
+		pm_params_default(&p);
+		assert_int_equal(p.look_mode, PM_LOOK_AUTO);
+		assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p),
+		    PM_OK);
+		if (pm_behavior_look_mode(b) != want[i].mode)
+			fail_msg("%s: look mode %d, want %d",
+			    puppeteer_name(want[i].kind),
+			    pm_behavior_look_mode(b), want[i].mode);
+		pm_behavior_free(b);
+		/* Given outright, the other mode is what it gets. */
+		p.look_mode = want[i].mode == PM_LOOK_BEARING ?
+		    PM_LOOK_NORMALISED : PM_LOOK_BEARING;
+		assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p),
+		    PM_OK);
+		assert_int_equal(pm_behavior_look_mode(b), p.look_mode);
+		pm_behavior_free(b);
+	}
+	free(tm);
+	free(tr);
+}
+
+/* How far the look of a reactor started 0.3 rad off turns in 5 steps. */
+static double
+first_turns(const struct pm_behavior *b, const struct pm_pose *im)
+{
+	struct pm_synth *s;
+	struct pm_pose r, prev, start = { im[0].x - 8, im[0].y, 0.3 };
+	double turned = 0;
+
+	assert_int_equal(pm_synth_new(&s, b, &start), PM_OK);
+	pm_synth_step(s, &im[0], &prev, NULL);
+	for (int i = 1; i <= 5; i++) {
+		pm_synth_step(s, &im[i], &r, NULL);
+		turned += fabs(pm_wrap(r.dir - prev.dir));
+		prev = r;
+	}
+	pm_synth_free(s);
+	return turned;
+}
+
+/*
+ * look_lag: the look eases towards where it should be, as a body turns,
+ * instead of swinging there as fast as the turn limit allows.
+ */
+static void
+test_look_eases(void **state)
+{
+	struct pm_pose *tm = malloc(TRAIN_N * sizeof *tm);
+	struct pm_pose *tr = malloc(TRAIN_N * sizeof *tr);
+	struct pm_behavior *b;
+	struct pm_params p;
+	double eased, at_once;
+
+	(void)state;
+	assert_non_null(tm);
+	assert_non_null(tr);
+	path_wander(tm, TRAIN_N, RATE, 100, 60, 1);
+	puppeteer_react(PUP_FOLLOWER, tm, TRAIN_N, RATE, NULL, 101, tr);
+	pm_params_default(&p);
+	assert_true(p.look_lag > 0);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
+	eased = first_turns(b, tm);
+	pm_behavior_free(b);
+	p.look_lag = 0;
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
+	at_once = first_turns(b, tm);
+	pm_behavior_free(b);
+	print_message("0.3 rad off at the start: turned %.3f rad in 5 steps "
+	    "eased, %.3f at once\n", eased, at_once);
+	assert_true(at_once > 0.1);
+	assert_true(eased < 0.8 * at_once);
+	free(tm);
+	free(tr);
+}
+
 int
 main(void)
 {
@@ -154,6 +260,8 @@ main(void)
 		cmocka_unit_test(test_follower),
 		cmocka_unit_test(test_avoider),
 		cmocka_unit_test(test_circler),
+		cmocka_unit_test(test_look_mode_from_demonstration),
+		cmocka_unit_test(test_look_eases),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
