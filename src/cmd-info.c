@@ -31,6 +31,22 @@ path_speeds(const struct pm_pose *p, size_t n, double rate)
 	return s;
 }
 
+/* How the engine will take the reactor's look, as it decides on training. */
+static void
+print_look(const struct take *t)
+{
+	struct pm_behavior *b;
+
+	if (take_train(t, 0, &b) != PM_OK) {
+		printf("look:      (too short to train)\n");
+		return;
+	}
+	printf("look:      %s\n", pm_behavior_look_mode(b) == PM_LOOK_BEARING ?
+	    "relative to the main character (facing it, or looking away)" :
+	    "relative to its own heading (looking where it goes)");
+	pm_behavior_free(b);
+}
+
 int
 cmd_info(int argc, char **argv)
 {
@@ -79,6 +95,7 @@ cmd_info(int argc, char **argv)
 		    rs.mean, rs.max);
 		printf("distance:  mean %.2f, min %.2f, max %.2f units\n",
 		    dmean, dmin, dmax);
+		print_look(&t);
 	}
 	take_free(&t);
 	return 0;
