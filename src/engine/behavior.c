@@ -262,6 +262,8 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		    scratch);
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
+	b->look_ease = p->look_lag > 0 ? 1 - exp(-1 / (p->look_lag * p->rate)) :
+	    1;
 	b->look_mode = resolve_look(b, scratch);
 	if (count_skipped(b, skip) != 0)
 		goto fail;

@@ -99,6 +99,8 @@ struct pm_behavior {
 	double still_step;		/* params.still_speed per step */
 	int look_mode;			/* params.look_mode, AUTO resolved */
 	double turn_step;		/* look turn limit per step */
+	double look_ease;		/* share of the way the look turns in
+					   a step (params.look_lag), 1 = all */
 };
 
 /* Where generation finds a target row's features. */

@@ -236,9 +236,7 @@ generate(struct pm_synth *s, long g)
 	}
 	if (lx * lx + ly * ly > 1e-12)
 		want = atan2(ly, lx);
-	turn = pm_wrap(want - r->dir);
-	if (p->look_lag > 0)
-		turn *= 1 - exp(-1 / (p->look_lag * p->rate));
+	turn = b->look_ease * pm_wrap(want - r->dir);
 	limit = b->turn_step;
 	if (turn > limit)
 		turn = limit;
