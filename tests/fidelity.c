@@ -634,6 +634,7 @@ kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
 	struct pm_pose *rb = xcalloc(nb, sizeof *rb);
 	struct pm_pose *rt = xcalloc(nb, sizeof *rt);
 	struct accum *acc = xcalloc(A_COUNT, sizeof *acc);
+	/* The first seconds: the puppeteer's, the engine's, the blind's. */
 	struct profile *start = xcalloc(3, sizeof *start);
 	long *src = xcalloc(nb, sizeof *src);
 	struct pm_behavior *b;
@@ -644,7 +645,6 @@ kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
 	for (int j = 0; j < PATHS_B; j++) {
 		const struct pm_pose *m = mb[j];
 		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
-
 		double longest, reuse, se, st;
 
 		drive(b, m, nb, rb, src);
