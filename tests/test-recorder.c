@@ -162,6 +162,21 @@ reads_back(struct fx *fx, size_t n, int with_reactor)
 	take_free(&t);
 }
 
+/* The recorded file holds what take_write() writes for got, byte for byte. */
+static void
+written_as_take(struct fx *fx, const struct take *got)
+{
+	char *a, *b;
+
+	assert_int_equal(take_write(fx->other, got, fx->err, sizeof fx->err),
+	    0);
+	a = slurp(fx->path);
+	b = slurp(fx->other);
+	assert_string_equal(a, b);
+	free(a);
+	free(b);
+}
+
 /* --- what is on disk, and when --- */
 
 static void
@@ -331,7 +346,6 @@ odd_rate(void **state)
 	struct fx *fx = *state;
 	struct recorder *r = start(fx, 1000.0 / 30, 1);
 	struct take want, got, back;
-	char *a, *b;
 
 	take_init(&want);
 	add_awkward(r, &want, 32, 3);
@@ -350,13 +364,7 @@ odd_rate(void **state)
 
 	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), 0);
 	assert_int_equal(got.n, 33);
-	assert_int_equal(take_write(fx->other, &got, fx->err, sizeof fx->err),
-	    0);
-	a = slurp(fx->path);
-	b = slurp(fx->other);
-	assert_string_equal(a, b);
-	free(a);
-	free(b);
+	written_as_take(fx, &got);
 	take_free(&got);
 }
 
@@ -572,7 +580,6 @@ write_error_recovers(void **state)
 	struct rlimit old, lim;
 	void (*oldsig)(int);
 	off_t header;
-	char *a, *b;
 	int rc;
 
 	assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
@@ -611,13 +618,7 @@ write_error_recovers(void **state)
 	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), 0);
 	signal(SIGXFSZ, oldsig);
 	assert_int_equal(got.n, 79);
-	assert_int_equal(take_write(fx->other, &got, fx->err, sizeof fx->err),
-	    0);
-	a = slurp(fx->path);
-	b = slurp(fx->other);
-	assert_string_equal(a, b);
-	free(a);
-	free(b);
+	written_as_take(fx, &got);
 	take_free(&got);
 }
 
