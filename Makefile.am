@@ -8,11 +8,11 @@ AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"' \
 # The engine: no I/O, no curses, no globals.  Installed with its header so
 # games and robots can embed it.
 lib_LIBRARIES = libpuppet.a
-include_HEADERS = src/engine/puppet.h
+include_HEADERS = src/engine/puppetmaster.h
 libpuppet_a_CPPFLAGS = -I$(srcdir)/src/engine
 libpuppet_a_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
 libpuppet_a_SOURCES = \
-	src/engine/puppet.h \
+	src/engine/puppetmaster.h \
 	src/engine/internal.h \
 	src/engine/params.c \
 	src/engine/features.c \

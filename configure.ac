@@ -1,7 +1,7 @@
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
 AC_INIT([puppetmaster], [0.1.0], [], [puppetmaster])
-AC_CONFIG_SRCDIR([src/engine/puppet.h])
+AC_CONFIG_SRCDIR([src/engine/puppetmaster.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([config.h])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror])

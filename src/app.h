@@ -17,7 +17,7 @@
 
 #include <stddef.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 #include "gap.h"
 #include "recorder.h"
 #include "store.h"

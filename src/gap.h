@@ -10,7 +10,7 @@
 #ifndef GAP_H
 #define GAP_H
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 
 #define GAP_ROWS 20		/* a short dropout: up to 0.5 s at 40 Hz */
 

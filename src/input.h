@@ -17,7 +17,7 @@
 
 #include <stddef.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 
 enum input_event_type {
 	INPUT_KEY,	/* key: a character or an enum app_keycode */

@@ -15,7 +15,7 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 
 #define TAKE_NAME_MAX	128		/* bytes of name, with the NUL */
 #define TAKE_LINE_MAX	4096		/* longest line accepted */

@@ -43,7 +43,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 #include "puppeteer.h"
 
 #ifndef M_PI

@@ -15,7 +15,7 @@
  *	puppeteer_react(PUP_FOLLOWER, main, n, 40, NULL, seed + 1, reactor);
  *	relation_measure(main, reactor, 40, n, 40, &st);
  *
- * World as in engine/puppet.h: x right, y up, directions in radians
+ * World as in engine/puppetmaster.h: x right, y up, directions in radians
  * counter-clockwise from +x, positions in world units, one pose per sample
  * at `rate` samples per second.  Everything is a pure function of its
  * arguments (and the seed): no globals, no rand(), no allocation.
@@ -26,7 +26,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 
 /* The default stage, world units; puppeteer_react() keeps inside it. */
 #define PUP_STAGE_W	100.0

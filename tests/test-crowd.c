@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 #include "puppeteer.h"
 
 static double

@@ -11,7 +11,7 @@
 
 #include <stdlib.h>
 
-#include "engine/puppet.h"
+#include "engine/puppetmaster.h"
 #include "puppeteer.h"
 
 void *__real_malloc(size_t n);

@@ -5,7 +5,7 @@
 #ifndef PUPPET_INTERNAL_H
 #define PUPPET_INTERNAL_H
 
-#include "puppet.h"
+#include "puppetmaster.h"
 
 #define PM_PI		3.14159265358979323846
 #define PM_TWO_PI	6.28318530717958647692

@@ -57,7 +57,7 @@ pm_match_situation_plain(const struct pm_behavior *b,
 	float min = FLT_MAX;
 	long m = last - first + 1;
 	float *a = acc + first;
-	/* The newest step counts w_present windows more (see puppet.h). */
+	/* The newest step counts w_present windows more (see puppetmaster.h). */
 	float present = (float)(1 + b->p.w_present * len);
 
 	for (long i = 0; i < m; i++)

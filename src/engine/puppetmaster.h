@@ -1,5 +1,5 @@
 /*
- * puppet.h - the Puppet Master behaviour engine.
+ * puppetmaster.h - the Puppet Master behaviour engine.
  *
  * The engine learns how a reacting character (the reactor) moves in
  * relation to a main character from one demonstration, and then
@@ -27,8 +27,8 @@
  * from +x.  Any direction value is accepted and wrapped.  One step is one
  * sample at params.rate Hz.
  */
-#ifndef PUPPET_H
-#define PUPPET_H
+#ifndef PUPPETMASTER_H
+#define PUPPETMASTER_H
 
 #include <stddef.h>
 
