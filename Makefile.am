@@ -25,7 +25,7 @@ libpuppet_a_SOURCES = \
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
-	src/take.h src/take.c \
+	src/take.h src/take.c src/safe-output.h src/safe-output.c \
 	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
@@ -75,6 +75,7 @@ AM_TESTS_ENVIRONMENT = \
 SHELL_TESTS = \
 	tests/cli.sh \
 	tests/bad-takes.sh \
+	tests/output-paths.sh \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \

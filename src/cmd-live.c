@@ -114,10 +114,11 @@ live_run(struct live_options *opt, struct take *beh)
 	struct input in[LOOP_INPUTS_MAX];
 	struct pm_behavior *b = NULL;
 	struct live l = { .opt = opt };
+	struct safe_output out;
 	char err[512];
 	double period, next;
 	long ticks = 0, bad = 0;
-	int nin = 0, rc = 1;
+	int nin = 0, rc = 1, have_out = 0;
 
 	take_init(&l.rec);
 	gap_init(&l.gap);
@@ -129,6 +130,15 @@ live_run(struct live_options *opt, struct take *beh)
 	else
 		snprintf(l.rec.name, sizeof l.rec.name, "session");
 	period = 1.0 / l.rec.rate;
+	/* Before the session, so a path that cannot be written says so now. */
+	if (opt->record != NULL) {
+		if (safe_output_open(&out, opt->record, 0, err,
+		    sizeof err) != 0) {
+			cmd_error("%s", err);
+			goto out;
+		}
+		have_out = 1;
+	}
 
 	for (int i = 0; i < opt->ninputs; i++) {
 		if (strncmp(opt->inputs[i], "curses", 6) == 0) {
@@ -205,18 +215,23 @@ live_run(struct live_options *opt, struct take *beh)
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s",
 	    loop_stop ? ", stopped by a signal" : "");
 	rc = 0;
-	if (opt->record != NULL) {
+	if (have_out) {
 		if (l.rec.n == 0) {
 			cmd_error("%s: not written: no rows (no main pose came)",
 			    opt->record);
 			rc = 1;
-		} else if (take_write(opt->record, &l.rec, err,
-		    sizeof err) != 0) {
-			cmd_error("%s", err);
-			rc = 1;
+		} else {
+			have_out = 0;
+			if (take_write_output(&out, &l.rec, err,
+			    sizeof err) != 0) {
+				cmd_error("%s", err);
+				rc = 1;
+			}
 		}
 	}
 out:
+	if (have_out)
+		safe_output_discard(&out);
 	loop_close(in, nin);
 	pm_synth_free(l.synth);
 	pm_behavior_free(b);

@@ -212,8 +212,9 @@ cmd_synth(int argc, char **argv)
 	};
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
+	struct safe_output o;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
-	int has_start = 0, trace = 0, c, rc = 1;
+	int has_start = 0, trace = 0, c, rc = 1, written = 0;
 	unsigned flags = 0;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
@@ -264,6 +265,11 @@ cmd_synth(int argc, char **argv)
 		    "got %d file argument%s", argc - optind,
 		    argc - optind == 1 ? "" : "s");
 
+	/* Before the work, so a path that cannot be written says so now. */
+	if (safe_output_open(&o, output, 0, err, sizeof err) != 0) {
+		cmd_error("%s", err);
+		return 1;
+	}
 	path[0] = argv[optind];
 	for (; loaded < nbeh; loaded++)
 		if (cmd_load_behavior(path[loaded], &beh[loaded]) != 0)
@@ -273,7 +279,8 @@ cmd_synth(int argc, char **argv)
 	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
 	    has_start ? &start : NULL, trace, DEFAULT_SPACING, flags,
 	    &out) == 0) {
-		if (take_write(output, &out, err, sizeof err) == 0)
+		written = 1;
+		if (take_write_output(&o, &out, err, sizeof err) == 0)
 			rc = 0;
 		else
 			cmd_error("%s", err);
@@ -281,6 +288,8 @@ cmd_synth(int argc, char **argv)
 	}
 	take_free(&in);
 done:
+	if (!written)
+		safe_output_discard(&o);
 	for (size_t i = 0; i < loaded; i++)
 		take_free(&beh[i]);
 	return rc;

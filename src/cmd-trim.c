@@ -23,6 +23,7 @@ cmd_trim(int argc, char **argv)
 	double idle = TRIM_IDLE, keep = TRIM_KEEP, *target;
 	const char *output = "-";
 	struct trim_result res;
+	struct safe_output o;
 	struct take t;
 	char err[512], *end;
 	int c;
@@ -62,11 +63,18 @@ cmd_trim(int argc, char **argv)
 	if (keep > idle)
 		return cmd_usage_error("trim", "--keep (%g s) is longer than "
 		    "--idle (%g s)", keep, idle);
-	if (cmd_load_input(argv[optind], &t) != 0)
+	/* Before the work, so a path that cannot be written says so now. */
+	if (safe_output_open(&o, output, 0, err, sizeof err) != 0) {
+		cmd_error("%s", err);
 		return 1;
+	}
+	if (cmd_load_input(argv[optind], &t) != 0) {
+		safe_output_discard(&o);
+		return 1;
+	}
 	take_trim_idle(&t, idle, keep, TRIM_STILL_SPEED, TRIM_STILL_TURN,
 	    &res);
-	if (take_write(output, &t, err, sizeof err) != 0) {
+	if (take_write_output(&o, &t, err, sizeof err) != 0) {
 		cmd_error("%s", err);
 		take_free(&t);
 		return 1;

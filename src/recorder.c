@@ -345,28 +345,6 @@ recorder_error(const struct recorder *r)
 	return r->error[0] != '\0' ? r->error : NULL;
 }
 
-/* Make the new directory entry durable; a directory may refuse fsync. */
-static void
-sync_parent(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-	char *dir;
-	int fd;
-
-	if (slash == NULL)
-		dir = strdup(".");
-	else if ((dir = strdup(path)) != NULL)
-		dir[slash == path ? 1 : slash - path] = '\0';
-	if (dir == NULL)
-		return;
-	fd = open(dir, O_RDONLY | O_CLOEXEC);
-	free(dir);
-	if (fd >= 0) {
-		(void)fsync(fd);
-		close(fd);
-	}
-}
-
 /* Free r; its poses go to t if non-NULL. */
 static void
 release(struct recorder *r, struct take *t)
@@ -427,7 +405,7 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 		set_error(err, errlen, r->path, "%s", strerror(errno));
 	}
 	if (rc == 0)
-		sync_parent(r->path);
+		safe_output_sync_dir(r->path);
 	release(r, t);
 	return rc;
 }

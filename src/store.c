@@ -408,63 +408,21 @@ store_load(const struct store *s, const char *name, struct take *t,
 }
 
 /*
- * Write t as a new file path that must not exist: take_write() to a
- * private name beside it, then link(2), which refuses an existing
- * target.  A file system without hard links gets a check and rename(2),
- * which a racing writer could slip through.
+ * Write t as a new file path that must not exist: the temporary file is
+ * link(2)ed into place, which refuses an existing name, so two programs
+ * saving the same name cannot overwrite each other.
  */
 static int
-write_new(const struct store *s, const char *name, const char *path,
-    const struct take *t, char *err, size_t errlen)
+write_new(const char *name, const char *path, const struct take *t,
+    char *err, size_t errlen)
 {
-	char tmp[PATH_MAX];
-	int fd, e, len;
+	struct safe_output o;
 
-	len = snprintf(tmp, sizeof tmp, "%s/.%s" SUFFIX ".XXXXXX",
-	    strcmp(s->dir, "/") == 0 ? "" : s->dir, name);
-	/* store_open() left room for this; a store made by hand may not. */
-	if (len < 0 || (size_t)len >= sizeof tmp) {
-		set_error(err, errlen, "%s: %s", path, strerror(ENAMETOOLONG));
-		return -1;
-	}
-	fd = mkstemp(tmp);
-	if (fd < 0) {
-		set_error(err, errlen, "%s: %s", path, strerror(errno));
-		return -1;
-	}
-	close(fd);
-	/* take_write() renames its own temporary over the placeholder. */
-	if (take_write(tmp, t, err, errlen) != 0) {
-		unlink(tmp);
-		return -1;
-	}
-	if (link(tmp, path) == 0) {
-		unlink(tmp);
-		sync_dir(s);
+	if (safe_output_open(&o, path, SAFE_OUTPUT_NEW, err, errlen) == 0 &&
+	    take_write_output(&o, t, err, errlen) == 0)
 		return 0;
-	}
-	e = errno;
-	if (e == EEXIST) {
-		unlink(tmp);
+	if (errno == EEXIST)
 		set_error(err, errlen, "take '%s' already exists", name);
-		return -1;
-	}
-	if (e == EPERM || e == ENOTSUP || e == EOPNOTSUPP || e == ENOSYS ||
-	    e == EMLINK) {
-		if (exists(path)) {
-			unlink(tmp);
-			set_error(err, errlen, "take '%s' already exists",
-			    name);
-			return -1;
-		}
-		if (rename(tmp, path) == 0) {
-			sync_dir(s);
-			return 0;
-		}
-		e = errno;
-	}
-	unlink(tmp);
-	set_error(err, errlen, "%s: %s", path, strerror(e));
 	return -1;
 }
 
@@ -487,7 +445,7 @@ store_save(const struct store *s, const char *name, const struct take *t,
 		set_error(err, errlen, "take '%s' already exists", name);
 		return -1;
 	}
-	return write_new(s, name, path, &named, err, errlen);
+	return write_new(name, path, &named, err, errlen);
 }
 
 int
@@ -513,7 +471,7 @@ store_rename(const struct store *s, const char *from, const char *to,
 	if (take_read(from_path, &t, err, errlen) != 0)
 		return -1;
 	snprintf(t.name, sizeof t.name, "%s", to);
-	rc = write_new(s, to, to_path, &t, err, errlen);
+	rc = write_new(to, to_path, &t, err, errlen);
 	take_free(&t);
 	if (rc != 0)
 		return -1;

@@ -1133,97 +1133,40 @@ take_write_stream(FILE *f, const struct take *t)
 	return rc;
 }
 
-/* After the rename, make it durable; a directory may refuse fsync. */
-static void
-sync_dir(const char *path)
+int
+take_write_output(struct safe_output *o, const struct take *t, char *err,
+    size_t errlen)
 {
-	char *dir;
-	const char *slash = strrchr(path, '/');
-	size_t n;
-	int fd;
+	char why[160];
 
-	if (slash == NULL) {
-		fd = open(".", O_RDONLY);
-	} else {
-		n = slash == path ? 1 : (size_t)(slash - path);
-		if ((dir = malloc(n + 1)) == NULL)
-			return;
-		memcpy(dir, path, n);
-		dir[n] = '\0';
-		fd = open(dir, O_RDONLY);
-		free(dir);
+	if (take_check(t, why, sizeof why) != 0) {
+		set_error(err, errlen, o->path, "not written: %s", why);
+		safe_output_discard(o);
+		return -1;
 	}
-	if (fd >= 0) {
-		(void)fsync(fd);
-		close(fd);
+	if (take_write_stream(o->f, t) != 0) {
+		/* A full disk, a closed pipe: the old file stays. */
+		set_error(err, errlen, o->path, "%s", strerror(errno));
+		safe_output_discard(o);
+		return -1;
 	}
+	return safe_output_close(o, err, errlen);
 }
 
 int
 take_write(const char *path, const struct take *t, char *err,
     size_t errlen)
 {
-	static const char suffix[] = ".tmp.XXXXXX";
+	struct safe_output o;
 	char why[160];
-	char *tmp;
-	FILE *f = NULL;
-	size_t n;
-	mode_t mask;
-	int fd, e;
 
+	/* Say so before touching path. */
 	if (take_check(t, why, sizeof why) != 0) {
 		set_error(err, errlen, strcmp(path, "-") == 0 ? "<stdout>" :
 		    path, "not written: %s", why);
 		return -1;
 	}
-	if (strcmp(path, "-") == 0) {
-		if (take_write_stream(stdout, t) != 0) {
-			set_error(err, errlen, "<stdout>", "%s",
-			    strerror(errno));
-			return -1;
-		}
-		return 0;
-	}
-
-	n = strlen(path);
-	tmp = malloc(n + sizeof suffix);
-	if (tmp == NULL) {
-		set_error(err, errlen, path, "%s", strerror(ENOMEM));
+	if (safe_output_open(&o, path, 0, err, errlen) != 0)
 		return -1;
-	}
-	memcpy(tmp, path, n);
-	memcpy(tmp + n, suffix, sizeof suffix);
-	/* Beside the target, so the rename cannot cross file systems. */
-	fd = mkstemp(tmp);
-	if (fd < 0) {
-		set_error(err, errlen, path, "%s", strerror(errno));
-		free(tmp);
-		return -1;
-	}
-	/* mkstemp() makes 0600; a take is a document, like any other. */
-	mask = umask(0);
-	umask(mask);
-	if (fchmod(fd, 0666 & ~mask) != 0 || (f = fdopen(fd, "w")) == NULL)
-		goto fail;
-	fd = -1;		/* f owns it now */
-	if (take_write_stream(f, t) != 0 || fsync(fileno(f)) != 0)
-		goto fail;
-	e = fclose(f);
-	f = NULL;
-	if (e != 0 || rename(tmp, path) != 0)
-		goto fail;
-	free(tmp);
-	sync_dir(path);
-	return 0;
-
-fail:
-	e = errno;
-	if (f != NULL)
-		fclose(f);
-	if (fd >= 0)
-		close(fd);
-	unlink(tmp);
-	free(tmp);
-	set_error(err, errlen, path, "%s", strerror(e));
-	return -1;
+	return take_write_output(&o, t, err, errlen);
 }

@@ -5,9 +5,9 @@
  * A take is a run of evenly spaced rows, each with the main character's
  * pose and, in a behaviour or an output, the reactor's.  take_read() finds
  * columns by name and ignores unknown ones, so an output (with trace
- * columns) reads back as a take.  take_write() writes atomically: a
- * temporary file beside the target, fsync, rename; on failure the target
- * is untouched.
+ * columns) reads back as a take.  take_write() replaces a file
+ * atomically (a temporary file beside it, fsync, rename; on failure the
+ * file is untouched) and writes a device, FIFO or pipe in place.
  */
 #ifndef TAKE_H
 #define TAKE_H
@@ -16,6 +16,7 @@
 #include <stdio.h>
 
 #include "engine/puppetmaster.h"
+#include "safe-output.h"
 
 #define TAKE_NAME_MAX	128		/* bytes of name, with the NUL */
 #define TAKE_LINE_MAX	4096		/* longest line accepted */
@@ -82,11 +83,19 @@ int take_read_stream(FILE *f, const char *path, struct take *t, char *err,
     size_t errlen);
 
 /*
- * Write t to path ("-" is standard output) atomically.  Returns 0, or -1
- * with a one-line message in err.
+ * Write t to path ("-" is standard output): a file atomically, anything
+ * else in place (see safe-output.h).  Returns 0, or -1 with a one-line
+ * message in err.
  */
 int take_write(const char *path, const struct take *t, char *err,
     size_t errlen);
+
+/*
+ * The same to an output already open (a command opens it before the
+ * work, to fail early), which this closes or discards.
+ */
+int take_write_output(struct safe_output *o, const struct take *t,
+    char *err, size_t errlen);
 
 /* Write t to an open stream; returns 0, or -1 if a write failed. */
 int take_write_stream(FILE *f, const struct take *t);

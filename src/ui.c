@@ -14,6 +14,7 @@
 
 #include "input.h"
 #include "loop.h"
+#include "safe-output.h"
 #include "ui.h"
 
 /* The terminal's modes before curses changed them, for on_fatal(). */
@@ -32,6 +33,7 @@ on_fatal(int sig)
 	static const char reset[] = "\033[?1003l\033[?1000l\033[?1049l"
 	    "\033[?25h\033[0m\r\n";
 
+	safe_output_remove_temps();	/* a take being saved */
 	(void)!write(STDOUT_FILENO, reset, sizeof reset - 1);
 	if (have_saved_tty)
 		(void)tcsetattr(STDIN_FILENO, TCSANOW, &saved_tty);

@@ -1066,8 +1066,9 @@ write_replaces_atomically(void **state)
 	assert_int_equal(strncmp(text, "# puppetmaster take v1\n", 23), 0);
 	assert_null(strchr(text, 'o'));
 	free(text);
+	/* The file replaced keeps its mode, whatever the umask. */
 	assert_int_equal(stat(fx->path, &st), 0);
-	assert_int_equal(st.st_mode & 0777, 0644);
+	assert_int_equal(st.st_mode & 0777, 0600);
 	assert_int_equal(entries(fx->dir), 1);	/* no .tmp left */
 	assert_int_equal(take_read(fx->path, &back, fx->err, sizeof fx->err),
 	    0);
