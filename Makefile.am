@@ -28,6 +28,7 @@ libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
 	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
+	src/cmd-plot.c src/svg.h src/svg.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/gap.h src/gap.c \
@@ -78,6 +79,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/plot.sh \
 	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes

@@ -3,11 +3,28 @@
  */
 #include "config.h"
 
+#include <langinfo.h>
+#include <locale.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
+
+#define SPARK_COLUMNS	60
+
+/*
+ * Sparkline levels, lowest first: ASCII anywhere, blocks under UTF-8.
+ * No blank level: a gap would read as missing rows.
+ */
+static const char *const spark_ascii[] = {
+	".", ":", "-", "=", "+", "*", "#", "%", "@"
+};
+static const char *const spark_blocks[] = {
+	"\u2581", "\u2582", "\u2583", "\u2584", "\u2585", "\u2586",
+	"\u2587", "\u2588"
+};
 
 struct speeds {
 	double mean, max;	/* world units per second */
@@ -31,6 +48,93 @@ path_speeds(const struct pm_pose *p, size_t n, double rate)
 	return s;
 }
 
+/* Columns for n rows: one per row for a short take. */
+static size_t
+spark_columns(size_t n)
+{
+	return n < SPARK_COLUMNS ? n : SPARK_COLUMNS;
+}
+
+/*
+ * One sparkline of v[0..n): each column the mean of its share of the
+ * rows, from the lowest column (lowest level) to the highest (top
+ * level), and after it "LOW to HIGH UNIT".  A range under a tenth of
+ * the highest is drawn as that tenth, so a steady value stays level.
+ */
+static void
+spark(const char *label, const double *v, size_t n, int blocks,
+    const char *unit)
+{
+	const char *const *level = blocks ? spark_blocks : spark_ascii;
+	size_t nlevels = blocks ? 8 : 9, cols = spark_columns(n);
+	double mean[SPARK_COLUMNS], low = INFINITY, top = -INFINITY, span;
+
+	for (size_t c = 0; c < cols; c++) {
+		size_t from = c * n / cols, to = (c + 1) * n / cols;
+
+		mean[c] = 0;
+		for (size_t i = from; i < to; i++)
+			mean[c] += v[i];
+		mean[c] /= (double)(to - from);
+		low = fmin(low, mean[c]);
+		top = fmax(top, mean[c]);
+	}
+	/* Rounding in the file must not fill a steady line's range. */
+	span = fmax(top - low, 0.1 * fabs(top));
+	printf("  %-9s|", label);
+	for (size_t c = 0; c < cols; c++)
+		fputs(level[span > 0 ? (size_t)floor((mean[c] - low) / span *
+		    (double)(nlevels - 1) + 0.5) : 0], stdout);
+	printf("| %.2f to %.2f %s\n", low, top, unit);
+}
+
+/* Speed at each row, units/s: from the row before (row 0 as row 1). */
+static void
+row_speeds(const struct pm_pose *p, size_t n, double rate, double *v)
+{
+	for (size_t i = 1; i < n; i++)
+		v[i] = hypot(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y) * rate;
+	v[0] = n > 1 ? v[1] : 0;
+}
+
+/* Distance and speeds over the take, as text sparklines. */
+static void
+print_sparklines(const struct take *t, int blocks)
+{
+	double *v = malloc(t->n * sizeof *v);
+
+	if (v == NULL) {
+		printf("over time: (no memory for %zu rows)\n", t->n);
+		return;
+	}
+	printf("over time: %zu columns of %.2f s, each line from its lowest "
+	    "'%s' to its highest '%s'\n", spark_columns(t->n), (double)t->n / t->rate /
+	    (double)spark_columns(t->n), blocks ? "\u2581" : ".",
+	    blocks ? "\u2588" : "@");
+	if (t->reactor != NULL) {
+		for (size_t i = 0; i < t->n; i++)
+			v[i] = hypot(t->reactor[i].x - t->main[i].x,
+			    t->reactor[i].y - t->main[i].y);
+		spark("distance", v, t->n, blocks, "units apart");
+	}
+	row_speeds(t->main, t->n, t->rate, v);
+	spark("main", v, t->n, blocks, "units/s");
+	if (t->reactor != NULL) {
+		row_speeds(t->reactor, t->n, t->rate, v);
+		spark("reactor", v, t->n, blocks, "units/s");
+	}
+	free(v);
+}
+
+/* Whether the terminal's locale is UTF-8, so blocks can be shown. */
+static int
+locale_utf8(void)
+{
+	if (setlocale(LC_CTYPE, "") == NULL)
+		return 0;
+	return strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
+}
+
 /* How the engine will take the reactor's look, as it decides on training. */
 static void
 print_look(const struct take *t)
@@ -52,11 +156,17 @@ cmd_info(int argc, char **argv)
 {
 	struct take t;
 	struct speeds ms, rs;
+	int ascii = 0;
 
 	if (argc == 2 && (strcmp(argv[1], "-h") == 0 ||
 	    strcmp(argv[1], "--help") == 0)) {
-		printf("Usage: puppetmaster info TAKE\n");
+		printf("Usage: puppetmaster info [--ascii] TAKE\n");
 		return 0;
+	}
+	if (argc == 3 && strcmp(argv[1], "--ascii") == 0) {
+		ascii = 1;
+		argc--;
+		argv++;
 	}
 	if (argc != 2)
 		return cmd_usage_error("info", "wants one TAKE file, got %d",
@@ -97,6 +207,7 @@ cmd_info(int argc, char **argv)
 		    dmean, dmin, dmax);
 		print_look(&t);
 	}
+	print_sparklines(&t, !ascii && locale_utf8());
 	take_free(&t);
 	return 0;
 }

@@ -19,6 +19,7 @@ int cmd_demo(int argc, char **argv);
 int cmd_ui(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_trim(int argc, char **argv);
+int cmd_plot(int argc, char **argv);
 
 /* Print "puppetmaster: " and a formatted message on stderr. */
 void cmd_error(const char *fmt, ...)

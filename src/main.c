@@ -19,6 +19,7 @@ static const struct command {
 	{ "demo", cmd_demo, "run the bundled behaviour headless and report" },
 	{ "bench", cmd_bench, "measure the engine's cost per step" },
 	{ "trim", cmd_trim, "take the pauses out of a take" },
+	{ "plot", cmd_plot, "draw a take's paths on its stage as SVG" },
 	{ NULL, NULL, NULL }
 };
 
@@ -42,13 +43,17 @@ usage(FILE *f)
 	    "Commands:\n"
 	    "  synth [--start X,Y,DIR] [--trace] [-o FILE] BEHAVIOR INPUT\n"
 	    "        train on BEHAVIOR and write the reaction to INPUT\n"
-	    "  info TAKE\n"
-	    "        print a summary of a take file\n"
+	    "  info [--ascii] TAKE\n"
+	    "        print a summary of a take file, with sparklines\n"
 	    "  demo [BEHAVIOR]\n"
 	    "        drive the bundled (or given) behaviour along a bundled\n"
 	    "        path, headless, and print what the reactor did\n"
 	    "  trim [--idle SECONDS] [--keep SECONDS] [-o FILE] TAKE\n"
 	    "        shorten stretches where both characters stand still\n"
+	    "  plot [--synth BEHAVIOR] [--ticks S] [--marks S] [-o FILE.svg] "
+	    "TAKE\n"
+	    "        draw the paths on the stage as SVG; --synth beside a run\n"
+	    "        synthesised from BEHAVIOR along TAKE\n"
 	    "  bench [--quick]\n"
 	    "        time the engine: cost per step by length of training\n"
 	    "        beside the plain search, N reactors per tick, memory\n"

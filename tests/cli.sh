@@ -192,4 +192,58 @@ then fail "no 80 s row: $(cat "$TMP/out")"
 elif ! grep -Eq '^ +100 +[0-9.]+ ms' "$TMP/out"; then fail "no reactor rows"
 else ok; fi
 
+# A reactor walking away at 1 unit/s from a main standing still: the
+# distance line climbs from the lowest level to the top, the reactor's
+# speed is flat, and the main's is flat at 0.
+{
+	printf '# puppetmaster take v1\n# rate: 40\n# stage: 100 60\n'
+	printf 't,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir\n'
+	awk 'BEGIN { for (i = 0; i < 2400; i++)
+	    printf "%.3f,10,30,0,%.4f,30,0\n", i / 40, 11 + i / 40 }'
+} >"$TMP/away.take"
+# spark LABEL: the sparkline between the bars on LABEL's line.
+spark() {
+	sed -n "s/^  $1 *|\(.*\)| .*/\1/p" "$TMP/out"
+}
+
+begin info-sparklines-ascii
+run env LC_ALL=C "$PM" info "$TMP/away.take"
+d=$(spark distance) r=$(spark reactor) m=$(spark main)
+climbs=$(printf '%s' "$d" | fold -w 1 | awk '
+    BEGIN { lv = ".:-=+*#%@" } { l = index(lv, $0); if (l < p) bad = 1; p = l }
+    END { print bad ? "no" : "yes" }')
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ ${#d} -ne 60 ]; then fail "distance line '$d' is ${#d} columns"
+elif printf '%s%s%s' "$d" "$r" "$m" | LC_ALL=C grep -q '[^.:=+*#%@-]'; then
+	fail "not ASCII levels: '$d' '$r' '$m'"
+elif [ "$climbs" != yes ] || [ "${d#.}" = "$d" ] || [ "${d%@}" = "$d" ]; then
+	fail "distance does not climb from . to @: '$d'"
+elif [ "$r" != "$(printf '%60s' | tr ' ' .)" ]; then fail "reactor '$r'"
+elif ! grep -q '^  distance .*| 1\.[0-9]* to 60\.[0-9]* units apart$' \
+    "$TMP/out"; then fail "distance range: $(grep distance "$TMP/out")"
+elif ! grep -q '^  main .*| 0\.00 to 0\.00 units/s$' "$TMP/out"; then
+	fail "main speed: $(grep '^  main' "$TMP/out")"
+else ok; fi
+
+begin info-sparklines-utf8-and-ascii-option
+run env LC_ALL=C.UTF-8 "$PM" info "$TMP/away.take"
+d=$(spark distance)
+run env LC_ALL=C.UTF-8 "$PM" info --ascii "$TMP/away.take"
+a=$(spark distance)
+first=$(printf '%s' "$d" | cut -c1-3) last=$(printf '%s' "$d" | tail -c 3)
+if [ "$first" != "$(printf '\342\226\201')" ] ||
+    [ "$last" != "$(printf '\342\226\210')" ]; then
+	fail "UTF-8 distance line '$d'"
+elif [ "${a#.}" = "$a" ] || [ "${a%@}" = "$a" ]; then fail "--ascii '$a'"
+else ok; fi
+
+begin info-sparklines-short-input
+# Fewer rows than columns: a column a row; an input has only main's line.
+{ grep '^#' "$TMP/in.take"; grep -v '^#' "$TMP/in.take" | head -n 21; } \
+    >"$TMP/short.take"
+run env LC_ALL=C "$PM" info "$TMP/short.take"
+m=$(spark main)
+[ $rc -eq 0 ] && [ ${#m} -eq 20 ] && [ -z "$(spark distance)" ] && ok ||
+    fail "rc $rc, main '$m'; $(cat "$TMP/out" "$TMP/err")"
+
 finish

@@ -13,7 +13,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PACKAGES="build-essential autoconf automake pkg-config libncurses-dev
-libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux"
+libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux libxml2-utils"
 
 install_missing() {
 	missing=

@@ -1,0 +1,425 @@
+/*
+ * cmd-plot.c - puppetmaster plot: a take's paths on its stage as SVG.
+ *
+ * One panel per take: the stage (its size from the take), each
+ * character's path as a polyline, a short tick in its look direction
+ * every --ticks seconds and a dot with the time every --marks seconds;
+ * a legend under the panels.  With --synth, the behaviour's training and
+ * a run synthesised from it along the take stand side by side.  The world
+ * has y up, SVG y down: rows are flipped into pixels here, so the file
+ * needs no transforms and every number in it is a pixel.
+ */
+#include "config.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cmd.h"
+#include "svg.h"
+
+#define STAGE_PX_W	800.0	/* largest stage drawn, pixels */
+#define STAGE_PX_H	560.0
+#define MARGIN		20.0
+#define HEADING		28.0	/* above each stage */
+#define LEGEND_ROW	20.0
+#define TICK_PX		12.0	/* length of a direction tick */
+#define POINTS_MAX	20000	/* per path; longer ones are thinned */
+
+#define DEFAULT_TICKS	1.0	/* seconds between direction ticks */
+#define DEFAULT_MARKS	10.0	/* seconds between time marks */
+
+/* How each character is drawn: a colour and a dash (without colour too). */
+struct look {
+	const char *cls, *label, *colour, *dash;
+};
+
+static const struct look main_look = {
+	"main", "main character", "#1f5fbf", "none"
+};
+static const struct look reactor_look = {
+	"reactor", "reactor", "#c0392b", "6 3"
+};
+static const struct look synth_look = {
+	"reactor synthesised", "reactor, synthesised", "#d9822b", "2 3"
+};
+static const char *const extra_colours[] = {
+	"#2e8b57", "#8e44ad", "#7f8c8d", "#b8860b"
+};
+#define NCOLOURS (sizeof extra_colours / sizeof extra_colours[0])
+
+struct panel {
+	const struct take *t;
+	const char *heading;
+	const struct look *reactor;	/* how its first reactor is drawn */
+	double x, y, w, h, scale;	/* stage on the page, pixels */
+};
+
+struct plot {
+	double ticks, marks;		/* seconds */
+	struct panel panel[2];
+	size_t npanels;
+};
+
+/* Row i of a path, in the panel's pixels. */
+static double
+px(const struct panel *p, const struct pm_pose *q)
+{
+	return q->x * p->scale;
+}
+
+static double
+py(const struct panel *p, const struct pm_pose *q)
+{
+	return (p->t->stage_h - q->y) * p->scale;
+}
+
+/* Rows a thinned path keeps: every step-th, and the last. */
+static size_t
+path_step(size_t n)
+{
+	return n <= POINTS_MAX ? 1 : (n + POINTS_MAX - 2) / (POINTS_MAX - 1);
+}
+
+/* Every how many rows an event of period seconds falls; at least 1. */
+static size_t
+every_rows(double period, double rate)
+{
+	double r = floor(period * rate + 0.5);
+
+	return r < 1 ? 1 : (size_t)r;
+}
+
+static void
+path_polyline(FILE *f, const struct panel *p, const struct pm_pose *path,
+    const struct look *lk, const char *colour)
+{
+	size_t n = p->t->n, step = path_step(n);
+
+	fprintf(f, "<polyline class=\"path %s\" fill=\"none\" stroke=\"%s\" "
+	    "stroke-width=\"1.5\" stroke-dasharray=\"%s\" points=\"", lk->cls,
+	    colour, lk->dash);
+	for (size_t i = 0; i < n; i += step)
+		fprintf(f, "%s%.2f,%.2f", i == 0 ? "" : " ", px(p, &path[i]),
+		    py(p, &path[i]));
+	if ((n - 1) % step != 0)
+		fprintf(f, " %.2f,%.2f", px(p, &path[n - 1]),
+		    py(p, &path[n - 1]));
+	fputs("\"/>\n", f);
+}
+
+/* The look direction every so often: a tick from the character. */
+static void
+path_ticks(FILE *f, const struct plot *pl, const struct panel *p,
+    const struct pm_pose *path, const struct look *lk, const char *colour)
+{
+	size_t every = every_rows(pl->ticks, p->t->rate);
+
+	fprintf(f, "<g class=\"ticks %s\" stroke=\"%s\" stroke-width=\"1.5\">"
+	    "\n", lk->cls, colour);
+	for (size_t i = 0; i < p->t->n; i += every) {
+		double x = px(p, &path[i]), y = py(p, &path[i]);
+
+		/* World y is up, so the tick's y goes the other way. */
+		fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" "
+		    "y2=\"%.2f\"/>\n", x, y, x + TICK_PX * cos(path[i].dir),
+		    y - TICK_PX * sin(path[i].dir));
+	}
+	fputs("</g>\n", f);
+}
+
+/* A dot and the time since the take began, every so many seconds. */
+static void
+path_marks(FILE *f, const struct plot *pl, const struct panel *p,
+    const struct pm_pose *path, const struct look *lk, const char *colour)
+{
+	size_t every = every_rows(pl->marks, p->t->rate);
+	char label[32];
+
+	fprintf(f, "<g class=\"marks %s\" fill=\"%s\">\n", lk->cls, colour);
+	for (size_t i = 0; i < p->t->n; i += every) {
+		double x = px(p, &path[i]), y = py(p, &path[i]);
+
+		snprintf(label, sizeof label, "%g s", (double)i / p->t->rate);
+		fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\"/>\n", x, y);
+		svg_text(f, x + 4, y - 4, "time", label);
+	}
+	fputs("</g>\n", f);
+}
+
+static void
+draw_character(FILE *f, const struct plot *pl, const struct panel *p,
+    const struct pm_pose *path, const struct look *lk, const char *colour)
+{
+	path_polyline(f, p, path, lk, colour);
+	path_ticks(f, pl, p, path, lk, colour);
+	path_marks(f, pl, p, path, lk, colour);
+}
+
+static void
+draw_panel(FILE *f, const struct plot *pl, const struct panel *p)
+{
+	const struct take *t = p->t;
+	struct look extra = { "reactor extra", NULL, NULL, "4 2 1 2" };
+
+	svg_text(f, p->x, p->y - 10, "heading", p->heading);
+	/* A stage of its own: its viewBox is the stage, and clips to it. */
+	fprintf(f, "<svg class=\"stage\" x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" "
+	    "height=\"%.2f\" viewBox=\"0 0 %.2f %.2f\">\n", p->x, p->y, p->w,
+	    p->h, p->w, p->h);
+	fprintf(f, "<desc>stage %g x %g units, %zu rows at %g Hz</desc>\n",
+	    t->stage_w, t->stage_h, t->n, t->rate);
+	fprintf(f, "<rect class=\"stage\" x=\"0\" y=\"0\" width=\"%.2f\" "
+	    "height=\"%.2f\" fill=\"#fbfaf5\" stroke=\"#444\"/>\n", p->w, p->h);
+	if (t->n > 0) {
+		draw_character(f, pl, p, t->main, &main_look,
+		    main_look.colour);
+		if (t->reactor != NULL)
+			draw_character(f, pl, p, t->reactor, p->reactor,
+			    p->reactor->colour);
+		for (size_t k = 0; k < t->nextra; k++)
+			draw_character(f, pl, p, t->extra[k], &extra,
+			    extra_colours[k % NCOLOURS]);
+	}
+	fputs("</svg>\n", f);
+}
+
+/* One legend row: a sample of the line and its label. */
+static void
+legend_row(FILE *f, double x, double y, const char *colour,
+    const char *dash, const char *label)
+{
+	fprintf(f, "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+	    "stroke=\"%s\" stroke-width=\"2\" stroke-dasharray=\"%s\"/>\n",
+	    x, y - 4, x + 30, y - 4, colour, dash);
+	svg_text(f, x + 38, y, "legend", label);
+}
+
+/* The legend: who is who, then what the ticks and dots mean. */
+static void
+draw_legend(FILE *f, const struct plot *pl, double y)
+{
+	const struct panel *p;
+	char label[64];
+	size_t k, nextra = 0;
+	int reactor = 0, synth = 0;
+
+	for (size_t i = 0; i < pl->npanels; i++) {
+		p = &pl->panel[i];
+		if (p->t->reactor != NULL && p->reactor == &synth_look)
+			synth = 1;
+		else if (p->t->reactor != NULL)
+			reactor = 1;
+		if (p->t->nextra > nextra)
+			nextra = p->t->nextra;
+	}
+	fputs("<g class=\"legend\">\n", f);
+	legend_row(f, MARGIN, y += LEGEND_ROW, main_look.colour,
+	    main_look.dash, main_look.label);
+	if (reactor)
+		legend_row(f, MARGIN, y += LEGEND_ROW, reactor_look.colour,
+		    reactor_look.dash, synth ? "reactor, demonstrated" :
+		    reactor_look.label);
+	if (synth)
+		legend_row(f, MARGIN, y += LEGEND_ROW, synth_look.colour,
+		    synth_look.dash, synth_look.label);
+	for (k = 0; k < nextra; k++) {
+		snprintf(label, sizeof label, "reactor %zu%s", k + 2,
+		    synth ? ", synthesised" : "");
+		legend_row(f, MARGIN, y += LEGEND_ROW,
+		    extra_colours[k % NCOLOURS], "4 2 1 2", label);
+	}
+	snprintf(label, sizeof label, "ticks: look direction every %g s",
+	    pl->ticks);
+	svg_text(f, MARGIN, y += LEGEND_ROW, "legend", label);
+	snprintf(label, sizeof label, "dots: time since the start, every "
+	    "%g s", pl->marks);
+	svg_text(f, MARGIN, y + LEGEND_ROW, "legend", label);
+	fputs("</g>\n", f);
+}
+
+/* Place the panels side by side, each stage as large as fits. */
+static void
+layout(struct plot *pl, double *width, double *height)
+{
+	double x = MARGIN, tallest = 0;
+
+	for (size_t i = 0; i < pl->npanels; i++) {
+		struct panel *p = &pl->panel[i];
+
+		p->scale = fmin(STAGE_PX_W / p->t->stage_w,
+		    STAGE_PX_H / p->t->stage_h);
+		p->w = p->t->stage_w * p->scale;
+		p->h = p->t->stage_h * p->scale;
+		p->x = x;
+		p->y = MARGIN + HEADING;
+		x += p->w + MARGIN;
+		tallest = fmax(tallest, p->h);
+	}
+	*width = x;
+	*height = MARGIN + HEADING + tallest;
+}
+
+static void
+plot_write(FILE *f, struct plot *pl)
+{
+	double w, h, legend_h;
+	size_t nextra = 0;
+
+	layout(pl, &w, &h);
+	for (size_t i = 0; i < pl->npanels; i++)
+		if (pl->panel[i].t->nextra > nextra)
+			nextra = pl->panel[i].t->nextra;
+	/* Who is who (a row per panel besides main), ticks, dots. */
+	legend_h = LEGEND_ROW * (double)(3 + pl->npanels + nextra) + MARGIN;
+	svg_begin(f, fmax(w, 420), h + legend_h);
+	fputs("<style>text { font: 12px sans-serif; fill: #222 } "
+	    "text.heading { font-size: 14px; font-weight: bold } "
+	    "text.time { font-size: 10px; fill: #555 }</style>\n", f);
+	fputs("<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);
+	for (size_t i = 0; i < pl->npanels; i++)
+		draw_panel(f, pl, &pl->panel[i]);
+	draw_legend(f, pl, h);
+	svg_end(f);
+}
+
+/* Write the plot to path ("-": standard output).  0, or -1 and a message. */
+static int
+plot_output(const char *path, struct plot *pl)
+{
+	FILE *f = stdout;
+
+	if (strcmp(path, "-") != 0 && (f = fopen(path, "w")) == NULL) {
+		cmd_error("%s: %s", path, strerror(errno));
+		return -1;
+	}
+	plot_write(f, pl);
+	if (fflush(f) != 0 || ferror(f)) {
+		cmd_error("%s: %s", f == stdout ? "<stdout>" : path,
+		    strerror(errno));
+		if (f != stdout)
+			fclose(f);
+		return -1;
+	}
+	if (f != stdout && fclose(f) != 0) {
+		cmd_error("%s: %s", path, strerror(errno));
+		return -1;
+	}
+	return 0;
+}
+
+/* A period in seconds for --ticks or --marks: positive, at most a day. */
+static int
+parse_period(const char *opt, const char *arg, double *out)
+{
+	char *end;
+	double v = strtod(arg, &end);
+
+	if (end == arg || *end != '\0' || !(v > 0) || v > 86400)
+		return cmd_usage_error("plot", "--%s wants seconds (more than "
+		    "0), not '%s'", opt, arg);
+	*out = v;
+	return 0;
+}
+
+/* The take alone, or the first behaviour's training beside a run. */
+static int
+plot_takes(const char *path, const char *const *synth, size_t nsynth,
+    const char *output, struct plot *pl)
+{
+	struct take in, beh[TAKE_EXTRA_MAX + 1], out;
+	char left[600], right[600];
+	size_t loaded = 0;
+	int rc = 1;
+
+	if (cmd_load_input(path, &in) != 0)
+		return 1;
+	if (nsynth == 0) {
+		snprintf(left, sizeof left, "%s%s%s", path, in.name[0] ?
+		    ": " : "", in.name);
+		pl->panel[0] = (struct panel){ &in, left, &reactor_look,
+		    0, 0, 0, 0, 0 };
+		pl->npanels = 1;
+		rc = plot_output(output, pl) == 0 ? 0 : 1;
+		take_free(&in);
+		return rc;
+	}
+	for (; loaded < nsynth; loaded++)
+		if (cmd_load_behavior(synth[loaded], &beh[loaded]) != 0)
+			goto done;
+	if (cmd_synthesize(beh, synth, nsynth, &in, path, NULL, 0,
+	    DEFAULT_SPACING, 0, &out) != 0)
+		goto done;
+	snprintf(left, sizeof left, "demonstrated: %s", synth[0]);
+	snprintf(right, sizeof right, "synthesised along %s", path);
+	pl->panel[0] = (struct panel){ &beh[0], left, &reactor_look,
+	    0, 0, 0, 0, 0 };
+	pl->panel[1] = (struct panel){ &out, right, &synth_look,
+	    0, 0, 0, 0, 0 };
+	pl->npanels = 2;
+	rc = plot_output(output, pl) == 0 ? 0 : 1;
+	take_free(&out);
+done:
+	for (size_t i = 0; i < loaded; i++)
+		take_free(&beh[i]);
+	take_free(&in);
+	return rc;
+}
+
+int
+cmd_plot(int argc, char **argv)
+{
+	static const struct option longopts[] = {
+		{ "output", required_argument, NULL, 'o' },
+		{ "synth", required_argument, NULL, 's' },
+		{ "ticks", required_argument, NULL, 't' },
+		{ "marks", required_argument, NULL, 'm' },
+		{ "help", no_argument, NULL, 'h' },
+		{ NULL, 0, NULL, 0 }
+	};
+	struct plot pl = { DEFAULT_TICKS, DEFAULT_MARKS, { { 0 } }, 0 };
+	const char *output = "-", *synth[TAKE_EXTRA_MAX + 1];
+	size_t nsynth = 0;
+	int c;
+
+	opterr = 0;
+	optind = 1;
+	/* Options may follow the take: "plot TAKE -o FILE.svg". */
+	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+		switch (c) {
+		case 'o':
+			output = optarg;
+			break;
+		case 's':
+			if (nsynth > TAKE_EXTRA_MAX)
+				return cmd_usage_error("plot", "at most %d "
+				    "--synth behaviours", TAKE_EXTRA_MAX + 1);
+			synth[nsynth++] = optarg;
+			break;
+		case 't':
+		case 'm':
+			if (parse_period(c == 't' ? "ticks" : "marks", optarg,
+			    c == 't' ? &pl.ticks : &pl.marks) != 0)
+				return EXIT_USAGE;
+			break;
+		case 'h':
+			printf("Usage: puppetmaster plot [--synth BEHAVIOR]... "
+			    "[--ticks SECONDS] [--marks SECONDS] [-o FILE.svg] "
+			    "TAKE\n");
+			return 0;
+		case ':':
+			return cmd_usage_error("plot", "option '%s' needs an "
+			    "argument", argv[optind - 1]);
+		default:
+			return cmd_usage_error("plot", "unknown option '%s'",
+			    argv[optind - 1]);
+		}
+	}
+	if (argc - optind != 1)
+		return cmd_usage_error("plot", "wants one TAKE, got %d",
+		    argc - optind);
+	return plot_takes(argv[optind], synth, nsynth, output, &pl);
+}
