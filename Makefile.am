@@ -20,7 +20,8 @@ libpuppet_a_SOURCES = \
 	src/engine/behavior.c \
 	src/engine/match.c \
 	src/engine/synth.c \
-	src/engine/crowd.c
+	src/engine/crowd.c \
+	src/engine/cast.c
 
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
@@ -95,6 +96,7 @@ UNIT_TESTS = \
 	tests/test-recorder \
 	tests/test-search \
 	tests/test-crowd \
+	tests/test-cast \
 	tests/test-trim
 if HAVE_LIBLO
 UNIT_TESTS += tests/test-tuio
@@ -188,6 +190,9 @@ tests_test_trim_LDADD = $(TEST_LIBS)
 tests_test_crowd_SOURCES = tests/test-crowd.c tests/puppeteer.c tests/puppeteer.h
 tests_test_crowd_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_crowd_LDADD = $(TEST_LIBS)
+tests_test_cast_SOURCES = tests/test-cast.c tests/puppeteer.c tests/puppeteer.h
+tests_test_cast_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_cast_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)

@@ -205,23 +205,31 @@ drive_key(struct app *a, int key, struct drive *d, int split)
 	return 0;
 }
 
-/* Fresh live reactors for the active behaviour and the others. */
+/* Fresh live reactors: the active behaviour's first, then the others. */
 static void
 restart_synth(struct app *a)
 {
-	pm_synth_free(a->synth);
-	a->synth = NULL;
+	enum pm_error e;
+
+	pm_cast_free(a->cast);
+	a->cast = NULL;
 	a->has_reactor = 0;
 	memset(&a->info, 0, sizeof a->info);
-	if (a->beh != NULL && pm_synth_new(&a->synth, a->beh, NULL) == PM_OK)
-		a->has_reactor = 1;
-	for (size_t i = 0; i < a->nextra; i++) {
-		struct app_extra *e = &a->extra[i];
-
-		pm_synth_free(e->synth);
-		if (pm_synth_new(&e->synth, e->beh, NULL) != PM_OK)
-			e->synth = NULL;
+	if (a->beh == NULL && a->nextra == 0)
+		return;
+	e = pm_cast_new(&a->cast, APP_EXTRA_MAX + 1, a->stage_w, a->stage_h,
+	    APP_SPACING);
+	if (e == PM_OK && a->beh != NULL)
+		e = pm_cast_add(a->cast, a->beh, NULL);
+	for (size_t i = 0; i < a->nextra && e == PM_OK; i++)
+		e = pm_cast_add(a->cast, a->extra[i].beh, NULL);
+	if (e != PM_OK) {
+		app_say(a, "reactors: %s", pm_strerror(e));
+		pm_cast_free(a->cast);
+		a->cast = NULL;
+		return;
 	}
+	a->has_reactor = a->beh != NULL;
 }
 
 int
@@ -238,15 +246,11 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 		app_say(a, "'%s' has no reactor: not a behaviour", name);
 		return -1;
 	}
-	if (a->crowd == NULL &&
-	    pm_crowd_new(&a->crowd, APP_EXTRA_MAX + 1) != PM_OK) {
-		app_say(a, "out of memory");
-		return -1;
-	}
 	memset(e, 0, sizeof *e);
 	err = take_train(t, 0, &e->beh);
-	if (err == PM_OK)
-		err = pm_synth_new(&e->synth, e->beh, NULL);
+	/* It joins the reactors now if they are playing. */
+	if (err == PM_OK && a->cast != NULL)
+		err = pm_cast_add(a->cast, e->beh, NULL);
 	if (err != PM_OK) {
 		app_say(a, "'%s': %s", name, pm_strerror(err));
 		pm_behavior_free(e->beh);
@@ -255,38 +259,29 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 	}
 	snprintf(e->name, sizeof e->name, "%s", name);
 	a->nextra++;
+	if (a->cast == NULL && a->mode == MODE_PLAY)
+		restart_synth(a);
 	return 0;
 }
 
-/* One PLAY step of every reactor: propose, keep apart, commit. */
+/* One PLAY step of every reactor (pm_cast_step()). */
 static void
 step_reactors(struct app *a)
 {
 	struct pm_pose pose[APP_EXTRA_MAX + 1];
+	struct pm_step_info info[APP_EXTRA_MAX + 1];
 	size_t n = 0;
 
-	if (a->synth != NULL)
-		pm_synth_propose(a->synth, &a->main, &pose[n++], &a->info);
+	if (a->cast == NULL)
+		return;
+	pm_cast_step(a->cast, &a->main, pose, info);
+	/* The cast was made with beh, if any, first; beh has not changed. */
+	if (a->beh != NULL) {
+		a->reactor = pose[n];
+		a->info = info[n++];
+	}
 	for (size_t i = 0; i < a->nextra; i++)
-		if (a->extra[i].synth != NULL)
-			pm_synth_propose(a->extra[i].synth, &a->main,
-			    &pose[n++], NULL);
-	if (n > 1)
-		pm_crowd_separate_on_stage(a->crowd, pose, n, APP_SPACING,
-		    a->stage_w, a->stage_h);
-	else
-		pm_keep_on_stage(pose, n, a->stage_w, a->stage_h);
-	n = 0;
-	if (a->synth != NULL) {
-		pm_synth_commit(a->synth, &pose[n]);
-		a->reactor = pose[n++];
-	}
-	for (size_t i = 0; i < a->nextra; i++) {
-		if (a->extra[i].synth == NULL)
-			continue;
-		pm_synth_commit(a->extra[i].synth, &pose[n]);
 		a->extra[i].pose = pose[n++];
-	}
 }
 
 static void
@@ -347,8 +342,9 @@ app_activate(struct app *a, struct take *t, const char *name)
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
 		return -1;
 	}
-	pm_synth_free(a->synth);
-	a->synth = NULL;
+	/* The reactors play the old behaviour: they go first. */
+	pm_cast_free(a->cast);
+	a->cast = NULL;
 	pm_behavior_free(a->beh);
 	take_free(&a->active);
 	a->beh = b;
@@ -415,21 +411,17 @@ void
 app_finish(struct app *a)
 {
 	stop_recorder(a, NULL);
-	pm_synth_free(a->synth);
+	pm_cast_free(a->cast);
+	a->cast = NULL;
 	pm_behavior_free(a->beh);
-	for (size_t i = 0; i < a->nextra; i++) {
-		pm_synth_free(a->extra[i].synth);
+	for (size_t i = 0; i < a->nextra; i++)
 		pm_behavior_free(a->extra[i].beh);
-	}
 	a->nextra = 0;
-	pm_crowd_free(a->crowd);
-	a->crowd = NULL;
 	take_free(&a->active);
 	take_free(&a->rec_path);
 	take_free(&a->review);
 	take_free(&a->replay);
 	free(a->entries);
-	a->synth = NULL;
 	a->beh = NULL;
 	a->entries = NULL;
 }
@@ -486,8 +478,8 @@ start_record_mode(struct app *a)
 	stop_recorder(a, NULL);
 	take_free(&a->rec_path);
 	take_free(&a->review);
-	pm_synth_free(a->synth);
-	a->synth = NULL;
+	pm_cast_free(a->cast);
+	a->cast = NULL;
 	enter_mode(a, MODE_RECORD);
 	a->rec_phase = REC_READY;
 	a->path_name[0] = '\0';

@@ -83,7 +83,6 @@ struct drive {
 struct app_extra {
 	char name[TAKE_NAME_MAX];
 	struct pm_behavior *beh;
-	struct pm_synth *synth;
 	struct pm_pose pose;
 };
 #define APP_MSG_MAX 160
@@ -101,15 +100,14 @@ struct app {
 	struct pm_pose trail_main[APP_TRAIL], trail_reactor[APP_TRAIL];
 	int trail_len, trail_on;
 
-	/* The active behaviour and its live synthesiser. */
+	/* The active behaviour, the others, and the cast playing them. */
 	struct take active;
 	char active_from[STORE_NAME_MAX];	/* store name, or "" */
 	struct pm_behavior *beh;
-	struct pm_synth *synth;
 	struct pm_step_info info;
 	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
 	size_t nextra;
-	struct pm_crowd *crowd;		/* keeps them from overlapping */
+	struct pm_cast *cast;		/* in PLAY: beh first, then extra */
 
 	/* Recording. */
 	struct store *store;

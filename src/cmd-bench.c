@@ -162,46 +162,35 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 	printf("  %8s %12s %10s\n", "reactors", "tick", "of frame");
 	for (size_t k = 0; k < sizeof counts / sizeof counts[0]; k++) {
 		int n = counts[k], ticks = quick ? 5 : n >= 1000 ? 120 : 400;
-		struct pm_synth **s;
 		struct pm_pose *pose;
-		struct pm_crowd *crowd;
+		struct pm_cast *cast;
 		double t0, dt;
 
 		if (quick && n > 100)
 			break;
-		s = calloc((size_t)n, sizeof *s);
 		pose = calloc((size_t)n, sizeof *pose);
-		if (s == NULL || pose == NULL ||
-		    pm_crowd_new(&crowd, (size_t)n) != PM_OK)
+		if (pose == NULL || pm_cast_new(&cast, (size_t)n, beh->stage_w,
+		    beh->stage_h, DEFAULT_SPACING) != PM_OK)
 			return -1;
 		for (int i = 0; i < n; i++)
-			if (pm_synth_new(&s[i], b, NULL) != PM_OK)
+			if (pm_cast_add(cast, b, NULL) != PM_OK)
 				return -1;
 		/* Warm up past the start (they all begin on one spot and
 		   spread out), then time whole ticks: every reactor
 		   proposes, they are kept apart, every one commits. */
 		t0 = now();
 		for (int t = 0; t < 60 + ticks; t++) {
-			const struct pm_pose *mp = &in->main[(size_t)t % in->n];
-
 			if (t == 60)
 				t0 = now();
-			for (int i = 0; i < n; i++)
-				pm_synth_propose(s[i], mp, &pose[i], NULL);
-			pm_crowd_separate(crowd, pose, (size_t)n,
-			    DEFAULT_SPACING);
-			for (int i = 0; i < n; i++)
-				pm_synth_commit(s[i], &pose[i]);
+			pm_cast_step(cast, &in->main[(size_t)t % in->n], pose,
+			    NULL);
 		}
 		dt = (now() - t0) / ticks;
 		printf("  %8d %9.3f ms %9.1f%%\n", n, dt * 1e3,
 		    100 * dt / 0.025);
 		fflush(stdout);
-		for (int i = 0; i < n; i++)
-			pm_synth_free(s[i]);
-		free(s);
+		pm_cast_free(cast);
 		free(pose);
-		pm_crowd_free(crowd);
 	}
 	pm_behavior_free(b);
 	free(m);

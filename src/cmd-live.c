@@ -23,7 +23,7 @@
 
 struct live {
 	struct live_options *opt;
-	struct pm_synth *synth;
+	struct pm_cast *cast;
 	struct pm_pose main, reactor;
 	int have_main, have_reactor;
 	int fresh;			/* a pose came since the last row */
@@ -148,7 +148,10 @@ live_run(struct live_options *opt, struct take *beh)
 
 		e = take_train(beh, opt->train_flags, &b);
 		if (e == PM_OK)
-			e = pm_synth_new(&l.synth, b, NULL);
+			e = pm_cast_new(&l.cast, 1, l.rec.stage_w,
+			    l.rec.stage_h, DEFAULT_SPACING);
+		if (e == PM_OK)
+			e = pm_cast_add(l.cast, b, NULL);
 		if (e != PM_OK) {
 			cmd_error("%s", pm_strerror(e));
 			goto out;
@@ -171,11 +174,8 @@ live_run(struct live_options *opt, struct take *beh)
 		ticks++;
 		if (!l.have_main)
 			continue;	/* nothing to record before the first pose */
-		if (l.synth != NULL) {
-			pm_synth_propose(l.synth, &l.main, &l.reactor, NULL);
-			pm_keep_on_stage(&l.reactor, 1, l.rec.stage_w,
-			    l.rec.stage_h);
-			pm_synth_commit(l.synth, &l.reactor);
+		if (l.cast != NULL) {
+			pm_cast_step(l.cast, &l.main, &l.reactor, NULL);
 			l.have_reactor = 1;
 		}
 		if (!l.have_reactor)
@@ -183,7 +183,7 @@ live_run(struct live_options *opt, struct take *beh)
 		/* A dropout is bridged or marked, as when recording. */
 		gap_row(&l.gap, &l.main, &l.reactor,
 		    (l.lost[INPUT_MAIN] ? TAKE_LOST_MAIN : 0) |
-		    (l.synth == NULL && l.lost[INPUT_REACTOR] ?
+		    (l.cast == NULL && l.lost[INPUT_REACTOR] ?
 		    TAKE_LOST_REACTOR : 0), append, &l);
 		if (l.failed) {
 			cmd_error("out of memory after %zu rows", l.rec.n);
@@ -218,7 +218,7 @@ live_run(struct live_options *opt, struct take *beh)
 	}
 out:
 	loop_close(in, nin);
-	pm_synth_free(l.synth);
+	pm_cast_free(l.cast);
 	pm_behavior_free(b);
 	take_free(&l.rec);
 	free(l.row_lost);

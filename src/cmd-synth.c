@@ -47,32 +47,34 @@ cmd_load_behavior(const char *path, struct take *t)
 	return 0;
 }
 
-/* What a run of several reactors holds. */
+/* The behaviours of a run and the cast that plays them. */
 struct cast {
 	size_t n;
 	struct pm_behavior *beh[TAKE_EXTRA_MAX + 1];
-	struct pm_synth *syn[TAKE_EXTRA_MAX + 1];
-	struct pm_crowd *crowd;
+	struct pm_cast *cast;
 };
 
 static void
 cast_free(struct cast *c)
 {
-	for (size_t i = 0; i < c->n; i++) {
-		pm_synth_free(c->syn[i]);
+	pm_cast_free(c->cast);
+	for (size_t i = 0; i < c->n; i++)
 		pm_behavior_free(c->beh[i]);
-	}
-	pm_crowd_free(c->crowd);
 }
 
 static int
 cast_new(struct cast *c, const struct take *beh, const char *const *path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, unsigned train_flags)
+    const struct pm_pose *start, unsigned train_flags, double spacing)
 {
-	enum pm_error e = PM_OK;
+	enum pm_error e;
 
 	memset(c, 0, sizeof *c);
+	if ((e = pm_cast_new(&c->cast, nbeh, in->stage_w, in->stage_h,
+	    spacing)) != PM_OK) {
+		cmd_error("%s", pm_strerror(e));
+		return -1;
+	}
 	for (size_t i = 0; i < nbeh; i++) {
 		if (fabs(beh[i].rate - in->rate) > 1e-9) {
 			cmd_error("%s: rate %g Hz differs from the behaviour's "
@@ -84,18 +86,13 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 		c->n = i + 1;
 		e = take_train(&beh[i], train_flags, &c->beh[i]);
 		if (e == PM_OK)
-			e = pm_synth_new(&c->syn[i], c->beh[i],
+			e = pm_cast_add(c->cast, c->beh[i],
 			    i == 0 ? start : NULL);
 		if (e != PM_OK) {
 			cmd_error("%s: %s", path[i], pm_strerror(e));
 			cast_free(c);
 			return -1;
 		}
-	}
-	if (nbeh > 1 && pm_crowd_new(&c->crowd, nbeh) != PM_OK) {
-		cmd_error("out of memory");
-		cast_free(c);
-		return -1;
 	}
 	return 0;
 }
@@ -116,7 +113,7 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 		return -1;
 	}
 	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start,
-	    train_flags) != 0)
+	    train_flags, spacing) != 0)
 		return -1;
 	take_init(out);
 	out->rate = in->rate;
@@ -145,28 +142,16 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 	}
 	for (size_t i = 0; i < in->n; i++) {
 		struct pm_pose pose[TAKE_EXTRA_MAX + 1];
-		struct pm_step_info info;
+		struct pm_step_info info[TAKE_EXTRA_MAX + 1];
 
 		out->main[i] = in->main[i];
-		for (size_t k = 0; k < nbeh; k++)
-			pm_synth_propose(c.syn[k], &in->main[i], &pose[k],
-			    k == 0 ? &info : NULL);
-		if (nbeh > 1)
-			pm_crowd_separate_on_stage(c.crowd, pose, nbeh,
-			    spacing, in->stage_w, in->stage_h);
-		else
-			pm_keep_on_stage(pose, nbeh, in->stage_w,
-			    in->stage_h);
-		for (size_t k = 0; k < nbeh; k++) {
-			pm_synth_commit(c.syn[k], &pose[k]);
-			if (k == 0)
-				out->reactor[i] = pose[0];
-			else
-				out->extra[k - 1][i] = pose[k];
-		}
+		pm_cast_step(c.cast, &in->main[i], pose, info);
+		out->reactor[i] = pose[0];
+		for (size_t k = 1; k < nbeh; k++)
+			out->extra[k - 1][i] = pose[k];
 		if (trace) {
-			out->source[i] = info.source;
-			out->mode[i] = info.mode;
+			out->source[i] = info[0].source;
+			out->mode[i] = info[0].mode;
 		}
 	}
 	cast_free(&c);

@@ -1,7 +1,7 @@
 /*
- * test-noalloc.c - pm_synth_step() never allocates: malloc, calloc,
- * realloc and free are wrapped at link time (-Wl,--wrap=...) and counted
- * while the engine steps.
+ * test-noalloc.c - pm_synth_step() and pm_cast_step() never allocate:
+ * malloc, calloc, realloc and free are wrapped at link time
+ * (-Wl,--wrap=...) and counted while the engine steps.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -89,27 +89,23 @@ test_step_does_not_allocate(void **state)
 	counting = 0;
 	assert_int_equal(calls, 0);
 
-	/* Two reactors in halves, kept apart: no allocation either. */
+	/* Three reactors in a cast, kept apart: no allocation either. */
 	{
-		struct pm_synth *s2;
-		struct pm_crowd *c;
+		struct pm_cast *c;
 
-		assert_int_equal(pm_synth_new(&s2, b, NULL), PM_OK);
-		assert_int_equal(pm_crowd_new(&c, 2), PM_OK);
+		assert_int_equal(pm_cast_new(&c, 3, 100, 60, 3), PM_OK);
+		for (int k = 0; k < 3; k++)
+			assert_int_equal(pm_cast_add(c, b, NULL), PM_OK);
 		counting = 1;
 		for (size_t i = 0; i < NI; i++) {
-			struct pm_pose p[2];
+			struct pm_pose p[3];
+			struct pm_step_info info[3];
 
-			pm_synth_propose(s, &im[i], &p[0], NULL);
-			pm_synth_propose(s2, &im[i], &p[1], NULL);
-			pm_crowd_separate(c, p, 2, 3);
-			pm_synth_commit(s, &p[0]);
-			pm_synth_commit(s2, &p[1]);
+			pm_cast_step(c, &im[i], p, info);
 		}
 		counting = 0;
 		assert_int_equal(calls, 0);
-		pm_crowd_free(c);
-		pm_synth_free(s2);
+		pm_cast_free(c);
 	}
 
 	pm_synth_free(s);

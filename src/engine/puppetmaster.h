@@ -19,6 +19,8 @@
  *	pm_synth_free(s);
  *	pm_behavior_free(b);
  *
+ * Several reactors on one stage are a cast (pm_cast_new() below).
+ *
  * pm_synth_step() never allocates, so it is safe in a real-time loop.  A
  * behaviour is read-only after training and may be shared by any number of
  * synthesisers, on any threads.
@@ -273,6 +275,62 @@ void pm_crowd_separate_on_stage(struct pm_crowd *c, struct pm_pose *poses,
  * commit.  Looks are untouched.
  */
 void pm_keep_on_stage(struct pm_pose *poses, size_t n, double w, double h);
+
+/*
+ * A cast: up to capacity reactors, each with its own behaviour, answering
+ * one main character on a w x h stage and kept spacing world units apart.
+ * One call steps them all; a program with several reactors needs nothing
+ * else from the engine while it runs.
+ *
+ *	pm_cast_new(&c, 3, stage_w, stage_h, 3.0);
+ *	pm_cast_add(c, b1, NULL); pm_cast_add(c, b2, NULL); ...
+ *	for each tick:
+ *		pm_cast_step(c, main_pose, poses, infos);
+ *	pm_cast_free(c);
+ *
+ * The cast owns its synthesisers, not the behaviours: free the cast
+ * before them.
+ */
+struct pm_cast;
+
+/*
+ * An empty cast with room for capacity reactors (allocates).  PM_OK, or
+ * PM_ERR_PARAM (stage not above 0, spacing below 0) or PM_ERR_NOMEM with
+ * *out NULL.
+ */
+enum pm_error pm_cast_new(struct pm_cast **out, size_t capacity, double w,
+    double h, double spacing);
+
+/* Free a cast and its synthesisers; NULL is fine. */
+void pm_cast_free(struct pm_cast *c);
+
+/*
+ * Add a reactor playing behaviour b, starting as pm_synth_new() says
+ * (start may be NULL).  It is reactor number pm_cast_size() before the
+ * call.  PM_OK, PM_ERR_PARAM if the cast is full, or pm_synth_new()'s
+ * error (the cast is then unchanged).  Allocates.
+ */
+enum pm_error pm_cast_add(struct pm_cast *c, const struct pm_behavior *b,
+    const struct pm_pose *start);
+
+/* How many reactors the cast has. */
+size_t pm_cast_size(const struct pm_cast *c);
+
+/*
+ * Start every reactor afresh, as when it was added (allocates).  PM_OK,
+ * or PM_ERR_NOMEM: the reactors not yet restarted go on as they were.
+ */
+enum pm_error pm_cast_restart(struct pm_cast *c);
+
+/*
+ * One tick: every reactor proposes its answer to main, the crowd is
+ * pushed apart on the stage (pm_crowd_separate_on_stage(); with one
+ * reactor that is pm_keep_on_stage()), every reactor commits where it
+ * ended.  poses receives pm_cast_size() poses in the order added; info,
+ * if not NULL, as many step infos.  Deterministic; never allocates.
+ */
+void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
+    struct pm_pose *poses, struct pm_step_info *info);
 
 /*
  * Helpers the engine uses, exported for tests and tools.
