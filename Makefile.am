@@ -85,6 +85,7 @@ check_PROGRAMS = tests/make-takes
 if HAVE_CMOCKA
 UNIT_TESTS = \
 	tests/test-features \
+	tests/test-params \
 	tests/test-haar \
 	tests/test-match \
 	tests/test-take \
@@ -170,6 +171,9 @@ TEST_LIBS = libpmcore.a libpuppet.a $(CMOCKA_LIBS)
 tests_test_features_SOURCES = tests/test-features.c
 tests_test_features_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_features_LDADD = $(TEST_LIBS)
+tests_test_params_SOURCES = tests/test-params.c
+tests_test_params_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_params_LDADD = $(TEST_LIBS)
 tests_test_haar_SOURCES = tests/test-haar.c
 tests_test_haar_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_haar_LDADD = $(TEST_LIBS)

@@ -29,7 +29,8 @@
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
  * parameter each (look_mode, detail_gain, smooth, look_lag, w_present,
- * near_scale, balance_target).
+ * near_scale, balance_target); --set NAME=VALUE sets any by its name
+ * in the engine's table (src/engine/params.c).
  * Everything is a pure function of the fixed seeds below: the output is
  * the same on every run.
  */
@@ -733,8 +734,36 @@ usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
-	    "[--look-lag S] [--present W] [--near S] [--target SHARE]\n");
+	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
+	    "[--set NAME=VALUE]\n");
 	exit(2);
+}
+
+/* --set NAME=VALUE: any engine parameter by its name in the table. */
+static void
+set_param(const char *arg)
+{
+	const char *eq = strchr(arg, '=');
+	char name[64], *end;
+	double v;
+
+	if (eq == NULL || (size_t)(eq - arg) >= sizeof name)
+		usage();
+	memcpy(name, arg, (size_t)(eq - arg));
+	name[eq - arg] = '\0';
+	v = strtod(eq + 1, &end);
+	if (pm_param_find(name) == NULL) {
+		fprintf(stderr, "fidelity: --set: no engine parameter %s\n",
+		    name);
+		exit(2);
+	}
+	if (end == eq + 1 || *end != '\0' ||
+	    pm_params_set(&engine_params, name, v) != PM_OK) {
+		fprintf(stderr, "fidelity: --set %s: %s is not a number from "
+		    "%g to %g\n", name, eq + 1, pm_param_find(name)->min,
+		    pm_param_find(name)->max);
+		exit(2);
+	}
 }
 
 /*
@@ -899,6 +928,7 @@ main(int argc, char **argv)
 	struct pm_pose *ma, *mb[PATHS_B];
 	size_t na, nb;
 	int floor_ = 0, i, k, correct, ref, failed = 0;
+	char msg[256];
 
 	pm_params_default(&engine_params);
 	for (i = 1; i < argc; i++) {
@@ -931,11 +961,15 @@ main(int argc, char **argv)
 			engine_params.w_present = atof(argv[++i]);
 		else if (strcmp(argv[i], "--detail") == 0 && i + 1 < argc)
 			engine_params.detail_gain = atof(argv[++i]);
+		else if (strcmp(argv[i], "--set") == 0 && i + 1 < argc)
+			set_param(argv[++i]);
 		else
 			usage();
 	}
-	if (pm_params_check(&engine_params) != PM_OK)
-		usage();
+	if (pm_params_explain(&engine_params, msg, sizeof msg) != PM_OK) {
+		fprintf(stderr, "fidelity: %s\n", msg);
+		exit(2);
+	}
 
 	na = (size_t)(cf->train_s * RATE);
 	nb = (size_t)(cf->test_s * RATE);

@@ -189,18 +189,19 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
     const struct pm_params *p)
 {
 	struct pm_behavior *b;
-	struct pm_params defaults;
+	struct pm_params full;
 	struct pm_track tm = { 0 }, tr = { 0 };
 	double *mdir = NULL, *scratch = NULL;
 	enum pm_error err = PM_ERR_NOMEM;
 
 	*out = NULL;
-	if (p == NULL) {
-		pm_params_default(&defaults);
-		p = &defaults;
-	}
-	if (pm_params_check(p) != PM_OK)
+	/* From here on p is the library's own struct, in full. */
+	if (p == NULL)
+		pm_params_default(&full);
+	else if (pm_params_check(p) != PM_OK ||
+	    pm_params_import(&full, p) != 0)
 		return PM_ERR_PARAM;
+	p = &full;
 	if (n < (size_t)p->window + 1)
 		return PM_ERR_SHORT;
 	for (size_t i = 0; i < n; i++)

@@ -76,6 +76,12 @@ pm_wrapf(float d)
 	return d;
 }
 
+/*
+ * Copy the caller's p into the library's full struct, with defaults for
+ * the fields beyond p->size; -1 if p->size is wrong.
+ */
+int pm_params_import(struct pm_params *out, const struct pm_params *p);
+
 struct pm_behavior {
 	struct pm_params p;
 	size_t n;			/* training rows */

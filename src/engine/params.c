@@ -1,91 +1,262 @@
 /*
- * params.c - the engine's parameters: the defaults, tuned with the
- * fidelity benchmark (tests/fidelity.c), and the paper's own values.
+ * params.c - the engine's parameters in one table: for each its name,
+ * type, default (tuned with the fidelity benchmark, tests/fidelity.c),
+ * the paper's value, its range and one line of documentation.  The
+ * defaults, the paper's set, the checks, their messages and the access
+ * by name all come from it.
  */
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "internal.h"
 
-void
-pm_params_default(struct pm_params *p)
+#define D(field, def, paper, min, max, doc) \
+	{ #field, PM_PARAM_DOUBLE, def, paper, min, max, doc, \
+	  offsetof(struct pm_params, field) }
+#define I(field, def, paper, min, max, doc) \
+	{ #field, PM_PARAM_INT, def, paper, min, max, doc, \
+	  offsetof(struct pm_params, field) }
+
+/* In the order of struct pm_params; new fields go at the end of both. */
+static const struct pm_param_info params[] = {
+	D(rate, 40, 40, 1, 10000, "samples per second"),
+	I(window, 40, 40, 1, 4096,
+	    "movement-history neighbourhood n, in samples"),
+	D(w_relpos, 1, 1, 0, 1e6, "weight of the relative position"),
+	D(w_rellook, 1, 1, 0, 1e6, "weight of the relative look direction"),
+	D(w_speed, 1, 1, 0, 1e6, "weight of the speeds"),
+	D(near_scale, 5, 0, 0, 1e6,
+	    "units: relative offsets d are matched as d * s / (s + d)"),
+	D(w_present, 1, 0, 0, 1e6,
+	    "extra windows of weight on the newest step of a situation"),
+	D(w_normlook, 1, 1, 0, 1e6, "weight of the normalised look"),
+	D(w_deltadir, 1, 1, 0, 1e6,
+	    "weight of the change of movement direction"),
+	D(balance_target, 0.5, 0.5, 0.001, 0.999,
+	    "wanted share of steps chosen by situation"),
+	D(balance_k0, 1, 1, 0, 1e9,
+	    "initial balancing weight k, at most balance_kmax"),
+	D(balance_step, 0.02, 0.02, 1e-9, 1e9,
+	    "step of k per decision"),
+	D(balance_kmax, 100, 100, 1e-9, 1e9, "upper clamp of k"),
+	D(still_speed, 0.5, 0.5, 0, 1e6,
+	    "units/s below which an entity stands still"),
+	I(smooth, 5, 3, 1, 64,
+	    "moving-average length of the trajectory and the look, samples"),
+	D(look_lag, 0.15, 0, 0, 60,
+	    "s: time constant of the look easing to the wanted one"),
+	D(turn_rate, 0, 0, 0, 1e6,
+	    "radians/s limit on turning the look; 0 learns it"),
+	I(look_mode, PM_LOOK_AUTO, PM_LOOK_NORMALISED, 0, 2,
+	    "0 normalised (paper), 1 bearing, 2 auto: see enum pm_look"),
+	D(look_heading_speed, 5, 5, 1e-6, 1e6,
+	    "units/s from which a normalised look follows the heading alone"),
+	I(haar_levels, 4, 4, 0, 10,
+	    "Haar levels removed from the detail: cut at rate / 2^levels"),
+	I(detail_patch, 16, 16, 1, 4096, "samples per detail patch"),
+	D(detail_gain, 0.3, 1, 0, 100, "scale of the added detail; 0 is off"),
+	I(plain_search, 0, 0, 0, 1,
+	    "1 sums every window afresh each step (checks, benchmarks)"),
+};
+
+#undef D
+#undef I
+
+#define NPARAMS (sizeof params / sizeof params[0])
+
+/* Does the field fit in a caller's struct of the given size? */
+static int
+param_fits(const struct pm_param_info *q, size_t size)
 {
-	p->rate = 40.0;
-	p->window = 40;
+	size_t width = q->type == PM_PARAM_INT ? sizeof(int) :
+	    sizeof(double);
 
-	p->w_relpos = 1.0;
-	p->w_rellook = 1.0;
-	p->w_speed = 1.0;
-	p->w_present = 1.0;
-	p->near_scale = 5.0;
-	p->w_normlook = 1.0;
-	p->w_deltadir = 1.0;
-
-	p->balance_target = 0.5;
-	p->balance_k0 = 1.0;
-	p->balance_step = 0.02;
-	p->balance_kmax = 100.0;
-
-	p->still_speed = 0.5;
-	p->smooth = 5;
-	p->look_lag = 0.15;
-	p->turn_rate = 0.0;
-	p->look_mode = PM_LOOK_AUTO;
-	p->look_heading_speed = 5.0;
-
-	p->haar_levels = 4;
-	p->detail_patch = 16;
-	p->detail_gain = 0.3;
-	p->plain_search = 0;
+	return q->offset + width <= size;
 }
 
-void
-pm_params_paper(struct pm_params *p)
+static double
+param_read(const struct pm_param_info *q, const struct pm_params *p)
 {
-	pm_params_default(p);
-	p->w_present = 0.0;
-	p->near_scale = 0.0;
-	p->smooth = 3;
-	p->look_lag = 0.0;
-	p->look_mode = PM_LOOK_NORMALISED;
-	p->detail_gain = 1.0;
+	const char *at = (const char *)p + q->offset;
+	int i;
+	double d;
+
+	if (q->type == PM_PARAM_INT) {
+		memcpy(&i, at, sizeof i);
+		return i;
+	}
+	memcpy(&d, at, sizeof d);
+	return d;
+}
+
+static void
+param_write(const struct pm_param_info *q, struct pm_params *p, double v)
+{
+	char *at = (char *)p + q->offset;
+	int i;
+
+	if (q->type == PM_PARAM_INT) {
+		i = (int)v;
+		memcpy(at, &i, sizeof i);
+	} else
+		memcpy(at, &v, sizeof v);
 }
 
 static int
-finite_in(double v, double lo, double hi)
+param_valid(const struct pm_param_info *q, double v)
 {
-	return isfinite(v) && v >= lo && v <= hi;
+	if (!isfinite(v) || v < q->min || v > q->max)
+		return 0;
+	return q->type != PM_PARAM_INT || v == floor(v);
+}
+
+static void
+params_fill(struct pm_params *p, size_t size, int paper)
+{
+	memset(p, 0, size);
+	p->size = size;
+	for (size_t i = 0; i < NPARAMS; i++)
+		if (param_fits(&params[i], size))
+			param_write(&params[i], p,
+			    paper ? params[i].paper : params[i].def);
+}
+
+void
+pm_params_init_default(struct pm_params *p, size_t size)
+{
+	params_fill(p, size, 0);
+}
+
+void
+pm_params_init_paper(struct pm_params *p, size_t size)
+{
+	params_fill(p, size, 1);
+}
+
+static int
+size_valid(const struct pm_params *p)
+{
+	return p->size >= offsetof(struct pm_params, rate) + sizeof p->rate &&
+	    p->size <= sizeof *p;
+}
+
+int
+pm_params_import(struct pm_params *out, const struct pm_params *p)
+{
+	if (!size_valid(p))
+		return -1;
+	pm_params_default(out);
+	memcpy((char *)out + sizeof out->size, (const char *)p +
+	    sizeof p->size, p->size - sizeof p->size);
+	return 0;
+}
+
+const struct pm_param_info *
+pm_param_find(const char *name)
+{
+	for (size_t i = 0; i < NPARAMS; i++)
+		if (strcmp(params[i].name, name) == 0)
+			return &params[i];
+	return NULL;
+}
+
+/*
+ * The first field of p out of range, NPARAMS if p->size is wrong, or -1 if
+ * none is; *full is p with defaults beyond its size.
+ */
+static long
+params_first_bad(const struct pm_params *p, struct pm_params *full)
+{
+	if (pm_params_import(full, p) != 0)
+		return NPARAMS;
+	for (size_t i = 0; i < NPARAMS; i++)
+		if (!param_valid(&params[i], param_read(&params[i], full)))
+			return (long)i;
+	/* The one range that depends on another field. */
+	if (full->balance_k0 > full->balance_kmax)
+		return pm_param_find("balance_k0") - params;
+	return -1;
 }
 
 enum pm_error
 pm_params_check(const struct pm_params *p)
 {
-	if (!finite_in(p->rate, 1.0, 10000.0) ||
-	    p->window < 1 || p->window > 4096 ||
-	    !finite_in(p->w_relpos, 0, 1e6) ||
-	    !finite_in(p->w_rellook, 0, 1e6) ||
-	    !finite_in(p->w_speed, 0, 1e6) ||
-	    !finite_in(p->w_present, 0, 1e6) ||
-	    !finite_in(p->near_scale, 0, 1e6) ||
-	    !finite_in(p->w_normlook, 0, 1e6) ||
-	    !finite_in(p->w_deltadir, 0, 1e6) ||
-	    !(p->balance_target > 0 && p->balance_target < 1) ||
-	    !finite_in(p->balance_kmax, 1e-9, 1e9) ||
-	    !finite_in(p->balance_k0, 0, p->balance_kmax) ||
-	    !finite_in(p->balance_step, 1e-9, 1e9) ||
-	    !finite_in(p->still_speed, 0, 1e6) ||
-	    p->smooth < 1 || p->smooth > 64 ||
-	    !finite_in(p->look_lag, 0, 60) ||
-	    !finite_in(p->turn_rate, 0, 1e6) ||
-	    (p->look_mode != PM_LOOK_BEARING &&
-	    p->look_mode != PM_LOOK_NORMALISED &&
-	    p->look_mode != PM_LOOK_AUTO) ||
-	    !finite_in(p->look_heading_speed, 1e-6, 1e6) ||
-	    p->haar_levels < 0 || p->haar_levels > 10 ||
-	    p->detail_patch < 1 || p->detail_patch > 4096 ||
-	    !finite_in(p->detail_gain, 0, 100) ||
-	    (p->plain_search != 0 && p->plain_search != 1))
+	struct pm_params full;
+
+	return params_first_bad(p, &full) < 0 ? PM_OK : PM_ERR_PARAM;
+}
+
+const char *
+pm_params_check_field(const struct pm_params *p)
+{
+	struct pm_params full;
+	long bad = params_first_bad(p, &full);
+
+	if (bad < 0)
+		return NULL;
+	return bad == (long)NPARAMS ? "size" : params[bad].name;
+}
+
+enum pm_error
+pm_params_explain(const struct pm_params *p, char *buf, size_t size)
+{
+	struct pm_params full;
+	long bad = params_first_bad(p, &full);
+	const struct pm_param_info *q;
+
+	if (size == 0)
+		return bad < 0 ? PM_OK : PM_ERR_PARAM;
+	buf[0] = '\0';
+	if (bad < 0)
+		return PM_OK;
+	if (bad == (long)NPARAMS) {
+		snprintf(buf, size, "size is %zu: fill the parameters with "
+		    "pm_params_default() (at most %zu)", p->size, sizeof *p);
 		return PM_ERR_PARAM;
+	}
+	q = &params[bad];
+	snprintf(buf, size, "%s is %g: %s from %g to %g%s (%s)", q->name,
+	    param_read(q, &full),
+	    q->type == PM_PARAM_INT ? "an integer" : "a number", q->min,
+	    q->max, strcmp(q->name, "balance_k0") == 0 ?
+	    " and at most balance_kmax" : "", q->doc);
+	return PM_ERR_PARAM;
+}
+
+const struct pm_param_info *
+pm_param_info(size_t i)
+{
+	return i < NPARAMS ? &params[i] : NULL;
+}
+
+enum pm_error
+pm_params_set(struct pm_params *p, const char *name, double value)
+{
+	const struct pm_param_info *q = pm_param_find(name);
+
+	if (q == NULL || !size_valid(p) || !param_fits(q, p->size) ||
+	    !param_valid(q, value))
+		return PM_ERR_PARAM;
+	param_write(q, p, value);
 	return PM_OK;
+}
+
+enum pm_error
+pm_params_get(const struct pm_params *p, const char *name, double *value)
+{
+	const struct pm_param_info *q = pm_param_find(name);
+
+	if (q == NULL || !size_valid(p) || !param_fits(q, p->size))
+		return PM_ERR_PARAM;
+	*value = param_read(q, p);
+	return PM_OK;
+}
+
+const char *
+pm_version(void)
+{
+	return PM_VERSION;
 }
 
 const char *

@@ -11,7 +11,8 @@
  * Call order:
  *
  *	struct pm_params p;
- *	pm_params_default(&p);			 paper's values
+ *	pm_params_default(&p);			 tuned defaults (or _paper)
+ *	p.smooth = 3;				 any field, or pm_params_set()
  *	pm_behavior_new(&b, main, reactor, n, &p); train (allocates)
  *	pm_synth_new(&s, b, NULL);		 one live reactor (allocates)
  *	for each tick:
@@ -32,7 +33,19 @@
 
 #include <stddef.h>
 
-#define PM_ENGINE_ABI 1
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * The version of this header; pm_version() gives the library's.  The
+ * number is major * 10000 + minor * 100 + patch, for #if.
+ */
+#define PM_VERSION		"0.1.0"
+#define PM_VERSION_NUMBER	100
+
+/* The library's version, PM_VERSION as it was built; never NULL. */
+const char *pm_version(void);
 
 /* A character's pose at one time step. */
 struct pm_pose {
@@ -43,11 +56,24 @@ struct pm_pose {
 /*
  * Every tunable of the engine.  pm_params_default() fills in the
  * defaults, pm_params_paper() the paper's values; each comment gives the
- * default, and the paper's where it differs.  Times and speeds are in
- * seconds and world units per second so they do not change meaning with
- * the sample rate.
+ * default, and the paper's where it differs (the table in params.c,
+ * pm_param_info(), is the reference: range and documentation too).
+ * Times and speeds are in seconds and world units per second so they do
+ * not change meaning with the sample rate.
+ *
+ * A struct rather than an opaque object, so a caller keeps it on the
+ * stack and sets fields by the names documented here, with no call per
+ * field and nothing to free.  It can still grow without breaking
+ * programs built against an older header: its first field is the size
+ * the caller was compiled with (pm_params_default() and
+ * pm_params_paper() are macros that pass sizeof), fields are only ever
+ * added at the end, and the library reads only the fields within
+ * p->size and gives the rest their defaults.  A size larger than the
+ * library knows (a newer header than the library) is refused with
+ * PM_ERR_PARAM, as is 0 (a struct that was never filled in).
  */
 struct pm_params {
+	size_t size;		/* sizeof the caller's struct pm_params */
 	double rate;		/* samples per second (40) */
 	int window;		/* movement-history neighbourhood n, samples (40) */
 
@@ -92,7 +118,7 @@ struct pm_params {
 				   change, radians/s; 0 = learn it from the
 				   demonstration: the 95th percentile of the
 				   reactor's own turning (0) */
-	int look_mode;		/* where the look comes from (PM_LOOK_BEARING;
+	int look_mode;		/* where the look comes from (PM_LOOK_AUTO;
 				   the paper's is PM_LOOK_NORMALISED; see
 				   enum pm_look) */
 	double look_heading_speed; /* PM_LOOK_NORMALISED: target speed
@@ -166,15 +192,69 @@ struct pm_synth;
  * Fill *p with the engine's defaults: the paper's values but for six
  * (look_mode, smooth, look_lag, near_scale, w_present, detail_gain),
  * which were tuned with the fidelity benchmark (tests/fidelity.c) and
- * bring the engine closer to its scripted demonstrators.
+ * bring the engine closer to its scripted demonstrators.  A macro, so
+ * the size of the caller's struct goes with it.
  */
-void pm_params_default(struct pm_params *p);
+#define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))
 
 /* Fill *p with section 4 as the paper gives it (PM_LOOK_NORMALISED...). */
-void pm_params_paper(struct pm_params *p);
+#define pm_params_paper(p)	pm_params_init_paper((p), sizeof *(p))
+
+/* What the two macros call: fill the first size bytes of *p. */
+void pm_params_init_default(struct pm_params *p, size_t size);
+void pm_params_init_paper(struct pm_params *p, size_t size);
 
 /* Check a parameter set; PM_OK or PM_ERR_PARAM. */
 enum pm_error pm_params_check(const struct pm_params *p);
+
+/*
+ * NULL if pm_params_check() passes, else the name of the first field out
+ * of range ("size" if p->size is wrong).
+ */
+const char *pm_params_check_field(const struct pm_params *p);
+
+/*
+ * Write one line on what is wrong with p into buf (at most size bytes,
+ * always terminated if size > 0), e.g. "smooth is 0: an integer from 1
+ * to 64 (moving-average length ...)"; "" if nothing is.  Returns
+ * pm_params_check(p).
+ */
+enum pm_error pm_params_explain(const struct pm_params *p, char *buf,
+    size_t size);
+
+/*
+ * The parameters by name, for tools and configuration files.  Every
+ * field of struct pm_params but size has an entry; pm_param_info(i)
+ * gives the i-th (NULL past the last), pm_param_find() the one named
+ * (NULL if none is).  Integers are given and taken as doubles.
+ */
+enum pm_param_type {
+	PM_PARAM_DOUBLE,
+	PM_PARAM_INT,
+};
+
+struct pm_param_info {
+	const char *name;	/* the field's name */
+	enum pm_param_type type;
+	double def;		/* pm_params_default()'s value */
+	double paper;		/* pm_params_paper()'s value */
+	double min, max;	/* the range pm_params_check() allows */
+	const char *doc;	/* one line of documentation */
+	size_t offset;		/* offsetof(struct pm_params, the field) */
+};
+
+const struct pm_param_info *pm_param_info(size_t i);
+const struct pm_param_info *pm_param_find(const char *name);
+
+/*
+ * Set or read a field by name.  pm_params_set() refuses (PM_ERR_PARAM,
+ * *p unchanged) an unknown name, a field beyond p->size, a value out of
+ * the field's range or, for an integer, not a whole number.
+ */
+enum pm_error pm_params_set(struct pm_params *p, const char *name,
+    double value);
+enum pm_error pm_params_get(const struct pm_params *p, const char *name,
+    double *value);
 
 /* A short English message for an error code; never NULL. */
 const char *pm_strerror(enum pm_error e);
@@ -298,5 +378,9 @@ void pm_haar_inverse(double *x, size_t n, int levels, double *tmp);
  */
 void pm_haar_highpass(const double *x, size_t n, int levels, double *out,
     double *tmp);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

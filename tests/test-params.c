@@ -1,0 +1,203 @@
+/*
+ * test-params.c - the parameter table: defaults, the paper's set, the
+ * checks naming the field, access by name, and callers built against a
+ * shorter struct pm_params.
+ */
+#ifdef HAVE_CONFIG_H
+#include "config.h"
+#endif
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "engine/puppetmaster.h"
+
+static void
+test_version(void **state)
+{
+	unsigned major, minor, patch;
+
+	(void)state;
+	assert_string_equal(pm_version(), PM_VERSION);
+	assert_string_equal(PM_VERSION, PACKAGE_VERSION);
+	assert_int_equal(sscanf(PM_VERSION, "%u.%u.%u", &major, &minor,
+	    &patch), 3);
+	assert_int_equal(PM_VERSION_NUMBER, major * 10000 + minor * 100 +
+	    patch);
+}
+
+/*
+ * The table follows the struct: every field but size, in order, with no
+ * gap that a forgotten double could fill.
+ */
+static void
+test_table_covers_struct(void **state)
+{
+	const struct pm_param_info *q;
+	size_t end = sizeof(size_t), width;
+
+	(void)state;
+	for (size_t i = 0; (q = pm_param_info(i)) != NULL; i++) {
+		width = q->type == PM_PARAM_INT ? sizeof(int) : sizeof(double);
+		assert_true(q->offset >= end);
+		assert_true(q->offset - end < sizeof(double));
+		end = q->offset + width;
+	}
+	assert_true(sizeof(struct pm_params) - end < sizeof(double));
+}
+
+/* Every entry's default and paper value is what the structs hold. */
+static void
+test_table(void **state)
+{
+	struct pm_params def, paper;
+	const struct pm_param_info *q;
+	double v;
+	size_t i;
+
+	(void)state;
+	pm_params_default(&def);
+	pm_params_paper(&paper);
+	assert_int_equal(def.size, sizeof def);
+	for (i = 0; (q = pm_param_info(i)) != NULL; i++) {
+		assert_ptr_equal(pm_param_find(q->name), q);
+		assert_true(q->doc != NULL && q->doc[0] != '\0');
+		assert_true(q->min <= q->def && q->def <= q->max);
+		assert_true(q->min <= q->paper && q->paper <= q->max);
+		assert_int_equal(pm_params_get(&def, q->name, &v), PM_OK);
+		assert_true(v == q->def);
+		assert_int_equal(pm_params_get(&paper, q->name, &v), PM_OK);
+		assert_true(v == q->paper);
+	}
+	assert_true(i > 20);
+	assert_null(pm_param_find("size"));
+	assert_null(pm_param_find("no_such"));
+	/* The six the defaults depart from the paper on, and look_mode's. */
+	assert_int_equal(def.look_mode, PM_LOOK_AUTO);
+	assert_int_equal(paper.look_mode, PM_LOOK_NORMALISED);
+	assert_int_equal(def.smooth, 5);
+	assert_int_equal(paper.smooth, 3);
+	assert_true(def.detail_gain == 0.3 && paper.detail_gain == 1);
+}
+
+static void
+test_set(void **state)
+{
+	struct pm_params p;
+	double v;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_int_equal(pm_params_set(&p, "smooth", 7), PM_OK);
+	assert_int_equal(p.smooth, 7);
+	assert_int_equal(pm_params_set(&p, "look_lag", 0.25), PM_OK);
+	assert_true(p.look_lag == 0.25);
+	assert_int_equal(pm_params_get(&p, "look_lag", &v), PM_OK);
+	assert_true(v == 0.25);
+	/* Refused: unknown, out of range, not whole, NaN; p unchanged. */
+	assert_int_equal(pm_params_set(&p, "smoth", 7), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "smooth", 0), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "smooth", 65), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "smooth", 2.5), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "rate", NAN), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "look_mode", 3), PM_ERR_PARAM);
+	assert_int_equal(p.smooth, 7);
+	assert_true(p.rate == 40);
+	assert_int_equal(pm_params_get(&p, "size", &v), PM_ERR_PARAM);
+}
+
+static void
+test_check(void **state)
+{
+	struct pm_params p;
+	char msg[200];
+
+	(void)state;
+	pm_params_default(&p);
+	assert_null(pm_params_check_field(&p));
+	assert_int_equal(pm_params_explain(&p, msg, sizeof msg), PM_OK);
+	assert_string_equal(msg, "");
+
+	p.smooth = 0;
+	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
+	assert_string_equal(pm_params_check_field(&p), "smooth");
+	assert_int_equal(pm_params_explain(&p, msg, sizeof msg),
+	    PM_ERR_PARAM);
+	assert_non_null(strstr(msg, "smooth is 0: an integer from 1 to 64"));
+
+	pm_params_paper(&p);
+	p.w_present = NAN;
+	assert_string_equal(pm_params_check_field(&p), "w_present");
+	pm_params_default(&p);
+	p.balance_k0 = 200;
+	assert_string_equal(pm_params_check_field(&p), "balance_k0");
+	pm_params_explain(&p, msg, sizeof msg);
+	assert_non_null(strstr(msg, "at most balance_kmax"));
+	/* A message cut to the buffer is still a string. */
+	assert_int_equal(pm_params_explain(&p, msg, 8), PM_ERR_PARAM);
+	assert_int_equal(strlen(msg), 7);
+
+	/* A struct never filled in, or from a newer header. */
+	memset(&p, 0, sizeof p);
+	assert_string_equal(pm_params_check_field(&p), "size");
+	pm_params_default(&p);
+	p.size = sizeof p + 8;
+	assert_string_equal(pm_params_check_field(&p), "size");
+	pm_params_explain(&p, msg, sizeof msg);
+	assert_non_null(strstr(msg, "pm_params_default()"));
+}
+
+/*
+ * A program built against an older header has a shorter struct: the
+ * library reads only what it has, defaults the rest, and trains.
+ */
+static void
+test_older_caller(void **state)
+{
+	struct pm_params p, full;
+	struct pm_pose main_[60], reactor[60];
+	struct pm_behavior *b;
+	size_t older = offsetof(struct pm_params, smooth);
+
+	(void)state;
+	/* Garbage beyond the old size must not be read. */
+	memset(&p, 0x7f, sizeof p);
+	pm_params_init_default(&p, older);
+	assert_int_equal(p.size, older);
+	assert_true(p.rate == 40);
+	p.window = 20;
+	assert_int_equal(pm_params_check(&p), PM_OK);
+	assert_int_equal(pm_params_set(&p, "smooth", 3), PM_ERR_PARAM);
+	for (int i = 0; i < 60; i++) {
+		main_[i] = (struct pm_pose){ i * 0.1, 0, 0 };
+		reactor[i] = (struct pm_pose){ i * 0.1, 1, 0 };
+	}
+	assert_int_equal(pm_behavior_new(&b, main_, reactor, 60, &p), PM_OK);
+	pm_params_default(&full);
+	assert_int_equal(pm_behavior_params(b)->window, 20);
+	assert_int_equal(pm_behavior_params(b)->smooth, full.smooth);
+	assert_true(pm_behavior_params(b)->detail_gain == full.detail_gain);
+	pm_behavior_free(b);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_version),
+		cmocka_unit_test(test_table),
+		cmocka_unit_test(test_table_covers_struct),
+		cmocka_unit_test(test_set),
+		cmocka_unit_test(test_check),
+		cmocka_unit_test(test_older_caller),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
