@@ -26,7 +26,8 @@ libpuppet_a_SOURCES = \
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
-	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
+	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
+	src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
@@ -41,7 +42,7 @@ libpmui_a_SOURCES = \
 	src/input.h src/input.c src/input-curses.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
-	src/cmd-ui.c
+	src/cmd-ui.c src/commands.c
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
@@ -95,7 +96,8 @@ UNIT_TESTS = \
 	tests/test-recorder \
 	tests/test-search \
 	tests/test-crowd \
-	tests/test-trim
+	tests/test-trim \
+	tests/test-manual
 if HAVE_LIBLO
 UNIT_TESTS += tests/test-tuio
 TESTS += tests/tuio-oscsend.sh
@@ -200,6 +202,10 @@ tests_test_recorder_LDADD = $(TEST_LIBS)
 tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
+	$(GPIOD_LIBS)
+tests_test_manual_SOURCES = tests/test-manual.c tests/testutil.c tests/testutil.h
+tests_test_manual_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_manual_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
 tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)

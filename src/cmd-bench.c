@@ -246,24 +246,27 @@ bench_memory(const struct take *beh)
 	return 0;
 }
 
-int
+static const struct cmd_option bench_options[] = {
+	{ "quick", 0, NULL, "only the short cases" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_bench(int argc, char **argv)
 {
 	char behpath[4096], inpath[4096];
 	struct take beh, in;
-	int quick = 0, rc = 0;
+	struct cmd_args p;
+	int quick = 0, rc = 0, c;
 
-	for (int i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--quick") == 0)
-			quick = 1;
-		else if (strcmp(argv[i], "-h") == 0 ||
-		    strcmp(argv[i], "--help") == 0) {
-			printf("Usage: puppetmaster bench [--quick]\n");
-			return 0;
-		} else
-			return cmd_usage_error("bench", "unknown argument '%s'",
-			    argv[i]);
-	}
+	cmd_args_start(&p, &cmd_bench_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0)
+		quick = 1;	/* the only option */
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 0)
+		return cmd_usage_error("bench", "takes no file, got '%s'",
+		    p.rest[0]);
 	datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
 	datadir_path("walk.take", inpath, sizeof inpath);
 	if (cmd_load_behavior(behpath, &beh) != 0)
@@ -282,3 +285,12 @@ cmd_bench(int argc, char **argv)
 	take_free(&beh);
 	return rc;
 }
+
+const struct cmd_entry cmd_bench_entry = {
+	.name = "bench",
+	.run = cmd_bench,
+	.usage = "",
+	.summary = "Time the engine: cost per step by length of training "
+	    "beside the plain\nsearch, N reactors per tick, memory.",
+	.options = bench_options,
+};

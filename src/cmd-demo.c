@@ -52,25 +52,24 @@ report(const struct take *out)
 	    100.0 * (double)(out->n - 1 - nsit) / (double)(out->n - 1));
 }
 
-int
+static int
 cmd_demo(int argc, char **argv)
 {
 	char behpath[4096], inpath[4096];
 	struct take beh, in, out;
-	int rc = 1;
+	struct cmd_args p;
+	int c, rc = 1;
 
-	if (argc > 2)
+	cmd_args_start(&p, &cmd_demo_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0)
+		;
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest > 1)
 		return cmd_usage_error("demo", "wants at most one BEHAVIOR, "
-		    "got %d", argc - 1);
-	if (argc == 2 && (strcmp(argv[1], "-h") == 0 ||
-	    strcmp(argv[1], "--help") == 0)) {
-		printf("Usage: puppetmaster demo [BEHAVIOR]\n");
-		return 0;
-	}
-	if (argc == 2 && argv[1][0] == '-' && argv[1][1] != '\0')
-		return cmd_usage_error("demo", "unknown option '%s'", argv[1]);
-	if (argc == 2)
-		snprintf(behpath, sizeof behpath, "%s", argv[1]);
+		    "got %d", p.nrest);
+	if (p.nrest == 1)
+		snprintf(behpath, sizeof behpath, "%s", p.rest[0]);
 	else
 		datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
 	datadir_path(DEMO_INPUT, inpath, sizeof inpath);
@@ -99,3 +98,11 @@ cmd_demo(int argc, char **argv)
 	take_free(&beh);
 	return rc;
 }
+
+const struct cmd_entry cmd_demo_entry = {
+	.name = "demo",
+	.run = cmd_demo,
+	.usage = "[BEHAVIOR]",
+	.summary = "Drive the bundled (or given) behaviour along a bundled "
+	    "path, headless,\nand print what the reactor did.",
+};

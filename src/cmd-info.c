@@ -47,27 +47,28 @@ print_look(const struct take *t)
 	pm_behavior_free(b);
 }
 
-int
+static int
 cmd_info(int argc, char **argv)
 {
 	struct take t;
 	struct speeds ms, rs;
+	struct cmd_args p;
+	const char *path;
+	int c;
 
-	if (argc == 2 && (strcmp(argv[1], "-h") == 0 ||
-	    strcmp(argv[1], "--help") == 0)) {
-		printf("Usage: puppetmaster info TAKE\n");
-		return 0;
-	}
-	if (argc != 2)
+	cmd_args_start(&p, &cmd_info_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0)
+		;
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 1)
 		return cmd_usage_error("info", "wants one TAKE file, got %d",
-		    argc - 1);
-	if (argv[1][0] == '-' && argv[1][1] != '\0')
-		return cmd_usage_error("info", "unknown option '%s'", argv[1]);
-
-	if (cmd_load_input(argv[1], &t) != 0)
+		    p.nrest);
+	path = p.rest[0];
+	if (cmd_load_input(path, &t) != 0)
 		return 1;
 	ms = path_speeds(t.main, t.n, t.rate);
-	printf("file:      %s\n", argv[1]);
+	printf("file:      %s\n", path);
 	printf("name:      %s\n", t.name[0] ? t.name : "(none)");
 	printf("rows:      %zu\n", t.n);
 	printf("duration:  %.3f s (t %.3f to %.3f)\n", (double)t.n / t.rate,
@@ -100,3 +101,10 @@ cmd_info(int argc, char **argv)
 	take_free(&t);
 	return 0;
 }
+
+const struct cmd_entry cmd_info_entry = {
+	.name = "info",
+	.run = cmd_info,
+	.usage = "TAKE",
+	.summary = "Print a summary of a take file.",
+};

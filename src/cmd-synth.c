@@ -4,7 +4,6 @@
  */
 #include "config.h"
 
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -197,19 +196,30 @@ parse_pose(const char *arg, struct pm_pose *p)
 	return 0;
 }
 
-int
+enum {
+	SYNTH_START, SYNTH_TRACE, SYNTH_OUTPUT, SYNTH_REACTOR, SYNTH_PLAIN,
+	SYNTH_PAPER,
+};
+
+static const struct cmd_option synth_options[] = {
+	[SYNTH_START] = { "start", 0, "X,Y,DIR",
+	    "start the reactor at this pose (units, radians)" },
+	[SYNTH_TRACE] = { "trace", 0, NULL,
+	    "add the source and mode columns" },
+	[SYNTH_OUTPUT] = { "output", 'o', "FILE",
+	    "write to FILE, not standard output" },
+	[SYNTH_REACTOR] = { "reactor", 0, "BEHAVIOR",
+	    "one more reactor (up to 31 more)" },
+	[SYNTH_PLAIN] = { "plain-search", 0, NULL,
+	    "sum every window afresh, as the paper does" },
+	[SYNTH_PAPER] = { "paper", 0, NULL,
+	    "train with the paper's own parameters" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_synth(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "start", required_argument, NULL, 's' },
-		{ "trace", no_argument, NULL, 't' },
-		{ "output", required_argument, NULL, 'o' },
-		{ "reactor", required_argument, NULL, 'r' },
-		{ "plain-search", no_argument, NULL, 'P' },
-		{ "paper", no_argument, NULL, 'p' },
-		{ "help", no_argument, NULL, 'h' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
@@ -217,60 +227,50 @@ cmd_synth(int argc, char **argv)
 	unsigned flags = 0;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
+	struct cmd_args p;
 
-	opterr = 0;
-	optind = 1;
-	while ((c = getopt_long(argc, argv, "+:o:h", longopts, NULL)) != -1) {
+	cmd_args_start(&p, &cmd_synth_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
-		case 's':
-			if (parse_pose(optarg, &start) != 0)
+		case SYNTH_START:
+			if (parse_pose(p.arg, &start) != 0)
 				return cmd_usage_error("synth", "--start wants "
-				    "X,Y,DIR (three numbers), not '%s'", optarg);
+				    "X,Y,DIR (three numbers), not '%s'", p.arg);
 			has_start = 1;
 			break;
-		case 't':
+		case SYNTH_TRACE:
 			trace = 1;
 			break;
-		case 'o':
-			output = optarg;
+		case SYNTH_OUTPUT:
+			output = p.arg;
 			break;
-		case 'P':
+		case SYNTH_PLAIN:
 			flags |= TAKE_TRAIN_PLAIN;
 			break;
-		case 'p':
+		case SYNTH_PAPER:
 			flags |= TAKE_TRAIN_PAPER;
 			break;
-		case 'r':
+		case SYNTH_REACTOR:
 			if (nbeh > TAKE_EXTRA_MAX)
 				return cmd_usage_error("synth", "at most %d "
 				    "reactors", TAKE_EXTRA_MAX + 1);
-			path[nbeh++] = optarg;
+			path[nbeh++] = p.arg;
 			break;
-		case 'h':
-			printf("Usage: puppetmaster synth [--start X,Y,DIR] "
-			    "[--trace] [--reactor BEHAVIOR]... [--plain-search] "
-			    "[--paper] [-o FILE] BEHAVIOR INPUT\n");
-			return 0;
-		case ':':
-			return cmd_usage_error("synth", "option '%s' needs an "
-			    "argument", argv[optind - 1]);
-		default:
-			return cmd_usage_error("synth", "unknown option '%s'",
-			    argv[optind - 1]);
 		}
 	}
-	if (argc - optind != 2)
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 2)
 		return cmd_usage_error("synth", "wants BEHAVIOR and INPUT, "
-		    "got %d file argument%s", argc - optind,
-		    argc - optind == 1 ? "" : "s");
+		    "got %d file argument%s", p.nrest, p.nrest == 1 ? "" : "s");
 
-	path[0] = argv[optind];
+	path[0] = p.rest[0];
 	for (; loaded < nbeh; loaded++)
 		if (cmd_load_behavior(path[loaded], &beh[loaded]) != 0)
 			goto done;
-	if (cmd_load_input(argv[optind + 1], &in) != 0)
+	if (cmd_load_input(p.rest[1], &in) != 0)
 		goto done;
-	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
+	if (cmd_synthesize(beh, path, nbeh, &in, p.rest[1],
 	    has_start ? &start : NULL, trace, DEFAULT_SPACING, flags,
 	    &out) == 0) {
 		if (take_write(output, &out, err, sizeof err) == 0)
@@ -285,3 +285,12 @@ done:
 		take_free(&beh[i]);
 	return rc;
 }
+
+const struct cmd_entry cmd_synth_entry = {
+	.name = "synth",
+	.run = cmd_synth,
+	.usage = "BEHAVIOR INPUT",
+	.summary = "Train on BEHAVIOR and write the reaction to INPUT's path "
+	    "as a take.",
+	.options = synth_options,
+};

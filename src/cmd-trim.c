@@ -3,66 +3,62 @@
  */
 #include "config.h"
 
-#include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "cmd.h"
 #include "trim.h"
 
-int
+enum { TRIM_OPT_IDLE, TRIM_OPT_KEEP, TRIM_OPT_OUTPUT };
+
+static const struct cmd_option trim_options[] = {
+	[TRIM_OPT_IDLE] = { "idle", 0, "SECONDS",
+	    "shorten stillness longer than this (1)" },
+	[TRIM_OPT_KEEP] = { "keep", 0, "SECONDS",
+	    "to this long (0.25)" },
+	[TRIM_OPT_OUTPUT] = { "output", 'o', "FILE",
+	    "write to FILE (may be TAKE), not standard output" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_trim(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "idle", required_argument, NULL, 'i' },
-		{ "keep", required_argument, NULL, 'k' },
-		{ "output", required_argument, NULL, 'o' },
-		{ "help", no_argument, NULL, 'h' },
-		{ NULL, 0, NULL, 0 }
-	};
 	double idle = TRIM_IDLE, keep = TRIM_KEEP, *target;
 	const char *output = "-";
 	struct trim_result res;
+	struct cmd_args p;
 	struct take t;
 	char err[512], *end;
 	int c;
 
-	opterr = 0;
-	optind = 1;
-	while ((c = getopt_long(argc, argv, "+:o:h", longopts, NULL)) != -1) {
+	cmd_args_start(&p, &cmd_trim_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
-		case 'i':
-		case 'k':
-			target = c == 'i' ? &idle : &keep;
-			*target = strtod(optarg, &end);
-			if (end == optarg || *end != '\0' || !(*target >= 0) ||
+		case TRIM_OPT_IDLE:
+		case TRIM_OPT_KEEP:
+			target = c == TRIM_OPT_IDLE ? &idle : &keep;
+			*target = strtod(p.arg, &end);
+			if (end == p.arg || *end != '\0' || !(*target >= 0) ||
 			    *target > 3600)
 				return cmd_usage_error("trim", "--%s wants "
-				    "seconds, not '%s'", c == 'i' ? "idle" :
-				    "keep", optarg);
+				    "seconds, not '%s'", trim_options[c].name,
+				    p.arg);
 			break;
-		case 'o':
-			output = optarg;
+		case TRIM_OPT_OUTPUT:
+			output = p.arg;
 			break;
-		case 'h':
-			printf("Usage: puppetmaster trim [--idle SECONDS] "
-			    "[--keep SECONDS] [-o FILE] TAKE\n");
-			return 0;
-		case ':':
-			return cmd_usage_error("trim", "option '%s' needs an "
-			    "argument", argv[optind - 1]);
-		default:
-			return cmd_usage_error("trim", "unknown option '%s'",
-			    argv[optind - 1]);
 		}
 	}
-	if (argc - optind != 1)
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 1)
 		return cmd_usage_error("trim", "wants one TAKE, got %d",
-		    argc - optind);
+		    p.nrest);
 	if (keep > idle)
 		return cmd_usage_error("trim", "--keep (%g s) is longer than "
 		    "--idle (%g s)", keep, idle);
-	if (cmd_load_input(argv[optind], &t) != 0)
+	if (cmd_load_input(p.rest[0], &t) != 0)
 		return 1;
 	take_trim_idle(&t, idle, keep, TRIM_STILL_SPEED, TRIM_STILL_TURN,
 	    &res);
@@ -77,3 +73,12 @@ cmd_trim(int argc, char **argv)
 	take_free(&t);
 	return 0;
 }
+
+const struct cmd_entry cmd_trim_entry = {
+	.name = "trim",
+	.run = cmd_trim,
+	.usage = "TAKE",
+	.summary = "Shorten the stretches of a take where both characters "
+	    "stand still.",
+	.options = trim_options,
+};

@@ -3,11 +3,11 @@
  */
 #include "config.h"
 
-#include <getopt.h>
-#include <stdio.h>
-#include <string.h>
+#include <sys/stat.h>
 
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "app.h"
 #include "cmd.h"
@@ -34,23 +34,74 @@ parse_seconds(const char *s, double *out)
 	return end != s && *end == '\0' && *out > 0 && *out < 1e7 ? 0 : -1;
 }
 
-int
+enum {
+	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
+	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
+};
+
+static const struct cmd_option ui_options[] = {
+	[UI_ASCII] = { "ascii", 0, NULL,
+	    "ASCII glyphs only (also under LANG=C, TERM=vt100)" },
+	[UI_NO_COLOR] = { "no-color", 0, NULL,
+	    "no colour (also when NO_COLOR is set)" },
+	[UI_TAKES_DIR] = { "takes-dir", 0, "DIR",
+	    "where takes are saved\n"
+	    "(default $XDG_DATA_HOME/puppetmaster/takes)" },
+	[UI_REACTOR] = { "reactor", 0, "BEHAVIOR",
+	    "one more reactor in PLAY (up to 8)" },
+	[UI_INPUT] = { "input", 0, "NAME[:OPTIONS]",
+	    "let this input drive the characters too" },
+	[UI_HOLD] = { "hold", 0, "SECONDS",
+	    "show a character its tracker lost this long (2)" },
+	[UI_LIST_INPUTS] = { "list-inputs", 0, NULL,
+	    "list the inputs built in, with their options" },
+	[UI_HEADLESS] = { "headless", 0, NULL,
+	    "no terminal: the inputs drive, the engine answers" },
+	[UI_DURATION] = { "duration", 0, "SECONDS",
+	    "headless: stop after this long" },
+	[UI_RECORD] = { "record", 0, "FILE",
+	    "headless: write the session to FILE" },
+	[UI_PAPER] = { "paper", 0, NULL,
+	    "headless: train with the paper's own parameters" },
+	{ NULL, 0, NULL, NULL }
+};
+
+/* The top-level --help's tail: the commands, from their table. */
+static void
+ui_more_help(FILE *f)
+{
+	fputs("\nCommands:\n", f);
+	cmd_args_list(f, cmd_table);
+	fputs("Each command takes --help for its options.\n"
+	    "\n"
+	    "Exit status: 0 done, 1 bad input or failure, 2 usage error,\n"
+	    "128+N ended by signal N.  See puppetmaster(1) and "
+	    "puppetmaster-take(5).\n", f);
+}
+
+/*
+ * A word that is no file and looks like no path was meant as a command
+ * (puppetmaster help): a usage error naming the commands.
+ */
+static int
+not_a_command(const char *word)
+{
+	struct stat st;
+
+	if (stat(word, &st) == 0 || strchr(word, '/') != NULL ||
+	    strchr(word, '.') != NULL)
+		return 0;
+	fprintf(stderr, "puppetmaster: '%s': %s; the commands are: ", word,
+	    cmd_find(word) != NULL ? "a command goes before any option" :
+	    "no such command or file");
+	cmd_list_names(stderr);
+	fputs("\nTry 'puppetmaster --help'.\n", stderr);
+	return 1;
+}
+
+static int
 cmd_ui(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "ascii", no_argument, NULL, 'a' },
-		{ "no-color", no_argument, NULL, 'C' },
-		{ "takes-dir", required_argument, NULL, 'd' },
-		{ "reactor", required_argument, NULL, 'r' },
-		{ "input", required_argument, NULL, 'i' },
-		{ "list-inputs", no_argument, NULL, 'L' },
-		{ "headless", no_argument, NULL, 'H' },
-		{ "duration", required_argument, NULL, 'D' },
-		{ "record", required_argument, NULL, 'R' },
-		{ "hold", required_argument, NULL, 'O' },
-		{ "paper", no_argument, NULL, 'p' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct live_options live = { .ninputs = 0 };
 	int headless = 0;
 	double hold = 2;
@@ -61,75 +112,73 @@ cmd_ui(int argc, char **argv)
 	struct store store;
 	struct take t;
 	struct app a;
+	struct cmd_args p;
 	int c, rc;
 
-	opterr = 0;
-	optind = 1;
-	while ((c = getopt_long(argc, argv, "+:", longopts, NULL)) != -1) {
+	cmd_args_start(&p, &cmd_ui_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
-		case 'a':
+		case UI_ASCII:
 			opt.ascii = 1;
 			break;
-		case 'C':
+		case UI_NO_COLOR:
 			opt.no_color = 1;
 			break;
-		case 'd':
-			dir = optarg;
+		case UI_TAKES_DIR:
+			dir = p.arg;
 			break;
-		case 'i':
+		case UI_INPUT:
 			if (live.ninputs >= LOOP_INPUTS_MAX - 1)
-				return cmd_usage_error("interface", "at most %d "
+				return cmd_usage_error(NULL, "at most %d "
 				    "--input", LOOP_INPUTS_MAX - 1);
-			live.inputs[live.ninputs++] = optarg;
+			live.inputs[live.ninputs++] = p.arg;
 			break;
-		case 'L':
+		case UI_LIST_INPUTS:
 			list_inputs();
 			return 0;
-		case 'H':
+		case UI_HEADLESS:
 			headless = 1;
 			break;
-		case 'D':
-			if (parse_seconds(optarg, &live.duration) != 0)
-				return cmd_usage_error("interface", "--duration "
-				    "wants seconds above 0, not '%s'", optarg);
+		case UI_DURATION:
+			if (parse_seconds(p.arg, &live.duration) != 0)
+				return cmd_usage_error(NULL, "--duration "
+				    "wants seconds above 0, not '%s'", p.arg);
 			break;
-		case 'R':
-			live.record = optarg;
+		case UI_RECORD:
+			live.record = p.arg;
 			break;
-		case 'p':
+		case UI_PAPER:
 			live.train_flags |= TAKE_TRAIN_PAPER;
 			break;
-		case 'O':
-			if (parse_seconds(optarg, &hold) != 0)
-				return cmd_usage_error("interface", "--hold "
-				    "wants seconds above 0, not '%s'", optarg);
+		case UI_HOLD:
+			if (parse_seconds(p.arg, &hold) != 0)
+				return cmd_usage_error(NULL, "--hold "
+				    "wants seconds above 0, not '%s'", p.arg);
 			break;
-		case 'r':
+		case UI_REACTOR:
 			if (nmore >= APP_EXTRA_MAX)
-				return cmd_usage_error("interface", "at most %d "
+				return cmd_usage_error(NULL, "at most %d "
 				    "--reactor", APP_EXTRA_MAX);
-			more[nmore++] = optarg;
+			more[nmore++] = p.arg;
 			break;
-		case ':':
-			return cmd_usage_error("interface", "option '%s' needs "
-			    "an argument", argv[optind - 1]);
-		default:
-			return cmd_usage_error("interface", "unknown option "
-			    "'%s'", argv[optind - 1]);
 		}
 	}
-	if (argc - optind > 1)
-		return cmd_usage_error("interface", "wants at most one "
-		    "BEHAVIOR, got %d", argc - optind);
-	path = optind < argc ? argv[optind] :
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest > 0 && not_a_command(p.rest[0]))
+		return EXIT_USAGE;
+	if (p.nrest > 1)
+		return cmd_usage_error(NULL, "wants at most one "
+		    "BEHAVIOR, got %d", p.nrest);
+	path = p.nrest > 0 ? p.rest[0] :
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
 	if (headless) {
 		if (live.ninputs == 0)
-			return cmd_usage_error("interface", "--headless wants "
+			return cmd_usage_error(NULL, "--headless wants "
 			    "at least one --input");
 		/* No behaviour named: the inputs drive both characters. */
-		if (optind >= argc)
+		if (p.nrest == 0)
 			return live_run(&live, NULL);
 		if (cmd_load_behavior(path, &t) != 0)
 			return 1;
@@ -138,7 +187,7 @@ cmd_ui(int argc, char **argv)
 		return rc;
 	}
 	if (live.duration > 0 || live.record != NULL || live.train_flags)
-		return cmd_usage_error("interface", "--duration, --record and "
+		return cmd_usage_error(NULL, "--duration, --record and "
 		    "--paper go with --headless");
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
@@ -173,3 +222,15 @@ cmd_ui(int argc, char **argv)
 	app_finish(&a);
 	return rc;
 }
+
+const struct cmd_entry cmd_ui_entry = {
+	.name = NULL,
+	.run = cmd_ui,
+	.usage = "[BEHAVIOR]",
+	.summary = "Design how a character reacts to another by showing it.\n"
+	    "Without a command: the terminal interface on BEHAVIOR, or on the "
+	    "bundled\ndefault (press ? in it for its keys); with --headless, "
+	    "no terminal.",
+	.options = ui_options,
+	.more_help = ui_more_help,
+};

@@ -9,22 +9,34 @@
 
 #include <stddef.h>
 
+#include <stdio.h>
+
+#include "args.h"
 #include "take.h"
 
 #define EXIT_USAGE 2
 
-int cmd_synth(int argc, char **argv);
-int cmd_info(int argc, char **argv);
-int cmd_demo(int argc, char **argv);
-int cmd_ui(int argc, char **argv);
-int cmd_bench(int argc, char **argv);
-int cmd_trim(int argc, char **argv);
+/* The commands, each in its cmd-NAME.c; the interface is no command. */
+extern const struct cmd_entry cmd_synth_entry, cmd_info_entry,
+    cmd_demo_entry, cmd_trim_entry, cmd_bench_entry, cmd_ui_entry;
 
-/* Print "puppetmaster: " and a formatted message on stderr. */
+/* Every command, NULL-terminated (commands.c). */
+extern const struct cmd_entry *const cmd_table[];
+
+/* The command called name, or NULL. */
+const struct cmd_entry *cmd_find(const char *name);
+
+/* "synth, info, ...": the commands' names, for messages. */
+void cmd_list_names(FILE *f);
+
+/* Print "puppetmaster: " and a formatted message on stderr (cmd.c). */
 void cmd_error(const char *fmt, ...)
     __attribute__((format(printf, 1, 2)));
 
-/* A usage error for subcommand cmd: message, hint, returns EXIT_USAGE. */
+/*
+ * A usage error for command cmd (NULL: the interface): the message and
+ * a hint, on stderr; returns EXIT_USAGE.
+ */
 int cmd_usage_error(const char *cmd, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 

@@ -3,105 +3,39 @@
  */
 #include "config.h"
 
-#include <stdarg.h>
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cmd.h"
 
-static const struct command {
-	const char *name;
-	int (*run)(int, char **);
-	const char *summary;
-} commands[] = {
-	{ "synth", cmd_synth, "synthesise a reaction to an input path" },
-	{ "info", cmd_info, "summarise a take file" },
-	{ "demo", cmd_demo, "run the bundled behaviour headless and report" },
-	{ "bench", cmd_bench, "measure the engine's cost per step" },
-	{ "trim", cmd_trim, "take the pauses out of a take" },
-	{ NULL, NULL, NULL }
-};
-
-static void
-usage(FILE *f)
+/*
+ * Whatever the command printed must have reached standard output: a
+ * full disk or a closed pipe is a failure, not a silent success.
+ */
+static int
+close_stdout(int rc)
 {
-	fprintf(f,
-	    "Usage: puppetmaster [--ascii] [--no-color] [--takes-dir DIR] "
-	    "[BEHAVIOR]\n"
-	    "       puppetmaster COMMAND [OPTIONS] [ARGS]\n"
-	    "Design how a character reacts to another by showing it.\n"
-	    "\n"
-	    "Without a command: the terminal interface, on BEHAVIOR or the\n"
-	    "bundled default (press ? in it for its keys).\n"
-	    "  --ascii          ASCII glyphs only (also under LANG=C, "
-	    "TERM=vt100)\n"
-	    "  --no-color       no colour (also when NO_COLOR is set)\n"
-	    "  --takes-dir DIR  where takes are saved (default\n"
-	    "                   $XDG_DATA_HOME/puppetmaster/takes)\n"
-	    "\n"
-	    "Commands:\n"
-	    "  synth [--start X,Y,DIR] [--trace] [-o FILE] BEHAVIOR INPUT\n"
-	    "        train on BEHAVIOR and write the reaction to INPUT\n"
-	    "  info TAKE\n"
-	    "        print a summary of a take file\n"
-	    "  demo [BEHAVIOR]\n"
-	    "        drive the bundled (or given) behaviour along a bundled\n"
-	    "        path, headless, and print what the reactor did\n"
-	    "  trim [--idle SECONDS] [--keep SECONDS] [-o FILE] TAKE\n"
-	    "        shorten stretches where both characters stand still\n"
-	    "  bench [--quick]\n"
-	    "        time the engine: cost per step by length of training\n"
-	    "        beside the plain search, N reactors per tick, memory\n"
-	    "\n"
+	int failed = ferror(stdout);
 
-	    "  -h, --help     show this help\n"
-	    "  -V, --version  show the version\n"
-	    "\n"
-	    "Exit status: 0 done, 1 bad input or failure, 2 usage error.\n"
-	    "See puppetmaster(1) and puppetmaster-take(5).\n");
-}
-
-void
-cmd_error(const char *fmt, ...)
-{
-	va_list ap;
-
-	fputs("puppetmaster: ", stderr);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-}
-
-int
-cmd_usage_error(const char *cmd, const char *fmt, ...)
-{
-	va_list ap;
-
-	fprintf(stderr, "puppetmaster %s: ", cmd);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fprintf(stderr, "\nTry 'puppetmaster --help'.\n");
-	return EXIT_USAGE;
+	errno = 0;
+	if (fclose(stdout) != 0)
+		failed = 1;
+	if (failed && rc == 0) {
+		cmd_error("standard output: %s", errno != 0 ? strerror(errno) :
+		    "write error");
+		return 1;
+	}
+	return rc;
 }
 
 int
 main(int argc, char **argv)
 {
-	if (argc < 2)
-		return cmd_ui(argc, argv);
-	if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
-		usage(stdout);
-		return 0;
-	}
-	if (strcmp(argv[1], "-V") == 0 || strcmp(argv[1], "--version") == 0) {
-		printf("puppetmaster %s\n", PACKAGE_VERSION);
-		return 0;
-	}
-	for (const struct command *c = commands; c->name != NULL; c++)
-		if (strcmp(argv[1], c->name) == 0)
-			return c->run(argc - 1, argv + 1);
-	/* Not a command: options and a behaviour for the interface. */
-	return cmd_ui(argc, argv);
+	const struct cmd_entry *c = argc > 1 ? cmd_find(argv[1]) : NULL;
+
+	/* A command comes first; anything else is the interface's. */
+	if (c != NULL)
+		return close_stdout(c->run(argc - 1, argv + 1));
+	return close_stdout(cmd_ui_entry.run(argc, argv));
 }

@@ -16,6 +16,94 @@ run "$PM" --version
 [ $rc -eq 0 ] && grep -q '^puppetmaster [0-9]' "$TMP/out" && ok ||
     fail "--version: rc $rc, '$(cat "$TMP/out")'"
 
+# --help and --version anywhere, for the interface and each command.
+begin help-anywhere
+bad=
+for args in "--ascii --help" "--headless -h" "--version --ascii" \
+    "synth --help" "synth a b --help" "info -h" "demo --help" \
+    "trim x --help" "bench --help" "synth --version"; do
+	# shellcheck disable=SC2086
+	run "$PM" $args
+	case $args in
+	*--version*) want='^puppetmaster [0-9]' ;;
+	"--"*) want='^Usage: puppetmaster \[OPTIONS\]' ;;
+	*) want="^Usage: puppetmaster ${args%% *} " ;;
+	esac
+	if [ $rc -ne 0 ] || ! grep -q "$want" "$TMP/out" || [ -s "$TMP/err" ]
+	then bad="$bad [$args: rc $rc]"; fi
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+# The top-level help lists every command, from the same table as dispatch.
+begin help-lists-commands
+run "$PM" --help
+bad=
+for c in synth info demo trim bench; do
+	grep -q "^  puppetmaster $c " "$TMP/out" || bad="$bad $c"
+done
+[ -z "$bad" ] && ok || fail "missing:$bad"
+
+begin unknown-command-exit-2
+run "$PM" help
+if [ $rc -ne 2 ]; then fail "rc $rc"
+elif ! grep -q "'help': no such command or file; the commands are: synth, info" \
+    "$TMP/err"; then fail "$(cat "$TMP/err")"
+else
+	run "$PM" --ascii synth a b
+	[ $rc -eq 2 ] && grep -q "'synth': a command goes before" "$TMP/err" &&
+	    ok || fail "command after an option: rc $rc $(cat "$TMP/err")"
+fi
+
+# A missing take file (a path) is still bad input, not a usage error.
+begin missing-behaviour-file-exit-1
+run "$PM" "$TMP/none.take"
+[ $rc -eq 1 ] && grep -q 'none.take' "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+# GNU style: options after the operands, and -- ends the options.
+begin options-after-operands
+run "$PM" synth --trace "$TMP/beh.take" "$TMP/in.take"
+cp "$TMP/out" "$TMP/trace-first"
+run "$PM" synth "$TMP/beh.take" "$TMP/in.take" --trace
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/out" "$TMP/trace-first"; then fail "output differs"
+elif ! grep -q '^t,.*,source,mode$' "$TMP/out"; then fail "no trace columns"
+else ok; fi
+
+begin double-dash-ends-options
+cp "$TMP/in.take" "$TMP/-dash.take"
+(cd "$TMP" && "$PM" info -- -dash.take) >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ $rc -eq 0 ] && grep -q '^file: *-dash.take$' "$TMP/out" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+begin options-diagnosed
+bad=
+for args in "synth -o" "synth --trace=1 a b" "trim --idle" "synth -x a b" \
+    "bench x"; do
+	# shellcheck disable=SC2086
+	run "$PM" $args
+	[ $rc -eq 2 ] && grep -q "Try 'puppetmaster ${args%% *} --help'" \
+	    "$TMP/err" || bad="$bad [$args: rc $rc $(head -n 1 "$TMP/err")]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+# Output that cannot be written is a failure: a full device, made here.
+begin stdout-write-error-exit-1
+if mknod "$TMP/full" c 1 7 2>"$TMP/err"; then
+	bad=
+	for args in "--help" "--version" "--list-inputs" "synth --help" \
+	    "info $TMP/in.take" "demo" "synth $TMP/beh.take $TMP/in.take" \
+	    "trim $TMP/in.take"; do
+		# shellcheck disable=SC2086
+		"$PM" $args >"$TMP/full" 2>"$TMP/err"
+		rc=$?
+		[ $rc -eq 1 ] && grep -q 'No space left' "$TMP/err" ||
+		    bad="$bad [$args: rc $rc]"
+	done
+	[ -z "$bad" ] && ok || fail "$bad"
+else fail "mknod: $(cat "$TMP/err")"; fi
+
 begin usage-errors-exit-2
 bad=
 for args in "--frobnicate" "synth" "synth $TMP/beh.take" \

@@ -183,6 +183,11 @@ if wait_for 'stalker  PLAY \+1'; then
 	wait_glyphs 3 && ok || fail "glyphs: $(glyphs)"
 else fail "no second reactor"; fi
 
+# The README's example: the behaviour first, an option after it.
+begin readme-reactor-example
+start -- "$TOP_SRCDIR/data/bully.take" --ascii --reactor "$TOP_SRCDIR/data/lover.take"
+wait_for 'bully  PLAY \+1' && ok || fail "did not start on bully with lover"
+
 # Another program drives the main character through a named pipe while
 # the interface runs: poses move it, "lost" shows it as lost, garbage is
 # counted on the status line.
