@@ -2,29 +2,36 @@
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.
  *
- *	tests/fidelity [--quick] [--floor] [--paper] [engine options]
+ *	tests/fidelity [--quick] [--floor] [--only tuning|evaluation]
+ *	    [--paper] [engine options]
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
  * (path A, the puppeteer's reaction is the training), drive the engine
- * along PATHS_B other paths (B), and compare what it did with what the
- * puppeteer itself does on B (seed C).  Two references on B frame the
- * numbers: the puppeteer again with other noise (seed D, as good as it
- * gets) and a blind replay of the training reaction, row by row, that
- * ignores the main character.
+ * along other paths (B), and compare what it did with what the puppeteer
+ * itself does on B (seed C).  Two references on B frame the numbers: the
+ * puppeteer again with other noise (seed D, as good as it gets) and a
+ * blind replay of the training reaction, row by row, that ignores the
+ * main character.  Two sets of paths: the tuning paths the defaults were
+ * chosen on (one demonstration, four paths of 45 s), and evaluation paths
+ * that nothing was ever chosen on (three demonstrations, each with a new
+ * path of 90 s; the scores are means over the three).
  *
  * Each measure (distance, bearing, facing, speed, and orbit: how fast the
  * reactor goes round the main character) is a distribution (a histogram
  * with fixed bins, pooled over the paths); two reactions are compared by
  * the 1-D earth mover's distance between their histograms (circular for
  * angles), divided by the puppeteer's own spread of that measure, so 1
- * means "off by a typical variation".  Turning (mean change of look and heading per
- * step) and jitter (mean change of that change: tremor and twitches,
- * not deliberate turns) are ratios to the puppeteer's own.  Then come
- * the start, coherence loops and standing still (extras_print()), and a
- * nearest-centroid classifier, built from puppeteer runs only, says
+ * means "off by a typical variation".  Turning (mean change of look and
+ * heading per step), jitter (mean change of that change: tremor and
+ * twitches, not deliberate turns) and path jerk (second difference of
+ * position) are ratios to the puppeteer's own.  Then come the start,
+ * coherence loops, the mean stretch played straight on, the lag behind
+ * the puppeteer, the orbit rate and standing still (extras_print()), and
+ * a nearest-centroid classifier, built from puppeteer runs only, says
  * which kind each engine reaction looks like, path by path.
  *
- * --quick trains the classifier on fewer, shorter runs (for make check);
+ * --quick trains the classifier on fewer, shorter runs and runs the
+ * tuning paths only (for make check); --only runs one set;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -54,14 +61,8 @@
 #define WARMUP		2.0	/* s left out of every measurement */
 #define MOVING		2.0	/* units/s: slower has no movement direction */
 
-/* Fixed seeds: main paths, and the puppeteer's noise per kind. */
-#define SEED_PATH_A	11	/* demonstration path */
-#define SEED_PATH_B	12	/* + j: the new paths the engine is driven on */
-#define PATHS_B		4	/* how many */
+/* Fixed seeds of the classifier (the sets of paths: set_tuning...). */
 #define SEED_PATH_CLS	100	/* classifier paths: + run number */
-#define SEED_REACT_A	1000	/* + kind: the demonstration's reactor */
-#define SEED_REACT_C	3000	/* + kind: the puppeteer on path B */
-#define SEED_REACT_D	4000	/* + kind: the puppeteer again on B */
 #define SEED_REACT_CLS	5000	/* + 64 * run + kind */
 
 /* Histograms: fixed bins. */
@@ -114,24 +115,23 @@ struct profile {
 	double path_turn;		/* mean |d heading| per step, rad */
 	double look_jitter;		/* mean |d2 look| per step, rad */
 	double path_jitter;		/* mean |d2 heading| per step, rad */
+	double path_jerk;		/* mean |d2 position| per step, units */
+	double orbit_rate;		/* mean of the orbit measure, rad/s */
 	double feat[F_COUNT];
 };
 
 /*
- * The lengths of one run of the benchmark.  The comparison itself costs
- * well under a second, so --quick keeps the demonstration and path B
- * (the floors judge the same numbers the full table shows) and saves on
- * the classifier's runs.
+ * The classifier's runs.  --quick keeps the tuning paths (the floors
+ * judge the same numbers the full table shows), leaves out the
+ * evaluation paths and saves on the classifier's runs.
  */
 struct config {
-	double train_s;		/* demonstration on path A, s */
-	double test_s;		/* path B, s */
 	int cls_runs;		/* classifier runs per kind */
 	double cls_s;		/* length of each, s */
 };
 
-static const struct config config_full = { 60, 45, 16, 45 };
-static const struct config config_quick = { 60, 45, 4, 30 };
+static const struct config config_full = { 16, 45 };
+static const struct config config_quick = { 4, 30 };
 
 /*
  * The floors, set from what the engine measured when they were written
@@ -221,7 +221,7 @@ measure_bin(enum measure m, double v)
 struct accum {
 	double hist[M_COUNT][MAX_BINS];
 	double sum[M_COUNT], sum2[M_COUNT], c[M_COUNT], s[M_COUNT];
-	double look, path, look2, path2;
+	double look, path, look2, path2, jerk;
 	size_t count, nlook, npath, npath2;
 };
 
@@ -261,6 +261,8 @@ accum_add(struct accum *a, const struct pm_pose *m, const struct pm_pose *r,
 			a->s[k] += sin(v[k]);
 		}
 		a->count++;
+		a->jerk += hypot(r[i].x - 2 * r[i - 1].x + r[i - 2].x,
+		    r[i].y - 2 * r[i - 1].y + r[i - 2].y);
 
 		/* Turning is the first difference; jitter the second. */
 		dl = pm_wrap(r[i].dir - r[i - 1].dir);
@@ -310,6 +312,8 @@ profile_finish(const struct accum *a, struct profile *p)
 	p->path_turn = a->npath > 0 ? a->path / (double)a->npath : 0;
 	p->look_jitter = a->nlook > 0 ? a->look2 / (double)a->nlook : 0;
 	p->path_jitter = a->npath2 > 0 ? a->path2 / (double)a->npath2 : 0;
+	p->path_jerk = a->jerk / (double)n;
+	p->orbit_rate = mean[M_ORBIT];
 
 	p->feat[F_DIST_MEAN] = mean[M_DIST];
 	p->feat[F_DIST_SD] = p->spread[M_DIST];
@@ -479,27 +483,10 @@ classifier_classify(const struct classifier *cl, const struct profile *p)
 	return arg;
 }
 
-/* The profiles of one kind on the new paths. */
-struct kind_result {
-	struct profile truth;	/* the puppeteer, seed C, all paths */
-	struct profile engine;
-	struct profile again;	/* the puppeteer, seed D */
-	struct profile blind;	/* the training reaction replayed */
-	double score_engine, score_again, score_blind;
-	/* Each path on its own, for the classifier. */
-	struct profile engine_path[PATHS_B], again_path[PATHS_B];
-	/* The first WARMUP seconds, before the window has filled. */
-	double score_start_engine, score_start_blind;
-	/* Coherence loops: see loops_measure(). */
-	double longest_s, reuse;
-	/* Standing still: see stand_measure(). */
-	double stand_engine, stand_truth;
-};
-
-/* The engine's parameters for the run (--look, --detail). */
+/* The engine's parameters for the run (--paper, --look, --detail...). */
 static struct pm_params engine_params;
 
-/* A behaviour and one synthesiser on it, or exit with a message. */
+/* A behaviour trained on one demonstration, or exit with a message. */
 static struct pm_behavior *
 train(enum puppeteer_kind k, const struct pm_pose *ma,
     const struct pm_pose *ra, size_t na)
@@ -533,6 +520,108 @@ drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
 			src[i] = info.source;
 	}
 	pm_synth_free(s);
+}
+
+/*
+ * Lag: how far one reaction trails another on the same main path.  The
+ * two distance-to-main series are standardised and their correlation is
+ * summed, path by path, for every shift of up to LAG_MAX_STEPS; the best
+ * shift (refined between steps by a parabola through its neighbours) is
+ * the lag, positive when x follows what ref did that much later.  The
+ * series are the change of distance over LAG_SPAN steps, so that a
+ * slow drift of distance does not pull the best shift to an end.  Two
+ * reactions that hardly move alike (a weak peak correlation, printed
+ * beside the lag) have a lag that means little.
+ */
+#define LAG_MAX_STEPS	40	/* 1 s */
+#define LAG_SHIFTS	(2 * LAG_MAX_STEPS + 1)
+#define LAG_SPAN	10	/* steps the change of distance is taken over */
+struct lag {
+	double corr[LAG_SHIFTS];
+};
+
+/* The standardised distance of r to m over rows from .. n-1 into d. */
+static void
+distance_series(const struct pm_pose *m, const struct pm_pose *r,
+    size_t from, size_t n, double *d)
+{
+	double sum = 0, sum2 = 0, mean, sd;
+
+	for (size_t i = from; i < n; i++) {
+		d[i] = hypot(r[i].x - m[i].x, r[i].y - m[i].y) -
+		    hypot(r[i - LAG_SPAN].x - m[i - LAG_SPAN].x,
+		    r[i - LAG_SPAN].y - m[i - LAG_SPAN].y);
+		sum += d[i];
+		sum2 += d[i] * d[i];
+	}
+	mean = sum / (double)(n - from);
+	sd = sqrt(fmax(sum2 / (double)(n - from) - mean * mean, 1e-12));
+	for (size_t i = from; i < n; i++)
+		d[i] = (d[i] - mean) / sd;
+}
+
+static void
+lag_add(struct lag *l, const struct pm_pose *m, const struct pm_pose *x,
+    const struct pm_pose *ref, size_t from, size_t n)
+{
+	double *dx = xcalloc(n, sizeof *dx), *dr = xcalloc(n, sizeof *dr);
+	int half = LAG_SHIFTS / 2;
+
+	distance_series(m, x, from, n, dx);
+	distance_series(m, ref, from, n, dr);
+	for (int s = -half; s <= half; s++) {
+		double sum = 0;
+		size_t count = 0;
+
+		for (size_t i = from + (size_t)half; i + (size_t)half < n;
+		    i++) {
+			sum += dx[i] * dr[(size_t)((long)i - s)];
+			count++;
+		}
+		l->corr[s + half] += count > 0 ? sum / (double)count : 0;
+	}
+	free(dr);
+	free(dx);
+}
+
+/* The lag in milliseconds; *peak gets the correlation there. */
+static double
+lag_ms(const struct lag *l, int paths, double *peak)
+{
+	int best = 0, half = LAG_SHIFTS / 2;
+	double shift;
+
+	for (int s = 1; s < LAG_SHIFTS; s++)
+		if (l->corr[s] > l->corr[best])
+			best = s;
+	shift = best - half;
+	if (best > 0 && best < LAG_SHIFTS - 1) {
+		double a = l->corr[best - 1], b = l->corr[best];
+		double c = l->corr[best + 1], den = a - 2 * b + c;
+
+		if (den < 0)
+			shift += 0.5 * (a - c) / den;
+	}
+	*peak = l->corr[best] / paths;
+	return 1000 * shift / RATE;
+}
+
+/*
+ * Stretches: runs of steps whose target row is the one after the last
+ * step's, a stretch of the demonstration played straight on.  Counts the
+ * steps from .. n-1 with a target, and the stretches they fall in.
+ */
+static void
+stretch_add(const long *src, size_t from, size_t n, size_t *steps,
+    size_t *stretches)
+{
+	for (size_t i = from; i < n; i++) {
+		if (src[i] < 0)
+			continue;
+		(*steps)++;
+		if (i == from || src[i] != src[i - 1] + 1)
+			(*stretches)++;
+	}
 }
 
 /* Mean speed (units/s) of poses r over rows from .. n-1. */
@@ -618,172 +707,349 @@ stand_measure(enum puppeteer_kind k, const struct pm_behavior *b,
 	free(rc);
 }
 
-/* What kind_run() sums: the whole runs, and their first seconds. */
+/*
+ * One run of a kind: a demonstration on path_a, and the new paths the
+ * engine is driven on and the puppeteer plays again (seeds + kind + 64 *
+ * path).
+ */
+#define MAX_PATHS	4
+struct run_spec {
+	uint64_t path_a;	/* demonstration path */
+	uint64_t path_b;	/* + j: the new paths */
+	int paths;		/* how many, at most MAX_PATHS */
+	double train_s, test_s;	/* their lengths */
+	uint64_t react_a;	/* the demonstration's reactor */
+	uint64_t react_c;	/* the puppeteer on the new paths */
+	uint64_t react_d;	/* the puppeteer again, other noise */
+};
+
+/*
+ * The tuning paths are the ones the defaults were chosen on; the
+ * evaluation paths, three demonstrations with a long new path each,
+ * were never looked at while choosing anything, so they say how the
+ * engine does on what it has not seen.
+ */
+#define MAX_RUNS	3
+struct set_spec {
+	const char *name;
+	int runs;
+	struct run_spec run[MAX_RUNS];
+};
+
+static const struct set_spec set_tuning = { "tuning", 1, {
+	{ 11, 12, 4, 60, 45, 1000, 3000, 4000 },
+} };
+static const struct set_spec set_evaluation = { "evaluation", 3, {
+	{ 300, 301, 1, 60, 90, 10000, 10300, 10600 },
+	{ 310, 311, 1, 60, 90, 11000, 11300, 11600 },
+	{ 320, 321, 1, 60, 90, 12000, 12300, 12600 },
+} };
+
+/* Who reacted on the new paths, beside the puppeteer itself. */
+enum who { W_ENGINE, W_AGAIN, W_BLIND, W_COUNT };
+
+/* The ratios to the puppeteer's own, and where they are in a profile. */
+enum { R_LOOK_TURN, R_PATH_TURN, R_LOOK_JITTER, R_PATH_JITTER, R_PATH_JERK,
+	R_COUNT };
+static const struct {
+	const char *name;
+	size_t off;
+} ratio_fields[R_COUNT] = {
+	{ "look turning ratio", offsetof(struct profile, look_turn) },
+	{ "path turning ratio", offsetof(struct profile, path_turn) },
+	{ "look jitter ratio", offsetof(struct profile, look_jitter) },
+	{ "path jitter ratio", offsetof(struct profile, path_jitter) },
+	{ "path jerk ratio", offsetof(struct profile, path_jerk) },
+};
+
+static double
+profile_field(const struct profile *p, size_t off)
+{
+	double v;
+
+	memcpy(&v, (const char *)p + off, sizeof v);
+	return v;
+}
+
+/* A kind on a set of paths: means over the set's runs. */
+struct kind_result {
+	double dist[W_COUNT][M_COUNT];	/* normalised distances */
+	double score[W_COUNT];		/* their mean */
+	double ratio[W_COUNT][R_COUNT];	/* to the puppeteer's own */
+	double lag[2];			/* ms, the engine's and the again */
+	double lag_r[2];		/* the correlation at that shift */
+	double stretch;			/* mean stretch, steps */
+	double orbit_rate[2];		/* rad/s, the engine's, puppeteer's */
+	double start[2];		/* the first WARMUP s: engine, blind */
+	double longest_s, reuse;	/* see loops_measure(); longest: max */
+	double stand[2];		/* see stand_measure(): engine, truth */
+	int paths;			/* paths driven */
+	int named, named_again;		/* paths the classifier named right */
+	int confusion[PUP_KIND_COUNT];	/* what it named the engine's */
+};
+
+/* What kind_run() sums: the whole paths, and their first seconds. */
 enum {
-	A_ENGINE, A_BLIND, A_TRUTH, A_AGAIN,
+	A_ENGINE, A_AGAIN, A_BLIND, A_TRUTH,
 	A_START_TRUTH, A_START_ENGINE, A_START_BLIND,
 	A_COUNT
 };
 
-/* Run kind k on the shared paths. */
+/* The training reaction replayed row by row, looped to n rows. */
 static void
-kind_run(enum puppeteer_kind k, const struct pm_pose *ma, size_t na,
-    struct pm_pose *const mb[PATHS_B], size_t nb, struct kind_result *res)
+blind_replay(const struct pm_pose *ra, size_t na, struct pm_pose *out,
+    size_t n)
 {
-	struct pm_pose *ra = xcalloc(na, sizeof *ra);
-	struct pm_pose *rb = xcalloc(nb, sizeof *rb);
-	struct pm_pose *rt = xcalloc(nb, sizeof *rt);
-	struct accum *acc = xcalloc(A_COUNT, sizeof *acc);
-	/* The first seconds: the puppeteer's, the engine's, the blind's. */
-	struct profile *start = xcalloc(3, sizeof *start);
-	long *src = xcalloc(nb, sizeof *src);
-	struct pm_behavior *b;
-	size_t warm = (size_t)(WARMUP * RATE);
-
-	puppeteer_react(k, ma, na, RATE, NULL, SEED_REACT_A + (uint64_t)k, ra);
-	b = train(k, ma, ra, na);
-	for (int j = 0; j < PATHS_B; j++) {
-		const struct pm_pose *m = mb[j];
-		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
-		double longest, reuse, se, st;
-
-		drive(b, m, nb, rb, src);
-		loops_measure(src, nb, na, &longest, &reuse);
-		res->longest_s = fmax(res->longest_s, longest);
-		res->reuse += reuse / PATHS_B;
-		stand_measure(k, b, m, nb, SEED_REACT_C + seed, &se, &st);
-		res->stand_engine += se / PATHS_B;
-		res->stand_truth += st / PATHS_B;
-		accum_add(&acc[A_ENGINE], m, rb, warm, nb);
-		accum_add(&acc[A_START_ENGINE], m, rb, 0, warm);
-		profile_measure(m, rb, nb, &res->engine_path[j]);
-
-		/* The blind replay: the training reaction, ignoring m. */
-		accum_add(&acc[A_BLIND], m, ra, warm, nb);
-		accum_add(&acc[A_START_BLIND], m, ra, 0, warm);
-
-		puppeteer_react(k, m, nb, RATE, NULL, SEED_REACT_C + seed, rt);
-		accum_add(&acc[A_TRUTH], m, rt, warm, nb);
-		accum_add(&acc[A_START_TRUTH], m, rt, 0, warm);
-		puppeteer_react(k, m, nb, RATE, NULL, SEED_REACT_D + seed, rb);
-		accum_add(&acc[A_AGAIN], m, rb, warm, nb);
-		profile_measure(m, rb, nb, &res->again_path[j]);
-	}
-	profile_finish(&acc[A_ENGINE], &res->engine);
-	profile_finish(&acc[A_BLIND], &res->blind);
-	profile_finish(&acc[A_TRUTH], &res->truth);
-	profile_finish(&acc[A_AGAIN], &res->again);
-	profile_finish(&acc[A_START_TRUTH], &start[0]);
-	profile_finish(&acc[A_START_ENGINE], &start[1]);
-	profile_finish(&acc[A_START_BLIND], &start[2]);
-
-	res->score_engine = overall(&res->engine, &res->truth);
-	res->score_again = overall(&res->again, &res->truth);
-	res->score_blind = overall(&res->blind, &res->truth);
-	res->score_start_engine = overall(&start[1], &start[0]);
-	res->score_start_blind = overall(&start[2], &start[0]);
-	pm_behavior_free(b);
-	free(src);
-	free(start);
-	free(acc);
-	free(rt);
-	free(rb);
-	free(ra);
+	for (size_t i = 0; i < n; i++)
+		out[i] = ra[i % na];
 }
 
-/* One line of ratios to the puppeteer's own: the profile field at off. */
+/* Run kind k on one run of paths; add its results, weighted w, to res. */
 static void
-ratios_print(const char *label, const struct kind_result *res, size_t off)
+kind_run(enum puppeteer_kind k, const struct run_spec *sp,
+    const struct classifier *cl, double w, struct kind_result *res)
 {
-#define FIELD(p) (*(const double *)(const void *)((const char *)(p) + off))
-	printf("  %-18s %8.2f %8.2f %8.2f\n", label,
-	    ratio(FIELD(&res->engine), FIELD(&res->truth)),
-	    ratio(FIELD(&res->again), FIELD(&res->truth)),
-	    ratio(FIELD(&res->blind), FIELD(&res->truth)));
-#undef FIELD
+	size_t na = (size_t)(sp->train_s * RATE), nb = (size_t)(sp->test_s *
+	    RATE), warm = (size_t)(WARMUP * RATE), steps = 0, stretches = 0;
+	struct pm_pose *ma = xcalloc(na, sizeof *ma);
+	struct pm_pose *ra = xcalloc(na, sizeof *ra);
+	struct pm_pose *m = xcalloc(nb, sizeof *m);
+	/* The engine's, the again's, the blind's and the puppeteer's. */
+	struct pm_pose *r[A_TRUTH + 1];
+	struct accum *acc = xcalloc(A_COUNT, sizeof *acc);
+	struct profile *pr = xcalloc(A_COUNT, sizeof *pr), path;
+	struct lag lag[2];
+	long *src = xcalloc(nb, sizeof *src);
+	struct pm_behavior *b;
+
+	memset(lag, 0, sizeof lag);
+	for (int i = 0; i <= A_TRUTH; i++)
+		r[i] = xcalloc(nb, sizeof *r[i]);
+	path_wander(ma, na, RATE, PUP_STAGE_W, PUP_STAGE_H, sp->path_a);
+	puppeteer_react(k, ma, na, RATE, NULL, sp->react_a + (uint64_t)k, ra);
+	blind_replay(ra, na, r[A_BLIND], nb);
+	b = train(k, ma, ra, na);
+	for (int j = 0; j < sp->paths; j++) {
+		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
+		double longest, reuse, se, st;
+		int c;
+
+		path_wander(m, nb, RATE, PUP_STAGE_W, PUP_STAGE_H,
+		    sp->path_b + (uint64_t)j);
+		drive(b, m, nb, r[A_ENGINE], src);
+		puppeteer_react(k, m, nb, RATE, NULL, sp->react_c + seed,
+		    r[A_TRUTH]);
+		puppeteer_react(k, m, nb, RATE, NULL, sp->react_d + seed,
+		    r[A_AGAIN]);
+		for (int i = 0; i <= A_TRUTH; i++)
+			accum_add(&acc[i], m, r[i], warm, nb);
+		accum_add(&acc[A_START_ENGINE], m, r[A_ENGINE], 0, warm);
+		accum_add(&acc[A_START_BLIND], m, r[A_BLIND], 0, warm);
+		accum_add(&acc[A_START_TRUTH], m, r[A_TRUTH], 0, warm);
+		lag_add(&lag[0], m, r[A_ENGINE], r[A_TRUTH], warm, nb);
+		lag_add(&lag[1], m, r[A_AGAIN], r[A_TRUTH], warm, nb);
+
+		loops_measure(src, nb, na, &longest, &reuse);
+		res->longest_s = fmax(res->longest_s, longest);
+		res->reuse += w * reuse / sp->paths;
+		stretch_add(src, warm, nb, &steps, &stretches);
+		stand_measure(k, b, m, nb, sp->react_c + seed, &se, &st);
+		res->stand[0] += w * se / sp->paths;
+		res->stand[1] += w * st / sp->paths;
+
+		profile_measure(m, r[A_ENGINE], nb, &path);
+		c = classifier_classify(cl, &path);
+		res->confusion[c]++;
+		res->named += c == (int)k;
+		profile_measure(m, r[A_AGAIN], nb, &path);
+		res->named_again += classifier_classify(cl, &path) == (int)k;
+		res->paths++;
+	}
+	for (int i = 0; i < A_COUNT; i++)
+		profile_finish(&acc[i], &pr[i]);
+	for (int i = 0; i < W_COUNT; i++) {
+		const struct profile *x = &pr[i], *t = &pr[A_TRUTH];
+
+		for (int q = 0; q < M_COUNT; q++)
+			res->dist[i][q] += w * normalised_distance(q, x, t);
+		res->score[i] += w * overall(x, t);
+		for (int q = 0; q < R_COUNT; q++)
+			res->ratio[i][q] += w * ratio(profile_field(x,
+			    ratio_fields[q].off), profile_field(t,
+			    ratio_fields[q].off));
+	}
+	res->start[0] += w * overall(&pr[A_START_ENGINE], &pr[A_START_TRUTH]);
+	res->start[1] += w * overall(&pr[A_START_BLIND], &pr[A_START_TRUTH]);
+	for (int i = 0; i < 2; i++) {
+		double peak;
+
+		res->lag[i] += w * lag_ms(&lag[i], sp->paths, &peak);
+		res->lag_r[i] += w * peak;
+	}
+	res->stretch += w * (double)steps / (double)(stretches > 0 ?
+	    stretches : 1);
+	res->orbit_rate[0] += w * pr[A_ENGINE].orbit_rate;
+	res->orbit_rate[1] += w * pr[A_TRUTH].orbit_rate;
+
+	pm_behavior_free(b);
+	for (int i = 0; i <= A_TRUTH; i++)
+		free(r[i]);
+	free(src);
+	free(pr);
+	free(acc);
+	free(m);
+	free(ra);
+	free(ma);
+}
+
+/* Every kind on every run of set sp. */
+static void
+set_run(const struct set_spec *sp, const struct classifier *cl,
+    struct kind_result *res)
+{
+	memset(res, 0, PUP_KIND_COUNT * sizeof *res);
+	for (int k = 0; k < PUP_KIND_COUNT; k++)
+		for (int i = 0; i < sp->runs; i++)
+			kind_run(k, &sp->run[i], cl, 1.0 / sp->runs, &res[k]);
+}
+
+static void
+set_header(const struct set_spec *sp)
+{
+	const struct run_spec *r = &sp->run[0];
+
+	printf("== %s paths: %d demonstration%s of %.0f s (path seed%s", sp->name,
+	    sp->runs, sp->runs > 1 ? "s" : "", r->train_s,
+	    sp->runs > 1 ? "s" : "");
+	for (int i = 0; i < sp->runs; i++)
+		printf(" %llu", (unsigned long long)sp->run[i].path_a);
+	printf("), each with %d new path%s of %.0f s\n", r->paths,
+	    r->paths > 1 ? "s" : "", r->test_s);
 }
 
 static void
 kind_print(enum puppeteer_kind k, const struct kind_result *res)
 {
-	const struct profile *t = &res->truth;
-	int m;
-
 	printf("%s\n", puppeteer_name(k));
 	printf("  %-18s %8s %8s %8s\n", "measure", "engine", "again", "blind");
-	for (m = 0; m < M_COUNT; m++)
+	for (int m = 0; m < M_COUNT; m++)
 		printf("  %-18s %8.3f %8.3f %8.3f\n", measure_names[m],
-		    normalised_distance(m, &res->engine, t),
-		    normalised_distance(m, &res->again, t),
-		    normalised_distance(m, &res->blind, t));
-	printf("  %-18s %8.3f %8.3f %8.3f\n", "overall", res->score_engine,
-	    res->score_again, res->score_blind);
-	ratios_print("look turning ratio", res, offsetof(struct profile,
-	    look_turn));
-	ratios_print("path turning ratio", res, offsetof(struct profile,
-	    path_turn));
-	ratios_print("look jitter ratio", res, offsetof(struct profile,
-	    look_jitter));
-	ratios_print("path jitter ratio", res, offsetof(struct profile,
-	    path_jitter));
+		    res->dist[W_ENGINE][m], res->dist[W_AGAIN][m],
+		    res->dist[W_BLIND][m]);
+	printf("  %-18s %8.3f %8.3f %8.3f\n", "overall", res->score[W_ENGINE],
+	    res->score[W_AGAIN], res->score[W_BLIND]);
+	for (int q = 0; q < R_COUNT; q++)
+		printf("  %-18s %8.2f %8.2f %8.2f\n", ratio_fields[q].name,
+		    res->ratio[W_ENGINE][q], res->ratio[W_AGAIN][q],
+		    res->ratio[W_BLIND][q]);
+}
+
+/* The start, loops, stretches, lag, orbit and standing, a line a kind. */
+static void
+extras_print(const struct kind_result *res)
+{
+	printf("\nthe start (first %.0f s, overall distance), coherence loops "
+	    "(longest stretch played straight on, share of steps going back "
+	    "%.0f-%.0f s), mean stretch (steps), lag behind the puppeteer "
+	    "(ms, and the correlation there; the puppeteer again's), orbit rate (rad/s), and standing "
+	    "still (reactor speed, units/s, the last %.0f s of a %.0f s "
+	    "stand):\n", WARMUP, LOOP_MIN_S, LOOP_MAX_S, STAND_MEASURE_S,
+	    STAND_S);
+	printf("  %-9s %6s %6s %8s %6s %7s %5s %4s %5s %4s %6s %6s %6s %6s\n",
+	    "kind", "start", "blind", "longest", "back", "stretch", "lag", "r",
+	    "again", "r", "orbit", "pupp", "stand", "pupp");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		const struct kind_result *r = &res[k];
+
+		printf("  %-9s %6.3f %6.3f %7.2fs %5.1f%% %7.2f %5.0f %4.2f "
+		    "%5.0f %4.2f %6.2f %6.2f %6.2f %6.2f\n", puppeteer_name(k),
+		    r->start[0], r->start[1], r->longest_s, 100 * r->reuse,
+		    r->stretch, r->lag[0], r->lag_r[0], r->lag[1], r->lag_r[1],
+		    r->orbit_rate[0], r->orbit_rate[1],
+		    r->stand[0], r->stand[1]);
+	}
+}
+
+/* The confusion of the classifier; returns the kinds recognised. */
+static int
+recognition_print(const struct config *cf, const struct kind_result *res,
+    int *ref_out)
+{
+	int correct = 0, ref = 0;
+
+	printf("\nrecognition of the engine's reactions, %d paths per kind "
+	    "(nearest centroid on %d puppeteer runs of %.0f s per kind)\n",
+	    res[0].paths, cf->cls_runs, cf->cls_s);
+	printf("  %-10s", "true\\got");
+	for (int j = 0; j < PUP_KIND_COUNT; j++)
+		printf(" %8.8s", puppeteer_name(j));
+	printf("\n");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		printf("  %-10s", puppeteer_name(k));
+		for (int j = 0; j < PUP_KIND_COUNT; j++)
+			printf(" %8d", res[k].confusion[j]);
+		printf("\n");
+		correct += 2 * res[k].named > res[k].paths;
+		ref += 2 * res[k].named_again > res[k].paths;
+	}
+	printf("engine recognised %d of %d kinds (most of their paths); the "
+	    "puppeteer again (seed D) %d of %d\n", correct, PUP_KIND_COUNT,
+	    ref, PUP_KIND_COUNT);
+	*ref_out = ref;
+	return correct;
+}
+
+/*
+ * The set in one table, a line a kind: the scores, the ratios that
+ * matter most, lag, stretch, orbit, standing and the paths named right.
+ */
+static void
+summary_print(const struct set_spec *sp, const struct kind_result *res)
+{
+	printf("\nsummary, %s paths:\n", sp->name);
+	printf("  %-9s %6s %6s %6s %6s %6s %6s %5s %6s %11s %11s %5s\n",
+	    "kind", "engine", "again", "blind", "jerk", "pjit", "ljit", "lag",
+	    "strtch", "orbit(pup)", "stand(pup)", "named");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		const struct kind_result *r = &res[k];
+
+		printf("  %-9s %6.3f %6.3f %6.3f %6.2f %6.2f %6.2f %5.0f %6.2f "
+		    "%5.2f(%4.2f) %5.2f(%4.2f) %2d/%d\n", puppeteer_name(k),
+		    r->score[W_ENGINE], r->score[W_AGAIN], r->score[W_BLIND],
+		    r->ratio[W_ENGINE][R_PATH_JERK],
+		    r->ratio[W_ENGINE][R_PATH_JITTER],
+		    r->ratio[W_ENGINE][R_LOOK_JITTER], r->lag[0], r->stretch,
+		    r->orbit_rate[0], r->orbit_rate[1], r->stand[0],
+		    r->stand[1], r->named, r->paths);
+	}
+}
+
+/* Run, and print, one set; the kinds recognised, and the puppeteer's. */
+static int
+set_report(const struct set_spec *sp, const struct config *cf,
+    const struct classifier *cl, struct kind_result *res, int *ref)
+{
+	int correct;
+
+	set_header(sp);
+	set_run(sp, cl, res);
+	for (int k = 0; k < PUP_KIND_COUNT; k++)
+		kind_print(k, &res[k]);
+	extras_print(res);
+	correct = recognition_print(cf, res, ref);
+	summary_print(sp, res);
+	printf("\n");
+	return correct;
 }
 
 static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
+	    "[--only tuning|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE]\n");
 	exit(2);
-}
-
-/*
- * Classify the engine's reaction of every kind on every new path; print
- * the confusion.  A kind is recognised when most of its paths are.
- * Returns the number of kinds recognised; *ref_out is how many the
- * classifier recognises from the puppeteer's own reactions (seed D).
- */
-static int
-recognition(const struct config *cf, const struct kind_result *res,
-    int *ref_out)
-{
-	struct classifier *cl = xcalloc(1, sizeof *cl);
-	int confusion[PUP_KIND_COUNT][PUP_KIND_COUNT];
-	int k, j, correct = 0, ref = 0;
-
-	classifier_train(cl, cf);
-	memset(confusion, 0, sizeof confusion);
-	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		int again = 0;
-
-		for (j = 0; j < PATHS_B; j++) {
-			confusion[k][classifier_classify(cl,
-			    &res[k].engine_path[j])]++;
-			again += classifier_classify(cl,
-			    &res[k].again_path[j]) == k;
-		}
-		correct += 2 * confusion[k][k] > PATHS_B;
-		ref += 2 * again > PATHS_B;
-	}
-	printf("\nrecognition of the engine's reactions, %d paths per kind "
-	    "(nearest centroid on %d puppeteer runs of %.0f s per kind)\n",
-	    PATHS_B, cf->cls_runs, cf->cls_s);
-	printf("  %-10s", "true\\got");
-	for (j = 0; j < PUP_KIND_COUNT; j++)
-		printf(" %8.8s", puppeteer_name(j));
-	printf("\n");
-	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		printf("  %-10s", puppeteer_name(k));
-		for (j = 0; j < PUP_KIND_COUNT; j++)
-			printf(" %8d", confusion[k][j]);
-		printf("\n");
-	}
-	printf("engine recognised %d of %d kinds (most of their paths); the "
-	    "puppeteer again (seed D) %d of %d\n", correct, PUP_KIND_COUNT,
-	    ref, PUP_KIND_COUNT);
-	free(cl);
-	*ref_out = ref;
-	return correct;
 }
 
 /* The per-kind floors but the distributions; print what failed. */
@@ -792,17 +1058,16 @@ floor_kind(const struct kind_result *res, int k)
 {
 	const struct kind_result *r = &res[k];
 	const char *name = puppeteer_name(k);
-	double lj = ratio(r->engine.look_jitter, r->truth.look_jitter);
-	double pj = ratio(r->engine.path_jitter, r->truth.path_jitter);
-	double stand = fmax(FLOOR_STAND_TIMES * r->stand_truth,
-	    r->stand_truth + FLOOR_STAND_PLUS);
+	double lj = r->ratio[W_ENGINE][R_LOOK_JITTER];
+	double pj = r->ratio[W_ENGINE][R_PATH_JITTER];
+	double stand = fmax(FLOOR_STAND_TIMES * r->stand[1],
+	    r->stand[1] + FLOOR_STAND_PLUS);
 	int failed = 0;
 
-	if (!(r->score_start_engine < FLOOR_START_RATIO *
-	    r->score_start_blind)) {
+	if (!(r->start[0] < FLOOR_START_RATIO * r->start[1])) {
 		printf("FLOOR: %s: the start %.3f not below %.1f times the "
-		    "blind replay's %.3f\n", name, r->score_start_engine,
-		    FLOOR_START_RATIO, r->score_start_blind);
+		    "blind replay's %.3f\n", name, r->start[0],
+		    FLOOR_START_RATIO, r->start[1]);
 		failed = 1;
 	}
 	if (!(lj <= FLOOR_JITTER && pj <= FLOOR_JITTER)) {
@@ -810,10 +1075,10 @@ floor_kind(const struct kind_result *res, int k)
 		    "puppeteer's, limit %.2f\n", name, lj, pj, FLOOR_JITTER);
 		failed = 1;
 	}
-	if (!(r->stand_engine <= stand)) {
+	if (!(r->stand[0] <= stand)) {
 		printf("FLOOR: %s: moves %.2f units/s while the user stands "
 		    "still (the puppeteer %.2f), limit %.2f\n", name,
-		    r->stand_engine, r->stand_truth, stand);
+		    r->stand[0], r->stand[1], stand);
 		failed = 1;
 	}
 	return failed;
@@ -827,17 +1092,18 @@ check_floors(const struct kind_result *res, int correct, int ref)
 	int k, need, failed = 0;
 
 	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		ratios[k] = res[k].score_engine / fmax(res[k].score_blind,
-		    1e-9);
-		if (!(res[k].score_engine < res[k].score_blind))
+		const struct kind_result *r = &res[k];
+
+		ratios[k] = r->score[W_ENGINE] / fmax(r->score[W_BLIND], 1e-9);
+		if (!(r->score[W_ENGINE] < r->score[W_BLIND]))
 			printf("floor: note: %s: engine %.3f not better than "
 			    "blind replay %.3f\n", puppeteer_name(k),
-			    res[k].score_engine, res[k].score_blind);
+			    r->score[W_ENGINE], r->score[W_BLIND]);
 		if (!(ratios[k] < FLOOR_KIND_RATIO)) {
 			printf("FLOOR: %s: engine %.3f not below %.2f times "
 			    "the blind replay %.3f\n", puppeteer_name(k),
-			    res[k].score_engine, FLOOR_KIND_RATIO,
-			    res[k].score_blind);
+			    r->score[W_ENGINE], FLOOR_KIND_RATIO,
+			    r->score[W_BLIND]);
 			failed = 1;
 		}
 		failed |= floor_kind(res, k);
@@ -872,43 +1138,31 @@ check_floors(const struct kind_result *res, int correct, int ref)
 	return failed;
 }
 
-/* The start, loops and standing still, a line per kind. */
-static void
-extras_print(const struct kind_result *res)
-{
-	printf("\nthe start (first %.0f s, overall distance), coherence loops "
-	    "(longest stretch played straight on, share of steps going back "
-	    "%.0f-%.0f s), and standing still (reactor speed, units/s, the "
-	    "last %.0f s of a %.0f s stand):\n", WARMUP, LOOP_MIN_S,
-	    LOOP_MAX_S, STAND_MEASURE_S, STAND_S);
-	printf("  %-9s %7s %7s %9s %7s %8s %9s\n", "kind", "start", "blind",
-	    "longest", "back", "stand", "puppeteer");
-	for (int k = 0; k < PUP_KIND_COUNT; k++)
-		printf("  %-9s %7.3f %7.3f %8.2fs %6.1f%% %8.2f %9.2f\n",
-		    puppeteer_name(k), res[k].score_start_engine,
-		    res[k].score_start_blind, res[k].longest_s,
-		    100 * res[k].reuse, res[k].stand_engine,
-		    res[k].stand_truth);
-}
-
 int
 main(int argc, char **argv)
 {
 	const struct config *cf = &config_full;
 	struct kind_result *res;
-	struct pm_pose *ma, *mb[PATHS_B];
-	size_t na, nb;
-	int floor_ = 0, i, k, correct, ref, failed = 0;
+	struct classifier *cl;
+	int floor_ = 0, i, correct, ref, failed = 0;
+	int tuning = 1, evaluation = 1;
 
 	pm_params_default(&engine_params);
 	for (i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--quick") == 0)
+		if (strcmp(argv[i], "--quick") == 0) {
 			cf = &config_quick;
-		else if (strcmp(argv[i], "--paper") == 0)
+			evaluation = 0;
+		} else if (strcmp(argv[i], "--paper") == 0)
 			pm_params_paper(&engine_params);
 		else if (strcmp(argv[i], "--floor") == 0)
 			floor_ = 1;
-		else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc) {
+		else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
+			i++;
+			tuning = strcmp(argv[i], "tuning") == 0;
+			evaluation = strcmp(argv[i], "evaluation") == 0;
+			if (!tuning && !evaluation)
+				usage();
+		} else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc) {
 			i++;
 			if (strcmp(argv[i], "bearing") == 0)
 				engine_params.look_mode = PM_LOOK_BEARING;
@@ -936,36 +1190,25 @@ main(int argc, char **argv)
 	}
 	if (pm_params_check(&engine_params) != PM_OK)
 		usage();
+	if (floor_ && !tuning)
+		usage();	/* the floors are set on the tuning paths */
 
-	na = (size_t)(cf->train_s * RATE);
-	nb = (size_t)(cf->test_s * RATE);
-	ma = xcalloc(na, sizeof *ma);
-	for (i = 0; i < PATHS_B; i++)
-		mb[i] = xcalloc(nb, sizeof *mb[i]);
-	res = xcalloc(PUP_KIND_COUNT, sizeof *res);
-	path_wander(ma, na, RATE, PUP_STAGE_W, PUP_STAGE_H, SEED_PATH_A);
-	for (i = 0; i < PATHS_B; i++)
-		path_wander(mb[i], nb, RATE, PUP_STAGE_W, PUP_STAGE_H,
-		    SEED_PATH_B + i);
-
-	printf("fidelity: demonstration %.0f s (path seed %d), %d new paths "
-	    "of %.0f s (seeds %d..), %d kinds\n", cf->train_s, SEED_PATH_A,
-	    PATHS_B, cf->test_s, SEED_PATH_B, PUP_KIND_COUNT);
-	printf("distances: earth mover's between histograms / the "
-	    "puppeteer's own spread; lower is closer\n");
+	printf("fidelity: %d kinds; distances: earth mover's between "
+	    "histograms / the puppeteer's own spread; lower is closer\n",
+	    PUP_KIND_COUNT);
 	printf("columns: engine, the puppeteer again (other noise), blind "
 	    "replay of the training\n\n");
-	for (k = 0; k < PUP_KIND_COUNT; k++) {
-		kind_run(k, ma, na, mb, nb, &res[k]);
-		kind_print(k, &res[k]);
+	res = xcalloc(PUP_KIND_COUNT, sizeof *res);
+	cl = xcalloc(1, sizeof *cl);
+	classifier_train(cl, cf);
+	if (tuning) {
+		correct = set_report(&set_tuning, cf, cl, res, &ref);
+		if (floor_)
+			failed = check_floors(res, correct, ref);
 	}
-	extras_print(res);
-	correct = recognition(cf, res, &ref);
-	if (floor_)
-		failed = check_floors(res, correct, ref);
+	if (evaluation)
+		set_report(&set_evaluation, cf, cl, res, &ref);
+	free(cl);
 	free(res);
-	for (i = 0; i < PATHS_B; i++)
-		free(mb[i]);
-	free(ma);
 	return failed;
 }

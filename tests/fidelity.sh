@@ -14,6 +14,20 @@ else
 	fail "rc $rc: $(grep '^FLOOR' "$TMP/out" | tr '\n' ' ')$(cat "$TMP/err")"
 fi
 
+# The new measures measure: the puppeteer again differs from the
+# puppeteer only in its noise and reaction time (150-250 ms), so its lag
+# is small and well correlated for the follower and its path jerk is its
+# own; the engine plays stretches of at least one step.
+begin fidelity-measures
+awk '/^  kind .*stretch/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && $1 == "follower" && !($9 > -100 && $9 < 100 && $10 > 0.9) {
+	print "follower again lag " $9 " r " $10; bad = 1 }
+    t && !($6 >= 1) { print $1 " stretch " $6; bad = 1 }
+    /^  path jerk ratio/ && !($5 > 0.8 && $5 < 1.25) {
+	print "again jerk " $5; bad = 1 }
+    END { exit bad }' "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
+
 # The floors can fail: with the paper's own parameters the engine jitters
 # and keeps walking while the user stands still, and they say so.
 begin fidelity-floor-trips-on-paper-settings
@@ -32,6 +46,9 @@ fi
 # Bad options are refused.
 begin fidelity-bad-option
 run "$TOP_BUILDDIR/tests/fidelity" --look sideways
+[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
+begin fidelity-bad-set
+run "$TOP_BUILDDIR/tests/fidelity" --only training
 [ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
 
 finish
