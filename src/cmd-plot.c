@@ -12,7 +12,6 @@
 #include "config.h"
 
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -369,57 +368,63 @@ done:
 	return rc;
 }
 
-int
+enum { PLOT_OUTPUT, PLOT_SYNTH, PLOT_TICKS, PLOT_MARKS };
+
+static const struct cmd_option plot_options[] = {
+	[PLOT_OUTPUT] = { "output", 'o', "FILE.svg",
+	    "write to FILE.svg, not standard output" },
+	[PLOT_SYNTH] = { "synth", 0, "BEHAVIOR",
+	    "draw beside BEHAVIOR's demonstration a run synthesised\n"
+	    "from it along TAKE; again for more reactors" },
+	[PLOT_TICKS] = { "ticks", 0, "SECONDS",
+	    "a look direction tick this often (1)" },
+	[PLOT_MARKS] = { "marks", 0, "SECONDS",
+	    "a dot with the time this often (10)" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_plot(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "output", required_argument, NULL, 'o' },
-		{ "synth", required_argument, NULL, 's' },
-		{ "ticks", required_argument, NULL, 't' },
-		{ "marks", required_argument, NULL, 'm' },
-		{ "help", no_argument, NULL, 'h' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct plot pl = { DEFAULT_TICKS, DEFAULT_MARKS, { { 0 } }, 0 };
 	const char *output = "-", *synth[TAKE_EXTRA_MAX + 1];
+	struct cmd_args p;
 	size_t nsynth = 0;
 	int c;
 
-	opterr = 0;
-	optind = 1;
-	/* Options may follow the take: "plot TAKE -o FILE.svg". */
-	while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+	cmd_args_start(&p, &cmd_plot_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
-		case 'o':
-			output = optarg;
+		case PLOT_OUTPUT:
+			output = p.arg;
 			break;
-		case 's':
+		case PLOT_SYNTH:
 			if (nsynth > TAKE_EXTRA_MAX)
 				return cmd_usage_error("plot", "at most %d "
 				    "--synth behaviours", TAKE_EXTRA_MAX + 1);
-			synth[nsynth++] = optarg;
+			synth[nsynth++] = p.arg;
 			break;
-		case 't':
-		case 'm':
-			if (parse_period(c == 't' ? "ticks" : "marks", optarg,
-			    c == 't' ? &pl.ticks : &pl.marks) != 0)
+		case PLOT_TICKS:
+		case PLOT_MARKS:
+			if (parse_period(plot_options[c].name, p.arg,
+			    c == PLOT_TICKS ? &pl.ticks : &pl.marks) != 0)
 				return EXIT_USAGE;
 			break;
-		case 'h':
-			printf("Usage: puppetmaster plot [--synth BEHAVIOR]... "
-			    "[--ticks SECONDS] [--marks SECONDS] [-o FILE.svg] "
-			    "TAKE\n");
-			return 0;
-		case ':':
-			return cmd_usage_error("plot", "option '%s' needs an "
-			    "argument", argv[optind - 1]);
-		default:
-			return cmd_usage_error("plot", "unknown option '%s'",
-			    argv[optind - 1]);
 		}
 	}
-	if (argc - optind != 1)
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 1)
 		return cmd_usage_error("plot", "wants one TAKE, got %d",
-		    argc - optind);
-	return plot_takes(argv[optind], synth, nsynth, output, &pl);
+		    p.nrest);
+	return plot_takes(p.rest[0], synth, nsynth, output, &pl);
 }
+
+const struct cmd_entry cmd_plot_entry = {
+	.name = "plot",
+	.run = cmd_plot,
+	.usage = "TAKE",
+	.summary = "Draw a take's paths on its stage as SVG, with look "
+	    "direction ticks,\ntime marks and a legend.",
+	.options = plot_options,
+};
