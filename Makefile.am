@@ -27,7 +27,7 @@ libpuppet_a_SOURCES = \
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
-	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
+	src/cmd.h src/cmd.c src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
@@ -39,7 +39,7 @@ libpmcore_a_SOURCES = \
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
 	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
-	src/input.h src/input.c src/input-curses.c src/input-script.c \
+	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c
@@ -79,6 +79,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/no-cycles.sh \
 	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes

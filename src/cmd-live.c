@@ -222,5 +222,6 @@ out:
 	pm_behavior_free(b);
 	take_free(&l.rec);
 	free(l.row_lost);
-	return rc;
+	/* Stopped by a signal: what was recorded is written, and said. */
+	return rc == 0 ? loop_exit_status(0) : rc;
 }

@@ -12,41 +12,6 @@
 
 #include "cmd.h"
 
-int
-cmd_load_input(const char *path, struct take *t)
-{
-	char err[512];
-
-	if (take_read(path, t, err, sizeof err) != 0) {
-		cmd_error("%s", err);
-		return -1;
-	}
-	return 0;
-}
-
-int
-cmd_load_behavior(const char *path, struct take *t)
-{
-	struct pm_params p;
-
-	if (cmd_load_input(path, t) != 0)
-		return -1;
-	pm_params_default(&p);
-	if (t->reactor == NULL) {
-		cmd_error("%s: not a behaviour: no reactor_x, reactor_y, "
-		    "reactor_dir columns", path);
-		take_free(t);
-		return -1;
-	}
-	if (t->n < (size_t)p.window + 1) {
-		cmd_error("%s: behaviour has %zu rows, needs at least %d "
-		    "(window of %d + 1)", path, t->n, p.window + 1, p.window);
-		take_free(t);
-		return -1;
-	}
-	return 0;
-}
-
 /* The behaviours of a run and the cast that plays them. */
 struct cast {
 	size_t n;

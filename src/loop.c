@@ -30,6 +30,12 @@ loop_catch_stop(void)
 	signal(SIGPIPE, SIG_IGN);
 }
 
+int
+loop_exit_status(int rc)
+{
+	return loop_stop != 0 ? 128 + loop_stop : rc;
+}
+
 double
 loop_now(void)
 {

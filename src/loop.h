@@ -23,6 +23,13 @@ typedef void loop_handler(void *ctx, struct input *in,
 extern volatile sig_atomic_t loop_stop;
 void loop_catch_stop(void);
 
+/*
+ * The exit status after a run that would otherwise end with rc: 128 +
+ * the signal if one stopped it (as a shell reports a program the signal
+ * killed), else rc.
+ */
+int loop_exit_status(int rc);
+
 /* Seconds on the monotonic clock. */
 double loop_now(void);
 

@@ -3,7 +3,6 @@
  */
 #include "config.h"
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -59,31 +58,6 @@ usage(FILE *f)
 	    "\n"
 	    "Exit status: 0 done, 1 bad input or failure, 2 usage error.\n"
 	    "See puppetmaster(1) and puppetmaster-take(5).\n");
-}
-
-void
-cmd_error(const char *fmt, ...)
-{
-	va_list ap;
-
-	fputs("puppetmaster: ", stderr);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-}
-
-int
-cmd_usage_error(const char *cmd, const char *fmt, ...)
-{
-	va_list ap;
-
-	fprintf(stderr, "puppetmaster %s: ", cmd);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fprintf(stderr, "\nTry 'puppetmaster --help'.\n");
-	return EXIT_USAGE;
 }
 
 int

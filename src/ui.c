@@ -220,6 +220,5 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	loop_close(in, nin);
 	endwin();
 	delscreen(scr);
-	return loop_stop == SIGINT || loop_stop == 0 ? 0 : 128 +
-	    loop_stop;
+	return loop_exit_status(0);
 }

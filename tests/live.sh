@@ -189,7 +189,8 @@ kill -TERM $pid
 wait $pid
 rc=$?
 rows=$(grep -vc '^#' "$TMP/term.take" 2>/dev/null)
-if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+# 128 + SIGTERM's 15, as the interface.
+if [ $rc -ne 143 ]; then fail "rc $rc, not 143: $(cat "$TMP/err")"
 elif [ "${rows:-0}" -lt 10 ]; then fail "only ${rows:-0} rows"
 elif ! grep -q 'stopped by a signal' "$TMP/err"; then fail "$(cat "$TMP/err")"
 else ok; fi

@@ -123,8 +123,9 @@ else
 	else ok; fi
 fi
 
-# SIGTERM ends cleanly; a crash (SIGSEGV) loses at most the last second.
-for sig in TERM SEGV; do
+# SIGTERM and Ctrl-C end cleanly with 128 + the signal; a crash
+# (SIGSEGV) loses at most the last second.
+for sig in TERM INT SEGV; do
 	begin "sig$sig-keeps-recording"
 	rm -rf "$TAKES"
 	start -- --ascii
@@ -135,8 +136,11 @@ for sig in TERM SEGV; do
 	wait_for 'recording both' || fail "recording"
 	press d 50
 	sleep 0.5
-	pkill "-$sig" -f -- "^$PM --takes-dir $TAKES"
-	want=$([ $sig = TERM ] && echo 143 || echo 139)
+	case $sig in
+	INT) keys C-c; want=130 ;;
+	TERM) pkill -TERM -f -- "^$PM --takes-dir $TAKES"; want=143 ;;
+	SEGV) pkill -SEGV -f -- "^$PM --takes-dir $TAKES"; want=139 ;;
+	esac
 	# At the start of its line: the terminal's line modes are back too.
 	if wait_for "^EXITED $want" 30; then
 		f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
