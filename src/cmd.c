@@ -1,6 +1,7 @@
 /*
  * cmd.c - what the commands share: messages and reading takes (cmd.h).
- * Every cmd-*.c and main.c call down into here, never into each other.
+ * main.c and the cmd-*.c call down into here, so none of them calls
+ * another in a circle (tests/no-cycles.sh).
  */
 #include "config.h"
 
@@ -26,11 +27,13 @@ cmd_usage_error(const char *cmd, const char *fmt, ...)
 {
 	va_list ap;
 
-	fprintf(stderr, "puppetmaster %s: ", cmd);
+	fprintf(stderr, "puppetmaster%s%s: ", cmd != NULL ? " " : "",
+	    cmd != NULL ? cmd : "");
 	va_start(ap, fmt);
 	vfprintf(stderr, fmt, ap);
 	va_end(ap);
-	fprintf(stderr, "\nTry 'puppetmaster --help'.\n");
+	fprintf(stderr, "\nTry 'puppetmaster %s%s--help'.\n",
+	    cmd != NULL ? cmd : "", cmd != NULL ? " " : "");
 	return EXIT_USAGE;
 }
 
