@@ -41,7 +41,7 @@ libpmcore_a_SOURCES = \
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
 	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
-	src/input.h src/input.c src/input-curses.c src/input-script.c \
+	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c src/commands.c
@@ -82,6 +82,7 @@ SHELL_TESTS = \
 	tests/live.sh \
 	tests/fidelity.sh \
 	tests/plot.sh \
+	tests/no-cycles.sh \
 	tests/ui.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS = tests/make-takes
