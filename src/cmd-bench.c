@@ -162,46 +162,35 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 	printf("  %8s %12s %10s\n", "reactors", "tick", "of frame");
 	for (size_t k = 0; k < sizeof counts / sizeof counts[0]; k++) {
 		int n = counts[k], ticks = quick ? 5 : n >= 1000 ? 120 : 400;
-		struct pm_synth **s;
 		struct pm_pose *pose;
-		struct pm_crowd *crowd;
+		struct pm_cast *cast;
 		double t0, dt;
 
 		if (quick && n > 100)
 			break;
-		s = calloc((size_t)n, sizeof *s);
 		pose = calloc((size_t)n, sizeof *pose);
-		if (s == NULL || pose == NULL ||
-		    pm_crowd_new(&crowd, (size_t)n) != PM_OK)
+		if (pose == NULL || pm_cast_new(&cast, (size_t)n, beh->stage_w,
+		    beh->stage_h, DEFAULT_SPACING) != PM_OK)
 			return -1;
 		for (int i = 0; i < n; i++)
-			if (pm_synth_new(&s[i], b, NULL) != PM_OK)
+			if (pm_cast_add(cast, b, NULL) != PM_OK)
 				return -1;
 		/* Warm up past the start (they all begin on one spot and
 		   spread out), then time whole ticks: every reactor
 		   proposes, they are kept apart, every one commits. */
 		t0 = now();
 		for (int t = 0; t < 60 + ticks; t++) {
-			const struct pm_pose *mp = &in->main[(size_t)t % in->n];
-
 			if (t == 60)
 				t0 = now();
-			for (int i = 0; i < n; i++)
-				pm_synth_propose(s[i], mp, &pose[i], NULL);
-			pm_crowd_separate(crowd, pose, (size_t)n,
-			    DEFAULT_SPACING);
-			for (int i = 0; i < n; i++)
-				pm_synth_commit(s[i], &pose[i]);
+			pm_cast_step(cast, &in->main[(size_t)t % in->n], pose,
+			    NULL);
 		}
 		dt = (now() - t0) / ticks;
 		printf("  %8d %9.3f ms %9.1f%%\n", n, dt * 1e3,
 		    100 * dt / 0.025);
 		fflush(stdout);
-		for (int i = 0; i < n; i++)
-			pm_synth_free(s[i]);
-		free(s);
+		pm_cast_free(cast);
 		free(pose);
-		pm_crowd_free(crowd);
 	}
 	pm_behavior_free(b);
 	free(m);
@@ -246,24 +235,27 @@ bench_memory(const struct take *beh)
 	return 0;
 }
 
-int
+static const struct cmd_option bench_options[] = {
+	{ "quick", 0, NULL, "only the short cases" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_bench(int argc, char **argv)
 {
 	char behpath[4096], inpath[4096];
 	struct take beh, in;
-	int quick = 0, rc = 0;
+	struct cmd_args p;
+	int quick = 0, rc = 0, c;
 
-	for (int i = 1; i < argc; i++) {
-		if (strcmp(argv[i], "--quick") == 0)
-			quick = 1;
-		else if (strcmp(argv[i], "-h") == 0 ||
-		    strcmp(argv[i], "--help") == 0) {
-			printf("Usage: puppetmaster bench [--quick]\n");
-			return 0;
-		} else
-			return cmd_usage_error("bench", "unknown argument '%s'",
-			    argv[i]);
-	}
+	cmd_args_start(&p, &cmd_bench_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0)
+		quick = 1;	/* the only option */
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 0)
+		return cmd_usage_error("bench", "takes no file, got '%s'",
+		    p.rest[0]);
 	datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
 	datadir_path("walk.take", inpath, sizeof inpath);
 	if (cmd_load_behavior(behpath, &beh) != 0)
@@ -282,3 +274,12 @@ cmd_bench(int argc, char **argv)
 	take_free(&beh);
 	return rc;
 }
+
+const struct cmd_entry cmd_bench_entry = {
+	.name = "bench",
+	.run = cmd_bench,
+	.usage = "",
+	.summary = "Time the engine: cost per step by length of training "
+	    "beside the plain\nsearch, N reactors per tick, memory.",
+	.options = bench_options,
+};

@@ -45,11 +45,16 @@ else
 	elif [ ! -c "$TMP/null" ]; then fail "no longer a character device"
 	elif ! no_temp; then fail "temporary file left"
 	else ok; fi
-	begin trim-to-char-device
-	run "$PM" trim -o "$TMP/null" "$TMP/in.take"
-	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-	elif [ ! -c "$TMP/null" ]; then fail "no longer a character device"
-	else ok; fi
+	for cmd in "trim -o $TMP/null $TMP/in.take" \
+	    "plot -o $TMP/null $TMP/beh.take"; do
+		begin "${cmd%% *}-to-char-device"
+		# shellcheck disable=SC2086
+		run "$PM" $cmd
+		if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+		elif [ ! -c "$TMP/null" ]; then
+			fail "no longer a character device"
+		else ok; fi
+	done
 fi
 
 begin fifo-gets-the-whole-take
