@@ -2,16 +2,18 @@
 # data, the manuals and the tests.
 
 AM_CFLAGS = $(WARN_CFLAGS)
-AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"' \
-	-DPM_SRCDATADIR='"$(abs_top_srcdir)/data"' -DPM_BUILDDIR='"$(abs_top_builddir)"'
+AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
 
-# The engine: no I/O, no curses, no globals.  Installed with its header so
-# games and robots can embed it.
-lib_LIBRARIES = libpuppet.a
-include_HEADERS = src/engine/puppetmaster.h
-libpuppet_a_CPPFLAGS = -I$(srcdir)/src/engine
-libpuppet_a_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
-libpuppet_a_SOURCES = \
+# The engine: no I/O, no curses, no globals.  libpuppetmaster, shared
+# and static, with its header and pkg-config file, so games and robots
+# can embed it; it exports only what puppetmaster.h declares.  The tests
+# link the same objects through libpmengine, internals and all.
+ACLOCAL_AMFLAGS = -I m4
+noinst_LTLIBRARIES = libpmengine.la
+libpmengine_la_CPPFLAGS = -I$(srcdir)/src/engine
+libpmengine_la_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
+libpmengine_la_LIBADD = $(LIBM)
+libpmengine_la_SOURCES = \
 	src/engine/puppetmaster.h \
 	src/engine/internal.h \
 	src/engine/params.c \
@@ -21,6 +23,22 @@ libpuppet_a_SOURCES = \
 	src/engine/match.c \
 	src/engine/synth.c \
 	src/engine/crowd.c
+
+lib_LTLIBRARIES = libpuppetmaster.la
+include_HEADERS = src/engine/puppetmaster.h
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = puppetmaster.pc
+libpuppetmaster_la_SOURCES =
+libpuppetmaster_la_LIBADD = libpmengine.la
+libpuppetmaster_la_LDFLAGS = -no-undefined \
+	-version-info $(LIBPUPPETMASTER_VERSION_INFO) \
+	-export-symbols libpuppetmaster.sym
+EXTRA_libpuppetmaster_la_DEPENDENCIES = libpuppetmaster.sym
+# The public symbols: every function puppetmaster.h declares.
+libpuppetmaster.sym: src/engine/puppetmaster.h
+	$(AM_V_GEN)sed -n 's/^[a-z].*[ *]\(pm_[a-z0-9_]*\)(.*/\1/p' \
+	    $(srcdir)/src/engine/puppetmaster.h >$@
+CLEANFILES = libpuppetmaster.sym
 
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
@@ -54,8 +72,18 @@ libpmui_a_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS) $(LIBLO_CFLAGS) \
 bin_PROGRAMS = puppetmaster
 puppetmaster_SOURCES = src/main.c
 puppetmaster_CFLAGS = $(AM_CFLAGS) $(NCURSES_CFLAGS)
-puppetmaster_LDADD = libpmui.a libpmcore.a libpuppet.a $(NCURSES_LIBS) \
-	$(LIBLO_LIBS) $(GPIOD_LIBS)
+puppetmaster_LDADD = libpmui.a libpmcore.a libpuppetmaster.la $(LIBM) \
+	$(NCURSES_LIBS) $(LIBLO_LIBS) $(GPIOD_LIBS)
+# libpuppetmaster linked in (-static: libtool's libraries only), so the
+# build tree holds the real program, not a libtool wrapper script, and
+# the tests time and signal the program itself.  That it needs nothing
+# but the public API is checked by linking the same objects against the
+# shared library, whose only symbols are the public ones.
+puppetmaster_LDFLAGS = -static
+check_PROGRAMS = tests/puppetmaster-shared
+tests_puppetmaster_shared_SOURCES =
+tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
+	$(puppetmaster_LDADD)
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
@@ -70,7 +98,8 @@ AM_TESTS_ENVIRONMENT = \
 	PUPPETMASTER='$(abs_top_builddir)/puppetmaster'; \
 	TOP_SRCDIR='$(abs_top_srcdir)'; \
 	TOP_BUILDDIR='$(abs_top_builddir)'; \
-	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR;
+	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
+	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR;
 
 SHELL_TESTS = \
 	tests/cli.sh \
@@ -78,9 +107,10 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
-	tests/ui.sh
+	tests/ui.sh \
+	tests/library.sh
 TESTS = $(SHELL_TESTS)
-check_PROGRAMS = tests/make-takes
+check_PROGRAMS += tests/make-takes
 
 if HAVE_CMOCKA
 UNIT_TESTS = \
@@ -166,7 +196,7 @@ endif
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
 TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
-TEST_LIBS = libpmcore.a libpuppet.a $(CMOCKA_LIBS)
+TEST_LIBS = libpmcore.a libpmengine.la $(CMOCKA_LIBS)
 
 tests_test_features_SOURCES = tests/test-features.c
 tests_test_features_CPPFLAGS = $(TEST_CPPFLAGS)
@@ -217,12 +247,12 @@ endif
 
 # The scripted puppeteer that writes demonstration takes (tests and data/).
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
-tests_make_takes_LDADD = libpmcore.a libpuppet.a
+tests_make_takes_LDADD = libpmcore.a libpmengine.la
 
 # The fidelity benchmark: the engine against the scripted puppeteers.
 check_PROGRAMS += tests/fidelity
 tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
-tests_fidelity_LDADD = libpuppet.a
+tests_fidelity_LDADD = libpmengine.la
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
@@ -238,6 +268,6 @@ fidelity: tests/fidelity
 	tests/fidelity
 .PHONY: fidelity
 
-CLEANFILES = tests/*.tmp
+CLEANFILES += tests/*.tmp
 clean-local:
 	rm -rf tests/out

@@ -1,24 +1,33 @@
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
-AC_INIT([puppetmaster], [0.1.0], [], [puppetmaster])
+AC_INIT([puppetmaster], [0.1.0],
+	[maintainers@users.noreply.puppetmaster.example], [puppetmaster])
 AC_CONFIG_SRCDIR([src/engine/puppetmaster.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([config.h])
+AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror])
 AM_SILENT_RULES([yes])
 
 AC_PROG_CC
 AM_PROG_AR
-AC_PROG_RANLIB
+LT_INIT
 PKG_PROG_PKG_CONFIG
+
+# libpuppetmaster's interface version, current:revision:age (libtool's
+# rules): change it on every release whose engine changed.
+AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [0:0:0])
 
 # C11 with POSIX.1-2008, the same on gcc and clang, for every file.
 CFLAGS="$CFLAGS -std=c11"
 CPPFLAGS="$CPPFLAGS -D_POSIX_C_SOURCE=200809L"
 
 # libm by name: with optimisation a test call of sqrt() is folded away and
-# a search would wrongly find it needs no library.
-AC_CHECK_LIB([m], [cos])
+# a search would wrongly find it needs no library.  The engine links it
+# (and puppetmaster.pc names it); nothing else needs more.
+LIBM=
+AC_CHECK_LIB([m], [cos], [LIBM=-lm])
+AC_SUBST([LIBM])
 
 # The engine's search loops are written to vectorise.  gcc's -O2 does so
 # only when no scalar remainder is left; ask for its usual cost model.
@@ -98,7 +107,7 @@ AM_CONDITIONAL([HAVE_LIBLO], [test "x$have_liblo" = xyes])
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
 AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
 
-AC_CONFIG_FILES([Makefile])
+AC_CONFIG_FILES([Makefile puppetmaster.pc])
 AC_OUTPUT
 
 AC_MSG_RESULT([

@@ -13,7 +13,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PACKAGES="build-essential autoconf automake pkg-config libncurses-dev
-libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux"
+libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux libtool mandoc"
 
 install_missing() {
 	missing=
@@ -73,6 +73,9 @@ run)
 	shift
 	install_missing
 	build
+	# The bundled behaviours from this tree, not an installed copy.
+	PUPPETMASTER_DATADIR=${PUPPETMASTER_DATADIR:-$PWD/data}
+	export PUPPETMASTER_DATADIR
 	exec ./puppetmaster "$@"
 	;;
 test)

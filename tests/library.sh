@@ -1,0 +1,65 @@
+#!/bin/sh
+# libpuppetmaster as built: it exports exactly the functions puppetmaster.h
+# declares, none of the engine's internals, and the program links it
+# through that public interface alone.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+SO=$TOP_BUILDDIR/.libs/libpuppetmaster.so
+HEADER=$TOP_SRCDIR/src/engine/puppetmaster.h
+INTERNAL=$TOP_SRCDIR/src/engine/internal.h
+if [ ! -f "$SO" ]; then
+	echo "no shared library (configured with --disable-shared?)"
+	exit 77
+fi
+
+# The functions a header declares: a line that starts with a type and
+# names pm_something( (comments and macros start otherwise).
+declared() {
+	sed -n 's/^[a-z].*[ *]\(pm_[a-z0-9_]*\)(.*/\1/p' "$1" | sort -u
+}
+declared "$HEADER" >"$TMP/public"
+nm -D --defined-only "$SO" | awk '{ print $3 }' | grep -v '^_' |
+    sort -u >"$TMP/exported"
+
+begin exports-only-the-public-functions
+if [ "$(wc -l <"$TMP/public")" -lt 20 ]; then
+	fail "found only $(wc -l <"$TMP/public") functions in $HEADER"
+elif ! diff "$TMP/public" "$TMP/exported" >"$TMP/diff"; then
+	fail "nm -D differs from puppetmaster.h (< header, > library):" \
+	    "$(grep '^[<>]' "$TMP/diff" | tr '\n' ' ')"
+else
+	ok
+fi
+
+begin internals-hidden
+# internal.h's own names (every pm_ word it has that the public header
+# has not); the tests link them from libpmengine, users cannot.
+grep -o 'pm_[a-z0-9_]*' "$INTERNAL" | sort -u >"$TMP/internal-words"
+grep -o 'pm_[a-z0-9_]*' "$HEADER" | sort -u >"$TMP/public-words"
+comm -23 "$TMP/internal-words" "$TMP/public-words" >"$TMP/internal"
+leaked=$(comm -12 "$TMP/internal" "$TMP/exported" | tr '\n' ' ')
+if ! grep -qx pm_track_step "$TMP/internal"; then
+	fail "internal.h not read: $(wc -l <"$TMP/internal") names"
+elif [ -n "$leaked" ]; then
+	fail "internal symbols exported: $leaked"
+else
+	ok
+fi
+
+begin versioned-soname
+soname=$(readelf -d "$SO" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
+[ "$soname" = libpuppetmaster.so.0 ] && ok || fail "SONAME '$soname'"
+
+begin program-links-the-public-interface
+# The program's objects linked against the shared library (a libtool
+# wrapper runs it with the library from the build tree).
+run "$TOP_BUILDDIR/tests/puppetmaster-shared" --version
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^puppetmaster [0-9]' "$TMP/out"; then
+	fail "--version printed '$(cat "$TMP/out")'"
+else
+	ok
+fi
+
+finish
