@@ -22,7 +22,8 @@ libpmengine_la_SOURCES = \
 	src/engine/behavior.c \
 	src/engine/match.c \
 	src/engine/synth.c \
-	src/engine/crowd.c
+	src/engine/crowd.c \
+	src/engine/cast.c
 
 lib_LTLIBRARIES = libpuppetmaster.la
 include_HEADERS = src/engine/puppetmaster.h
@@ -44,7 +45,8 @@ CLEANFILES = libpuppetmaster.sym
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
-	src/cmd.h src/cmd-synth.c src/cmd-info.c src/cmd-demo.c \
+	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
+	src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
@@ -56,10 +58,10 @@ libpmcore_a_SOURCES = \
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
 	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
-	src/input.h src/input.c src/input-curses.c src/input-script.c \
+	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
-	src/cmd-ui.c
+	src/cmd-ui.c src/commands.c
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
@@ -107,6 +109,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/no-cycles.sh \
 	tests/ui.sh \
 	tests/library.sh
 TESTS = $(SHELL_TESTS)
@@ -126,7 +129,9 @@ UNIT_TESTS = \
 	tests/test-recorder \
 	tests/test-search \
 	tests/test-crowd \
-	tests/test-trim
+	tests/test-cast \
+	tests/test-trim \
+	tests/test-manual
 if HAVE_LIBLO
 UNIT_TESTS += tests/test-tuio
 TESTS += tests/tuio-oscsend.sh
@@ -222,6 +227,9 @@ tests_test_trim_LDADD = $(TEST_LIBS)
 tests_test_crowd_SOURCES = tests/test-crowd.c tests/puppeteer.c tests/puppeteer.h
 tests_test_crowd_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_crowd_LDADD = $(TEST_LIBS)
+tests_test_cast_SOURCES = tests/test-cast.c tests/puppeteer.c tests/puppeteer.h
+tests_test_cast_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_cast_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)
@@ -234,6 +242,10 @@ tests_test_recorder_LDADD = $(TEST_LIBS)
 tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
 tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
+	$(GPIOD_LIBS)
+tests_test_manual_SOURCES = tests/test-manual.c tests/testutil.c tests/testutil.h
+tests_test_manual_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_manual_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
 tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
