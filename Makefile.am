@@ -48,6 +48,7 @@ libpmcore_a_SOURCES = \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
+	src/cmd-plot.c src/svg.h src/svg.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/gap.h src/gap.c \
@@ -109,6 +110,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/plot.sh \
 	tests/no-cycles.sh \
 	tests/ui.sh \
 	tests/library.sh

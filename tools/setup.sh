@@ -13,7 +13,8 @@ set -eu
 cd "$(dirname "$0")/.."
 
 PACKAGES="build-essential autoconf automake pkg-config libncurses-dev
-libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux libtool mandoc"
+libcmocka-dev libgpiod-dev liblo-dev liblo-tools clang tmux libxml2-utils
+libtool mandoc"
 
 install_missing() {
 	missing=
