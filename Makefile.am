@@ -58,7 +58,7 @@ libpmcore_a_SOURCES = \
 # interface (curses only draws and reads keys) and the headless mode.
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
-	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
+	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c src/ui-restore.c \
 	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \

@@ -957,6 +957,7 @@ global_key(struct app *a, int key)
 	case 'p':
 	case '1':
 	case KEY_APP_ESC:
+		a->message[0] = '\0';	/* the last mode's news is old */
 		start_play(a);
 		return 1;
 	case 'r':

@@ -111,6 +111,9 @@ int input_options_check(const char *options, const char *const *known,
     char *err, size_t errlen);
 
 extern const struct input_ops input_curses_ops;
+
+/* What turns the curses input's mouse off ("" if it never went on). */
+const char *input_curses_mouse_off(void);
 extern const struct input_ops input_script_ops;
 extern const struct input_ops input_lines_ops;
 /* Optional backends: built when configure found their library. */

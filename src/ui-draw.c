@@ -16,18 +16,27 @@
 enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS, PAIR_EXTRA };
 #define EXTRA_COLOURS 4		/* pairs PAIR_EXTRA .. PAIR_EXTRA + 3 */
 
-/* Eight look directions, east first, counter-clockwise. */
+/*
+ * Eight look directions, east first, counter-clockwise.  The main
+ * character (you) is an arrow, a reactor a solid triangle: told apart
+ * without colour.  In ASCII a reactor is an R, which has no direction.
+ */
 static const char *const arrows_utf8[8] = {
 	"\u2192", "\u2197", "\u2191", "\u2196",
 	"\u2190", "\u2199", "\u2193", "\u2198"
 };
+static const char *const triangles_utf8[8] = {
+	"\u25b6", "\u25e5", "\u25b2", "\u25e4",
+	"\u25c0", "\u25e3", "\u25bc", "\u25e2"
+};
 static const char arrows_ascii[8] = { '>', '/', '^', '\\', '<', '/', 'v',
 	'\\' };
+#define REACTOR_ASCII 'R'
 
 /* A character's glyph; a character lost to its tracker is a '?'. */
 static void
 put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
-    short pair, int lost)
+    short pair, int lost, int reactor)
 {
 	int o = ui_octant(dir);
 
@@ -35,9 +44,10 @@ put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
 	if (lost)
 		mvaddch(row, col, '?');
 	else if (u->unicode)
-		mvaddstr(row, col, arrows_utf8[o]);
+		mvaddstr(row, col, reactor ? triangles_utf8[o] : arrows_utf8[o]);
 	else
-		mvaddch(row, col, (chtype)arrows_ascii[o]);
+		mvaddch(row, col, reactor ? REACTOR_ASCII :
+		    (chtype)arrows_ascii[o]);
 	attr_set(A_NORMAL, 0, NULL);
 }
 
@@ -144,19 +154,19 @@ draw_stage(const struct ui *u, const struct app *a)
 			ui_world_to_cell(&u->lay, a, p->x, p->y, &c, &r);
 			put_glyph(u, r, c, p->dir, u->color ? A_BOLD :
 			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS),
-			    0);
+			    0, 1);
 		}
 	}
 	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,
 		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
-		    a->lost[1] && a->mode != MODE_PLAY);
+		    a->lost[1] && a->mode != MODE_PLAY, 1);
 	}
 	if (app_hidden(a, 0))
 		return;
 	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
-	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0]);
+	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0], 0);
 }
 
 static void
@@ -250,6 +260,45 @@ prompt_label(enum prompt_for p)
 	return "";
 }
 
+/*
+ * The message from col on.  One too long loses its start, not its end:
+ * "PATH: REASON" keeps the reason and the file's name.
+ */
+static void
+draw_message(int row, int col, const char *msg)
+{
+	int room = COLS - col, len = (int)strlen(msg);
+	const char *tail;
+
+	if (room <= 3)
+		return;
+	if (len <= room) {
+		mvaddstr(row, col, msg);
+		return;
+	}
+	tail = msg + len - (room - 3);
+	while (((unsigned char)*tail & 0xc0) == 0x80)
+		tail++;			/* not inside a UTF-8 character */
+	mvaddstr(row, col, "...");
+	addstr(tail);
+}
+
+/* Which glyph is who, at the right end of the panel's first line. */
+static void
+draw_legend(const struct ui *u, int row)
+{
+	char legend[64];
+	int w;
+
+	snprintf(legend, sizeof legend, "you %s  reactor %s",
+	    u->unicode ? arrows_utf8[0] : ">", u->unicode ? triangles_utf8[0] :
+	    "R");
+	w = (int)strlen(legend) - (u->unicode ? 4 : 0);	/* 3-byte glyphs */
+	/* Only where it does not cover the mode keys. */
+	if (COLS - w >= 54)
+		mvaddstr(row, COLS - w, legend);
+}
+
 static void
 draw_panel(const struct ui *u, const struct app *a)
 {
@@ -268,6 +317,7 @@ draw_panel(const struct ui *u, const struct app *a)
 	}
 	if (col < COLS)
 		mvaddnstr(row, col, "? help  X quit", COLS - col);
+	draw_legend(u, row);
 	mvhline(row + 1, 0, ' ', COLS);
 	mvaddnstr(row + 1, 0, panel_keys(a), COLS);
 	mvhline(row + 2, 0, ' ', COLS);
@@ -289,8 +339,7 @@ draw_panel(const struct ui *u, const struct app *a)
 		} else {
 			col = 0;
 		}
-		if (col < COLS)
-			mvaddnstr(row + 2, col, a->message, COLS - col);
+		draw_message(row + 2, col, a->message);
 	}
 }
 

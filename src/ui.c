@@ -9,53 +9,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include "input.h"
 #include "loop.h"
-#include "safe-output.h"
 #include "ui.h"
-
-/* The terminal's modes before curses changed them, for on_fatal(). */
-static struct termios saved_tty;
-static int have_saved_tty;
-
-/*
- * A crash: the recording is already on disk up to its last second; put
- * the terminal back (mouse off, main screen, cursor on, the line modes
- * it had) and die as the signal would.  Only write(2) and tcsetattr(3)
- * here: they are safe in a signal handler, curses is not.
- */
-static void
-on_fatal(int sig)
-{
-	static const char reset[] = "\033[?1003l\033[?1000l\033[?1049l"
-	    "\033[?25h\033[0m\r\n";
-
-	safe_output_remove_temps();	/* a take being saved */
-	(void)!write(STDOUT_FILENO, reset, sizeof reset - 1);
-	if (have_saved_tty)
-		(void)tcsetattr(STDIN_FILENO, TCSANOW, &saved_tty);
-	signal(sig, SIG_DFL);
-	raise(sig);
-}
-
-static void
-set_signals(void)
-{
-	struct sigaction sa;
-
-	loop_catch_stop();
-	memset(&sa, 0, sizeof sa);
-	sigemptyset(&sa.sa_mask);
-	sa.sa_handler = on_fatal;
-	sa.sa_flags = SA_RESETHAND;
-	sigaction(SIGSEGV, &sa, NULL);
-	sigaction(SIGBUS, &sa, NULL);
-	sigaction(SIGFPE, &sa, NULL);
-	sigaction(SIGABRT, &sa, NULL);
-}
 
 /* Unicode arrows only where the locale and the terminal can show them. */
 static int
@@ -171,14 +129,24 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		}
 		nin++;
 	}
-	have_saved_tty = tcgetattr(STDIN_FILENO, &saved_tty) == 0;
+	ui_restore_save_tty();
 	if ((scr = newterm(NULL, stdout, stdin)) == NULL) {
 		fprintf(stderr, "puppetmaster: cannot drive terminal type "
 		    "'%s'\n", getenv("TERM") ? getenv("TERM") : "(unset)");
 		loop_close(in + 1, nin);
 		return 1;
 	}
-	set_signals();
+	/* Without cursor addressing everything lands on one line. */
+	if (tigetstr("cup") == NULL || tigetstr("cup") == (char *)-1) {
+		endwin();
+		delscreen(scr);
+		fprintf(stderr, "puppetmaster: terminal '%s' cannot move the "
+		    "cursor (no cup); try --headless\n", getenv("TERM") ?
+		    getenv("TERM") : "(unset)");
+		loop_close(in + 1, nin);
+		return 1;
+	}
+	loop_catch_stop();
 	u.unicode = can_unicode(opt);
 	cbreak();
 	noecho();
@@ -190,6 +158,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	    .stage_h = a->stage_h, .rate = a->rate };
 	in[0].ops->open(&in[0], "", err, sizeof err);
 	nin++;
+	ui_restore_catch();	/* now that the mouse is on or not */
 	ui_layout(&u.lay, a, COLS, LINES);
 
 	next = fps_t = loop_now();

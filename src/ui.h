@@ -57,6 +57,14 @@ void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
 /* Which of 8 glyphs shows direction dir: 0 east, counter-clockwise. */
 int ui_octant(double dir);
 
+/*
+ * A fatal signal (SIGQUIT, SIGSEGV...) puts the terminal back with its
+ * terminfo's strings (ui-restore.c): save the line modes before curses
+ * changes them, then catch once the screen and mouse are set up.
+ */
+void ui_restore_save_tty(void);
+void ui_restore_catch(void);
+
 /* Draw everything (curses). */
 void ui_draw(struct ui *u, const struct app *a);
 

@@ -230,4 +230,104 @@ start TERM=vt100 --
 wait_for 'PLAY' && ! screen | LC_ALL=C grep -aq "$(printf '\342\206')" && ok ||
     fail "arrows on a vt100"
 
+# pane_flags: the pane's screen and mouse modes, as tmux sees them.
+pane_flags() {
+	T display -p -t pm 'alt #{alternate_on} cursor #{cursor_flag} any #{mouse_any_flag} all #{mouse_all_flag} sgr #{mouse_sgr_flag}'
+}
+
+# Where terminfo has no mouse (vt100), no mouse mode is asked for, and
+# mouse reports typed at it anyway (X10 with an 'X' and a 'q' in it, and
+# SGR) are dropped whole: no mode change, no quit.
+begin vt100-no-mouse-and-mouse-bytes-harmless
+start TERM=vt100 -- --ascii
+wait_for 'PLAY' || fail start
+flags=$(pane_flags)
+keys r
+wait_for 'RECORD: ready' || fail "no record mode"
+T send-keys -t pm -H 1b 5b 4d 43 58 58 1b 5b 4d 43 71 70 \
+    $(printf '\033[<35;88;5M' | od -An -tx1)
+sleep 0.5
+if [ "$flags" != "alt 0 cursor 1 any 0 all 0 sgr 0" ]; then
+	fail "modes on a vt100: $flags"
+elif screen | grep -q EXITED; then fail "mouse bytes quit"
+elif ! screen | grep -q 'RECORD: ready'; then
+	fail "mouse bytes changed the mode: $(screen | head -n 1)"
+else ok; fi
+
+# SGR reports (1006) where the terminal takes them, so a pointer beyond
+# column 223, where X10 cannot count, still leads.
+begin sgr-mouse-beyond-column-223
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 300 -y 100
+wait_for '^\+-{298}\+$' || fail "no wide stage"
+flags=$(pane_flags)
+T send-keys -t pm -H $(printf '\033[<35;260;20M' | od -An -tx1)
+deadline=$(( $(date +%s) + 10 ))
+hit=
+while [ "$(date +%s)" -le "$deadline" ] && [ -z "$hit" ]; do
+	hit=$(screen | LC_ALL=C awk 'NR == 20 && substr($0, 259, 3) ~ /[^ ]/')
+	sleep 0.1
+done
+case $flags in
+*"all 1 sgr 1") [ -n "$hit" ] && ok ||
+    fail "main did not reach column 260: $(screen | sed -n 20p | cut -c 230-)" ;;
+*) fail "modes: $flags" ;;
+esac
+
+begin dumb-terminal-refused
+start TERM=dumb -- --ascii
+wait_for 'EXITED 1' && screen | grep -q "^puppetmaster: terminal 'dumb' cannot move the cursor" &&
+    ok || fail "not refused"
+
+# Ctrl-\ (SIGQUIT) kills, but puts the terminal back first: main screen,
+# cursor shown, mouse off.
+begin sigquit-restores-terminal
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys 'C-\'
+if wait_for '^EXITED 131'; then
+	flags=$(pane_flags)
+	[ "$flags" = "alt 0 cursor 1 any 0 all 0 sgr 0" ] && ok ||
+	    fail "left as $flags"
+else fail "no SIGQUIT exit"; fi
+
+# Without colour the two characters differ in shape, and the panel says
+# which is which.
+begin characters-told-apart-without-colour
+start NO_COLOR=1 -- --ascii
+if wait_for 'X quit +you > +reactor R$' && wait_stage 'R'; then
+	start NO_COLOR=1 --
+	wait_for "you $(printf '\342\206\222') +reactor $(printf '\342\226\266')\$" &&
+	    wait_stage "$(printf '\342\226\266')" && ok || fail "no Unicode legend or triangle"
+else fail "no ASCII legend or R"; fi
+
+# Esc back to play clears the last mode's message.
+begin esc-clears-last-message
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+wait_for 'TAKES' || fail "no takes list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "nothere.take"
+keys Enter
+if wait_for '^nothere\.take: No such file or directory'; then
+	keys Escape
+	wait_for 'PLAY' && wait_gone 'No such file' && ok ||
+	    fail "message stays after Esc"
+else fail "no message"; fi
+
+# A message too long for 80 columns loses its start, not its reason.
+begin long-message-keeps-reason
+long=$TMP/a-folder-with-a-name-long-enough-to-push-the-reason-of-an-error-off-the-line
+keys t
+wait_for 'TAKES' || fail "no takes list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "$long/missing.take"
+keys Enter
+wait_for '^\.\.\..*/missing\.take: No such file or directory$' && ok ||
+    fail "reason lost"
+
 finish
