@@ -32,7 +32,7 @@ libpmcore_a_SOURCES = \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
-	src/app.h src/app.c src/gap.h src/gap.c \
+	src/app.h src/app.c src/keys.h src/keys.c src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c
 
 # The live side: the input backends, the real-time loop, the terminal

@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "app.h"
+#include "keys.h"
 #include "trim.h"
 
 #define DRIVE_SPEED	20.0	/* keyboard walking speed, units/s */
@@ -142,67 +143,43 @@ drive_step(const struct app *a, struct drive *d)
 	clamp_pose(a, &d->pose);
 }
 
-/* The direction a movement key stands for, or -1 if key is none. */
-static int
-move_key(int key, int arrows, int wasd, double *dir)
+/* Walk or turn d by a driving action (keys.h). */
+static void
+drive_action(struct drive *d, enum key_action act)
 {
 	const double pi = 3.14159265358979323846;
+	const double way[4] = { 0, pi / 2, pi, -pi / 2 };	/* E N W S */
 
-	if (arrows) {
-		switch (key) {
-		case KEY_APP_RIGHT: *dir = 0; return 1;
-		case KEY_APP_UP: *dir = pi / 2; return 1;
-		case KEY_APP_LEFT: *dir = pi; return 1;
-		case KEY_APP_DOWN: *dir = -pi / 2; return 1;
-		}
+	switch (act) {
+	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
+		drive_push(d, way[act - ACT_WALK_E]);
+		break;
+	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
+	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
+		drive_push(d, way[act - ACT_REACTOR_WALK_E]);
+		break;
+	case ACT_TURN_LEFT: case ACT_REACTOR_TURN_LEFT:
+		drive_turn(d, TURN_STEP);
+		break;
+	case ACT_TURN_RIGHT: case ACT_REACTOR_TURN_RIGHT:
+		drive_turn(d, -TURN_STEP);
+		break;
+	default:
+		break;
 	}
-	if (wasd) {
-		switch (key) {
-		case 'd': *dir = 0; return 1;
-		case 'w': *dir = pi / 2; return 1;
-		case 'a': *dir = pi; return 1;
-		case 's': *dir = -pi / 2; return 1;
-		}
-	}
-	return 0;
 }
 
 /*
- * Drive with the keys: arrows and WASD move d, Q/E turn it; with split
- * set (simultaneous recording) WASD+Q/E drive main and arrows plus , and
- * . drive the reactor.  Returns 1 if the key was used.
+ * The character the keys drive: the main one, but the reactor in the
+ * second pass of a sequential recording.
  */
-static int
-drive_key(struct app *a, int key, struct drive *d, int split)
+static struct drive *
+driven(struct app *a)
 {
-	double dir;
-
-	if (split) {
-		if (move_key(key, 0, 1, &dir)) {
-			drive_push(&a->dmain, dir);
-			return 1;
-		}
-		if (move_key(key, 1, 0, &dir)) {
-			drive_push(&a->dreactor, dir);
-			return 1;
-		}
-		switch (key) {
-		case 'q': drive_turn(&a->dmain, TURN_STEP); return 1;
-		case 'e': drive_turn(&a->dmain, -TURN_STEP); return 1;
-		case ',': drive_turn(&a->dreactor, TURN_STEP); return 1;
-		case '.': drive_turn(&a->dreactor, -TURN_STEP); return 1;
-		}
-		return 0;
-	}
-	if (move_key(key, 1, 1, &dir)) {
-		drive_push(d, dir);
-		return 1;
-	}
-	if (key == 'q' || key == 'e') {
-		drive_turn(d, key == 'q' ? TURN_STEP : -TURN_STEP);
-		return 1;
-	}
-	return 0;
+	if (a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
+	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR))
+		return &a->dreactor;
+	return &a->dmain;
 }
 
 /* Fresh live reactors: the active behaviour's first, then the others. */
@@ -755,129 +732,123 @@ prompt_done(struct app *a)
 }
 
 static void
-prompt_key(struct app *a, int key)
+prompt_type(struct app *a, int key)
 {
-	if (key == KEY_APP_ESC) {
-		a->prompt = PROMPT_NONE;
-		app_say(a, "cancelled");
-	} else if (key == KEY_APP_ENTER) {
-		prompt_done(a);
-	} else if (key == KEY_APP_BACKSPACE) {
-		if (a->prompt_len > 0)
-			a->prompt_buf[--a->prompt_len] = '\0';
-	} else if (key >= 0x20 && key < 0x7f &&
+	if (key >= 0x20 && key < 0x7f &&
 	    a->prompt_len + 1 < sizeof a->prompt_buf) {
 		a->prompt_buf[a->prompt_len++] = (char)key;
 		a->prompt_buf[a->prompt_len] = '\0';
-		/* A yes/no question needs one key only. */
-		if (a->prompt == PROMPT_DELETE)
-			prompt_done(a);
 	}
 }
 
-/* Keys of the takes list; returns 1 if key was one. */
+/* The selected take, loaded into t; -1 (and a message) if none. */
 static int
-takes_key(struct app *a, int key)
+load_selected(struct app *a, struct take *t)
 {
 	const struct store_entry *e = selected(a);
 	char err[256];
+
+	if (e == NULL)
+		return -1;
+	if (store_load(a->store, e->name, t, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return -1;
+	}
+	return 0;
+}
+
+static void
+takes_action(struct app *a, enum key_action act)
+{
+	const struct store_entry *e = selected(a);
 	struct take t;
 
-	switch (key) {
-	case KEY_APP_UP:
+	switch (act) {
+	case ACT_SELECT_UP:
 		if (a->sel > 0)
 			a->sel--;
 		break;
-	case KEY_APP_DOWN:
+	case ACT_SELECT_DOWN:
 		if (a->sel + 1 < a->nentries)
 			a->sel++;
 		break;
-	case KEY_APP_ENTER:
-	case 'v':
-		if (e == NULL)
+	case ACT_USE:
+	case ACT_REPLAY_SELECTED:
+		if (load_selected(a, &t) != 0)
 			break;
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
-			app_say(a, "%s", err);
-			break;
-		}
-		if (key == 'v')
+		if (act == ACT_REPLAY_SELECTED)
 			start_replay(a, &t, e->name);
 		else if (app_activate(a, &t, e->name) == 0)
 			start_play(a);
 		take_free(&t);
 		break;
-	case 's':
+	case ACT_SAVE_ACTIVE:
 		if (a->active.n == 0)
 			app_say(a, "no active behaviour to save");
 		else
 			start_prompt(a, PROMPT_SAVE, a->active.name);
 		break;
-	case 'n':
+	case ACT_RENAME:
 		if (e != NULL)
 			start_prompt(a, PROMPT_RENAME, e->name);
 		break;
-	case 'x':
-	case KEY_APP_DELETE:
+	case ACT_DELETE:
 		if (e != NULL)
 			start_prompt(a, PROMPT_DELETE, "");
 		break;
-	case 'l':
+	case ACT_LOAD:
 		start_prompt(a, PROMPT_LOAD, "");
 		break;
-	case 'i':
-		if (e == NULL)
+	case ACT_TRIM_SELECTED:
+		if (load_selected(a, &t) != 0)
 			break;
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
-			app_say(a, "%s", err);
-			break;
-		}
 		trim_take(a, &t, e->name);
 		take_free(&t);
 		app_refresh_takes(a);
 		break;
 	default:
-		return 0;
+		break;
 	}
-	return 1;
 }
 
 static void
-replay_key(struct app *a, int key)
+replay_action(struct app *a, enum key_action act)
 {
 	double last = a->replay.n > 0 ? (double)(a->replay.n - 1) : 0;
 
-	switch (key) {
-	case ' ':
+	switch (act) {
+	case ACT_PAUSE:
 		a->replay_paused = !a->replay_paused;
 		if (!a->replay_paused && a->replay_pos >= last)
 			a->replay_pos = 0;
 		break;
-	case '.':
+	case ACT_STEP_ON:
 		a->replay_paused = 1;
 		a->replay_pos = floor(a->replay_pos) + 1;
 		break;
-	case ',':
+	case ACT_STEP_BACK:
 		a->replay_paused = 1;
 		a->replay_pos = ceil(a->replay_pos) - 1;
 		break;
-	case '+':
-	case '=':
+	case ACT_FASTER:
 		a->replay_speed = fmin(4, a->replay_speed * 2);
 		break;
-	case '-':
+	case ACT_SLOWER:
 		a->replay_speed = fmax(0.25, a->replay_speed / 2);
 		break;
-	case KEY_APP_RIGHT:
+	case ACT_SECOND_ON:
 		a->replay_pos += a->replay.rate;
 		break;
-	case KEY_APP_LEFT:
+	case ACT_SECOND_BACK:
 		a->replay_pos -= a->replay.rate;
 		break;
-	case KEY_APP_HOME:
+	case ACT_TO_START:
 		a->replay_pos = 0;
 		break;
-	case KEY_APP_END:
+	case ACT_TO_END:
 		a->replay_pos = last;
+		break;
+	default:
 		break;
 	}
 	a->replay_pos = a->replay_pos < 0 ? 0 : a->replay_pos > last ? last :
@@ -885,143 +856,192 @@ replay_key(struct app *a, int key)
 }
 
 static void
-record_key(struct app *a, int key)
+record_action(struct app *a, enum key_action act)
 {
-	enum rec_phase ph = a->rec_phase;
-
-	if (ph == REC_REVIEW) {
-		switch (key) {
-		case KEY_APP_ENTER:
-			review_accept(a);
-			break;
-		case 's':
-			start_prompt(a, PROMPT_SAVE, "");
-			break;
-		case 'x':
-			review_discard(a);
-			start_record_mode(a);
-			break;
-		case 'i':
-			trim_take(a, &a->review, a->review_name);
-			break;
-		case 'r':
-			review_discard(a);
-			start_record_mode(a);
+	switch (act) {
+	case ACT_ACCEPT:
+		review_accept(a);
+		break;
+	case ACT_SAVE_REVIEW:
+		start_prompt(a, PROMPT_SAVE, "");
+		break;
+	case ACT_DISCARD:
+	case ACT_RETRY:
+		review_discard(a);
+		start_record_mode(a);
+		if (act == ACT_RETRY)
 			app_say(a, "retry: Space to record again");
-			break;
-		}
-		return;
-	}
-	if (key == ' ') {
+		break;
+	case ACT_TRIM_REVIEW:
+		trim_take(a, &a->review, a->review_name);
+		break;
+	case ACT_REC_SPACE:
 		record_space(a);
-		return;
-	}
-	if (key == KEY_APP_TAB && ph == REC_READY) {
+		break;
+	case ACT_REC_KIND:
 		a->rec_kind = a->rec_kind == REC_SEQUENTIAL ?
 		    REC_SIMULTANEOUS : REC_SEQUENTIAL;
 		a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
-		return;
+		break;
+	default:
+		break;
 	}
-	if (a->rec_kind == REC_SIMULTANEOUS)
-		drive_key(a, key, NULL, 1);
-	else if (ph == REC_READY || ph == REC_MAIN)
-		drive_key(a, key, &a->dmain, 0);
-	else
-		drive_key(a, key, &a->dreactor, 0);
 }
 
-/* Keys that mean the same in every mode. */
-static int
-global_key(struct app *a, int key)
+/* The help overlay's scrolling, within what the front end can show. */
+static void
+help_scroll(struct app *a, int by)
 {
-	int recording = a->mode == MODE_RECORD && a->rec != NULL;
+	a->help_top += by;
+	if (a->help_top > a->help_max)
+		a->help_top = a->help_max;
+	if (a->help_top < 0)
+		a->help_top = 0;
+}
 
-	switch (key) {
-	case '?':
-	case KEY_APP_F1:
+/* Do what a key of the table stands for. */
+static void
+act(struct app *a, enum key_action what)
+{
+	switch (what) {
+	case ACT_NONE:
+		break;
+	case ACT_HELP:
 		a->help = !a->help;
-		return 1;
-	case 'X':
-	case KEY_APP_F10:
+		a->help_top = 0;
+		break;
+	case ACT_QUIT:
 		a->quit = 1;
-		return 1;
-	case 'T':
+		break;
+	case ACT_TRAIL:
 		a->trail_on = !a->trail_on;
 		trail_reset(a);
-		return 1;
-	}
-	/* While recording, the mode keys wait: stop with Space first. */
-	if (recording)
-		return 0;
-	switch (key) {
-	case 'p':
-	case '1':
-	case KEY_APP_ESC:
+		break;
+	case ACT_PLAY:
+	case ACT_RESTART:
 		start_play(a);
-		return 1;
-	case 'r':
-	case '2':
+		break;
+	case ACT_RECORD:
 		start_record_mode(a);
-		return 1;
-	case 'v':
-	case '3':
+		break;
+	case ACT_REPLAY:
 		replay_active(a);
-		return 1;
-	case 't':
-	case '4':
+		break;
+	case ACT_TAKES:
 		enter_mode(a, MODE_TAKES);
 		app_refresh_takes(a);
-		return 1;
+		break;
+	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
+	case ACT_TURN_LEFT: case ACT_TURN_RIGHT:
+		drive_action(driven(a), what);
+		break;
+	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
+	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
+	case ACT_REACTOR_TURN_LEFT: case ACT_REACTOR_TURN_RIGHT:
+		drive_action(&a->dreactor, what);
+		break;
+	case ACT_REC_SPACE: case ACT_REC_KIND: case ACT_ACCEPT:
+	case ACT_RETRY: case ACT_SAVE_REVIEW: case ACT_DISCARD:
+	case ACT_TRIM_REVIEW:
+		record_action(a, what);
+		break;
+	case ACT_PAUSE: case ACT_STEP_BACK: case ACT_STEP_ON:
+	case ACT_FASTER: case ACT_SLOWER: case ACT_SECOND_BACK:
+	case ACT_SECOND_ON: case ACT_TO_START: case ACT_TO_END:
+		replay_action(a, what);
+		break;
+	case ACT_SELECT_UP: case ACT_SELECT_DOWN: case ACT_USE:
+	case ACT_REPLAY_SELECTED: case ACT_SAVE_ACTIVE: case ACT_RENAME:
+	case ACT_DELETE: case ACT_LOAD: case ACT_TRIM_SELECTED:
+		takes_action(a, what);
+		break;
+	case ACT_PROMPT_DONE:
+		prompt_done(a);
+		break;
+	case ACT_PROMPT_CANCEL:
+		a->prompt = PROMPT_NONE;
+		app_say(a, "cancelled");
+		break;
+	case ACT_PROMPT_ERASE:
+		if (a->prompt_len > 0)
+			a->prompt_buf[--a->prompt_len] = '\0';
+		break;
+	case ACT_YES:
+	case ACT_NO:
+		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
+		prompt_done(a);
+		break;
+	case ACT_SCROLL_UP:
+	case ACT_SCROLL_DOWN:
+		help_scroll(a, what == ACT_SCROLL_UP ? -1 : 1);
+		break;
+	case ACT_PAGE_UP:
+	case ACT_PAGE_DOWN:
+		help_scroll(a, what == ACT_PAGE_UP ? -a->help_page :
+		    a->help_page);
+		break;
 	}
-	return 0;
+}
+
+size_t
+app_key_modes(const struct app *a, enum key_mode *m)
+{
+	size_t n = 0;
+
+	if (a->prompt != PROMPT_NONE) {
+		m[n++] = a->prompt == PROMPT_DELETE ? KEYS_CONFIRM :
+		    KEYS_PROMPT;
+		return n;
+	}
+	if (a->help) {
+		m[n++] = KEYS_HELP;
+		return n;
+	}
+	switch (a->mode) {
+	case MODE_PLAY:
+		m[n++] = KEYS_DRIVE;
+		m[n++] = KEYS_PLAY;
+		break;
+	case MODE_RECORD:
+		if (a->rec_phase == REC_REVIEW) {
+			m[n++] = KEYS_REVIEW;
+			break;
+		}
+		m[n++] = KEYS_RECORD;
+		if (a->rec_phase == REC_READY)
+			m[n++] = KEYS_RECORD_READY;
+		m[n++] = a->rec_kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
+		    KEYS_DRIVE;
+		break;
+	case MODE_REPLAY:
+		m[n++] = KEYS_REPLAY;
+		break;
+	case MODE_TAKES:
+		m[n++] = KEYS_TAKES;
+		break;
+	}
+	m[n++] = KEYS_ALWAYS;
+	/* While recording, the mode keys wait: stop with Space first. */
+	if (!(a->mode == MODE_RECORD && a->rec != NULL))
+		m[n++] = KEYS_MODES;
+	return n;
 }
 
 void
 app_key(struct app *a, int key)
 {
-	if (a->prompt != PROMPT_NONE) {
-		prompt_key(a, key);
-		return;
-	}
-	if (a->help && key != '?' && key != KEY_APP_F1) {
-		a->help = 0;
-		return;
-	}
-	/* A mode's own meaning of a key comes first. */
-	switch (a->mode) {
-	case MODE_TAKES:
-		if (takes_key(a, key))
-			return;
-		break;
-	case MODE_REPLAY:
-		if (strchr(" .,+=-", key) != NULL || key == KEY_APP_LEFT ||
-		    key == KEY_APP_RIGHT || key == KEY_APP_HOME ||
-		    key == KEY_APP_END) {
-			replay_key(a, key);
-			return;
-		}
-		break;
-	case MODE_RECORD:
-		if (a->rec_phase == REC_REVIEW &&
-		    (key == KEY_APP_ENTER || key == 's' || key == 'x' ||
-		    key == 'r' || key == 'i')) {
-			record_key(a, key);
-			return;
-		}
-		if (global_key(a, key))
-			return;
-		record_key(a, key);
-		return;
-	case MODE_PLAY:
-		if (drive_key(a, key, &a->dmain, 0))
-			return;
-		if (key == ' ') {
-			start_play(a);
-			return;
-		}
-		break;
-	}
-	global_key(a, key);
+	enum key_mode m[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m);
+	const struct key_binding *b = keys_find(m, n, key);
+
+	if (b != NULL)
+		act(a, b->action);
+	else if (a->prompt == PROMPT_DELETE)
+		act(a, ACT_NO);		/* anything but yes is no */
+	else if (a->prompt != PROMPT_NONE)
+		prompt_type(a, key);
+	else if (a->help)
+		a->help = 0;		/* any other key closes the help */
 }
 
 void

@@ -19,6 +19,7 @@
 
 #include "engine/puppetmaster.h"
 #include "gap.h"
+#include "keys.h"
 #include "recorder.h"
 #include "store.h"
 #include "take.h"
@@ -58,6 +59,7 @@ enum app_keycode {
 	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
 	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
 	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
+	KEY_APP_PGUP, KEY_APP_PGDN,
 };
 
 /*
@@ -145,6 +147,9 @@ struct app {
 
 	char message[APP_MSG_MAX];	/* shown in the panel */
 	int help;			/* help overlay shown */
+	int help_top;			/* its first line shown */
+	int help_max, help_page;	/* the last first line and a page's
+					   lines: the front end sets them */
 	int quit;			/* the user asked to leave */
 };
 
@@ -160,8 +165,16 @@ int app_init(struct app *a, struct store *store, struct take *behaviour,
 /* Close a recording in progress (it stays on disk) and free everything. */
 void app_finish(struct app *a);
 
-/* One key (a character or an enum app_keycode). */
+/* One key (a character or an enum app_keycode), as keys.c binds it. */
 void app_key(struct app *a, int key);
+
+/*
+ * Which modes of the key table (enum key_mode, keys.h) apply now, the
+ * first binding of a key winning: into m, which holds APP_KEY_MODES.
+ * Returns how many.
+ */
+#define APP_KEY_MODES 6
+size_t app_key_modes(const struct app *a, enum key_mode *m);
 
 /* The pointer is at world position (x, y). */
 void app_pointer(struct app *a, double x, double y);

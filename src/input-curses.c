@@ -57,6 +57,8 @@ translate(int ch)
 	case KEY_DC: return KEY_APP_DELETE;
 	case KEY_F(1): return KEY_APP_F1;
 	case KEY_F(10): return KEY_APP_F10;
+	case KEY_PPAGE: return KEY_APP_PGUP;
+	case KEY_NPAGE: return KEY_APP_PGDN;
 	}
 	return ch >= 0x20 && ch < 0x7f ? ch : -1;
 }

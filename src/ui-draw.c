@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "keys.h"
 #include "ui.h"
 
 enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS, PAIR_EXTRA };
@@ -195,46 +196,55 @@ draw_takes(const struct ui *u, const struct app *a)
 	}
 }
 
-/* The panel's second line: the keys of the mode and phase. */
-static const char *
-panel_keys(const struct app *a)
+/* Whether a mode key's action is the mode the app is in. */
+static int
+is_current(const struct app *a, enum key_action act)
 {
-	switch (a->mode) {
-	case MODE_PLAY:
-		return "arrows/WASD move  Q/E turn  mouse: follow pointer  "
-		    "Space restart  T trail";
-	case MODE_RECORD:
-		switch (a->rec_phase) {
-		case REC_READY:
-			return a->rec_kind == REC_SEQUENTIAL ?
-			    "Space start recording the main path  Tab "
-			    "simultaneous  Esc back" :
-			    "Space start  WASD+Q/E main  arrows+,/. reactor  "
-			    "Tab sequential";
-		case REC_MAIN:
-			return "drive the main character  Space stop";
-		case REC_READY_REACTOR:
-			return "Space start performing the reactor  "
-			    "arrows/WASD/mouse move it";
-		case REC_REACTOR:
-			return "perform the reactor: arrows/WASD Q/E mouse  "
-			    "Space stop";
-		case REC_BOTH:
-			return "WASD+Q/E or mouse: main  arrows+,/.: reactor  "
-			    "Space stop";
-		case REC_REVIEW:
-			return "Enter accept and play  r retry  s save as  "
-			    "x discard  i trim pauses";
+	return (act == ACT_PLAY && a->mode == MODE_PLAY) ||
+	    (act == ACT_RECORD && a->mode == MODE_RECORD) ||
+	    (act == ACT_REPLAY && a->mode == MODE_REPLAY) ||
+	    (act == ACT_TAKES && a->mode == MODE_TAKES);
+}
+
+/* The panel's first line: the mode keys, then the keys of any time. */
+static void
+draw_mode_keys(const struct app *a, int row)
+{
+	int col = 0;
+	char item[64], name[8];
+
+	mvhline(row, 0, ' ', COLS);
+	for (int pass = 0; pass < 2; pass++) {
+		for (const struct key_binding *b = keys_table; b->key != -1;
+		    b++) {
+			if (b->mode != (pass == 0 ? KEYS_MODES : KEYS_ALWAYS) ||
+			    b->label == NULL || b->key == 0 || col >= COLS)
+				continue;
+			snprintf(item, sizeof item, "%s %s",
+			    keys_name(b->key, name, sizeof name), b->help);
+			attr_set(is_current(a, b->action) ? A_REVERSE :
+			    A_NORMAL, 0, NULL);
+			mvaddnstr(row, col, item, COLS - col);
+			attr_set(A_NORMAL, 0, NULL);
+			col += (int)strlen(item) + 2;
 		}
-		break;
-	case MODE_REPLAY:
-		return "Space pause  ,/. step  +/- speed  Left/Right 1s  "
-		    "Home/End";
-	case MODE_TAKES:
-		return "Up/Down Enter use v replay s save active n rename "
-		    "x delete l load i trim";
 	}
-	return "";
+}
+
+/* The panel's second line: the keys of the mode and phase. */
+static void
+draw_hints(const struct app *a, int row)
+{
+	enum key_mode m[APP_KEY_MODES], own[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m), k = 0;
+	char line[512];
+
+	for (size_t i = 0; i < n; i++)
+		if (m[i] != KEYS_MODES && m[i] != KEYS_ALWAYS)
+			own[k++] = m[i];
+	keys_hints(own, k, line, sizeof line);
+	mvhline(row, 0, ' ', COLS);
+	mvaddnstr(row, 0, line, COLS);
 }
 
 static const char *
@@ -253,23 +263,11 @@ prompt_label(enum prompt_for p)
 static void
 draw_panel(const struct ui *u, const struct app *a)
 {
-	static const char *const modes[] = { "p play", "r record",
-	    "v replay", "t takes" };
-	int row = u->lay.panel_top, col = 0;
+	int row = u->lay.panel_top, col;
 	char line[512];
 
-	mvhline(row, 0, ' ', COLS);
-	for (int m = 0; m < 4; m++) {
-		attr_set(a->mode == (enum app_mode)m ? A_REVERSE : A_NORMAL, 0,
-		    NULL);
-		mvaddnstr(row, col, modes[m], COLS - col);
-		attr_set(A_NORMAL, 0, NULL);
-		col += (int)strlen(modes[m]) + 2;
-	}
-	if (col < COLS)
-		mvaddnstr(row, col, "? help  X quit", COLS - col);
-	mvhline(row + 1, 0, ' ', COLS);
-	mvaddnstr(row + 1, 0, panel_keys(a), COLS);
+	draw_mode_keys(a, row);
+	draw_hints(a, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
 	if (a->prompt != PROMPT_NONE) {
 		snprintf(line, sizeof line, "%s%s_", prompt_label(a->prompt),
@@ -294,52 +292,75 @@ draw_panel(const struct ui *u, const struct app *a)
 	}
 }
 
-static const char *const help_lines[] = {
-	"Puppet Master keys",
-	"",
-	"p 1  play: drive the main character, the reactor answers",
-	"r 2  record   v 3  replay   t 4  takes   ? F1  this help",
-	"X F10 Ctrl-C  quit (a recording is kept)   T  trail on/off",
-	"",
-	"Moving    arrows or WASD move, Q/E turn the look; mouse: the",
-	"          main character walks to the pointer",
-	"Record    Space start/stop; Tab: sequential <-> simultaneous",
-	"          sequential: record the path, then be the reactor",
-	"          simultaneous: WASD+Q/E main, arrows+,/. reactor",
-	"          after: Enter accept, r retry, s save as, x discard,",
-	"          i trim pauses (both still for over 1 s)",
-	"Replay    Space pause, , . step, + - speed, Left/Right 1 s,",
-	"          Home End",
-	"Takes     Up/Down, Enter use, v replay, s save active,",
-	"          n rename, x delete, l load a file, i trim pauses",
-	"",
-	"any key closes this help",
+/*
+ * The help overlay: the key table's text between the status line and the
+ * panel, scrolled to a->help_top when the terminal cannot hold it all.
+ */
+#define HELP_LINES_MAX 128
+
+struct help_box {
+	int top, left, width;	/* the box, bars included */
+	int rows;		/* text lines shown */
+	int text_width;
 };
 
-static void
-draw_help(void)
+static struct help_box
+help_box(int cols, int lines, size_t *n)
 {
-	int n = (int)(sizeof help_lines / sizeof help_lines[0]), w = 0;
-	int top, left;
+	struct help_box b;
+	int room = lines - 3 - 1 - 2;	/* less panel, status line, bars */
 
-	for (int i = 0; i < n; i++)
-		if ((int)strlen(help_lines[i]) > w)
-			w = (int)strlen(help_lines[i]);
-	w += 4;
-	if (w > COLS)
-		w = COLS;
-	top = (LINES - n - 2) / 2;
-	left = (COLS - w) / 2;
-	if (top < 0)
-		top = 0;
-	for (int i = -1; i <= n; i++) {
-		mvhline(top + 1 + i, left, ' ', w);
-		if (i >= 0 && i < n)
-			mvaddnstr(top + 1 + i, left + 2, help_lines[i], w - 4);
+	b.text_width = cols - 4 > 76 ? 76 : cols - 4;
+	*n = keys_help_text(NULL, 0, b.text_width);
+	b.rows = (int)*n < room ? (int)*n : room;
+	b.width = b.text_width + 4;
+	b.left = (cols - b.width) / 2;
+	b.top = 1 + (room - b.rows) / 2;
+	return b;
+}
+
+void
+ui_help_fit(struct app *a, int cols, int lines)
+{
+	size_t n;
+	struct help_box b = help_box(cols, lines, &n);
+
+	a->help_page = b.rows > 1 ? b.rows - 1 : 1;
+	a->help_max = (int)n > b.rows ? (int)n - b.rows : 0;
+	if (a->help_top > a->help_max)
+		a->help_top = a->help_max;
+}
+
+static void
+draw_help(const struct app *a)
+{
+	static char text[HELP_LINES_MAX][KEYS_LINE_MAX];
+	size_t n;
+	struct help_box b = help_box(COLS, LINES, &n);
+	char bar[128];
+	int first = a->help_top;
+
+	keys_help_text(text, HELP_LINES_MAX, b.text_width);
+	if (first > (int)n - b.rows)
+		first = (int)n - b.rows;
+	if (first < 0)
+		first = 0;
+	for (int i = 0; i < b.rows; i++) {
+		mvhline(b.top + 1 + i, b.left, ' ', b.width);
+		if (first + i < (int)n && first + i < HELP_LINES_MAX)
+			mvaddnstr(b.top + 1 + i, b.left + 2, text[first + i],
+			    b.text_width);
 	}
 	attr_set(A_REVERSE, 0, NULL);
-	mvhline(top, left, ' ', w);
-	mvhline(top + n + 1, left, ' ', w);
+	mvhline(b.top, b.left, ' ', b.width);
+	mvaddnstr(b.top, b.left + 1, " Puppet Master keys ", b.width - 2);
+	mvhline(b.top + b.rows + 1, b.left, ' ', b.width);
+	if ((int)n > b.rows)
+		snprintf(bar, sizeof bar, " lines %d-%d of %zu: Up/Down "
+		    "scroll ", first + 1, first + b.rows, n);
+	else
+		snprintf(bar, sizeof bar, " any other key closes ");
+	mvaddnstr(b.top + b.rows + 1, b.left + 1, bar, b.width - 2);
 	attr_set(A_NORMAL, 0, NULL);
 }
 
@@ -368,7 +389,7 @@ ui_draw(struct ui *u, const struct app *a)
 			draw_stage(u, a);
 		draw_panel(u, a);
 		if (a->help)
-			draw_help();
+			draw_help(a);
 	}
 	refresh();
 }

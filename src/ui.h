@@ -57,6 +57,12 @@ void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
 /* Which of 8 glyphs shows direction dir: 0 east, counter-clockwise. */
 int ui_octant(double dir);
 
+/*
+ * Tell a how much of the help overlay a cols x lines terminal shows, so
+ * its keys scroll no further than the text goes.
+ */
+void ui_help_fit(struct app *a, int cols, int lines);
+
 /* Draw everything (curses). */
 void ui_draw(struct ui *u, const struct app *a);
 

@@ -552,6 +552,171 @@ test_help_and_quit(void **state)
 	assert_true(a->quit);
 }
 
+/* The help overlay: it scrolls as far as the front end says, a page at
+   a time too, and a key that closes it does nothing else. */
+static void
+test_help_scrolls_and_closes(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, KEY_APP_F1);
+	assert_true(a->help);
+	a->help_max = 5;
+	a->help_page = 3;
+	app_key(a, KEY_APP_DOWN);
+	assert_int_equal(a->help_top, 1);
+	app_key(a, KEY_APP_PGDN);
+	assert_int_equal(a->help_top, 4);
+	app_key(a, KEY_APP_PGDN);
+	assert_int_equal(a->help_top, 5);	/* no further than the end */
+	app_key(a, KEY_APP_UP);
+	assert_int_equal(a->help_top, 4);
+	app_key(a, KEY_APP_PGUP);
+	app_key(a, KEY_APP_PGUP);
+	assert_int_equal(a->help_top, 0);
+	app_key(a, 'r');			/* closes, records nothing */
+	assert_false(a->help);
+	assert_int_equal(a->mode, MODE_PLAY);
+	app_key(a, '?');
+	assert_int_equal(a->help_top, 0);	/* opens at the top */
+	app_key(a, '?');
+	assert_false(a->help);
+}
+
+/* Capitals mean what the small letters do, unless taken: X quits where
+   x does not, T is the trail where t is the takes list. */
+static void
+test_capitals(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	double y0, x0, dir0;
+
+	ticks(a, 40);
+	y0 = a->main.y;
+	hold(a, 'W', 20);
+	assert_true(a->main.y > y0 + 10);
+	x0 = a->main.x;
+	hold(a, 'A', 20);
+	assert_true(a->main.x < x0 - 10);
+	y0 = a->main.y;
+	hold(a, 'S', 20);
+	assert_true(a->main.y < y0 - 10);
+	x0 = a->main.x;
+	hold(a, 'D', 20);
+	assert_true(a->main.x > x0 + 10);
+	ticks(a, 40);				/* stands still */
+	dir0 = a->dmain.pose.dir;
+	app_key(a, 'Q');
+	assert_true(fabs(pm_wrap(a->dmain.pose.dir - dir0 - 3.14159265 / 8)) <
+	    1e-6);
+	app_key(a, 'E');
+	assert_true(fabs(pm_wrap(a->dmain.pose.dir - dir0)) < 1e-6);
+
+	app_key(a, 'x');			/* nothing in PLAY */
+	assert_false(a->quit);
+	assert_int_equal(a->mode, MODE_PLAY);
+	app_key(a, 'T');
+	assert_true(a->trail_on);
+	assert_int_equal(a->mode, MODE_PLAY);
+	app_key(a, 'R');			/* record, as r */
+	assert_int_equal(a->mode, MODE_RECORD);
+	app_key(a, 'P');
+	assert_int_equal(a->mode, MODE_PLAY);
+	app_key(a, 'V');
+	assert_int_equal(a->mode, MODE_REPLAY);
+	app_key(a, KEY_APP_ESC);		/* back to play */
+	assert_int_equal(a->mode, MODE_PLAY);
+	app_key(a, 'X');
+	assert_true(a->quit);
+}
+
+/* A yes/no question: Y is yes; n, Esc and any other key are no. */
+static void
+test_delete_confirm(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, 't');
+	app_key(a, 's');			/* save the active one */
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(count_takes(fx, 1), 1);
+	app_key(a, 't');
+	for (int i = 0; i < 3; i++) {
+		static const int no[] = { 'n', KEY_APP_ESC, 'q' };
+
+		app_key(a, KEY_APP_DELETE);
+		assert_int_equal(a->prompt, PROMPT_DELETE);
+		app_key(a, no[i]);
+		assert_int_equal(a->prompt, PROMPT_NONE);
+		assert_string_equal(a->message, "not deleted");
+		assert_int_equal(count_takes(fx, 1), 1);
+	}
+	app_key(a, 'x');
+	app_key(a, 'X');			/* no, and no quitting */
+	assert_false(a->quit);
+	assert_int_equal(count_takes(fx, 1), 1);
+	app_key(a, 'x');
+	app_key(a, 'Y');
+	assert_int_equal(count_takes(fx, 1), 0);
+	assert_false(a->quit);
+}
+
+/* A name is typed as it is: capitals and the letters the modes bind. */
+static void
+test_prompt_types_every_letter(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	app_key(a, 't');
+	app_key(a, 's');
+	while (a->prompt_len > 0)
+		app_key(a, KEY_APP_BACKSPACE);
+	for (const char *c = "XTpwSq?"; *c != '\0'; c++)
+		app_key(a, *c);
+	assert_string_equal(a->prompt_buf, "XTpwSq?");
+	assert_false(a->quit);
+	assert_false(a->help);
+	app_key(a, KEY_APP_ESC);
+	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_string_equal(a->message, "cancelled");
+}
+
+/* The modes that apply follow the state; the panel's hints come from
+   them. */
+static void
+test_key_modes(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	enum key_mode m[APP_KEY_MODES];
+	char hints[512];
+	size_t n;
+
+	n = app_key_modes(a, m);
+	assert_int_equal(n, 4);
+	assert_int_equal(m[0], KEYS_DRIVE);
+	assert_int_equal(m[1], KEYS_PLAY);
+	keys_hints(m, 2, hints, sizeof hints);
+	assert_non_null(strstr(hints, "arrows/WASD move"));
+	assert_non_null(strstr(hints, "Space restart"));
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);		/* simultaneous */
+	n = app_key_modes(a, m);
+	assert_int_equal(m[0], KEYS_RECORD);
+	assert_int_equal(m[1], KEYS_RECORD_READY);
+	assert_int_equal(m[2], KEYS_DRIVE_BOTH);
+	assert_int_equal(m[n - 1], KEYS_MODES);
+	app_key(a, ' ');			/* recording: no mode keys */
+	n = app_key_modes(a, m);
+	assert_int_equal(n, 3);
+	assert_int_equal(m[1], KEYS_DRIVE_BOTH);
+	assert_int_equal(m[2], KEYS_ALWAYS);
+}
+
 /* A recording interrupted (the program stops): its rows are on disk. */
 static void
 test_finish_keeps_recording(void **state)
@@ -638,6 +803,11 @@ main(void)
 		T(test_commands),
 		T(test_trim_in_review),
 		T(test_help_and_quit),
+		T(test_help_scrolls_and_closes),
+		T(test_capitals),
+		T(test_delete_confirm),
+		T(test_prompt_types_every_letter),
+		T(test_key_modes),
 		T(test_finish_keeps_recording),
 		T(test_layout),
 	};

@@ -1,7 +1,9 @@
 /*
  * test-manual.c - the tables the program runs on against what it tells:
  * every option of every command is in that command's --help and in
- * puppetmaster(1), and every command is in the manual's synopsis.
+ * puppetmaster(1), and every command is in the manual's synopsis; every
+ * key of the interface is in the paragraph of its mode in the manual,
+ * named by its hint, and in the ? overlay.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -9,11 +11,14 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "app.h"
 #include "cmd.h"
+#include "keys.h"
 #include "testutil.h"
 
 static char *manual;
@@ -179,6 +184,165 @@ undocumented_option_is_found(void **state)
 	assert_false(has_word(manual, "\\-\\-pape"));
 }
 
+/*
+ * The manual's paragraph on a mode of the keys, in a new string: "" is
+ * the one on keys of every mode, up to the first .TP; "PLAY" the one
+ * after ".TP\n.B PLAY\n", up to the next .TP or .SS.
+ */
+static char *
+key_paragraph(const char *mode)
+{
+	char head[64];
+	const char *start, *end, *tp, *ss;
+
+	if (mode[0] == '\0') {
+		start = strstr(manual, ".SS Modes and keys\n");
+		assert_non_null(start);
+		end = strstr(start, "\n.TP\n");
+	} else {
+		snprintf(head, sizeof head, "\n.TP\n.B %s\n", mode);
+		start = strstr(manual, head);
+		if (start == NULL)
+			fail_msg("puppetmaster.1 has no paragraph '%s'", mode);
+		start += strlen(head);
+		tp = strstr(start, "\n.TP\n");
+		ss = strstr(start, "\n.SS ");
+		end = tp == NULL || (ss != NULL && ss < tp) ? ss : tp;
+	}
+	assert_non_null(end);
+	return strndup(start, (size_t)(end - start));
+}
+
+/* Whether text has word as a token of its own (between blanks and
+   quotes, as roff's .B and .BR lines put it). */
+static int
+has_token(const char *text, const char *word)
+{
+	size_t n = strlen(word);
+
+	for (const char *s = strstr(text, word); s != NULL;
+	    s = strstr(s + 1, word)) {
+		int before = s == text || strchr(" \t\n\"", s[-1]) != NULL;
+		int after = s[n] == '\0' || strchr(" \t\n\"", s[n]) != NULL;
+
+		if (before && after)
+			return 1;
+	}
+	return 0;
+}
+
+/* A key's name as roff spells it: '-' as "\-". */
+static const char *
+roff_key(int key, char *buf, size_t len)
+{
+	const char *name = keys_name(key, buf, len);
+
+	return strcmp(name, "-") == 0 ? "\\-" : name;
+}
+
+static void
+every_key_in_its_paragraph(void **state)
+{
+	int missing = 0;
+	char buf[16];
+
+	(void)state;
+	for (const struct key_binding *b = keys_table; b->key != -1; b++) {
+		char *para;
+		const char *name;
+
+		if (b->key == 0)
+			continue;
+		para = key_paragraph(keys_mode_manual(b->mode));
+		name = roff_key(b->key, buf, sizeof buf);
+		if (!has_token(para, name)) {
+			print_error("puppetmaster.1's '%s' keys lack %s (%s)\n",
+			    keys_mode_manual(b->mode), name,
+			    keys_mode_title(b->mode));
+			missing++;
+		}
+		free(para);
+	}
+	assert_int_equal(missing, 0);
+}
+
+/* Whether hint (lower-cased) names key: by its name, or as one of
+   "arrows" for an arrow key. */
+static int
+hint_names(const char *hint, int key)
+{
+	char buf[16], name[16], low[256], *s;
+
+	snprintf(low, sizeof low, "%s", hint);
+	for (s = low; *s != '\0'; s++)
+		*s = (char)tolower((unsigned char)*s);
+	snprintf(name, sizeof name, "%s", keys_name(key, buf, sizeof buf));
+	for (s = name; *s != '\0'; s++)
+		*s = (char)tolower((unsigned char)*s);
+	if (strstr(low, name) != NULL)
+		return 1;
+	return (key == KEY_APP_UP || key == KEY_APP_DOWN ||
+	    key == KEY_APP_LEFT || key == KEY_APP_RIGHT) &&
+	    strstr(low, "arrows") != NULL;
+}
+
+/* Each key is named by the hint it is shown under, and no key is bound
+   twice in one mode (the second would never be reached). */
+static void
+every_key_named_by_its_hint(void **state)
+{
+	const struct key_binding *head = NULL;
+	char hint[256];
+
+	(void)state;
+	for (const struct key_binding *b = keys_table; b->key != -1; b++) {
+		if (b->label != NULL)
+			head = b;
+		assert_non_null(head);
+		assert_int_equal(head->mode, b->mode);
+		if (b->key == 0)
+			continue;
+		snprintf(hint, sizeof hint, "%s %s", head->label, head->help);
+		if (!hint_names(hint, b->key))
+			fail_msg("'%s' does not name key %d", hint, b->key);
+		assert_ptr_equal(keys_find(&b->mode, 1, b->key), b);
+	}
+}
+
+/* The overlay holds every hint, at the smallest width too. */
+static void
+overlay_holds_every_hint(void **state)
+{
+	static char text[128][KEYS_LINE_MAX];
+	static const int widths[] = { 76, 36 };
+
+	(void)state;
+	for (size_t w = 0; w < 2; w++) {
+		size_t n = keys_help_text(text, 128, widths[w]);
+
+		assert_true(n > KEYS_NMODES && n < 128);
+		for (const struct key_binding *b = keys_table; b->key != -1;
+		    b++) {
+			char hint[256];
+			size_t i;
+
+			if (b->label == NULL)
+				continue;
+			snprintf(hint, sizeof hint, "%s %s", b->label,
+			    b->help);
+			for (i = 0; i < n && strstr(text[i], hint) == NULL; i++)
+				;
+			if (i == n)
+				fail_msg("overlay at %d columns lacks '%s'",
+				    widths[w], hint);
+		}
+		/* A line is wider only if one hint alone is. */
+		for (size_t i = 0; i < n; i++)
+			assert_true(strlen(text[i]) <= (size_t)widths[w] ||
+			    strstr(text[i] + 14, "  ") == NULL);
+	}
+}
+
 int
 main(void)
 {
@@ -187,6 +351,9 @@ main(void)
 		cmocka_unit_test(help_and_version_documented),
 		cmocka_unit_test(every_command_in_synopsis),
 		cmocka_unit_test(undocumented_option_is_found),
+		cmocka_unit_test(every_key_in_its_paragraph),
+		cmocka_unit_test(every_key_named_by_its_hint),
+		cmocka_unit_test(overlay_holds_every_hint),
 	};
 
 	return cmocka_run_group_tests(tests, load_manual, free_manual);

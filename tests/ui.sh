@@ -41,9 +41,13 @@ while [ "$(date +%s)" -le "$deadline" ] && [ -z "$hit" ]; do
 done
 [ -n "$hit" ] && ok || fail "nothing reached the pointer: $(glyphs)"
 
+# The ? overlay, from the key table: at 80x24 all of it, first heading
+# to last, with nothing to scroll; any other key closes it.
 begin help-overlay
 keys '?'
-if wait_for 'Puppet Master keys' && wait_for 'any key closes'; then
+if wait_for 'Puppet Master keys' && wait_for 'any other key closes *$' &&
+    wait_for '^  Any time +\? F1 help' && wait_for '^  Yes or no +y yes' &&
+    wait_for 'Up/Down scroll  PgUp/PgDn a page'; then
 	keys z
 	wait_gone 'Puppet Master keys' && wait_for 'arrows/WASD move' && ok ||
 	    fail "help did not close"
@@ -161,6 +165,35 @@ if wait_for '^ {5,}\+-{80}\+$'; then
 		    fail "not back"
 	else fail "no too-small message"; fi
 else fail "no wider stage"; fi
+
+# On a small terminal the overlay scrolls: Down a line, PgDn a page, no
+# further than its last line; Up back to the first.
+begin help-overlay-scrolls
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 60 -y 14
+keys '?'
+if ! wait_for 'lines 1-8 of [0-9]+: Up/Down scroll'; then fail "no scroll bar"
+else
+	total=$(screen | sed -n 's/.*lines 1-8 of \([0-9]*\):.*/\1/p')
+	keys Down
+	if ! wait_for 'lines 2-9 of'; then fail "Down did not scroll"
+	elif ! screen | grep -q '^ *Ctrl-C quits too'; then fail "not one line down"
+	else
+		for i in 1 2 3 4 5; do keys NPage; done
+		if ! wait_for "lines $((total - 7))-$total of $total"; then
+			fail "PgDn not to the end"
+		elif ! screen | grep -q 'any other key closes the help'; then
+			fail "last line not shown"
+		else
+			for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24; do
+				keys Up
+			done
+			wait_for 'lines 1-8 of' && screen | grep -q '^  Any time' &&
+			    ok || fail "Up not back to the top"
+		fi
+	fi
+fi
 
 begin ascii-under-lang-c
 start LANG=C -- 

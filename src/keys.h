@@ -1,0 +1,102 @@
+/*
+ * keys.h - every key of the interface, once: which mode it works in,
+ * what it does, and how the panel, the ? overlay and the manual name it
+ * (tmux's key-bindings.c with its notes is the model).
+ *
+ * app.c asks keys_find() what a key means in the modes that apply and
+ * does the action; ui-draw.c draws the panel's hints and the overlay
+ * from the same table; tests/test-manual.c checks it against
+ * puppetmaster(1).
+ */
+#ifndef KEYS_H
+#define KEYS_H
+
+#include <stddef.h>
+
+/* Where a key works.  The app tries several in turn (keys_find). */
+enum key_mode {
+	KEYS_ALWAYS,		/* every mode, even while recording */
+	KEYS_MODES,		/* every mode, but not while recording */
+	KEYS_DRIVE,		/* driving one character (play, record) */
+	KEYS_DRIVE_BOTH,	/* recording both characters at once */
+	KEYS_PLAY,
+	KEYS_RECORD,		/* ready to record, or recording */
+	KEYS_RECORD_READY,	/* before the first pass starts */
+	KEYS_REVIEW,		/* a recording is done */
+	KEYS_REPLAY,
+	KEYS_TAKES,
+	KEYS_PROMPT,		/* typing a name or a path */
+	KEYS_CONFIRM,		/* answering yes or no */
+	KEYS_HELP,		/* the ? overlay is open */
+	KEYS_NMODES
+};
+
+enum key_action {
+	ACT_NONE,		/* a note in the help only */
+	ACT_HELP, ACT_QUIT, ACT_TRAIL,
+	ACT_PLAY, ACT_RECORD, ACT_REPLAY, ACT_TAKES,
+	/* Walking, in the order of their directions: east, north, west,
+	   south; the REACTOR_ ones move the reactor while both are
+	   recorded at once. */
+	ACT_WALK_E, ACT_WALK_N, ACT_WALK_W, ACT_WALK_S,
+	ACT_TURN_LEFT, ACT_TURN_RIGHT,
+	ACT_REACTOR_WALK_E, ACT_REACTOR_WALK_N, ACT_REACTOR_WALK_W,
+	ACT_REACTOR_WALK_S,
+	ACT_REACTOR_TURN_LEFT, ACT_REACTOR_TURN_RIGHT,
+	ACT_RESTART,
+	ACT_REC_SPACE, ACT_REC_KIND,
+	ACT_ACCEPT, ACT_RETRY, ACT_SAVE_REVIEW, ACT_DISCARD, ACT_TRIM_REVIEW,
+	ACT_PAUSE, ACT_STEP_BACK, ACT_STEP_ON, ACT_FASTER, ACT_SLOWER,
+	ACT_SECOND_BACK, ACT_SECOND_ON, ACT_TO_START, ACT_TO_END,
+	ACT_SELECT_UP, ACT_SELECT_DOWN, ACT_USE, ACT_REPLAY_SELECTED,
+	ACT_SAVE_ACTIVE, ACT_RENAME, ACT_DELETE, ACT_LOAD, ACT_TRIM_SELECTED,
+	ACT_PROMPT_DONE, ACT_PROMPT_CANCEL, ACT_PROMPT_ERASE,
+	ACT_YES, ACT_NO,
+	ACT_SCROLL_UP, ACT_SCROLL_DOWN, ACT_PAGE_UP, ACT_PAGE_DOWN,
+};
+
+/*
+ * One key.  Rows that share a hint follow each other: the first has the
+ * label and help, the rest NULL.  A row with key 0 is a note (the mouse,
+ * Ctrl-C) that the help shows and no key triggers.
+ */
+struct key_binding {
+	enum key_mode mode;
+	int key;		/* a character or an enum app_keycode */
+	enum key_action action;
+	const char *label;	/* the keys as the panel names them */
+	const char *help;	/* what they do, a few words */
+};
+
+extern const struct key_binding keys_table[];	/* ends with key -1 */
+
+/*
+ * What key does in the first of the nmodes modes that binds it; an upper
+ * case letter no mode binds means what its lower case does.  NULL if
+ * none.
+ */
+const struct key_binding *keys_find(const enum key_mode *modes,
+    size_t nmodes, int key);
+
+/* A key's name as the manual writes it: "Space", "Up", "w", "F1". */
+const char *keys_name(int key, char *buf, size_t len);
+
+/* A mode's heading in the help ("Play") and its paragraph in the
+   manual's Modes and keys ("PLAY"; "" for the keys of every mode). */
+const char *keys_mode_title(enum key_mode m);
+const char *keys_mode_manual(enum key_mode m);
+
+#define KEYS_LINE_MAX 160
+
+/*
+ * The ? overlay's text for a width of cols: one heading a mode, its
+ * hints wrapped beneath.  Fills up to max lines; returns how many there
+ * are in all.
+ */
+size_t keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols);
+
+/* The hints of the modes, "label help" two spaces apart, into buf. */
+void keys_hints(const enum key_mode *modes, size_t nmodes, char *buf,
+    size_t len);
+
+#endif
