@@ -11,41 +11,6 @@
 
 #include "cmd.h"
 
-int
-cmd_load_input(const char *path, struct take *t)
-{
-	char err[512];
-
-	if (take_read(path, t, err, sizeof err) != 0) {
-		cmd_error("%s", err);
-		return -1;
-	}
-	return 0;
-}
-
-int
-cmd_load_behavior(const char *path, struct take *t)
-{
-	struct pm_params p;
-
-	if (cmd_load_input(path, t) != 0)
-		return -1;
-	pm_params_default(&p);
-	if (t->reactor == NULL) {
-		cmd_error("%s: not a behaviour: no reactor_x, reactor_y, "
-		    "reactor_dir columns", path);
-		take_free(t);
-		return -1;
-	}
-	if (t->n < (size_t)p.window + 1) {
-		cmd_error("%s: behaviour has %zu rows, needs at least %d "
-		    "(window of %d + 1)", path, t->n, p.window + 1, p.window);
-		take_free(t);
-		return -1;
-	}
-	return 0;
-}
-
 /* The behaviours of a run and the cast that plays them. */
 struct cast {
 	size_t n;
@@ -207,8 +172,9 @@ cmd_synth(int argc, char **argv)
 {
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
+	struct safe_output o;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
-	int has_start = 0, trace = 0, c, rc = 1;
+	int has_start = 0, trace = 0, c, rc = 1, written = 0;
 	unsigned flags = 0;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
@@ -249,6 +215,11 @@ cmd_synth(int argc, char **argv)
 		return cmd_usage_error("synth", "wants BEHAVIOR and INPUT, "
 		    "got %d file argument%s", p.nrest, p.nrest == 1 ? "" : "s");
 
+	/* Before the work, so a path that cannot be written says so now. */
+	if (safe_output_open(&o, output, 0, err, sizeof err) != 0) {
+		cmd_error("%s", err);
+		return 1;
+	}
 	path[0] = p.rest[0];
 	for (; loaded < nbeh; loaded++)
 		if (cmd_load_behavior(path[loaded], &beh[loaded]) != 0)
@@ -258,7 +229,8 @@ cmd_synth(int argc, char **argv)
 	if (cmd_synthesize(beh, path, nbeh, &in, p.rest[1],
 	    has_start ? &start : NULL, trace, DEFAULT_SPACING, flags,
 	    &out) == 0) {
-		if (take_write(output, &out, err, sizeof err) == 0)
+		written = 1;
+		if (take_write_output(&o, &out, err, sizeof err) == 0)
 			rc = 0;
 		else
 			cmd_error("%s", err);
@@ -266,6 +238,8 @@ cmd_synth(int argc, char **argv)
 	}
 	take_free(&in);
 done:
+	if (!written)
+		safe_output_discard(&o);
 	for (size_t i = 0; i < loaded; i++)
 		take_free(&beh[i]);
 	return rc;
