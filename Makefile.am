@@ -32,7 +32,7 @@ libpmcore_a_SOURCES = \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
-	src/app.h src/app.c src/gap.h src/gap.c \
+	src/app.h src/app.c src/session.h src/session.c src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c
 
 # The live side: the input backends, the real-time loop, the terminal
@@ -100,6 +100,7 @@ UNIT_TESTS = \
 	tests/test-search \
 	tests/test-crowd \
 	tests/test-cast \
+	tests/test-session \
 	tests/test-trim \
 	tests/test-manual
 if HAVE_LIBLO
@@ -200,6 +201,9 @@ tests_test_crowd_LDADD = $(TEST_LIBS)
 tests_test_cast_SOURCES = tests/test-cast.c tests/puppeteer.c tests/puppeteer.h
 tests_test_cast_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_cast_LDADD = $(TEST_LIBS)
+tests_test_session_SOURCES = tests/test-session.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
+tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_session_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)

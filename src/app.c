@@ -209,24 +209,17 @@ drive_key(struct app *a, int key, struct drive *d, int split)
 static void
 restart_synth(struct app *a)
 {
-	enum pm_error e;
+	struct pm_behavior *b[APP_EXTRA_MAX + 1];
+	size_t n = 0;
 
-	pm_cast_free(a->cast);
-	a->cast = NULL;
 	a->has_reactor = 0;
 	memset(&a->info, 0, sizeof a->info);
-	if (a->beh == NULL && a->nextra == 0)
-		return;
-	e = pm_cast_new(&a->cast, APP_EXTRA_MAX + 1, a->stage_w, a->stage_h,
-	    APP_SPACING);
-	if (e == PM_OK && a->beh != NULL)
-		e = pm_cast_add(a->cast, a->beh, NULL);
-	for (size_t i = 0; i < a->nextra && e == PM_OK; i++)
-		e = pm_cast_add(a->cast, a->extra[i].beh, NULL);
-	if (e != PM_OK) {
-		app_say(a, "reactors: %s", pm_strerror(e));
-		pm_cast_free(a->cast);
-		a->cast = NULL;
+	if (a->beh != NULL)
+		b[n++] = a->beh;
+	for (size_t i = 0; i < a->nextra; i++)
+		b[n++] = a->extra[i].beh;
+	if (session_cast(&a->ses, b, n) != 0) {
+		app_say(a, "%s", a->ses.message);
 		return;
 	}
 	a->has_reactor = a->beh != NULL;
@@ -248,40 +241,34 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 	}
 	memset(e, 0, sizeof *e);
 	err = take_train(t, 0, &e->beh);
-	/* It joins the reactors now if they are playing. */
-	if (err == PM_OK && a->cast != NULL)
-		err = pm_cast_add(a->cast, e->beh, NULL);
 	if (err != PM_OK) {
 		app_say(a, "'%s': %s", name, pm_strerror(err));
-		pm_behavior_free(e->beh);
-		e->beh = NULL;
 		return -1;
 	}
 	snprintf(e->name, sizeof e->name, "%s", name);
 	a->nextra++;
-	if (a->cast == NULL && a->mode == MODE_PLAY)
+	/* It joins the reactors at once if they are playing. */
+	if (a->mode == MODE_PLAY)
 		restart_synth(a);
 	return 0;
 }
 
-/* One PLAY step of every reactor (pm_cast_step()). */
+/* One PLAY step of every reactor (the session's cast). */
 static void
 step_reactors(struct app *a)
 {
-	struct pm_pose pose[APP_EXTRA_MAX + 1];
-	struct pm_step_info info[APP_EXTRA_MAX + 1];
 	size_t n = 0;
 
-	if (a->cast == NULL)
+	if (a->ses.nreactors == 0)
 		return;
-	pm_cast_step(a->cast, &a->main, pose, info);
+	session_step(&a->ses, &a->main);
 	/* The cast was made with beh, if any, first; beh has not changed. */
 	if (a->beh != NULL) {
-		a->reactor = pose[n];
-		a->info = info[n++];
+		a->reactor = a->ses.reactor[n];
+		a->info = a->ses.info[n++];
 	}
 	for (size_t i = 0; i < a->nextra; i++)
-		a->extra[i].pose = pose[n++];
+		a->extra[i].pose = a->ses.reactor[n++];
 }
 
 static void
@@ -343,8 +330,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 		return -1;
 	}
 	/* The reactors play the old behaviour: they go first. */
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	(void)session_cast(&a->ses, NULL, 0);
 	pm_behavior_free(a->beh);
 	take_free(&a->active);
 	a->beh = b;
@@ -368,7 +354,6 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_h = 60;
 	a->store = store;
 	a->replay_speed = 1;
-	a->hold = 2;
 	take_init(&a->active);
 	take_init(&a->rec_path);
 	take_init(&a->review);
@@ -378,6 +363,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 		a->stage_w = behaviour->stage_w;
 		a->stage_h = behaviour->stage_h;
 	}
+	session_init(&a->ses, a->rate, a->stage_w, a->stage_h);
 	drive_place(&a->dmain, a->stage_w / 2, a->stage_h / 2, 0);
 	drive_place(&a->dreactor, a->stage_w * 0.75, a->stage_h / 2,
 	    3.14159265358979323846);
@@ -389,30 +375,23 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	return 0;
 }
 
-static void rec_emit(void *ctx, const struct pm_pose *m,
-    const struct pm_pose *r, unsigned lost);
-
 /* Close any recording; what was recorded stays on disk. */
 static void
 stop_recorder(struct app *a, struct take *into)
 {
 	char err[256];
 
-	if (a->rec == NULL)
+	if (!session_recording(&a->ses))
 		return;
-	/* A dropout still open when the recording stops stays marked. */
-	gap_finish(&a->gap, rec_emit, a);
-	if (recorder_close(a->rec, into, err, sizeof err) != 0)
+	if (session_record_close(&a->ses, into, 0, err, sizeof err) != 0)
 		app_say(a, "%s", err);
-	a->rec = NULL;
 }
 
 void
 app_finish(struct app *a)
 {
 	stop_recorder(a, NULL);
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	session_finish(&a->ses);
 	pm_behavior_free(a->beh);
 	for (size_t i = 0; i < a->nextra; i++)
 		pm_behavior_free(a->extra[i].beh);
@@ -450,25 +429,18 @@ recording_name(struct app *a, char *buf, size_t len)
 static int
 open_recorder(struct app *a, const char *name, int with_reactor)
 {
-	struct take meta;
 	char path[PATH_MAX], err[256];
 
 	if (a->store == NULL) {
 		app_say(a, "no takes directory: cannot record");
 		return -1;
 	}
-	take_init(&meta);
-	meta.rate = a->rate;
-	meta.stage_w = a->stage_w;
-	meta.stage_h = a->stage_h;
-	snprintf(meta.name, sizeof meta.name, "%s", name);
 	store_path(a->store, name, path, sizeof path);
-	if (recorder_open(&a->rec, path, &meta, with_reactor, err,
-	    sizeof err) != 0) {
+	if (session_record_open(&a->ses, path, name,
+	    with_reactor ? RECORDER_REACTOR : 0, 0, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
-	gap_init(&a->gap);
 	return 0;
 }
 
@@ -478,8 +450,7 @@ start_record_mode(struct app *a)
 	stop_recorder(a, NULL);
 	take_free(&a->rec_path);
 	take_free(&a->review);
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	(void)session_cast(&a->ses, NULL, 0);
 	enter_mode(a, MODE_RECORD);
 	a->rec_phase = REC_READY;
 	a->path_name[0] = '\0';
@@ -934,7 +905,7 @@ record_key(struct app *a, int key)
 static int
 global_key(struct app *a, int key)
 {
-	int recording = a->mode == MODE_RECORD && a->rec != NULL;
+	int recording = a->mode == MODE_RECORD && session_recording(&a->ses);
 
 	switch (key) {
 	case '?':
@@ -1034,8 +1005,7 @@ app_pose(struct app *a, int reactor, const struct pm_pose *p)
 		return;
 	if (!(isfinite(p->x) && isfinite(p->y) && isfinite(p->dir)))
 		return;
-	a->lost[reactor != 0] = 0;
-	a->lost_for[reactor != 0] = 0;
+	session_seen(&a->ses, reactor);
 	d->pose = *p;
 	clamp_pose(a, &d->pose);
 	d->vx = d->vy = 0;
@@ -1050,9 +1020,7 @@ app_lost(struct app *a, int reactor)
 	struct drive *d = reactor ? &a->dreactor : &a->dmain;
 
 	/* Held where it was last seen, standing. */
-	if (!a->lost[reactor != 0])
-		a->lost_for[reactor != 0] = 0;
-	a->lost[reactor != 0] = 1;
+	session_lost(&a->ses, reactor);
 	d->vx = d->vy = 0;
 	d->hold = 0;
 	d->has_target = 0;
@@ -1099,21 +1067,21 @@ app_command(struct app *a, int command)
 	case 0:			/* record: the mode, then start */
 		if (a->mode != MODE_RECORD || a->rec_phase == REC_REVIEW)
 			start_record_mode(a);
-		else if (a->rec == NULL)
+		else if (!session_recording(&a->ses))
 			record_space(a);
 		break;
 	case 1:			/* play: accept what was recorded, or play */
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW)
 			review_accept(a);
-		else if (a->rec == NULL)
+		else if (!session_recording(&a->ses))
 			start_play(a);
 		break;
 	case 2:			/* stop a recording */
-		if (a->rec != NULL)
+		if (session_recording(&a->ses))
 			record_space(a);
 		break;
 	case 3:
-		if (a->rec == NULL)
+		if (!session_recording(&a->ses))
 			next_take(a);
 		break;
 	}
@@ -1142,30 +1110,27 @@ app_pointer(struct app *a, double x, double y)
 	d->vx = d->vy = 0;
 }
 
-static void
-rec_emit(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
-    unsigned lost)
-{
-	struct app *a = ctx;
-
-	recorder_add_lost(a->rec, m, r, lost);
-}
-
 /*
  * One recorded row.  A tracker's dropout is not learned as the character
  * standing still (gap.h): short gaps are bridged once it is seen again,
- * long ones are marked lost in the take.
+ * long ones are marked lost in the take.  A pass that reaches the take
+ * limit ends there, as if Space was pressed.
  */
 static void
 rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 {
-	unsigned lost = 0;
+	const char *err;
 
-	if (a->rec_phase != REC_REACTOR && a->lost[0])
-		lost |= TAKE_LOST_MAIN;
-	if (a->rec_phase != REC_MAIN && a->lost[1])
-		lost |= TAKE_LOST_REACTOR;
-	gap_row(&a->gap, m, r, lost, rec_emit, a);
+	err = session_record_row(&a->ses, m, r,
+	    (a->rec_phase != REC_REACTOR ? TAKE_LOST_MAIN : 0) |
+	    (a->rec_phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
+	if (err != NULL)
+		app_say(a, "%s", err);
+	if (session_record_rows(&a->ses) + 1 >= a->ses.rows_max) {
+		record_space(a);
+		app_say(a, "the take limit of %zu rows is reached: pass ended",
+		    a->ses.rows_max);
+	}
 }
 
 static void
@@ -1205,8 +1170,6 @@ tick_record(struct app *a)
 	case REC_REVIEW:
 		break;
 	}
-	if (a->rec != NULL && recorder_error(a->rec) != NULL)
-		app_say(a, "%s", recorder_error(a->rec));
 }
 
 static void
@@ -1231,7 +1194,7 @@ tick_replay(struct app *a)
 int
 app_hidden(const struct app *a, int reactor)
 {
-	return a->lost[reactor != 0] && a->lost_for[reactor != 0] >= a->hold;
+	return session_hidden(&a->ses, reactor);
 }
 
 void
@@ -1239,9 +1202,7 @@ app_tick(struct app *a)
 {
 	a->ticks++;
 	a->t += 1.0 / a->rate;
-	for (int w = 0; w < 2; w++)
-		if (a->lost[w])
-			a->lost_for[w] += 1.0 / a->rate;
+	session_tick(&a->ses);
 	switch (a->mode) {
 	case MODE_PLAY:
 		drive_step(a, &a->dmain);

@@ -18,8 +18,7 @@
 #include <stddef.h>
 
 #include "engine/puppetmaster.h"
-#include "gap.h"
-#include "recorder.h"
+#include "session.h"
 #include "store.h"
 #include "take.h"
 
@@ -77,7 +76,6 @@ struct drive {
 
 #define APP_TRAIL 24		/* trail length, samples */
 #define APP_EXTRA_MAX 8		/* reactors besides the active behaviour's */
-#define APP_SPACING 3.0		/* reactors keep this far apart, units */
 
 /* A further reactor, with its own behaviour, answering the same main. */
 struct app_extra {
@@ -107,13 +105,17 @@ struct app {
 	struct pm_step_info info;
 	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
 	size_t nextra;
-	struct pm_cast *cast;		/* in PLAY: beh first, then extra */
+	/*
+	 * What the interface shares with the headless mode: in PLAY, the
+	 * reactors (beh first, then extra); who a tracker lost and how
+	 * long a lost one is shown (ses.hold); the recording.
+	 */
+	struct session ses;
 
 	/* Recording. */
 	struct store *store;
 	enum rec_kind rec_kind;
 	enum rec_phase rec_phase;
-	struct recorder *rec;
 	struct take rec_path;		/* sequential pass 1, main only */
 	size_t rec_pos;			/* pass 2: row of the path replayed */
 	struct take review;		/* the finished recording */
@@ -135,12 +137,6 @@ struct app {
 	char prompt_buf[256];
 	size_t prompt_len;
 
-	int lost[2];			/* main, reactor: lost to a tracker */
-	double lost_for[2];		/* seconds since */
-	double hold;			/* a lost one is shown this long (2 s),
-					   holding its last pose, then hidden */
-
-	struct gap gap;			/* dropouts while recording */
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
 	char message[APP_MSG_MAX];	/* shown in the panel */

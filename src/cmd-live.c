@@ -1,41 +1,33 @@
 /*
- * cmd-live.c - puppetmaster --headless: the real-time loop with no
- * terminal.  Inputs drive the main character (and the reactor, if no
- * behaviour synthesises it) at 40 Hz until the duration passes, an input
- * ends or a signal comes; the session is then written as a take.
+ * cmd-live.c - puppetmaster --headless: the session of session.h driven
+ * by inputs with no terminal.  Inputs drive the main character (and the
+ * reactor, if no behaviour synthesises it) at the behaviour's rate until
+ * the duration passes, an input ends or a signal comes; --record writes
+ * the session as it goes.
  *
  * With script: input and a behaviour, each tick takes one row of the
  * script and steps the engine once, so the session is exactly what
- * `puppetmaster synth` makes of the same path.
+ * `puppetmaster synth` makes of the same path; with --fast the ticks
+ * follow each other at once (a virtual clock), with the same rows.
  */
 #include "config.h"
 
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cmd.h"
-#include "gap.h"
 #include "live.h"
 #include "loop.h"
+#include "session.h"
 
 struct live {
-	struct live_options *opt;
-	struct pm_cast *cast;
+	struct session ses;
 	struct pm_pose main, reactor;
 	int have_main, have_reactor;
 	int fresh;			/* a pose came since the last row */
-	int lost[2];			/* by enum input_who */
 	int ended;
 	long commands;
-	struct take rec;		/* the session so far */
-	size_t cap;
-	unsigned char *row_lost;	/* per row, kept if any is marked */
-	int any_lost;
-	struct gap gap;
-	int failed;
 };
 
 static void
@@ -46,7 +38,7 @@ on_event(void *ctx, struct input *in, const struct input_event *ev)
 	(void)in;
 	switch (ev->type) {
 	case INPUT_POSE:
-		l->lost[ev->who] = 0;
+		session_seen(&l->ses, ev->who);
 		l->fresh = 1;
 		if (ev->who == INPUT_MAIN) {
 			l->main = ev->pose;
@@ -58,7 +50,7 @@ on_event(void *ctx, struct input *in, const struct input_event *ev)
 		break;
 	case INPUT_LOST:
 		/* Held where it was last seen. */
-		l->lost[ev->who] = 1;
+		session_lost(&l->ses, ev->who);
 		break;
 	case INPUT_END:
 		l->ended = 1;
@@ -73,155 +65,179 @@ on_event(void *ctx, struct input *in, const struct input_event *ev)
 	}
 }
 
-/* Append one row, growing the arrays geometrically. */
-static void
-append(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
-    unsigned lost)
+/* Open the inputs; how many, or -1 (said). */
+static int
+open_inputs(struct input *in, const struct live_options *opt,
+    const struct session *s)
 {
-	struct live *l = ctx;
-	struct take *t = &l->rec;
-
-	if (l->failed)
-		return;
-	if (t->n == l->cap) {
-		size_t cap = l->cap ? 2 * l->cap : 1024;
-		struct pm_pose *pm = realloc(t->main, cap * sizeof *pm), *pr;
-		unsigned char *pl;
-
-		if (pm == NULL) {
-			l->failed = 1;
-			return;
-		}
-		t->main = pm;
-		if ((pr = realloc(t->reactor, cap * sizeof *pr)) == NULL ||
-		    (t->reactor = pr, (pl = realloc(l->row_lost, cap)) == NULL)) {
-			l->failed = 1;
-			return;
-		}
-		l->row_lost = pl;
-		l->cap = cap;
-	}
-	t->main[t->n] = *m;
-	t->reactor[t->n] = r != NULL ? *r : *m;
-	l->row_lost[t->n] = (unsigned char)lost;
-	l->any_lost |= lost != 0;
-	t->n++;
-}
-
-int
-live_run(struct live_options *opt, struct take *beh)
-{
-	struct input in[LOOP_INPUTS_MAX];
-	struct pm_behavior *b = NULL;
-	struct live l = { .opt = opt };
 	char err[512];
-	double period, next;
-	long ticks = 0, bad = 0;
-	int nin = 0, rc = 1;
-
-	take_init(&l.rec);
-	gap_init(&l.gap);
-	l.rec.rate = beh != NULL ? beh->rate : 40;
-	l.rec.stage_w = beh != NULL ? beh->stage_w : 100;
-	l.rec.stage_h = beh != NULL ? beh->stage_h : 60;
-	if (beh != NULL)
-		memcpy(l.rec.name, beh->name, sizeof l.rec.name);
-	else
-		snprintf(l.rec.name, sizeof l.rec.name, "session");
-	period = 1.0 / l.rec.rate;
+	int n = 0;
 
 	for (int i = 0; i < opt->ninputs; i++) {
 		if (strncmp(opt->inputs[i], "curses", 6) == 0) {
 			cmd_error("--input curses needs the terminal interface, "
 			    "not --headless");
-			goto out;
+			break;
 		}
-		if (input_open_spec(&in[nin], opt->inputs[i], l.rec.stage_w,
-		    l.rec.stage_h, l.rec.rate, err, sizeof err) != 0) {
+		if (input_open_spec(&in[n], opt->inputs[i], s->stage_w,
+		    s->stage_h, s->rate, err, sizeof err) != 0) {
 			cmd_error("%s", err);
-			goto out;
+			break;
 		}
-		nin++;
+		n++;
 	}
-	if (beh != NULL) {
+	if (n == opt->ninputs)
+		return n;
+	loop_close(in, n);
+	return -1;
+}
+
+/* Whether every input is a script: a clock of its own, never lost. */
+static int
+all_scripts(const struct input *in, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (in[i].ops != &input_script_ops)
+			return 0;
+	return 1;
+}
+
+/* Train the behaviours and cast them; 0 or -1 (said). */
+static int
+cast_behaviours(struct session *s, struct pm_behavior **b,
+    const struct take *beh, const char *const *path, size_t nbeh,
+    unsigned train_flags)
+{
+	for (size_t i = 0; i < nbeh; i++) {
 		enum pm_error e;
 
-		e = take_train(beh, opt->train_flags, &b);
-		if (e == PM_OK)
-			e = pm_cast_new(&l.cast, 1, l.rec.stage_w,
-			    l.rec.stage_h, DEFAULT_SPACING);
-		if (e == PM_OK)
-			e = pm_cast_add(l.cast, b, NULL);
-		if (e != PM_OK) {
-			cmd_error("%s", pm_strerror(e));
-			goto out;
+		if (fabs(beh[i].rate - s->rate) > 1e-9) {
+			cmd_error("%s: rate %g Hz differs from the first "
+			    "behaviour's %g Hz", path[i], beh[i].rate, s->rate);
+			return -1;
 		}
+		if ((e = take_train(&beh[i], train_flags, &b[i])) != PM_OK) {
+			cmd_error("%s: %s", path[i], pm_strerror(e));
+			return -1;
+		}
+	}
+	if (session_cast(s, b, nbeh) != 0) {
+		cmd_error("%s", s->message);
+		return -1;
+	}
+	return 0;
+}
+
+/* One tick's row: the reactors answer, the row is recorded. */
+static void
+tick(struct live *l)
+{
+	const char *err;
+
+	session_tick(&l->ses);
+	if (l->ses.nreactors > 0) {
+		session_step(&l->ses, &l->main);
+		l->reactor = l->ses.reactor[0];
+		l->have_reactor = 1;
+	}
+	if (!l->have_reactor)
+		l->reactor = l->main;	/* not seen yet: shown on main */
+	if (!session_recording(&l->ses))
+		return;
+	/* A dropout is bridged or marked, as in the interface. */
+	err = session_record_row(&l->ses, &l->main, &l->reactor,
+	    TAKE_LOST_MAIN | (l->ses.nreactors == 0 ? TAKE_LOST_REACTOR : 0));
+	if (err != NULL)
+		cmd_error("%s", err);
+	if (!session_recording(&l->ses))
+		cmd_error("%s", l->ses.message);
+}
+
+int
+live_run(struct live_options *opt, const struct take *beh,
+    const char *const *beh_path, size_t nbeh)
+{
+	struct input in[LOOP_INPUTS_MAX];
+	struct pm_behavior *b[SESSION_REACTORS_MAX] = { NULL };
+	struct live l = { .have_main = 0 };
+	char err[512];
+	double period, next;
+	long ticks = 0, bad = 0;
+	size_t rows = 0;
+	int nin, rc = 1, scripts;
+
+	session_init(&l.ses, nbeh > 0 ? beh[0].rate : 40,
+	    nbeh > 0 ? beh[0].stage_w : 100, nbeh > 0 ? beh[0].stage_h : 60);
+	period = 1.0 / l.ses.rate;
+	if ((nin = open_inputs(in, opt, &l.ses)) < 0)
+		return 1;
+	scripts = all_scripts(in, nin);
+	if (opt->fast && !scripts) {
+		cmd_error("--fast needs every --input to be a script: a live "
+		    "input only comes in real time");
+		rc = EXIT_USAGE;
+		goto out;
+	}
+	if (cast_behaviours(&l.ses, b, beh, beh_path, nbeh,
+	    opt->train_flags) != 0)
+		goto out;
+	/* Scripts lose nobody: no lost column, as synth writes none. */
+	if (opt->record != NULL && session_record_open(&l.ses, opt->record,
+	    nbeh > 0 && beh[0].name[0] ? beh[0].name : "session",
+	    RECORDER_REACTOR | RECORDER_REPLACE |
+	    (scripts ? RECORDER_NO_LOST : 0), nbeh > 1 ? nbeh - 1 : 0, err,
+	    sizeof err) != 0) {
+		cmd_error("%s", err);
+		goto out;
 	}
 
 	loop_catch_stop();
-
 	next = loop_now();
 	while (!loop_stop && !l.ended &&
 	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
-		loop_pump(in, nin, next, &loop_stop, on_event, &l);
+		/* The virtual clock: no waiting when nothing is polled. */
+		if (!opt->fast)
+			loop_pump(in, nin, next, &loop_stop, on_event, &l);
 		loop_read_ticked(in, nin, on_event, &l);
 		/* An input that ends with a pose still has it recorded. */
 		if (loop_stop || (l.ended && !l.fresh))
 			break;
 		next += period;
-		if (loop_now() - next > 0.5)
+		if (!opt->fast && loop_now() - next > 0.5)
 			next = loop_now() + period;
 		ticks++;
 		if (!l.have_main)
 			continue;	/* nothing to record before the first pose */
-		if (l.cast != NULL) {
-			pm_cast_step(l.cast, &l.main, &l.reactor, NULL);
-			l.have_reactor = 1;
-		}
-		if (!l.have_reactor)
-			l.reactor = l.main;	/* not seen yet: shown on main */
-		/* A dropout is bridged or marked, as when recording. */
-		gap_row(&l.gap, &l.main, &l.reactor,
-		    (l.lost[INPUT_MAIN] ? TAKE_LOST_MAIN : 0) |
-		    (l.cast == NULL && l.lost[INPUT_REACTOR] ?
-		    TAKE_LOST_REACTOR : 0), append, &l);
-		if (l.failed) {
-			cmd_error("out of memory after %zu rows", l.rec.n);
-			goto out;
-		}
+		tick(&l);
+		rows++;
 		l.fresh = 0;
-	}
-	gap_finish(&l.gap, append, &l);
-	/* The lost column only where there is something to say. */
-	if (l.any_lost) {
-		l.rec.lost = l.row_lost;
-		l.row_lost = NULL;
 	}
 
 	for (int i = 0; i < nin; i++)
 		bad += in[i].bad;
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
-	    "ignored, %ld command%s%s\n", l.rec.n, (double)l.rec.n * period,
+	    "ignored, %ld command%s%s\n", rows, (double)rows * period,
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s",
 	    loop_stop ? ", stopped by a signal" : "");
 	rc = 0;
-	if (opt->record != NULL) {
-		if (l.rec.n == 0) {
+	if (session_recording(&l.ses)) {
+		int closed = session_record_close(&l.ses, NULL, 1, err,
+		    sizeof err);
+
+		if (closed == 1) {
 			cmd_error("%s: not written: no rows (no main pose came)",
 			    opt->record);
 			rc = 1;
-		} else if (take_write(opt->record, &l.rec, err,
-		    sizeof err) != 0) {
+		} else if (closed != 0) {
 			cmd_error("%s", err);
 			rc = 1;
 		}
 	}
 out:
 	loop_close(in, nin);
-	pm_cast_free(l.cast);
-	pm_behavior_free(b);
-	take_free(&l.rec);
-	free(l.row_lost);
+	session_finish(&l.ses);
+	for (size_t i = 0; i < nbeh; i++)
+		pm_behavior_free(b[i]);
 	/* Stopped by a signal: what was recorded is written, and said. */
 	return rc == 0 ? loop_exit_status(0) : rc;
 }

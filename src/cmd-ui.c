@@ -37,6 +37,7 @@ parse_seconds(const char *s, double *out)
 enum {
 	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
 	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
+	UI_FAST,
 };
 
 static const struct cmd_option ui_options[] = {
@@ -60,9 +61,11 @@ static const struct cmd_option ui_options[] = {
 	[UI_DURATION] = { "duration", 0, "SECONDS",
 	    "headless: stop after this long" },
 	[UI_RECORD] = { "record", 0, "FILE",
-	    "headless: write the session to FILE" },
+	    "headless: write the session to FILE as it goes" },
 	[UI_PAPER] = { "paper", 0, NULL,
 	    "headless: train with the paper's own parameters" },
+	[UI_FAST] = { "fast", 0, NULL,
+	    "headless, script inputs only: run as fast as they go" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -99,11 +102,50 @@ not_a_command(const char *word)
 	return 1;
 }
 
+/*
+ * --headless: the behaviour at path (NULL: none, the inputs drive both
+ * characters) and the nmore further ones, loaded and run.
+ */
+static int
+headless_run(struct live_options *live, const char *path,
+    const char *const *more, size_t nmore, int hold_given)
+{
+	struct take t[APP_EXTRA_MAX + 1];
+	const char *paths[APP_EXTRA_MAX + 1];
+	size_t n = 0;
+	int rc = 1;
+
+	if (live->ninputs == 0)
+		return cmd_usage_error(NULL, "--headless wants at least one "
+		    "--input");
+	/* Nothing is shown headless: a lost character is only marked. */
+	if (hold_given)
+		return cmd_usage_error(NULL, "--hold is how long the interface "
+		    "shows a lost character: not with --headless");
+	if (path == NULL && nmore > 0)
+		return cmd_usage_error(NULL, "--reactor with --headless wants "
+		    "a BEHAVIOR for the first reactor");
+	if (path != NULL)
+		paths[n++] = path;
+	for (size_t i = 0; i < nmore; i++)
+		paths[n++] = more[i];
+	for (size_t i = 0; i < n; i++)
+		if (cmd_load_behavior(paths[i], &t[i]) != 0) {
+			n = i;
+			goto done;
+		}
+	rc = live_run(live, t, paths, n);
+done:
+	for (size_t i = 0; i < n; i++)
+		take_free(&t[i]);
+	return rc;
+}
+
 static int
 cmd_ui(int argc, char **argv)
 {
 	struct live_options live = { .ninputs = 0 };
-	int headless = 0;
+	int headless = 0, hold_given = 0;
 	double hold = 2;
 	struct ui_options opt = { 0 };
 	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
@@ -150,10 +192,14 @@ cmd_ui(int argc, char **argv)
 		case UI_PAPER:
 			live.train_flags |= TAKE_TRAIN_PAPER;
 			break;
+		case UI_FAST:
+			live.fast = 1;
+			break;
 		case UI_HOLD:
 			if (parse_seconds(p.arg, &hold) != 0)
 				return cmd_usage_error(NULL, "--hold "
 				    "wants seconds above 0, not '%s'", p.arg);
+			hold_given = 1;
 			break;
 		case UI_REACTOR:
 			if (nmore >= APP_EXTRA_MAX)
@@ -173,22 +219,13 @@ cmd_ui(int argc, char **argv)
 	path = p.nrest > 0 ? p.rest[0] :
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
-	if (headless) {
-		if (live.ninputs == 0)
-			return cmd_usage_error(NULL, "--headless wants "
-			    "at least one --input");
-		/* No behaviour named: the inputs drive both characters. */
-		if (p.nrest == 0)
-			return live_run(&live, NULL);
-		if (cmd_load_behavior(path, &t) != 0)
-			return 1;
-		rc = live_run(&live, &t);
-		take_free(&t);
-		return rc;
-	}
-	if (live.duration > 0 || live.record != NULL || live.train_flags)
-		return cmd_usage_error(NULL, "--duration, --record and "
-		    "--paper go with --headless");
+	if (headless)
+		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
+		    nmore, hold_given);
+	if (live.duration > 0 || live.record != NULL || live.train_flags ||
+	    live.fast)
+		return cmd_usage_error(NULL, "--duration, --record, --fast "
+		    "and --paper go with --headless");
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);
@@ -217,7 +254,7 @@ cmd_ui(int argc, char **argv)
 			return 1;
 		}
 	}
-	a.hold = hold;
+	a.ses.hold = hold;
 	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
 	app_finish(&a);
 	return rc;

@@ -13,14 +13,18 @@ struct live_options {
 	double duration;	/* seconds; 0 = until an input ends */
 	const char *record;	/* take to write, or NULL */
 	unsigned train_flags;	/* take_train()'s (--paper) */
+	int fast;		/* --fast: script inputs at once, no waiting */
 };
 
 /*
- * Run with no terminal: inputs drive the main character, beh (if not
- * NULL) synthesises the reactor, until the duration passes, an input
- * ends or a signal comes; then the session is written to opt->record.
- * Prints its errors; returns the exit status.
+ * Run with no terminal: inputs drive the main character, the nbeh
+ * behaviours beh (read from beh_path; none: the inputs drive the reactor
+ * too) synthesise the reactors, until the duration passes, an input ends
+ * or a signal comes.  The session is written to opt->record as it goes,
+ * the further reactors as reactor2_x ...  Prints its errors; returns the
+ * exit status (128 + the signal if one stopped it).
  */
-int live_run(struct live_options *opt, struct take *beh);
+int live_run(struct live_options *opt, const struct take *beh,
+    const char *const *beh_path, size_t nbeh);
 
 #endif

@@ -22,6 +22,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #if defined(__GNUC__)
@@ -35,10 +36,11 @@
 struct recorder {
 	char *path;
 	int fd;
-	struct take meta;	/* rate, stage, name and t0; no rows */
-	int with_reactor;
+	struct take meta;	/* rate, stage, name, t0 and nextra; no rows */
+	int with_reactor, with_lost;
 
 	struct pm_pose *main, *reactor;	/* n rows of cap */
+	struct pm_pose *extra[TAKE_EXTRA_MAX];	/* meta.nextra of them */
 	unsigned char *lost;		/* with the reactor: the lost column */
 	size_t n, cap;
 
@@ -134,6 +136,7 @@ write_header(struct recorder *r)
 {
 	struct take hdr = r->meta;
 	struct pm_pose dummy = { 0, 0, 0 };
+	size_t k;
 	char *text = NULL;
 	size_t len = 0, done;
 	FILE *f;
@@ -143,7 +146,9 @@ write_header(struct recorder *r)
 	hdr.main = &dummy;
 	/* With no rows, only whether reactor and lost are set matters. */
 	hdr.reactor = r->with_reactor ? &dummy : NULL;
-	hdr.lost = r->with_reactor ? (unsigned char *)"" : NULL;
+	hdr.lost = r->with_lost ? (unsigned char *)"" : NULL;
+	for (k = 0; k < hdr.nextra; k++)
+		hdr.extra[k] = &dummy;
 	f = open_memstream(&text, &len);
 	if (f == NULL)
 		return -1;
@@ -158,16 +163,43 @@ write_header(struct recorder *r)
 	return rc;
 }
 
+/*
+ * Open path for writing: created, or with RECORDER_REPLACE an existing
+ * regular file emptied (never a device or a pipe, which a take cannot
+ * replace).  The descriptor, or -1 with errno set.
+ */
+static int
+open_take(const char *path, unsigned flags)
+{
+	struct stat st;
+	int fd;
+
+	/* 0644 less the umask: a take is a document, not a secret. */
+	fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+	if (fd >= 0 || errno != EEXIST || !(flags & RECORDER_REPLACE))
+		return fd;
+	if (stat(path, &st) != 0)
+		return -1;
+	if (!S_ISREG(st.st_mode)) {
+		errno = EEXIST;
+		return -1;
+	}
+	return open(path, O_WRONLY | O_TRUNC | O_CLOEXEC);
+}
+
 int
 recorder_open(struct recorder **out, const char *path,
-    const struct take *meta, int with_reactor, char *err, size_t errlen)
+    const struct take *meta, unsigned flags, char *err, size_t errlen)
 {
 	struct recorder *r;
 	const char *why;
 	int e;
 
 	*out = NULL;
-	if ((why = meta_invalid(meta)) != NULL) {
+	if ((why = meta_invalid(meta)) == NULL && meta->nextra > 0 &&
+	    (meta->nextra > TAKE_EXTRA_MAX || !(flags & RECORDER_REACTOR)))
+		why = "further reactors without the first";
+	if (why != NULL) {
 		set_error(err, errlen, path, "not recorded: %s", why);
 		return -1;
 	}
@@ -183,12 +215,13 @@ recorder_open(struct recorder **out, const char *path,
 	r->meta.stage_w = meta->stage_w;
 	r->meta.stage_h = meta->stage_h;
 	memcpy(r->meta.name, meta->name, strlen(meta->name) + 1);
-	r->with_reactor = with_reactor != 0;
+	r->meta.nextra = meta->nextra;
+	r->with_reactor = (flags & RECORDER_REACTOR) != 0;
+	r->with_lost = r->with_reactor && !(flags & RECORDER_NO_LOST);
 	/* At least once a second: never wait for more than rate rows. */
 	r->every = (size_t)floor(meta->rate);
 
-	/* 0644 less the umask: a take is a document, not a secret. */
-	r->fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+	r->fd = open_take(path, flags);
 	if (r->fd < 0) {
 		set_error(err, errlen, path, "%s", strerror(errno));
 		free(r->path);
@@ -238,6 +271,11 @@ grow_rows(struct recorder *r)
 			return -1;
 		r->lost = l;
 	}
+	for (size_t k = 0; k < r->meta.nextra; k++) {
+		if ((p = realloc(r->extra[k], ncap * sizeof *p)) == NULL)
+			return -1;
+		r->extra[k] = p;
+	}
 	r->cap = ncap;
 	return 0;
 }
@@ -273,10 +311,19 @@ int
 recorder_add_lost(struct recorder *r, const struct pm_pose *main,
     const struct pm_pose *reactor, unsigned lost)
 {
-	char row[TAKE_LINE_MAX + 1];
-	int len;
+	return recorder_add_row(r, main, reactor, NULL, lost);
+}
 
-	if (main == NULL || (r->with_reactor && reactor == NULL)) {
+int
+recorder_add_row(struct recorder *r, const struct pm_pose *main,
+    const struct pm_pose *reactor, const struct pm_pose *extra,
+    unsigned lost)
+{
+	char row[TAKE_LINE_MAX + 1];
+	int len, more;
+
+	if (main == NULL || (r->with_reactor && reactor == NULL) ||
+	    (r->meta.nextra > 0 && extra == NULL)) {
 		errno = EINVAL;
 		return -1;
 	}
@@ -287,7 +334,12 @@ recorder_add_lost(struct recorder *r, const struct pm_pose *main,
 	    reactor);
 	if (len < 0)
 		return -1;
-	if (r->with_reactor)
+	more = take_format_poses(row + len, sizeof row - 1 - (size_t)len,
+	    extra, r->meta.nextra);
+	if (more < 0)
+		return -1;
+	len += more;
+	if (r->with_lost)
 		len += snprintf(row + len, sizeof row - (size_t)len - 1, ",%u",
 		    lost & (TAKE_LOST_MAIN | TAKE_LOST_REACTOR));
 	row[len++] = '\n';
@@ -301,6 +353,8 @@ recorder_add_lost(struct recorder *r, const struct pm_pose *main,
 		r->lost[r->n] = (unsigned char)(lost & (TAKE_LOST_MAIN |
 		    TAKE_LOST_REACTOR));
 	}
+	for (size_t k = 0; k < r->meta.nextra; k++)
+		r->extra[k][r->n] = extra[k];
 	r->n++;
 	/* After a failed write, wait another second before trying again. */
 	if (++r->since >= r->every)
@@ -390,10 +444,25 @@ release(struct recorder *r, struct take *t)
 		t->lost = r->lost;
 		if (r->with_reactor && t->lost == NULL)
 			t->lost = calloc(1, 1);
+		/* The lost column only if the file has one. */
+		if (!r->with_lost) {
+			free(t->lost);
+			t->lost = NULL;
+		}
+		/* A further reactor without rows has none to give. */
+		t->nextra = r->n > 0 ? r->meta.nextra : 0;
+		for (size_t k = 0; k < r->meta.nextra; k++) {
+			if (r->n > 0)
+				t->extra[k] = r->extra[k];
+			else
+				free(r->extra[k]);
+		}
 	} else {
 		free(r->main);
 		free(r->reactor);
 		free(r->lost);
+		for (size_t k = 0; k < r->meta.nextra; k++)
+			free(r->extra[k]);
 	}
 	free(r->buf);
 	free(r->path);

@@ -14,13 +14,21 @@
 
 struct recorder;
 
+/* recorder_open() flags. */
+#define RECORDER_REACTOR	1	/* rows carry the reactor, and lost */
+#define RECORDER_NO_LOST	2	/* but no lost column (nobody can be) */
+#define RECORDER_REPLACE	4	/* an existing regular file is replaced
+					   (else path must not exist) */
+
 /*
- * Start a recording at path (created, must not exist) with meta's rate,
- * stage and name; with_reactor says whether rows carry the reactor.
- * 0 and *out set, or -1 with a message in err.
+ * Start a recording at path (created) with meta's rate, stage and name,
+ * and meta->nextra further reactors (columns reactor2_x ...; needs
+ * RECORDER_REACTOR); flags as above (1 is RECORDER_REACTOR, so a
+ * with_reactor of 0 or 1 is fine).  0 and *out set, or -1 with a message
+ * in err.
  */
 int recorder_open(struct recorder **out, const char *path,
-    const struct take *meta, int with_reactor, char *err, size_t errlen);
+    const struct take *meta, unsigned flags, char *err, size_t errlen);
 
 /*
  * Add one row (reactor ignored unless the recording has it).  Writes the
@@ -38,6 +46,11 @@ int recorder_add(struct recorder *r, const struct pm_pose *main,
 int recorder_add_lost(struct recorder *r, const struct pm_pose *main,
     const struct pm_pose *reactor, unsigned lost);
 
+/* The same with the further reactors' meta->nextra poses (or NULL if 0). */
+int recorder_add_row(struct recorder *r, const struct pm_pose *main,
+    const struct pm_pose *reactor, const struct pm_pose *extra,
+    unsigned lost);
+
 /* Write the pending rows now.  0 or -1. */
 int recorder_flush(struct recorder *r);
 
@@ -52,7 +65,8 @@ const char *recorder_error(const struct recorder *r);
 
 /*
  * Finish: flush, fsync, close and free.  If t is non-NULL, *t receives
- * the whole recording (take_free() it).  0, or -1 with a message.
+ * the whole recording, further reactors too (take_free() it).  0, or -1
+ * with a message.
  */
 int recorder_close(struct recorder *r, struct take *t, char *err,
     size_t errlen);

@@ -1062,6 +1062,30 @@ take_format_row(char *buf, size_t len, const struct take *meta, size_t i,
 	return (int)n;
 }
 
+int
+take_format_poses(char *buf, size_t len, const struct pm_pose *p, size_t n)
+{
+	struct c_numeric cn;
+	size_t off = 0;
+
+	if (len > 0)
+		buf[0] = '\0';
+	for (size_t k = 0; k < n; k++)
+		if (pose_not_finite(&p[k]) != NULL) {
+			errno = EINVAL;
+			return -1;
+		}
+	c_numeric_enter(&cn);
+	for (size_t k = 0; k < n && off < len; k++)
+		append_pose(buf, len, &off, &p[k]);
+	c_numeric_leave(&cn);
+	if (off >= len && n > 0) {
+		errno = ENOBUFS;
+		return -1;
+	}
+	return (int)off;
+}
+
 static int
 write_rows(FILE *f, const struct take *t)
 {

@@ -102,6 +102,14 @@ int take_write_stream(FILE *f, const struct take *t);
 int take_format_row(char *buf, size_t len, const struct take *meta,
     size_t i, const struct pm_pose *main, const struct pm_pose *reactor);
 
+/*
+ * Format n more poses (a row's further reactors) as take_write() writes
+ * them: ",x,y,dir" each, in the C locale.  The length, or -1 with errno
+ * EINVAL (a pose is not finite) or ENOBUFS (len too small).
+ */
+int take_format_poses(char *buf, size_t len, const struct pm_pose *p,
+    size_t n);
+
 /* take_train() flags. */
 #define TAKE_TRAIN_PLAIN	1	/* params.plain_search */
 #define TAKE_TRAIN_PAPER	2	/* pm_params_paper(), not the defaults */

@@ -59,7 +59,7 @@ draw_status(struct ui *u, const struct app *a)
 			    (100 * nc + (ns + nc) / 2) / (ns + nc), a->info.k);
 		if (a->mode == MODE_RECORD)
 			snprintf(phase, sizeof phase, ": %s%s",
-			    app_phase_text(a), a->rec != NULL ? "  [REC]" : "");
+			    app_phase_text(a), session_recording(&a->ses) ? "  [REC]" : "");
 		if (a->mode == MODE_PLAY && a->nextra > 0)
 			snprintf(phase, sizeof phase, " +%zu", a->nextra);
 		if (a->bad_inputs > 0) {
@@ -151,12 +151,12 @@ draw_stage(const struct ui *u, const struct app *a)
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,
 		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
-		    a->lost[1] && a->mode != MODE_PLAY);
+		    a->ses.lost[1] && a->mode != MODE_PLAY);
 	}
 	if (app_hidden(a, 0))
 		return;
 	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
-	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0]);
+	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->ses.lost[0]);
 }
 
 static void

@@ -6,6 +6,11 @@
 "$MAKE_TAKES" follower 30 51 "$TMP/beh.take" || exit 1
 "$MAKE_TAKES" circler 30 52 "$TMP/circ.take" || exit 1
 "$MAKE_TAKES" path 4 53 "$TMP/path.take" || exit 1
+# A third behaviour: the follower demonstrated on another path.
+"$MAKE_TAKES" follower 20 55 "$TMP/path-beh.take" || exit 1
+awk -F, '/^# rate:/ { print "# rate: 20"; next } /^[#t]/ { print; next }
+    { $1 = sprintf("%.3f", (NR - 6) / 20); print }' OFS=, "$TMP/beh.take" \
+    >"$TMP/beh20.take"
 
 begin list-inputs
 run "$PM" --list-inputs
@@ -13,10 +18,12 @@ run "$PM" --list-inputs
     "$TMP/out" && grep -q '^  lines ' "$TMP/out" && ok ||
     fail "rc $rc: $(cat "$TMP/out")"
 
-# A script-driven headless run is exactly what synth makes of the path.
+# A script-driven headless run is exactly what synth makes of the path,
+# in real time (the first) and on the virtual clock (--fast).
 for b in beh circ; do
 	begin "headless-script-equals-synth-$b"
-	run "$PM" --headless --input "script:$TMP/path.take" \
+	fast=$([ $b = beh ] || echo --fast)
+	run "$PM" --headless $fast --input "script:$TMP/path.take" \
 	    --record "$TMP/live-$b.take" "$TMP/$b.take"
 	"$PM" synth "$TMP/$b.take" "$TMP/path.take" >"$TMP/synth-$b.take"
 	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
@@ -27,16 +34,34 @@ for b in beh circ; do
 	else ok; fi
 done
 
-# --paper reaches the headless mode too: what synth --paper makes.
-begin headless-paper-equals-synth-paper
-run "$PM" --headless --paper --input "script:$TMP/path.take" \
-    --record "$TMP/live-paper.take" "$TMP/beh.take"
-"$PM" synth --paper "$TMP/beh.take" "$TMP/path.take" >"$TMP/synth-paper.take"
+# --fast gives what the real-time run gives, row for row.
+begin headless-fast-equals-real-time
+run "$PM" --headless --fast --input "script:$TMP/path.take" \
+    --record "$TMP/fast-beh.take" "$TMP/beh.take"
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-elif ! cmp -s "$TMP/live-paper.take" "$TMP/synth-paper.take"; then
-	fail "differs from synth --paper"
-elif cmp -s "$TMP/live-paper.take" "$TMP/live-beh.take"; then
-	fail "same as the defaults"
+elif ! cmp -s "$TMP/fast-beh.take" "$TMP/live-beh.take"; then
+	fail "differs: $(cmp "$TMP/fast-beh.take" "$TMP/live-beh.take")"
+else ok; fi
+
+# A 60 s walk with two more reactors (--reactor): all three reactors'
+# columns, byte for byte what synth writes, in much less than 60 s.
+begin headless-fast-60s-reactors-equal-synth
+"$MAKE_TAKES" path 60 54 "$TMP/walk60.take" || exit 1
+start=$(date +%s)
+run "$PM" --headless --fast --input "script:$TMP/walk60.take" \
+    --reactor "$TMP/circ.take" --reactor "$TMP/path-beh.take" \
+    --record "$TMP/fast60.take" "$TMP/beh.take"
+took=$(($(date +%s) - start))
+"$PM" synth --reactor "$TMP/circ.take" --reactor "$TMP/path-beh.take" \
+    -o "$TMP/synth60.take" "$TMP/beh.take" "$TMP/walk60.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^t,.*,reactor3_dir$' "$TMP/fast60.take"; then
+	fail "no reactor2/3 columns: $(grep '^t,' "$TMP/fast60.take")"
+elif ! cmp -s "$TMP/fast60.take" "$TMP/synth60.take"; then
+	fail "differs: $(cmp "$TMP/fast60.take" "$TMP/synth60.take")"
+elif ! grep -q '^puppetmaster: 2400 rows' "$TMP/err"; then
+	fail "summary: $(cat "$TMP/err")"
+elif [ "$took" -ge 30 ]; then fail "took ${took} s: not on a virtual clock"
 else ok; fi
 
 # --paper is for the engine of --headless and synth only.
@@ -91,7 +116,8 @@ rc=$?
 xs=$(grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f2 | uniq)
 steps=$(echo "$xs" | awk 'NR > 1 && $1 > p { up++ } { p = $1 } END { print up + 0 }')
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-elif grep -q 'lost' "$TMP/gap.take"; then fail "short gap marked lost"
+elif grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f8 | grep -qv '^0$'
+then fail "short gap marked lost"
 elif [ "$steps" -lt 4 ]; then fail "not bridged: x went $(echo $xs)"
 else ok; fi
 
@@ -144,7 +170,7 @@ else
 	wait $pid
 	rc=$?
 	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-	elif ! grep -q ',25.0000,30.0000,-1.57080,75.0000,45.0000,0.00000$' \
+	elif ! grep -q ',25.0000,30.0000,-1.57080,75.0000,45.0000,0.00000,0$' \
 	    "$TMP/tuio.take"; then
 		fail "poses not recorded: $(grep -v '^#' "$TMP/tuio.take" | tail -n 2)"
 	elif ! grep -q ' 1 bad input ignored' "$TMP/err"; then
@@ -175,7 +201,46 @@ check 2 'duration' "$PM" --headless --input lines --duration -1
 check 2 'go with --headless' "$PM" --duration 2
 check 1 'script: .*no reactor columns' "$PM" --headless \
     --input "script:file=$TMP/path.take,reactor"
+check 2 '--fast needs every --input to be a script' "$PM" --headless \
+    --fast --input "script:$TMP/path.take" --input lines "$TMP/beh.take"
+check 2 'go with --headless' "$PM" --fast "$TMP/beh.take"
+check 2 '--hold .*not with --headless' "$PM" --headless --hold 1 \
+    --input "script:$TMP/path.take" "$TMP/beh.take"
+check 2 '--reactor with --headless wants a BEHAVIOR' "$PM" --headless \
+    --input "script:$TMP/path.take" --reactor "$TMP/circ.take"
+check 1 'rate 20 Hz differs' "$PM" --headless --fast \
+    --input "script:$TMP/path.take" --reactor "$TMP/beh20.take" \
+    "$TMP/beh.take"
+mkfifo "$TMP/rec-fifo"
+check 1 'rec-fifo: File exists' "$PM" --headless --fast \
+    --input "script:$TMP/path.take" --record "$TMP/rec-fifo" "$TMP/beh.take"
 [ -z "$bad" ] && ok || fail "$bad"
+
+# --record writes as it goes: kill -9 after 3 s of a 60 s session
+# leaves a take that reads, with at least 2 s in it; a second run
+# replaces it.
+begin headless-kill-9-keeps-the-recording
+"$PM" --headless --input "script:$TMP/walk60.take" \
+    --record "$TMP/killed.take" "$TMP/beh.take" 2>"$TMP/err" &
+pid=$!
+sleep 3
+kill -KILL $pid
+wait $pid
+killed=$?
+run "$PM" info "$TMP/killed.take"
+rows=$(sed -n 's/^rows: *//p' "$TMP/out")
+if [ $killed -ne 137 ]; then fail "exit status $killed after kill -9"
+elif [ -z "$rows" ]; then fail "does not read: $(cat "$TMP/err")"
+elif [ "$rows" -lt 80 ]; then fail "only $rows rows after 3 s"
+else
+	echo "$rows rows on disk after kill -9 at 3 s"
+	run "$PM" --headless --fast --input "script:$TMP/path.take" \
+	    --record "$TMP/killed.take" "$TMP/beh.take"
+	if [ $rc -ne 0 ]; then fail "second run: rc $rc: $(cat "$TMP/err")"
+	elif ! cmp -s "$TMP/killed.take" "$TMP/live-beh.take"; then
+		fail "not replaced by the second run"
+	else ok; fi
+fi
 
 begin headless-sigterm-writes-the-session
 mkfifo "$TMP/fifo2"

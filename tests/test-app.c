@@ -461,15 +461,15 @@ test_lost_hold(void **state)
 
 	app_pose(a, 0, &p);
 	app_tick(a);
-	assert_false(a->lost[0]);
+	assert_false(a->ses.lost[0]);
 	app_lost(a, 0);
 	ticks(a, 40);
-	assert_true(a->lost[0] && !app_hidden(a, 0));
+	assert_true(a->ses.lost[0] && !app_hidden(a, 0));
 	assert_true(a->main.x == 40 && a->main.y == 20);	/* held */
 	ticks(a, 41);
 	assert_true(app_hidden(a, 0));
 	app_pose(a, 0, &p);
-	assert_false(a->lost[0]);
+	assert_false(a->ses.lost[0]);
 	assert_false(app_hidden(a, 0));
 }
 
