@@ -164,9 +164,11 @@ write_header(struct recorder *r)
 }
 
 /*
- * Open path for writing: created, or with RECORDER_REPLACE an existing
- * regular file emptied (never a device or a pipe, which a take cannot
- * replace).  The descriptor, or -1 with errno set.
+ * Open path for writing: created; or, with RECORDER_REPLACE, "-" (the
+ * standard output), an existing file emptied (through a symbolic link:
+ * the target keeps its mode), or anything else (a device, a FIFO, a
+ * pipe) written in place, never replaced.  The descriptor, or -1 with
+ * errno set.
  */
 static int
 open_take(const char *path, unsigned flags)
@@ -174,17 +176,27 @@ open_take(const char *path, unsigned flags)
 	struct stat st;
 	int fd;
 
+	if ((flags & RECORDER_REPLACE) && strcmp(path, "-") == 0)
+		return fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
 	/* 0644 less the umask: a take is a document, not a secret. */
 	fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
 	if (fd >= 0 || errno != EEXIST || !(flags & RECORDER_REPLACE))
 		return fd;
-	if (stat(path, &st) != 0)
-		return -1;
-	if (!S_ISREG(st.st_mode)) {
-		errno = EEXIST;
-		return -1;
-	}
-	return open(path, O_WRONLY | O_TRUNC | O_CLOEXEC);
+	if (stat(path, &st) != 0)	/* a dangling link: make its target */
+		return open(path, O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+	return open(path, O_WRONLY | O_CLOEXEC |
+	    (S_ISREG(st.st_mode) ? O_TRUNC : 0));
+}
+
+/* Remove what the recorder wrote, if it is a file (never a device). */
+static void
+remove_file(int fd, const char *path)
+{
+	struct stat st;
+
+	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+	    strcmp(path, "-") != 0)
+		unlink(path);
 }
 
 int
@@ -230,8 +242,8 @@ recorder_open(struct recorder **out, const char *path,
 	}
 	if (write_header(r) != 0) {
 		e = errno;
+		remove_file(r->fd, path);
 		close(r->fd);
-		unlink(path);
 		set_error(err, errlen, path, "%s", strerror(e));
 		free(r->path);
 		free(r);
@@ -399,28 +411,6 @@ recorder_error(const struct recorder *r)
 	return r->error[0] != '\0' ? r->error : NULL;
 }
 
-/* Make the new directory entry durable; a directory may refuse fsync. */
-static void
-sync_parent(const char *path)
-{
-	const char *slash = strrchr(path, '/');
-	char *dir;
-	int fd;
-
-	if (slash == NULL)
-		dir = strdup(".");
-	else if ((dir = strdup(path)) != NULL)
-		dir[slash == path ? 1 : slash - path] = '\0';
-	if (dir == NULL)
-		return;
-	fd = open(dir, O_RDONLY | O_CLOEXEC);
-	free(dir);
-	if (fd >= 0) {
-		(void)fsync(fd);
-		close(fd);
-	}
-}
-
 /* Free r; its poses go to t if non-NULL. */
 static void
 release(struct recorder *r, struct take *t)
@@ -487,7 +477,8 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 		rc = -1;
 		snprintf(err, errlen, "%s", r->error);
 	}
-	if (fsync(r->fd) != 0 && rc == 0) {
+	/* A pipe or a device has nothing to make durable (EINVAL). */
+	if (fsync(r->fd) != 0 && errno != EINVAL && rc == 0) {
 		rc = -1;
 		set_error(err, errlen, r->path, "%s", strerror(errno));
 	}
@@ -496,7 +487,7 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 		set_error(err, errlen, r->path, "%s", strerror(errno));
 	}
 	if (rc == 0)
-		sync_parent(r->path);
+		safe_output_sync_dir(r->path);
 	release(r, t);
 	return rc;
 }
@@ -506,7 +497,7 @@ recorder_discard(struct recorder *r)
 {
 	if (r == NULL)
 		return;
+	remove_file(r->fd, r->path);
 	close(r->fd);
-	unlink(r->path);
 	release(r, NULL);
 }

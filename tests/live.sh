@@ -211,9 +211,6 @@ check 2 '--reactor with --headless wants a BEHAVIOR' "$PM" --headless \
 check 1 'rate 20 Hz differs' "$PM" --headless --fast \
     --input "script:$TMP/path.take" --reactor "$TMP/beh20.take" \
     "$TMP/beh.take"
-mkfifo "$TMP/rec-fifo"
-check 1 'rec-fifo: File exists' "$PM" --headless --fast \
-    --input "script:$TMP/path.take" --record "$TMP/rec-fifo" "$TMP/beh.take"
 [ -z "$bad" ] && ok || fail "$bad"
 
 # --record writes as it goes: kill -9 after 3 s of a 60 s session
