@@ -8,8 +8,6 @@
  * modes back with tcsetattr(3) and dies of the signal.
  */
 #include <curses.h>
-#include <term.h>
-
 #include <signal.h>
 #include <string.h>
 #include <termios.h>
@@ -18,6 +16,9 @@
 #include "input.h"
 #include "safe-output.h"
 #include "ui.h"
+
+/* For tputs(); last, as its macros (lines, columns...) clash with names. */
+#include <term.h>
 
 static char restore[512];
 static size_t restore_len;

@@ -58,6 +58,12 @@ void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
 int ui_octant(double dir);
 
 /*
+ * Tell a how much of the help overlay a cols x lines terminal shows, so
+ * its keys scroll no further than the text goes.
+ */
+void ui_help_fit(struct app *a, int cols, int lines);
+
+/*
  * A fatal signal (SIGQUIT, SIGSEGV...) puts the terminal back with its
  * terminfo's strings (ui-restore.c): save the line modes before curses
  * changes them, then catch once the screen and mouse are set up.
