@@ -22,6 +22,7 @@
 #define ANY_MOTION_OFF	"\033[?1003l"
 
 #define SGR_ON		"\033[?1006h"
+#define SEQUENCE_WAIT_MS 50	/* for the rest of an escape sequence */
 #define SGR_OFF		"\033[?1006l"
 
 /* What turns the mouse off again, for a fatal signal; "" if never on. */
@@ -122,7 +123,7 @@ translate(int ch)
  * is no mouse, a key terminfo does not know) is dropped (0).
  */
 static int
-read_sequence(int intro, struct input_event *ev)
+parse_sequence(int intro, struct input_event *ev)
 {
 	int ch = getch(), v[3] = { 0, 0, 0 }, nv = 0, sgr = ch == '<';
 
@@ -148,6 +149,18 @@ read_sequence(int intro, struct input_event *ev)
 	*ev = (struct input_event){ .type = INPUT_POINTER, .col = v[1] - 1,
 	    .row = v[2] - 1 };
 	return 1;
+}
+
+/* The same, waiting a little for bytes a slow link has not sent yet. */
+static int
+read_sequence(int intro, struct input_event *ev)
+{
+	int got;
+
+	timeout(SEQUENCE_WAIT_MS);
+	got = parse_sequence(intro, ev);
+	timeout(0);			/* back to nodelay */
+	return got;
 }
 
 static int
