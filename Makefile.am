@@ -31,7 +31,8 @@ libpmcore_a_SOURCES = \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/gap.h src/gap.c \
-	src/quadrature.h src/quadrature.c
+	src/quadrature.h src/quadrature.c \
+	src/one-euro.h src/one-euro.c
 
 # The live side: the input backends, the real-time loop, the terminal
 # interface (curses only draws and reads keys) and the headless mode.
@@ -104,7 +105,10 @@ tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 endif
-UNIT_TESTS += tests/test-quadrature
+UNIT_TESTS += tests/test-quadrature tests/test-one-euro
+tests_test_one_euro_SOURCES = tests/test-one-euro.c
+tests_test_one_euro_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_one_euro_LDADD = $(TEST_LIBS)
 tests_test_quadrature_SOURCES = tests/test-quadrature.c
 tests_test_quadrature_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_quadrature_LDADD = $(TEST_LIBS)
@@ -211,6 +215,15 @@ else
 TESTS += tests/need-cmocka.sh
 endif
 
+# A reacTIVision-like TUIO sender playing scenarios for the tests.
+if HAVE_LIBLO
+check_PROGRAMS += tests/tuio-send
+TESTS += tests/tuio-live.sh
+tests_tuio_send_SOURCES = tests/tuio-send.c
+tests_tuio_send_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
+tests_tuio_send_LDADD = $(LIBLO_LIBS)
+endif
+
 # The scripted puppeteer that writes demonstration takes (tests and data/).
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpuppet.a
@@ -221,8 +234,8 @@ tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
 tests_fidelity_LDADD = libpuppet.a
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
-	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
-	tools/bandwidth.sh README.md data/README.md
+	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
+	tools/setup.sh tools/bandwidth.sh README.md data/README.md
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster

@@ -144,7 +144,7 @@ else
 	wait $pid
 	rc=$?
 	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-	elif ! grep -q ',25.0000,30.0000,-1.57080,75.0000,45.0000,0.00000$' \
+	elif ! grep -Eq ',25.0000,30.0000,-1.57080,75.0000,45.0000,0.00000(,[0-3])?$' \
 	    "$TMP/tuio.take"; then
 		fail "poses not recorded: $(grep -v '^#' "$TMP/tuio.take" | tail -n 2)"
 	elif ! grep -q ' 1 bad input ignored' "$TMP/err"; then

@@ -1,7 +1,8 @@
 /*
  * test-tuio.c - the TUIO input backend, fed real OSC packets over
  * loopback with liblo: poses and losses from frames, late frames and
- * unknown fiducials ignored, malformed packets counted, options.
+ * unknown fiducials ignored, sources kept apart, restarts, the silence
+ * timeout, fingers, malformed packets counted, options.
  *
  * Every wait polls the backend's descriptor against a deadline; the
  * packets of one sender arrive over loopback in the order sent, so a
@@ -450,26 +451,163 @@ test_loose_messages_framed_by_fseq(void **state)
 	assert_pose(&fx->ev[0], INPUT_MAIN, 50, 30, 0);
 }
 
+/* What liblo's oscsendfile replays: frames with no fseq, taken whole. */
 static void
-test_bundle_without_fseq_dropped(void **state)
+test_bundle_without_fseq_taken(void **state)
 {
 	struct fx *fx = *state;
 	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
-	struct obj p = o;
 	lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
 
 	lo_bundle_add_message(b, "/tuio/2Dobj", msg_set(&o));
 	assert_true(lo_send_bundle(fx->to, b) > 0);
 	lo_bundle_free_recursive(b);
-	wait_bad(fx, 1);
-	p.x = 0.25f;
-	send_frame(fx, 1, &p, 1, NULL, -1);
 	wait_events(fx, 1);
-	assert_int_equal(fx->nev, 1);
-	assert_pose(&fx->ev[0], INPUT_MAIN, 25, 30, 0);
-	assert_int_equal(fx->in.bad, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 50, 30, 0);
+	assert_int_equal(fx->in.bad, 0);
 }
 
+/* A bundle of one profile's frame from a named source. */
+static void
+send_named(struct fx *fx, const char *path, const char *source,
+    int32_t fseq, lo_message set, int32_t alive)
+{
+	lo_bundle b = lo_bundle_new(LO_TT_IMMEDIATE);
+	lo_message m = lo_message_new();
+
+	lo_message_add_string(m, "source");
+	lo_message_add_string(m, source);
+	lo_bundle_add_message(b, path, m);
+	m = lo_message_new();
+	lo_message_add_string(m, "alive");
+	lo_message_add_int32(m, alive);
+	lo_bundle_add_message(b, path, m);
+	lo_bundle_add_message(b, path, set);
+	lo_bundle_add_message(b, path, msg_fseq(fseq));
+	assert_true(lo_send_bundle(fx->to, b) > 0);
+	lo_bundle_free_recursive(b);
+}
+
+/* Two trackers, one address: their alive lists and fseqs do not mix. */
+static void
+test_sources_kept_apart(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj a = { 7, 0, 0.1f, 0.5f, 0 };
+	const struct obj b = { 7, 1, 0.9f, 0.5f, 0 };
+
+	send_named(fx, "/tuio/2Dobj", "a@host", 100, msg_set(&a), 7);
+	send_named(fx, "/tuio/2Dobj", "b@host", 97, msg_set(&b), 7);
+	wait_events(fx, 2);
+	assert_pose(event_of(fx, INPUT_MAIN), INPUT_MAIN, 10, 30, 0);
+	assert_pose(event_of(fx, INPUT_REACTOR), INPUT_REACTOR, 90, 30, 0);
+	/* b's session 7 is not a's: a's stays, and b's next frame counts. */
+	const struct obj b2 = { 7, 1, 0.8f, 0.5f, 0 };
+
+	send_named(fx, "/tuio/2Dobj", "b@host", 98, msg_set(&b2), 7);
+	wait_events(fx, 3);
+	assert_pose(&fx->ev[2], INPUT_REACTOR, 80, 30, 0);
+	assert_int_equal(fx->in.bad, 0);
+}
+
+/* A session id back on another fiducial is another object. */
+static void
+test_session_on_other_fiducial(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o[] = {
+		{ 10, 0, 0.1f, 0.5f, 0 }, { 11, 1, 0.2f, 0.5f, 0 },
+	};
+	const struct obj swapped[] = {
+		{ 11, 0, 0.3f, 0.5f, 0 }, { 10, 1, 0.4f, 0.5f, 0 },
+	};
+
+	send_frame(fx, 5000, o, 2, NULL, -1);
+	wait_events(fx, 2);
+	send_frame(fx, 1, swapped, 2, NULL, -1);	/* restarted */
+	wait_events(fx, 4);
+	for (int i = 2; i < 4; i++)
+		assert_pose(&fx->ev[i], fx->ev[i].who, fx->ev[i].who ==
+		    INPUT_MAIN ? 30 : 40, 30, 0);
+	assert_int_not_equal(fx->ev[2].who, fx->ev[3].who);
+}
+
+/* The fixture's backend opened again with options, and sent to. */
+static void
+reopen(struct fx *fx, const char *options)
+{
+	char port[16];
+
+	fx->in.ops->close(&fx->in);
+	fx->port = open_free(&fx->in, options);
+	snprintf(port, sizeof port, "%d", fx->port);
+	lo_address_free(fx->to);
+	fx->to = lo_address_new("127.0.0.1", port);
+	assert_non_null(fx->to);
+}
+
+/* A tracker that falls silent: lost after the timeout, with no packet. */
+static void
+test_silence_is_lost(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj o = { 10, 0, 0.5f, 0.5f, 0 };
+	double start;
+
+	reopen(fx, "timeout=0.1");
+	send_frame(fx, 1, &o, 1, NULL, -1);
+	wait_events(fx, 1);
+	start = now_ms();
+	wait_events(fx, 2);
+	assert_int_equal(fx->ev[1].type, INPUT_LOST);
+	assert_int_equal(fx->ev[1].who, INPUT_MAIN);
+	assert_true(now_ms() - start > 50);
+	/* Back: followed again. */
+	send_frame(fx, 2, &o, 1, NULL, -1);
+	wait_events(fx, 3);
+	assert_pose(&fx->ev[2], INPUT_MAIN, 50, 30, 0);
+}
+
+static lo_message
+msg_cur(int32_t session, float x, float y)
+{
+	lo_message m = lo_message_new();
+
+	lo_message_add_string(m, "set");
+	lo_message_add_int32(m, session);
+	lo_message_add_float(m, x);
+	lo_message_add_float(m, y);
+	for (int i = 0; i < 3; i++)	/* X Y m */
+		lo_message_add_float(m, 0);
+	return m;
+}
+
+/* With main=finger a finger drives the main character; a bad one counts. */
+static void
+test_finger_drives_main(void **state)
+{
+	struct fx *fx = *state;
+	lo_message m;
+
+	reopen(fx, "main=finger");
+	send_named(fx, "/tuio/2Dcur", "touch@host", 1, msg_cur(3, 0.5f, 0.5f),
+	    3);
+	wait_events(fx, 1);
+	assert_pose(&fx->ev[0], INPUT_MAIN, 50, 30, 0);
+	/* It looks where it goes: right and up is pi/4. */
+	send_named(fx, "/tuio/2Dcur", "touch@host", 2, msg_cur(3, 0.6f,
+	    0.5f - 1.0f / 6), 3);
+	wait_events(fx, 2);
+	assert_pose(&fx->ev[1], INPUT_MAIN, 60, 40, PI / 4);
+	m = lo_message_new();
+	lo_message_add_string(m, "set");
+	lo_message_add_int32(m, 3);
+	lo_message_add_int32(m, 0);		/* an object's set */
+	send_msg(fx, "/tuio/2Dcur", m);
+	wait_bad(fx, 1);
+}
+
+/* Fingers are not characters unless asked; blobs never. */
 static void
 test_other_profiles_ignored(void **state)
 {
@@ -482,7 +620,9 @@ test_other_profiles_ignored(void **state)
 	lo_message_add_string(m, "alive");
 	lo_message_add_int32(m, 99);
 	lo_bundle_add_message(b, "/tuio/2Dcur", m);
+	lo_bundle_add_message(b, "/tuio/2Dcur", msg_cur(99, 0.5f, 0.5f));
 	lo_bundle_add_message(b, "/tuio/2Dcur", msg_fseq(1));
+	lo_bundle_add_message(b, "/tuio/2Dblb", msg_fseq(1));
 	assert_true(lo_send_bundle(fx->to, b) > 0);
 	lo_bundle_free_recursive(b);
 	send_frame(fx, 1, &o, 1, NULL, -1);
@@ -667,6 +807,15 @@ test_options_refused(void **state)
 	    "reactor 'x'"));
 	assert_non_null(strstr(open_fails("port=39999,main=2,reactor=2"),
 	    "both fiducial 2"));
+	assert_non_null(strstr(open_fails("port=39999,reactor=fingers"),
+	    "reactor 'fingers'"));
+	assert_non_null(strstr(open_fails("port=39999,timeout=0"),
+	    "timeout '0'"));
+	assert_non_null(strstr(open_fails("port=39999,timeout=1e9"),
+	    "timeout '1e9'"));
+	assert_non_null(strstr(open_fails("port=39999,beta=x"), "beta 'x'"));
+	assert_non_null(strstr(open_fails("port=39999,mincutoff=-2"),
+	    "mincutoff '-2'"));
 	assert_non_null(strstr(open_fails("bind=127.0.0.1234567890123456789"
 	    "0123456789012345678901234567890"), "too long"));
 }
@@ -684,34 +833,34 @@ test_port_in_use(void **state)
 	assert_non_null(strstr(err, "127.0.0.1"));
 }
 
-static void
-bound_to(int fd, char *addr, size_t len, int *port)
+/* Whether /proc/net/udp lists a socket on hexaddr (as it spells it). */
+static int
+bound_at(const char *hexaddr, int port)
 {
-	struct sockaddr_storage ss;
-	socklen_t sl = sizeof ss;
+	char want[32], line[256];
+	FILE *f = fopen("/proc/net/udp", "r");
+	int found = 0;
 
-	assert_int_equal(getsockname(fd, (struct sockaddr *)&ss, &sl), 0);
-	assert_int_equal(ss.ss_family, AF_INET);
-	assert_non_null(inet_ntop(AF_INET,
-	    &((struct sockaddr_in *)&ss)->sin_addr, addr, (socklen_t)len));
-	*port = ntohs(((struct sockaddr_in *)&ss)->sin_port);
+	assert_non_null(f);
+	snprintf(want, sizeof want, " %s:%04X ", hexaddr, port);
+	while (!found && fgets(line, sizeof line, f) != NULL)
+		found = strstr(line, want) != NULL;
+	fclose(f);
+	return found;
 }
 
 static void
 test_bind_default_loopback(void **state)
 {
 	struct fx *fx = *state;
-	char addr[INET_ADDRSTRLEN];
 	struct input all;
 	int port;
 
-	bound_to(fx->in.ops->fd(&fx->in), addr, sizeof addr, &port);
-	assert_string_equal(addr, "127.0.0.1");
-	assert_int_equal(port, fx->port);
+	assert_true(bound_at("0100007F", fx->port));
+	assert_false(bound_at("00000000", fx->port));
 	/* Every address only when asked. */
 	port = open_free(&all, "bind=0.0.0.0");
-	bound_to(all.ops->fd(&all), addr, sizeof addr, &port);
-	assert_string_equal(addr, "0.0.0.0");
+	assert_true(bound_at("00000000", port));
 	all.ops->close(&all);
 }
 
@@ -788,7 +937,15 @@ main(int argc, char **argv)
 		cmocka_unit_test_setup_teardown(
 		    test_loose_messages_framed_by_fseq, setup, teardown),
 		cmocka_unit_test_setup_teardown(
-		    test_bundle_without_fseq_dropped, setup, teardown),
+		    test_bundle_without_fseq_taken, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_sources_kept_apart,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_session_on_other_fiducial, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_silence_is_lost,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_finger_drives_main,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_other_profiles_ignored,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_malformed_counted,

@@ -1,0 +1,302 @@
+#!/bin/sh
+# TUIO as a lab sends it, through the real program: puppetmaster
+# --headless --input tuio records a take while tests/tuio-send plays
+# reacTIVision-like trackers (bundles built with liblo: source, alive,
+# set, fseq), and the take's rows are checked.  Trackers restart, two
+# share a port, one falls silent, fingers drive the characters, a
+# recording is replayed by liblo's oscsendfile, and jitter is filtered.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+SEND=$TOP_BUILDDIR/tests/tuio-send
+if ! "$PM" --list-inputs | grep -q '^  tuio '; then
+	echo "built without the tuio input: skipped"
+	exit 77
+fi
+pid=
+trap 'if [ -n "$pid" ]; then kill "$pid" 2>/dev/null; fi; rm -rf "$TMP"' EXIT
+
+# listening PORT: someone has UDP PORT open on this machine.
+listening() {
+	hex=$(printf '%04X' "$1")
+	grep -q "^ *[0-9]*: [0-9A-F]*:$hex " /proc/net/udp /proc/net/udp6 \
+	    2>/dev/null
+}
+
+# free_port: a UDP port nobody listens on, near 41000 + pid.
+free_port() {
+	i=0
+	while [ $i -lt 100 ]; do
+		p=$((41000 + ($$ * 7 + i * 31) % 8000))
+		if ! listening "$p"; then
+			echo "$p"
+			return
+		fi
+		i=$((i + 1))
+	done
+	echo 41000
+}
+
+# record TAKE OPTIONS: the program records TAKE with --input
+# tuio:port=P,OPTIONS while tuio-send plays the scenario on stdin to it;
+# then SIGTERM stops it (the take is written).  Sends only once the
+# program has its port (a loaded machine is slow), and tries another
+# port if someone took that one first.  Sets rc; messages in $TMP/err.
+record() {
+	take=$1 opts=${2:+,$2}
+	cat >"$TMP/scenario"
+	rc=99
+	tries=0
+	while [ $tries -lt 5 ]; do
+		port=$(free_port)
+		"$PM" --headless --input "tuio:port=$port$opts" --duration 60 \
+		    --record "$take" 2>"$TMP/err" &
+		pid=$!
+		i=0
+		while ! listening "$port" && kill -0 "$pid" 2>/dev/null &&
+		    [ $i -lt 200 ]; do
+			sleep 0.025
+			i=$((i + 1))
+		done
+		if listening "$port" && kill -0 "$pid" 2>/dev/null; then
+			"$SEND" "$port" <"$TMP/scenario" 2>>"$TMP/send.err"
+			kill -TERM "$pid"
+			wait "$pid"
+			rc=$?
+			pid=
+			return
+		fi
+		kill "$pid" 2>/dev/null
+		wait "$pid" 2>/dev/null
+		pid=
+		tries=$((tries + 1))
+	done
+}
+
+# rows TAKE: its data rows.
+rows() {
+	grep -v '^#' "$1" | tail -n +2
+}
+
+# moves TAKE COL: "ok" if column COL changes at least every 8 rows (0.2 s)
+# up to the last change (after it the sender has stopped), else the
+# longest stretch it stood still.
+moves() {
+	rows "$1" | awk -F, -v c="$2" '
+	    NR > 1 && $c == prev { run++; next }
+	    { if (run > worst) worst = run; run = 0; prev = $c }
+	    END { if (worst < 8) print "ok"; else print worst " rows still" }'
+}
+
+# last TAKE COL: column COL of the last row.
+last() {
+	rows "$1" | tail -n 1 | cut -d, -f"$2"
+}
+
+# near A B TOL: |A - B| <= TOL.
+near() {
+	awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b;
+	    exit !(d <= t && -d <= t) }'
+}
+
+# marked TAKE: how many rows are marked lost.
+marked() {
+	rows "$1" | awk -F, '$8 != "" && $8 != 0 { n++ } END { print n + 0 }'
+}
+
+# tracked TAKE: "ok" if both characters moved to the end, with no row
+# marked lost, and reached main_x X and reactor_x RX (+-1.5).
+tracked() {
+	if [ $rc -ne 0 ]; then echo "rc $rc: $(cat "$TMP/err")"
+	elif [ "$(moves "$1" 2)" != ok ]; then echo "main: $(moves "$1" 2)"
+	elif [ "$(moves "$1" 5)" != ok ]; then echo "reactor: $(moves "$1" 5)"
+	elif [ "$(marked "$1")" -ne 0 ]; then echo "$(marked "$1") rows lost"
+	elif ! near "$(last "$1" 2)" "$2" 1.5; then
+		echo "main ended at x $(last "$1" 2), not $2"
+	elif ! near "$(last "$1" 5)" "$3" 1.5; then
+		echo "reactor ended at x $(last "$1" 5), not $3"
+	else echo ok; fi
+}
+
+# A restarted tracker gives its session ids to other fiducials: each
+# character follows its own marker again at once, none freezes.
+begin tuio-restart-sessions-on-other-fiducials
+record "$TMP/restart.take" <<EOF
+tracker lab
+fseq 1000
+obj 10 0 0.1 0.5 0 0.005 0
+obj 11 1 0.1 0.3 0 0.005 0
+frames 40
+restart
+obj 11 0 0.3 0.5 0 0.005 0
+obj 10 1 0.3 0.3 0 0.005 0
+frames 40
+EOF
+r=$(tracked "$TMP/restart.take" 49.5 49.5)
+[ "$r" = ok ] && ok || fail "$r"
+
+# A restart within a second: its first frames are not dropped as late,
+# whether it comes from a new address (a new process) or the same one.
+for how in new-address same-address; do
+	begin "tuio-quick-restart-$how-drops-no-frames"
+	if [ $how = new-address ]; then
+		restart="restart
+obj 1 0 0.25 0.5 0 0.005 0
+obj 2 1 0.25 0.3 0 0.005 0"
+	else
+		restart="fseq 1"
+	fi
+	record "$TMP/quick.take" <<EOF
+obj 1 0 0.1 0.5 0 0.005 0
+obj 2 1 0.1 0.3 0 0.005 0
+frames 30
+$restart
+frames 30
+EOF
+	r=$(tracked "$TMP/quick.take" 39.5 39.5)
+	[ "$r" = ok ] && ok || fail "$r"
+done
+
+# Two trackers on one port, each with its own source, fseq (one a little
+# behind the other) and session ids (one the same as the other's).
+begin tuio-two-trackers-one-port
+record "$TMP/two.take" <<EOF
+tracker left
+fseq 100
+obj 7 0 0.1 0.5 0 0.005 0
+tracker right
+fseq 96
+obj 3 1 0.1 0.3 0 0.005 0
+obj 7 9 0.9 0.9 0
+frames 80
+EOF
+r=$(tracked "$TMP/two.take" 49.5 49.5)
+if [ "$r" != ok ]; then fail "$r"
+elif rows "$TMP/two.take" | awk -F, '$3 != 30 || $6 != 42 { bad++ }
+    END { exit !bad }'; then
+	fail "a character off its marker: $(rows "$TMP/two.take" | head -n 2)"
+else ok; fi
+
+# A tracker falls silent: after the timeout (default 0.25 s) the rows
+# are marked lost, and where it comes back is not recorded as a jump.
+begin tuio-silence-marked-lost
+record "$TMP/silent.take" <<EOF
+obj 1 0 0.1 0.5 0 0.005 0
+obj 2 1 0.1 0.3 0 0.005 0
+frames 20
+sleep 1.5
+obj 1 0 0.9 0.5 0
+obj 2 1 0.9 0.3 0
+frames 20
+EOF
+jumps=$(rows "$TMP/silent.take" | awk -F, '
+    NR > 1 && $8 + 0 == 0 && plost == 0 &&
+    ($2 - px > 2 || px - $2 > 2 || $5 - prx > 2 || prx - $5 > 2) { n++ }
+    { px = $2; prx = $5; plost = $8 + 0 } END { print n + 0 }')
+n=$(marked "$TMP/silent.take")
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$n" -lt 40 ]; then fail "$n rows marked lost in 1.5 s of silence"
+elif [ "$(rows "$TMP/silent.take" | awk -F, '$8 == 3 { n++ }
+    END { print n + 0 }')" -ne "$n" ]; then fail "not both lost"
+elif [ "$jumps" -ne 0 ]; then fail "$jumps jumps recorded as moves"
+elif ! near "$(last "$TMP/silent.take" 2)" 90 0.1; then
+	fail "not back: $(last "$TMP/silent.take" 2)"
+else ok; fi
+
+# The timeout is an option: longer than the silence, nothing is lost.
+begin tuio-timeout-option
+record "$TMP/patient.take" timeout=5 <<EOF
+obj 1 0 0.1 0.5 0 0.005 0
+frames 10
+sleep 0.8
+frames 10
+EOF
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(marked "$TMP/patient.take")" -ne 0 ]; then
+	fail "$(marked "$TMP/patient.take") rows lost with timeout=5"
+else ok; fi
+
+# Fingers on a touch table (2Dcur): the first down drives the main
+# character, the second the reactor, each looking where it goes.
+begin tuio-fingers-drive-characters
+record "$TMP/fingers.take" fingers <<EOF
+cur 9 0.1 0.5 0.005 0
+frames 5
+cur 4 0.8 0.2 -0.005 0
+frames 35
+EOF
+r=$(tracked "$TMP/fingers.take" 29.5 63.5)
+if [ "$r" != ok ]; then fail "$r"
+elif ! rows "$TMP/fingers.take" | tail -n 1 |
+    awk -F, '{ exit !($3 == 30 && $6 == 48 && $4 + 0 == 0 &&
+    ($7 > 3.14 || $7 < -3.14)) }'; then
+	fail "last row $(rows "$TMP/fingers.take" | tail -n 1)"
+else ok; fi
+
+# A finger for one, a marker for the other.
+begin tuio-finger-and-marker
+record "$TMP/mixed.take" main=finger <<EOF
+cur 9 0.1 0.5 0.005 0
+obj 3 1 0.2 0.3 0 0.005 0
+frames 40
+EOF
+r=$(tracked "$TMP/mixed.take" 29.5 39.5)
+[ "$r" = ok ] && ok || fail "$r"
+
+# A recording replayed by liblo's oscsendfile: bundles with no fseq.
+begin tuio-oscsendfile-replay
+if ! command -v oscsendfile >/dev/null 2>&1; then
+	echo "no oscsendfile (Debian: liblo-tools): skipped"
+	ok
+else
+	# oscdump's format: time tag, path, types, arguments; 40 Hz.
+	awk 'BEGIN { for (i = 0; i < 40; i++) {
+	    tt = sprintf("eecd%04x.%08x", 12345 + int(i / 40),
+	        (i % 40) * 107374182)
+	    print tt " /tuio/2Dobj ss \"source\" \"replay@127.0.0.1\""
+	    print tt " /tuio/2Dobj sii \"alive\" 5 6"
+	    printf "%s /tuio/2Dobj siiffffffff \"set\" 5 0 %f 0.5 0 0 0 0 0 0\n",
+	        tt, 0.1 + i * 0.005
+	    printf "%s /tuio/2Dobj siiffffffff \"set\" 6 1 %f 0.3 0 0 0 0 0 0\n",
+	        tt, 0.1 + i * 0.005 } }' >"$TMP/replay.txt"
+	cat >"$TMP/tuio-send" <<EOF
+#!/bin/sh
+oscsendfile 127.0.0.1 "\$1" "$TMP/replay.txt"
+EOF
+	chmod +x "$TMP/tuio-send"
+	SEND=$TMP/tuio-send record "$TMP/replay.take" </dev/null
+	r=$(tracked "$TMP/replay.take" 29.5 29.5)
+	[ "$r" = ok ] && ok || fail "$r"
+fi
+
+# A still marker that the camera shakes: the 1€ filter (filter, or
+# mincutoff=, beta=) takes most of the shaking out; off by default.
+begin tuio-filter-smooths-jitter
+spread() {
+	rows "$1" | awk -F, 'NR > 5 { n++; s += $2; ss += $2 * $2 }
+	    END { v = ss / n - (s / n) ^ 2; print sqrt(v > 0 ? v : 0) }'
+}
+printf 'obj 1 0 0.5 0.5 0\njitter 0.01\nframes 60\n' >"$TMP/shaky"
+record "$TMP/raw.take" <"$TMP/shaky"
+raw_rc=$rc
+record "$TMP/smooth.take" mincutoff=0.5,beta=0 <"$TMP/shaky"
+raw=$(spread "$TMP/raw.take") smooth=$(spread "$TMP/smooth.take")
+if [ $raw_rc -ne 0 ] || [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! awk -v r="$raw" -v s="$smooth" 'BEGIN { exit !(r > 0.2 && s < r / 3) }'
+then
+	fail "spread $raw unfiltered, $smooth filtered"
+else ok; fi
+
+begin tuio-options-refused
+bad=
+for c in "timeout=0|timeout '0': not a number above 0" \
+    "timeout=soon|timeout 'soon'" "main=hand|main 'hand'" \
+    "beta=-1|beta '-1'" "mincutoff=0|mincutoff '0'" \
+    "main=3,reactor=3|both fiducial 3"; do
+	run "$PM" --headless --input "tuio:port=$(free_port),${c%%|*}"
+	[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "tuio: .*${c#*|}" "$TMP/err" ||
+	    bad="$bad [${c%%|*}: rc $rc: $(cat "$TMP/err")]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+finish
