@@ -7,7 +7,11 @@
  *	record			play		stop		next
  *
  * Blank lines and lines starting with # are skipped; anything else, or a
- * position off the stage, is counted as bad and skipped.
+ * position off the stage, or a line holding a NUL byte, is counted as bad
+ * and skipped.  A last line with no newline is a line all the same, also
+ * when the writer of a kept pipe goes.  Lines are taken as they come: the
+ * front end keeps the latest pose of each tick, so a whole file written
+ * at once is one pose, its last.
  *
  *	--input lines			standard input
  *	--input lines:path=FIFO[,keep]	a named pipe; keep: carry on when
@@ -134,6 +138,24 @@ parse(struct input *in, char *line, struct input_event *ev)
 	return 0;
 }
 
+/* The first len bytes of the buffer, a line; 1 if it made an event. */
+static int
+take_line(struct input *in, struct lines *l, size_t len,
+    struct input_event *ev)
+{
+	l->buf[len] = '\0';
+	if (l->skipping) {
+		l->skipping = 0;
+		return 0;
+	}
+	/* A NUL is not text: it would hide the rest of the line. */
+	if (memchr(l->buf, '\0', len) != NULL) {
+		in->bad++;
+		return 0;
+	}
+	return parse(in, l->buf, ev);
+}
+
 static int
 lines_read(struct input *in, struct input_event *ev, int max)
 {
@@ -148,11 +170,7 @@ lines_read(struct input *in, struct input_event *ev, int max)
 		while (n < max && (nl = memchr(l->buf, '\n', l->len)) != NULL) {
 			size_t used = (size_t)(nl - l->buf) + 1;
 
-			*nl = '\0';
-			if (l->skipping)
-				l->skipping = 0;
-			else
-				n += parse(in, l->buf, &ev[n]);
+			n += take_line(in, l, used - 1, &ev[n]);
 			memmove(l->buf, l->buf + used, l->len - used);
 			l->len -= used;
 		}
@@ -171,7 +189,14 @@ lines_read(struct input *in, struct input_event *ev, int max)
 		} else if (got == 0) {
 			int fd;
 
-			/* The writer went: wait for the next one, if asked. */
+			/* The writer went: its last line needs no newline. */
+			if (l->len > 0) {
+				n += take_line(in, l, l->len, &ev[n]);
+				l->len = 0;
+				if (n >= max)
+					break;	/* the end comes next read */
+			}
+			/* Then wait for the next writer, if asked. */
 			if (l->keep && l->own &&
 			    (fd = open(l->path, O_RDONLY | O_NONBLOCK)) >= 0) {
 				close(l->fd);

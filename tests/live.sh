@@ -101,6 +101,35 @@ run sh -c "cat '$TMP/noise' | '$PM' --headless --input lines"
 [ $rc -eq 0 ] && grep -q 'bad inputs ignored' "$TMP/err" && ok ||
     fail "rc $rc: $(cat "$TMP/err")"
 
+# A last line without its newline is a line.
+begin headless-lines-unterminated-last-line
+run sh -c "printf 'main 10 10 0\nmain 20 15 0.5' | '$PM' --headless \
+    --input lines --record '$TMP/unterm.take'"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! tail -n 1 "$TMP/unterm.take" | grep -q ',20.0000,15.0000,0.50000,'
+then
+	fail "last line dropped: $(tail -n 1 "$TMP/unterm.take")"
+elif ! grep -q ' 0 bad inputs' "$TMP/err"; then fail "$(cat "$TMP/err")"
+else ok; fi
+
+# A line that starts with a NUL byte (or holds one) is bad, not blank.
+begin headless-lines-nul-counted-bad
+run sh -c "printf 'main 10 10 0\n\000main 5 5 0\nmain 20 10 0\000x\n' |
+    '$PM' --headless --input lines"
+[ $rc -eq 0 ] && grep -q ' 2 bad inputs ignored' "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+# Lines are taken as they come, the latest pose a tick: a whole file
+# written at once is one row, its last pose (as the manual says).
+begin headless-lines-file-at-once-is-one-row
+printf 'main 10 10 0\nmain 20 10 0\nmain 30 10 0\n' >"$TMP/path.txt"
+run "$PM" --headless --input lines --record "$TMP/once.take" <"$TMP/path.txt"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(grep -vc '^#' "$TMP/once.take")" -ne 2 ] ||
+    ! grep -q ',30.0000,10.0000,' "$TMP/once.take"; then
+	fail "$(grep -v '^#' "$TMP/once.take")"
+else ok; fi
+
 begin headless-lines-named-pipe-and-duration
 mkfifo "$TMP/fifo"
 ( sleep 0.2; echo "main 33 22 1" >"$TMP/fifo"; sleep 0.2;
@@ -114,6 +143,22 @@ elif ! grep -q ',33.0000,22.0000,' "$TMP/fifo.take" ||
     ! grep -q ',44.0000,22.0000,' "$TMP/fifo.take"; then
 	fail "poses missing"
 elif [ "$rows" -gt 42 ]; then fail "$rows rows in a 1 s run"
+else ok; fi
+
+# With keep, a writer's unterminated last line is not joined to the next
+# writer's first line.
+begin headless-lines-keep-unterminated-not-joined
+mkfifo "$TMP/fifo3"
+( sleep 0.2; printf 'main 33 22 1' >"$TMP/fifo3"; sleep 0.2;
+  echo "main 44 22 1" >"$TMP/fifo3" ) &
+run "$PM" --headless --input "lines:path=$TMP/fifo3,keep" --duration 1 \
+    --record "$TMP/fifo3.take"
+wait
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q ',33.0000,22.0000,' "$TMP/fifo3.take" ||
+    ! grep -q ',44.0000,22.0000,' "$TMP/fifo3.take"; then
+	fail "poses missing: $(cat "$TMP/err")"
+elif ! grep -q ' 0 bad inputs' "$TMP/err"; then fail "$(cat "$TMP/err")"
 else ok; fi
 
 # A tracker over loopback TUIO (liblo's oscsend plays reacTIVision).
