@@ -125,6 +125,7 @@ if HAVE_LIBGPIOD_V2
 tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_chip_get_info \
 	-Wl,--wrap=gpiod_chip_info_get_num_lines \
+	-Wl,--wrap=gpiod_chip_info_get_label \
 	-Wl,--wrap=gpiod_chip_info_free \
 	-Wl,--wrap=gpiod_chip_get_line_offset_from_name \
 	-Wl,--wrap=gpiod_chip_get_line_info \
@@ -157,6 +158,7 @@ tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_edge_event_get_line_offset
 else
 tests_test_gpio_LDFLAGS += \
+	-Wl,--wrap=gpiod_chip_label \
 	-Wl,--wrap=gpiod_chip_get_line \
 	-Wl,--wrap=gpiod_chip_find_line \
 	-Wl,--wrap=gpiod_line_offset \

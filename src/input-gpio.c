@@ -8,15 +8,21 @@
  * two differ only in how lines are requested and edges read, kept in the
  * hw_* functions below.
  *
- * Every edge is read from the kernel with its timestamp.  In 2.x the
- * kernel debounces (the line settings' debounce period); in 1.6 a software
+ * Every edge is read from the kernel with its timestamp.  A software
  * filter drops an edge within the debounce time of that line's last kept
- * one (quadrature.c).  The descriptor fd returns is an epoll set of the
- * line descriptors (one a line in 1.6, one for the request in 2.x) and a
- * timer that ticks at the front end's rate while a joystick line is held
- * (or events wait for room), so held lines move the character without
- * edges.  A line bouncing into a level the 1.6 filter then hides is put
- * right by that line's next kept edge.
+ * one (quadrature.c) and counts it in in->bad, with both APIs: the 2.x
+ * kernel could debounce, but what it drops nobody can count.  The
+ * descriptor fd returns is an epoll set of the line descriptors (one a
+ * line in 1.6, one for the request in 2.x) and a timer that ticks at the
+ * front end's rate while a joystick line is held (or events wait for
+ * room), so held lines move the character without edges.  A line bouncing
+ * into a level the filter then hides is put right by that line's next
+ * kept edge.
+ *
+ * A line is an offset or a name, with its own bias and polarity after a
+ * colon if it needs them; the chip a path, a name under /dev, a number
+ * or a label, or, when not given and lines are named, the first chip
+ * that has the first named line (as gpiofind does).
  */
 #include "config.h"
 
@@ -42,6 +48,7 @@
 #define TAG_TIMER	UINT32_MAX
 #define TAG_REQUEST	(UINT32_MAX - 1)
 #define PI		3.14159265358979323846
+#define SPEC_MAX	48	/* a line as given, with its :flags */
 
 /* The options read; config= may add more from a file. */
 static const char *const known_options[] = {
@@ -65,13 +72,15 @@ enum role {
 struct line {
 	char spec[32];		/* as given: an offset or a name */
 	char label[32];		/* what it does, for messages */
+	enum bias bias;		/* bias=, or the line's own :flag */
+	int active_low;		/* active-low, or :active-low/:active-high */
 	unsigned offset;
 	enum role role;
 	int what;
 	int level;		/* 1 active */
+	struct quad_filter filter;	/* the debounce */
 #ifndef HAVE_LIBGPIOD_V2
 	struct gpiod_line *line;
-	struct quad_filter filter;
 #endif
 };
 
@@ -95,6 +104,7 @@ struct gpio {
 	struct gpiod_edge_event_buffer *buf;
 #endif
 	char chip_name[64];
+	int chip_given;		/* chip= was given */
 	int epfd, timerfd;
 	int timer_armed;
 	int dead;
@@ -151,7 +161,7 @@ parse_double(const char *opts, const char *key, double def, double min,
 
 /* Split "A/B/..." into n line specs; -1 if the count or a name is wrong. */
 static int
-split_specs(const char *val, char specs[][32], int n)
+split_specs(const char *val, char specs[][SPEC_MAX], int n)
 {
 	const char *p = val;
 
@@ -169,10 +179,55 @@ split_specs(const char *val, char specs[][32], int n)
 	return 0;
 }
 
+static const char *const bias_name[] = {
+	[BIAS_AS_IS] = "as-is", [BIAS_PULL_UP] = "pull-up",
+	[BIAS_PULL_DOWN] = "pull-down", [BIAS_DISABLE] = "disable",
+};
+
+/* The bias a word names, or -1. */
+static int
+bias_of(const char *w)
+{
+	for (int b = 0; b < (int)(sizeof bias_name / sizeof bias_name[0]); b++)
+		if (strcmp(w, bias_name[b]) == 0)
+			return b;
+	return -1;
+}
+
+/*
+ * A line's own settings after its name, "NAME:FLAG:FLAG", each a bias
+ * (pull-up, pull-down, disable, as-is) or active-low / active-high; they
+ * win over bias= and active-low for that line.
+ */
+static int
+line_flags(struct line *l, char *flags, char *err, size_t errlen)
+{
+	char *save = NULL;
+
+	for (char *w = strtok_r(flags, ":", &save); w != NULL;
+	    w = strtok_r(NULL, ":", &save)) {
+		int b = bias_of(w);
+
+		if (b >= 0)
+			l->bias = (enum bias)b;
+		else if (strcmp(w, "active-low") == 0 ||
+		    strcmp(w, "active-high") == 0)
+			l->active_low = w[7] == 'l';
+		else {
+			snprintf(err, errlen, "%s: '%s' is not pull-up, "
+			    "pull-down, disable, as-is, active-low or "
+			    "active-high", l->label, w);
+			return -1;
+		}
+	}
+	return 0;
+}
+
 static int
 add_line(struct gpio *g, const char *spec, const char *label,
     enum role role, int what, char *err, size_t errlen)
 {
+	char name[SPEC_MAX], *flags;
 	struct line *l;
 
 	if (g->nlines == MAX_LINES) {
@@ -180,24 +235,36 @@ add_line(struct gpio *g, const char *spec, const char *label,
 		return -1;
 	}
 	l = &g->lines[g->nlines];
-	if (strlen(spec) >= sizeof l->spec ||
+	snprintf(name, sizeof name, "%s", spec);
+	if ((flags = strchr(name, ':')) != NULL)
+		*flags++ = '\0';
+	if (strlen(name) >= sizeof l->spec ||
 	    strlen(label) >= sizeof l->label) {
 		snprintf(err, errlen, "%s: line name too long", label);
 		return -1;
 	}
-	memcpy(l->spec, spec, strlen(spec) + 1);
+	memcpy(l->spec, name, strlen(name) + 1);
 	memcpy(l->label, label, strlen(label) + 1);
 	l->role = role;
 	l->what = what;
+	l->bias = g->bias;
+	l->active_low = g->active_low;
+	if (flags != NULL && (name[0] == '\0' ||
+	    line_flags(l, flags, err, errlen) != 0)) {
+		if (name[0] == '\0')
+			snprintf(err, errlen, "%s: '%s' has no line", label,
+			    spec);
+		return -1;
+	}
 	return g->nlines++;
 }
 
 /* The key's lines, n of them ("A/B" or "UP/DOWN/LEFT/RIGHT"); 0 if absent. */
 static int
-get_specs(const char *opts, const char *key, char specs[][32], int n,
+get_specs(const char *opts, const char *key, char specs[][SPEC_MAX], int n,
     char *err, size_t errlen)
 {
-	char buf[160];
+	char buf[4 * SPEC_MAX];
 	int r = input_option(opts, key, buf, sizeof buf);
 
 	if (r == 0)
@@ -221,7 +288,7 @@ parse_character(struct gpio *g, const char *opts, int who, char *err,
 		"up", "down", "left", "right"
 	};
 	const char *whoname = who == INPUT_MAIN ? "main" : "reactor";
-	char key[16], label[32], specs[4][32];
+	char key[16], label[32], specs[4][SPEC_MAX];
 	int r;
 
 	for (int ax = 0; ax < 3; ax++) {
@@ -262,6 +329,43 @@ parse_character(struct gpio *g, const char *opts, int who, char *err,
 	return 0;
 }
 
+/* Whether s is a whole decimal number; its value in *out. */
+static int
+is_offset(const char *s, unsigned *out)
+{
+	char *end;
+	unsigned long v;
+
+	if (*s < '0' || *s > '9')
+		return 0;
+	errno = 0;
+	v = strtoul(s, &end, 10);
+	if (errno != 0 || *end != '\0' || v > 0xffffffu)
+		return 0;
+	*out = (unsigned)v;
+	return 1;
+}
+
+/* Whether two line specs are the same line (as far as names tell). */
+static int
+same_line(const char *a, const char *b)
+{
+	unsigned x, y;
+
+	if (is_offset(a, &x) && is_offset(b, &y))
+		return x == y;
+	return strcmp(a, b) == 0;
+}
+
+static void
+duplicate(const struct gpio *g, int first, int second, char *err,
+    size_t errlen)
+{
+	snprintf(err, errlen, "line %s is both %s and %s",
+	    g->lines[second].spec, g->lines[first].label,
+	    g->lines[second].label);
+}
+
 static int
 parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 {
@@ -269,7 +373,7 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 	static const enum input_command button_cmd[3] = {
 		INPUT_CMD_RECORD, INPUT_CMD_PLAY, INPUT_CMD_STOP
 	};
-	char buf[64], specs[1][32];
+	char buf[64], specs[1][SPEC_MAX];
 	double debounce;
 	int r;
 
@@ -282,6 +386,7 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 	}
 	snprintf(g->chip_name, sizeof g->chip_name, "%s",
 	    r > 0 ? buf : "gpiochip0");
+	g->chip_given = r > 0;
 	if (parse_double(opts, "scale", 0.5, 1e-9, &g->scale, err,
 	    errlen) != 0 ||
 	    parse_double(opts, "turn", PI / 24, 1e-9, &g->turn, err,
@@ -305,14 +410,9 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 	}
 	g->active_low = r > 0 && strcmp(buf, "1") == 0;
 	r = input_option(opts, "bias", buf, sizeof buf);
-	g->bias = BIAS_AS_IS;
-	if (r > 0 && strcmp(buf, "pull-up") == 0)
-		g->bias = BIAS_PULL_UP;
-	else if (r > 0 && strcmp(buf, "pull-down") == 0)
-		g->bias = BIAS_PULL_DOWN;
-	else if (r > 0 && strcmp(buf, "disable") == 0)
-		g->bias = BIAS_DISABLE;
-	else if (r != 0 && (r < 0 || strcmp(buf, "as-is") != 0)) {
+	g->bias = r > 0 && bias_of(buf) >= 0 ? (enum bias)bias_of(buf) :
+	    BIAS_AS_IS;
+	if (r != 0 && (r < 0 || bias_of(buf) < 0)) {
 		snprintf(err, errlen, "bias: '%s' is not pull-up, pull-down, "
 		    "disable or as-is", r < 0 ? "(too long)" : buf);
 		return -1;
@@ -333,6 +433,13 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 		    "main-joy=UP/DOWN/LEFT/RIGHT, record=LINE, ...)");
 		return -1;
 	}
+	/* A line given twice, before any chip is opened. */
+	for (int i = 0; i < g->nlines; i++)
+		for (int j = 0; j < i; j++)
+			if (same_line(g->lines[j].spec, g->lines[i].spec)) {
+				duplicate(g, j, i, err, errlen);
+				return -1;
+			}
 	return 0;
 }
 
@@ -435,23 +542,6 @@ fail:
 	return NULL;
 }
 
-/* Whether s is a whole decimal number; its value in *out. */
-static int
-is_offset(const char *s, unsigned *out)
-{
-	char *end;
-	unsigned long v;
-
-	if (*s < '0' || *s > '9')
-		return 0;
-	errno = 0;
-	v = strtoul(s, &end, 10);
-	if (errno != 0 || *end != '\0' || v > 0xffffffu)
-		return 0;
-	*out = (unsigned)v;
-	return 1;
-}
-
 /* The hardware: the libgpiod 2.x API. */
 #ifdef HAVE_LIBGPIOD_V2
 
@@ -485,6 +575,26 @@ hw_resolve(struct gpio *g, struct line *l, char *err, size_t errlen)
 	}
 	l->offset = (unsigned)off;
 	return 0;
+}
+
+/* Whether the chip's label is label. */
+static int
+hw_labelled(struct gpiod_chip *chip, const char *label)
+{
+	struct gpiod_chip_info *info = gpiod_chip_get_info(chip);
+	int same;
+
+	if (info == NULL)
+		return 0;
+	same = strcmp(gpiod_chip_info_get_label(info), label) == 0;
+	gpiod_chip_info_free(info);
+	return same;
+}
+
+static int
+hw_has_line(struct gpiod_chip *chip, const char *name)
+{
+	return gpiod_chip_get_line_offset_from_name(chip, name) >= 0;
 }
 
 /* After a request failed with EBUSY: say which line, and who holds it. */
@@ -525,25 +635,23 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 		[BIAS_DISABLE] = GPIOD_LINE_BIAS_DISABLED,
 	};
 	struct epoll_event ev = { .events = EPOLLIN };
-	unsigned offsets[MAX_LINES];
-	int rv = -1, saved;
+	int rv = -1, saved, ok;
 
-	for (int i = 0; i < g->nlines; i++)
-		offsets[i] = g->lines[i].offset;
-	if (ls == NULL || lc == NULL || rc == NULL ||
+	ok = ls != NULL && lc != NULL && rc != NULL &&
 	    gpiod_line_settings_set_direction(ls,
-	    GPIOD_LINE_DIRECTION_INPUT) != 0 ||
+	    GPIOD_LINE_DIRECTION_INPUT) == 0 &&
 	    gpiod_line_settings_set_edge_detection(ls,
-	    GPIOD_LINE_EDGE_BOTH) != 0 ||
-	    gpiod_line_settings_set_bias(ls, bias[g->bias]) != 0) {
-		snprintf(err, errlen, "chip %s: cannot set up a request: %s",
-		    g->chip_name, strerror(errno));
-		goto out;
+	    GPIOD_LINE_EDGE_BOTH) == 0;
+	/* Each line with its own bias and polarity (the config copies). */
+	for (int i = 0; ok && i < g->nlines; i++) {
+		struct line *l = &g->lines[i];
+
+		gpiod_line_settings_set_active_low(ls, l->active_low);
+		ok = gpiod_line_settings_set_bias(ls, bias[l->bias]) == 0 &&
+		    gpiod_line_config_add_line_settings(lc, &l->offset, 1,
+		    ls) == 0;
 	}
-	gpiod_line_settings_set_active_low(ls, g->active_low);
-	gpiod_line_settings_set_debounce_period_us(ls, g->debounce_us);
-	if (gpiod_line_config_add_line_settings(lc, offsets,
-	    (size_t)g->nlines, ls) != 0) {
+	if (!ok) {
 		snprintf(err, errlen, "chip %s: cannot set up a request: %s",
 		    g->chip_name, strerror(errno));
 		goto out;
@@ -643,6 +751,18 @@ hw_close(struct gpio *g)
 #else
 
 static int
+hw_labelled(struct gpiod_chip *chip, const char *label)
+{
+	return strcmp(gpiod_chip_label(chip), label) == 0;
+}
+
+static int
+hw_has_line(struct gpiod_chip *chip, const char *name)
+{
+	return gpiod_chip_find_line(chip, name) != NULL;
+}
+
+static int
 hw_resolve(struct gpio *g, struct line *l, char *err, size_t errlen)
 {
 	if (is_offset(l->spec, &l->offset)) {
@@ -675,8 +795,6 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 	struct gpiod_line_request_config rc = {
 		.consumer = CONSUMER,
 		.request_type = GPIOD_LINE_REQUEST_EVENT_BOTH_EDGES,
-		.flags = bias[g->bias] |
-		    (g->active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0),
 	};
 
 	for (int i = 0; i < g->nlines; i++) {
@@ -684,6 +802,8 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 		struct epoll_event ev = { .events = EPOLLIN };
 		int v;
 
+		rc.flags = bias[l->bias] |
+		    (l->active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0);
 		if (gpiod_line_request(l->line, &rc, 0) != 0) {
 			if (errno == EBUSY)
 				snprintf(err, errlen, "line %s (%s) on chip %s "
@@ -701,7 +821,6 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 			return -1;
 		}
 		l->level = v == 1;
-		quad_filter_init(&l->filter);
 		ev.data.u32 = (uint32_t)i;
 		if (epoll_ctl(g->epfd, EPOLL_CTL_ADD,
 		    gpiod_line_event_get_fd(l->line), &ev) != 0) {
@@ -865,11 +984,12 @@ edges_apply(struct input *in, struct gpio *g, const struct edge *e, int n,
 		struct encoder *enc = line_encoder(g, l);
 		int changed = 1;
 
-#ifndef HAVE_LIBGPIOD_V2
+		/* A bounce: dropped, and counted. */
 		if (!quad_filter_accept(&l->filter, e[i].t_ns,
-		    g->debounce_us))
+		    g->debounce_us)) {
 			changed = 0;
-#endif
+			in->bad++;
+		}
 		if (l->level == e[i].level)
 			changed = 0;
 		/* A stamp from another clock (old kernels) counts as now. */
@@ -919,6 +1039,90 @@ timer_set(struct input *in, struct gpio *g, int on)
 	}
 	if (timerfd_settime(g->timerfd, 0, &its, NULL) == 0)
 		g->timer_armed = on;
+}
+
+/* Finding the chip. */
+
+#define CHIPS_MAX	64	/* /dev/gpiochip0 to 63 are looked through */
+
+/*
+ * The first of /dev/gpiochip0... labelled label, or else having a line
+ * named line, into g->chip; 0, or -1 if none.
+ */
+static int
+find_chip(struct gpio *g, const char *label, const char *line)
+{
+	char path[32];
+
+	for (int k = 0; k < CHIPS_MAX; k++) {
+		struct gpiod_chip *c;
+
+		snprintf(path, sizeof path, "/dev/gpiochip%d", k);
+		if ((c = gpiod_chip_open(path)) == NULL)
+			continue;
+		if (label != NULL ? hw_labelled(c, label) :
+		    hw_has_line(c, line)) {
+			g->chip = c;
+			snprintf(g->chip_name, sizeof g->chip_name,
+			    "gpiochip%d", k);
+			return 0;
+		}
+		gpiod_chip_close(c);
+	}
+	return -1;
+}
+
+/* A line given by name, not offset, or NULL. */
+static const struct line *
+first_named(const struct gpio *g)
+{
+	unsigned off;
+
+	for (int i = 0; i < g->nlines; i++)
+		if (!is_offset(g->lines[i].spec, &off))
+			return &g->lines[i];
+	return NULL;
+}
+
+/*
+ * The chip: chip= as a path, a name under /dev, a number or a label; or,
+ * with no chip= and a named line, the first chip that has it.
+ */
+static int
+open_chip(struct gpio *g, char *err, size_t errlen)
+{
+	const struct line *named = first_named(g);
+	char path[sizeof g->chip_name + 16];
+	unsigned k;
+	int e;
+
+	if (!g->chip_given && named != NULL) {
+		if (find_chip(g, NULL, named->spec) == 0)
+			return 0;
+		snprintf(err, errlen, "no GPIO chip has a line named '%s' (%s)",
+		    named->spec, named->label);
+		return -1;
+	}
+	if (strchr(g->chip_name, '/') != NULL)
+		snprintf(path, sizeof path, "%s", g->chip_name);
+	else if (is_offset(g->chip_name, &k))
+		snprintf(path, sizeof path, "/dev/gpiochip%u", k);
+	else
+		snprintf(path, sizeof path, "/dev/%s", g->chip_name);
+	if ((g->chip = gpiod_chip_open(path)) != NULL)
+		return 0;
+	e = errno;
+	if (e == ENOENT && strchr(g->chip_name, '/') == NULL &&
+	    find_chip(g, g->chip_name, NULL) == 0)
+		return 0;
+	if (strcmp(path, g->chip_name) == 0)
+		snprintf(err, errlen, "cannot open chip %s: %s", g->chip_name,
+		    strerror(e));
+	else
+		snprintf(err, errlen, "cannot open chip %s (%s): %s%s",
+		    g->chip_name, path, strerror(e), e == ENOENT ?
+		    ", and no chip has that label" : "");
+	return -1;
 }
 
 /* The backend. */
@@ -971,29 +1175,15 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 		goto fail;
 	}
 
-	if (strchr(g->chip_name, '/') != NULL)
-		snprintf(path, sizeof path, "%s", g->chip_name);
-	else
-		snprintf(path, sizeof path, "/dev/%s", g->chip_name);
-	if ((g->chip = gpiod_chip_open(path)) == NULL) {
-		int e = errno;
-
-		if (strcmp(path, g->chip_name) == 0)
-			snprintf(err, errlen, "cannot open chip %s: %s",
-			    g->chip_name, strerror(e));
-		else
-			snprintf(err, errlen, "cannot open chip %s (%s): %s",
-			    g->chip_name, path, strerror(e));
+	if (open_chip(g, err, errlen) != 0)
 		goto fail;
-	}
 	for (int i = 0; i < g->nlines; i++) {
 		if (hw_resolve(g, &g->lines[i], err, errlen) != 0)
 			goto fail;
+		/* A name and an offset for one line show only now. */
 		for (int j = 0; j < i; j++)
 			if (g->lines[j].offset == g->lines[i].offset) {
-				snprintf(err, errlen, "line %s is both %s and "
-				    "%s", g->lines[i].spec, g->lines[j].label,
-				    g->lines[i].label);
+				duplicate(g, j, i, err, errlen);
 				goto fail;
 			}
 	}

@@ -69,6 +69,9 @@ static struct {
 	int active_low;
 	int both_edges;
 	int bias;			/* 0 as-is, or the API's own value */
+	/* The same for each line. */
+	int line_bias[NLINES], line_active_low[NLINES];
+	const char *label;		/* the chip's */
 	/* 2.x: the kernel's debounce, per line. */
 	uint64_t last_edge_ns[NLINES];
 	int edge_seen[NLINES];
@@ -188,6 +191,7 @@ __wrap_clock_gettime(clockid_t clk, struct timespec *ts)
 
 struct gpiod_chip_info {
 	size_t num_lines;
+	const char *label;
 };
 
 struct gpiod_line_info {
@@ -202,7 +206,8 @@ struct gpiod_line_settings {
 struct gpiod_line_config {
 	unsigned offsets[64];
 	size_t n;
-	struct gpiod_line_settings settings;
+	struct gpiod_line_settings settings;	/* the last added */
+	struct gpiod_line_settings line[64];	/* by offsets[] */
 };
 
 struct gpiod_request_config {
@@ -226,6 +231,7 @@ struct gpiod_edge_event_buffer {
 void __wrap_gpiod_chip_close(struct gpiod_chip *chip);
 struct gpiod_chip_info *__wrap_gpiod_chip_get_info(struct gpiod_chip *chip);
 size_t __wrap_gpiod_chip_info_get_num_lines(struct gpiod_chip_info *info);
+const char *__wrap_gpiod_chip_info_get_label(struct gpiod_chip_info *info);
 void __wrap_gpiod_chip_info_free(struct gpiod_chip_info *info);
 int __wrap_gpiod_chip_get_line_offset_from_name(struct gpiod_chip *chip,
     const char *name);
@@ -289,7 +295,14 @@ __wrap_gpiod_chip_get_info(struct gpiod_chip *chip)
 
 	assert_ptr_equal(chip, &the_chip);
 	info->num_lines = NLINES;
+	info->label = fake.label;
 	return info;
+}
+
+const char *
+__wrap_gpiod_chip_info_get_label(struct gpiod_chip_info *info)
+{
+	return info->label;
 }
 
 size_t
@@ -417,6 +430,8 @@ __wrap_gpiod_line_config_add_line_settings(struct gpiod_line_config *c,
 {
 	assert_true(c->n + n <= 64);
 	memcpy(c->offsets + c->n, offsets, n * sizeof *offsets);
+	for (size_t i = 0; i < n; i++)
+		c->line[c->n + i] = *s;
 	c->n += n;
 	c->settings = *s;
 	return 0;
@@ -457,8 +472,11 @@ __wrap_gpiod_chip_request_lines(struct gpiod_chip *chip,
 	r = calloc(1, sizeof *r);
 	memcpy(r->offsets, lc->offsets, lc->n * sizeof lc->offsets[0]);
 	r->n = lc->n;
-	for (size_t i = 0; i < lc->n; i++)
+	for (size_t i = 0; i < lc->n; i++) {
 		fake.requested[lc->offsets[i]] = 1;
+		fake.line_bias[lc->offsets[i]] = lc->line[i].bias;
+		fake.line_active_low[lc->offsets[i]] = lc->line[i].active_low;
+	}
 	snprintf(fake.consumer, sizeof fake.consumer, "%s", rc->consumer);
 	fake.debounce_us = lc->settings.debounce_us;
 	fake.active_low = lc->settings.active_low;
@@ -565,6 +583,7 @@ struct gpiod_line {
 
 static struct gpiod_line the_lines[NLINES];
 
+const char *__wrap_gpiod_chip_label(struct gpiod_chip *chip);
 struct gpiod_line *__wrap_gpiod_chip_get_line(struct gpiod_chip *chip,
     unsigned int offset);
 struct gpiod_line *__wrap_gpiod_chip_find_line(struct gpiod_chip *chip,
@@ -591,6 +610,13 @@ __wrap_gpiod_chip_close(struct gpiod_chip *chip)
 			fake.requested[i] = 0;
 		}
 	fake.open = 0;
+}
+
+const char *
+__wrap_gpiod_chip_label(struct gpiod_chip *chip)
+{
+	assert_ptr_equal(chip, &the_chip);
+	return fake.label;
 }
 
 struct gpiod_line *
@@ -644,6 +670,8 @@ __wrap_gpiod_line_request(struct gpiod_line *line,
 	fake.bias = config->flags & (GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP |
 	    GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_DOWN |
 	    GPIOD_LINE_REQUEST_FLAG_BIAS_DISABLE);
+	fake.line_bias[off] = fake.bias;
+	fake.line_active_low[off] = fake.active_low;
 	snprintf(fake.consumer, sizeof fake.consumer, "%s", config->consumer);
 	assert_int_equal(pipe(fake.pipe[off]), 0);
 	fake.requested[off] = 1;
@@ -691,6 +719,7 @@ setup(void **state)
 	memset(&fake, 0, sizeof fake);
 	fake_reset();
 	fake.path = "/dev/gpiochip0";
+	fake.label = "pinctrl-fake";
 	fake.clock_ns = 1000000000u;	/* 1 s */
 	return 0;
 }
@@ -902,6 +931,7 @@ test_invalid_transition(void **state)
 }
 
 /* A contact bouncing within the debounce time gives one edge. */
+/* Bounces are dropped and counted in bad (no count could see the kernel's). */
 static void
 test_bounce_ignored(void **state)
 {
@@ -910,9 +940,8 @@ test_bounce_ignored(void **state)
 
 	(void)state;
 	open_ok(ENCODERS ",record=BTN_REC");
-#ifdef HAVE_LIBGPIOD_V2
-	assert_int_equal(fake.debounce_us, 2000);
-#endif
+	/* The program debounces, not the kernel, so that it can count. */
+	assert_int_equal(fake.debounce_us, 0);
 	/* B rises, bouncing for 1.2 ms: one step forward. */
 	edge(MX_B, 1, 2000000);
 	edge(MX_B, 0, 2000300);
@@ -929,7 +958,7 @@ test_bounce_ignored(void **state)
 	assert_int_equal(ev[0].command, INPUT_CMD_RECORD);
 	assert_true(last_pose(ev, n, INPUT_MAIN, &p));
 	assert_true(fabs(p.x - (STAGE_W / 2 + 0.5)) < 1e-9);
-	assert_int_equal(in.bad, 0);
+	assert_int_equal(in.bad, 4 + 2);
 	/* 2 ms after the last kept edge, edges count again. */
 	edge(MX_A, 1, 2002000);			/* 01 -> 11 */
 	edge(MX_B, 0, 2002000 + 2000);		/* 11 -> 10 */
@@ -938,6 +967,7 @@ test_bounce_ignored(void **state)
 	n = read_events(ev, 8);
 	assert_true(last_pose(ev, n, INPUT_MAIN, &p));
 	assert_true(fabs(p.x - (STAGE_W / 2 + 1)) < 1e-9);
+	assert_int_equal(in.bad, 4 + 2 + 1);
 	close_it();
 }
 
@@ -960,18 +990,14 @@ test_debounce_option(void **state)
 	close_it();
 	fake.value[MX_A] = fake.value[MX_B] = 0;
 	open_ok("main-x=0/1,debounce=500");
-#ifdef HAVE_LIBGPIOD_V2
-	/* The kernel debounces: the period is in the request. */
-	assert_int_equal(fake.debounce_us, 500);
-#else
-	/* The filter: 0.4 ms after the last kept edge is a bounce. */
+	/* 0.4 ms after the last kept edge is a bounce. */
 	edge(MX_B, 1, 2000000);
 	edge(MX_B, 0, 2000400);
 	edge(MX_B, 1, 2000800);
 	edge(MX_A, 1, 2001400);
 	assert_true(last_pose(ev, read_events(ev, 8), INPUT_MAIN, &p));
 	assert_true(fabs(p.x - (STAGE_W / 2 + 1)) < 1e-9);
-#endif
+	assert_int_equal(in.bad, 1);
 	close_it();
 }
 
@@ -1117,6 +1143,69 @@ test_bias(void **state)
 	open_fails("record=BTN_REC,bias=strong", "bias", "strong");
 }
 
+/* A line's own bias and polarity win over bias= and active-low. */
+static void
+test_line_own_settings(void **state)
+{
+#ifdef HAVE_LIBGPIOD_V2
+	static const int up = GPIOD_LINE_BIAS_PULL_UP;
+	static const int as_is = GPIOD_LINE_BIAS_AS_IS;
+#else
+	static const int up = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP;
+	static const int as_is = 0;
+#endif
+
+	(void)state;
+	/* KY-040 pucks with their own pull-ups, bare buttons without. */
+	open_ok("main-x=MX_A:as-is/MX_B:as-is,record=BTN_REC,"
+	    "play=BTN_PLAY:active-high:pull-up,bias=pull-up,active-low");
+	assert_int_equal(fake.line_bias[MX_A], as_is);
+	assert_int_equal(fake.line_bias[MX_B], as_is);
+	assert_int_equal(fake.line_bias[B_REC], up);
+	assert_int_equal(fake.line_bias[B_PLAY], up);
+	assert_true(fake.line_active_low[MX_A]);
+	assert_true(fake.line_active_low[B_REC]);
+	assert_false(fake.line_active_low[B_PLAY]);
+	close_it();
+	open_fails("record=BTN_REC:strong", "record", "'strong'");
+	open_fails("record=:pull-up", "record", "no line");
+	open_fails("main-x=4:pull-up/5:loud", "main-x B", "'loud'");
+}
+
+/* One line twice is found in the options, before the chip is opened. */
+static void
+test_duplicate_found_first(void **state)
+{
+	(void)state;
+	fake.path = "/dev/gpiochip9";	/* gpiochip0 cannot be opened */
+	open_fails("main-x=4/5,record=5", "line 5 is both main-x B and "
+	    "record", NULL);
+	open_fails("main-x=4/5,record=05:pull-up", "both", "record");
+	open_fails("main-joy=A/B/C/A", "line A is both main-joy up and "
+	    "main-joy right", NULL);
+}
+
+/* chip= by number or label; with names and no chip=, the chip that has them. */
+static void
+test_chip_found(void **state)
+{
+	(void)state;
+	fake.path = "/dev/gpiochip3";
+	fake.label = "pinctrl-bcm2835";
+	open_ok("chip=pinctrl-bcm2835,main-x=0/1");
+	close_it();
+	open_ok("chip=3,main-x=0/1");
+	close_it();
+	open_fails("chip=pinctrl-rp1,main-x=0/1", "pinctrl-rp1", "no chip "
+	    "has that label");
+	/* A Raspberry Pi's line names, wherever its header chip is. */
+	open_ok("record=BTN_REC,main-x=MX_A/1");
+	assert_true(fake.requested[B_REC] && fake.requested[1]);
+	close_it();
+	/* Offsets alone need a chip: gpiochip0 is the default. */
+	open_fails("main-x=0/1", "gpiochip0", NULL);
+}
+
 static void
 test_missing_chip(void **state)
 {
@@ -1132,7 +1221,8 @@ static void
 test_unknown_line(void **state)
 {
 	(void)state;
-	open_fails("main-x=NOPE/MX_B", "NOPE", "gpiochip0");
+	open_fails("main-x=NOPE/MX_B", "no GPIO chip", "'NOPE' (main-x A)");
+	open_fails("chip=gpiochip0,main-x=NOPE/MX_B", "NOPE", "gpiochip0");
 	open_fails("main-x=0/99", "99", "gpiochip0");
 	open_fails("record=LOUD_BUTTON", "LOUD_BUTTON", "record");
 }
@@ -1260,6 +1350,12 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_active_low, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_bias, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_line_own_settings, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_duplicate_found_first,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_chip_found, setup,
+		    teardown),
 		cmocka_unit_test_setup_teardown(test_missing_chip, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_unknown_line, setup,
