@@ -4,7 +4,6 @@
  */
 #include "config.h"
 
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,67 +11,34 @@
 
 #include "cmd.h"
 
-int
-cmd_load_input(const char *path, struct take *t)
-{
-	char err[512];
-
-	if (take_read(path, t, err, sizeof err) != 0) {
-		cmd_error("%s", err);
-		return -1;
-	}
-	return 0;
-}
-
-int
-cmd_load_behavior(const char *path, struct take *t)
-{
-	struct pm_params p;
-
-	if (cmd_load_input(path, t) != 0)
-		return -1;
-	pm_params_default(&p);
-	if (t->reactor == NULL) {
-		cmd_error("%s: not a behaviour: no reactor_x, reactor_y, "
-		    "reactor_dir columns", path);
-		take_free(t);
-		return -1;
-	}
-	if (t->n < (size_t)p.window + 1) {
-		cmd_error("%s: behaviour has %zu rows, needs at least %d "
-		    "(window of %d + 1)", path, t->n, p.window + 1, p.window);
-		take_free(t);
-		return -1;
-	}
-	return 0;
-}
-
-/* What a run of several reactors holds. */
+/* The behaviours of a run and the cast that plays them. */
 struct cast {
 	size_t n;
 	struct pm_behavior *beh[TAKE_EXTRA_MAX + 1];
-	struct pm_synth *syn[TAKE_EXTRA_MAX + 1];
-	struct pm_crowd *crowd;
+	struct pm_cast *cast;
 };
 
 static void
 cast_free(struct cast *c)
 {
-	for (size_t i = 0; i < c->n; i++) {
-		pm_synth_free(c->syn[i]);
+	pm_cast_free(c->cast);
+	for (size_t i = 0; i < c->n; i++)
 		pm_behavior_free(c->beh[i]);
-	}
-	pm_crowd_free(c->crowd);
 }
 
 static int
 cast_new(struct cast *c, const struct take *beh, const char *const *path,
     size_t nbeh, const struct take *in, const char *in_path,
-    const struct pm_pose *start, unsigned train_flags)
+    const struct pm_pose *start, unsigned train_flags, double spacing)
 {
-	enum pm_error e = PM_OK;
+	enum pm_error e;
 
 	memset(c, 0, sizeof *c);
+	if ((e = pm_cast_new(&c->cast, nbeh, in->stage_w, in->stage_h,
+	    spacing)) != PM_OK) {
+		cmd_error("%s", pm_strerror(e));
+		return -1;
+	}
 	for (size_t i = 0; i < nbeh; i++) {
 		if (fabs(beh[i].rate - in->rate) > 1e-9) {
 			cmd_error("%s: rate %g Hz differs from the behaviour's "
@@ -84,18 +50,13 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 		c->n = i + 1;
 		e = take_train(&beh[i], train_flags, &c->beh[i]);
 		if (e == PM_OK)
-			e = pm_synth_new(&c->syn[i], c->beh[i],
+			e = pm_cast_add(c->cast, c->beh[i],
 			    i == 0 ? start : NULL);
 		if (e != PM_OK) {
 			cmd_error("%s: %s", path[i], pm_strerror(e));
 			cast_free(c);
 			return -1;
 		}
-	}
-	if (nbeh > 1 && pm_crowd_new(&c->crowd, nbeh) != PM_OK) {
-		cmd_error("out of memory");
-		cast_free(c);
-		return -1;
 	}
 	return 0;
 }
@@ -116,7 +77,7 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 		return -1;
 	}
 	if (cast_new(&c, beh, beh_path, nbeh, in, in_path, start,
-	    train_flags) != 0)
+	    train_flags, spacing) != 0)
 		return -1;
 	take_init(out);
 	out->rate = in->rate;
@@ -145,28 +106,16 @@ cmd_synthesize(const struct take *beh, const char *const *beh_path,
 	}
 	for (size_t i = 0; i < in->n; i++) {
 		struct pm_pose pose[TAKE_EXTRA_MAX + 1];
-		struct pm_step_info info;
+		struct pm_step_info info[TAKE_EXTRA_MAX + 1];
 
 		out->main[i] = in->main[i];
-		for (size_t k = 0; k < nbeh; k++)
-			pm_synth_propose(c.syn[k], &in->main[i], &pose[k],
-			    k == 0 ? &info : NULL);
-		if (nbeh > 1)
-			pm_crowd_separate_on_stage(c.crowd, pose, nbeh,
-			    spacing, in->stage_w, in->stage_h);
-		else
-			pm_keep_on_stage(pose, nbeh, in->stage_w,
-			    in->stage_h);
-		for (size_t k = 0; k < nbeh; k++) {
-			pm_synth_commit(c.syn[k], &pose[k]);
-			if (k == 0)
-				out->reactor[i] = pose[0];
-			else
-				out->extra[k - 1][i] = pose[k];
-		}
+		pm_cast_step(c.cast, &in->main[i], pose, info);
+		out->reactor[i] = pose[0];
+		for (size_t k = 1; k < nbeh; k++)
+			out->extra[k - 1][i] = pose[k];
 		if (trace) {
-			out->source[i] = info.source;
-			out->mode[i] = info.mode;
+			out->source[i] = info[0].source;
+			out->mode[i] = info[0].mode;
 		}
 	}
 	cast_free(&c);
@@ -197,19 +146,30 @@ parse_pose(const char *arg, struct pm_pose *p)
 	return 0;
 }
 
-int
+enum {
+	SYNTH_START, SYNTH_TRACE, SYNTH_OUTPUT, SYNTH_REACTOR, SYNTH_PLAIN,
+	SYNTH_PAPER,
+};
+
+static const struct cmd_option synth_options[] = {
+	[SYNTH_START] = { "start", 0, "X,Y,DIR",
+	    "start the reactor at this pose (units, radians)" },
+	[SYNTH_TRACE] = { "trace", 0, NULL,
+	    "add the source and mode columns" },
+	[SYNTH_OUTPUT] = { "output", 'o', "FILE",
+	    "write to FILE, not standard output" },
+	[SYNTH_REACTOR] = { "reactor", 0, "BEHAVIOR",
+	    "one more reactor (up to 31 more)" },
+	[SYNTH_PLAIN] = { "plain-search", 0, NULL,
+	    "sum every window afresh, as the paper does" },
+	[SYNTH_PAPER] = { "paper", 0, NULL,
+	    "train with the paper's own parameters" },
+	{ NULL, 0, NULL, NULL }
+};
+
+static int
 cmd_synth(int argc, char **argv)
 {
-	static const struct option longopts[] = {
-		{ "start", required_argument, NULL, 's' },
-		{ "trace", no_argument, NULL, 't' },
-		{ "output", required_argument, NULL, 'o' },
-		{ "reactor", required_argument, NULL, 'r' },
-		{ "plain-search", no_argument, NULL, 'P' },
-		{ "paper", no_argument, NULL, 'p' },
-		{ "help", no_argument, NULL, 'h' },
-		{ NULL, 0, NULL, 0 }
-	};
 	struct pm_pose start;
 	struct take beh[TAKE_EXTRA_MAX + 1], in, out;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
@@ -217,60 +177,50 @@ cmd_synth(int argc, char **argv)
 	unsigned flags = 0;
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
+	struct cmd_args p;
 
-	opterr = 0;
-	optind = 1;
-	while ((c = getopt_long(argc, argv, "+:o:h", longopts, NULL)) != -1) {
+	cmd_args_start(&p, &cmd_synth_entry, argc, argv);
+	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
-		case 's':
-			if (parse_pose(optarg, &start) != 0)
+		case SYNTH_START:
+			if (parse_pose(p.arg, &start) != 0)
 				return cmd_usage_error("synth", "--start wants "
-				    "X,Y,DIR (three numbers), not '%s'", optarg);
+				    "X,Y,DIR (three numbers), not '%s'", p.arg);
 			has_start = 1;
 			break;
-		case 't':
+		case SYNTH_TRACE:
 			trace = 1;
 			break;
-		case 'o':
-			output = optarg;
+		case SYNTH_OUTPUT:
+			output = p.arg;
 			break;
-		case 'P':
+		case SYNTH_PLAIN:
 			flags |= TAKE_TRAIN_PLAIN;
 			break;
-		case 'p':
+		case SYNTH_PAPER:
 			flags |= TAKE_TRAIN_PAPER;
 			break;
-		case 'r':
+		case SYNTH_REACTOR:
 			if (nbeh > TAKE_EXTRA_MAX)
 				return cmd_usage_error("synth", "at most %d "
 				    "reactors", TAKE_EXTRA_MAX + 1);
-			path[nbeh++] = optarg;
+			path[nbeh++] = p.arg;
 			break;
-		case 'h':
-			printf("Usage: puppetmaster synth [--start X,Y,DIR] "
-			    "[--trace] [--reactor BEHAVIOR]... [--plain-search] "
-			    "[--paper] [-o FILE] BEHAVIOR INPUT\n");
-			return 0;
-		case ':':
-			return cmd_usage_error("synth", "option '%s' needs an "
-			    "argument", argv[optind - 1]);
-		default:
-			return cmd_usage_error("synth", "unknown option '%s'",
-			    argv[optind - 1]);
 		}
 	}
-	if (argc - optind != 2)
+	if (c == CMD_ARGS_EXIT)
+		return p.status;
+	if (p.nrest != 2)
 		return cmd_usage_error("synth", "wants BEHAVIOR and INPUT, "
-		    "got %d file argument%s", argc - optind,
-		    argc - optind == 1 ? "" : "s");
+		    "got %d file argument%s", p.nrest, p.nrest == 1 ? "" : "s");
 
-	path[0] = argv[optind];
+	path[0] = p.rest[0];
 	for (; loaded < nbeh; loaded++)
 		if (cmd_load_behavior(path[loaded], &beh[loaded]) != 0)
 			goto done;
-	if (cmd_load_input(argv[optind + 1], &in) != 0)
+	if (cmd_load_input(p.rest[1], &in) != 0)
 		goto done;
-	if (cmd_synthesize(beh, path, nbeh, &in, argv[optind + 1],
+	if (cmd_synthesize(beh, path, nbeh, &in, p.rest[1],
 	    has_start ? &start : NULL, trace, DEFAULT_SPACING, flags,
 	    &out) == 0) {
 		if (take_write(output, &out, err, sizeof err) == 0)
@@ -285,3 +235,12 @@ done:
 		take_free(&beh[i]);
 	return rc;
 }
+
+const struct cmd_entry cmd_synth_entry = {
+	.name = "synth",
+	.run = cmd_synth,
+	.usage = "BEHAVIOR INPUT",
+	.summary = "Train on BEHAVIOR and write the reaction to INPUT's path "
+	    "as a take.",
+	.options = synth_options,
+};

@@ -16,6 +16,94 @@ run "$PM" --version
 [ $rc -eq 0 ] && grep -q '^puppetmaster [0-9]' "$TMP/out" && ok ||
     fail "--version: rc $rc, '$(cat "$TMP/out")'"
 
+# --help and --version anywhere, for the interface and each command.
+begin help-anywhere
+bad=
+for args in "--ascii --help" "--headless -h" "--version --ascii" \
+    "synth --help" "synth a b --help" "info -h" "demo --help" \
+    "trim x --help" "bench --help" "synth --version"; do
+	# shellcheck disable=SC2086
+	run "$PM" $args
+	case $args in
+	*--version*) want='^puppetmaster [0-9]' ;;
+	"--"*) want='^Usage: puppetmaster \[OPTIONS\]' ;;
+	*) want="^Usage: puppetmaster ${args%% *} " ;;
+	esac
+	if [ $rc -ne 0 ] || ! grep -q "$want" "$TMP/out" || [ -s "$TMP/err" ]
+	then bad="$bad [$args: rc $rc]"; fi
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+# The top-level help lists every command, from the same table as dispatch.
+begin help-lists-commands
+run "$PM" --help
+bad=
+for c in synth info demo trim bench; do
+	grep -q "^  puppetmaster $c " "$TMP/out" || bad="$bad $c"
+done
+[ -z "$bad" ] && ok || fail "missing:$bad"
+
+begin unknown-command-exit-2
+run "$PM" help
+if [ $rc -ne 2 ]; then fail "rc $rc"
+elif ! grep -q "'help': no such command or file; the commands are: synth, info" \
+    "$TMP/err"; then fail "$(cat "$TMP/err")"
+else
+	run "$PM" --ascii synth a b
+	[ $rc -eq 2 ] && grep -q "'synth': a command goes before" "$TMP/err" &&
+	    ok || fail "command after an option: rc $rc $(cat "$TMP/err")"
+fi
+
+# A missing take file (a path) is still bad input, not a usage error.
+begin missing-behaviour-file-exit-1
+run "$PM" "$TMP/none.take"
+[ $rc -eq 1 ] && grep -q 'none.take' "$TMP/err" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+# GNU style: options after the operands, and -- ends the options.
+begin options-after-operands
+run "$PM" synth --trace "$TMP/beh.take" "$TMP/in.take"
+cp "$TMP/out" "$TMP/trace-first"
+run "$PM" synth "$TMP/beh.take" "$TMP/in.take" --trace
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/out" "$TMP/trace-first"; then fail "output differs"
+elif ! grep -q '^t,.*,source,mode$' "$TMP/out"; then fail "no trace columns"
+else ok; fi
+
+begin double-dash-ends-options
+cp "$TMP/in.take" "$TMP/-dash.take"
+(cd "$TMP" && "$PM" info -- -dash.take) >"$TMP/out" 2>"$TMP/err"
+rc=$?
+[ $rc -eq 0 ] && grep -q '^file: *-dash.take$' "$TMP/out" && ok ||
+    fail "rc $rc: $(cat "$TMP/err")"
+
+begin options-diagnosed
+bad=
+for args in "synth -o" "synth --trace=1 a b" "trim --idle" "synth -x a b" \
+    "bench x"; do
+	# shellcheck disable=SC2086
+	run "$PM" $args
+	[ $rc -eq 2 ] && grep -q "Try 'puppetmaster ${args%% *} --help'" \
+	    "$TMP/err" || bad="$bad [$args: rc $rc $(head -n 1 "$TMP/err")]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+# Output that cannot be written is a failure: a full device, made here.
+begin stdout-write-error-exit-1
+if mknod "$TMP/full" c 1 7 2>"$TMP/err"; then
+	bad=
+	for args in "--help" "--version" "--list-inputs" "synth --help" \
+	    "info $TMP/in.take" "demo" "synth $TMP/beh.take $TMP/in.take" \
+	    "trim $TMP/in.take"; do
+		# shellcheck disable=SC2086
+		"$PM" $args >"$TMP/full" 2>"$TMP/err"
+		rc=$?
+		[ $rc -eq 1 ] && grep -q 'No space left' "$TMP/err" ||
+		    bad="$bad [$args: rc $rc]"
+	done
+	[ -z "$bad" ] && ok || fail "$bad"
+else fail "mknod: $(cat "$TMP/err")"; fi
+
 begin usage-errors-exit-2
 bad=
 for args in "--frobnicate" "synth" "synth $TMP/beh.take" \
@@ -191,5 +279,59 @@ elif ! grep -Eq '^  80 s +3200 +[0-9.]+ us +[0-9.]+ us +[0-9.]+x$' "$TMP/out"
 then fail "no 80 s row: $(cat "$TMP/out")"
 elif ! grep -Eq '^ +100 +[0-9.]+ ms' "$TMP/out"; then fail "no reactor rows"
 else ok; fi
+
+# A reactor walking away at 1 unit/s from a main standing still: the
+# distance line climbs from the lowest level to the top, the reactor's
+# speed is flat, and the main's is flat at 0.
+{
+	printf '# puppetmaster take v1\n# rate: 40\n# stage: 100 60\n'
+	printf 't,main_x,main_y,main_dir,reactor_x,reactor_y,reactor_dir\n'
+	awk 'BEGIN { for (i = 0; i < 2400; i++)
+	    printf "%.3f,10,30,0,%.4f,30,0\n", i / 40, 11 + i / 40 }'
+} >"$TMP/away.take"
+# spark LABEL: the sparkline between the bars on LABEL's line.
+spark() {
+	sed -n "s/^  $1 *|\(.*\)| .*/\1/p" "$TMP/out"
+}
+
+begin info-sparklines-ascii
+run env LC_ALL=C "$PM" info "$TMP/away.take"
+d=$(spark distance) r=$(spark reactor) m=$(spark main)
+climbs=$(printf '%s' "$d" | fold -w 1 | awk '
+    BEGIN { lv = ".:-=+*#%@" } { l = index(lv, $0); if (l < p) bad = 1; p = l }
+    END { print bad ? "no" : "yes" }')
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ ${#d} -ne 60 ]; then fail "distance line '$d' is ${#d} columns"
+elif printf '%s%s%s' "$d" "$r" "$m" | LC_ALL=C grep -q '[^.:=+*#%@-]'; then
+	fail "not ASCII levels: '$d' '$r' '$m'"
+elif [ "$climbs" != yes ] || [ "${d#.}" = "$d" ] || [ "${d%@}" = "$d" ]; then
+	fail "distance does not climb from . to @: '$d'"
+elif [ "$r" != "$(printf '%60s' | tr ' ' .)" ]; then fail "reactor '$r'"
+elif ! grep -q '^  distance .*| 1\.[0-9]* to 60\.[0-9]* units apart$' \
+    "$TMP/out"; then fail "distance range: $(grep distance "$TMP/out")"
+elif ! grep -q '^  main .*| 0\.00 to 0\.00 units/s$' "$TMP/out"; then
+	fail "main speed: $(grep '^  main' "$TMP/out")"
+else ok; fi
+
+begin info-sparklines-utf8-and-ascii-option
+run env LC_ALL=C.UTF-8 "$PM" info "$TMP/away.take"
+d=$(spark distance)
+run env LC_ALL=C.UTF-8 "$PM" info --ascii "$TMP/away.take"
+a=$(spark distance)
+first=$(printf '%s' "$d" | cut -c1-3) last=$(printf '%s' "$d" | tail -c 3)
+if [ "$first" != "$(printf '\342\226\201')" ] ||
+    [ "$last" != "$(printf '\342\226\210')" ]; then
+	fail "UTF-8 distance line '$d'"
+elif [ "${a#.}" = "$a" ] || [ "${a%@}" = "$a" ]; then fail "--ascii '$a'"
+else ok; fi
+
+begin info-sparklines-short-input
+# Fewer rows than columns: a column a row; an input has only main's line.
+{ grep '^#' "$TMP/in.take"; grep -v '^#' "$TMP/in.take" | head -n 21; } \
+    >"$TMP/short.take"
+run env LC_ALL=C "$PM" info "$TMP/short.take"
+m=$(spark main)
+[ $rc -eq 0 ] && [ ${#m} -eq 20 ] && [ -z "$(spark distance)" ] && ok ||
+    fail "rc $rc, main '$m'; $(cat "$TMP/out" "$TMP/err")"
 
 finish
