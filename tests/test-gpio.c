@@ -1149,11 +1149,10 @@ test_line_own_settings(void **state)
 {
 #ifdef HAVE_LIBGPIOD_V2
 	static const int up = GPIOD_LINE_BIAS_PULL_UP;
-	static const int as_is = GPIOD_LINE_BIAS_AS_IS;
 #else
 	static const int up = GPIOD_LINE_REQUEST_FLAG_BIAS_PULL_UP;
-	static const int as_is = 0;
 #endif
+	static const int as_is = 0;	/* as the fake says it */
 
 	(void)state;
 	/* KY-040 pucks with their own pull-ups, bare buttons without. */

@@ -38,7 +38,7 @@ free_port() {
 
 # record TAKE OPTIONS: the program records TAKE with --input
 # tuio:port=P,OPTIONS while tuio-send plays the scenario on stdin to it;
-# then SIGTERM stops it (the take is written).  Sends only once the
+# then SIGTERM stops it (the take is written; rc 0 then).  Sends only once the
 # program has its port (a loaded machine is slow), and tries another
 # port if someone took that one first.  Sets rc; messages in $TMP/err.
 record() {
@@ -63,6 +63,8 @@ record() {
 			wait "$pid"
 			rc=$?
 			pid=
+			# 128 + SIGTERM's 15: stopped as asked, take written.
+			[ $rc -eq 143 ] && rc=0
 			return
 		fi
 		kill "$pid" 2>/dev/null
