@@ -1298,10 +1298,11 @@ gpio_close(struct input *in)
 
 const struct input_ops input_gpio_ops = {
 	.name = "gpio",
-	.help = "GPIO encoders and buttons: chip=gpiochip0,main-x=A/B,"
-	    "main-y=A/B,main-dir=A/B|main-joy=U/D/L/R,reactor-...,record=L,"
-	    "play=L,stop=L,scale=0.5,turn=0.13,speed=20,debounce=2000,"
-	    "active-low,bias=pull-up,config=FILE",
+	.help = "GPIO encoders and buttons: chip=gpiochip0|N|LABEL,"
+	    "main-x=A/B,main-y=A/B,main-dir=A/B|main-joy=U/D/L/R,"
+	    "reactor-...,record=L,play=L,stop=L (a line: offset or name, "
+	    "then :pull-up,:active-low...),scale=0.5,turn=0.13,speed=20,"
+	    "debounce=2000,active-low,bias=pull-up,config=FILE",
 	.open = gpio_open,
 	.fd = gpio_fd,
 	.read = gpio_read,
