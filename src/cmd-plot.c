@@ -285,26 +285,23 @@ plot_write(FILE *f, struct plot *pl)
 	svg_end(f);
 }
 
-/* Write the plot to path ("-": standard output).  0, or -1 and a message. */
+/*
+ * Write the plot to path ("-": standard output) as take_write() writes a
+ * take (safe-output.h).  0, or -1 and a message.
+ */
 static int
 plot_output(const char *path, struct plot *pl)
 {
-	FILE *f = stdout;
+	struct safe_output o;
+	char err[512];
 
-	if (strcmp(path, "-") != 0 && (f = fopen(path, "w")) == NULL) {
-		cmd_error("%s: %s", path, strerror(errno));
+	if (safe_output_open(&o, path, 0, err, sizeof err) != 0) {
+		cmd_error("%s", err);
 		return -1;
 	}
-	plot_write(f, pl);
-	if (fflush(f) != 0 || ferror(f)) {
-		cmd_error("%s: %s", f == stdout ? "<stdout>" : path,
-		    strerror(errno));
-		if (f != stdout)
-			fclose(f);
-		return -1;
-	}
-	if (f != stdout && fclose(f) != 0) {
-		cmd_error("%s: %s", path, strerror(errno));
+	plot_write(o.f, pl);
+	if (safe_output_close(&o, err, sizeof err) != 0) {
+		cmd_error("%s", err);
 		return -1;
 	}
 	return 0;
