@@ -48,6 +48,9 @@ run "$PM" --paper "$TMP/beh.take"
 # Poses sent a tick or more apart are all recorded; garbage is counted.
 begin headless-lines-records-what-was-sent
 {
+	# Lines written before the program reads are taken in one tick
+	# (as the manual says): give a slow start (ASan) time.
+	sleep 0.5
 	for i in 1 2 3 4 5 6; do
 		echo "main $((i * 10)) $((i * 5)) 0.25"
 		sleep 0.06
