@@ -92,9 +92,19 @@ done
 begin stdout-write-error-exit-1
 if mknod "$TMP/full" c 1 7 2>"$TMP/err"; then
 	bad=
-	for args in "--help" "--version" "--list-inputs" "synth --help" \
+	# Every command's --help (the list read off the top-level --help,
+	# so a new command is tried too), and each that writes a result.
+	helps=$("$PM" --help | sed -n 's/^  puppetmaster \([a-z]*\) .*/\1 --help/p' |
+	    tr '\n' ',')
+	IFS_was=$IFS
+	IFS=,
+	# shellcheck disable=SC2086
+	set -- $helps
+	IFS=$IFS_was
+	[ $# -ge 6 ] || bad="$bad [only $# commands in --help]"
+	for args in "$@" "--help" "--version" "--list-inputs" \
 	    "info $TMP/in.take" "demo" "synth $TMP/beh.take $TMP/in.take" \
-	    "trim $TMP/in.take"; do
+	    "trim $TMP/in.take" "plot $TMP/in.take"; do
 		# shellcheck disable=SC2086
 		"$PM" $args >"$TMP/full" 2>"$TMP/err"
 		rc=$?

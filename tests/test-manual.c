@@ -139,6 +139,37 @@ every_option_documented(void **state)
 	assert_int_equal(missing, 0);
 }
 
+/* A table the parser can take whole: no more options than it holds,
+   no name or letter twice, none of help's and version's. */
+static void
+tables_are_sound(void **state)
+{
+	const struct cmd_entry *all[64];
+	size_t n = 0;
+
+	(void)state;
+	all[n++] = &cmd_ui_entry;
+	for (const struct cmd_entry *const *c = cmd_table; *c != NULL; c++)
+		all[n++] = *c;
+	for (size_t e = 0; e < n; e++) {
+		const struct cmd_option *o = all[e]->options;
+		size_t k = 0;
+
+		for (; o != NULL && o[k].name != NULL; k++) {
+			assert_string_not_equal(o[k].name, "help");
+			assert_string_not_equal(o[k].name, "version");
+			assert_true(o[k].letter != 'h' && o[k].letter != 'V');
+			assert_non_null(o[k].help);
+			for (size_t j = 0; j < k; j++) {
+				assert_string_not_equal(o[j].name, o[k].name);
+				assert_true(o[k].letter == 0 ||
+				    o[j].letter != o[k].letter);
+			}
+		}
+		assert_true(k <= CMD_OPTIONS_MAX);
+	}
+}
+
 /* -h and -V, which every command has, are in the manual too. */
 static void
 help_and_version_documented(void **state)
@@ -348,6 +379,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(every_option_documented),
+		cmocka_unit_test(tables_are_sound),
 		cmocka_unit_test(help_and_version_documented),
 		cmocka_unit_test(every_command_in_synopsis),
 		cmocka_unit_test(undocumented_option_is_found),
