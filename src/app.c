@@ -889,6 +889,9 @@ act(struct app *a, enum key_action what)
 		trail_reset(a);
 		break;
 	case ACT_PLAY:
+		a->message[0] = '\0';	/* the last mode's news is old */
+		start_play(a);
+		break;
 	case ACT_RESTART:
 		start_play(a);
 		break;

@@ -63,6 +63,14 @@ int ui_octant(double dir);
  */
 void ui_help_fit(struct app *a, int cols, int lines);
 
+/*
+ * A fatal signal (SIGQUIT, SIGSEGV...) puts the terminal back with its
+ * terminfo's strings (ui-restore.c): save the line modes before curses
+ * changes them, then catch once the screen and mouse are set up.
+ */
+void ui_restore_save_tty(void);
+void ui_restore_catch(void);
+
 /* Draw everything (curses). */
 void ui_draw(struct ui *u, const struct app *a);
 
