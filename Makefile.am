@@ -20,6 +20,7 @@ libpuppet_a_SOURCES = \
 	src/engine/behavior.c \
 	src/engine/match.c \
 	src/engine/synth.c \
+	src/engine/transition.c \
 	src/engine/crowd.c
 
 # What the program and the tests share: take files and the commands.
@@ -94,6 +95,7 @@ UNIT_TESTS = \
 	tests/test-store \
 	tests/test-recorder \
 	tests/test-search \
+	tests/test-transitions \
 	tests/test-crowd \
 	tests/test-trim
 if HAVE_LIBLO
@@ -191,6 +193,9 @@ tests_test_crowd_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)
+tests_test_transitions_SOURCES = tests/test-transitions.c tests/puppeteer.c tests/puppeteer.h
+tests_test_transitions_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_transitions_LDADD = $(TEST_LIBS)
 tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)

@@ -265,6 +265,11 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->look_ease = p->look_lag > 0 ? 1 - exp(-1 / (p->look_lag * p->rate)) :
 	    1;
 	b->look_mode = resolve_look(b, scratch);
+	/* Halved every blend_halflife; with none, a jump leaves no offset. */
+	b->blend_keep = p->blend_halflife > 0 ?
+	    exp(-log(2) / (p->blend_halflife * p->rate)) : 0;
+	b->min_rows = lround(p->min_stretch * p->rate);
+	b->near_rows = lround(p->near_jump * p->rate);
 	if (count_skipped(b, skip) != 0)
 		goto fail;
 	if (make_detail(b, mdir) != 0)

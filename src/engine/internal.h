@@ -101,6 +101,9 @@ struct pm_behavior {
 	double turn_step;		/* look turn limit per step */
 	double look_ease;		/* share of the way the look turns in
 					   a step (params.look_lag), 1 = all */
+	double blend_keep;		/* share of a jump's offset kept each
+					   step (params.blend_halflife) */
+	long min_rows, near_rows;	/* params.min_stretch, near_jump */
 };
 
 /* Where generation finds a target row's features. */
@@ -197,5 +200,46 @@ void pm_coherence_free(struct pm_coherence *co);
 long pm_match_coherence(const struct pm_behavior *b,
     const struct pm_history *h, int len, struct pm_coherence *co,
     int plain, double *best);
+
+/*
+ * Window means of one row, summed afresh in doubles so that either search
+ * gets the same figure: the situation's as its search weighs it (the
+ * newest step counting w_present windows more), the coherence's.
+ */
+double pm_situation_score(const struct pm_behavior *b,
+    const struct pm_history *h, int len, long row);
+double pm_coherence_score(const struct pm_behavior *b,
+    const struct pm_history *h, int len, long row);
+
+/*
+ * Inertialization (transition.c): one value a step takes from its target
+ * row (a component of the relative position, the speed, or the wanted
+ * look, an angle), with the offset a jump left it from the old stretch's
+ * value, decaying.
+ */
+struct pm_blend {
+	double off;		/* old stretch's minus new, decaying */
+	double last;		/* last step's value before blending */
+};
+
+/*
+ * This step's value v, blended: at a jump (keep > 0 only) the offset
+ * takes up the difference between last step's value and v, so the output
+ * goes on as it went; then the offset is multiplied by keep.  The first
+ * step must not be a jump.
+ */
+double pm_blend(struct pm_blend *bl, double v, int jump, double keep,
+    int angle);
+
+/*
+ * Where the stretch goes on from: given j, the row ending the window the
+ * metrics chose (coherence if coherent), and c, the row ending the one
+ * that continues the stretch (the last target; -1 at the start), the row
+ * to use: c to play on, c - 1 to hold the last target, or j to jump.
+ * run is how many steps the stretch has played.  See params.min_stretch,
+ * near_jump and leave_cost.
+ */
+long pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
+    int len, long j, long c, long run, int coherent);
 
 #endif

@@ -348,3 +348,25 @@ pm_match_coherence(const struct pm_behavior *b, const struct pm_history *h,
 	*best = arg < 0 ? -1.0 : min / len;
 	return arg;
 }
+
+double
+pm_situation_score(const struct pm_behavior *b, const struct pm_history *h,
+    int len, long row)
+{
+	struct sit_cols sc;
+	double sum = 0, now;
+
+	sit_cols_of(b, &sc);
+	now = sit_dist(&sc, h->sit[pm_history_slot(h, 0)], (size_t)row);
+	for (int k = 1; k < len; k++)
+		sum += sit_dist(&sc, h->sit[pm_history_slot(h, k)],
+		    (size_t)(row - k));
+	return (sum + (1 + b->p.w_present * len) * now) / len;
+}
+
+double
+pm_coherence_score(const struct pm_behavior *b, const struct pm_history *h,
+    int len, long row)
+{
+	return coherence_window(b, h, len, row) / len;
+}

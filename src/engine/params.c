@@ -36,6 +36,11 @@ pm_params_default(struct pm_params *p)
 	p->detail_patch = 16;
 	p->detail_gain = 0.3;
 	p->plain_search = 0;
+
+	p->blend_halflife = 0.1;
+	p->min_stretch = 0.2;
+	p->near_jump = 0.5;
+	p->leave_cost = 0.2;
 }
 
 void
@@ -48,6 +53,10 @@ pm_params_paper(struct pm_params *p)
 	p->look_lag = 0.0;
 	p->look_mode = PM_LOOK_NORMALISED;
 	p->detail_gain = 1.0;
+	p->blend_halflife = 0.0;
+	p->min_stretch = 0.0;
+	p->near_jump = 0.0;
+	p->leave_cost = 0.0;
 }
 
 static int
@@ -83,7 +92,11 @@ pm_params_check(const struct pm_params *p)
 	    p->haar_levels < 0 || p->haar_levels > 10 ||
 	    p->detail_patch < 1 || p->detail_patch > 4096 ||
 	    !finite_in(p->detail_gain, 0, 100) ||
-	    (p->plain_search != 0 && p->plain_search != 1))
+	    (p->plain_search != 0 && p->plain_search != 1) ||
+	    !finite_in(p->blend_halflife, 0, 60) ||
+	    !finite_in(p->min_stretch, 0, 60) ||
+	    !finite_in(p->near_jump, 0, 3600) ||
+	    !finite_in(p->leave_cost, 0, 1e6))
 		return PM_ERR_PARAM;
 	return PM_OK;
 }

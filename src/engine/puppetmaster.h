@@ -110,6 +110,29 @@ struct pm_params {
 				   the paper states it, instead of carrying
 				   the sums on (same choices, much slower;
 				   for checks and benchmarks) (0) */
+
+	/*
+	 * Transitions.  A stretch is a run of training rows played in
+	 * order; a jump starts a new one.  The paper averages every step
+	 * (smooth) to hide its jumps, which makes the reactor trail;
+	 * these let a stretch play on and blend only where it jumps.
+	 * All 0 in the paper's set: every step may jump, nothing blends.
+	 */
+	double blend_halflife;	/* s: at a jump, the step and the wanted look
+				   keep their offset from the old stretch's
+				   and the offset halves every this long
+				   (inertialization); 0 = off (0.1; paper 0) */
+	double min_stretch;	/* s: a stretch plays at least this long
+				   unless it runs out of training (0.2;
+				   paper 0) */
+	double near_jump;	/* s: a jump to within this much training of
+				   where the stretch goes next is no real
+				   change: the stretch plays on (0.5;
+				   paper 0) */
+	double leave_cost;	/* the stretch plays on unless the metric's
+				   choice is better than its continuation by
+				   more than this share of the continuation's
+				   distance (0.2; paper 0) */
 };
 
 /* How the reactor's look is made (params.look_mode). */

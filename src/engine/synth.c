@@ -7,6 +7,9 @@
 
 #include "internal.h"
 
+/* What a jump's offset is blended out of (params.blend_halflife). */
+enum { BLEND_FWD, BLEND_LEFT, BLEND_SPEED, BLEND_LOOK, BLEND_COUNT };
+
 struct pm_synth {
 	const struct pm_behavior *b;
 	struct pm_history h;
@@ -22,6 +25,10 @@ struct pm_synth {
 	double (*raw)[2];		/* last `smooth` unsmoothed steps */
 	double (*look)[2];		/* and wanted looks, as unit vectors */
 	long nraw;
+
+	long last_g;			/* last step's target row, -1 none */
+	long run;			/* steps the stretch has played */
+	struct pm_blend blend[BLEND_COUNT];	/* see generate() */
 
 	long patch_src;			/* detail patch being played */
 	int patch_pos;
@@ -83,6 +90,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 		s->start = *start;
 	}
 	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
+	s->last_g = -1;
 	s->k = b->p.balance_k0;
 	*out = s;
 	return PM_OK;
@@ -116,7 +124,7 @@ best_match(struct pm_synth *s, struct pm_step_info *info)
 	const struct pm_params *p = &b->p;
 	int len = s->h.count < p->window ? (int)s->h.count : p->window;
 	double sd, cd;
-	long sj, cj;
+	long sj, cj, j;
 	int coherent;
 
 	if (p->plain_search)
@@ -144,13 +152,16 @@ best_match(struct pm_synth *s, struct pm_step_info *info)
 	info->mode = coherent ? PM_MODE_COHERENCE : PM_MODE_SITUATION;
 	info->situation = sd;
 	info->coherence = cd;
-	return (coherent ? cj : sj) + 1;
+	/* The window that continues the stretch ends where the last did. */
+	j = coherent ? cj : sj;
+	return pm_play_on(b, &s->h, len, j, s->last_g, s->run, coherent) + 1;
 }
 
 /*
  * Move towards the target's relative position, placed in the main
- * character's current frame, at the target's speed; smooth; add the
- * target's path detail; turn the look towards the target's, limited.
+ * character's current frame, at the target's speed; blend a jump out;
+ * smooth; add the target's path detail; turn the look towards the
+ * target's, limited.
  */
 static struct pm_pose
 generate(struct pm_synth *s, long g)
@@ -165,9 +176,22 @@ generate(struct pm_synth *s, long g)
 	double detail = 0;
 	double speed, mdir, want, turn, limit, lx = 0, ly = 0;
 	long navg, slot;
+	int jump;
 	struct pm_pose out;
 
 	pm_near_expand(p->near_scale, &fwd, &left);
+	/*
+	 * At a jump the target's relative position and speed go on from
+	 * the old stretch's and blend into the new one's (inertialization),
+	 * so the reactor neither jumps nor needs averaging every step.  A
+	 * step that holds the last target is no jump: the stretch pauses.
+	 */
+	jump = s->last_g >= 0 && g != s->last_g + 1 && g != s->last_g;
+	s->run = jump ? 1 : s->run + 1;
+	s->last_g = g;
+	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
+	left = pm_blend(&s->blend[BLEND_LEFT], left, jump, b->blend_keep, 0);
+	v = pm_blend(&s->blend[BLEND_SPEED], v, jump, b->blend_keep, 0);
 	tx = m->x + c * fwd - sn * left;
 	ty = m->y + sn * fwd + c * left;
 	ux = tx - r->x;
@@ -227,6 +251,7 @@ generate(struct pm_synth *s, long g)
 		want = atan2(wh * sin(a) + (1 - wh) * sin(c2),
 		    wh * cos(a) + (1 - wh) * cos(c2));
 	}
+	want = pm_blend(&s->blend[BLEND_LOOK], want, jump, b->blend_keep, 1);
 	/* Smoothed like the trajectory: the mean direction of the last few. */
 	s->look[slot][0] = cos(want);
 	s->look[slot][1] = sin(want);

@@ -1,0 +1,433 @@
+/*
+ * test-transitions.c - how the reactor moves from one stretch of the
+ * training to another: a jump's offset blended out over a half-life
+ * (inertialization), a minimum stretch, no jumps to a row next to the
+ * current one, and a cost for leaving a stretch.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "engine/internal.h"
+#include "puppeteer.h"
+
+#define RATE 40.0
+
+/* A demonstration and a new main path, from the scripted puppeteers. */
+struct run {
+	size_t nt, ni;
+	struct pm_pose *tm, *tr, *im;
+};
+
+static struct run *
+run_new(enum puppeteer_kind kind, size_t nt, size_t ni)
+{
+	struct run *r = calloc(1, sizeof *r);
+
+	assert_non_null(r);
+	r->nt = nt;
+	r->ni = ni;
+	r->tm = malloc(nt * sizeof *r->tm);
+	r->tr = malloc(nt * sizeof *r->tr);
+	r->im = malloc(ni * sizeof *r->im);
+	assert_true(r->tm && r->tr && r->im);
+	path_wander(r->tm, nt, RATE, 100, 60, 71);
+	puppeteer_react(kind, r->tm, nt, RATE, NULL, 72, r->tr);
+	path_wander(r->im, ni, RATE, 100, 60, 73);
+	return r;
+}
+
+static void
+run_free(struct run *r)
+{
+	free(r->tm);
+	free(r->tr);
+	free(r->im);
+	free(r);
+}
+
+/* Parameters with every transition mechanism off but the one tested. */
+static void
+params_plain_transitions(struct pm_params *p)
+{
+	pm_params_default(p);
+	p->blend_halflife = 0;
+	p->min_stretch = 0;
+	p->near_jump = 0;
+	p->leave_cost = 0;
+}
+
+/* Drive behaviour-to-be p along r's new path: sources and poses out. */
+static void
+drive(const struct run *r, const struct pm_params *p, long *src,
+    struct pm_pose *out)
+{
+	struct pm_behavior *b;
+	struct pm_synth *s;
+
+	assert_int_equal(pm_behavior_new(&b, r->tm, r->tr, r->nt, p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < r->ni; i++) {
+		struct pm_step_info info;
+
+		pm_synth_step(s, &r->im[i], &out[i], &info);
+		src[i] = info.source;
+	}
+	pm_synth_free(s);
+	pm_behavior_free(b);
+}
+
+/* Steps over stretches: how long a stretch plays on average. */
+static double
+mean_stretch(const long *src, size_t n)
+{
+	size_t stretches = 1;
+
+	for (size_t i = 2; i < n; i++)
+		stretches += src[i] != src[i - 1] + 1;
+	return (double)(n - 1) / (double)stretches;
+}
+
+/*
+ * Inertialization on one value: a jump from 10 to 0 goes on at 10, then
+ * the offset halves every half-life; without a half-life the value jumps.
+ */
+static void
+test_blend_halves_every_halflife(void **state)
+{
+	double keep = exp(-log(2) / (0.1 * RATE));	/* 4 steps */
+	struct pm_blend bl = { 0 }, none = { 0 };
+	double out;
+
+	(void)state;
+	for (int i = 0; i < 5; i++)
+		assert_true(pm_blend(&bl, 10, 0, keep, 0) == 10);
+	out = pm_blend(&bl, 0, 1, keep, 0);
+	assert_true(fabs(out - 10) < 1e-12);
+	for (int i = 1; i <= 8; i++) {
+		out = pm_blend(&bl, 0, 0, keep, 0);
+		if (i == 4)
+			assert_true(fabs(out - 5) < 1e-9);
+	}
+	assert_true(fabs(out - 2.5) < 1e-9);
+
+	/* A second jump before the first has faded adds to what is left. */
+	out = pm_blend(&bl, 4, 1, keep, 0);
+	assert_true(fabs(out - 2.5 * keep) < 1e-9);
+
+	/* Off: the value is taken as it comes. */
+	pm_blend(&none, 10, 0, 0, 0);
+	assert_true(pm_blend(&none, 0, 1, 0, 0) == 0);
+}
+
+/* An angle blends the short way round, through pi, not through 0. */
+static void
+test_blend_angle_wraps(void **state)
+{
+	double keep = exp(-log(2) / (0.1 * RATE));
+	struct pm_blend bl = { 0 };
+	double out;
+
+	(void)state;
+	pm_blend(&bl, 3.1, 0, keep, 1);
+	out = pm_blend(&bl, -3.1, 1, keep, 1);
+	assert_true(fabs(pm_wrap(out - 3.1)) < 1e-9);
+	for (int i = 0; i < 20; i++) {
+		out = pm_blend(&bl, -3.1, 0, keep, 1);
+		/* Always within the short arc between 3.1 and -3.1. */
+		assert_true(fabs(out) > 3.09);
+	}
+	assert_true(fabs(pm_wrap(out + 3.1)) < 0.01);
+}
+
+/*
+ * A whole run, no averaging: with the blend, the path does not kink where
+ * the source jumps.  The position changes by a step at a time either way;
+ * what the blend removes is the sudden change of the step.
+ */
+static void
+test_jumps_do_not_kink_the_path(void **state)
+{
+	struct run *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	double kink[2];
+
+	(void)state;
+	for (int q = 0; q < 2; q++) {
+		double sum = 0;
+		long jumps = 0;
+
+		params_plain_transitions(&p);
+		p.smooth = 1;
+		p.detail_gain = 0;
+		p.blend_halflife = q ? 0.1 : 0;
+		drive(r, &p, src, out);
+		for (size_t i = 3; i < r->ni; i++) {
+			if (src[i] == src[i - 1] + 1)
+				continue;
+			sum += hypot(out[i].x - 2 * out[i - 1].x + out[i - 2].x,
+			    out[i].y - 2 * out[i - 1].y + out[i - 2].y);
+			jumps++;
+		}
+		assert_true(jumps > 100);
+		kink[q] = sum / (double)jumps;
+	}
+	print_message("change of step at a jump: %.4f units unblended, %.4f "
+	    "blended\n", kink[0], kink[1]);
+	assert_true(kink[1] < 0.5 * kink[0]);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
+/*
+ * Minimum stretch: every stretch plays at least min_stretch, but one that
+ * runs into the end of the training; without it, many are shorter.
+ */
+static void
+test_min_stretch(void **state)
+{
+	struct run *r = run_new(PUP_BULLY, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	long min_rows = 10, shorter[2] = { 0, 0 };
+
+	(void)state;
+	for (int q = 0; q < 2; q++) {
+		long run = 1;
+
+		params_plain_transitions(&p);
+		p.min_stretch = q ? (double)min_rows / RATE : 0;
+		drive(r, &p, src, out);
+		for (size_t i = 2; i < r->ni; i++) {
+			if (src[i] == src[i - 1] + 1) {
+				run++;
+				continue;
+			}
+			if (run < min_rows && src[i - 1] != (long)r->nt - 1)
+				shorter[q]++;
+			run = 1;
+		}
+	}
+	print_message("stretches shorter than %ld steps: %ld without, %ld "
+	    "with min_stretch\n", min_rows, shorter[0], shorter[1]);
+	assert_true(shorter[0] > 100);
+	assert_int_equal(shorter[1], 0);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
+/*
+ * near_jump: no jump lands within near_jump of where the stretch would
+ * have gone next; without it, many do.
+ */
+static void
+test_no_jump_next_door(void **state)
+{
+	struct run *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	long near = 20, close[2] = { 0, 0 };
+
+	(void)state;
+	for (int q = 0; q < 2; q++) {
+		params_plain_transitions(&p);
+		p.near_jump = q ? (double)near / RATE : 0;
+		drive(r, &p, src, out);
+		for (size_t i = 2; i < r->ni; i++) {
+			long next = src[i - 1] + 1;
+
+			if (src[i] != next && labs(src[i] - next) <= near)
+				close[q]++;
+		}
+	}
+	print_message("jumps to within %ld rows: %ld without, %ld with "
+	    "near_jump\n", near, close[0], close[1]);
+	assert_true(close[0] > 100);
+	assert_int_equal(close[1], 0);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
+/*
+ * A history that replays training rows from .. from + len - 1 exactly, as
+ * if the reactor had been the demonstrator there.
+ */
+static void
+history_of_rows(const struct run *r, const struct pm_behavior *b,
+    struct pm_history *h, long from, int len)
+{
+	struct pm_track tm = { 0 }, tr = { 0 };
+
+	h->count = 0;
+	for (long i = from - 5; i < from + len; i++) {
+		struct pm_frame f;
+		int slot = (int)(h->count % h->cap);
+
+		/* A few rows before, so speeds and turns are the training's. */
+		pm_frame_compute(&f, &r->tm[i], &r->tr[i], &tm, &tr,
+		    b->still_step);
+		pm_situation_vector(&f, b->p.near_scale, h->sit[slot]);
+		pm_coherence_vector(&f, h->coh[slot]);
+		h->src[slot] = i;
+		h->count++;
+	}
+}
+
+/*
+ * The cost of leaving: a stretch whose continuation matches as well as
+ * the search's choice plays on; one the situation has left behind is
+ * left whatever the cost (below 1), but not before min_stretch, and a
+ * stretch at the end of the training is always left.
+ */
+static void
+test_leave_cost(void **state)
+{
+	struct run *r = run_new(PUP_FOLLOWER, 60 * 40, 10);
+	struct pm_behavior *b;
+	struct pm_params p;
+	struct pm_history h;
+	int len = 40;
+	long here = 1000 + len - 1, far = 2000;
+	double dc, dj;
+
+	(void)state;
+	params_plain_transitions(&p);
+	p.leave_cost = 0.5;
+	assert_int_equal(pm_behavior_new(&b, r->tm, r->tr, r->nt, &p), PM_OK);
+	h.cap = len + 1;
+	h.sit = malloc((size_t)h.cap * sizeof *h.sit);
+	h.coh = malloc((size_t)h.cap * sizeof *h.coh);
+	h.src = malloc((size_t)h.cap * sizeof *h.src);
+
+	/* Live is rows 1000..1039: the stretch there matches exactly. */
+	history_of_rows(r, b, &h, 1000, len);
+	dc = pm_situation_score(b, &h, len, here);
+	dj = pm_situation_score(b, &h, len, far);
+	print_message("situation: continuation %.4f, elsewhere %.4f\n", dc, dj);
+	assert_true(dc < 1e-6 && dj > 0.1);
+	assert_true(pm_play_on(b, &h, len, far, here, 100, 0));
+	assert_true(pm_play_on(b, &h, len, far, here, 100, 1));
+
+	/* The reactor is now where row far's window is; the stretch is not. */
+	history_of_rows(r, b, &h, far - len + 1, len);
+	assert_false(pm_play_on(b, &h, len, far, here, 100, 0));
+	assert_false(pm_play_on(b, &h, len, far, here, 100, 1));
+	b->p.leave_cost = 1;
+	assert_true(pm_play_on(b, &h, len, far, here, 100, 0));
+	b->p.leave_cost = 0.5;
+
+	/* Not before the stretch has played min_stretch. */
+	b->min_rows = 10;
+	assert_true(pm_play_on(b, &h, len, far, here, 9, 0));
+	assert_false(pm_play_on(b, &h, len, far, here, 10, 0));
+
+	/* Nor to within near_jump of the continuation. */
+	b->min_rows = 0;
+	b->near_rows = 20;
+	assert_true(pm_play_on(b, &h, len, far, far - 20, 100, 0));
+	assert_false(pm_play_on(b, &h, len, far, far - 21, 100, 0));
+
+	/* No stretch to play on: at the end of the training, or at the start. */
+	assert_false(pm_play_on(b, &h, len, far, (long)r->nt - 1, 0, 0));
+	assert_false(pm_play_on(b, &h, len, far, -1, 0, 0));
+	free(h.sit);
+	free(h.coh);
+	free(h.src);
+	pm_behavior_free(b);
+	run_free(r);
+}
+
+/* The cost makes stretches longer, the more the higher. */
+static void
+test_leave_cost_lengthens_stretches(void **state)
+{
+	struct run *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	const double cost[3] = { 0, 0.2, 0.5 };
+	double len[3];
+	struct pm_params p;
+
+	(void)state;
+	for (int q = 0; q < 3; q++) {
+		params_plain_transitions(&p);
+		p.leave_cost = cost[q];
+		drive(r, &p, src, out);
+		len[q] = mean_stretch(src, r->ni);
+	}
+	print_message("mean stretch: %.2f, %.2f, %.2f steps with leave_cost "
+	    "0, 0.2, 0.5\n", len[0], len[1], len[2]);
+	assert_true(len[1] > 1.5 * len[0]);
+	assert_true(len[2] > len[1]);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
+/* The defaults play stretches on; the paper's settings have none of it. */
+static void
+test_defaults_and_paper(void **state)
+{
+	struct run *r = run_new(PUP_FRIEND, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_behavior *b;
+	struct pm_params p;
+	double def, paper;
+
+	(void)state;
+	pm_params_paper(&p);
+	assert_true(p.blend_halflife == 0 && p.min_stretch == 0 &&
+	    p.near_jump == 0 && p.leave_cost == 0);
+	assert_int_equal(pm_behavior_new(&b, r->tm, r->tr, r->nt, &p), PM_OK);
+	assert_true(b->blend_keep == 0 && b->min_rows == 0 &&
+	    b->near_rows == 0);
+	pm_behavior_free(b);
+	drive(r, &p, src, out);
+	paper = mean_stretch(src, r->ni);
+	pm_params_default(&p);
+	drive(r, &p, src, out);
+	def = mean_stretch(src, r->ni);
+	print_message("mean stretch: %.2f steps with the paper's settings, "
+	    "%.2f with the defaults\n", paper, def);
+	assert_true(def > 8 && def > 2 * paper);
+
+	/* Out of range is refused. */
+	p.blend_halflife = -0.1;
+	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
+	pm_params_default(&p);
+	p.leave_cost = NAN;
+	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_blend_halves_every_halflife),
+		cmocka_unit_test(test_blend_angle_wraps),
+		cmocka_unit_test(test_jumps_do_not_kink_the_path),
+		cmocka_unit_test(test_min_stretch),
+		cmocka_unit_test(test_no_jump_next_door),
+		cmocka_unit_test(test_leave_cost),
+		cmocka_unit_test(test_leave_cost_lengthens_stretches),
+		cmocka_unit_test(test_defaults_and_paper),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
