@@ -123,8 +123,9 @@ else
 	else ok; fi
 fi
 
-# SIGTERM ends cleanly; a crash (SIGSEGV) loses at most the last second.
-for sig in TERM SEGV; do
+# SIGTERM and Ctrl-C end cleanly with 128 + the signal; a crash
+# (SIGSEGV) loses at most the last second.
+for sig in TERM INT SEGV; do
 	begin "sig$sig-keeps-recording"
 	rm -rf "$TAKES"
 	start -- --ascii
@@ -135,8 +136,11 @@ for sig in TERM SEGV; do
 	wait_for 'recording both' || fail "recording"
 	press d 50
 	sleep 0.5
-	pkill "-$sig" -f -- "^$PM --takes-dir $TAKES"
-	want=$([ $sig = TERM ] && echo 143 || echo 139)
+	case $sig in
+	INT) keys C-c; want=130 ;;
+	TERM) pkill -TERM -f -- "^$PM --takes-dir $TAKES"; want=143 ;;
+	SEGV) pkill -SEGV -f -- "^$PM --takes-dir $TAKES"; want=139 ;;
+	esac
 	# At the start of its line: the terminal's line modes are back too.
 	if wait_for "^EXITED $want" 30; then
 		f=$(ls "$TAKES"/rec-*.take 2>/dev/null | head -n 1)
@@ -182,6 +186,11 @@ if wait_for 'stalker  PLAY \+1'; then
 	press Right 20
 	wait_glyphs 3 && ok || fail "glyphs: $(glyphs)"
 else fail "no second reactor"; fi
+
+# The README's example: the behaviour first, an option after it.
+begin readme-reactor-example
+start -- "$TOP_SRCDIR/data/bully.take" --ascii --reactor "$TOP_SRCDIR/data/lover.take"
+wait_for 'bully  PLAY \+1' && ok || fail "did not start on bully with lover"
 
 # Another program drives the main character through a named pipe while
 # the interface runs: poses move it, "lost" shows it as lost, garbage is
