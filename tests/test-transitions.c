@@ -187,9 +187,17 @@ test_jumps_do_not_kink_the_path(void **state)
 	run_free(r);
 }
 
+/* A jump: neither the next row nor the last one held. */
+static int
+is_jump(const long *src, size_t i)
+{
+	return src[i] != src[i - 1] + 1 && src[i] != src[i - 1];
+}
+
 /*
- * Minimum stretch: every stretch plays at least min_stretch, but one that
- * runs into the end of the training; without it, many are shorter.
+ * Minimum stretch: every stretch plays at least min_stretch (holding its
+ * row now and then), but one that runs into the end of the training;
+ * without it, many are shorter.
  */
 static void
 test_min_stretch(void **state)
@@ -208,7 +216,7 @@ test_min_stretch(void **state)
 		p.min_stretch = q ? (double)min_rows / RATE : 0;
 		drive(r, &p, src, out);
 		for (size_t i = 2; i < r->ni; i++) {
-			if (src[i] == src[i - 1] + 1) {
+			if (!is_jump(src, i)) {
 				run++;
 				continue;
 			}
@@ -228,7 +236,8 @@ test_min_stretch(void **state)
 
 /*
  * near_jump: no jump lands within near_jump of where the stretch would
- * have gone next; without it, many do.
+ * have gone next (a choice that close ahead plays on, one behind holds);
+ * without it, many do.
  */
 static void
 test_no_jump_next_door(void **state)
@@ -247,7 +256,7 @@ test_no_jump_next_door(void **state)
 		for (size_t i = 2; i < r->ni; i++) {
 			long next = src[i - 1] + 1;
 
-			if (src[i] != next && labs(src[i] - next) <= near)
+			if (is_jump(src, i) && labs(src[i] - next) <= near)
 				close[q]++;
 		}
 	}
@@ -317,31 +326,41 @@ test_leave_cost(void **state)
 	dj = pm_situation_score(b, &h, len, far);
 	print_message("situation: continuation %.4f, elsewhere %.4f\n", dc, dj);
 	assert_true(dc < 1e-6 && dj > 0.1);
-	assert_true(pm_play_on(b, &h, len, far, here, 100, 0));
-	assert_true(pm_play_on(b, &h, len, far, here, 100, 1));
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 100, 0), here);
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 100, 1), here);
 
 	/* The reactor is now where row far's window is; the stretch is not. */
 	history_of_rows(r, b, &h, far - len + 1, len);
-	assert_false(pm_play_on(b, &h, len, far, here, 100, 0));
-	assert_false(pm_play_on(b, &h, len, far, here, 100, 1));
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 100, 0), far);
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 100, 1), far);
 	b->p.leave_cost = 1;
-	assert_true(pm_play_on(b, &h, len, far, here, 100, 0));
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 100, 0), here);
 	b->p.leave_cost = 0.5;
 
 	/* Not before the stretch has played min_stretch. */
 	b->min_rows = 10;
-	assert_true(pm_play_on(b, &h, len, far, here, 9, 0));
-	assert_false(pm_play_on(b, &h, len, far, here, 10, 0));
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 9, 0), here);
+	assert_int_equal(pm_play_on(b, &h, len, far, here, 10, 0), far);
 
-	/* Nor to within near_jump of the continuation. */
+	/*
+	 * Nor to within near_jump of the continuation: ahead it plays on,
+	 * behind it holds the last target.
+	 */
 	b->min_rows = 0;
 	b->near_rows = 20;
-	assert_true(pm_play_on(b, &h, len, far, far - 20, 100, 0));
-	assert_false(pm_play_on(b, &h, len, far, far - 21, 100, 0));
+	assert_int_equal(pm_play_on(b, &h, len, far, far - 20, 100, 0),
+	    far - 20);
+	assert_int_equal(pm_play_on(b, &h, len, far, far + 20, 100, 0),
+	    far + 19);
+	assert_int_equal(pm_play_on(b, &h, len, far, far - 21, 100, 0), far);
+
+	/* Holding the last target is always taken: it is how one stands. */
+	assert_int_equal(pm_play_on(b, &h, len, far - 1, far, 0, 0), far - 1);
 
 	/* No stretch to play on: at the end of the training, or at the start. */
-	assert_false(pm_play_on(b, &h, len, far, (long)r->nt - 1, 0, 0));
-	assert_false(pm_play_on(b, &h, len, far, -1, 0, 0));
+	assert_int_equal(pm_play_on(b, &h, len, far, (long)r->nt - 1, 0, 0),
+	    far);
+	assert_int_equal(pm_play_on(b, &h, len, far, -1, 0, 0), far);
 	free(h.sit);
 	free(h.coh);
 	free(h.src);

@@ -110,12 +110,14 @@ struct pm_behavior {
 	double blend_keep;		/* share of a jump's offset kept each
 					   step (params.blend_halflife) */
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
+	double catch_step;		/* params.catch_up per step */
 };
 
 /* Where generation finds a target row's features. */
 #define PM_SIT_FWD	0
 #define PM_SIT_LEFT	1
 #define PM_SIT_LOOK	2
+#define PM_SIT_SPEED_M	3
 #define PM_SIT_SPEED_R	4
 #define PM_COH_NLOOK	0
 

@@ -42,9 +42,9 @@ static const struct pm_param_info params[] = {
 	D(balance_kmax, 100, 100, 1e-9, 1e9, "upper clamp of k"),
 	D(still_speed, 0.5, 0.5, 0, 1e6,
 	    "units/s below which an entity stands still"),
-	I(smooth, 5, 3, 1, 64,
-	    "moving-average length of the trajectory and the look, samples"),
-	D(look_lag, 0.15, 0, 0, 60,
+	I(smooth, 1, 3, 1, 64,
+	    "moving-average length of the trajectory, samples; 1 is none"),
+	D(look_lag, 0.1, 0, 0, 60,
 	    "s: time constant of the look easing to the wanted one"),
 	D(turn_rate, 0, 0, 0, 1e6,
 	    "radians/s limit on turning the look; 0 learns it"),
@@ -55,7 +55,7 @@ static const struct pm_param_info params[] = {
 	I(haar_levels, 4, 4, 0, 10,
 	    "Haar levels removed from the detail: cut at rate / 2^levels"),
 	I(detail_patch, 16, 16, 1, 4096, "samples per detail patch"),
-	D(detail_gain, 0.3, 1, 0, 100, "scale of the added detail; 0 is off"),
+	D(detail_gain, 0.2, 1, 0, 100, "scale of the added detail; 0 is off"),
 	I(plain_search, 0, 0, 0, 1,
 	    "1 sums every window afresh each step (checks, benchmarks)"),
 	D(blend_halflife, 0.1, 0, 0, 60,
@@ -66,6 +66,10 @@ static const struct pm_param_info params[] = {
 	    "s: a jump to within this much of the stretch's next row is none"),
 	D(leave_cost, 0.2, 0, 0, 1,
 	    "a stretch is left only for a choice this share better"),
+	D(catch_up, 4, 0, 0, 1000,
+	    "1/s: extra speed towards a target per unit the reactor is behind"),
+	I(look_smooth, 5, 3, 1, 64,
+	    "moving-average length of the wanted look, samples"),
 };
 
 #undef D

@@ -111,11 +111,12 @@ struct pm_params {
 
 	double still_speed;	/* below this (units/s) an entity stands still
 				   and keeps its last movement direction (0.5) */
-	int smooth;		/* moving-average length of the trajectory
-				   and of the wanted look (5; paper 3) */
+	int smooth;		/* moving-average length of the trajectory;
+				   1 = none: blend_halflife smooths the
+				   jumps instead (1; paper 3) */
 	double look_lag;	/* s: the look eases towards the wanted one
 				   with this time constant, as a body turns;
-				   0 = at once (0.15; paper 0) */
+				   0 = at once (0.1; paper 0) */
 	double turn_rate;	/* limit on the world look direction's rate of
 				   change, radians/s; 0 = learn it from the
 				   demonstration: the 95th percentile of the
@@ -132,7 +133,7 @@ struct pm_params {
 				   rate / 2^levels (4, i.e. fs/16) */
 	int detail_patch;	/* samples per detail patch (16) */
 	double detail_gain;	/* scale of the added detail; 0 = off
-				   (0.3; paper 1) */
+				   (0.2; paper 1) */
 
 	int plain_search;	/* 1: sum every window afresh each step, as
 				   the paper states it, instead of carrying
@@ -161,6 +162,14 @@ struct pm_params {
 				   choice is better than its continuation by
 				   more than this share of the continuation's
 				   distance (0.2; paper 0) */
+	double catch_up;	/* 1/s: a reactor behind its target goes
+				   faster than the target's speed by this
+				   much per unit it is behind (as the
+				   matching measures it, drawn in by
+				   near_scale), so it does not trail for ever
+				   (4; paper 0) */
+	int look_smooth;	/* moving-average length of the wanted look
+				   (5; paper 3, with the trajectory's) */
 };
 
 /* How the reactor's look is made (params.look_mode). */
@@ -201,8 +210,13 @@ enum pm_mode {
 
 /* What one step did, for tracing, the status line and tests. */
 struct pm_step_info {
-	enum pm_mode mode;
-	long source;		/* training row used as target; -1 at start */
+	enum pm_mode mode;	/* the metric that decided the step */
+	long source;		/* training row used as target; -1 at start.
+				   The row after the window the metric chose,
+				   or, where params.min_stretch, near_jump or
+				   leave_cost keep the stretch, the row after
+				   the last step's (playing on) or the last
+				   step's again (holding) */
 	double situation;	/* best mean situation distance */
 	double coherence;	/* best mean coherence distance; -1 if none */
 	double k;		/* balancing weight after this step */
@@ -214,10 +228,12 @@ struct pm_behavior;
 struct pm_synth;
 
 /*
- * Fill *p with the engine's defaults: the paper's values but for six
- * (look_mode, smooth, look_lag, near_scale, w_present, detail_gain),
- * which were tuned with the fidelity benchmark (tests/fidelity.c) and
- * bring the engine closer to its scripted demonstrators.  A macro, so
+ * Fill *p with the engine's defaults: the paper's values but for
+ * look_mode, smooth, look_lag, near_scale, w_present, detail_gain and
+ * the transitions (blend_halflife, min_stretch, near_jump, leave_cost,
+ * catch_up, look_smooth), which were tuned on the tuning paths of the
+ * fidelity benchmark (tests/fidelity.c) and bring the engine closer to
+ * its scripted demonstrators.  A macro, so
  * the size of the caller's struct goes with it.
  */
 #define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))

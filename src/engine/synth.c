@@ -23,8 +23,9 @@ struct pm_synth {
 	struct pm_track tm, tr;
 
 	double (*raw)[2];		/* last `smooth` unsmoothed steps */
-	double (*look)[2];		/* and wanted looks, as unit vectors */
-	long nraw;
+	double (*look)[2];		/* last `look_smooth` wanted looks, as
+					   unit vectors */
+	long nraw;			/* steps generated */
 
 	long last_g;			/* last step's target row, -1 none */
 	long run;			/* steps the stretch has played */
@@ -77,7 +78,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->h.src = malloc((size_t)cap * sizeof *s->h.src);
 	s->acc = malloc((b->p.plain_search ? b->n : 1) * sizeof *s->acc);
 	s->raw = malloc((size_t)b->p.smooth * sizeof *s->raw);
-	s->look = malloc((size_t)b->p.smooth * sizeof *s->look);
+	s->look = malloc((size_t)b->p.look_smooth * sizeof *s->look);
 	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
 	    s->acc == NULL || s->raw == NULL || s->look == NULL ||
 	    pm_situation_init(&s->sit, b->n) != 0 ||
@@ -158,9 +159,26 @@ best_match(struct pm_synth *s, struct pm_step_info *info)
 }
 
 /*
+ * How much a unit of distance to the target counts in the matching: the
+ * slope of near_scale's drawing in (s / (s + d))^2 at the target's
+ * distance d from the main character.  Near it that is about 1; far off
+ * a target's wobble matters little and is not chased.
+ */
+static double
+near_weight(double near_scale, double fwd, double left)
+{
+	double g;
+
+	if (near_scale <= 0)
+		return 1;
+	g = near_scale / (near_scale + sqrt(fwd * fwd + left * left));
+	return g * g;
+}
+
+/*
  * Move towards the target's relative position, placed in the main
- * character's current frame, at the target's speed; blend a jump out;
- * smooth; add the target's path detail; turn the look towards the
+ * character's current frame, at the target's speed (more if it is far
+ * behind); blend a jump out; smooth; add the target's path detail; turn the look towards the
  * target's, limited.
  */
 static struct pm_pose
@@ -197,6 +215,14 @@ generate(struct pm_synth *s, long g)
 	ux = tx - r->x;
 	uy = ty - r->y;
 	dist = sqrt(ux * ux + uy * uy);
+	/*
+	 * Behind its target, the reactor goes faster than the target's
+	 * speed in proportion to how far behind it is, or a follower would
+	 * trail for ever at the speed of the one it follows.
+	 */
+	if (b->catch_step > 0)
+		v += b->catch_step * dist * near_weight(p->near_scale, fwd,
+		    left);
 	/* Never overshoot the target: that would only oscillate around it. */
 	scale = dist > v ? v / dist : 1.0;
 	slot = s->nraw % p->smooth;
@@ -252,7 +278,9 @@ generate(struct pm_synth *s, long g)
 		    wh * cos(a) + (1 - wh) * cos(c2));
 	}
 	want = pm_blend(&s->blend[BLEND_LOOK], want, jump, b->blend_keep, 1);
-	/* Smoothed like the trajectory: the mean direction of the last few. */
+	/* Smoothed: the mean direction of the last few. */
+	slot = (s->nraw - 1) % p->look_smooth;
+	navg = s->nraw < p->look_smooth ? s->nraw : p->look_smooth;
 	s->look[slot][0] = cos(want);
 	s->look[slot][1] = sin(want);
 	for (long i = 0; i < navg; i++) {

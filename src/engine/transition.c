@@ -29,20 +29,23 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
     int len, long j, long c, long run, int coherent)
 {
 	double dj, dc;
+	long near = b->near_rows > 1 ? b->near_rows : 1;
+	int stands = h->sit[pm_history_slot(h, 0)][PM_SIT_SPEED_M] <=
+	    b->still_step;
 
-	/*
-	 * No stretch to play on: the start, the training's end, a gap.  Nor
-	 * when the choice holds the last target (the window before c): that
-	 * keeps the reactor where it is relative to the main character, as
-	 * it stands when the training has no stand like this one.
-	 */
-	if (c < 0 || c == j || j == c - 1 || c < len - 1 ||
-	    c > (long)b->n - 2 || !pm_window_ok(b, c, len))
+	/* No stretch to play on: the start, the training's end, a gap. */
+	if (c < 0 || c == j || c < len - 1 || c > (long)b->n - 2 ||
+	    !pm_window_ok(b, c, len))
 		return j;
-	/* Close by is no real change: on if it is ahead, else hold. */
-	if (labs(j - c) <= b->near_rows)
-		return j > c ? c : c - 1;
-	if (run < b->min_rows)
+	/*
+	 * While the main character stands, a choice close by holds the
+	 * last target (the window before c): the reactor stays where it is
+	 * relative to it, as it must when the training has no such stand.
+	 * Moving, close by is no real change either: the stretch plays on.
+	 */
+	if (labs(j - c) <= near && stands)
+		return c - 1;
+	if (labs(j - c) <= b->near_rows || run < b->min_rows)
 		return c;
 	if (b->p.leave_cost <= 0)
 		return j;
