@@ -2,7 +2,9 @@
  * test-transitions.c - how the reactor moves from one stretch of the
  * training to another: a jump's offset blended out over a half-life
  * (inertialization), a minimum stretch, no jumps to a row next to the
- * current one, and a cost for leaving a stretch.
+ * current one, a cost for leaving a stretch; and, so the reactor does not
+ * trail, catching up with a target it is behind, and the look averaged
+ * apart from the trajectory.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -236,8 +238,8 @@ test_min_stretch(void **state)
 
 /*
  * near_jump: no jump lands within near_jump of where the stretch would
- * have gone next (a choice that close ahead plays on, one behind holds);
- * without it, many do.
+ * have gone next (a choice that close plays on, or while the main
+ * character stands holds the last row); without it, many do.
  */
 static void
 test_no_jump_next_door(void **state)
@@ -256,7 +258,9 @@ test_no_jump_next_door(void **state)
 		for (size_t i = 2; i < r->ni; i++) {
 			long next = src[i - 1] + 1;
 
-			if (is_jump(src, i) && labs(src[i] - next) <= near)
+			/* At the training's end there is no next row. */
+			if (is_jump(src, i) && labs(src[i] - next) <= near &&
+			    next < (long)r->nt)
 				close[q]++;
 		}
 	}
@@ -342,20 +346,29 @@ test_leave_cost(void **state)
 	assert_int_equal(pm_play_on(b, &h, len, far, here, 9, 0), here);
 	assert_int_equal(pm_play_on(b, &h, len, far, here, 10, 0), far);
 
-	/*
-	 * Nor to within near_jump of the continuation: ahead it plays on,
-	 * behind it holds the last target.
-	 */
+	/* Nor to within near_jump of the continuation, ahead or behind. */
 	b->min_rows = 0;
 	b->near_rows = 20;
 	assert_int_equal(pm_play_on(b, &h, len, far, far - 20, 100, 0),
 	    far - 20);
 	assert_int_equal(pm_play_on(b, &h, len, far, far + 20, 100, 0),
-	    far + 19);
+	    far + 20);
 	assert_int_equal(pm_play_on(b, &h, len, far, far - 21, 100, 0), far);
 
-	/* Holding the last target is always taken: it is how one stands. */
+	/*
+	 * While the main character stands, a choice close by holds the last
+	 * target (the window before the continuation's) instead, and the
+	 * metric's own hold is taken even with no near_jump.
+	 */
+	h.sit[pm_history_slot(&h, 0)][PM_SIT_SPEED_M] = 0;
+	assert_int_equal(pm_play_on(b, &h, len, far, far + 20, 100, 0),
+	    far + 19);
+	assert_int_equal(pm_play_on(b, &h, len, far, far - 20, 100, 0),
+	    far - 21);
+	b->near_rows = 0;
+	b->min_rows = 10;
 	assert_int_equal(pm_play_on(b, &h, len, far - 1, far, 0, 0), far - 1);
+	assert_int_equal(pm_play_on(b, &h, len, far - 2, far, 0, 0), far);
 
 	/* No stretch to play on: at the end of the training, or at the start. */
 	assert_int_equal(pm_play_on(b, &h, len, far, (long)r->nt - 1, 0, 0),
@@ -395,6 +408,102 @@ test_leave_cost_lengthens_stretches(void **state)
 	run_free(r);
 }
 
+/* Median distance of poses r to the main character's m, after 2 s. */
+static double
+median_distance(const struct pm_pose *m, const struct pm_pose *r, size_t n)
+{
+	size_t k = 0, from = 80;
+	double *d = malloc((n - from) * sizeof *d), med;
+
+	for (size_t i = from; i < n; i++) {
+		double x = hypot(r[i].x - m[i].x, r[i].y - m[i].y);
+		size_t j = k++;
+
+		/* Insertion sort: a few thousand values. */
+		while (j > 0 && d[j - 1] > x) {
+			d[j] = d[j - 1];
+			j--;
+		}
+		d[j] = x;
+	}
+	med = d[k / 2];
+	free(d);
+	return med;
+}
+
+/*
+ * catch_up: a follower that moves at its target's speed trails for ever
+ * once behind; speeding up by how far behind it is, it keeps nearer the
+ * distance its puppeteer keeps (about half as far off).
+ */
+static void
+test_catch_up(void **state)
+{
+	struct run *r = run_new(PUP_FOLLOWER, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	struct pm_pose *pup = malloc(r->ni * sizeof *pup);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	double want, off[2];
+
+	(void)state;
+	puppeteer_react(PUP_FOLLOWER, r->im, r->ni, RATE, NULL, 74, pup);
+	want = median_distance(r->im, pup, r->ni);
+	for (int q = 0; q < 2; q++) {
+		pm_params_default(&p);
+		p.catch_up = q ? 4 : 0;
+		drive(r, &p, src, out);
+		off[q] = median_distance(r->im, out, r->ni) - want;
+	}
+	print_message("median distance over the puppeteer's %.2f: %+.2f "
+	    "without catch_up, %+.2f with\n", want, off[0], off[1]);
+	assert_true(off[0] > 0.5);
+	assert_true(fabs(off[1]) < 0.65 * off[0]);
+	free(out);
+	free(pup);
+	free(src);
+	run_free(r);
+}
+
+/* Mean change of the change of look per step. */
+static double
+look_jitter(const struct pm_pose *r, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = 2; i < n; i++)
+		sum += fabs(pm_wrap(r[i].dir - r[i - 1].dir) -
+		    pm_wrap(r[i - 1].dir - r[i - 2].dir));
+	return sum / (double)(n - 2);
+}
+
+/* look_smooth averages the wanted look, whatever smooth does. */
+static void
+test_look_smooth(void **state)
+{
+	struct run *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
+	struct pm_pose *out = malloc(r->ni * sizeof *out);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	double jit[2];
+
+	(void)state;
+	for (int q = 0; q < 2; q++) {
+		pm_params_default(&p);
+		p.smooth = 1;
+		p.look_lag = 0;
+		p.look_smooth = q ? 5 : 1;
+		drive(r, &p, src, out);
+		jit[q] = look_jitter(out, r->ni);
+	}
+	print_message("look jitter %.4f rad a step with look_smooth 1, %.4f "
+	    "with 5\n", jit[0], jit[1]);
+	assert_true(jit[1] < 0.7 * jit[0]);
+	free(out);
+	free(src);
+	run_free(r);
+}
+
 /* The defaults play stretches on; the paper's settings have none of it. */
 static void
 test_defaults_and_paper(void **state)
@@ -409,7 +518,8 @@ test_defaults_and_paper(void **state)
 	(void)state;
 	pm_params_paper(&p);
 	assert_true(p.blend_halflife == 0 && p.min_stretch == 0 &&
-	    p.near_jump == 0 && p.leave_cost == 0);
+	    p.near_jump == 0 && p.leave_cost == 0 && p.catch_up == 0 &&
+	    p.look_smooth == p.smooth);
 	assert_int_equal(pm_behavior_new(&b, r->tm, r->tr, r->nt, &p), PM_OK);
 	assert_true(b->blend_keep == 0 && b->min_rows == 0 &&
 	    b->near_rows == 0);
@@ -445,6 +555,8 @@ main(void)
 		cmocka_unit_test(test_no_jump_next_door),
 		cmocka_unit_test(test_leave_cost),
 		cmocka_unit_test(test_leave_cost_lengthens_stretches),
+		cmocka_unit_test(test_catch_up),
+		cmocka_unit_test(test_look_smooth),
 		cmocka_unit_test(test_defaults_and_paper),
 	};
 
