@@ -283,7 +283,7 @@ test_params(void **state)
 	assert_int_equal(p.window, 40);
 	close_to(p.rate, 40, 0);
 	close_to(p.balance_target, 0.5, 0);
-	assert_int_equal(p.smooth, 5);
+	assert_int_equal(p.smooth, 1);
 	assert_int_equal(p.look_mode, PM_LOOK_AUTO);
 	assert_int_equal(p.haar_levels, 4);
 	assert_int_equal(p.detail_patch, 16);

@@ -79,12 +79,13 @@ test_table(void **state)
 	assert_true(i > 20);
 	assert_null(pm_param_find("size"));
 	assert_null(pm_param_find("no_such"));
-	/* The six the defaults depart from the paper on, and look_mode's. */
+	/* Some the defaults depart from the paper on, and look_mode's. */
 	assert_int_equal(def.look_mode, PM_LOOK_AUTO);
 	assert_int_equal(paper.look_mode, PM_LOOK_NORMALISED);
-	assert_int_equal(def.smooth, 5);
+	assert_int_equal(def.smooth, 1);
 	assert_int_equal(paper.smooth, 3);
-	assert_true(def.detail_gain == 0.3 && paper.detail_gain == 1);
+	assert_true(def.detail_gain == 0.2 && paper.detail_gain == 1);
+	assert_true(def.blend_halflife == 0.1 && paper.blend_halflife == 0);
 }
 
 static void

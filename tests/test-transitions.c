@@ -370,6 +370,26 @@ test_leave_cost(void **state)
 	assert_int_equal(pm_play_on(b, &h, len, far - 1, far, 0, 0), far - 1);
 	assert_int_equal(pm_play_on(b, &h, len, far - 2, far, 0, 0), far);
 
+	/* With the paper's settings the metric's choice always stands. */
+	{
+		struct pm_behavior *bp;
+		struct pm_params pp;
+		const long js[] = { far - 2, far - 1, far, far + 1, far + 30 };
+
+		pm_params_paper(&pp);
+		assert_int_equal(pm_behavior_new(&bp, r->tm, r->tr, r->nt,
+		    &pp), PM_OK);
+		for (int st = 0; st < 2; st++) {
+			h.sit[pm_history_slot(&h, 0)][PM_SIT_SPEED_M] =
+			    st ? 0 : 1;
+			for (size_t q = 0; q < sizeof js / sizeof js[0]; q++)
+				for (long run = 0; run < 20; run += 7)
+					assert_int_equal(pm_play_on(bp, &h, len,
+					    js[q], far, run, st), js[q]);
+		}
+		pm_behavior_free(bp);
+	}
+
 	/* No stretch to play on: at the end of the training, or at the start. */
 	assert_int_equal(pm_play_on(b, &h, len, far, (long)r->nt - 1, 0, 0),
 	    far);

@@ -29,7 +29,6 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
     int len, long j, long c, long run, int coherent)
 {
 	double dj, dc;
-	long near = b->near_rows > 1 ? b->near_rows : 1;
 	int stands = h->sit[pm_history_slot(h, 0)][PM_SIT_SPEED_M] <=
 	    b->still_step;
 
@@ -38,12 +37,13 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 	    !pm_window_ok(b, c, len))
 		return j;
 	/*
-	 * While the main character stands, a choice close by holds the
-	 * last target (the window before c): the reactor stays where it is
-	 * relative to it, as it must when the training has no such stand.
-	 * Moving, close by is no real change either: the stretch plays on.
+	 * While the main character stands, the metric's hold of the last
+	 * target (the window before c), or a choice close by, holds it: the
+	 * reactor stays where it is relative to the main character, as it
+	 * must when the training has no such stand to play.  Moving, close
+	 * by is no real change either: the stretch plays on.
 	 */
-	if (labs(j - c) <= near && stands)
+	if (stands && (j == c - 1 || labs(j - c) <= b->near_rows))
 		return c - 1;
 	if (labs(j - c) <= b->near_rows || run < b->min_rows)
 		return c;
