@@ -18,8 +18,8 @@
 #include <stddef.h>
 
 #include "engine/puppetmaster.h"
-#include "gap.h"
-#include "recorder.h"
+#include "keys.h"
+#include "session.h"
 #include "store.h"
 #include "take.h"
 
@@ -58,6 +58,7 @@ enum app_keycode {
 	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
 	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
 	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
+	KEY_APP_PGUP, KEY_APP_PGDN,
 };
 
 /*
@@ -77,7 +78,6 @@ struct drive {
 
 #define APP_TRAIL 24		/* trail length, samples */
 #define APP_EXTRA_MAX 8		/* reactors besides the active behaviour's */
-#define APP_SPACING 3.0		/* reactors keep this far apart, units */
 
 /* A further reactor, with its own behaviour, answering the same main. */
 struct app_extra {
@@ -107,13 +107,17 @@ struct app {
 	struct pm_step_info info;
 	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
 	size_t nextra;
-	struct pm_cast *cast;		/* in PLAY: beh first, then extra */
+	/*
+	 * What the interface shares with the headless mode: in PLAY, the
+	 * reactors (beh first, then extra); who a tracker lost and how
+	 * long a lost one is shown (ses.hold); the recording.
+	 */
+	struct session ses;
 
 	/* Recording. */
 	struct store *store;
 	enum rec_kind rec_kind;
 	enum rec_phase rec_phase;
-	struct recorder *rec;
 	struct take rec_path;		/* sequential pass 1, main only */
 	size_t rec_pos;			/* pass 2: row of the path replayed */
 	struct take review;		/* the finished recording */
@@ -135,16 +139,13 @@ struct app {
 	char prompt_buf[256];
 	size_t prompt_len;
 
-	int lost[2];			/* main, reactor: lost to a tracker */
-	double lost_for[2];		/* seconds since */
-	double hold;			/* a lost one is shown this long (2 s),
-					   holding its last pose, then hidden */
-
-	struct gap gap;			/* dropouts while recording */
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
 	char message[APP_MSG_MAX];	/* shown in the panel */
 	int help;			/* help overlay shown */
+	int help_top;			/* its first line shown */
+	int help_max, help_page;	/* the last first line and a page's
+					   lines: the front end sets them */
 	int quit;			/* the user asked to leave */
 };
 
@@ -160,8 +161,16 @@ int app_init(struct app *a, struct store *store, struct take *behaviour,
 /* Close a recording in progress (it stays on disk) and free everything. */
 void app_finish(struct app *a);
 
-/* One key (a character or an enum app_keycode). */
+/* One key (a character or an enum app_keycode), as keys.c binds it. */
 void app_key(struct app *a, int key);
+
+/*
+ * Which modes of the key table (enum key_mode, keys.h) apply now, the
+ * first binding of a key winning: into m, which holds APP_KEY_MODES.
+ * Returns how many.
+ */
+#define APP_KEY_MODES 6
+size_t app_key_modes(const struct app *a, enum key_mode *m);
 
 /* The pointer is at world position (x, y). */
 void app_pointer(struct app *a, double x, double y);

@@ -41,9 +41,13 @@ while [ "$(date +%s)" -le "$deadline" ] && [ -z "$hit" ]; do
 done
 [ -n "$hit" ] && ok || fail "nothing reached the pointer: $(glyphs)"
 
+# The ? overlay, from the key table: at 80x24 all of it, first heading
+# to last, with nothing to scroll; any other key closes it.
 begin help-overlay
 keys '?'
-if wait_for 'Puppet Master keys' && wait_for 'any key closes'; then
+if wait_for 'Puppet Master keys' && wait_for 'any other key closes *$' &&
+    wait_for '^  Any time +\? F1 help' && wait_for '^  Yes or no +y yes' &&
+    wait_for 'Up/Down scroll  PgUp/PgDn a page'; then
 	keys z
 	wait_gone 'Puppet Master keys' && wait_for 'arrows/WASD move' && ok ||
 	    fail "help did not close"
@@ -166,6 +170,35 @@ if wait_for '^ {5,}\+-{80}\+$'; then
 	else fail "no too-small message"; fi
 else fail "no wider stage"; fi
 
+# On a small terminal the overlay scrolls: Down a line, PgDn a page, no
+# further than its last line; Up back to the first.
+begin help-overlay-scrolls
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 60 -y 14
+keys '?'
+if ! wait_for 'lines 1-8 of [0-9]+: Up/Down scroll'; then fail "no scroll bar"
+else
+	total=$(screen | sed -n 's/.*lines 1-8 of \([0-9]*\):.*/\1/p')
+	keys Down
+	if ! wait_for 'lines 2-9 of'; then fail "Down did not scroll"
+	elif ! screen | grep -q '^ *Ctrl-C quits too'; then fail "not one line down"
+	else
+		for i in 1 2 3 4 5; do keys NPage; done
+		if ! wait_for "lines $((total - 7))-$total of $total"; then
+			fail "PgDn not to the end"
+		elif ! screen | grep -q 'any other key closes the help'; then
+			fail "last line not shown"
+		else
+			for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24; do
+				keys Up
+			done
+			wait_for 'lines 1-8 of' && screen | grep -q '^  Any time' &&
+			    ok || fail "Up not back to the top"
+		fi
+	fi
+fi
+
 begin ascii-under-lang-c
 start LANG=C -- 
 if wait_for 'PLAY'; then
@@ -229,5 +262,105 @@ begin vt100-is-ascii
 start TERM=vt100 -- 
 wait_for 'PLAY' && ! screen | LC_ALL=C grep -aq "$(printf '\342\206')" && ok ||
     fail "arrows on a vt100"
+
+# pane_flags: the pane's screen and mouse modes, as tmux sees them.
+pane_flags() {
+	T display -p -t pm 'alt #{alternate_on} cursor #{cursor_flag} any #{mouse_any_flag} all #{mouse_all_flag} sgr #{mouse_sgr_flag}'
+}
+
+# Where terminfo has no mouse (vt100), no mouse mode is asked for, and
+# mouse reports typed at it anyway (X10 with an 'X' and a 'q' in it, and
+# SGR) are dropped whole: no mode change, no quit.
+begin vt100-no-mouse-and-mouse-bytes-harmless
+start TERM=vt100 -- --ascii
+wait_for 'PLAY' || fail start
+flags=$(pane_flags)
+keys r
+wait_for 'RECORD: ready' || fail "no record mode"
+T send-keys -t pm -H 1b 5b 4d 43 58 58 1b 5b 4d 43 71 70 \
+    $(printf '\033[<35;88;5M' | od -An -tx1)
+sleep 0.5
+if [ "$flags" != "alt 0 cursor 1 any 0 all 0 sgr 0" ]; then
+	fail "modes on a vt100: $flags"
+elif screen | grep -q EXITED; then fail "mouse bytes quit"
+elif ! screen | grep -q 'RECORD: ready'; then
+	fail "mouse bytes changed the mode: $(screen | head -n 1)"
+else ok; fi
+
+# SGR reports (1006) where the terminal takes them, so a pointer beyond
+# column 223, where X10 cannot count, still leads.
+begin sgr-mouse-beyond-column-223
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 300 -y 100
+wait_for '^\+-{298}\+$' || fail "no wide stage"
+flags=$(pane_flags)
+T send-keys -t pm -H $(printf '\033[<35;260;20M' | od -An -tx1)
+deadline=$(( $(date +%s) + 10 ))
+hit=
+while [ "$(date +%s)" -le "$deadline" ] && [ -z "$hit" ]; do
+	hit=$(screen | LC_ALL=C awk 'NR == 20 && substr($0, 259, 3) ~ /[^ ]/')
+	sleep 0.1
+done
+case $flags in
+*"all 1 sgr 1") [ -n "$hit" ] && ok ||
+    fail "main did not reach column 260: $(screen | sed -n 20p | cut -c 230-)" ;;
+*) fail "modes: $flags" ;;
+esac
+
+begin dumb-terminal-refused
+start TERM=dumb -- --ascii
+wait_for 'EXITED 1' && screen | grep -q "^puppetmaster: terminal 'dumb' cannot move the cursor" &&
+    ok || fail "not refused"
+
+# Ctrl-\ (SIGQUIT) kills, but puts the terminal back first: main screen,
+# cursor shown, mouse off.
+begin sigquit-restores-terminal
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys 'C-\'
+if wait_for '^EXITED 131'; then
+	flags=$(pane_flags)
+	[ "$flags" = "alt 0 cursor 1 any 0 all 0 sgr 0" ] && ok ||
+	    fail "left as $flags"
+else fail "no SIGQUIT exit"; fi
+
+# Without colour the two characters differ in shape, and the panel says
+# which is which.
+begin characters-told-apart-without-colour
+start NO_COLOR=1 -- --ascii
+if wait_for '^p play.*  you > +reactor R$' && wait_stage 'R'; then
+	start NO_COLOR=1 --
+	wait_for "you $(printf '\342\206\222') +reactor $(printf '\342\226\266')\$" &&
+	    wait_stage "$(printf '\342\226\266')" && ok || fail "no Unicode legend or triangle"
+else fail "no ASCII legend or R"; fi
+
+# Esc back to play clears the last mode's message.
+begin esc-clears-last-message
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+wait_for 'TAKES' || fail "no takes list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "nothere.take"
+keys Enter
+if wait_for '^nothere\.take: No such file or directory'; then
+	keys Escape
+	wait_for 'PLAY' && wait_gone 'No such file' && ok ||
+	    fail "message stays after Esc"
+else fail "no message"; fi
+
+# A message too long for 80 columns loses its start, not its reason.
+begin long-message-keeps-reason
+long=$TMP/a-folder-with-a-name-long-enough-to-push-the-reason-of-an-error-off-the-line
+keys t
+wait_for 'TAKES' || fail "no takes list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "$long/missing.take"
+keys Enter
+wait_for '^\.\.\..*/missing\.take: No such file or directory$' && ok ||
+    fail "reason lost"
 
 finish
