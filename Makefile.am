@@ -21,7 +21,8 @@ libpuppet_a_SOURCES = \
 	src/engine/match.c \
 	src/engine/synth.c \
 	src/engine/crowd.c \
-	src/engine/cast.c
+	src/engine/cast.c \
+	src/engine/tune.c
 
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a

@@ -487,13 +487,47 @@ classifier_classify(const struct classifier *cl, const struct profile *p)
 /* The engine's parameters for the run (--paper, --look, --detail...). */
 static struct pm_params engine_params;
 
+/* --tune N: pm_tune() each demonstration with N trials first (0: not). */
+static int tune_trials;
+
+/* What pm_tune() chose, a line: the parameters it changed, the scores. */
+static void
+tuned_print(enum puppeteer_kind k, const struct pm_params *p,
+    const struct pm_tune_report *rep)
+{
+	const char *name;
+
+	printf("tuned %-9s held-out %.3f -> %.3f (%d trials):", puppeteer_name(k),
+	    rep->base_score, rep->score, rep->trials);
+	for (size_t i = 0; (name = pm_tune_param(i)) != NULL; i++) {
+		double v, was;
+
+		if (pm_params_get(p, name, &v) == PM_OK &&
+		    pm_params_get(&engine_params, name, &was) == PM_OK &&
+		    v != was)
+			printf(" %s %g", name, v);
+	}
+	printf("\n");
+}
+
 /* A behaviour trained on one demonstration, or exit with a message. */
 static struct pm_behavior *
 train(enum puppeteer_kind k, const struct pm_pose *ma,
     const struct pm_pose *ra, size_t na)
 {
 	struct pm_behavior *b;
-	enum pm_error e = pm_behavior_new(&b, ma, ra, na, &engine_params);
+	struct pm_params p = engine_params;
+	enum pm_error e = PM_OK;
+
+	if (tune_trials > 0) {
+		struct pm_tune_report rep;
+
+		e = pm_tune(ma, ra, NULL, na, &p, tune_trials, &rep);
+		if (e == PM_OK)
+			tuned_print(k, &p, &rep);
+	}
+	if (e == PM_OK)
+		e = pm_behavior_new(&b, ma, ra, na, &p);
 
 	if (e != PM_OK) {
 		fprintf(stderr, "fidelity: %s: %s\n", puppeteer_name(k),
@@ -1050,7 +1084,7 @@ usage(void)
 	    "[--only tuning|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
-	    "[--set NAME=VALUE]\n");
+	    "[--set NAME=VALUE] [--tune TRIALS]\n");
 	exit(2);
 }
 
@@ -1215,6 +1249,8 @@ main(int argc, char **argv)
 			engine_params.w_present = atof(argv[++i]);
 		else if (strcmp(argv[i], "--detail") == 0 && i + 1 < argc)
 			engine_params.detail_gain = atof(argv[++i]);
+		else if (strcmp(argv[i], "--tune") == 0 && i + 1 < argc)
+			tune_trials = atoi(argv[++i]);
 		else if (strcmp(argv[i], "--set") == 0 && i + 1 < argc)
 			set_param(argv[++i]);
 		else

@@ -413,6 +413,43 @@ void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
     struct pm_pose *poses, struct pm_step_info *info);
 
 /*
+ * Tuning a behaviour by its own demonstration.  pm_tune() holds out
+ * blocks of the n paired poses (as pm_behavior_new_masked() takes them;
+ * skip may be NULL), synthesises each from a behaviour trained on the
+ * rest, driven by the block's main path, and scores how far the
+ * synthesis is from what the demonstrator did there: distribution
+ * distances of distance, bearing, facing, speed and orbit, each over the
+ * demonstrator's spread, plus |log| of the path jerk ratio (lower is
+ * closer; 0 would be the demonstrator itself).  Starting from *p, it
+ * walks the parameters pm_tune_param() names, one grid step at a time,
+ * keeping what lowers the score, and writes the chosen values into *p
+ * (its other fields are left as they were).  At most max_trials
+ * parameter sets are tried, the starting one included, and each costs at
+ * most a fixed number of held-out steps times training rows, so a long
+ * take holds out samples of itself: about 1 s a trial for a 60 s take,
+ * 2 s for an hour.  Deterministic; allocates; no I/O.
+ *
+ * PM_OK; PM_ERR_PARAM (p out of range, max_trials < 1), PM_ERR_VALUE (a
+ * pose not finite), PM_ERR_SHORT (under 16 s, or nothing trains on what
+ * is left), PM_ERR_NOMEM.  On failure *p is unchanged.
+ */
+struct pm_tune_report {
+	double base_score;	/* held-out score of the starting *p */
+	double score;		/* of the chosen parameters */
+	int trials;		/* parameter sets tried, the start included */
+	long steps;		/* held-out steps synthesised in all */
+};
+
+#define PM_TUNE_TRIALS	40	/* a budget that suits most takes */
+
+enum pm_error pm_tune(const struct pm_pose *main,
+    const struct pm_pose *reactor, const unsigned char *skip, size_t n,
+    struct pm_params *p, int max_trials, struct pm_tune_report *rep);
+
+/* The name of the i-th parameter pm_tune() may change; NULL past the end. */
+const char *pm_tune_param(size_t i);
+
+/*
  * Helpers the engine uses, exported for tests and tools.
  */
 
