@@ -30,7 +30,7 @@ libpmcore_a_SOURCES = \
 	src/take.h src/take.c \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \
-	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
+	src/cmd-bench.c src/cmd-trim.c src/cmd-tune.c src/trim.h src/trim.c \
 	src/cmd-plot.c src/svg.h src/svg.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
@@ -82,6 +82,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/tune.sh \
 	tests/plot.sh \
 	tests/no-cycles.sh \
 	tests/ui.sh
@@ -96,6 +97,7 @@ UNIT_TESTS = \
 	tests/test-match \
 	tests/test-take \
 	tests/test-behaviour \
+	tests/test-tune \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
@@ -194,6 +196,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_tune_SOURCES = tests/test-tune.c tests/puppeteer.c tests/puppeteer.h
+tests_test_tune_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_tune_LDADD = $(TEST_LIBS)
 tests_test_trim_SOURCES = tests/test-trim.c
 tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_trim_LDADD = $(TEST_LIBS)

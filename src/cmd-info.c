@@ -151,6 +151,23 @@ print_look(const struct take *t)
 	pm_behavior_free(b);
 }
 
+/* The engine parameters the take carries, and how they were chosen. */
+static void
+print_params(const struct take *t)
+{
+	printf("params:    ");
+	if (t->nparam == 0)
+		printf("the engine's defaults");
+	for (size_t i = 0; i < t->nparam; i++)
+		printf("%s%s %g", i > 0 ? ", " : "", t->param[i].name,
+		    t->param[i].value);
+	printf("\n");
+	if (t->tuned)
+		printf("tuned:     held-out score %.3f, the defaults' %.3f "
+		    "(%ld trials; lower is closer)\n", t->tune_score,
+		    t->tune_base, t->tune_trials);
+}
+
 static int
 cmd_info(int argc, char **argv)
 {
@@ -201,6 +218,7 @@ cmd_info(int argc, char **argv)
 		printf("distance:  mean %.2f, min %.2f, max %.2f units\n",
 		    dmean, dmin, dmax);
 		print_look(&t);
+		print_params(&t);
 	}
 	print_sparklines(&t, !ascii && locale_utf8());
 	take_free(&t);

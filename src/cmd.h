@@ -18,7 +18,7 @@
 
 /* The commands, each in its cmd-NAME.c; the interface is no command. */
 extern const struct cmd_entry cmd_synth_entry, cmd_info_entry,
-    cmd_demo_entry, cmd_trim_entry, cmd_bench_entry, cmd_plot_entry,
+    cmd_demo_entry, cmd_trim_entry, cmd_bench_entry, cmd_plot_entry, cmd_tune_entry,
     cmd_ui_entry;
 
 /* Every command, NULL-terminated (commands.c). */

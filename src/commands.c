@@ -14,6 +14,7 @@ const struct cmd_entry *const cmd_table[] = {
 	&cmd_info_entry,
 	&cmd_demo_entry,
 	&cmd_trim_entry,
+	&cmd_tune_entry,
 	&cmd_bench_entry,
 	&cmd_plot_entry,
 	NULL

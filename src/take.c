@@ -390,6 +390,59 @@ parse_name(struct reader *r, struct take *t, const char *val)
 	return 0;
 }
 
+/* "param: NAME VALUE": an engine parameter of the behaviour. */
+static int
+parse_param(struct reader *r, struct take *t, char *val)
+{
+	char q[QUOTE_MAX + 4];
+	const struct pm_param_info *info;
+	char *v;
+	double x;
+
+	for (v = val; *v != '\0' && !is_blank(*v); v++)
+		continue;
+	if (*v != '\0')
+		*v++ = '\0';
+	v = skip_blanks(v);
+	if ((info = pm_param_find(val)) == NULL) {
+		read_error(r, r->lineno, 0, "unknown engine parameter '%s'",
+		    quote(q, sizeof q, val));
+		return -1;
+	}
+	if (!parse_double(v, &x) || take_set_param(t, val, x) != 0) {
+		read_error(r, r->lineno, 0, "param %s: '%s' is not a%s number "
+		    "from %g to %g", val, quote(q, sizeof q, v),
+		    info->type == PM_PARAM_INT ? " whole" : "", info->min,
+		    info->max);
+		return -1;
+	}
+	return 0;
+}
+
+/* "tuned: SCORE BASE TRIALS": how puppetmaster tune chose the params. */
+static int
+parse_tuned(struct reader *r, struct take *t, const char *val)
+{
+	char q[QUOTE_MAX + 4];
+	double s, b;
+	long n;
+	int end = 0;
+
+	if (sscanf(val, "%lf %lf %ld%n", &s, &b, &n, &end) != 3 ||
+	    val[end] != '\0' || !(s >= 0 && b >= 0 && isfinite(s) &&
+	    isfinite(b)) || n < 1) {
+		read_error(r, r->lineno, 0, "tuned '%s' is not a score, the "
+		    "defaults' score and a count of trials",
+		    quote(q, sizeof q, val));
+		return -1;
+	}
+	t->tuned = 1;
+	t->tune_score = s;
+	t->tune_base = b;
+	t->tune_trials = n;
+	return 0;
+}
+
 /*
  * A comment, s just after its '#'.  "key: value" sets metadata; every
  * other comment, unknown keys included, is ignored.
@@ -420,6 +473,10 @@ parse_comment(struct reader *r, struct take *t, char *s)
 		return parse_stage(r, t, val);
 	if (strcmp(key, "name") == 0)
 		return parse_name(r, t, val);
+	if (strcmp(key, "param") == 0)
+		return parse_param(r, t, val);
+	if (strcmp(key, "tuned") == 0)
+		return parse_tuned(r, t, val);
 	return 0;
 }
 
@@ -627,6 +684,10 @@ take_init(struct take *t)
 	t->mode = NULL;
 	t->lost = NULL;
 	t->nextra = 0;
+	t->nparam = 0;
+	t->tuned = 0;
+	t->tune_score = t->tune_base = 0;
+	t->tune_trials = 0;
 }
 
 /* Free every row array a take holds; its metadata stays. */
@@ -645,6 +706,10 @@ free_rows(struct take *t)
 	t->mode = NULL;
 	t->lost = NULL;
 	t->nextra = 0;
+	t->nparam = 0;
+	t->tuned = 0;
+	t->tune_score = t->tune_base = 0;
+	t->tune_trials = 0;
 }
 
 int
@@ -679,17 +744,51 @@ take_free(struct take *t)
 	take_init(t);
 }
 
+void
+take_params(const struct take *t, unsigned flags, struct pm_params *p)
+{
+	if (flags & TAKE_TRAIN_PAPER) {
+		pm_params_paper(p);
+	} else {
+		pm_params_default(p);
+		/* Each was checked when it was set. */
+		for (size_t i = 0; !(flags & TAKE_TRAIN_DEFAULTS) &&
+		    i < t->nparam; i++)
+			(void)pm_params_set(p, t->param[i].name,
+			    t->param[i].value);
+	}
+	p->rate = t->rate;
+	p->plain_search = (flags & TAKE_TRAIN_PLAIN) != 0;
+}
+
+int
+take_set_param(struct take *t, const char *name, double value)
+{
+	struct pm_params p;
+	size_t i;
+
+	pm_params_default(&p);
+	if (strlen(name) >= TAKE_PARAM_NAME ||
+	    pm_params_set(&p, name, value) != PM_OK)
+		return -1;
+	for (i = 0; i < t->nparam; i++)
+		if (strcmp(t->param[i].name, name) == 0)
+			break;
+	if (i == TAKE_PARAMS_MAX)
+		return -1;
+	if (i == t->nparam)
+		t->nparam++;
+	strcpy(t->param[i].name, name);
+	t->param[i].value = value;
+	return 0;
+}
+
 enum pm_error
 take_train(const struct take *t, unsigned flags, struct pm_behavior **out)
 {
 	struct pm_params p;
 
-	if (flags & TAKE_TRAIN_PAPER)
-		pm_params_paper(&p);
-	else
-		pm_params_default(&p);
-	p.rate = t->rate;
-	p.plain_search = (flags & TAKE_TRAIN_PLAIN) != 0;
+	take_params(t, flags, &p);
 	return pm_behavior_new_masked(out, t->main, t->reactor, t->lost, t->n,
 	    &p);
 }
@@ -1075,6 +1174,14 @@ write_rows(FILE *f, const struct take *t)
 	    fputs("\n", f) == EOF)
 		return -1;
 	if (t->name[0] != '\0' && fprintf(f, "# name: %s\n", t->name) < 0)
+		return -1;
+	for (i = 0; i < t->nparam; i++)
+		if (fprintf(f, "# param: %s", t->param[i].name) < 0 ||
+		    put_exact(f, " ", t->param[i].value) != 0 ||
+		    fputs("\n", f) == EOF)
+			return -1;
+	if (t->tuned && fprintf(f, "# tuned: %.4f %.4f %ld\n", t->tune_score,
+	    t->tune_base, t->tune_trials) < 0)
 		return -1;
 	if (fprintf(f, "t,main_x,main_y,main_dir%s",
 	    t->reactor != NULL ? ",reactor_x,reactor_y,reactor_dir" : "") < 0)

@@ -24,6 +24,8 @@
 #define TAKE_RATE_MAX	1000.0
 #define TAKE_STAGE_MAX	1e6		/* world units, each axis */
 #define TAKE_EXTRA_MAX	31		/* reactors beyond the first */
+#define TAKE_PARAMS_MAX	32		/* engine parameters a take carries */
+#define TAKE_PARAM_NAME	32		/* bytes of a parameter's name */
 #define TAKE_LOST_MAIN		1
 #define TAKE_LOST_REACTOR	2
 
@@ -43,6 +45,22 @@ struct take {
 	 * when the column is there, written when non-NULL.
 	 */
 	unsigned char *lost;
+
+	/*
+	 * Engine parameters chosen for this behaviour (`# param: NAME
+	 * VALUE` lines, written by puppetmaster tune): take_train() sets
+	 * them over the defaults.  tuned: whether a `# tuned:` line said how
+	 * (the held-out score of the chosen set and of the defaults, and
+	 * the trials it took).
+	 */
+	size_t nparam;
+	struct take_param {
+		char name[TAKE_PARAM_NAME];
+		double value;
+	} param[TAKE_PARAMS_MAX];
+	int tuned;
+	double tune_score, tune_base;
+	long tune_trials;
 
 	/* Optional trace columns, written by take_write() when non-NULL. */
 	long *source;			/* training row used, -1 for none */
@@ -105,11 +123,26 @@ int take_format_row(char *buf, size_t len, const struct take *meta,
 /* take_train() flags. */
 #define TAKE_TRAIN_PLAIN	1	/* params.plain_search */
 #define TAKE_TRAIN_PAPER	2	/* pm_params_paper(), not the defaults */
+#define TAKE_TRAIN_DEFAULTS	4	/* the defaults, not the take's params */
 
 /*
- * Train a behaviour on take t (which needs its reactor) at the take's
- * rate, with the engine's defaults (or the paper's) and the search the
- * flags ask for; rows the take marks lost are not learned.  As
+ * The parameters take_train() uses for t: the engine's defaults with the
+ * take's own parameters over them, or the paper's (TAKE_TRAIN_PAPER) or
+ * the defaults (TAKE_TRAIN_DEFAULTS) without the take's, at the take's
+ * rate, with the search the flags ask for.
+ */
+void take_params(const struct take *t, unsigned flags, struct pm_params *p);
+
+/*
+ * Set engine parameter name to value in t's parameters (replacing one of
+ * that name).  0, or -1 if the engine has no such parameter, the value
+ * is out of its range, or t holds TAKE_PARAMS_MAX already.
+ */
+int take_set_param(struct take *t, const char *name, double value);
+
+/*
+ * Train a behaviour on take t (which needs its reactor) with
+ * take_params(); rows the take marks lost are not learned.  As
  * pm_behavior_new_masked().
  */
 enum pm_error take_train(const struct take *t, unsigned flags,

@@ -8,9 +8,10 @@
  * rows: the 1-D earth mover's distance between the synthesis' and the
  * demonstrator's distance, bearing, facing, speed and orbit, each over the
  * demonstrator's spread of it, plus how far the path's jerk (second
- * difference of position) is from the demonstrator's, as |log ratio|.
+ * difference of position) is above the demonstrator's, as log ratio.
  * Without the jerk, held-out distances alone pick settings that track
- * better but shake.
+ * better but shake; a path smoother than the demonstrator's costs
+ * nothing, as the distributions already say what smoothing loses.
  *
  * The search walks each parameter's grid (tune_axes[]) from the current
  * value, one neighbour at a time, while that helps; a change must gain
@@ -30,7 +31,7 @@
 #define TUNE_MIN_BLOCK_S 4.0	/* s: shortest held-out block */
 #define TUNE_COST	1.6e8	/* held-out steps x training rows a trial */
 #define TUNE_MARGIN	0.01	/* share of the score a change must gain */
-#define TUNE_JERK_WEIGHT 0.25	/* weight of |log jerk ratio| */
+#define TUNE_JERK_WEIGHT 0.25	/* weight of log jerk ratio, if above 0 */
 
 /*
  * What is tuned, in this order, and the values tried.  A name the engine
@@ -253,7 +254,7 @@ trial(struct tuner *t, const struct pm_params *p, enum pm_error *err)
 			w += fabs(t->synth[k][i] - t->truth[k][i]);
 		score += w / (double)t->count / t->spread[k] / T_COUNT;
 	}
-	return score + TUNE_JERK_WEIGHT * fabs(log(fmax(jerk /
+	return score + TUNE_JERK_WEIGHT * fmax(0, log(fmax(jerk /
 	    (double)t->count, 1e-12) / fmax(t->jerk_truth, 1e-12)));
 }
 

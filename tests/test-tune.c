@@ -1,0 +1,196 @@
+/*
+ * test-tune.c - pm_tune(): deterministic, better on held-out blocks than
+ * the defaults for a scripted puppeteer (by its own score, re-measured),
+ * within its budget, and refusing what it cannot tune.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "engine/puppetmaster.h"
+#include "puppeteer.h"
+
+#define RATE	40.0
+#define N	(40 * 40)	/* a 40 s demonstration */
+
+struct demo {
+	struct pm_pose main[N], reactor[N];
+};
+
+static int
+setup(void **state)
+{
+	struct demo *d = malloc(sizeof *d);
+
+	if (d == NULL)
+		return -1;
+	path_wander(d->main, N, RATE, PUP_STAGE_W, PUP_STAGE_H, 21);
+	puppeteer_react(PUP_FOLLOWER, d->main, N, RATE, NULL, 22, d->reactor);
+	*state = d;
+	return 0;
+}
+
+static int
+teardown(void **state)
+{
+	free(*state);
+	return 0;
+}
+
+/* The same demonstration gives the same parameters and report. */
+static void
+test_deterministic(void **state)
+{
+	const struct demo *d = *state;
+	struct pm_params a, b;
+	struct pm_tune_report ra, rb;
+
+	pm_params_default(&a);
+	pm_params_default(&b);
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &a, 8, &ra),
+	    PM_OK);
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &b, 8, &rb),
+	    PM_OK);
+	assert_memory_equal(&a, &b, sizeof a);
+	assert_memory_equal(&ra, &rb, sizeof ra);
+}
+
+/*
+ * Tuning lowers the held-out score below the defaults', and the score it
+ * reports is what its parameters really score (a one-trial tune from
+ * them measures just that, and changes nothing).
+ */
+static void
+test_improves_held_out(void **state)
+{
+	const struct demo *d = *state;
+	struct pm_params p, q;
+	struct pm_tune_report r, again;
+
+	pm_params_default(&p);
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p,
+	    PM_TUNE_TRIALS, &r), PM_OK);
+	assert_true(r.score < 0.9 * r.base_score);
+	q = p;
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &q, 1,
+	    &again), PM_OK);
+	assert_memory_equal(&p, &q, sizeof p);
+	assert_true(fabs(again.base_score - r.score) < 1e-12);
+}
+
+/* No more trials than allowed; one trial only measures the start. */
+static void
+test_budget(void **state)
+{
+	const struct demo *d = *state;
+	struct pm_params p, start;
+	struct pm_tune_report r;
+
+	for (int max = 1; max <= 5; max += 2) {
+		pm_params_default(&p);
+		assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, max,
+		    &r), PM_OK);
+		assert_true(r.trials >= 1 && r.trials <= max);
+		/* Each trial synthesises at most the demonstration once. */
+		assert_true(r.steps <= (long)r.trials * N);
+		assert_true(r.steps > 0);
+	}
+	pm_params_default(&p);
+	pm_params_default(&start);
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 1, &r),
+	    PM_OK);
+	assert_memory_equal(&p, &start, sizeof p);
+	assert_true(r.score == r.base_score);
+}
+
+/* Only the parameters pm_tune_param() names ever change. */
+static void
+test_only_tuned_change(void **state)
+{
+	const struct demo *d = *state;
+	struct pm_params p, start;
+	struct pm_tune_report r;
+	const struct pm_param_info *info;
+
+	pm_params_default(&p);
+	p.still_speed = 0.7;
+	start = p;
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 12, &r),
+	    PM_OK);
+	for (size_t i = 0; (info = pm_param_info(i)) != NULL; i++) {
+		double a, b;
+		int tuned = 0;
+
+		for (size_t j = 0; pm_tune_param(j) != NULL; j++)
+			tuned |= strcmp(pm_tune_param(j), info->name) == 0;
+		assert_int_equal(pm_params_get(&p, info->name, &a), PM_OK);
+		assert_int_equal(pm_params_get(&start, info->name, &b), PM_OK);
+		if (!tuned)
+			assert_true(a == b);
+	}
+	for (size_t j = 0; pm_tune_param(j) != NULL; j++)
+		assert_non_null(pm_param_find(pm_tune_param(j)));
+}
+
+/* What cannot be tuned is refused, and *p is left as it was. */
+static void
+test_refuses(void **state)
+{
+	struct demo *d = *state;
+	struct pm_params p, start;
+	struct pm_tune_report r;
+
+	pm_params_default(&p);
+	start = p;
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 0, &r),
+	    PM_ERR_PARAM);
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, 10 * 40, &p, 5,
+	    &r), PM_ERR_SHORT);
+	p.smooth = 0;
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 5, &r),
+	    PM_ERR_PARAM);
+	p = start;
+	d->reactor[100].x = NAN;
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 5, &r),
+	    PM_ERR_VALUE);
+	puppeteer_react(PUP_FOLLOWER, d->main, N, RATE, NULL, 22, d->reactor);
+	assert_memory_equal(&p, &start, sizeof p);
+}
+
+/* Rows a tracker lost are not learned, and tuning still runs. */
+static void
+test_skip(void **state)
+{
+	const struct demo *d = *state;
+	static unsigned char skip[N];
+	struct pm_params p;
+	struct pm_tune_report r;
+
+	memset(skip, 0, sizeof skip);
+	memset(skip + 300, 1, 200);
+	pm_params_default(&p);
+	assert_int_equal(pm_tune(d->main, d->reactor, skip, N, &p, 3, &r),
+	    PM_OK);
+	assert_true(isfinite(r.score));
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_deterministic),
+		cmocka_unit_test(test_improves_held_out),
+		cmocka_unit_test(test_budget),
+		cmocka_unit_test(test_only_tuned_change),
+		cmocka_unit_test(test_refuses),
+		cmocka_unit_test(test_skip),
+	};
+
+	return cmocka_run_group_tests(tests, setup, teardown);
+}
