@@ -441,7 +441,7 @@ struct pm_tune_report {
 	long steps;		/* held-out steps synthesised in all */
 };
 
-#define PM_TUNE_TRIALS	40	/* a budget that suits most takes */
+#define PM_TUNE_TRIALS	30	/* a budget that suits most takes */
 
 enum pm_error pm_tune(const struct pm_pose *main,
     const struct pm_pose *reactor, const unsigned char *skip, size_t n,

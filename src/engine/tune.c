@@ -15,8 +15,10 @@
  *
  * The search walks each parameter's grid (tune_axes[]) from the current
  * value, one neighbour at a time, while that helps; a change must gain
- * TUNE_MARGIN so that noise in a short held-out set does not wander the
- * parameters off.  Everything is deterministic; the cost is bounded by
+ * TUNE_MARGIN of the score and lower it in TUNE_AGREE of the blocks on
+ * their own, so that one block's noise does not wander the parameters
+ * off (on the fidelity benchmark's evaluation paths, a gain on the
+ * pooled score alone carried over weakly).  Everything is deterministic; the cost is bounded by
  * the number of trials and by TUNE_COST held-out steps times training
  * rows per trial, so a long take holds out sampled blocks, not all of it.
  */
@@ -31,6 +33,7 @@
 #define TUNE_MIN_BLOCK_S 4.0	/* s: shortest held-out block */
 #define TUNE_COST	1.6e8	/* held-out steps x training rows a trial */
 #define TUNE_MARGIN	0.01	/* share of the score a change must gain */
+#define TUNE_AGREE	3	/* blocks whose own score it must lower */
 #define TUNE_JERK_WEIGHT 0.25	/* weight of log jerk ratio, if above 0 */
 
 /*
@@ -45,6 +48,9 @@ static const struct tune_axis {
 	double grid[TUNE_GRID_MAX];
 } tune_axes[] = {
 	{ "smooth", 6, { 1, 2, 3, 4, 5, 8 } },
+	{ "blend_halflife", 5, { 0, 0.05, 0.1, 0.2, 0.4 } },
+	{ "min_stretch", 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
+	{ "leave_cost", 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
 	{ "look_lag", 5, { 0, 0.05, 0.1, 0.15, 0.3 } },
 	{ "near_scale", 5, { 0, 2.5, 5, 10, 20 } },
 	{ "w_present", 4, { 0, 0.5, 1, 2 } },
@@ -62,7 +68,10 @@ static const struct tune_axis {
 const char *
 pm_tune_param(size_t i)
 {
-	return i < TUNE_AXES ? tune_axes[i].name : NULL;
+	for (size_t a = 0; a < TUNE_AXES; a++)
+		if (pm_param_find(tune_axes[a].name) != NULL && i-- == 0)
+			return tune_axes[a].name;
+	return NULL;
 }
 
 /* The measures compared, per held-out step. */
@@ -88,11 +97,17 @@ struct tuner {
 	unsigned char *mask;		/* skip, and the held-out block */
 	struct pm_pose *out;		/* a block's synthesis */
 	size_t count;			/* measured steps, all blocks */
-	double *truth[T_COUNT];		/* sorted, angles centred */
+	/*
+	 * Per measure, the truth's and a trial's values, angles centred:
+	 * count of them, sorted block by block, then count sorted pooled.
+	 */
+	double *truth[T_COUNT];
 	double *synth[T_COUNT];
 	double centre[T_COUNT];		/* circular mean of the truth */
 	double spread[T_COUNT];		/* the truth's */
 	double jerk_truth;		/* mean |d2 position| */
+	double jerk_fold[TUNE_FOLDS];	/* the same, block by block */
+	double best_fold[TUNE_FOLDS];	/* the best trial's, by block */
 	struct pm_tune_report *rep;
 };
 
@@ -133,33 +148,65 @@ measure(const struct tuner *t, const struct pm_pose *m,
 	return jerk;
 }
 
-/* Centre angles on the truth's mean direction and sort, measure by one. */
+/*
+ * Centre angles on the truth's mean direction and sort, measure by
+ * measure: each block's values in place, and all of them, pooled, after.
+ */
 static void
 settle(const struct tuner *t, double *const v[T_COUNT])
 {
+	size_t seg = t->count / TUNE_FOLDS;
+
 	for (int k = 0; k < T_COUNT; k++) {
 		if (is_angle(k))
 			for (size_t i = 0; i < t->count; i++)
 				v[k][i] = pm_wrap(v[k][i] - t->centre[k]);
-		qsort(v[k], t->count, sizeof *v[k], cmp_double);
+		memcpy(v[k] + t->count, v[k], t->count * sizeof *v[k]);
+		qsort(v[k] + t->count, t->count, sizeof *v[k], cmp_double);
+		for (int f = 0; f < TUNE_FOLDS; f++)
+			qsort(v[k] + (size_t)f * seg, seg, sizeof *v[k],
+			    cmp_double);
 	}
+}
+
+/*
+ * The score of len sorted values from `from` (a block's, or the pool's)
+ * with the synthesis' mean jerk: the distances over the spreads, and the
+ * jerk above the truth's.
+ */
+static double
+score_of(const struct tuner *t, size_t from, size_t len, double jerk,
+    double jerk_truth)
+{
+	double score = 0;
+
+	for (int k = 0; k < T_COUNT; k++) {
+		double w = 0;
+
+		for (size_t i = from; i < from + len; i++)
+			w += fabs(t->synth[k][i] - t->truth[k][i]);
+		score += w / (double)len / t->spread[k] / T_COUNT;
+	}
+	return score + TUNE_JERK_WEIGHT * fmax(0, log(fmax(jerk, 1e-12) /
+	    fmax(jerk_truth, 1e-12)));
 }
 
 /* The truth's measures, centres and spreads, once. */
 static void
 truth_measure(struct tuner *t)
 {
-	size_t at = 0, n;
+	size_t at = 0, n = t->count, seg = n / TUNE_FOLDS;
 	double jerk = 0;
 
 	for (int f = 0; f < TUNE_FOLDS; f++) {
 		const struct tune_block *bl = &t->block[f];
 
-		jerk += measure(t, t->main + bl->from, t->reactor + bl->from,
-		    bl->len, t->truth, at);
-		at += bl->len - t->prime;
+		t->jerk_fold[f] = measure(t, t->main + bl->from, t->reactor +
+		    bl->from, bl->len, t->truth, at);
+		jerk += t->jerk_fold[f];
+		t->jerk_fold[f] /= (double)seg;
+		at += seg;
 	}
-	n = t->count;
 	t->jerk_truth = jerk / (double)n;
 	for (int k = 0; k < T_COUNT; k++) {
 		double c = 0, s = 0;
@@ -216,13 +263,17 @@ block_synth(struct tuner *t, const struct pm_behavior *b, int f, size_t at,
 	return measure(t, m, t->out, bl->len, t->synth, at);
 }
 
-/* The held-out score of parameters p (lower is closer); HUGE_VAL if p
- * cannot be trained on what is left; *err for running out of memory. */
+/*
+ * The held-out score of parameters p (lower is closer), and in fold[]
+ * each block's own; HUGE_VAL if p cannot be trained on what is left; *err
+ * for running out of memory.
+ */
 static double
-trial(struct tuner *t, const struct pm_params *p, enum pm_error *err)
+trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
+    enum pm_error *err)
 {
-	size_t at = 0;
-	double jerk = 0, score = 0;
+	size_t at = 0, seg = t->count / TUNE_FOLDS;
+	double jerk = 0, jf[TUNE_FOLDS];
 
 	*err = PM_OK;
 	t->rep->trials++;
@@ -237,25 +288,22 @@ trial(struct tuner *t, const struct pm_params *p, enum pm_error *err)
 		e = pm_behavior_new_masked(&b, t->main, t->reactor, t->mask,
 		    t->n, p);
 		if (e == PM_OK) {
-			jerk += block_synth(t, b, f, at, &e);
+			jf[f] = block_synth(t, b, f, at, &e);
+			jerk += jf[f];
 			pm_behavior_free(b);
 		}
 		if (e == PM_ERR_NOMEM)
 			*err = e;
 		if (e != PM_OK)
 			return HUGE_VAL;
-		at += bl->len - t->prime;
+		at += seg;
 	}
 	settle(t, t->synth);
-	for (int k = 0; k < T_COUNT; k++) {
-		double w = 0;
-
-		for (size_t i = 0; i < t->count; i++)
-			w += fabs(t->synth[k][i] - t->truth[k][i]);
-		score += w / (double)t->count / t->spread[k] / T_COUNT;
-	}
-	return score + TUNE_JERK_WEIGHT * fmax(0, log(fmax(jerk /
-	    (double)t->count, 1e-12) / fmax(t->jerk_truth, 1e-12)));
+	for (int f = 0; f < TUNE_FOLDS; f++)
+		fold[f] = score_of(t, (size_t)f * seg, seg, jf[f] /
+		    (double)seg, t->jerk_fold[f]);
+	return score_of(t, t->count, t->count, jerk / (double)t->count,
+	    t->jerk_truth);
 }
 
 /*
@@ -317,8 +365,8 @@ tuner_init(struct tuner *t, const struct pm_pose *main,
 	if (t->mask == NULL || t->out == NULL)
 		return PM_ERR_NOMEM;
 	for (int k = 0; k < T_COUNT; k++) {
-		t->truth[k] = malloc(t->count * sizeof *t->truth[k]);
-		t->synth[k] = malloc(t->count * sizeof *t->synth[k]);
+		t->truth[k] = malloc(2 * t->count * sizeof *t->truth[k]);
+		t->synth[k] = malloc(2 * t->count * sizeof *t->synth[k]);
 		if (t->truth[k] == NULL || t->synth[k] == NULL)
 			return PM_ERR_NOMEM;
 	}
@@ -358,18 +406,23 @@ walk_axis(struct tuner *t, const struct tune_axis *a, struct pm_params *cur,
 		for (; j >= 0 && j < a->count; j += dir) {
 			struct pm_params cand = *cur;
 			enum pm_error e;
-			double s;
+			double s, fold[TUNE_FOLDS];
+			int agree = 0;
 
 			if (t->rep->trials >= max_trials)
 				return PM_OK;
 			if (pm_params_set(&cand, a->name, a->grid[j]) != PM_OK ||
 			    pm_params_check(&cand) != PM_OK)
 				break;
-			s = trial(t, &cand, &e);
+			s = trial(t, &cand, fold, &e);
 			if (e != PM_OK)
 				return e;
-			if (!(s < *best * (1 - TUNE_MARGIN)))
+			for (int f = 0; f < TUNE_FOLDS; f++)
+				agree += fold[f] < t->best_fold[f];
+			if (!(s < *best * (1 - TUNE_MARGIN) &&
+			    agree >= TUNE_AGREE))
 				break;
+			memcpy(t->best_fold, fold, sizeof fold);
 			*cur = cand;
 			*best = s;
 			*moved = went = 1;
@@ -403,7 +456,7 @@ pm_tune(const struct pm_pose *main, const struct pm_pose *reactor,
 			return PM_ERR_VALUE;
 	e = tuner_init(&t, main, reactor, skip, n, cur.rate, rep);
 	if (e == PM_OK) {
-		best = trial(&t, &cur, &e);
+		best = trial(&t, &cur, t.best_fold, &e);
 		if (e == PM_OK && !isfinite(best))
 			e = PM_ERR_SHORT;
 	}
