@@ -8,7 +8,7 @@
 
 begin no-circles
 cd "$TOP_BUILDDIR" || exit 1
-objs="libpuppet.a libpmcore.a libpmui.a src/puppetmaster-main.o"
+objs=".libs/libpmengine.a libpmcore.a libpmui.a src/puppetmaster-main.o"
 for o in $objs; do
 	[ -e "$o" ] || { fail "$o not built"; finish; }
 done
@@ -17,7 +17,7 @@ nm -A $objs 2>/dev/null | awk '
 {
 	# ARCHIVE:MEMBER.o:VALUE or OBJECT.o:VALUE, then kind and symbol.
 	n = split($1, part, ":"); f = part[n - 1]
-	sub(/^.*\//, "", f); sub(/^(lib[a-z]+_a|puppetmaster)-/, "", f)
+	sub(/^.*\//, "", f); sub(/^(lib[a-z]+_l?a|puppetmaster)-/, "", f)
 	sub(/\.o$/, "", f)
 	kind = $2; sym = $3
 	if (kind ~ /^[TDBR]$/) def[sym] = f
