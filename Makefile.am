@@ -91,6 +91,7 @@ tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
 dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
+man_MANS = man/puppetmaster.3
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
@@ -102,7 +103,10 @@ AM_TESTS_ENVIRONMENT = \
 	TOP_SRCDIR='$(abs_top_srcdir)'; \
 	TOP_BUILDDIR='$(abs_top_builddir)'; \
 	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
-	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR;
+	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
+	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
+	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
+	MAKE CC CFLAGS CXX CXXFLAGS;
 
 SHELL_TESTS = \
 	tests/cli.sh \
@@ -113,7 +117,8 @@ SHELL_TESTS = \
 	tests/plot.sh \
 	tests/no-cycles.sh \
 	tests/ui.sh \
-	tests/library.sh
+	tests/library.sh \
+	tests/embed.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 

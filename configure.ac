@@ -10,6 +10,8 @@ AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror])
 AM_SILENT_RULES([yes])
 
 AC_PROG_CC
+# C++ only to show that a C++ program can embed the engine (make check).
+AC_PROG_CXX
 AM_PROG_AR
 LT_INIT
 PKG_PROG_PKG_CONFIG
@@ -107,7 +109,9 @@ AM_CONDITIONAL([HAVE_LIBLO], [test "x$have_liblo" = xyes])
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
 AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
 
-AC_CONFIG_FILES([Makefile puppetmaster.pc])
+# The manuals carry the version and the date of this release.
+AC_SUBST([PM_DATE], [2026-12-16])
+AC_CONFIG_FILES([Makefile puppetmaster.pc man/puppetmaster.3])
 AC_OUTPUT
 
 AC_MSG_RESULT([
