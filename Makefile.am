@@ -1,16 +1,18 @@
 # One non-recursive Makefile for the engine library, the program, the
 # data, the manuals and the tests.
 
-AM_CFLAGS = $(WARN_CFLAGS)
-AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = $(PM_CFLAGS) $(WARN_CFLAGS)
+AM_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
 
 # The engine: no I/O, no curses, no globals.  libpuppetmaster, shared
 # and static, with its header and pkg-config file, so games and robots
 # can embed it; it exports only what puppetmaster.h declares.  The tests
 # link the same objects through libpmengine, internals and all.
 ACLOCAL_AMFLAGS = -I m4
+# Debian's ar is deterministic already and warns at the u of "cru".
+ARFLAGS = cr
 noinst_LTLIBRARIES = libpmengine.la
-libpmengine_la_CPPFLAGS = -I$(srcdir)/src/engine
+libpmengine_la_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src/engine
 libpmengine_la_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
 libpmengine_la_LIBADD = $(LIBM)
 libpmengine_la_SOURCES = \
@@ -58,11 +60,15 @@ libpmcore_a_SOURCES = \
 # interface (curses only draws and reads keys) and the headless mode.
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
-	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c \
-	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
+	src/ui.h src/ui-layout.c \
+	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c src/commands.c
+# Without it (--disable-interface) the headless mode and the commands.
+if HAVE_INTERFACE
+libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/input-curses.c
+endif
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
@@ -90,8 +96,11 @@ tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
-dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
-man_MANS = man/puppetmaster.3
+# Documentation: the README, what changed and the licence.
+dist_doc_DATA = README.md NEWS COPYING
+
+# The manuals: configure writes the version, date and data directory in.
+man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
@@ -118,7 +127,8 @@ SHELL_TESTS = \
 	tests/no-cycles.sh \
 	tests/ui.sh \
 	tests/library.sh \
-	tests/embed.sh
+	tests/embed.sh \
+	tests/manuals.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 
@@ -275,7 +285,10 @@ tests_fidelity_LDADD = libpmengine.la
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
-	tools/bandwidth.sh README.md data/README.md
+	tools/bandwidth.sh tools/gpiod2-check.sh tools/reproducible.sh \
+	tools/no-interface-check.sh .ci/run data/README.md \
+	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
+	examples/embed.c
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster

@@ -20,9 +20,25 @@ PKG_PROG_PKG_CONFIG
 # rules): change it on every release whose engine changed.
 AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [0:0:0])
 
-# C11 with POSIX.1-2008, the same on gcc and clang, for every file.
-CFLAGS="$CFLAGS -std=c11"
-CPPFLAGS="$CPPFLAGS -D_POSIX_C_SOURCE=200809L"
+# C11 with POSIX.1-2008, the same on gcc and clang, for every file: the
+# project's own flags, in AM_CFLAGS and AM_CPPFLAGS (Makefile.am), so the
+# user's CFLAGS stay the user's.
+PM_CFLAGS="-std=c11"
+PM_CPPFLAGS="-D_POSIX_C_SOURCE=200809L"
+
+# No build path in the binaries: the debug information names files
+# relative to the tree (it is stripped, but the build id is computed
+# over it), so two builds of one commit in different folders agree.
+AC_MSG_CHECKING([whether $CC takes -ffile-prefix-map])
+save_CFLAGS=$CFLAGS
+CFLAGS="$CFLAGS -Werror -ffile-prefix-map=/a=."
+AC_COMPILE_IFELSE([AC_LANG_PROGRAM([], [])],
+	[PM_CFLAGS="$PM_CFLAGS -ffile-prefix-map=\$(abs_top_srcdir)=."
+	 PM_CFLAGS="$PM_CFLAGS -ffile-prefix-map=\$(abs_top_builddir)=."
+	 AC_MSG_RESULT([yes])], [AC_MSG_RESULT([no])])
+CFLAGS=$save_CFLAGS
+AC_SUBST([PM_CFLAGS])
+AC_SUBST([PM_CPPFLAGS])
 
 # libm by name: with optimisation a test call of sqrt() is folded away and
 # a search would wrongly find it needs no library.  The engine links it
@@ -53,8 +69,22 @@ AC_ARG_ENABLE([werror],
 AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
-# The terminal program needs ncursesw; the engine does not.
-PKG_CHECK_MODULES([NCURSES], [ncursesw])
+# The terminal interface needs ncursesw; the engine, the commands and the
+# headless mode do not: --disable-interface builds them alone.
+AC_ARG_ENABLE([interface],
+	[AS_HELP_STRING([--enable-interface=check|yes|no],
+		[the terminal interface, with ncursesw (default: check)])],
+	[], [enable_interface=check])
+have_interface=no
+AS_IF([test "x$enable_interface" != xno], [
+	PKG_CHECK_MODULES([NCURSES], [ncursesw], [have_interface=yes], [
+		AS_IF([test "x$enable_interface" = xyes],
+			[AC_MSG_ERROR([--enable-interface=yes but ncursesw was not found (Debian: apt-get install libncurses-dev)])])
+	])
+])
+AS_IF([test "x$have_interface" = xyes],
+	[AC_DEFINE([HAVE_INTERFACE], [1], [the terminal interface is built])])
+AM_CONDITIONAL([HAVE_INTERFACE], [test "x$have_interface" = xyes])
 
 # libgpiod: optional, for GPIO pucks and buttons.
 AC_ARG_WITH([libgpiod],
@@ -109,16 +139,28 @@ AM_CONDITIONAL([HAVE_LIBLO], [test "x$have_liblo" = xyes])
 PKG_CHECK_MODULES([CMOCKA], [cmocka], [have_cmocka=yes], [have_cmocka=no])
 AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
 
-# The manuals carry the version and the date of this release.
+# The manuals carry the version and the date of this release (not the
+# day of the build, so two builds give the same pages), and the data
+# directory as installed.
 AC_SUBST([PM_DATE], [2026-12-16])
-AC_CONFIG_FILES([Makefile puppetmaster.pc man/puppetmaster.3])
+pm_save_prefix=$prefix pm_save_exec_prefix=$exec_prefix
+test "x$prefix" = xNONE && prefix=$ac_default_prefix
+test "x$exec_prefix" = xNONE && exec_prefix=$prefix
+eval pm_datadir="$datadir"
+eval pm_datadir="$pm_datadir"
+PM_PKGDATADIR=$pm_datadir/$PACKAGE
+prefix=$pm_save_prefix exec_prefix=$pm_save_exec_prefix
+AC_SUBST([PM_PKGDATADIR])
+AC_CONFIG_FILES([Makefile puppetmaster.pc man/puppetmaster.1
+	man/puppetmaster-take.5 man/puppetmaster.3])
 AC_OUTPUT
 
 AC_MSG_RESULT([
   puppetmaster $VERSION
     compiler:  $CC $CFLAGS
     warnings:  $WARN_CFLAGS
-    ncursesw:  yes
+    data:      $PM_PKGDATADIR
+    interface: $have_interface (ncursesw)
     libgpiod:  $have_libgpiod (2.x API: $have_libgpiod_v2; gpio input)
     liblo:     $have_liblo (tuio input)
     cmocka:    $have_cmocka (make check)

@@ -189,6 +189,12 @@ cmd_ui(int argc, char **argv)
 	if (live.duration > 0 || live.record != NULL || live.train_flags)
 		return cmd_usage_error(NULL, "--duration, --record and "
 		    "--paper go with --headless");
+#ifndef HAVE_INTERFACE
+	/* configure --disable-interface: no curses in this build. */
+	cmd_error("built without the terminal interface: use --headless "
+	    "or a command (puppetmaster --help)");
+	return 1;
+#endif
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);

@@ -11,7 +11,9 @@
 #include "input.h"
 
 const struct input_ops *const input_backends[] = {
+#ifdef HAVE_INTERFACE
 	&input_curses_ops,
+#endif
 	&input_script_ops,
 	&input_lines_ops,
 #ifdef HAVE_INPUT_TUIO

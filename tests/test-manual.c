@@ -21,7 +21,8 @@ static char *manual;
 static int
 load_manual(void **state)
 {
-	const char *top = getenv("TOP_SRCDIR");
+	/* The page as configure wrote it, in the build tree. */
+	const char *top = getenv("TOP_BUILDDIR");
 	char path[4096];
 
 	(void)state;

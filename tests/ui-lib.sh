@@ -4,6 +4,8 @@
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skip"; exit 77; }
+"$PM" --list-inputs | grep -q '^  curses ' ||
+    { echo "built without the terminal interface: skip"; exit 77; }
 
 SOCK="pm-test-$$"
 TAKES="$TMP/takes"
