@@ -46,14 +46,15 @@ CLEANFILES = libpuppetmaster.sym
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
-	src/take.h src/take.c \
+	src/take.h src/take.c src/safe-output.h src/safe-output.c \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \
 	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
 	src/cmd-plot.c src/svg.h src/svg.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
-	src/app.h src/app.c src/gap.h src/gap.c \
+	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
+	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c
 
 # The live side: the input backends, the real-time loop, the terminal
@@ -67,7 +68,8 @@ libpmui_a_SOURCES = \
 	src/cmd-ui.c src/commands.c
 # Without it (--disable-interface) the headless mode and the commands.
 if HAVE_INTERFACE
-libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/input-curses.c
+libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
+	src/input-curses.c
 endif
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
@@ -120,6 +122,7 @@ AM_TESTS_ENVIRONMENT = \
 SHELL_TESTS = \
 	tests/cli.sh \
 	tests/bad-takes.sh \
+	tests/output-paths.sh \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
@@ -147,6 +150,7 @@ UNIT_TESTS = \
 	tests/test-search \
 	tests/test-crowd \
 	tests/test-cast \
+	tests/test-session \
 	tests/test-trim \
 	tests/test-manual
 if HAVE_LIBLO
@@ -247,6 +251,9 @@ tests_test_crowd_LDADD = $(TEST_LIBS)
 tests_test_cast_SOURCES = tests/test-cast.c tests/puppeteer.c tests/puppeteer.h
 tests_test_cast_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_cast_LDADD = $(TEST_LIBS)
+tests_test_session_SOURCES = tests/test-session.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
+tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_session_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)
