@@ -55,7 +55,8 @@ libpmcore_a_SOURCES = \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
 	src/gap.h src/gap.c \
-	src/quadrature.h src/quadrature.c
+	src/quadrature.h src/quadrature.c \
+	src/one-euro.h src/one-euro.c
 
 # The live side: the input backends, the real-time loop, the terminal
 # interface (curses only draws and reads keys) and the headless mode.
@@ -161,7 +162,10 @@ tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 endif
-UNIT_TESTS += tests/test-quadrature
+UNIT_TESTS += tests/test-quadrature tests/test-one-euro
+tests_test_one_euro_SOURCES = tests/test-one-euro.c
+tests_test_one_euro_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_one_euro_LDADD = $(TEST_LIBS)
 tests_test_quadrature_SOURCES = tests/test-quadrature.c
 tests_test_quadrature_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_quadrature_LDADD = $(TEST_LIBS)
@@ -178,6 +182,7 @@ if HAVE_LIBGPIOD_V2
 tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_chip_get_info \
 	-Wl,--wrap=gpiod_chip_info_get_num_lines \
+	-Wl,--wrap=gpiod_chip_info_get_label \
 	-Wl,--wrap=gpiod_chip_info_free \
 	-Wl,--wrap=gpiod_chip_get_line_offset_from_name \
 	-Wl,--wrap=gpiod_chip_get_line_info \
@@ -210,6 +215,7 @@ tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_edge_event_get_line_offset
 else
 tests_test_gpio_LDFLAGS += \
+	-Wl,--wrap=gpiod_chip_label \
 	-Wl,--wrap=gpiod_chip_get_line \
 	-Wl,--wrap=gpiod_chip_find_line \
 	-Wl,--wrap=gpiod_line_offset \
@@ -281,6 +287,15 @@ else
 TESTS += tests/need-cmocka.sh
 endif
 
+# A reacTIVision-like TUIO sender playing scenarios for the tests.
+if HAVE_LIBLO
+check_PROGRAMS += tests/tuio-send
+TESTS += tests/tuio-live.sh
+tests_tuio_send_SOURCES = tests/tuio-send.c
+tests_tuio_send_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
+tests_tuio_send_LDADD = $(LIBLO_LIBS)
+endif
+
 # The scripted puppeteer that writes demonstration takes (tests and data/).
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpmengine.la
@@ -291,9 +306,10 @@ tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
 tests_fidelity_LDADD = libpmengine.la
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
-	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
-	tools/bandwidth.sh tools/gpiod2-check.sh tools/reproducible.sh \
-	tools/no-interface-check.sh .ci/run data/README.md \
+	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
+	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
+	tools/reproducible.sh tools/no-interface-check.sh .ci/run \
+	data/README.md \
 	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
 	examples/embed.c
 
