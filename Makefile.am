@@ -1,16 +1,18 @@
 # One non-recursive Makefile for the engine library, the program, the
 # data, the manuals and the tests.
 
-AM_CFLAGS = $(WARN_CFLAGS)
-AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = $(PM_CFLAGS) $(WARN_CFLAGS)
+AM_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
 
 # The engine: no I/O, no curses, no globals.  libpuppetmaster, shared
 # and static, with its header and pkg-config file, so games and robots
 # can embed it; it exports only what puppetmaster.h declares.  The tests
 # link the same objects through libpmengine, internals and all.
 ACLOCAL_AMFLAGS = -I m4
+# Debian's ar is deterministic already and warns at the u of "cru".
+ARFLAGS = cr
 noinst_LTLIBRARIES = libpmengine.la
-libpmengine_la_CPPFLAGS = -I$(srcdir)/src/engine
+libpmengine_la_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src/engine
 libpmengine_la_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
 libpmengine_la_LIBADD = $(LIBM)
 libpmengine_la_SOURCES = \
@@ -54,17 +56,23 @@ libpmcore_a_SOURCES = \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
 	src/gap.h src/gap.c \
-	src/quadrature.h src/quadrature.c
+	src/quadrature.h src/quadrature.c \
+	src/one-euro.h src/one-euro.c
 
 # The live side: the input backends, the real-time loop, the terminal
 # interface (curses only draws and reads keys) and the headless mode.
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
-	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c src/ui-restore.c \
-	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
+	src/ui.h src/ui-layout.c \
+	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c src/commands.c
+# Without it (--disable-interface) the headless mode and the commands.
+if HAVE_INTERFACE
+libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
+	src/input-curses.c
+endif
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
@@ -92,7 +100,11 @@ tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
-dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
+# Documentation: the README, what changed and the licence.
+dist_doc_DATA = README.md NEWS COPYING
+
+# The manuals: configure writes the version, date and data directory in.
+man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
@@ -104,7 +116,10 @@ AM_TESTS_ENVIRONMENT = \
 	TOP_SRCDIR='$(abs_top_srcdir)'; \
 	TOP_BUILDDIR='$(abs_top_builddir)'; \
 	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
-	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR;
+	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
+	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
+	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
+	MAKE CC CFLAGS CXX CXXFLAGS;
 
 SHELL_TESTS = \
 	tests/cli.sh \
@@ -117,7 +132,9 @@ SHELL_TESTS = \
 	tests/plot.sh \
 	tests/no-cycles.sh \
 	tests/ui.sh \
-	tests/library.sh
+	tests/library.sh \
+	tests/embed.sh \
+	tests/manuals.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 
@@ -148,7 +165,10 @@ tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 endif
-UNIT_TESTS += tests/test-quadrature
+UNIT_TESTS += tests/test-quadrature tests/test-one-euro
+tests_test_one_euro_SOURCES = tests/test-one-euro.c
+tests_test_one_euro_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_one_euro_LDADD = $(TEST_LIBS)
 tests_test_quadrature_SOURCES = tests/test-quadrature.c
 tests_test_quadrature_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_quadrature_LDADD = $(TEST_LIBS)
@@ -165,6 +185,7 @@ if HAVE_LIBGPIOD_V2
 tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_chip_get_info \
 	-Wl,--wrap=gpiod_chip_info_get_num_lines \
+	-Wl,--wrap=gpiod_chip_info_get_label \
 	-Wl,--wrap=gpiod_chip_info_free \
 	-Wl,--wrap=gpiod_chip_get_line_offset_from_name \
 	-Wl,--wrap=gpiod_chip_get_line_info \
@@ -197,6 +218,7 @@ tests_test_gpio_LDFLAGS += \
 	-Wl,--wrap=gpiod_edge_event_get_line_offset
 else
 tests_test_gpio_LDFLAGS += \
+	-Wl,--wrap=gpiod_chip_label \
 	-Wl,--wrap=gpiod_chip_get_line \
 	-Wl,--wrap=gpiod_chip_find_line \
 	-Wl,--wrap=gpiod_line_offset \
@@ -271,6 +293,15 @@ else
 TESTS += tests/need-cmocka.sh
 endif
 
+# A reacTIVision-like TUIO sender playing scenarios for the tests.
+if HAVE_LIBLO
+check_PROGRAMS += tests/tuio-send
+TESTS += tests/tuio-live.sh
+tests_tuio_send_SOURCES = tests/tuio-send.c
+tests_tuio_send_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
+tests_tuio_send_LDADD = $(LIBLO_LIBS)
+endif
+
 # The scripted puppeteer that writes demonstration takes (tests and data/).
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpmengine.la
@@ -281,8 +312,12 @@ tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
 tests_fidelity_LDADD = libpmengine.la
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
-	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tools/setup.sh \
-	tools/bandwidth.sh README.md data/README.md
+	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
+	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
+	tools/reproducible.sh tools/no-interface-check.sh .ci/run \
+	data/README.md \
+	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
+	examples/embed.c
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster
