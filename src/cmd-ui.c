@@ -219,6 +219,10 @@ cmd_ui(int argc, char **argv)
 	path = p.nrest > 0 ? p.rest[0] :
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
+	/* What only the terminal shows or the takes list holds. */
+	if (headless && (opt.ascii || opt.no_color || dir != NULL))
+		return cmd_usage_error(NULL, "--ascii, --no-color and "
+		    "--takes-dir are for the interface: not with --headless");
 	if (headless)
 		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
 		    nmore, hold_given);

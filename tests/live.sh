@@ -206,6 +206,11 @@ check 2 '--fast needs every --input to be a script' "$PM" --headless \
 check 2 'go with --headless' "$PM" --fast "$TMP/beh.take"
 check 2 '--hold .*not with --headless' "$PM" --headless --hold 1 \
     --input "script:$TMP/path.take" "$TMP/beh.take"
+for opt in --ascii --no-color "--takes-dir $TMP"; do
+	# shellcheck disable=SC2086
+	check 2 'for the interface: not with --headless' "$PM" --headless \
+	    $opt --input "script:$TMP/path.take" "$TMP/beh.take"
+done
 check 2 '--reactor with --headless wants a BEHAVIOR' "$PM" --headless \
     --input "script:$TMP/path.take" --reactor "$TMP/circ.take"
 check 1 'rate 20 Hz differs' "$PM" --headless --fast \
