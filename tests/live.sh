@@ -70,9 +70,21 @@ run "$PM" --paper "$TMP/beh.take"
 [ $rc -eq 2 ] && grep -q -- '--paper go with --headless' "$TMP/err" && ok ||
     fail "rc $rc: $(cat "$TMP/err")"
 
+# ready FILE: wait (10 s at most) until the recording FILE has its
+# header, written when the session starts: the program is up, and what is
+# sent from now on comes tick by tick, not piled up behind its start.
+ready() {
+	i=0
+	while ! grep -q '^t,' "$1" 2>/dev/null && [ $i -lt 500 ]; do
+		sleep 0.02
+		i=$((i + 1))
+	done
+}
+
 # Poses sent a tick or more apart are all recorded; garbage is counted.
 begin headless-lines-records-what-was-sent
 {
+	ready "$TMP/lines.take"
 	for i in 1 2 3 4 5 6; do
 		echo "main $((i * 10)) $((i * 5)) 0.25"
 		sleep 0.06
@@ -108,6 +120,7 @@ else ok; fi
 # A short dropout is bridged, not recorded as standing still.
 begin headless-short-dropout-bridged
 {
+	ready "$TMP/gap.take"
 	echo "main 10 10 0"; sleep 0.1
 	echo "main lost"; sleep 0.2
 	echo "main 30 10 0"; sleep 0.1
@@ -225,7 +238,8 @@ begin headless-kill-9-keeps-the-recording
 "$PM" --headless --input "script:$TMP/walk60.take" \
     --record "$TMP/killed.take" "$TMP/beh.take" 2>"$TMP/err" &
 pid=$!
-sleep 3
+ready "$TMP/killed.take"
+sleep 3		# the session's 3 s, in real time
 kill -KILL $pid
 wait $pid
 killed=$?
