@@ -230,6 +230,12 @@ cmd_ui(int argc, char **argv)
 	    live.fast)
 		return cmd_usage_error(NULL, "--duration, --record, --fast "
 		    "and --paper go with --headless");
+#ifndef HAVE_INTERFACE
+	/* configure --disable-interface: no curses in this build. */
+	cmd_error("built without the terminal interface: use --headless "
+	    "or a command (puppetmaster --help)");
+	return 1;
+#endif
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);
