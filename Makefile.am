@@ -208,6 +208,8 @@ tests_test_search_LDADD = $(TEST_LIBS)
 tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)
+# The password entry is faked, so no test looks for the real home.
+tests_test_store_LDFLAGS = -Wl,--wrap=getpwuid
 tests_test_recorder_SOURCES = tests/test-recorder.c tests/testutil.c tests/testutil.h
 tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_recorder_LDADD = $(TEST_LIBS)
@@ -233,6 +235,12 @@ endif
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpuppet.a
 
+# How long the takes list takes to open with 500 takes (make takes-bench).
+check_PROGRAMS += tests/takes-bench
+tests_takes_bench_SOURCES = tests/takes-bench.c tests/puppeteer.c \
+	tests/puppeteer.h
+tests_takes_bench_LDADD = libpmcore.a libpuppet.a -lm
+
 # The fidelity benchmark: the engine against the scripted puppeteers.
 check_PROGRAMS += tests/fidelity
 tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
@@ -246,6 +254,11 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 bench: puppetmaster
 	./puppetmaster bench
 .PHONY: bench
+
+# The takes list with 500 takes of a minute: open, background, delete.
+takes-bench: tests/takes-bench
+	tests/takes-bench
+.PHONY: takes-bench
 
 # The full fidelity benchmark (make check runs the quick one with floors).
 fidelity: tests/fidelity

@@ -358,6 +358,9 @@ app_activate(struct app *a, struct take *t, const char *name)
 	return 0;
 }
 
+static int relist_takes(struct app *a, double budget, char *err,
+    size_t errlen);
+
 int
 app_init(struct app *a, struct store *store, struct take *behaviour,
     const char *name)
@@ -385,6 +388,12 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->reactor = a->dreactor.pose;
 	if (behaviour != NULL && app_activate(a, behaviour, name) != 0)
 		return -1;
+	a->takes_page = 10;
+	/*
+	 * Names and dates now; the files are read a few each tick, so the
+	 * list is ready by the time it is opened.  An error shows then.
+	 */
+	(void)relist_takes(a, 0, NULL, 0);
 	start_play(a);
 	return 0;
 }
@@ -652,21 +661,47 @@ replay_active(struct app *a)
 	start_replay(a, &copy, a->active.name);
 }
 
+/* Keep the selection on the list and in view. */
+static void
+takes_scroll(struct app *a)
+{
+	size_t page = a->takes_page > 0 ? (size_t)a->takes_page : 1;
+
+	if (a->sel >= a->nentries)
+		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
+	if (a->sel < a->takes_top)
+		a->takes_top = a->sel;
+	else if (a->sel >= a->takes_top + page)
+		a->takes_top = a->sel - page + 1;
+	if (a->takes_top + page > a->nentries)
+		a->takes_top = a->nentries > page ? a->nentries - page : 0;
+}
+
+/* List again within budget seconds, the earlier list as the cache. */
+static int
+relist_takes(struct app *a, double budget, char *err, size_t errlen)
+{
+	size_t left = 0;
+	int rc;
+
+	if (a->store == NULL)
+		return 0;
+	rc = store_relist(a->store, &a->entries, &a->nentries, budget, err,
+	    errlen);
+	for (size_t i = 0; i < a->nentries; i++)
+		left += a->entries[i].pending != 0;
+	a->takes_pending = left;
+	takes_scroll(a);
+	return rc;
+}
+
 void
 app_refresh_takes(struct app *a)
 {
 	char err[256];
 
-	free(a->entries);
-	a->entries = NULL;
-	a->nentries = 0;
-	if (a->store == NULL)
-		return;
-	if (store_list(a->store, &a->entries, &a->nentries, err,
-	    sizeof err) != 0)
+	if (relist_takes(a, APP_LIST_BUDGET, err, sizeof err) != 0)
 		app_say(a, "%s", err);
-	if (a->sel >= a->nentries)
-		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
 }
 
 static const struct store_entry *
@@ -722,7 +757,7 @@ prompt_done(struct app *a)
 	case PROMPT_RENAME:
 		if (e == NULL)
 			break;
-		if (store_rename(a->store, e->name, text, err,
+		if (store_rename_entry(a->store, e, text, err,
 		    sizeof err) != 0)
 			app_say(a, "%s", err);
 		else
@@ -733,7 +768,7 @@ prompt_done(struct app *a)
 			app_say(a, "not deleted");
 			break;
 		}
-		if (store_delete(a->store, e->name, err, sizeof err) != 0)
+		if (store_delete_entry(a->store, e, err, sizeof err) != 0)
 			app_say(a, "%s", err);
 		else
 			app_say(a, "deleted %s", e->name);
@@ -780,22 +815,37 @@ static int
 takes_key(struct app *a, int key)
 {
 	const struct store_entry *e = selected(a);
+	size_t step, page = a->takes_page > 1 ? (size_t)a->takes_page - 1 : 1;
 	char err[256];
 	struct take t;
 
 	switch (key) {
 	case KEY_APP_UP:
-		if (a->sel > 0)
-			a->sel--;
+	case KEY_APP_PGUP:
+		step = key == KEY_APP_UP ? 1 : page;
+		a->sel = a->sel > step ? a->sel - step : 0;
 		break;
 	case KEY_APP_DOWN:
-		if (a->sel + 1 < a->nentries)
-			a->sel++;
+	case KEY_APP_PGDN:
+		step = key == KEY_APP_DOWN ? 1 : page;
+		if (a->nentries > 0)
+			a->sel = a->sel + step < a->nentries ? a->sel + step :
+			    a->nentries - 1;
+		break;
+	case KEY_APP_HOME:
+		a->sel = 0;
+		break;
+	case KEY_APP_END:
+		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
 		break;
 	case KEY_APP_ENTER:
 	case 'v':
 		if (e == NULL)
 			break;
+		if (e->badname) {
+			app_say(a, "%s: n renames it", e->error);
+			break;
+		}
 		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
 			app_say(a, "%s", err);
 			break;
@@ -838,6 +888,8 @@ takes_key(struct app *a, int key)
 	default:
 		return 0;
 	}
+	if (a->mode == MODE_TAKES)
+		takes_scroll(a);
 	return 1;
 }
 
@@ -1078,7 +1130,8 @@ next_take(struct app *a)
 		    &a->entries[(start + k) % a->nentries];
 		struct take t;
 
-		if (e->broken || !e->behaviour)
+		/* One not read yet may be a behaviour: loading tells. */
+		if (e->broken || (!e->pending && !e->behaviour))
 			continue;
 		if (store_load(a->store, e->name, &t, err, sizeof err) != 0)
 			continue;
@@ -1237,6 +1290,9 @@ app_hidden(const struct app *a, int reactor)
 void
 app_tick(struct app *a)
 {
+	if (a->takes_pending > 0)
+		a->takes_pending = store_fill(a->store, a->entries,
+		    a->nentries, APP_FILL_BUDGET);
 	a->ticks++;
 	a->t += 1.0 / a->rate;
 	for (int w = 0; w < 2; w++)

@@ -58,6 +58,7 @@ enum app_keycode {
 	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
 	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
 	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
+	KEY_APP_PGUP, KEY_APP_PGDN,
 };
 
 /*
@@ -86,6 +87,8 @@ struct app_extra {
 	struct pm_pose pose;
 };
 #define APP_MSG_MAX 160
+#define APP_LIST_BUDGET 0.04	/* s of reading when the list opens */
+#define APP_FILL_BUDGET 0.005	/* s of reading per tick after that */
 
 struct app {
 	double rate;			/* 40 */
@@ -126,9 +129,16 @@ struct app {
 	double replay_speed;		/* 0.25 .. 4 */
 	int replay_paused;
 
-	/* Takes list. */
+	/*
+	 * Takes list: also the cache of what was read of each file, so
+	 * listing again reads only new and changed files; those not read
+	 * yet (pending) are read a few each tick.
+	 */
 	struct store_entry *entries;
 	size_t nentries, sel;
+	size_t takes_top;		/* first row shown */
+	int takes_page;			/* rows shown (the front end sets it) */
+	size_t takes_pending;		/* entries not read yet */
 
 	/* Prompt: a one-line editor in the panel. */
 	enum prompt_for prompt;

@@ -54,6 +54,8 @@ translate(int ch)
 	case '\t': return KEY_APP_TAB;
 	case KEY_HOME: return KEY_APP_HOME;
 	case KEY_END: return KEY_APP_END;
+	case KEY_PPAGE: return KEY_APP_PGUP;
+	case KEY_NPAGE: return KEY_APP_PGDN;
 	case KEY_DC: return KEY_APP_DELETE;
 	case KEY_F(1): return KEY_APP_F1;
 	case KEY_F(10): return KEY_APP_F10;

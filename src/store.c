@@ -20,10 +20,13 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
+#include <pwd.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #if defined(__GNUC__)
@@ -165,10 +168,32 @@ make_dirs(const char *dir, char *err, size_t errlen)
 	return 0;
 }
 
+/*
+ * The home directory: $HOME, or without it the password entry's (a
+ * service or a container may run with no HOME).  from says which, for
+ * messages.  NULL if neither gives one.
+ */
+static const char *
+home_dir(const char **from)
+{
+	const char *home = getenv("HOME");
+	struct passwd *pw;
+
+	*from = " ($HOME)";
+	if (home != NULL && home[0] != '\0')
+		return home;
+	*from = " (the home directory of the password entry)";
+	pw = getpwuid(getuid());
+	if (pw != NULL && pw->pw_dir != NULL && pw->pw_dir[0] != '\0')
+		return pw->pw_dir;
+	return NULL;
+}
+
 int
 store_open(struct store *s, const char *dir, char *err, size_t errlen)
 {
-	const char *base, *home;
+	const char *base, *home, *from;
+	struct stat st;
 	size_t n;
 	int len;
 
@@ -180,12 +205,21 @@ store_open(struct store *s, const char *dir, char *err, size_t errlen)
 		/* The XDG spec: a relative value is invalid, ignore it. */
 		len = snprintf(s->dir, sizeof s->dir, "%s/puppetmaster/takes",
 		    base);
-	} else if ((home = getenv("HOME")) != NULL && home[0] != '\0') {
+	} else if ((home = home_dir(&from)) != NULL) {
+		/* Only beneath a home that is there: never make a home. */
+		if (stat(home, &st) != 0 || !S_ISDIR(st.st_mode)) {
+			set_error(err, errlen, "cannot keep takes in %s%s: %s "
+			    "(give a directory with --takes-dir)", home, from,
+			    stat(home, &st) != 0 ? strerror(errno) :
+			    strerror(ENOTDIR));
+			return -1;
+		}
 		len = snprintf(s->dir, sizeof s->dir,
 		    "%s/.local/share/puppetmaster/takes", home);
 	} else {
 		set_error(err, errlen, "cannot find the takes directory: "
-		    "neither XDG_DATA_HOME nor HOME is set");
+		    "neither XDG_DATA_HOME nor HOME is set, and the password "
+		    "entry gives no home");
 		return -1;
 	}
 	if (len < 0 || (size_t)len + PATH_EXTRA >= sizeof s->dir) {
@@ -281,12 +315,13 @@ entry_error(const struct store *s, struct store_entry *e, const char *msg)
 	e->error[n] = '\0';
 }
 
-/* Fill e from directory entry fname; 0 if it is a take, 1 to skip it. */
+/*
+ * Fill e from directory entry fname without reading the file: its
+ * name, path and what shows a change.  0 if it is a take, 1 to skip it.
+ */
 static int
-list_one(const struct store *s, const char *fname, struct store_entry *e)
+scan_one(const struct store *s, const char *fname, struct store_entry *e)
 {
-	char err[PATH_MAX + 256];
-	struct take t;
 	struct stat st;
 	size_t n = strlen(fname), stem;
 	int len;
@@ -304,6 +339,11 @@ list_one(const struct store *s, const char *fname, struct store_entry *e)
 	if (stat(e->path, &st) != 0 || !S_ISREG(st.st_mode))
 		return 1;
 	e->mtime = st.st_mtime;
+	e->mtime_ns = st.st_mtim.tv_nsec;
+	e->size = st.st_size;
+	e->ino = st.st_ino;
+	e->dev = st.st_dev;
+	e->pending = 1;
 
 	stem = n - SUFFIX_LEN;
 	if (stem < STORE_NAME_MAX) {
@@ -316,48 +356,183 @@ list_one(const struct store *s, const char *fname, struct store_entry *e)
 		e->name[STORE_NAME_MAX - 1] = '\0';
 	}
 	if (!store_name_ok(e->name)) {
-		/* Listed so it is seen, but the store cannot act on it. */
-		e->broken = 1;
+		/* Listed so it can be renamed or deleted, but not used. */
+		e->badname = e->broken = 1;
 		snprintf(e->error, sizeof e->error, "%s: not a take name; "
 		    "rename the file (letters, digits, '-', '_', '.')", fname);
 		one_line(e->error);
-		return 0;
 	}
-	if (take_read(e->path, &t, err, sizeof err) != 0) {
-		e->broken = 1;
-		entry_error(s, e, err);
-		return 0;
-	}
-	e->rows = t.n;
-	e->behaviour = t.reactor != NULL;
-	take_free(&t);
 	return 0;
 }
 
+/*
+ * Where the line holding buf[i] ends: after its newline, or at n.
+ */
+static size_t
+line_end(const char *buf, size_t i, size_t n)
+{
+	const char *nl = memchr(buf + i, '\n', n - i);
+
+	return nl != NULL ? (size_t)(nl - buf) + 1 : n;
+}
+
+/*
+ * Count the lines of buf[0..n) that hold data (the header and rows, not
+ * blank lines or comments, as take_read() tells them apart).  *at_start
+ * says whether buf begins a line, and is left saying whether the next
+ * buffer will: lines may run on from one buffer to the next.
+ */
+static size_t
+data_lines(const char *buf, size_t n, int *at_start)
+{
+	size_t i = 0, lines = 0;
+
+	while (i < n) {
+		if (!*at_start) {
+			i = line_end(buf, i, n);
+			*at_start = i > 0 && buf[i - 1] == '\n';
+			continue;
+		}
+		if (buf[i] == ' ' || buf[i] == '\t' || buf[i] == '\r') {
+			i++;
+			continue;
+		}
+		if (buf[i] != '\n' && buf[i] != '#')
+			lines++;
+		*at_start = 0;
+	}
+	return lines;
+}
+
+/*
+ * The end of the header and first rows in buf[0..n): the first
+ * HEAD_LINES data lines, or up to the last whole line.
+ */
+#define HEAD_LINES 3
+static size_t
+head_end(const char *buf, size_t n)
+{
+	size_t i = 0, next, last = 0, lines = 0;
+	int at_start = 1;
+
+	while (i < n && lines < HEAD_LINES) {
+		next = line_end(buf, i, n);
+		if (buf[next - 1] != '\n')
+			break;
+		at_start = 1;
+		lines += data_lines(buf + i, next - i, &at_start);
+		last = i = next;
+	}
+	return last > 0 ? last : n;
+}
+
+/*
+ * What the list shows of a take without reading every row, so hundreds
+ * of takes list at once: the metadata, header and first rows checked by
+ * the reader itself, the rows counted by their lines.  A fault further
+ * in shows when the take is loaded.
+ */
+static void
+read_one(const struct store *s, struct store_entry *e)
+{
+	char err[PATH_MAX + 256], buf[16384];
+	struct take t;
+	size_t n, lines, bom;
+	int at_start = 1, rc = -1;
+	FILE *f, *head;
+
+	e->pending = 0;
+	f = fopen(e->path, "r");
+	if (f == NULL) {
+		snprintf(err, sizeof err, "%s: %s", e->path, strerror(errno));
+	} else {
+		n = fread(buf, 1, sizeof buf, f);
+		/* An empty file reads as one blank line: "no header row". */
+		if (n == 0)
+			buf[n++] = '\n';
+		head = fmemopen(buf, head_end(buf, n), "r");
+		if (head == NULL)
+			snprintf(err, sizeof err, "%s: %s", e->path,
+			    strerror(errno));
+		else {
+			rc = take_read_stream(head, e->path, &t, err,
+			    sizeof err);
+			fclose(head);
+		}
+		/* A UTF-8 byte order mark is no data. */
+		bom = n >= 3 && memcmp(buf, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
+		lines = data_lines(buf + bom, n - bom, &at_start);
+		while ((n = fread(buf, 1, sizeof buf, f)) > 0)
+			lines += data_lines(buf, n, &at_start);
+		fclose(f);
+		if (rc == 0) {
+			e->rows = lines - 1;		/* the header */
+			e->seconds = (double)e->rows / t.rate;
+			e->behaviour = t.reactor != NULL;
+			take_free(&t);
+			return;
+		}
+	}
+	/* A bad name says what to do first. */
+	if (!e->badname) {
+		e->broken = 1;
+		entry_error(s, e, err);
+	}
+}
+
+/* By name, then path: two long names can share a shortened name. */
 static int
 entry_cmp(const void *a, const void *b)
 {
 	const struct store_entry *x = a, *y = b;
+	int c = strcmp(x->name, y->name);
 
-	return strcmp(x->name, y->name);
+	return c != 0 ? c : strcmp(x->path, y->path);
+}
+
+/* Whether cached entry c was read from the file e now scans as. */
+static int
+same_file(const struct store_entry *c, const struct store_entry *e)
+{
+	return !c->pending && c->size == e->size && c->mtime == e->mtime &&
+	    c->mtime_ns == e->mtime_ns && c->ino == e->ino &&
+	    c->dev == e->dev;
+}
+
+static double
+now(void)
+{
+	struct timespec ts;
+
+	clock_gettime(CLOCK_MONOTONIC, &ts);
+	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
 }
 
 int
 store_list(const struct store *s, struct store_entry **out, size_t *n,
     char *err, size_t errlen)
 {
-	struct store_entry *v = NULL, *p;
+	*out = NULL;
+	*n = 0;
+	return store_relist(s, out, n, INFINITY, err, errlen);
+}
+
+int
+store_relist(const struct store *s, struct store_entry **v, size_t *n,
+    double budget, char *err, size_t errlen)
+{
+	struct store_entry *nv = NULL, *p;
+	const struct store_entry *c;
 	struct dirent *d;
 	size_t len = 0, cap = 0, ncap;
+	double until = now() + budget;
 	DIR *dp;
 	int e;
 
-	*out = NULL;
-	*n = 0;
 	dp = opendir(s->dir);
 	if (dp == NULL) {
-		set_error(err, errlen, "%s: %s", s->dir, strerror(errno));
-		return -1;
+		e = errno;
+		goto fail;
 	}
 	for (;;) {
 		errno = 0;
@@ -365,29 +540,62 @@ store_list(const struct store *s, struct store_entry **out, size_t *n,
 			break;
 		if (len == cap) {
 			ncap = cap > 0 ? cap * 2 : 16;
-			p = realloc(v, ncap * sizeof *p);
+			p = realloc(nv, ncap * sizeof *p);
 			if (p == NULL) {
 				errno = ENOMEM;
 				break;
 			}
-			v = p;
+			nv = p;
 			cap = ncap;
 		}
-		if (list_one(s, d->d_name, &v[len]) == 0)
-			len++;
+		if (scan_one(s, d->d_name, &nv[len]) != 0)
+			continue;
+		/* The earlier listing is sorted the same way. */
+		c = *n > 0 ? bsearch(&nv[len], *v, *n, sizeof **v, entry_cmp) :
+		    NULL;
+		if (c != NULL && same_file(c, &nv[len]))
+			nv[len] = *c;
+		else if (now() < until)
+			read_one(s, &nv[len]);
+		len++;
 	}
 	e = errno;
 	closedir(dp);
-	if (e != 0) {
-		set_error(err, errlen, "%s: %s", s->dir, strerror(e));
-		free(v);
-		return -1;
-	}
+	if (e != 0)
+		goto fail;
 	if (len > 0)
-		qsort(v, len, sizeof *v, entry_cmp);
-	*out = v;
+		qsort(nv, len, sizeof *nv, entry_cmp);
+	free(*v);
+	*v = nv;
 	*n = len;
 	return 0;
+
+fail:
+	set_error(err, errlen, "%s: %s", s->dir, strerror(e));
+	free(nv);
+	free(*v);
+	*v = NULL;
+	*n = 0;
+	return -1;
+}
+
+size_t
+store_fill(const struct store *s, struct store_entry *v, size_t n,
+    double budget)
+{
+	double until = now() + budget;
+	size_t left = 0, read = 0;
+
+	for (size_t i = 0; i < n; i++) {
+		if (!v[i].pending)
+			continue;
+		if (read == 0 || now() < until) {
+			read_one(s, &v[i]);
+			read++;
+		} else
+			left++;
+	}
+	return left;
 }
 
 int
@@ -490,17 +698,18 @@ store_save(const struct store *s, const char *name, const struct take *t,
 	return write_new(s, name, path, &named, err, errlen);
 }
 
-int
-store_rename(const struct store *s, const char *from, const char *to,
-    char *err, size_t errlen)
+/*
+ * Rename the take at from_path (named from in messages) to take name to,
+ * whose path is to_path: the name is inside the file too, so the take
+ * is written anew and only then the old file removed.
+ */
+static int
+rename_file(const struct store *s, const char *from, const char *from_path,
+    const char *to, const char *to_path, char *err, size_t errlen)
 {
-	char from_path[PATH_MAX], to_path[PATH_MAX];
 	struct take t;
 	int rc;
 
-	if (name_path(s, from, from_path, err, errlen) != 0 ||
-	    name_path(s, to, to_path, err, errlen) != 0)
-		return -1;
 	if (!exists(from_path)) {
 		missing_error(from, from_path, errno, err, errlen);
 		return -1;
@@ -509,7 +718,6 @@ store_rename(const struct store *s, const char *from, const char *to,
 		set_error(err, errlen, "take '%s' already exists", to);
 		return -1;
 	}
-	/* The name is inside the file too, so the take is written anew. */
 	if (take_read(from_path, &t, err, errlen) != 0)
 		return -1;
 	snprintf(t.name, sizeof t.name, "%s", to);
@@ -517,7 +725,6 @@ store_rename(const struct store *s, const char *from, const char *to,
 	take_free(&t);
 	if (rc != 0)
 		return -1;
-	/* Only now that the new copy is complete does the old one go. */
 	if (unlink(from_path) != 0) {
 		set_error(err, errlen, "%s: saved as '%s' but the old file "
 		    "stays: %s", from_path, to, strerror(errno));
@@ -525,6 +732,30 @@ store_rename(const struct store *s, const char *from, const char *to,
 	}
 	sync_dir(s);
 	return 0;
+}
+
+static int
+delete_file(const struct store *s, const char *name, const char *path,
+    char *err, size_t errlen)
+{
+	if (unlink(path) != 0) {
+		missing_error(name, path, errno, err, errlen);
+		return -1;
+	}
+	sync_dir(s);
+	return 0;
+}
+
+int
+store_rename(const struct store *s, const char *from, const char *to,
+    char *err, size_t errlen)
+{
+	char from_path[PATH_MAX], to_path[PATH_MAX];
+
+	if (name_path(s, from, from_path, err, errlen) != 0 ||
+	    name_path(s, to, to_path, err, errlen) != 0)
+		return -1;
+	return rename_file(s, from, from_path, to, to_path, err, errlen);
 }
 
 int
@@ -535,10 +766,52 @@ store_delete(const struct store *s, const char *name, char *err,
 
 	if (name_path(s, name, path, err, errlen) != 0)
 		return -1;
-	if (unlink(path) != 0) {
-		missing_error(name, path, errno, err, errlen);
-		return -1;
+	return delete_file(s, name, path, err, errlen);
+}
+
+/*
+ * The file name of entry e if e is a file directly in the store (as
+ * store_list() makes them), else NULL with a message.
+ */
+static const char *
+entry_file(const struct store *s, const struct store_entry *e, char *err,
+    size_t errlen)
+{
+	const char *slash = strrchr(e->path, '/');
+	size_t n = strlen(s->dir);
+
+	if (strcmp(s->dir, "/") == 0)
+		n = 0;
+	if (slash == NULL || (size_t)(slash - e->path) != n ||
+	    strncmp(e->path, s->dir, n) != 0 || slash[1] == '\0') {
+		set_error(err, errlen, "%.64s: not a file of the takes "
+		    "directory", e->path);
+		return NULL;
 	}
-	sync_dir(s);
-	return 0;
+	return slash + 1;
+}
+
+int
+store_rename_entry(const struct store *s, const struct store_entry *e,
+    const char *to, char *err, size_t errlen)
+{
+	char to_path[PATH_MAX], q[QUOTE_MAX + 4];
+	const char *file = entry_file(s, e, err, errlen);
+
+	if (file == NULL || name_path(s, to, to_path, err, errlen) != 0)
+		return -1;
+	return rename_file(s, quote(q, sizeof q, file), e->path, to, to_path,
+	    err, errlen);
+}
+
+int
+store_delete_entry(const struct store *s, const struct store_entry *e,
+    char *err, size_t errlen)
+{
+	char q[QUOTE_MAX + 4];
+	const char *file = entry_file(s, e, err, errlen);
+
+	if (file == NULL)
+		return -1;
+	return delete_file(s, quote(q, sizeof q, file), e->path, err, errlen);
 }

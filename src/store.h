@@ -10,6 +10,8 @@
 #ifndef STORE_H
 #define STORE_H
 
+#include <sys/types.h>
+
 #include <limits.h>
 #include <stddef.h>
 #include <time.h>
@@ -27,14 +29,27 @@ struct store_entry {
 	char path[PATH_MAX];
 	time_t mtime;
 	size_t rows;			/* 0 if the file does not parse */
+	double seconds;			/* its length at its own rate */
 	int behaviour;			/* has reactor columns */
-	int broken;			/* does not parse; see error */
+	int broken;			/* cannot be used as it is; see error */
+	int badname;			/* the file name is no take name: it
+					   can only be renamed or deleted */
+	int pending;			/* not read yet (store_fill()) */
 	char error[160];
+
+	/* What shows the file changed since it was read. */
+	off_t size;
+	long mtime_ns;
+	ino_t ino;
+	dev_t dev;
 };
 
 /*
  * Find (and create, with parents) the takes directory: dir if non-NULL,
- * else from $XDG_DATA_HOME or $HOME.  0, or -1 with a message in err.
+ * else $XDG_DATA_HOME/puppetmaster/takes, else .local/share/puppetmaster/
+ * takes in the home directory ($HOME, or the password entry's without
+ * it), which must exist: a home is never created.  0, or -1 with a
+ * message in err.
  */
 int store_open(struct store *s, const char *dir, char *err, size_t errlen);
 
@@ -48,6 +63,24 @@ int store_name_ok(const char *name);
  */
 int store_list(const struct store *s, struct store_entry **out, size_t *n,
     char *err, size_t errlen);
+
+/*
+ * List the takes again, as store_list(), reusing what the earlier
+ * listing *v (*n entries, or NULL and 0) read of every file whose size,
+ * modification time and inode are unchanged: only new and changed files
+ * are read, and only until budget seconds have passed; the rest are
+ * listed pending.  *v is replaced (the old array freed); on failure it
+ * is freed and NULL, *n 0, and -1 returned with a message in err.
+ */
+int store_relist(const struct store *s, struct store_entry **v, size_t *n,
+    double budget, char *err, size_t errlen);
+
+/*
+ * Read pending entries of v (at least one, then while budget seconds
+ * last); returns how many are still pending.
+ */
+size_t store_fill(const struct store *s, struct store_entry *v, size_t n,
+    double budget);
 
 /* Path of take name in the store into buf; returns buf. */
 char *store_path(const struct store *s, const char *name, char *buf,
@@ -71,5 +104,14 @@ int store_rename(const struct store *s, const char *from, const char *to,
 /* Delete take name.  0, or -1 with a message. */
 int store_delete(const struct store *s, const char *name, char *err,
     size_t errlen);
+
+/*
+ * The same for a listed entry, by its file: so a file whose name is no
+ * take name ("my take.take") can still be renamed to one, or deleted.
+ */
+int store_rename_entry(const struct store *s, const struct store_entry *e,
+    const char *to, char *err, size_t errlen);
+int store_delete_entry(const struct store *s, const struct store_entry *e,
+    char *err, size_t errlen);
 
 #endif

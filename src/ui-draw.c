@@ -159,38 +159,85 @@ draw_stage(const struct ui *u, const struct app *a)
 	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->lost[0]);
 }
 
+/* The takes list's columns: a mark for the active take, kind, length. */
+#define TAKES_FIXED	(1 + 1 + 9 + 1 + 8 + 2)
+#define TAKES_NAME	26	/* the name's width before the date's */
+
 static void
 draw_takes(const struct ui *u, const struct app *a)
 {
 	const struct ui_layout *l = &u->lay;
-	int rows = l->rows - 1, first = 0;
-	char line[256], when[32];
+	int rows = l->rows - 1, width = l->cols - 2, longest = 4, namew;
+	int avail = width - TAKES_FIXED, more;
+	size_t first = a->takes_top;
+	const char *datefmt = "%Y-%m-%d %H:%M";
+	char line[512], when[32], pos[48], length[16];
+
+	/*
+	 * Room first for a name of TAKES_NAME and the date to the minute;
+	 * what is left shows longer names whole, then the seconds.
+	 */
+	for (size_t i = 0; i < a->nentries; i++)
+		if ((int)strlen(a->entries[i].name) > longest)
+			longest = (int)strlen(a->entries[i].name);
+	namew = longest < TAKES_NAME ? longest : TAKES_NAME;
+	if (namew + 16 > avail) {
+		namew = avail - 16 > 8 ? avail - 16 : 8;
+	} else {
+		more = avail - 16 - namew;
+		namew += longest - namew < more ? longest - namew : more;
+		if (avail - 16 - namew >= 3)
+			datefmt = "%Y-%m-%d %H:%M:%S";
+	}
 
 	draw_border(u);
-	snprintf(line, sizeof line, "%-26s %-9s %7s  %s", "take", "kind",
-	    "length", "saved");
+	snprintf(line, sizeof line, " %-*s %-9s %8s  %s", namew, "take",
+	    "kind", "length", "saved");
 	attr_set(A_UNDERLINE, 0, NULL);
-	mvaddnstr(l->top, l->left + 1, line, l->cols - 2);
+	mvaddnstr(l->top, l->left + 1, line, width);
 	attr_set(A_NORMAL, 0, NULL);
+	/* Where the selection is, and what is still being read. */
+	if (a->takes_pending > 0)
+		snprintf(pos, sizeof pos, " %zu/%zu, reading %zu ",
+		    a->nentries ? a->sel + 1 : 0, a->nentries,
+		    a->takes_pending);
+	else
+		snprintf(pos, sizeof pos, " %zu/%zu ", a->nentries ?
+		    a->sel + 1 : 0, a->nentries);
+	if ((int)strlen(pos) < width)
+		mvaddstr(l->top, l->left + 1 + width - (int)strlen(pos), pos);
 	if (a->nentries == 0)
 		mvaddnstr(l->top + 2, l->left + 1, "(no takes yet: press r to "
-		    "record one)", l->cols - 2);
-	if ((int)a->sel >= rows)
-		first = (int)a->sel - rows + 1;
-	for (int i = 0; i < rows && first + i < (int)a->nentries; i++) {
-		const struct store_entry *e = &a->entries[first + i];
+		    "record one)", width);
+	/* The page may have shrunk since the app placed it. */
+	if (a->sel >= first + (size_t)rows)
+		first = a->sel - (size_t)rows + 1;
+	if (a->sel < first)
+		first = a->sel;
+	for (int i = 0; i < rows && first + (size_t)i < a->nentries; i++) {
+		const struct store_entry *e = &a->entries[first + (size_t)i];
+		int cut = (int)strlen(e->name) > namew;
 		struct tm tm;
 
 		localtime_r(&e->mtime, &tm);
-		strftime(when, sizeof when, "%Y-%m-%d %H:%M", &tm);
-		snprintf(line, sizeof line, "%-26.26s %-9s %6.1fs  %s%s",
-		    e->name, e->broken ? "broken" : e->behaviour ?
-		    "behaviour" : "input", (double)e->rows / 40.0, when,
-		    strcmp(e->name, a->active_from) == 0 ? "  *active" : "");
-		if (first + i == (int)a->sel)
+		strftime(when, sizeof when, datefmt, &tm);
+		if (e->pending)
+			snprintf(length, sizeof length, "...");
+		else if (e->broken && e->rows == 0)
+			snprintf(length, sizeof length, "-");
+		else
+			snprintf(length, sizeof length, "%.1fs", e->seconds);
+		/* A cut name ends in '~', which no take name has. */
+		snprintf(line, sizeof line, "%c%-*.*s%s %-9s %8s  %s",
+		    strcmp(e->name, a->active_from) == 0 ? '*' : ' ',
+		    cut ? namew - 1 : namew, cut ? namew - 1 : namew, e->name,
+		    cut ? "~" : "", e->pending ? "..." : e->badname ?
+		    "bad name" : e->broken ? "broken" : e->behaviour ?
+		    "behaviour" : "input", length, when);
+		if (first + (size_t)i == a->sel)
 			attr_set(A_REVERSE, 0, NULL);
 		mvhline(l->top + 1 + i, l->left, ' ', l->cols);
-		mvaddnstr(l->top + 1 + i, l->left + 1, line, l->cols - 2);
+		mvaddnstr(l->top + 1 + i, l->left + 1, line, width);
 		attr_set(A_NORMAL, 0, NULL);
 	}
 }
@@ -231,8 +278,8 @@ panel_keys(const struct app *a)
 		return "Space pause  ,/. step  +/- speed  Left/Right 1s  "
 		    "Home/End";
 	case MODE_TAKES:
-		return "Up/Down Enter use v replay s save active n rename "
-		    "x delete l load i trim";
+		return "Up/Down PgUp/PgDn Home/End  Enter use v replay "
+		    "s save n rename x delete l load i trim";
 	}
 	return "";
 }
@@ -310,8 +357,9 @@ static const char *const help_lines[] = {
 	"          i trim pauses (both still for over 1 s)",
 	"Replay    Space pause, , . step, + - speed, Left/Right 1 s,",
 	"          Home End",
-	"Takes     Up/Down, Enter use, v replay, s save active,",
-	"          n rename, x delete, l load a file, i trim pauses",
+	"Takes     Up/Down PgUp/PgDn Home/End, Enter use, v replay,",
+	"          s save active, n rename, x delete, l load a file,",
+	"          i trim pauses",
 	"",
 	"any key closes this help",
 };

@@ -114,6 +114,7 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 		break;
 	case INPUT_RESIZE:
 		ui_layout(&u->lay, a, COLS, LINES);
+		a->takes_page = u->lay.rows - 1;	/* the list's rows */
 		break;
 	case INPUT_POSE:
 		app_pose(a, ev->who == INPUT_REACTOR, &ev->pose);
@@ -189,6 +190,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	in[0].ops->open(&in[0], "", err, sizeof err);
 	nin++;
 	ui_layout(&u.lay, a, COLS, LINES);
+	a->takes_page = u.lay.rows - 1;
 
 	next = fps_t = loop_now();
 	while (!a->quit && !loop_stop) {

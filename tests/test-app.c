@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <limits.h>
 #include <unistd.h>
 
 #include "app.h"
@@ -619,6 +620,139 @@ test_layout(void **state)
 	assert_int_equal(ui_octant(-0.5), 7);
 }
 
+/* n takes named t00, t01, ... in the store, of 2 s each. */
+static void
+save_takes(struct fx *fx, int n)
+{
+	char name[16], err[256];
+	struct take t;
+
+	make_behaviour(&t, 80);
+	for (int i = 0; i < n; i++) {
+		snprintf(name, sizeof name, "t%02d", i);
+		if (store_save(&fx->store, name, &t, 0, err, sizeof err) != 0)
+			fail_msg("%s", err);
+	}
+	take_free(&t);
+}
+
+/* Home, End, PgUp and PgDn move the selection; the view follows it. */
+static void
+test_takes_list_keys(void **state)
+{
+	/* Each key, and where the selection and the view's top then are. */
+	static const struct { int key; size_t sel, top; } steps[] = {
+		{ KEY_APP_END, 29, 20 },
+		{ KEY_APP_PGDN, 29, 20 },	/* stays at the end */
+		{ KEY_APP_HOME, 0, 0 },
+		/* A page keeps one row of the last in view: 9 rows on. */
+		{ KEY_APP_PGDN, 9, 0 },
+		{ KEY_APP_PGDN, 18, 9 },
+		{ KEY_APP_PGUP, 9, 9 },
+		{ KEY_APP_UP, 8, 8 },
+		{ KEY_APP_PGUP, 0, 0 },
+		{ KEY_APP_PGUP, 0, 0 },
+	};
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	save_takes(fx, 30);
+	app_key(a, 't');
+	assert_int_equal(a->nentries, 30);
+	a->takes_page = 10;		/* as the front end sets it */
+	for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++) {
+		app_key(a, steps[i].key);
+		assert_int_equal(a->sel, steps[i].sel);
+		assert_int_equal(a->takes_top, steps[i].top);
+	}
+	/* Deleting the last keeps the selection on the list. */
+	app_key(a, KEY_APP_END);
+	app_key(a, 'x');
+	app_key(a, 'y');
+	assert_int_equal(a->nentries, 29);
+	assert_int_equal(a->sel, 28);
+	assert_int_equal(a->takes_top, 19);
+}
+
+/* The files are read while the program runs, not when t is pressed. */
+static void
+test_takes_read_in_the_background(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct take t;
+
+	save_takes(fx, 5);
+	app_finish(a);
+	make_behaviour(&t, 20 * 40);
+	assert_int_equal(app_init(a, &fx->store, &t, "follower"), 0);
+	/* Listed at start, none read yet. */
+	assert_int_equal(a->nentries, 5);
+	assert_int_equal(a->takes_pending, 5);
+	assert_int_equal(a->entries[0].rows, 0);
+	ticks(a, 5);
+	assert_int_equal(a->takes_pending, 0);
+	for (size_t i = 0; i < a->nentries; i++) {
+		assert_int_equal(a->entries[i].rows, 80);
+		assert_true(a->entries[i].behaviour);
+	}
+	app_key(a, 't');
+	assert_int_equal(a->takes_pending, 0);
+	assert_int_equal(a->entries[4].rows, 80);
+}
+
+/* A file named "bad name.take" can be renamed to a take name, or deleted. */
+static void
+test_takes_bad_file_name(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	char from[PATH_MAX], to[PATH_MAX + 32];
+
+	save_takes(fx, 2);
+	store_path(&fx->store, "t00", from, sizeof from);
+	snprintf(to, sizeof to, "%s/bad name.take", fx->store.dir);
+	assert_int_equal(rename(from, to), 0);
+	store_path(&fx->store, "t01", from, sizeof from);
+	snprintf(to, sizeof to, "%s/also bad.take", fx->store.dir);
+	assert_int_equal(rename(from, to), 0);
+	app_key(a, 't');
+	assert_int_equal(a->nentries, 2);
+	assert_string_equal(a->entries[0].name, "also bad");
+	assert_string_equal(a->entries[1].name, "bad name");
+
+	/* Enter cannot use it, and says to rename it. */
+	app_key(a, KEY_APP_DOWN);
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_TAKES);
+	assert_non_null(strstr(a->message, "n renames it"));
+	app_key(a, 'n');
+	assert_string_equal(a->prompt_buf, "bad name");
+	for (int i = 0; i < 5; i++)
+		app_key(a, KEY_APP_BACKSPACE);
+	app_key(a, '_');
+	for (const char *c = "one"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_string_equal(a->message, "renamed bad name to bad_one");
+	assert_int_equal(a->nentries, 2);
+	assert_string_equal(a->entries[1].name, "bad_one");
+	assert_int_equal(a->entries[1].badname, 0);
+	assert_int_equal(a->entries[1].broken, 0);
+	assert_int_equal(access(to, F_OK), 0);	/* "also bad" stays */
+
+	app_key(a, KEY_APP_HOME);
+	app_key(a, 'x');
+	app_key(a, 'y');
+	assert_string_equal(a->message, "deleted also bad");
+	assert_int_equal(a->nentries, 1);
+	assert_int_equal(access(to, F_OK), -1);
+	assert_string_equal(a->entries[0].name, "bad_one");
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_PLAY);
+	assert_string_equal(a->active_from, "bad_one");
+}
+
 int
 main(void)
 {
@@ -633,6 +767,9 @@ main(void)
 		T(test_save_as_after_recording),
 		T(test_replay_controls),
 		T(test_takes_list),
+		T(test_takes_list_keys),
+		T(test_takes_read_in_the_background),
+		T(test_takes_bad_file_name),
 		T(test_dropout_while_recording),
 		T(test_lost_hold),
 		T(test_commands),

@@ -17,6 +17,9 @@
 #include <sys/wait.h>
 
 #include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <pwd.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -138,6 +141,28 @@ open_xdg_creates(void **state)
 	assert_int_equal(entries(fx->s.dir), 0);
 }
 
+/*
+ * The password entry, as getpwuid() gives it (test-store links with
+ * --wrap=getpwuid): a home of the test's own, or none.
+ */
+static const char *fake_pw_dir;
+
+struct passwd *__wrap_getpwuid(uid_t uid);
+
+struct passwd *
+__wrap_getpwuid(uid_t uid)
+{
+	static struct passwd pw;
+
+	if (fake_pw_dir == NULL)
+		return NULL;
+	memset(&pw, 0, sizeof pw);
+	pw.pw_name = (char *)"tester";
+	pw.pw_uid = uid;
+	pw.pw_dir = (char *)fake_pw_dir;
+	return &pw;
+}
+
 static void
 open_home_default(void **state)
 {
@@ -145,6 +170,7 @@ open_home_default(void **state)
 	struct store s;
 
 	assert_int_equal(unsetenv("XDG_DATA_HOME"), 0);
+	assert_int_equal(mkdir(fx->home, 0755), 0);
 	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), 0);
 	snprintf(fx->want, sizeof fx->want,
 	    "%s/.local/share/puppetmaster/takes", fx->home);
@@ -159,11 +185,54 @@ open_home_default(void **state)
 	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), 0);
 	assert_string_equal(s.dir, fx->want);
 
+	/* A home that is not there is not made: a typo, or unmounted. */
+	snprintf(fx->path, sizeof fx->path, "%s/gone", fx->dir);
+	assert_int_equal(setenv("HOME", fx->path, 1), 0);
+	assert_int_equal(unsetenv("XDG_DATA_HOME"), 0);
+	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), -1);
+	snprintf(fx->want, sizeof fx->want, "cannot keep takes in %s ($HOME): "
+	    "%s (give a directory with --takes-dir)", fx->path,
+	    strerror(ENOENT));
+	assert_string_equal(fx->err, fx->want);
+	assert_false(is_dir(fx->path));
+}
+
+/* Without HOME, the password entry's home; still never made. */
+static void
+open_home_from_password_entry(void **state)
+{
+	struct fx *fx = *state;
+	struct store s;
+
 	assert_int_equal(unsetenv("XDG_DATA_HOME"), 0);
 	assert_int_equal(unsetenv("HOME"), 0);
+	assert_int_equal(mkdir(fx->home, 0755), 0);
+	fake_pw_dir = fx->home;
+	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), 0);
+	snprintf(fx->want, sizeof fx->want,
+	    "%s/.local/share/puppetmaster/takes", fx->home);
+	assert_string_equal(s.dir, fx->want);
+	assert_true(is_dir(fx->want));
+
+	/* An empty HOME is no HOME. */
+	assert_int_equal(setenv("HOME", "", 1), 0);
+	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), 0);
+	assert_string_equal(s.dir, fx->want);
+
+	snprintf(fx->path, sizeof fx->path, "%s/nonexistent", fx->dir);
+	fake_pw_dir = fx->path;
+	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), -1);
+	snprintf(fx->want, sizeof fx->want, "cannot keep takes in %s (the "
+	    "home directory of the password entry): %s (give a directory "
+	    "with --takes-dir)", fx->path, strerror(ENOENT));
+	assert_string_equal(fx->err, fx->want);
+	assert_false(is_dir(fx->path));
+
+	fake_pw_dir = NULL;
 	assert_int_equal(store_open(&s, NULL, fx->err, sizeof fx->err), -1);
 	assert_string_equal(fx->err, "cannot find the takes directory: "
-	    "neither XDG_DATA_HOME nor HOME is set");
+	    "neither XDG_DATA_HOME nor HOME is set, and the password entry "
+	    "gives no home");
 }
 
 static void
@@ -641,6 +710,258 @@ bad_names_refused(void **state)
 	take_free(&t);
 }
 
+/* --- the listing as a cache --- */
+
+/* Overwrite path in place, same size and inode, and keep its mtime. */
+static void
+scribble_keeping_mtime(const char *path, const struct timespec *mtim)
+{
+	struct timespec ts[2];
+	struct stat st;
+	FILE *f;
+
+	assert_int_equal(stat(path, &st), 0);
+	f = fopen(path, "r+");
+	assert_non_null(f);
+	for (off_t i = 0; i < st.st_size; i++)
+		fputc(i % 10 == 9 ? '\n' : 'z', f);
+	assert_int_equal(fclose(f), 0);
+	ts[0] = st.st_atim;
+	ts[1] = *mtim;
+	assert_int_equal(utimensat(AT_FDCWD, path, ts, 0), 0);
+}
+
+/* Files unchanged are not read again; changed, new and gone ones are. */
+static void
+relist_reads_only_changes(void **state)
+{
+	struct fx *fx = *state;
+	struct store_entry *v = NULL;
+	struct timespec ts;
+	struct stat st;
+	size_t n = 0;
+
+	save(fx, "a", 5, 1, 1);
+	save(fx, "b", 7, 0, 2);
+	save(fx, "c", 3, 0, 3);
+	assert_int_equal(store_relist(&fx->s, &v, &n, INFINITY, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(n, 3);
+	assert_int_equal(v[0].rows, 5);
+	assert_true(fabs(v[0].seconds - 5 / 40.0) < 1e-12);
+	assert_int_equal(v[0].pending + v[1].pending + v[2].pending, 0);
+
+	/*
+	 * "a" turned to rubbish behind the store's back, but with the same
+	 * size, inode and mtime: the listing keeps what it read, which
+	 * shows it was not read again.
+	 */
+	store_path(&fx->s, "a", fx->path, sizeof fx->path);
+	assert_int_equal(stat(fx->path, &st), 0);
+	scribble_keeping_mtime(fx->path, &st.st_mtim);
+	assert_int_equal(store_delete(&fx->s, "c", fx->err, sizeof fx->err),
+	    0);
+	save(fx, "d", 9, 1, 4);
+	assert_int_equal(store_relist(&fx->s, &v, &n, INFINITY, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(n, 3);
+	assert_string_equal(v[0].name, "a");
+	assert_int_equal(v[0].rows, 5);
+	assert_int_equal(v[0].broken, 0);
+	assert_string_equal(v[1].name, "b");
+	assert_int_equal(v[1].rows, 7);
+	assert_string_equal(v[2].name, "d");
+	assert_int_equal(v[2].rows, 9);
+	assert_int_equal(v[2].behaviour, 1);
+
+	/* Its mtime moves by a nanosecond: now it is read, and broken. */
+	ts = st.st_mtim;
+	ts.tv_nsec = (ts.tv_nsec + 1) % 1000000000L;
+	scribble_keeping_mtime(fx->path, &ts);
+	assert_int_equal(store_relist(&fx->s, &v, &n, INFINITY, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(v[0].broken, 1);
+	assert_int_equal(v[0].rows, 0);
+	assert_int_equal(strncmp(v[0].error, "a.take:1:", 9), 0);
+
+	/* A take saved anew under the same name: a new inode. */
+	assert_int_equal(unlink(fx->path), 0);
+	save(fx, "a", 6, 0, 5);
+	assert_int_equal(store_relist(&fx->s, &v, &n, INFINITY, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(v[0].broken, 0);
+	assert_int_equal(v[0].rows, 6);
+	free(v);
+}
+
+/* Out of time, files are listed pending; store_fill() reads them. */
+static void
+relist_budget_and_fill(void **state)
+{
+	struct fx *fx = *state;
+	struct store_entry *v = NULL;
+	size_t n = 0;
+
+	save(fx, "a", 5, 1, 1);
+	save(fx, "b", 7, 0, 2);
+	save(fx, "c", 3, 1, 3);
+	assert_int_equal(store_relist(&fx->s, &v, &n, 0, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(n, 3);
+	for (size_t i = 0; i < n; i++) {
+		assert_int_equal(v[i].pending, 1);
+		assert_int_equal(v[i].rows, 0);
+		assert_int_equal(v[i].broken, 0);
+		assert_true(v[i].mtime > 0);
+	}
+	/* At least one each call, however short the time. */
+	assert_int_equal(store_fill(&fx->s, v, n, 0), 2);
+	assert_int_equal(v[0].pending, 0);
+	assert_int_equal(v[0].rows, 5);
+	assert_int_equal(store_fill(&fx->s, v, n, INFINITY), 0);
+	assert_int_equal(v[1].rows, 7);
+	assert_int_equal(v[2].rows, 3);
+	assert_int_equal(v[2].behaviour, 1);
+
+	/* Filled entries are a cache like any other. */
+	assert_int_equal(store_relist(&fx->s, &v, &n, 0, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(v[0].pending + v[1].pending + v[2].pending, 0);
+	assert_int_equal(v[1].rows, 7);
+	free(v);
+}
+
+/* A listed file whose name is no take name: renamed to one, deleted. */
+static void
+bad_name_entries_renamed_and_deleted(void **state)
+{
+	struct fx *fx = *state;
+	struct store_entry *v = NULL, outside;
+	char sub[PATH_MAX + 200], longname[100];
+	struct take t;
+	size_t n = 0;
+
+	save(fx, "src", 4, 1, 1);
+	store_path(&fx->s, "src", fx->path, sizeof fx->path);
+	snprintf(sub, sizeof sub, "%s/my take.take", fx->s.dir);
+	assert_int_equal(rename(fx->path, sub), 0);
+	memset(longname, 'x', 80);
+	longname[80] = '\0';
+	snprintf(sub, sizeof sub, "%s/%s.take", fx->s.dir, longname);
+	write_text(sub, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	assert_int_equal(store_list(&fx->s, &v, &n, fx->err, sizeof fx->err),
+	    0);
+	assert_int_equal(n, 2);
+	assert_string_equal(v[0].name, "my take");
+	assert_int_equal(v[0].badname, 1);
+	assert_int_equal(v[0].broken, 1);
+	/* Read all the same, so the list can say what it is. */
+	assert_int_equal(v[0].rows, 4);
+	assert_int_equal(v[0].behaviour, 1);
+	assert_int_equal(v[1].badname, 1);
+
+	/* Not to another bad name, nor over a take. */
+	assert_int_equal(store_rename_entry(&fx->s, &v[0], "still bad",
+	    fx->err, sizeof fx->err), -1);
+	assert_string_equal(fx->err, BAD_NAME("still bad"));
+	save(fx, "taken", 2, 0, 2);
+	assert_int_equal(store_rename_entry(&fx->s, &v[0], "taken", fx->err,
+	    sizeof fx->err), -1);
+	assert_string_equal(fx->err, "take 'taken' already exists");
+
+	assert_int_equal(store_rename_entry(&fx->s, &v[0], "mine", fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(access(v[0].path, F_OK), -1);
+	assert_int_equal(store_load(&fx->s, "mine", &t, fx->err,
+	    sizeof fx->err), 0);
+	assert_string_equal(t.name, "mine");
+	assert_int_equal(t.n, 4);
+	take_free(&t);
+
+	assert_int_equal(store_delete_entry(&fx->s, &v[1], fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(access(v[1].path, F_OK), -1);
+	assert_int_equal(store_delete_entry(&fx->s, &v[1], fx->err,
+	    sizeof fx->err), -1);
+
+	/* Only files of the store itself. */
+	memset(&outside, 0, sizeof outside);
+	snprintf(outside.path, sizeof outside.path, "%s/elsewhere.take",
+	    fx->dir);
+	write_text(outside.path, "t,main_x,main_y,main_dir\n0,0,0,0\n");
+	assert_int_equal(store_delete_entry(&fx->s, &outside, fx->err,
+	    sizeof fx->err), -1);
+	assert_int_equal(access(outside.path, F_OK), 0);
+	free(v);
+}
+
+/*
+ * The list counts rows by their lines and checks the header and first
+ * rows: comments, blank lines, CRLF, a byte order mark and lines that
+ * cross the reader's buffers all count as take_read() counts them.
+ */
+static void
+list_counts_rows_by_lines(void **state)
+{
+	struct fx *fx = *state;
+	struct store_entry *v;
+	struct take t;
+	char sub[PATH_MAX + 200];
+	size_t n, len = 0;
+	char *text = malloc(200000);
+
+	assert_non_null(text);
+	len += (size_t)sprintf(text + len, "\xef\xbb\xbf# puppetmaster take "
+	    "v1\r\n# rate: 20\r\n\r\n  t,main_x,main_y,main_dir\r\n");
+	for (int i = 0; i < 3000; i++) {
+		len += (size_t)sprintf(text + len, "%s%.3f,%d.123456789,1,0\r\n",
+		    i % 7 == 0 ? "  " : "", i / 20.0, i % 50);
+		if (i % 500 == 0)
+			len += (size_t)sprintf(text + len, "# a note\r\n\t\r\n");
+	}
+	snprintf(sub, sizeof sub, "%s/long.take", fx->s.dir);
+	write_file(sub, text, len);
+	/* Fine at the start, a fault far in: the list cannot tell. */
+	len = (size_t)sprintf(text, "t,main_x,main_y,main_dir\n");
+	for (int i = 0; i < 2000; i++)
+		len += (size_t)sprintf(text + len, "%.3f,1,1,%s\n", i / 40.0,
+		    i == 1500 ? "x" : "0");
+	snprintf(sub, sizeof sub, "%s/late.take", fx->s.dir);
+	write_file(sub, text, len);
+	snprintf(sub, sizeof sub, "%s/empty.take", fx->s.dir);
+	write_file(sub, "", 0);
+	snprintf(sub, sizeof sub, "%s/header.take", fx->s.dir);
+	write_text(sub, "t,main_x,main_y,main_dir");
+	free(text);
+
+	assert_int_equal(store_list(&fx->s, &v, &n, fx->err, sizeof fx->err),
+	    0);
+	assert_int_equal(n, 4);
+	assert_string_equal(v[0].name, "empty");
+	assert_int_equal(v[0].broken, 1);
+	assert_string_equal(v[0].error, "empty.take: empty file, no header "
+	    "row");
+	assert_string_equal(v[1].name, "header");
+	assert_int_equal(v[1].broken, 1);
+	assert_string_equal(v[1].error, "header.take:1: no data rows");
+	assert_string_equal(v[2].name, "late");
+	assert_int_equal(v[2].broken, 0);
+	assert_int_equal(v[2].rows, 2000);
+	assert_string_equal(v[3].name, "long");
+	assert_int_equal(v[3].broken, 0);
+	assert_int_equal(store_load(&fx->s, "long", &t, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(v[3].rows, t.n);
+	assert_int_equal(v[3].rows, 3000);
+	assert_true(fabs(v[3].seconds - 150) < 1e-9);
+	take_free(&t);
+	/* Loading it finds the fault. */
+	assert_int_equal(store_load(&fx->s, "late", &t, fx->err,
+	    sizeof fx->err), -1);
+	assert_non_null(strstr(fx->err, "late.take:1502:"));
+	free(v);
+}
+
 #define T(f) cmocka_unit_test_setup_teardown(f, setup, teardown)
 
 int
@@ -649,6 +970,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		T(open_xdg_creates),
 		T(open_home_default),
+		T(open_home_from_password_entry),
 		T(open_given_dir),
 		T(open_not_a_directory),
 		T(open_unwritable),
@@ -663,6 +985,10 @@ main(void)
 		T(delete_take),
 		T(names),
 		T(bad_names_refused),
+		T(relist_reads_only_changes),
+		T(relist_budget_and_fill),
+		T(list_counts_rows_by_lines),
+		T(bad_name_entries_renamed_and_deleted),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -230,4 +230,45 @@ start TERM=vt100 --
 wait_for 'PLAY' && ! screen | LC_ALL=C grep -aq "$(printf '\342\206')" && ok ||
     fail "arrows on a vt100"
 
+# A long list: Home, End, PgUp, PgDn and where the selection is; a file
+# whose name is no take name renamed to one; a long name whole when the
+# terminal is wide enough.
+begin takes-list-keys-position-bad-name
+rm -rf "$TAKES"
+mkdir -p "$TAKES"
+"$MAKE_TAKES" follower 2 51 "$TMP/two.take" || exit 1
+for i in 01 02 03 04 05 06 07 08 09 10 11 12 13 14 15 16 17 18 19 20 \
+    21 22 23 24 25 26 27 28 29 30; do
+	cp "$TMP/two.take" "$TAKES/take-$i.take"
+done
+cp "$TMP/two.take" "$TAKES/bad name.take"
+long=a-very-long-take-name-that-goes-on-and-on
+cp "$TMP/two.take" "$TAKES/$long.take"
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+# 80x24: 17 rows shown, so a page moves 16.
+if ! wait_for ' 1/32 '; then fail "no position"
+elif ! { keys End; wait_for ' 32/32 '; } ||
+    ! screen | grep -q 'take-30 '; then fail "End"
+elif ! { keys Home; wait_for ' 1/32 '; }; then fail "Home"
+elif ! { keys NPage; wait_for ' 17/32 '; }; then fail "PgDn"
+elif ! { keys NPage; keys NPage; wait_for ' 32/32 '; }; then fail "PgDn end"
+elif ! { keys PPage; wait_for ' 16/32 '; }; then fail "PgUp"
+elif ! { keys Home; wait_for 'a-very-long-take-na~ '; }; then fail "cut name"
+else
+	keys Down
+	keys n
+	wait_for 'rename to: bad name' || fail "no rename prompt"
+	press BSpace 8
+	keys -l fixed
+	keys Enter
+	if wait_for 'renamed bad name to fixed' && [ -f "$TAKES/fixed.take" ] &&
+	    [ ! -e "$TAKES/bad name.take" ]; then
+		T resize-window -t pm -x 160 -y 40
+		wait_for " $long +behaviour +2\.0s  [0-9-]+ [0-9:]{8}" && ok ||
+		    fail "long name not whole at 160 columns"
+	else fail "not renamed: $(ls "$TAKES" | head -n 3)"; fi
+fi
+
 finish
