@@ -334,4 +334,15 @@ m=$(spark main)
 [ $rc -eq 0 ] && [ ${#m} -eq 20 ] && [ -z "$(spark distance)" ] && ok ||
     fail "rc $rc, main '$m'; $(cat "$TMP/out" "$TMP/err")"
 
+begin missing-home-not-created
+# The interface with a HOME that is not there: one line naming it, and
+# no home made (only the takes folder beneath a home that exists).
+run env -u XDG_DATA_HOME HOME="$TMP/nohome" "$PM" </dev/null
+if [ $rc -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q "$TMP/nohome (\$HOME): No such file" "$TMP/err"; then
+	fail "message: $(cat "$TMP/err")"
+elif [ -e "$TMP/nohome" ]; then fail "made the home"
+else ok; fi
+
 finish
