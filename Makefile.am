@@ -270,7 +270,7 @@ tests_make_takes_LDADD = libpmcore.a libpmengine.la
 check_PROGRAMS += tests/takes-bench
 tests_takes_bench_SOURCES = tests/takes-bench.c tests/puppeteer.c \
 	tests/puppeteer.h
-tests_takes_bench_LDADD = libpmcore.a libpuppet.a -lm
+tests_takes_bench_LDADD = libpmcore.a libpmengine.la
 
 # The fidelity benchmark: the engine against the scripted puppeteers.
 check_PROGRAMS += tests/fidelity
