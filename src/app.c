@@ -10,6 +10,7 @@
 #include <time.h>
 
 #include "app.h"
+#include "keys.h"
 #include "trim.h"
 
 #define DRIVE_SPEED	20.0	/* keyboard walking speed, units/s */
@@ -142,91 +143,60 @@ drive_step(const struct app *a, struct drive *d)
 	clamp_pose(a, &d->pose);
 }
 
-/* The direction a movement key stands for, or -1 if key is none. */
-static int
-move_key(int key, int arrows, int wasd, double *dir)
+/* Walk or turn d by a driving action (keys.h). */
+static void
+drive_action(struct drive *d, enum key_action act)
 {
 	const double pi = 3.14159265358979323846;
+	const double way[4] = { 0, pi / 2, pi, -pi / 2 };	/* E N W S */
 
-	if (arrows) {
-		switch (key) {
-		case KEY_APP_RIGHT: *dir = 0; return 1;
-		case KEY_APP_UP: *dir = pi / 2; return 1;
-		case KEY_APP_LEFT: *dir = pi; return 1;
-		case KEY_APP_DOWN: *dir = -pi / 2; return 1;
-		}
+	switch (act) {
+	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
+		drive_push(d, way[act - ACT_WALK_E]);
+		break;
+	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
+	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
+		drive_push(d, way[act - ACT_REACTOR_WALK_E]);
+		break;
+	case ACT_TURN_LEFT: case ACT_REACTOR_TURN_LEFT:
+		drive_turn(d, TURN_STEP);
+		break;
+	case ACT_TURN_RIGHT: case ACT_REACTOR_TURN_RIGHT:
+		drive_turn(d, -TURN_STEP);
+		break;
+	default:
+		break;
 	}
-	if (wasd) {
-		switch (key) {
-		case 'd': *dir = 0; return 1;
-		case 'w': *dir = pi / 2; return 1;
-		case 'a': *dir = pi; return 1;
-		case 's': *dir = -pi / 2; return 1;
-		}
-	}
-	return 0;
 }
 
 /*
- * Drive with the keys: arrows and WASD move d, Q/E turn it; with split
- * set (simultaneous recording) WASD+Q/E drive main and arrows plus , and
- * . drive the reactor.  Returns 1 if the key was used.
+ * The character the keys drive: the main one, but the reactor in the
+ * second pass of a sequential recording.
  */
-static int
-drive_key(struct app *a, int key, struct drive *d, int split)
+static struct drive *
+driven(struct app *a)
 {
-	double dir;
-
-	if (split) {
-		if (move_key(key, 0, 1, &dir)) {
-			drive_push(&a->dmain, dir);
-			return 1;
-		}
-		if (move_key(key, 1, 0, &dir)) {
-			drive_push(&a->dreactor, dir);
-			return 1;
-		}
-		switch (key) {
-		case 'q': drive_turn(&a->dmain, TURN_STEP); return 1;
-		case 'e': drive_turn(&a->dmain, -TURN_STEP); return 1;
-		case ',': drive_turn(&a->dreactor, TURN_STEP); return 1;
-		case '.': drive_turn(&a->dreactor, -TURN_STEP); return 1;
-		}
-		return 0;
-	}
-	if (move_key(key, 1, 1, &dir)) {
-		drive_push(d, dir);
-		return 1;
-	}
-	if (key == 'q' || key == 'e') {
-		drive_turn(d, key == 'q' ? TURN_STEP : -TURN_STEP);
-		return 1;
-	}
-	return 0;
+	if (a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
+	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR))
+		return &a->dreactor;
+	return &a->dmain;
 }
 
 /* Fresh live reactors: the active behaviour's first, then the others. */
 static void
 restart_synth(struct app *a)
 {
-	enum pm_error e;
+	struct pm_behavior *b[APP_EXTRA_MAX + 1];
+	size_t n = 0;
 
-	pm_cast_free(a->cast);
-	a->cast = NULL;
 	a->has_reactor = 0;
 	memset(&a->info, 0, sizeof a->info);
-	if (a->beh == NULL && a->nextra == 0)
-		return;
-	e = pm_cast_new(&a->cast, APP_EXTRA_MAX + 1, a->stage_w, a->stage_h,
-	    APP_SPACING);
-	if (e == PM_OK && a->beh != NULL)
-		e = pm_cast_add(a->cast, a->beh, NULL);
-	for (size_t i = 0; i < a->nextra && e == PM_OK; i++)
-		e = pm_cast_add(a->cast, a->extra[i].beh, NULL);
-	if (e != PM_OK) {
-		app_say(a, "reactors: %s", pm_strerror(e));
-		pm_cast_free(a->cast);
-		a->cast = NULL;
+	if (a->beh != NULL)
+		b[n++] = a->beh;
+	for (size_t i = 0; i < a->nextra; i++)
+		b[n++] = a->extra[i].beh;
+	if (session_cast(&a->ses, b, n) != 0) {
+		app_say(a, "%s", a->ses.message);
 		return;
 	}
 	a->has_reactor = a->beh != NULL;
@@ -248,40 +218,34 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 	}
 	memset(e, 0, sizeof *e);
 	err = take_train(t, 0, &e->beh);
-	/* It joins the reactors now if they are playing. */
-	if (err == PM_OK && a->cast != NULL)
-		err = pm_cast_add(a->cast, e->beh, NULL);
 	if (err != PM_OK) {
 		app_say(a, "'%s': %s", name, pm_strerror(err));
-		pm_behavior_free(e->beh);
-		e->beh = NULL;
 		return -1;
 	}
 	snprintf(e->name, sizeof e->name, "%s", name);
 	a->nextra++;
-	if (a->cast == NULL && a->mode == MODE_PLAY)
+	/* It joins the reactors at once if they are playing. */
+	if (a->mode == MODE_PLAY)
 		restart_synth(a);
 	return 0;
 }
 
-/* One PLAY step of every reactor (pm_cast_step()). */
+/* One PLAY step of every reactor (the session's cast). */
 static void
 step_reactors(struct app *a)
 {
-	struct pm_pose pose[APP_EXTRA_MAX + 1];
-	struct pm_step_info info[APP_EXTRA_MAX + 1];
 	size_t n = 0;
 
-	if (a->cast == NULL)
+	if (a->ses.nreactors == 0)
 		return;
-	pm_cast_step(a->cast, &a->main, pose, info);
+	session_step(&a->ses, &a->main);
 	/* The cast was made with beh, if any, first; beh has not changed. */
 	if (a->beh != NULL) {
-		a->reactor = pose[n];
-		a->info = info[n++];
+		a->reactor = a->ses.reactor[n];
+		a->info = a->ses.info[n++];
 	}
 	for (size_t i = 0; i < a->nextra; i++)
-		a->extra[i].pose = pose[n++];
+		a->extra[i].pose = a->ses.reactor[n++];
 }
 
 static void
@@ -343,8 +307,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 		return -1;
 	}
 	/* The reactors play the old behaviour: they go first. */
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	(void)session_cast(&a->ses, NULL, 0);
 	pm_behavior_free(a->beh);
 	take_free(&a->active);
 	a->beh = b;
@@ -371,7 +334,6 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_h = 60;
 	a->store = store;
 	a->replay_speed = 1;
-	a->hold = 2;
 	take_init(&a->active);
 	take_init(&a->rec_path);
 	take_init(&a->review);
@@ -381,6 +343,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 		a->stage_w = behaviour->stage_w;
 		a->stage_h = behaviour->stage_h;
 	}
+	session_init(&a->ses, a->rate, a->stage_w, a->stage_h);
 	drive_place(&a->dmain, a->stage_w / 2, a->stage_h / 2, 0);
 	drive_place(&a->dreactor, a->stage_w * 0.75, a->stage_h / 2,
 	    3.14159265358979323846);
@@ -398,30 +361,23 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	return 0;
 }
 
-static void rec_emit(void *ctx, const struct pm_pose *m,
-    const struct pm_pose *r, unsigned lost);
-
 /* Close any recording; what was recorded stays on disk. */
 static void
 stop_recorder(struct app *a, struct take *into)
 {
 	char err[256];
 
-	if (a->rec == NULL)
+	if (!session_recording(&a->ses))
 		return;
-	/* A dropout still open when the recording stops stays marked. */
-	gap_finish(&a->gap, rec_emit, a);
-	if (recorder_close(a->rec, into, err, sizeof err) != 0)
+	if (session_record_close(&a->ses, into, 0, err, sizeof err) != 0)
 		app_say(a, "%s", err);
-	a->rec = NULL;
 }
 
 void
 app_finish(struct app *a)
 {
 	stop_recorder(a, NULL);
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	session_finish(&a->ses);
 	pm_behavior_free(a->beh);
 	for (size_t i = 0; i < a->nextra; i++)
 		pm_behavior_free(a->extra[i].beh);
@@ -459,25 +415,18 @@ recording_name(struct app *a, char *buf, size_t len)
 static int
 open_recorder(struct app *a, const char *name, int with_reactor)
 {
-	struct take meta;
 	char path[PATH_MAX], err[256];
 
 	if (a->store == NULL) {
 		app_say(a, "no takes directory: cannot record");
 		return -1;
 	}
-	take_init(&meta);
-	meta.rate = a->rate;
-	meta.stage_w = a->stage_w;
-	meta.stage_h = a->stage_h;
-	snprintf(meta.name, sizeof meta.name, "%s", name);
 	store_path(a->store, name, path, sizeof path);
-	if (recorder_open(&a->rec, path, &meta, with_reactor, err,
-	    sizeof err) != 0) {
+	if (session_record_open(&a->ses, path, name,
+	    with_reactor ? RECORDER_REACTOR : 0, 0, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
-	gap_init(&a->gap);
 	return 0;
 }
 
@@ -487,8 +436,7 @@ start_record_mode(struct app *a)
 	stop_recorder(a, NULL);
 	take_free(&a->rec_path);
 	take_free(&a->review);
-	pm_cast_free(a->cast);
-	a->cast = NULL;
+	(void)session_cast(&a->ses, NULL, 0);
 	enter_mode(a, MODE_RECORD);
 	a->rec_phase = REC_READY;
 	a->path_name[0] = '\0';
@@ -790,146 +738,140 @@ prompt_done(struct app *a)
 }
 
 static void
-prompt_key(struct app *a, int key)
+prompt_type(struct app *a, int key)
 {
-	if (key == KEY_APP_ESC) {
-		a->prompt = PROMPT_NONE;
-		app_say(a, "cancelled");
-	} else if (key == KEY_APP_ENTER) {
-		prompt_done(a);
-	} else if (key == KEY_APP_BACKSPACE) {
-		if (a->prompt_len > 0)
-			a->prompt_buf[--a->prompt_len] = '\0';
-	} else if (key >= 0x20 && key < 0x7f &&
+	if (key >= 0x20 && key < 0x7f &&
 	    a->prompt_len + 1 < sizeof a->prompt_buf) {
 		a->prompt_buf[a->prompt_len++] = (char)key;
 		a->prompt_buf[a->prompt_len] = '\0';
-		/* A yes/no question needs one key only. */
-		if (a->prompt == PROMPT_DELETE)
-			prompt_done(a);
 	}
 }
 
-/* Keys of the takes list; returns 1 if key was one. */
+/* The selected take, loaded into t; -1 (and a message) if none. */
 static int
-takes_key(struct app *a, int key)
+load_selected(struct app *a, struct take *t)
+{
+	const struct store_entry *e = selected(a);
+	char err[256];
+
+	if (e == NULL)
+		return -1;
+	if (e->badname) {
+		app_say(a, "%s: n renames it", e->error);
+		return -1;
+	}
+	if (store_load(a->store, e->name, t, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return -1;
+	}
+	return 0;
+}
+
+static void
+takes_action(struct app *a, enum key_action act)
 {
 	const struct store_entry *e = selected(a);
 	size_t step, page = a->takes_page > 1 ? (size_t)a->takes_page - 1 : 1;
-	char err[256];
 	struct take t;
 
-	switch (key) {
-	case KEY_APP_UP:
-	case KEY_APP_PGUP:
-		step = key == KEY_APP_UP ? 1 : page;
+	switch (act) {
+	case ACT_SELECT_UP:
+	case ACT_SELECT_PAGE_UP:
+		step = act == ACT_SELECT_UP ? 1 : page;
 		a->sel = a->sel > step ? a->sel - step : 0;
 		break;
-	case KEY_APP_DOWN:
-	case KEY_APP_PGDN:
-		step = key == KEY_APP_DOWN ? 1 : page;
+	case ACT_SELECT_DOWN:
+	case ACT_SELECT_PAGE_DOWN:
+		step = act == ACT_SELECT_DOWN ? 1 : page;
 		if (a->nentries > 0)
 			a->sel = a->sel + step < a->nentries ? a->sel + step :
 			    a->nentries - 1;
 		break;
-	case KEY_APP_HOME:
+	case ACT_SELECT_FIRST:
 		a->sel = 0;
 		break;
-	case KEY_APP_END:
+	case ACT_SELECT_LAST:
 		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
 		break;
-	case KEY_APP_ENTER:
-	case 'v':
-		if (e == NULL)
+	case ACT_USE:
+	case ACT_REPLAY_SELECTED:
+		if (load_selected(a, &t) != 0)
 			break;
-		if (e->badname) {
-			app_say(a, "%s: n renames it", e->error);
-			break;
-		}
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
-			app_say(a, "%s", err);
-			break;
-		}
-		if (key == 'v')
+		if (act == ACT_REPLAY_SELECTED)
 			start_replay(a, &t, e->name);
 		else if (app_activate(a, &t, e->name) == 0)
 			start_play(a);
 		take_free(&t);
 		break;
-	case 's':
+	case ACT_SAVE_ACTIVE:
 		if (a->active.n == 0)
 			app_say(a, "no active behaviour to save");
 		else
 			start_prompt(a, PROMPT_SAVE, a->active.name);
 		break;
-	case 'n':
+	case ACT_RENAME:
 		if (e != NULL)
 			start_prompt(a, PROMPT_RENAME, e->name);
 		break;
-	case 'x':
-	case KEY_APP_DELETE:
+	case ACT_DELETE:
 		if (e != NULL)
 			start_prompt(a, PROMPT_DELETE, "");
 		break;
-	case 'l':
+	case ACT_LOAD:
 		start_prompt(a, PROMPT_LOAD, "");
 		break;
-	case 'i':
-		if (e == NULL)
+	case ACT_TRIM_SELECTED:
+		if (load_selected(a, &t) != 0)
 			break;
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0) {
-			app_say(a, "%s", err);
-			break;
-		}
 		trim_take(a, &t, e->name);
 		take_free(&t);
 		app_refresh_takes(a);
 		break;
 	default:
-		return 0;
+		break;
 	}
 	if (a->mode == MODE_TAKES)
 		takes_scroll(a);
-	return 1;
 }
 
 static void
-replay_key(struct app *a, int key)
+replay_action(struct app *a, enum key_action act)
 {
 	double last = a->replay.n > 0 ? (double)(a->replay.n - 1) : 0;
 
-	switch (key) {
-	case ' ':
+	switch (act) {
+	case ACT_PAUSE:
 		a->replay_paused = !a->replay_paused;
 		if (!a->replay_paused && a->replay_pos >= last)
 			a->replay_pos = 0;
 		break;
-	case '.':
+	case ACT_STEP_ON:
 		a->replay_paused = 1;
 		a->replay_pos = floor(a->replay_pos) + 1;
 		break;
-	case ',':
+	case ACT_STEP_BACK:
 		a->replay_paused = 1;
 		a->replay_pos = ceil(a->replay_pos) - 1;
 		break;
-	case '+':
-	case '=':
+	case ACT_FASTER:
 		a->replay_speed = fmin(4, a->replay_speed * 2);
 		break;
-	case '-':
+	case ACT_SLOWER:
 		a->replay_speed = fmax(0.25, a->replay_speed / 2);
 		break;
-	case KEY_APP_RIGHT:
+	case ACT_SECOND_ON:
 		a->replay_pos += a->replay.rate;
 		break;
-	case KEY_APP_LEFT:
+	case ACT_SECOND_BACK:
 		a->replay_pos -= a->replay.rate;
 		break;
-	case KEY_APP_HOME:
+	case ACT_TO_START:
 		a->replay_pos = 0;
 		break;
-	case KEY_APP_END:
+	case ACT_TO_END:
 		a->replay_pos = last;
+		break;
+	default:
 		break;
 	}
 	a->replay_pos = a->replay_pos < 0 ? 0 : a->replay_pos > last ? last :
@@ -937,143 +879,194 @@ replay_key(struct app *a, int key)
 }
 
 static void
-record_key(struct app *a, int key)
+record_action(struct app *a, enum key_action act)
 {
-	enum rec_phase ph = a->rec_phase;
-
-	if (ph == REC_REVIEW) {
-		switch (key) {
-		case KEY_APP_ENTER:
-			review_accept(a);
-			break;
-		case 's':
-			start_prompt(a, PROMPT_SAVE, "");
-			break;
-		case 'x':
-			review_discard(a);
-			start_record_mode(a);
-			break;
-		case 'i':
-			trim_take(a, &a->review, a->review_name);
-			break;
-		case 'r':
-			review_discard(a);
-			start_record_mode(a);
+	switch (act) {
+	case ACT_ACCEPT:
+		review_accept(a);
+		break;
+	case ACT_SAVE_REVIEW:
+		start_prompt(a, PROMPT_SAVE, "");
+		break;
+	case ACT_DISCARD:
+	case ACT_RETRY:
+		review_discard(a);
+		start_record_mode(a);
+		if (act == ACT_RETRY)
 			app_say(a, "retry: Space to record again");
-			break;
-		}
-		return;
-	}
-	if (key == ' ') {
+		break;
+	case ACT_TRIM_REVIEW:
+		trim_take(a, &a->review, a->review_name);
+		break;
+	case ACT_REC_SPACE:
 		record_space(a);
-		return;
-	}
-	if (key == KEY_APP_TAB && ph == REC_READY) {
+		break;
+	case ACT_REC_KIND:
 		a->rec_kind = a->rec_kind == REC_SEQUENTIAL ?
 		    REC_SIMULTANEOUS : REC_SEQUENTIAL;
 		a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
-		return;
+		break;
+	default:
+		break;
 	}
-	if (a->rec_kind == REC_SIMULTANEOUS)
-		drive_key(a, key, NULL, 1);
-	else if (ph == REC_READY || ph == REC_MAIN)
-		drive_key(a, key, &a->dmain, 0);
-	else
-		drive_key(a, key, &a->dreactor, 0);
 }
 
-/* Keys that mean the same in every mode. */
-static int
-global_key(struct app *a, int key)
+/* The help overlay's scrolling, within what the front end can show. */
+static void
+help_scroll(struct app *a, int by)
 {
-	int recording = a->mode == MODE_RECORD && a->rec != NULL;
+	a->help_top += by;
+	if (a->help_top > a->help_max)
+		a->help_top = a->help_max;
+	if (a->help_top < 0)
+		a->help_top = 0;
+}
 
-	switch (key) {
-	case '?':
-	case KEY_APP_F1:
+/* Do what a key of the table stands for. */
+static void
+act(struct app *a, enum key_action what)
+{
+	switch (what) {
+	case ACT_NONE:
+		break;
+	case ACT_HELP:
 		a->help = !a->help;
-		return 1;
-	case 'X':
-	case KEY_APP_F10:
+		a->help_top = 0;
+		break;
+	case ACT_QUIT:
 		a->quit = 1;
-		return 1;
-	case 'T':
+		break;
+	case ACT_TRAIL:
 		a->trail_on = !a->trail_on;
 		trail_reset(a);
-		return 1;
-	}
-	/* While recording, the mode keys wait: stop with Space first. */
-	if (recording)
-		return 0;
-	switch (key) {
-	case 'p':
-	case '1':
-	case KEY_APP_ESC:
+		break;
+	case ACT_PLAY:
+	case ACT_RESTART:
 		start_play(a);
-		return 1;
-	case 'r':
-	case '2':
+		break;
+	case ACT_RECORD:
 		start_record_mode(a);
-		return 1;
-	case 'v':
-	case '3':
+		break;
+	case ACT_REPLAY:
 		replay_active(a);
-		return 1;
-	case 't':
-	case '4':
+		break;
+	case ACT_TAKES:
 		enter_mode(a, MODE_TAKES);
 		app_refresh_takes(a);
-		return 1;
+		break;
+	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
+	case ACT_TURN_LEFT: case ACT_TURN_RIGHT:
+		drive_action(driven(a), what);
+		break;
+	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
+	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
+	case ACT_REACTOR_TURN_LEFT: case ACT_REACTOR_TURN_RIGHT:
+		drive_action(&a->dreactor, what);
+		break;
+	case ACT_REC_SPACE: case ACT_REC_KIND: case ACT_ACCEPT:
+	case ACT_RETRY: case ACT_SAVE_REVIEW: case ACT_DISCARD:
+	case ACT_TRIM_REVIEW:
+		record_action(a, what);
+		break;
+	case ACT_PAUSE: case ACT_STEP_BACK: case ACT_STEP_ON:
+	case ACT_FASTER: case ACT_SLOWER: case ACT_SECOND_BACK:
+	case ACT_SECOND_ON: case ACT_TO_START: case ACT_TO_END:
+		replay_action(a, what);
+		break;
+	case ACT_SELECT_UP: case ACT_SELECT_DOWN: case ACT_SELECT_PAGE_UP:
+	case ACT_SELECT_PAGE_DOWN: case ACT_SELECT_FIRST: case ACT_SELECT_LAST:
+	case ACT_USE:
+	case ACT_REPLAY_SELECTED: case ACT_SAVE_ACTIVE: case ACT_RENAME:
+	case ACT_DELETE: case ACT_LOAD: case ACT_TRIM_SELECTED:
+		takes_action(a, what);
+		break;
+	case ACT_PROMPT_DONE:
+		prompt_done(a);
+		break;
+	case ACT_PROMPT_CANCEL:
+		a->prompt = PROMPT_NONE;
+		app_say(a, "cancelled");
+		break;
+	case ACT_PROMPT_ERASE:
+		if (a->prompt_len > 0)
+			a->prompt_buf[--a->prompt_len] = '\0';
+		break;
+	case ACT_YES:
+	case ACT_NO:
+		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
+		prompt_done(a);
+		break;
+	case ACT_SCROLL_UP:
+	case ACT_SCROLL_DOWN:
+		help_scroll(a, what == ACT_SCROLL_UP ? -1 : 1);
+		break;
+	case ACT_PAGE_UP:
+	case ACT_PAGE_DOWN:
+		help_scroll(a, what == ACT_PAGE_UP ? -a->help_page :
+		    a->help_page);
+		break;
 	}
-	return 0;
+}
+
+size_t
+app_key_modes(const struct app *a, enum key_mode *m)
+{
+	size_t n = 0;
+
+	if (a->prompt != PROMPT_NONE) {
+		m[n++] = a->prompt == PROMPT_DELETE ? KEYS_CONFIRM :
+		    KEYS_PROMPT;
+		return n;
+	}
+	if (a->help) {
+		m[n++] = KEYS_HELP;
+		return n;
+	}
+	switch (a->mode) {
+	case MODE_PLAY:
+		m[n++] = KEYS_DRIVE;
+		m[n++] = KEYS_PLAY;
+		break;
+	case MODE_RECORD:
+		if (a->rec_phase == REC_REVIEW) {
+			m[n++] = KEYS_REVIEW;
+			break;
+		}
+		m[n++] = KEYS_RECORD;
+		if (a->rec_phase == REC_READY)
+			m[n++] = KEYS_RECORD_READY;
+		m[n++] = a->rec_kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
+		    KEYS_DRIVE;
+		break;
+	case MODE_REPLAY:
+		m[n++] = KEYS_REPLAY;
+		break;
+	case MODE_TAKES:
+		m[n++] = KEYS_TAKES;
+		break;
+	}
+	m[n++] = KEYS_ALWAYS;
+	/* While recording, the mode keys wait: stop with Space first. */
+	if (!(a->mode == MODE_RECORD && session_recording(&a->ses)))
+		m[n++] = KEYS_MODES;
+	return n;
 }
 
 void
 app_key(struct app *a, int key)
 {
-	if (a->prompt != PROMPT_NONE) {
-		prompt_key(a, key);
-		return;
-	}
-	if (a->help && key != '?' && key != KEY_APP_F1) {
-		a->help = 0;
-		return;
-	}
-	/* A mode's own meaning of a key comes first. */
-	switch (a->mode) {
-	case MODE_TAKES:
-		if (takes_key(a, key))
-			return;
-		break;
-	case MODE_REPLAY:
-		if (strchr(" .,+=-", key) != NULL || key == KEY_APP_LEFT ||
-		    key == KEY_APP_RIGHT || key == KEY_APP_HOME ||
-		    key == KEY_APP_END) {
-			replay_key(a, key);
-			return;
-		}
-		break;
-	case MODE_RECORD:
-		if (a->rec_phase == REC_REVIEW &&
-		    (key == KEY_APP_ENTER || key == 's' || key == 'x' ||
-		    key == 'r' || key == 'i')) {
-			record_key(a, key);
-			return;
-		}
-		if (global_key(a, key))
-			return;
-		record_key(a, key);
-		return;
-	case MODE_PLAY:
-		if (drive_key(a, key, &a->dmain, 0))
-			return;
-		if (key == ' ') {
-			start_play(a);
-			return;
-		}
-		break;
-	}
-	global_key(a, key);
+	enum key_mode m[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m);
+	const struct key_binding *b = keys_find(m, n, key);
+
+	if (b != NULL)
+		act(a, b->action);
+	else if (a->prompt == PROMPT_DELETE)
+		act(a, ACT_NO);		/* anything but yes is no */
+	else if (a->prompt != PROMPT_NONE)
+		prompt_type(a, key);
+	else if (a->help)
+		a->help = 0;		/* any other key closes the help */
 }
 
 void
@@ -1086,8 +1079,7 @@ app_pose(struct app *a, int reactor, const struct pm_pose *p)
 		return;
 	if (!(isfinite(p->x) && isfinite(p->y) && isfinite(p->dir)))
 		return;
-	a->lost[reactor != 0] = 0;
-	a->lost_for[reactor != 0] = 0;
+	session_seen(&a->ses, reactor);
 	d->pose = *p;
 	clamp_pose(a, &d->pose);
 	d->vx = d->vy = 0;
@@ -1102,9 +1094,7 @@ app_lost(struct app *a, int reactor)
 	struct drive *d = reactor ? &a->dreactor : &a->dmain;
 
 	/* Held where it was last seen, standing. */
-	if (!a->lost[reactor != 0])
-		a->lost_for[reactor != 0] = 0;
-	a->lost[reactor != 0] = 1;
+	session_lost(&a->ses, reactor);
 	d->vx = d->vy = 0;
 	d->hold = 0;
 	d->has_target = 0;
@@ -1152,21 +1142,21 @@ app_command(struct app *a, int command)
 	case 0:			/* record: the mode, then start */
 		if (a->mode != MODE_RECORD || a->rec_phase == REC_REVIEW)
 			start_record_mode(a);
-		else if (a->rec == NULL)
+		else if (!session_recording(&a->ses))
 			record_space(a);
 		break;
 	case 1:			/* play: accept what was recorded, or play */
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW)
 			review_accept(a);
-		else if (a->rec == NULL)
+		else if (!session_recording(&a->ses))
 			start_play(a);
 		break;
 	case 2:			/* stop a recording */
-		if (a->rec != NULL)
+		if (session_recording(&a->ses))
 			record_space(a);
 		break;
 	case 3:
-		if (a->rec == NULL)
+		if (!session_recording(&a->ses))
 			next_take(a);
 		break;
 	}
@@ -1195,30 +1185,27 @@ app_pointer(struct app *a, double x, double y)
 	d->vx = d->vy = 0;
 }
 
-static void
-rec_emit(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
-    unsigned lost)
-{
-	struct app *a = ctx;
-
-	recorder_add_lost(a->rec, m, r, lost);
-}
-
 /*
  * One recorded row.  A tracker's dropout is not learned as the character
  * standing still (gap.h): short gaps are bridged once it is seen again,
- * long ones are marked lost in the take.
+ * long ones are marked lost in the take.  A pass that reaches the take
+ * limit ends there, as if Space was pressed.
  */
 static void
 rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 {
-	unsigned lost = 0;
+	const char *err;
 
-	if (a->rec_phase != REC_REACTOR && a->lost[0])
-		lost |= TAKE_LOST_MAIN;
-	if (a->rec_phase != REC_MAIN && a->lost[1])
-		lost |= TAKE_LOST_REACTOR;
-	gap_row(&a->gap, m, r, lost, rec_emit, a);
+	err = session_record_row(&a->ses, m, r,
+	    (a->rec_phase != REC_REACTOR ? TAKE_LOST_MAIN : 0) |
+	    (a->rec_phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
+	if (err != NULL)
+		app_say(a, "%s", err);
+	if (session_record_rows(&a->ses) + 1 >= a->ses.rows_max) {
+		record_space(a);
+		app_say(a, "the take limit of %zu rows is reached: pass ended",
+		    a->ses.rows_max);
+	}
 }
 
 static void
@@ -1258,8 +1245,6 @@ tick_record(struct app *a)
 	case REC_REVIEW:
 		break;
 	}
-	if (a->rec != NULL && recorder_error(a->rec) != NULL)
-		app_say(a, "%s", recorder_error(a->rec));
 }
 
 static void
@@ -1284,7 +1269,7 @@ tick_replay(struct app *a)
 int
 app_hidden(const struct app *a, int reactor)
 {
-	return a->lost[reactor != 0] && a->lost_for[reactor != 0] >= a->hold;
+	return session_hidden(&a->ses, reactor);
 }
 
 void
@@ -1295,9 +1280,7 @@ app_tick(struct app *a)
 		    a->nentries, APP_FILL_BUDGET);
 	a->ticks++;
 	a->t += 1.0 / a->rate;
-	for (int w = 0; w < 2; w++)
-		if (a->lost[w])
-			a->lost_for[w] += 1.0 / a->rate;
+	session_tick(&a->ses);
 	switch (a->mode) {
 	case MODE_PLAY:
 		drive_step(a, &a->dmain);
