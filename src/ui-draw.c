@@ -17,18 +17,27 @@
 enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS, PAIR_EXTRA };
 #define EXTRA_COLOURS 4		/* pairs PAIR_EXTRA .. PAIR_EXTRA + 3 */
 
-/* Eight look directions, east first, counter-clockwise. */
+/*
+ * Eight look directions, east first, counter-clockwise.  The main
+ * character (you) is an arrow, a reactor a solid triangle: told apart
+ * without colour.  In ASCII a reactor is an R, which has no direction.
+ */
 static const char *const arrows_utf8[8] = {
 	"\u2192", "\u2197", "\u2191", "\u2196",
 	"\u2190", "\u2199", "\u2193", "\u2198"
 };
+static const char *const triangles_utf8[8] = {
+	"\u25b6", "\u25e5", "\u25b2", "\u25e4",
+	"\u25c0", "\u25e3", "\u25bc", "\u25e2"
+};
 static const char arrows_ascii[8] = { '>', '/', '^', '\\', '<', '/', 'v',
 	'\\' };
+#define REACTOR_ASCII 'R'
 
 /* A character's glyph; a character lost to its tracker is a '?'. */
 static void
 put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
-    short pair, int lost)
+    short pair, int lost, int reactor)
 {
 	int o = ui_octant(dir);
 
@@ -36,9 +45,10 @@ put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
 	if (lost)
 		mvaddch(row, col, '?');
 	else if (u->unicode)
-		mvaddstr(row, col, arrows_utf8[o]);
+		mvaddstr(row, col, reactor ? triangles_utf8[o] : arrows_utf8[o]);
 	else
-		mvaddch(row, col, (chtype)arrows_ascii[o]);
+		mvaddch(row, col, reactor ? REACTOR_ASCII :
+		    (chtype)arrows_ascii[o]);
 	attr_set(A_NORMAL, 0, NULL);
 }
 
@@ -145,19 +155,19 @@ draw_stage(const struct ui *u, const struct app *a)
 			ui_world_to_cell(&u->lay, a, p->x, p->y, &c, &r);
 			put_glyph(u, r, c, p->dir, u->color ? A_BOLD :
 			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS),
-			    0);
+			    0, 1);
 		}
 	}
 	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
 		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
 		put_glyph(u, r, c, a->reactor.dir,
 		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
-		    a->ses.lost[1] && a->mode != MODE_PLAY);
+		    a->ses.lost[1] && a->mode != MODE_PLAY, 1);
 	}
 	if (app_hidden(a, 0))
 		return;
 	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
-	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->ses.lost[0]);
+	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->ses.lost[0], 0);
 }
 
 /* The takes list's columns: a mark for the active take, kind, length. */
@@ -253,8 +263,9 @@ is_current(const struct app *a, enum key_action act)
 	    (act == ACT_TAKES && a->mode == MODE_TAKES);
 }
 
-/* The panel's first line: the mode keys, then the keys of any time. */
-static void
+/* The panel's first line: the mode keys, then the keys of any time; the
+   column where they end. */
+static int
 draw_mode_keys(const struct app *a, int row)
 {
 	int col = 0;
@@ -276,6 +287,7 @@ draw_mode_keys(const struct app *a, int row)
 			col += (int)strlen(item) + 2;
 		}
 	}
+	return col;
 }
 
 /* The panel's second line: the keys of the mode and phase. */
@@ -307,13 +319,51 @@ prompt_label(enum prompt_for p)
 	return "";
 }
 
+/*
+ * The message from col on.  One too long loses its start, not its end:
+ * "PATH: REASON" keeps the reason and the file's name.
+ */
+static void
+draw_message(int row, int col, const char *msg)
+{
+	int room = COLS - col, len = (int)strlen(msg);
+	const char *tail;
+
+	if (room <= 3)
+		return;
+	if (len <= room) {
+		mvaddstr(row, col, msg);
+		return;
+	}
+	tail = msg + len - (room - 3);
+	while (((unsigned char)*tail & 0xc0) == 0x80)
+		tail++;			/* not inside a UTF-8 character */
+	mvaddstr(row, col, "...");
+	addstr(tail);
+}
+
+/* Which glyph is who, at the right end of the first line, after end. */
+static void
+draw_legend(const struct ui *u, int row, int end)
+{
+	char legend[64];
+	int w;
+
+	snprintf(legend, sizeof legend, "you %s  reactor %s",
+	    u->unicode ? arrows_utf8[0] : ">", u->unicode ? triangles_utf8[0] :
+	    "R");
+	w = (int)strlen(legend) - (u->unicode ? 4 : 0);	/* 3-byte glyphs */
+	if (COLS - w >= end)
+		mvaddstr(row, COLS - w, legend);
+}
+
 static void
 draw_panel(const struct ui *u, const struct app *a)
 {
 	int row = u->lay.panel_top, col;
 	char line[512];
 
-	draw_mode_keys(a, row);
+	draw_legend(u, row, draw_mode_keys(a, row));
 	draw_hints(a, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
 	if (a->prompt != PROMPT_NONE) {
@@ -334,8 +384,7 @@ draw_panel(const struct ui *u, const struct app *a)
 		} else {
 			col = 0;
 		}
-		if (col < COLS)
-			mvaddnstr(row + 2, col, a->message, COLS - col);
+		draw_message(row + 2, col, a->message);
 	}
 }
 
