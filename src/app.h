@@ -86,6 +86,8 @@ struct app_extra {
 	struct pm_pose pose;
 };
 #define APP_MSG_MAX 160
+#define APP_LIST_BUDGET 0.04	/* s of reading when the list opens */
+#define APP_FILL_BUDGET 0.005	/* s of reading per tick after that */
 
 struct app {
 	double rate;			/* 40 */
@@ -130,9 +132,16 @@ struct app {
 	double replay_speed;		/* 0.25 .. 4 */
 	int replay_paused;
 
-	/* Takes list. */
+	/*
+	 * Takes list: also the cache of what was read of each file, so
+	 * listing again reads only new and changed files; those not read
+	 * yet (pending) are read a few each tick.
+	 */
 	struct store_entry *entries;
 	size_t nentries, sel;
+	size_t takes_top;		/* first row shown */
+	int takes_page;			/* rows shown (the front end sets it) */
+	size_t takes_pending;		/* entries not read yet */
 
 	/* Prompt: a one-line editor in the panel. */
 	enum prompt_for prompt;
