@@ -13,7 +13,7 @@ enum { TUNE_OPT_TRIALS, TUNE_OPT_OUTPUT };
 
 static const struct cmd_option tune_options[] = {
 	[TUNE_OPT_TRIALS] = { "trials", 0, "N",
-	    "try at most N parameter sets (30)" },
+	    "try at most N parameter sets (25)" },
 	[TUNE_OPT_OUTPUT] = { "output", 'o', "FILE",
 	    "write to FILE (may be TAKE), not standard output" },
 	{ NULL, 0, NULL, NULL }

@@ -427,8 +427,9 @@ void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
  * (its other fields are left as they were).  At most max_trials
  * parameter sets are tried, the starting one included, and each costs at
  * most a fixed number of held-out steps times training rows, so a long
- * take holds out samples of itself: about 1 s a trial for a 60 s take,
- * 2 s for an hour.  Deterministic; allocates; no I/O.
+ * take (over about 4 minutes) holds out samples of itself: a trial
+ * takes about 0.07 s for a 60 s take, 1.5 s for an hour-long one.
+ * Deterministic; allocates; no I/O.
  *
  * PM_OK; PM_ERR_PARAM (p out of range, max_trials < 1), PM_ERR_VALUE (a
  * pose not finite), PM_ERR_SHORT (under 16 s, or nothing trains on what
@@ -441,7 +442,7 @@ struct pm_tune_report {
 	long steps;		/* held-out steps synthesised in all */
 };
 
-#define PM_TUNE_TRIALS	30	/* a budget that suits most takes */
+#define PM_TUNE_TRIALS	25	/* a budget that suits most takes */
 
 enum pm_error pm_tune(const struct pm_pose *main,
     const struct pm_pose *reactor, const unsigned char *skip, size_t n,
