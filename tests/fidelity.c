@@ -37,7 +37,9 @@
  * --detail, --smooth, --look-lag, --present, --near and --target set one
  * parameter each (look_mode, detail_gain, smooth, look_lag, w_present,
  * near_scale, balance_target); --set NAME=VALUE sets any by its name
- * in the engine's table (src/engine/params.c).
+ * in the engine's table (src/engine/params.c); --tune N tunes each
+ * demonstration with pm_tune() (N trials) before training, and prints
+ * what it chose.
  * Everything is a pure function of the fixed seeds below: the output is
  * the same on every run.
  */
