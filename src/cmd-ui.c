@@ -219,6 +219,10 @@ cmd_ui(int argc, char **argv)
 	path = p.nrest > 0 ? p.rest[0] :
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
+	/* What only the terminal shows or the takes list holds. */
+	if (headless && (opt.ascii || opt.no_color || dir != NULL))
+		return cmd_usage_error(NULL, "--ascii, --no-color and "
+		    "--takes-dir are for the interface: not with --headless");
 	if (headless)
 		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
 		    nmore, hold_given);
@@ -226,6 +230,12 @@ cmd_ui(int argc, char **argv)
 	    live.fast)
 		return cmd_usage_error(NULL, "--duration, --record, --fast "
 		    "and --paper go with --headless");
+#ifndef HAVE_INTERFACE
+	/* configure --disable-interface: no curses in this build. */
+	cmd_error("built without the terminal interface: use --headless "
+	    "or a command (puppetmaster --help)");
+	return 1;
+#endif
 
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);

@@ -77,8 +77,6 @@ const struct key_binding keys_table[] = {
 	K(REPLAY, KEY_APP_HOME, TO_START, "Home/End", "either end"),
 	ALSO(REPLAY, KEY_APP_END, TO_END),
 
-	K(TAKES, KEY_APP_UP, SELECT_UP, "Up/Down", "select"),
-	ALSO(TAKES, KEY_APP_DOWN, SELECT_DOWN),
 	K(TAKES, KEY_APP_ENTER, USE, "Enter", "use"),
 	K(TAKES, 'v', REPLAY_SELECTED, "v", "replay"),
 	K(TAKES, 's', SAVE_ACTIVE, "s", "save active"),
@@ -87,6 +85,14 @@ const struct key_binding keys_table[] = {
 	ALSO(TAKES, KEY_APP_DELETE, DELETE),
 	K(TAKES, 'l', LOAD, "l", "load a file"),
 	K(TAKES, 'i', TRIM_SELECTED, "i", "trim pauses"),
+	/* Last, so the ? overlay still fits 80x24. */
+	K(TAKES, KEY_APP_UP, SELECT_UP, "Up/Down/PgUp/PgDn/Home/End",
+	    "move"),
+	ALSO(TAKES, KEY_APP_DOWN, SELECT_DOWN),
+	ALSO(TAKES, KEY_APP_PGUP, SELECT_PAGE_UP),
+	ALSO(TAKES, KEY_APP_PGDN, SELECT_PAGE_DOWN),
+	ALSO(TAKES, KEY_APP_HOME, SELECT_FIRST),
+	ALSO(TAKES, KEY_APP_END, SELECT_LAST),
 
 	K(PROMPT, KEY_APP_ENTER, PROMPT_DONE, "Enter", "done"),
 	K(PROMPT, KEY_APP_ESC, PROMPT_CANCEL, "Esc", "cancel"),
