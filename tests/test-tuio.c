@@ -568,6 +568,30 @@ test_silence_is_lost(void **state)
 	assert_pose(&fx->ev[2], INPUT_MAIN, 50, 30, 0);
 }
 
+/* The 1€ filter smooths the look the short way round, across pi too. */
+static void
+test_filter_wraps_the_look(void **state)
+{
+	struct fx *fx = *state;
+	struct obj o = { 10, 0, 0.5f, 0.5f, -3.1f };	/* look 3.1 */
+
+	reopen(fx, "filter");
+	send_frame(fx, 1, &o, 1, NULL, -1);
+	wait_events(fx, 1);
+	o.a = 3.1f;					/* look -3.1 */
+	for (int f = 2; f < 8; f++) {
+		send_frame(fx, f, &o, 1, NULL, -1);
+		wait_events(fx, f);
+	}
+	/* Between 3.1 and -3.1 through pi, never through 0. */
+	for (int i = 0; i < fx->nev; i++)
+		if (fabs(fx->ev[i].pose.dir) < 3.0)
+			fail_msg("look %g in event %d", fx->ev[i].pose.dir, i);
+	/* And it went up from 3.1, towards pi and past it. */
+	assert_true(fx->ev[fx->nev - 1].pose.dir > fx->ev[0].pose.dir + 1e-3 ||
+	    fx->ev[fx->nev - 1].pose.dir < 0);
+}
+
 static lo_message
 msg_cur(int32_t session, float x, float y)
 {
@@ -945,6 +969,8 @@ main(int argc, char **argv)
 		cmocka_unit_test_setup_teardown(test_silence_is_lost,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_finger_drives_main,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_filter_wraps_the_look,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_other_profiles_ignored,
 		    setup, teardown),
