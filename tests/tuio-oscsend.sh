@@ -2,8 +2,8 @@
 # TUIO sent by another program, liblo's oscsend, one message at a time:
 # the pose it gives, a late frame dropped, a bad message counted with
 # nothing printed, and a loss.  The events are read by test-tuio's
-# --listen helper (which opens the tuio backend on a 100 x 60 stage)
-# until the program's own headless mode can take its place.
+# --listen helper (which opens the tuio backend on a 100 x 60 stage);
+# tests/tuio-live.sh records whole scenarios through the program itself.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 if ! command -v oscsend >/dev/null 2>&1; then
