@@ -111,6 +111,7 @@ else ok; fi
 # A short dropout is bridged, not recorded as standing still.
 begin headless-short-dropout-bridged
 {
+	sleep 0.5	# a slow (ASan) start would take the first two at once
 	echo "main 10 10 0"; sleep 0.1
 	echo "main lost"; sleep 0.2
 	echo "main 30 10 0"; sleep 0.1
