@@ -1,16 +1,18 @@
 # One non-recursive Makefile for the engine library, the program, the
 # data, the manuals and the tests.
 
-AM_CFLAGS = $(WARN_CFLAGS)
-AM_CPPFLAGS = -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+AM_CFLAGS = $(PM_CFLAGS) $(WARN_CFLAGS)
+AM_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
 
 # The engine: no I/O, no curses, no globals.  libpuppetmaster, shared
 # and static, with its header and pkg-config file, so games and robots
 # can embed it; it exports only what puppetmaster.h declares.  The tests
 # link the same objects through libpmengine, internals and all.
 ACLOCAL_AMFLAGS = -I m4
+# Debian's ar is deterministic already and warns at the u of "cru".
+ARFLAGS = cr
 noinst_LTLIBRARIES = libpmengine.la
-libpmengine_la_CPPFLAGS = -I$(srcdir)/src/engine
+libpmengine_la_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src/engine
 libpmengine_la_CFLAGS = $(AM_CFLAGS) $(ENGINE_CFLAGS)
 libpmengine_la_LIBADD = $(LIBM)
 libpmengine_la_SOURCES = \
@@ -23,7 +25,8 @@ libpmengine_la_SOURCES = \
 	src/engine/match.c \
 	src/engine/synth.c \
 	src/engine/crowd.c \
-	src/engine/cast.c
+	src/engine/cast.c \
+	src/engine/tune.c
 
 lib_LTLIBRARIES = libpuppetmaster.la
 include_HEADERS = src/engine/puppetmaster.h
@@ -47,7 +50,7 @@ libpmcore_a_SOURCES = \
 	src/take.h src/take.c src/safe-output.h src/safe-output.c \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \
-	src/cmd-bench.c src/cmd-trim.c src/trim.h src/trim.c \
+	src/cmd-bench.c src/cmd-trim.c src/cmd-tune.c src/trim.h src/trim.c \
 	src/cmd-plot.c src/svg.h src/svg.c \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
@@ -60,11 +63,16 @@ libpmcore_a_SOURCES = \
 # interface (curses only draws and reads keys) and the headless mode.
 noinst_LIBRARIES += libpmui.a
 libpmui_a_SOURCES = \
-	src/ui.h src/ui.c src/ui-draw.c src/ui-layout.c src/ui-restore.c \
-	src/input.h src/input.c src/input-options.c src/input-curses.c src/input-script.c \
+	src/ui.h src/ui-layout.c \
+	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
 	src/loop.h src/loop.c src/live.h src/cmd-live.c \
 	src/cmd-ui.c src/commands.c
+# Without it (--disable-interface) the headless mode and the commands.
+if HAVE_INTERFACE
+libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
+	src/input-curses.c
+endif
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.c
 endif
@@ -92,7 +100,11 @@ tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
 
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
-dist_man_MANS = man/puppetmaster.1 man/puppetmaster-take.5
+# Documentation: the README, what changed and the licence.
+dist_doc_DATA = README.md NEWS COPYING
+
+# The manuals: configure writes the version, date and data directory in.
+man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
 
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
@@ -104,7 +116,10 @@ AM_TESTS_ENVIRONMENT = \
 	TOP_SRCDIR='$(abs_top_srcdir)'; \
 	TOP_BUILDDIR='$(abs_top_builddir)'; \
 	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
-	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR;
+	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
+	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
+	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
+	MAKE CC CFLAGS CXX CXXFLAGS;
 
 SHELL_TESTS = \
 	tests/cli.sh \
@@ -113,10 +128,13 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/tune.sh \
 	tests/plot.sh \
 	tests/no-cycles.sh \
 	tests/ui.sh \
-	tests/library.sh
+	tests/library.sh \
+	tests/embed.sh \
+	tests/manuals.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 
@@ -128,6 +146,7 @@ UNIT_TESTS = \
 	tests/test-match \
 	tests/test-take \
 	tests/test-behaviour \
+	tests/test-tune \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
@@ -232,6 +251,9 @@ tests_test_take_LDADD = $(TEST_LIBS)
 tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
 tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_behaviour_LDADD = $(TEST_LIBS)
+tests_test_tune_SOURCES = tests/test-tune.c tests/puppeteer.c tests/puppeteer.h
+tests_test_tune_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_tune_LDADD = $(TEST_LIBS)
 tests_test_trim_SOURCES = tests/test-trim.c
 tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_trim_LDADD = $(TEST_LIBS)
@@ -291,7 +313,11 @@ tests_fidelity_LDADD = libpmengine.la
 
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
-	tools/setup.sh tools/bandwidth.sh README.md data/README.md
+	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
+	tools/reproducible.sh tools/no-interface-check.sh .ci/run \
+	data/README.md \
+	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
+	examples/embed.c
 
 # The engine's benchmark (figures for the notes; never a timed test).
 bench: puppetmaster
