@@ -24,6 +24,7 @@ libpmengine_la_SOURCES = \
 	src/engine/behavior.c \
 	src/engine/match.c \
 	src/engine/synth.c \
+	src/engine/transition.c \
 	src/engine/crowd.c \
 	src/engine/cast.c \
 	src/engine/tune.c
@@ -152,6 +153,7 @@ UNIT_TESTS = \
 	tests/test-store \
 	tests/test-recorder \
 	tests/test-search \
+	tests/test-transitions \
 	tests/test-crowd \
 	tests/test-cast \
 	tests/test-session \
@@ -269,6 +271,9 @@ tests_test_session_LDADD = $(TEST_LIBS)
 tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
 tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_search_LDADD = $(TEST_LIBS)
+tests_test_transitions_SOURCES = tests/test-transitions.c tests/puppeteer.c tests/puppeteer.h
+tests_test_transitions_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_transitions_LDADD = $(TEST_LIBS)
 tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)

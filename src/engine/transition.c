@@ -1,0 +1,60 @@
+/*
+ * transition.c - moving from one stretch of the training to another
+ * without trailing or jerking: a stretch plays on unless the situation
+ * really changed, and where it does jump, the offset from the old motion
+ * is blended out over a half-life (inertialization, as motion matching
+ * does) instead of averaging every step.
+ */
+#include <stdlib.h>
+
+#include "internal.h"
+
+double
+pm_blend(struct pm_blend *bl, double v, int jump, double keep, int angle)
+{
+	double out;
+
+	if (jump && keep > 0)
+		bl->off += angle ? pm_wrap(bl->last - v) : bl->last - v;
+	if (angle)
+		bl->off = pm_wrap(bl->off);
+	bl->last = v;
+	out = angle ? pm_wrap(v + bl->off) : v + bl->off;
+	bl->off *= keep;
+	return out;
+}
+
+long
+pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
+    int len, long j, long c, long run, int coherent)
+{
+	double dj, dc;
+	int stands = h->sit[pm_history_slot(h, 0)][PM_SIT_SPEED_M] <=
+	    b->still_step;
+
+	/* No stretch to play on: the start, the training's end, a gap. */
+	if (c < 0 || c == j || c < len - 1 || c > (long)b->n - 2 ||
+	    !pm_window_ok(b, c, len))
+		return j;
+	/*
+	 * While the main character stands, the metric's hold of the last
+	 * target (the window before c), or a choice close by, holds it: the
+	 * reactor stays where it is relative to the main character, as it
+	 * must when the training has no such stand to play.  Moving, close
+	 * by is no real change either: the stretch plays on.
+	 */
+	if (stands && (j == c - 1 || labs(j - c) <= b->near_rows))
+		return c - 1;
+	if (labs(j - c) <= b->near_rows || run < b->min_rows)
+		return c;
+	if (b->p.leave_cost <= 0)
+		return j;
+	if (coherent) {
+		dj = pm_coherence_score(b, h, len, j);
+		dc = pm_coherence_score(b, h, len, c);
+	} else {
+		dj = pm_situation_score(b, h, len, j);
+		dc = pm_situation_score(b, h, len, c);
+	}
+	return dc - dj <= b->p.leave_cost * dc ? c : j;
+}
