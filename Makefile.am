@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: ISC
 # One non-recursive Makefile for the engine library, the program, the
 # data, the manuals and the tests.
 
@@ -135,7 +136,8 @@ SHELL_TESTS = \
 	tests/ui.sh \
 	tests/library.sh \
 	tests/embed.sh \
-	tests/manuals.sh
+	tests/manuals.sh \
+	tests/licence.sh
 TESTS = $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 

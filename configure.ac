@@ -1,3 +1,4 @@
+dnl SPDX-License-Identifier: ISC
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
 AC_INIT([puppetmaster], [0.1.0],

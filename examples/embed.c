@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * embed.c - train a behaviour and drive a reactor with libpuppetmaster.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * app.c - modes, the record/replay panel, the takes list and the user's
  * characters, as plain C (see app.h).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * app.h - the interactive program's state and logic, without a terminal.
  *

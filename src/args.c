@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * args.c - options by table: getopt_long's arrays and --help are both
  * made from a command's struct cmd_option list (see args.h).

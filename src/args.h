@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * args.h - a command's options as one table that both the parser and
  * --help read, so the two cannot disagree (tmux's cmd_entry is the model).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-bench.c - puppetmaster bench: what a step of the engine costs.
  *

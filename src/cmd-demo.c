@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-demo.c - puppetmaster demo: the bundled (or a given) behaviour
  * driven along the bundled walk, headless, with a report of what the

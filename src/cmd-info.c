@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-info.c - puppetmaster info: a summary of a take file.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-live.c - puppetmaster --headless: the session of session.h driven
  * by inputs with no terminal.  Inputs drive the main character (and the

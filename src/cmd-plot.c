@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-plot.c - puppetmaster plot: a take's paths on its stage as SVG.
  *

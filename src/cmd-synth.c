@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-synth.c - puppetmaster synth: train on a behaviour, drive the main
  * character along an input path, write the reaction as a take.

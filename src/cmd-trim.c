@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-trim.c - puppetmaster trim: take the pauses out of a take.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-tune.c - puppetmaster tune: choose a behaviour's engine parameters
  * by its own demonstration (pm_tune()) and write them into the take.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd-ui.c - puppetmaster [OPTIONS] [BEHAVIOR]: the terminal interface.
  */

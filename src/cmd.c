@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd.c - what the commands share: messages and reading takes (cmd.h).
  * main.c and the cmd-*.c call down into here, so none of them calls

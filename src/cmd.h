@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cmd.h - the subcommands of puppetmaster(1).  Each takes the arguments
  * after its name (argv[0] is the subcommand) and returns the exit status:

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * commands.c - the commands of puppetmaster(1): one line each.  Each
  * command's name, function, usage, summary and options are its

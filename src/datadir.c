@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * datadir.c - where the bundled behaviours are: PUPPETMASTER_DATADIR if
  * set (the tests and tools/setup.sh point it at the source tree's data/),

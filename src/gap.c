@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * gap.c - bridging or marking a tracker's dropouts (see gap.h).
  */

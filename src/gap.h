@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * gap.h - a tracker's dropout while recording, so it is not learned as
  * the character standing still.  Rows go through gap_row(): while a

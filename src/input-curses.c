@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-curses.c - the terminal's keys and mouse as an input backend.
  *

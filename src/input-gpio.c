@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-gpio.c - GPIO pucks and buttons through libgpiod.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-lines.c - a text protocol for other programs, on standard input
  * or a named pipe, one command a line:

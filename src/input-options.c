@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-options.c - reading an input spec's "key=value,..." options, for
  * every backend (input.h).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-script.c - a take's path fed as if a user drove it: one row per
  * tick at the take's rate, for demos and scripted replay tests.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input-tuio.c - TUIO 1.1 over UDP as an input backend: a tracker such as
  * reacTIVision follows fiducial markers (/tuio/2Dobj) or a touch table

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * input.c - the table of input backends and opening one by its spec
  * (the backends' shared option parsing is in input-options.c, so the

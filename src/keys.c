@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * keys.c - the interface's keys, one table (see keys.h), and the texts
  * made from it.

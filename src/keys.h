@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * keys.h - every key of the interface, once: which mode it works in,
  * what it does, and how the panel, the ? overlay and the manual name it

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * live.h - the headless real-time mode (cmd-live.c).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * loop.c - poll the inputs up to the next tick (see loop.h).
  */

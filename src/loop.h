@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * loop.h - the real-time loop's input half, shared by the terminal
  * interface and the headless mode: one poll() over every input's

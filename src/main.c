@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * main.c - puppetmaster(1): dispatch to a subcommand.
  */

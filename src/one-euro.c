@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * one-euro.c - the 1€ filter (see one-euro.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * one-euro.h - the 1€ filter (Casiez, Roussel and Vogel, CHI 2012): a
  * low-pass filter whose cutoff rises with the speed of the signal, so a

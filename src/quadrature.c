@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * quadrature.c - a pure quadrature decoder and an edge time filter.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * recorder.c - write a take while it is being recorded.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * recorder.h - a take written to disk as it is recorded.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * safe-output.c - write a path atomically if it is a file, in place if
  * it is anything else (see safe-output.h).

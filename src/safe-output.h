@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * safe-output.h - open an output path the way its kind of file wants.
  *

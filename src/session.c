@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * session.c - the reactors, the tracker's dropouts and the recording of
  * one live session (session.h).

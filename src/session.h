@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * session.h - one live session, shared by the interface (app.c) and the
  * headless mode (cmd-live.c): the reactors the engine plays (a cast),

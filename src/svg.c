@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * svg.c - writing SVG by hand: a document root, escaped text.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * svg.h - the little of SVG that plots need, written by hand: a document,
  * text that is always well-formed XML, and numbers in the C locale's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * take.c - read and write take files (puppetmaster-take(5)).
  *

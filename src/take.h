@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * take.h - take files: the CSV format of demonstrations, inputs and
  * outputs (man puppetmaster-take(5)).

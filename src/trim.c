@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * trim.c - shortening idle stretches of a take (see trim.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * trim.h - pauses taken out of a demonstration.  A designer who stops to
  * catch their breath is not showing a behaviour ("if you pause to catch

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * ui-draw.c - drawing each part of the screen: status line, stage with
  * both characters, takes list, panel, help overlay.  Everything is drawn

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * ui-layout.c - the stage on the character grid: the largest area that
  * keeps the stage's aspect ratio, a cell being about twice as tall as

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * ui-restore.c - put the terminal back when a signal kills the program.
  *

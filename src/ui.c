@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * ui.c - the curses front end: the terminal set up, then the real-time
  * loop of loop.c with drawing on each 40 Hz tick; signals only set flags.

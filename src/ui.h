@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * ui.h - the curses front end: the main loop (ui.c) and the drawing of
  * each screen part (ui-draw.c).  The curses code only draws and reads;

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Every kind of bad take file, through the real program: exit status 1,
 # one line on stderr naming file and line (and column), no crash, and an
 # existing output file left as it was.

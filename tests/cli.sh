@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # The command line: options, exit statuses, synth's output and start pose.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 

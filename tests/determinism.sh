@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # The same behaviour and input give byte-identical output on every run.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Embedding the engine as its manual says: the example of puppetmaster(3)
 # is examples/embed.c, and it builds and runs as C and as C++ against a
 # copy installed with make install DESTDIR=..., found by pkg-config.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.

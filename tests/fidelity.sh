@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # The fidelity benchmark, quick, with its floors: the engine's reactions
 # must stay clearly nearer the puppeteers than a blind replay, start well,
 # keep still when the user does, jitter no more than the puppeteers, and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: ISC
 # lib.sh - sourced by the shell tests.  Each case prints cmocka-style
 # "[ RUN ]" and "[ OK ]" / "[ FAILED ]" lines, so the summary counts the
 # cases of shell tests and cmocka programs alike.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # libpuppetmaster as built: it exports exactly the functions puppetmaster.h
 # declares, none of the engine's internals, and the program links it
 # through that public interface alone.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # The input layer's script and lines backends, end to end through the
 # headless mode; and the headless mode's options and errors.
 . "${TOP_SRCDIR:?}/tests/lib.sh"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * make-takes.c - write a demonstration take played by a scripted
  * puppeteer: a wandering main character and a rule-based reactor.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # The manuals as configure wrote them: mandoc -Tlint finds nothing in
 # any, each carries this version, and none is left with an @VARIABLE@.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
@@ -18,8 +19,8 @@ for page in puppetmaster.1 puppetmaster-take.5 puppetmaster.3; do
 	elif grep -q '@[A-Za-z_]*@' "$file"; then
 		fail "left unsubstituted: $(grep -o '@[A-Za-z_]*@' "$file" |
 		    sort -u | tr '\n' ' ')"
-	elif ! head -n 1 "$file" | grep -q "\"puppetmaster $version\""; then
-		fail "not of version $version: $(head -n 1 "$file")"
+	elif ! grep -m 1 "^\.TH" "$file" | grep -q "\"puppetmaster $version\""; then
+		fail "not of version $version: $(grep -m 1 "^\.TH" "$file")"
 	else
 		ok
 	fi

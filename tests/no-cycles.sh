@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # No circles among the source files: which file calls which is read from
 # the built objects (nm: U is a call out, T/D/B/R a definition), and
 # tsort(1) must find an order in which every file only calls those after

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Every kind of output path, through the real program: a file or a new
 # path is replaced atomically, a symbolic link keeps being one, anything
 # else (device, FIFO, pipe) is written in place and stays what it was, and

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # puppetmaster plot: the SVG is parsed (xmllint) and its content checked:
 # paths with a point per row inside the stage, ticks and time marks as
 # often as asked, the legend, --synth's two panels, and bad input.

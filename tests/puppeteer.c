@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * puppeteer.c - scripted puppeteers: main-character paths, rule-based
  * reactors and the relation measurements that check them.

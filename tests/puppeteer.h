@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * puppeteer.h - scripted puppeteers: deterministic, rule-based
  * demonstrators for tests and for making bundled behaviours.

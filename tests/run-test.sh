@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Run one test under a time limit, so a hang fails instead of stalling
 # make check.  Exit codes pass through (0 pass, 77 skip, else fail).
 limit=${TEST_TIMEOUT:-300}

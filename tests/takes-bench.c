@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * takes-bench.c - how long the takes list takes to open with 500 takes
  * of a minute in the folder (issue: it took 2-4 s every time, and after

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-app.c - the interface's logic without a terminal: driving with
  * keys and pointer, play, the record/accept/play cycle, replay, the

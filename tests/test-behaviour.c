@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-behaviour.c - train on scripted demonstrations and check, on a
  * new main path, that the reaction keeps the demonstrated relation

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-cast.c - a cast steps several reactors in one call: exactly what
  * proposing, separating on the stage and committing by hand gives, and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-crowd.c - several reactors at once: they keep apart, and each
  * still plays its own behaviour.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-features.c - the features of section 4.2 on cases worked by hand.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-gpio.c - the GPIO backend against a scripted fake chip.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-haar.c - the Haar decomposition behind the motion detail.
  */

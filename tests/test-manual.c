@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-manual.c - the tables the program runs on against what it tells:
  * every option of every command is in that command's --help and in

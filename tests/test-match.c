@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-match.c - BestMatch: the balancer, coherence continuing recent
  * regions, the start, and an independent check of the situation search.

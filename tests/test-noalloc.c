@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-noalloc.c - pm_synth_step() and pm_cast_step() never allocate:
  * malloc, calloc, realloc and free are wrapped at link time

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-one-euro.c - the 1€ filter: the first value passes, a still
  * signal's noise is smoothed, a fast move goes through with little lag

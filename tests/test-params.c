@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-params.c - the parameter table: defaults, the paper's set, the
  * checks naming the field, access by name, and callers built against a

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-quadrature.c - the quadrature decoder and the edge time filter.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-recorder.c - a take written while it is recorded: what is on
  * disk after each second, after a crash, after close, and after a write

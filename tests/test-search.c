@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-search.c - the carried-on searches choose what the plain ones
  * choose, step after step over long runs (ties aside: where two windows

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-session.c - the live session both front ends share: its cast is
  * what synth plays, a recording with further reactors is what

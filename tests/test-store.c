@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-store.c - the takes directory: where it is, listing, save,
  * rename, delete, and the names and paths it refuses.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-take.c - take files: every error message, round trips, and the
  * atomic write (puppetmaster-take(5)).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-transitions.c - how the reactor moves from one stretch of the
  * training to another: a jump's offset blended out over a half-life

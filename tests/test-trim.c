@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-trim.c - pauses taken out of a take, and nothing else.
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-tuio.c - the TUIO input backend, fed real OSC packets over
  * loopback with liblo: poses and losses from frames, late frames and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * test-tune.c - pm_tune(): deterministic, better on held-out blocks than
  * the defaults for a scripted puppeteer (by its own score, re-measured),

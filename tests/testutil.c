@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * testutil.c - helpers the cmocka tests share (testutil.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * testutil.h - helpers the cmocka tests share: a scratch directory under
  * /tmp and its removal, whole files written and read back, a count of a

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # TUIO as a lab sends it, through the real program: puppetmaster
 # --headless --input tuio records a take while tests/tuio-send plays
 # reacTIVision-like trackers (bundles built with liblo: source, alive,

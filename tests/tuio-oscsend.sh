@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # TUIO sent by another program, liblo's oscsend, one message at a time:
 # the pose it gives, a late frame dropped, a bad message counted with
 # nothing printed, and a loss.  The events are read by test-tuio's

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * tuio-send.c - plays one or more TUIO trackers for the tests, as
  * reacTIVision sends: per frame and profile one bundle "source, alive,

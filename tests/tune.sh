@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # puppetmaster tune: a behaviour's parameters chosen by its own
 # demonstration, written into the take, shown by info, used by training,
 # overridden by --paper; bad input gets one line.

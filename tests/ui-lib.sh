@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: ISC
 # ui-lib.sh - sourced by the end-to-end tests: the real program in tmux
 # on a private server, a fixed size, keys with send-keys, the screen with
 # capture-pane, and polling with a deadline rather than sleeping.

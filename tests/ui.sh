@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # End to end: the real interface in tmux, read off the screen.
 . "${TOP_SRCDIR:?}/tests/ui-lib.sh"
 

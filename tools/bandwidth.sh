@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Bytes per second the interface writes to its terminal while playing,
 # with both characters moving: the program runs in an 80x24 tmux pane,
 # tmux's pipe-pane counts every byte it writes, and the keys walk the

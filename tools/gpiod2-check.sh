@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Build and test the libgpiod 2.x path on Debian 12: libgpiod-dev from
 # bookworm-backports, unpacked under $GPIOD2 (nothing is installed), the
 # backports source derived from the system's own debian.sources.

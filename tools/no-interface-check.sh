@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # ./configure --disable-interface builds the library, the commands and
 # the headless mode without ncurses: a build from the release tarball
 # that links no curses, runs a command and the headless mode, and says

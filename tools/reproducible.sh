@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Two builds of one release tarball, unpacked in folders of different
 # names and depths, must give byte-identical stripped binaries: the
 # program and the shared library.  No build or source path may be in

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: ISC
 # Set up a Debian 12 machine for Puppet Master from a fresh clone, build,
 # and then either start the program or run every test:
 #

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * behavior.c - training: the demonstration's features, their spreads and
  * the high-frequency detail of the reactor's path.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * cast.c - several reactors answering one main character on one stage,
  * stepped together: every one proposes, the crowd is kept apart and on

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * crowd.c - several reactors on one stage do not walk through each
  * other: after each proposes its step, overlapping pairs are pushed apart.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * features.c - the features of section 4.2, computed the same way for the
  * training data and for the live history.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * haar.c - Haar wavelets for the motion detail (section 4.4).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * internal.h - what the engine's files share; not part of the public API
  * (tests include it to check the pieces one by one).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * match.c - BestMatch, section 4.3: situation similarity against the
  * whole training, generated-path coherency against the regions recently

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * params.c - the engine's parameters in one table: for each its name,
  * type, default (tuned with the fidelity benchmark, tests/fidelity.c),

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * puppetmaster.h - the Puppet Master behaviour engine.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * synth.c - one live reactor: BestMatch with dynamic balancing (4.3) and
  * output generation (4.4), one step per call, with no allocation.

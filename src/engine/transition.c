@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * transition.c - moving from one stretch of the training to another
  * without trailing or jerking: a stretch plays on unless the situation

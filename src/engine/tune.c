@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: ISC */
 /*
  * tune.c - choosing a behaviour's parameters by its demonstration: hold
  * out blocks of it, synthesise each block from a behaviour trained on the
