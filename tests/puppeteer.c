@@ -16,6 +16,7 @@
 #include "puppeteer.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #ifndef M_PI
@@ -1236,4 +1237,38 @@ relation_measure(const struct pm_pose *main, const struct pm_pose *reactor,
 	out->facing_motion = n_motion ?
 	    out->facing_motion / (double)n_motion : 0;
 	out->orbit_rate = n_orbit ? out->orbit_rate / (double)n_orbit : 0;
+}
+
+struct pup_demo *
+pup_demo_new(enum puppeteer_kind kind, size_t nt, size_t ni, double rate,
+    const uint64_t seeds[3])
+{
+	struct pup_demo *d = calloc(1, sizeof *d);
+
+	if (d == NULL)
+		return NULL;
+	d->nt = nt;
+	d->ni = ni;
+	d->tm = malloc(nt * sizeof *d->tm);
+	d->tr = malloc(nt * sizeof *d->tr);
+	d->im = malloc(ni * sizeof *d->im);
+	if (d->tm == NULL || d->tr == NULL || d->im == NULL) {
+		pup_demo_free(d);
+		return NULL;
+	}
+	path_wander(d->tm, nt, rate, 100, 60, seeds[0]);
+	puppeteer_react(kind, d->tm, nt, rate, NULL, seeds[1], d->tr);
+	path_wander(d->im, ni, rate, 100, 60, seeds[2]);
+	return d;
+}
+
+void
+pup_demo_free(struct pup_demo *d)
+{
+	if (d == NULL)
+		return;
+	free(d->tm);
+	free(d->tr);
+	free(d->im);
+	free(d);
 }

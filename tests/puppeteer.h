@@ -156,6 +156,23 @@ void puppeteer_react_stage(enum puppeteer_kind k, const struct pm_pose *main,
     const struct pm_pose *start, uint64_t seed, struct pm_pose *reactor);
 
 /*
+ * A scripted demonstration and a new main path, as the engine's tests
+ * use them: the main character wanders nt steps on a 100 x 60 stage
+ * (path seed seeds[0]), the puppeteer reacts (seeds[1]), and the main
+ * character wanders a new path of ni steps (seeds[2]).  NULL when out of
+ * memory; free with pup_demo_free().
+ */
+struct pup_demo {
+	size_t nt, ni;
+	struct pm_pose *tm, *tr;	/* the demonstration: main, reactor */
+	struct pm_pose *im;		/* the new main path */
+};
+
+struct pup_demo *pup_demo_new(enum puppeteer_kind kind, size_t nt,
+    size_t ni, double rate, const uint64_t seeds[3]);
+void pup_demo_free(struct pup_demo *d);
+
+/*
  * How a reactor R moved in relation to a main character M.  Below, for
  * one sample, d = |R - M|; f and l are R's position in M's frame, forward
  * along M's look and to its left; v_R and v_M are backward-difference

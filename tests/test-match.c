@@ -19,41 +19,19 @@
 
 #define RATE 40.0
 
-struct fixture {
-	size_t nt, ni;
-	struct pm_pose *tm, *tr, *im;
-};
-
-static struct fixture *
+static struct pup_demo *
 fixture_new(enum puppeteer_kind kind, size_t nt, size_t ni)
 {
-	struct fixture *f = calloc(1, sizeof *f);
+	static const uint64_t seeds[3] = { 5, 6, 8 };
+	struct pup_demo *d = pup_demo_new(kind, nt, ni, RATE, seeds);
 
-	assert_non_null(f);
-	f->nt = nt;
-	f->ni = ni;
-	f->tm = malloc(nt * sizeof *f->tm);
-	f->tr = malloc(nt * sizeof *f->tr);
-	f->im = malloc(ni * sizeof *f->im);
-	assert_true(f->tm && f->tr && f->im);
-	path_wander(f->tm, nt, RATE, 100, 60, 5);
-	puppeteer_react(kind, f->tm, nt, RATE, NULL, 6, f->tr);
-	path_wander(f->im, ni, RATE, 100, 60, 8);
-	return f;
-}
-
-static void
-fixture_free(struct fixture *f)
-{
-	free(f->tm);
-	free(f->tr);
-	free(f->im);
-	free(f);
+	assert_non_null(d);
+	return d;
 }
 
 /* Share of situation matches over steps [from, to). */
 static double
-situation_share(const struct pm_params *p, struct fixture *f, size_t from,
+situation_share(const struct pm_params *p, struct pup_demo *f, size_t from,
     size_t to)
 {
 	struct pm_behavior *b;
@@ -80,7 +58,7 @@ situation_share(const struct pm_params *p, struct fixture *f, size_t from,
 static void
 test_balance_holds_ratio(void **state)
 {
-	struct fixture *f = fixture_new(PUP_CIRCLER, 60 * 40, 240 * 40);
+	struct pup_demo *f = fixture_new(PUP_CIRCLER, 60 * 40, 240 * 40);
 	struct pm_params p;
 	double all, late, quarter;
 
@@ -98,7 +76,7 @@ test_balance_holds_ratio(void **state)
 	quarter = situation_share(&p, f, 1, f->ni);
 	print_message("with target 0.25: %.3f\n", quarter);
 	assert_true(fabs(quarter - 0.25) < 0.03);
-	fixture_free(f);
+	pup_demo_free(f);
 }
 
 /*
@@ -110,7 +88,7 @@ test_balance_holds_ratio(void **state)
 static void
 test_coherence_continues_recent_regions(void **state)
 {
-	struct fixture *f = fixture_new(PUP_FOLLOWER, 40 * 40, 60 * 40);
+	struct pup_demo *f = fixture_new(PUP_FOLLOWER, 40 * 40, 60 * 40);
 	struct pm_behavior *b;
 	struct pm_synth *s;
 	struct pm_params p;
@@ -165,7 +143,7 @@ test_coherence_continues_recent_regions(void **state)
 	pm_behavior_free(b);
 	free(src);
 	free(mode);
-	fixture_free(f);
+	pup_demo_free(f);
 }
 
 /*
@@ -177,7 +155,7 @@ test_coherence_continues_recent_regions(void **state)
 static void
 test_coherence_when_situation_weak(void **state)
 {
-	struct fixture *f = fixture_new(PUP_CIRCLER, 40 * 40, 10 * 40);
+	struct pup_demo *f = fixture_new(PUP_CIRCLER, 40 * 40, 10 * 40);
 	struct pm_behavior *b;
 	struct pm_synth *s;
 	struct pm_params p;
@@ -220,7 +198,7 @@ test_coherence_when_situation_weak(void **state)
 	assert_true((double)ncoh / nsteps > normal_coh / 159.0 + 0.15);
 	pm_synth_free(s);
 	pm_behavior_free(b);
-	fixture_free(f);
+	pup_demo_free(f);
 }
 
 /*
@@ -233,7 +211,7 @@ test_coherence_when_situation_weak(void **state)
 static void
 check_direct_search(const struct pm_params *p)
 {
-	struct fixture *f = fixture_new(PUP_AVOIDER, 20 * 40, 20 * 40);
+	struct pup_demo *f = fixture_new(PUP_AVOIDER, 20 * 40, 20 * 40);
 	struct pm_behavior *b;
 	struct pm_history h;
 	struct pm_track tm = { 0 }, tr = { 0 };
@@ -299,7 +277,7 @@ check_direct_search(const struct pm_params *p)
 	free(h.src);
 	free(acc);
 	pm_behavior_free(b);
-	fixture_free(f);
+	pup_demo_free(f);
 }
 
 static void
@@ -319,7 +297,7 @@ test_situation_matches_direct_search(void **state)
 static void
 test_start_pose(void **state)
 {
-	struct fixture *f = fixture_new(PUP_FOLLOWER, 10 * 40, 2);
+	struct pup_demo *f = fixture_new(PUP_FOLLOWER, 10 * 40, 2);
 	struct pm_behavior *b;
 	struct pm_synth *s;
 	struct pm_pose r, m, start = { 1, 2, 3 };
@@ -348,7 +326,7 @@ test_start_pose(void **state)
 	start.x = NAN;
 	assert_int_equal(pm_synth_new(&s, b, &start), PM_ERR_VALUE);
 	pm_behavior_free(b);
-	fixture_free(f);
+	pup_demo_free(f);
 }
 
 int

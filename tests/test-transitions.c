@@ -21,37 +21,14 @@
 
 #define RATE 40.0
 
-/* A demonstration and a new main path, from the scripted puppeteers. */
-struct run {
-	size_t nt, ni;
-	struct pm_pose *tm, *tr, *im;
-};
-
-static struct run *
+static struct pup_demo *
 run_new(enum puppeteer_kind kind, size_t nt, size_t ni)
 {
-	struct run *r = calloc(1, sizeof *r);
+	static const uint64_t seeds[3] = { 71, 72, 73 };
+	struct pup_demo *d = pup_demo_new(kind, nt, ni, RATE, seeds);
 
-	assert_non_null(r);
-	r->nt = nt;
-	r->ni = ni;
-	r->tm = malloc(nt * sizeof *r->tm);
-	r->tr = malloc(nt * sizeof *r->tr);
-	r->im = malloc(ni * sizeof *r->im);
-	assert_true(r->tm && r->tr && r->im);
-	path_wander(r->tm, nt, RATE, 100, 60, 71);
-	puppeteer_react(kind, r->tm, nt, RATE, NULL, 72, r->tr);
-	path_wander(r->im, ni, RATE, 100, 60, 73);
-	return r;
-}
-
-static void
-run_free(struct run *r)
-{
-	free(r->tm);
-	free(r->tr);
-	free(r->im);
-	free(r);
+	assert_non_null(d);
+	return d;
 }
 
 /* Parameters with every transition mechanism off but the one tested. */
@@ -67,7 +44,7 @@ params_plain_transitions(struct pm_params *p)
 
 /* Drive behaviour-to-be p along r's new path: sources and poses out. */
 static void
-drive(const struct run *r, const struct pm_params *p, long *src,
+drive(const struct pup_demo *r, const struct pm_params *p, long *src,
     struct pm_pose *out)
 {
 	struct pm_behavior *b;
@@ -156,7 +133,7 @@ test_blend_angle_wraps(void **state)
 static void
 test_jumps_do_not_kink_the_path(void **state)
 {
-	struct run *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	struct pm_params p;
@@ -187,7 +164,7 @@ test_jumps_do_not_kink_the_path(void **state)
 	assert_true(kink[1] < 0.5 * kink[0]);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /* A jump: neither the next row nor the last one held. */
@@ -205,7 +182,7 @@ is_jump(const long *src, size_t i)
 static void
 test_min_stretch(void **state)
 {
-	struct run *r = run_new(PUP_BULLY, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_BULLY, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	struct pm_params p;
@@ -234,7 +211,7 @@ test_min_stretch(void **state)
 	assert_int_equal(shorter[1], 0);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /*
@@ -245,7 +222,7 @@ test_min_stretch(void **state)
 static void
 test_no_jump_next_door(void **state)
 {
-	struct run *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	struct pm_params p;
@@ -271,7 +248,7 @@ test_no_jump_next_door(void **state)
 	assert_int_equal(close[1], 0);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /*
@@ -279,7 +256,7 @@ test_no_jump_next_door(void **state)
  * if the reactor had been the demonstrator there.
  */
 static void
-history_of_rows(const struct run *r, const struct pm_behavior *b,
+history_of_rows(const struct pup_demo *r, const struct pm_behavior *b,
     struct pm_history *h, long from, int len)
 {
 	struct pm_track tm = { 0 }, tr = { 0 };
@@ -308,7 +285,7 @@ history_of_rows(const struct run *r, const struct pm_behavior *b,
 static void
 test_leave_cost(void **state)
 {
-	struct run *r = run_new(PUP_FOLLOWER, 60 * 40, 10);
+	struct pup_demo *r = run_new(PUP_FOLLOWER, 60 * 40, 10);
 	struct pm_behavior *b;
 	struct pm_params p;
 	struct pm_history h;
@@ -399,14 +376,14 @@ test_leave_cost(void **state)
 	free(h.coh);
 	free(h.src);
 	pm_behavior_free(b);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /* The cost makes stretches longer, the more the higher. */
 static void
 test_leave_cost_lengthens_stretches(void **state)
 {
-	struct run *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_LOVER, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	const double cost[3] = { 0, 0.2, 0.5 };
@@ -426,7 +403,7 @@ test_leave_cost_lengthens_stretches(void **state)
 	assert_true(len[2] > len[1]);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /* Median distance of poses r to the main character's m, after 2 s. */
@@ -460,7 +437,7 @@ median_distance(const struct pm_pose *m, const struct pm_pose *r, size_t n)
 static void
 test_catch_up(void **state)
 {
-	struct run *r = run_new(PUP_FOLLOWER, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_FOLLOWER, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	struct pm_pose *pup = malloc(r->ni * sizeof *pup);
 	long *src = malloc(r->ni * sizeof *src);
@@ -483,7 +460,7 @@ test_catch_up(void **state)
 	free(out);
 	free(pup);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /* Mean change of the change of look per step. */
@@ -502,7 +479,7 @@ look_jitter(const struct pm_pose *r, size_t n)
 static void
 test_look_smooth(void **state)
 {
-	struct run *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	struct pm_params p;
@@ -522,14 +499,14 @@ test_look_smooth(void **state)
 	assert_true(jit[1] < 0.7 * jit[0]);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 /* The defaults play stretches on; the paper's settings have none of it. */
 static void
 test_defaults_and_paper(void **state)
 {
-	struct run *r = run_new(PUP_FRIEND, 60 * 40, 60 * 40);
+	struct pup_demo *r = run_new(PUP_FRIEND, 60 * 40, 60 * 40);
 	struct pm_pose *out = malloc(r->ni * sizeof *out);
 	long *src = malloc(r->ni * sizeof *src);
 	struct pm_behavior *b;
@@ -562,7 +539,7 @@ test_defaults_and_paper(void **state)
 	assert_int_equal(pm_params_check(&p), PM_ERR_PARAM);
 	free(out);
 	free(src);
-	run_free(r);
+	pup_demo_free(r);
 }
 
 int
