@@ -49,6 +49,7 @@ CLEANFILES = libpuppetmaster.sym
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
+	src/errmsg.h src/errmsg.c \
 	src/take.h src/take.c src/safe-output.h src/safe-output.c \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \

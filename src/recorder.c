@@ -16,6 +16,8 @@
 
 #include "recorder.h"
 
+#include "errmsg.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -25,12 +27,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#if defined(__GNUC__)
-#define REC_PRINTF(f, a) __attribute__((format(printf, f, a)))
-#else
-#define REC_PRINTF(f, a)
-#endif
 
 #define ERROR_MAX	256		/* bytes of recorder_error(), NUL too */
 
@@ -53,29 +49,6 @@ struct recorder {
 	char error[ERROR_MAX];	/* the last write error, "" if none */
 };
 
-/* "PATH: message" into buf, control bytes shown as '?' to keep one line. */
-static void REC_PRINTF(4, 5)
-set_error(char *buf, size_t len, const char *path, const char *fmt, ...)
-{
-	va_list ap;
-	size_t i;
-	int n;
-
-	if (buf == NULL || len == 0)
-		return;
-	n = snprintf(buf, len, "%s: ", path);
-	if (n < 0)
-		buf[0] = '\0';
-	else if ((size_t)n < len) {
-		va_start(ap, fmt);
-		vsnprintf(buf + n, len - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
-	for (i = 0; buf[i] != '\0'; i++) {
-		if ((unsigned char)buf[i] < 0x20 || buf[i] == 0x7f)
-			buf[i] = '?';
-	}
-}
 
 /*
  * Why meta cannot start a take that reads back, or NULL.  The same
@@ -213,13 +186,13 @@ recorder_open(struct recorder **out, const char *path,
 	    (meta->nextra > TAKE_EXTRA_MAX || !(flags & RECORDER_REACTOR)))
 		why = "further reactors without the first";
 	if (why != NULL) {
-		set_error(err, errlen, path, "not recorded: %s", why);
+		errmsg_set(err, errlen, path, "not recorded: %s", why);
 		return -1;
 	}
 	r = calloc(1, sizeof *r);
 	if (r == NULL || (r->path = strdup(path)) == NULL) {
 		free(r);
-		set_error(err, errlen, path, "%s", strerror(ENOMEM));
+		errmsg_set(err, errlen, path, "%s", strerror(ENOMEM));
 		return -1;
 	}
 	/* Rows start at 0 s: a recording is a new take, whatever meta's t0. */
@@ -236,7 +209,7 @@ recorder_open(struct recorder **out, const char *path,
 
 	r->fd = open_take(path, flags);
 	if (r->fd < 0) {
-		set_error(err, errlen, path, "%s", strerror(errno));
+		errmsg_set(err, errlen, path, "%s", strerror(errno));
 		free(r->path);
 		free(r);
 		return -1;
@@ -245,7 +218,7 @@ recorder_open(struct recorder **out, const char *path,
 		e = errno;
 		remove_file(r->fd, path);
 		close(r->fd);
-		set_error(err, errlen, path, "%s", strerror(e));
+		errmsg_set(err, errlen, path, "%s", strerror(e));
 		free(r->path);
 		free(r);
 		return -1;
@@ -386,7 +359,7 @@ recorder_flush(struct recorder *r)
 		return 0;
 	rc = write_all(r->fd, r->buf, r->len, &done);
 	if (rc != 0)
-		set_error(r->error, sizeof r->error, r->path, "%s",
+		errmsg_set(r->error, sizeof r->error, r->path, "%s",
 		    strerror(errno));
 	/* Keep what did not go out, to be written next time. */
 	memmove(r->buf, r->buf + done, r->len - done);
@@ -466,7 +439,7 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 	int rc = 0;
 
 	if (r == NULL) {
-		set_error(err, errlen, "recorder", "%s", strerror(EINVAL));
+		errmsg_set(err, errlen, "recorder", "%s", strerror(EINVAL));
 		return -1;
 	}
 	/*
@@ -481,11 +454,11 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 	/* A pipe or a device has nothing to make durable (EINVAL). */
 	if (fsync(r->fd) != 0 && errno != EINVAL && rc == 0) {
 		rc = -1;
-		set_error(err, errlen, r->path, "%s", strerror(errno));
+		errmsg_set(err, errlen, r->path, "%s", strerror(errno));
 	}
 	if (close(r->fd) != 0 && rc == 0) {
 		rc = -1;
-		set_error(err, errlen, r->path, "%s", strerror(errno));
+		errmsg_set(err, errlen, r->path, "%s", strerror(errno));
 	}
 	if (rc == 0)
 		safe_output_sync_dir(r->path);

@@ -9,6 +9,8 @@
 
 #include "safe-output.h"
 
+#include "errmsg.h"
+
 #include <sys/stat.h>
 #include <sys/types.h>
 
@@ -21,12 +23,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
-
-#if defined(__GNUC__)
-#define SO_PRINTF(f, a) __attribute__((format(printf, f, a)))
-#else
-#define SO_PRINTF(f, a)
-#endif
 
 #define TEMPS_MAX	4	/* temporary files open at once */
 #define LINKS_MAX	40	/* symbolic links followed, as the kernel does */
@@ -47,29 +43,6 @@ static const int fatal_signals[] = {
 };
 #define NFATAL	(sizeof fatal_signals / sizeof fatal_signals[0])
 
-/* "PATH: message" into err, control bytes shown as '?' to keep one line. */
-static void SO_PRINTF(4, 5)
-set_error(char *err, size_t errlen, const char *path, const char *fmt, ...)
-{
-	va_list ap;
-	size_t i;
-	int n;
-
-	if (err == NULL || errlen == 0)
-		return;
-	n = snprintf(err, errlen, "%s: ", path);
-	if (n < 0)
-		err[0] = '\0';
-	else if ((size_t)n < errlen) {
-		va_start(ap, fmt);
-		vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-		va_end(ap);
-	}
-	for (i = 0; err[i] != '\0'; i++) {
-		if ((unsigned char)err[i] < 0x20 || err[i] == 0x7f)
-			err[i] = '?';
-	}
-}
 
 void
 safe_output_remove_temps(void)
@@ -263,13 +236,13 @@ open_temp(struct safe_output *o, const struct stat *old, char *err,
 
 	fd = make_temp(o->target, &o->tmp);
 	if (fd < 0 && (errno == ENOENT || errno == ENOTDIR)) {
-		set_error(err, errlen, o->path, "%s", strerror(errno));
+		errmsg_set(err, errlen, o->path, "%s", strerror(errno));
 		return -1;
 	}
 	if (fd < 0) {
 		/* A read-only or full directory: say which, it is not path. */
 		dir = dir_of(o->target);
-		set_error(err, errlen, o->path, "cannot create a temporary "
+		errmsg_set(err, errlen, o->path, "cannot create a temporary "
 		    "file in %s: %s", dir != NULL ? dir : "its directory",
 		    strerror(errno));
 		free(dir);
@@ -288,7 +261,7 @@ open_temp(struct safe_output *o, const struct stat *old, char *err,
 	}
 	if (fchmod(fd, mode) != 0 ||
 	    (o->f = fdopen(fd, "w")) == NULL) {
-		set_error(err, errlen, o->path, "%s", strerror(errno));
+		errmsg_set(err, errlen, o->path, "%s", strerror(errno));
 		close(fd);
 		return -1;
 	}
@@ -328,7 +301,7 @@ safe_output_open(struct safe_output *o, const char *path, int flags,
 	if (stat(path, &st) != 0) {
 		e = errno;
 		if (e != ENOENT || (o->target = follow_links(path)) == NULL) {
-			set_error(err, errlen, path, "%s",
+			errmsg_set(err, errlen, path, "%s",
 			    strerror(e != ENOENT ? e : errno));
 			release(o);
 			errno = e;
@@ -339,14 +312,14 @@ safe_output_open(struct safe_output *o, const char *path, int flags,
 		return 0;
 	}
 	if (flags & SAFE_OUTPUT_NEW) {
-		set_error(err, errlen, path, "already exists");
+		errmsg_set(err, errlen, path, "already exists");
 		release(o);
 		errno = EEXIST;
 		return -1;
 	}
 	if (S_ISREG(st.st_mode)) {
 		if ((o->target = follow_links(path)) == NULL) {
-			set_error(err, errlen, path, "%s", strerror(errno));
+			errmsg_set(err, errlen, path, "%s", strerror(errno));
 			goto fail;
 		}
 		if (open_temp(o, &st, err, errlen) != 0)
@@ -356,7 +329,7 @@ safe_output_open(struct safe_output *o, const char *path, int flags,
 	/* Not a file: write into it as it is, never create or truncate. */
 	fd = open(path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
 	if (fd < 0 || (o->f = fdopen(fd, "w")) == NULL) {
-		set_error(err, errlen, path, "%s", strerror(errno));
+		errmsg_set(err, errlen, path, "%s", strerror(errno));
 		if (fd >= 0)
 			close(fd);
 		goto fail;
@@ -364,7 +337,7 @@ safe_output_open(struct safe_output *o, const char *path, int flags,
 	return 0;
 
 nomem:
-	set_error(err, errlen, path, "%s", strerror(ENOMEM));
+	errmsg_set(err, errlen, path, "%s", strerror(ENOMEM));
 fail:
 	e = errno;
 	release(o);
@@ -427,7 +400,7 @@ safe_output_close(struct safe_output *o, char *err, size_t errlen)
 		}
 	}
 	if (rc != 0)
-		set_error(err, errlen, o->path, "%s", e == EEXIST ?
+		errmsg_set(err, errlen, o->path, "%s", e == EEXIST ?
 		    "already exists" : strerror(e));
 	release(o);
 	errno = e;

@@ -14,6 +14,8 @@
 
 #include "take.h"
 
+#include "errmsg.h"
+
 #include <sys/stat.h>
 
 #include <errno.h>
@@ -106,45 +108,6 @@ c_numeric_leave(struct c_numeric *c)
 	freelocale(c->loc);
 }
 
-/*
- * Write "PATH: ", "PATH:LINE: " or "PATH:LINE:COL: " and the message to
- * err.  Control bytes become '?' so the message stays one line whatever
- * the path or a quoted field holds.
- */
-static void TAKE_PRINTF(6, 0)
-vset_error(char *err, size_t errlen, const char *path, long line, long col,
-    const char *fmt, va_list ap)
-{
-	int n;
-	size_t i;
-
-	if (err == NULL || errlen == 0)
-		return;
-	if (line > 0 && col > 0)
-		n = snprintf(err, errlen, "%s:%ld:%ld: ", path, line, col);
-	else if (line > 0)
-		n = snprintf(err, errlen, "%s:%ld: ", path, line);
-	else
-		n = snprintf(err, errlen, "%s: ", path);
-	if (n < 0)
-		err[0] = '\0';
-	else if ((size_t)n < errlen)
-		vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
-	for (i = 0; err[i] != '\0'; i++) {
-		if ((unsigned char)err[i] < 0x20 || err[i] == 0x7f)
-			err[i] = '?';
-	}
-}
-
-static void TAKE_PRINTF(4, 5)
-set_error(char *err, size_t errlen, const char *path, const char *fmt, ...)
-{
-	va_list ap;
-
-	va_start(ap, fmt);
-	vset_error(err, errlen, path, 0, 0, fmt, ap);
-	va_end(ap);
-}
 
 /* An error at a line and, if col > 0, a 1-based column of the reader. */
 static void TAKE_PRINTF(4, 5)
@@ -153,7 +116,7 @@ read_error(struct reader *r, long line, long col, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	vset_error(r->err, r->errlen, r->path, line, col, fmt, ap);
+	errmsg_vset(r->err, r->errlen, r->path, line, col, fmt, ap);
 	va_end(ap);
 }
 
@@ -818,7 +781,7 @@ take_read(const char *path, struct take *t, char *err, size_t errlen)
 		return take_read_stream(stdin, "<stdin>", t, err, errlen);
 	f = fopen(path, "r");
 	if (f == NULL) {
-		set_error(err, errlen, path, "%s", strerror(errno));
+		errmsg_set(err, errlen, path, "%s", strerror(errno));
 		take_init(t);
 		return -1;
 	}
@@ -849,7 +812,7 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 	/* Eight kilobytes of buffers: the heap, not the caller's stack. */
 	r = malloc(sizeof *r);
 	if (r == NULL) {
-		set_error(err, errlen, path, "%s", strerror(ENOMEM));
+		errmsg_set(err, errlen, path, "%s", strerror(ENOMEM));
 		return -1;
 	}
 	r->f = f;
@@ -1272,13 +1235,13 @@ take_write_output(struct safe_output *o, const struct take *t, char *err,
 	char why[160];
 
 	if (take_check(t, why, sizeof why) != 0) {
-		set_error(err, errlen, o->path, "not written: %s", why);
+		errmsg_set(err, errlen, o->path, "not written: %s", why);
 		safe_output_discard(o);
 		return -1;
 	}
 	if (take_write_stream(o->f, t) != 0) {
 		/* A full disk, a closed pipe: the old file stays. */
-		set_error(err, errlen, o->path, "%s", strerror(errno));
+		errmsg_set(err, errlen, o->path, "%s", strerror(errno));
 		safe_output_discard(o);
 		return -1;
 	}
@@ -1294,7 +1257,7 @@ take_write(const char *path, const struct take *t, char *err,
 
 	/* Say so before touching path. */
 	if (take_check(t, why, sizeof why) != 0) {
-		set_error(err, errlen, strcmp(path, "-") == 0 ? "<stdout>" :
+		errmsg_set(err, errlen, strcmp(path, "-") == 0 ? "<stdout>" :
 		    path, "not written: %s", why);
 		return -1;
 	}

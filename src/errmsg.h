@@ -1,0 +1,29 @@
+/* SPDX-License-Identifier: ISC */
+/*
+ * errmsg.h - one-line error messages into a caller's buffer: "PATH: ",
+ * "PATH:LINE: " or "PATH:LINE:COL: " and the message, with control bytes
+ * shown as '?' so the message stays one line whatever a path or a quoted
+ * field holds.  Shared by the take reader and writer, the safe output
+ * and the recorder.
+ */
+#ifndef ERRMSG_H
+#define ERRMSG_H
+
+#include <stdarg.h>
+#include <stddef.h>
+
+#ifdef __GNUC__
+#define ERRMSG_PRINTF(f, a) __attribute__((format(printf, f, a)))
+#else
+#define ERRMSG_PRINTF(f, a)
+#endif
+
+/* line and col count only when above 0; err NULL or errlen 0 is a no-op. */
+void errmsg_vset(char *err, size_t errlen, const char *path, long line,
+    long col, const char *fmt, va_list ap) ERRMSG_PRINTF(6, 0);
+
+/* "PATH: message". */
+void errmsg_set(char *err, size_t errlen, const char *path,
+    const char *fmt, ...) ERRMSG_PRINTF(4, 5);
+
+#endif
