@@ -3,8 +3,8 @@
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.
  *
- *	tests/fidelity [--quick] [--floor] [--only tuning|evaluation]
- *	    [--paper] [engine options]
+ *	tests/fidelity [--quick] [--floor] [--quantiles]
+ *	    [--only tuning|selection|evaluation] [--paper] [engine options]
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
  * (path A, the puppeteer's reaction is the training), drive the engine
@@ -12,10 +12,12 @@
  * itself does on B (seed C).  Two references on B frame the numbers: the
  * puppeteer again with other noise (seed D, as good as it gets) and a
  * blind replay of the training reaction, row by row, that ignores the
- * main character.  Two sets of paths: the tuning paths the defaults were
- * chosen on (one demonstration, four paths of 45 s), and evaluation paths
+ * main character.  Three sets of paths: the tuning paths the defaults
+ * were first chosen on and make check's floors judge (one demonstration,
+ * four paths of 45 s); the selection paths they are chosen on since
+ * (four demonstrations, two paths of 45 s each); and evaluation paths
  * that nothing was ever chosen on (three demonstrations, each with a new
- * path of 90 s; the scores are means over the three).
+ * path of 90 s).  Scores are means over a set's demonstrations.
  *
  * Each measure (distance, bearing, facing, speed, and orbit: how fast the
  * reactor goes round the main character) is a distribution (a histogram
@@ -32,7 +34,8 @@
  * which kind each engine reaction looks like, path by path.
  *
  * --quick trains the classifier on fewer, shorter runs and runs the
- * tuning paths only (for make check); --only runs one set;
+ * tuning paths only (for make check); --only runs one set; --quantiles
+ * prints where each measure's distribution lies, engine and puppeteer;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -767,7 +770,7 @@ struct run_spec {
  * were never looked at while choosing anything, so they say how the
  * engine does on what it has not seen.
  */
-#define MAX_RUNS	3
+#define MAX_RUNS	4
 struct set_spec {
 	const char *name;
 	int runs;
@@ -776,6 +779,17 @@ struct set_spec {
 
 static const struct set_spec set_tuning = { "tuning", 1, {
 	{ 11, 12, 4, 60, 45, 1000, 3000, 4000 },
+} };
+/*
+ * More demonstrations to choose on: one demonstration is too few (a
+ * change of still_speed by 0.05 moved the tuning sum by 0.1), and the
+ * evaluation paths must stay unseen.
+ */
+static const struct set_spec set_selection = { "selection", 4, {
+	{ 400, 401, 2, 60, 45, 20000, 20300, 20600 },
+	{ 410, 411, 2, 60, 45, 21000, 21300, 21600 },
+	{ 420, 421, 2, 60, 45, 22000, 22300, 22600 },
+	{ 430, 431, 2, 60, 45, 23000, 23300, 23600 },
 } };
 static const struct set_spec set_evaluation = { "evaluation", 3, {
 	{ 300, 301, 1, 60, 90, 10000, 10300, 10600 },
@@ -840,6 +854,43 @@ blind_replay(const struct pm_pose *ra, size_t na, struct pm_pose *out,
 {
 	for (size_t i = 0; i < n; i++)
 		out[i] = ra[i % na];
+}
+
+/*
+ * --quantiles: the 10th, 25th, 50th, 75th and 90th percentiles of every
+ * measure, the engine's and then the puppeteer's, for one path set of a
+ * kind: where a score comes from (trailing, a wrong way round...).
+ */
+static int print_quantiles;
+
+static void
+quantiles_print(enum puppeteer_kind k, const struct profile *engine,
+    const struct profile *truth)
+{
+	static const double qs[] = { 0.1, 0.25, 0.5, 0.75, 0.9 };
+	const struct profile *who[2] = { engine, truth };
+
+	for (int q = 0; q < M_COUNT; q++) {
+		double lo = measure_is_angle(q) ? -M_PI :
+		    q == M_ORBIT ? -ORBIT_MAX : 0;
+
+		printf("quantiles %-8s %-8s", puppeteer_name(k),
+		    measure_names[q]);
+		for (int w = 0; w < 2; w++) {
+			double c = 0;
+			int bin = 0, nbins = measure_bins(q);
+
+			printf(" |");
+			for (int i = 0; i < 5; i++) {
+				while (bin < nbins - 1 &&
+				    c + who[w]->hist[q][bin] < qs[i])
+					c += who[w]->hist[q][bin++];
+				printf(" %6.2f", lo + (bin + 0.5) *
+				    measure_width(q));
+			}
+		}
+		printf("\n");
+	}
 }
 
 /* Run kind k on one run of paths; add its results, weighted w, to res. */
@@ -916,6 +967,8 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 			    ratio_fields[q].off), profile_field(t,
 			    ratio_fields[q].off));
 	}
+	if (print_quantiles)
+		quantiles_print(k, &pr[A_ENGINE], &pr[A_TRUTH]);
 	res->start[0] += w * overall(&pr[A_START_ENGINE], &pr[A_START_TRUTH]);
 	res->start[1] += w * overall(&pr[A_START_BLIND], &pr[A_START_TRUTH]);
 	for (int i = 0; i < 2; i++) {
@@ -1084,7 +1137,8 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--only tuning|evaluation] "
+	    "[--quantiles] "
+	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
 	    "[--set NAME=VALUE] [--tune TRIALS]\n");
@@ -1211,23 +1265,26 @@ main(int argc, char **argv)
 	struct kind_result *res;
 	struct classifier *cl;
 	int floor_ = 0, i, correct, ref, failed = 0;
-	int tuning = 1, evaluation = 1;
+	int tuning = 1, selection = 1, evaluation = 1;
 	char msg[256];
 
 	pm_params_default(&engine_params);
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--quick") == 0) {
 			cf = &config_quick;
-			evaluation = 0;
+			selection = evaluation = 0;
 		} else if (strcmp(argv[i], "--paper") == 0)
 			pm_params_paper(&engine_params);
 		else if (strcmp(argv[i], "--floor") == 0)
 			floor_ = 1;
+		else if (strcmp(argv[i], "--quantiles") == 0)
+			print_quantiles = 1;
 		else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
 			i++;
 			tuning = strcmp(argv[i], "tuning") == 0;
+			selection = strcmp(argv[i], "selection") == 0;
 			evaluation = strcmp(argv[i], "evaluation") == 0;
-			if (!tuning && !evaluation)
+			if (!tuning && !selection && !evaluation)
 				usage();
 		} else if (strcmp(argv[i], "--look") == 0 && i + 1 < argc) {
 			i++;
@@ -1279,6 +1336,8 @@ main(int argc, char **argv)
 		if (floor_)
 			failed = check_floors(res, correct, ref);
 	}
+	if (selection)
+		set_report(&set_selection, cf, cl, res, &ref);
 	if (evaluation)
 		set_report(&set_evaluation, cf, cl, res, &ref);
 	free(cl);

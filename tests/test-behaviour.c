@@ -225,8 +225,10 @@ first_turns(const struct pm_behavior *b, const struct pm_pose *im)
 }
 
 /*
- * look_lag: the look eases towards where it should be, as a body turns,
- * instead of swinging there as fast as the turn limit allows.
+ * look_lag: a look on the reactor's own heading eases towards where it
+ * should be, as a body turns, instead of swinging there as fast as the
+ * turn limit allows.  A look towards the main character is not eased
+ * (the way to it is smooth already): look_lag changes nothing there.
  */
 static void
 test_look_eases(void **state)
@@ -235,7 +237,7 @@ test_look_eases(void **state)
 	struct pm_pose *tr = malloc(TRAIN_N * sizeof *tr);
 	struct pm_behavior *b;
 	struct pm_params p;
-	double eased, at_once;
+	double eased, at_once, bearing_eased, bearing_at_once;
 
 	(void)state;
 	assert_non_null(tm);
@@ -244,17 +246,33 @@ test_look_eases(void **state)
 	puppeteer_react(PUP_FOLLOWER, tm, TRAIN_N, RATE, NULL, 101, tr);
 	pm_params_default(&p);
 	assert_true(p.look_lag > 0);
+	p.look_mode = PM_LOOK_NORMALISED;
+	p.look_smooth = 1;	/* the easing alone, */
+	p.turn_rate = 1000;	/* unlimited */
 	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
 	eased = first_turns(b, tm);
 	pm_behavior_free(b);
+	p.look_mode = PM_LOOK_BEARING;
+	p.turn_rate = 0;	/* learnt */
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
+	bearing_eased = first_turns(b, tm);
+	pm_behavior_free(b);
 	p.look_lag = 0;
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
+	bearing_at_once = first_turns(b, tm);
+	pm_behavior_free(b);
+	p.look_mode = PM_LOOK_NORMALISED;
+	p.turn_rate = 1000;
 	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
 	at_once = first_turns(b, tm);
 	pm_behavior_free(b);
 	print_message("0.3 rad off at the start: turned %.3f rad in 5 steps "
-	    "eased, %.3f at once\n", eased, at_once);
+	    "eased, %.3f at once; towards the main character %.3f and "
+	    "%.3f\n", eased, at_once, bearing_eased, bearing_at_once);
 	assert_true(at_once > 0.1);
 	assert_true(eased < 0.8 * at_once);
+	assert_true(bearing_at_once > 0.1);
+	assert_true(bearing_eased == bearing_at_once);
 	free(tm);
 	free(tr);
 }

@@ -130,6 +130,55 @@ test_relative_position_and_look(void **state)
 	close_to(f.rel_look, PM_PI / 2, EPS);	/* -pi/2 - pi, wrapped */
 }
 
+/*
+ * The body frame: a main character walking +x while it glances to its
+ * left has the reactor behind it in the walking frame, not off to one
+ * side; standing, it keeps the frame of its walk; with frame_keep 0 the
+ * frame is the look, as the paper has it.
+ */
+static void
+test_body_frame(void **state)
+{
+	struct pm_track tm = { 0 }, tr = { 0 }, tl = { 0 }, tq = { 0 };
+	struct pm_frame f, g;
+	struct pm_pose m = { 0, 0, 0 }, r = { -8, 0, 0 };
+
+	(void)state;
+	tm.frame_keep = exp(-1.0 / 40);	/* one second at 40 samples/s */
+	for (int i = 0; i < 80; i++) {
+		m.x += 0.5;
+		r.x += 0.5;
+		/* Two seconds of walking, glancing 1 rad left at the end. */
+		m.dir = i >= 70 ? 1.0 : 0;
+		pm_frame_compute(&f, &m, &r, &tm, &tr, 0.01);
+		pm_frame_compute(&g, &m, &r, &tl, &tq, 0.01);
+	}
+	close_to(f.frame_main, 0, 1e-9);
+	close_to(f.rel_fwd, -8, 1e-9);
+	close_to(f.rel_left, 0, 1e-9);
+	/* The look frame puts the reactor behind and to the right. */
+	close_to(g.frame_main, 1.0, EPS);
+	close_to(g.rel_left, 8 * sin(1.0), 1e-9);
+
+	/* Turning: the frame follows the walk, a smoothed step behind. */
+	for (int i = 0; i < 4; i++) {
+		m.y += 0.5;
+		pm_frame_compute(&f, &m, &r, &tm, &tr, 0.01);
+	}
+	assert_true(f.frame_main > 0.01 && f.frame_main < PM_PI / 2 - 0.1);
+	for (int i = 0; i < 400; i++) {
+		m.y += 0.5;
+		pm_frame_compute(&f, &m, &r, &tm, &tr, 0.01);
+	}
+	close_to(f.frame_main, PM_PI / 2, 1e-3);
+	/* Standing, glancing about: the frame stays where the walk went. */
+	for (int i = 0; i < 200; i++) {
+		m.dir = i % 2 ? -2 : 2;
+		pm_frame_compute(&f, &m, &r, &tm, &tr, 0.01);
+	}
+	close_to(f.frame_main, PM_PI / 2, 1e-3);
+}
+
 /* Normalised look: sideways and backing up, and velocity of both. */
 static void
 test_normalised_look(void **state)
@@ -322,6 +371,7 @@ main(void)
 		cmocka_unit_test(test_delta_direction_wraps),
 		cmocka_unit_test(test_relative_position_and_look),
 		cmocka_unit_test(test_normalised_look),
+		cmocka_unit_test(test_body_frame),
 		cmocka_unit_test(test_vectors),
 		cmocka_unit_test(test_spread),
 		cmocka_unit_test(test_training_scales),

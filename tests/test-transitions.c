@@ -259,14 +259,15 @@ static void
 history_of_rows(const struct pup_demo *r, const struct pm_behavior *b,
     struct pm_history *h, long from, int len)
 {
-	struct pm_track tm = { 0 }, tr = { 0 };
+	struct pm_track tm = { .frame_keep = b->frame_keep }, tr = { 0 };
 
 	h->count = 0;
-	for (long i = from - 5; i < from + len; i++) {
+	/* From row 0, so speeds, turns and the main's frame are the
+	   training's. */
+	for (long i = 0; i < from + len; i++) {
 		struct pm_frame f;
 		int slot = (int)(h->count % h->cap);
 
-		/* A few rows before, so speeds and turns are the training's. */
 		pm_frame_compute(&f, &r->tm[i], &r->tr[i], &tm, &tr,
 		    b->still_step);
 		pm_situation_vector(&f, b->p.near_scale, h->sit[slot]);

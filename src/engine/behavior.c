@@ -230,6 +230,9 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 			goto fail;
 	}
 
+	b->frame_keep = p->body_frame > 0 ?
+	    exp(-1 / (p->body_frame * p->rate)) : 0;
+	tm.frame_keep = b->frame_keep;
 	for (size_t i = 0; i < n; i++) {
 		struct pm_frame f;
 		float vs[PM_DIMS], vc[PM_DIMS];
@@ -264,9 +267,21 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		    scratch);
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
-	b->look_ease = p->look_lag > 0 ? 1 - exp(-1 / (p->look_lag * p->rate)) :
-	    1;
 	b->look_mode = resolve_look(b, scratch);
+	/*
+	 * A look on the reactor's own heading inherits the tremor of its
+	 * path, hence the smoothing and easing; the way to the main
+	 * character is smooth already, and easing it only made the
+	 * reactor look behind a moving main character.
+	 */
+	if (b->look_mode == PM_LOOK_BEARING) {
+		b->look_ease = 1;
+		b->look_avg = 1;
+	} else {
+		b->look_ease = p->look_lag > 0 ?
+		    1 - exp(-1 / (p->look_lag * p->rate)) : 1;
+		b->look_avg = p->look_smooth;
+	}
 	/* Halved every blend_halflife; with none, a jump leaves no offset. */
 	b->blend_keep = p->blend_halflife > 0 ?
 	    exp(-log(2) / (p->blend_halflife * p->rate)) : 0;

@@ -32,6 +32,8 @@ pm_track_step(struct pm_track *tr, const struct pm_pose *p, double still_step,
 		tr->x = p->x;
 		tr->y = p->y;
 		tr->mdir = pm_wrap(p->dir);
+		tr->fdir = tr->mdir;
+		tr->svx = tr->svy = 0;
 		*speed = 0;
 		*mdir = tr->mdir;
 		*ddir = 0;
@@ -43,6 +45,12 @@ pm_track_step(struct pm_track *tr, const struct pm_pose *p, double still_step,
 	prev = tr->mdir;
 	if (v > still_step)
 		tr->mdir = atan2(dy, dx);
+	if (tr->frame_keep > 0) {
+		tr->svx = tr->frame_keep * tr->svx + (1 - tr->frame_keep) * dx;
+		tr->svy = tr->frame_keep * tr->svy + (1 - tr->frame_keep) * dy;
+		if (sqrt(tr->svx * tr->svx + tr->svy * tr->svy) > still_step)
+			tr->fdir = atan2(tr->svy, tr->svx);
+	}
 	tr->x = p->x;
 	tr->y = p->y;
 	*speed = v;
@@ -56,13 +64,16 @@ pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
     double still_step)
 {
 	double dx = reactor->x - main->x, dy = reactor->y - main->y;
-	double c = cos(main->dir), s = sin(main->dir);
+	double c, s;
 
 	pm_track_step(tm, main, still_step, &f->speed_main, &f->mdir_main,
 	    &f->ddir_main);
 	pm_track_step(tr, reactor, still_step, &f->speed_reactor,
 	    &f->mdir_reactor, &f->ddir_reactor);
-	/* Rotate the offset into the main character's look frame. */
+	f->frame_main = tm->frame_keep > 0 ? tm->fdir : main->dir;
+	c = cos(f->frame_main);
+	s = sin(f->frame_main);
+	/* Rotate the offset into the main character's frame. */
 	f->rel_fwd = c * dx + s * dy;
 	f->rel_left = -s * dx + c * dy;
 	f->rel_look = pm_wrap(reactor->dir - main->dir);

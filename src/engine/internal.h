@@ -22,6 +22,7 @@ struct pm_frame {
 	double rel_look;			/* reactor look - main look */
 	double norm_look_main, norm_look_reactor; /* look - movement dir */
 	double ddir_main, ddir_reactor;		/* change of movement dir */
+	double frame_main;			/* the main's frame direction */
 };
 
 /*
@@ -31,6 +32,12 @@ struct pm_frame {
 struct pm_track {
 	int started;
 	double x, y, mdir;
+	/*
+	 * The body's frame (params.body_frame): the step smoothed with
+	 * frame_keep of the last each step, and its direction; with
+	 * frame_keep 0 (as a zeroed track is) the frame is the look.
+	 */
+	double frame_keep, svx, svy, fdir;
 };
 
 /* Advance tr with pose p and return its speed, direction and change. */
@@ -112,6 +119,8 @@ struct pm_behavior {
 					   step (params.blend_halflife) */
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
 	double catch_step;		/* params.catch_up per step */
+	int look_avg;			/* looks averaged: look_smooth or 1 */
+	double frame_keep;		/* see struct pm_track */
 };
 
 /* Where generation finds a target row's features. */

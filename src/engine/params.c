@@ -46,7 +46,7 @@ static const struct pm_param_info params[] = {
 	I(smooth, 1, 3, 1, 64,
 	    "moving-average length of the trajectory, samples; 1 is none"),
 	D(look_lag, 0.1, 0, 0, 60,
-	    "s: time constant of the look easing to the wanted one"),
+	    "s: time constant of a look on the heading easing to the wanted one"),
 	D(turn_rate, 0, 0, 0, 1e6,
 	    "radians/s limit on turning the look; 0 learns it"),
 	I(look_mode, PM_LOOK_AUTO, PM_LOOK_NORMALISED, 0, 2,
@@ -70,7 +70,9 @@ static const struct pm_param_info params[] = {
 	D(catch_up, 4, 0, 0, 1000,
 	    "1/s: extra speed towards a target per unit the reactor is behind"),
 	I(look_smooth, 5, 3, 1, 64,
-	    "moving-average length of the wanted look, samples"),
+	    "moving-average length of a wanted look on the heading, samples"),
+	D(body_frame, 1, 0, 0, 60,
+	    "s: the main's frame is its walk, smoothed this long; 0 is its look"),
 };
 
 #undef D

@@ -171,6 +171,12 @@ struct pm_params {
 				   (4; paper 0) */
 	int look_smooth;	/* moving-average length of the wanted look
 				   (5; paper 3, with the trajectory's) */
+	double body_frame;	/* s: "ahead" and "behind" are taken from
+				   the way the main character walks,
+				   its velocity smoothed over this long
+				   (kept while it stands), not from its
+				   look: people follow a body, not a
+				   glance; 0 = its look, as the paper */
 };
 
 /* How the reactor's look is made (params.look_mode). */

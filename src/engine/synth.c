@@ -22,6 +22,7 @@ struct pm_synth {
 	struct pm_pose start;
 	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
 	struct pm_track tm, tr;
+	double frame_now;		/* main_now's frame direction */
 
 	double (*raw)[2];		/* last `smooth` unsmoothed steps */
 	double (*look)[2];		/* last `look_smooth` wanted looks, as
@@ -94,6 +95,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
 	s->last_g = -1;
 	s->k = b->p.balance_k0;
+	s->tm.frame_keep = b->frame_keep;
 	*out = s;
 	return PM_OK;
 }
@@ -188,7 +190,7 @@ generate(struct pm_synth *s, long g)
 	const struct pm_behavior *b = s->b;
 	const struct pm_params *p = &b->p;
 	const struct pm_pose *m = &s->main_now, *r = &s->reactor_now;
-	double c = cos(m->dir), sn = sin(m->dir);
+	double c = cos(s->frame_now), sn = sin(s->frame_now);
 	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
 	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
@@ -280,8 +282,8 @@ generate(struct pm_synth *s, long g)
 	}
 	want = pm_blend(&s->blend[BLEND_LOOK], want, jump, b->blend_keep, 1);
 	/* Smoothed: the mean direction of the last few. */
-	slot = (s->nraw - 1) % p->look_smooth;
-	navg = s->nraw < p->look_smooth ? s->nraw : p->look_smooth;
+	slot = (s->nraw - 1) % b->look_avg;
+	navg = s->nraw < b->look_avg ? s->nraw : b->look_avg;
 	s->look[slot][0] = cos(want);
 	s->look[slot][1] = sin(want);
 	for (long i = 0; i < navg; i++) {
@@ -312,6 +314,7 @@ history_push(struct pm_synth *s, const struct pm_pose *m,
 	pm_coherence_vector(&f, s->h.coh[slot]);
 	s->h.src[slot] = src;
 	s->h.count++;
+	s->frame_now = f.frame_main;
 	s->main_now = *m;
 	s->reactor_now = *r;
 }
