@@ -157,6 +157,7 @@ UNIT_TESTS = \
 	tests/test-recorder \
 	tests/test-search \
 	tests/test-transitions \
+	tests/test-frame \
 	tests/test-crowd \
 	tests/test-cast \
 	tests/test-session \
@@ -277,6 +278,9 @@ tests_test_search_LDADD = $(TEST_LIBS)
 tests_test_transitions_SOURCES = tests/test-transitions.c tests/puppeteer.c tests/puppeteer.h
 tests_test_transitions_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_transitions_LDADD = $(TEST_LIBS)
+tests_test_frame_SOURCES = tests/test-frame.c
+tests_test_frame_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_frame_LDADD = $(TEST_LIBS)
 tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
 tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)

@@ -33,8 +33,7 @@
  * a nearest-centroid classifier, built from puppeteer runs only, says
  * which kind each engine reaction looks like, path by path.
  *
- * --quick trains the classifier on fewer, shorter runs and runs the
- * tuning paths only (for make check); --only runs one set; --quantiles
+ * --quick runs the tuning paths only (for make check); --only runs one set; --quantiles
  * prints where each measure's distribution lies, engine and puppeteer;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
@@ -129,8 +128,10 @@ struct profile {
 
 /*
  * The classifier's runs.  --quick keeps the tuning paths (the floors
- * judge the same numbers the full table shows), leaves out the
- * evaluation paths and saves on the classifier's runs.
+ * judge the same numbers the full table shows) and the classifier, and
+ * leaves out the other sets.  A quick classifier (4 runs of 30 s) took
+ * the engine's avoider for the afraid where the full one did not, and
+ * saved nothing: the engine's runs are what costs.
  */
 struct config {
 	int cls_runs;		/* classifier runs per kind */
@@ -138,7 +139,6 @@ struct config {
 };
 
 static const struct config config_full = { 16, 45 };
-static const struct config config_quick = { 4, 30 };
 
 /*
  * The floors, set from what the engine measured when they were written
@@ -1271,7 +1271,6 @@ main(int argc, char **argv)
 	pm_params_default(&engine_params);
 	for (i = 1; i < argc; i++) {
 		if (strcmp(argv[i], "--quick") == 0) {
-			cf = &config_quick;
 			selection = evaluation = 0;
 		} else if (strcmp(argv[i], "--paper") == 0)
 			pm_params_paper(&engine_params);

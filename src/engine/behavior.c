@@ -269,19 +269,12 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->turn_step = turn_limit(b, reactor, scratch);
 	b->look_mode = resolve_look(b, scratch);
 	/*
-	 * A look on the reactor's own heading inherits the tremor of its
-	 * path, hence the smoothing and easing; the way to the main
-	 * character is smooth already, and easing it only made the
-	 * reactor look behind a moving main character.
+	 * A look on the reactor's own heading eases as a body turns; the
+	 * way to the main character needs no easing, which only made the
+	 * reactor look behind a main character walking past.
 	 */
-	if (b->look_mode == PM_LOOK_BEARING) {
-		b->look_ease = 1;
-		b->look_avg = 1;
-	} else {
-		b->look_ease = p->look_lag > 0 ?
-		    1 - exp(-1 / (p->look_lag * p->rate)) : 1;
-		b->look_avg = p->look_smooth;
-	}
+	b->look_ease = p->look_lag > 0 && b->look_mode != PM_LOOK_BEARING ?
+	    1 - exp(-1 / (p->look_lag * p->rate)) : 1;
 	/* Halved every blend_halflife; with none, a jump leaves no offset. */
 	b->blend_keep = p->blend_halflife > 0 ?
 	    exp(-log(2) / (p->blend_halflife * p->rate)) : 0;

@@ -113,6 +113,25 @@ pm_near_expand(double near_scale, double *fwd, double *left)
 	*left *= u;
 }
 
+/*
+ * Far off, which side of the main character a reactor is on is its own
+ * business: of the target at distance d, the reactor takes the distance
+ * and keeps its own bearing from the main character by the share
+ * d / (d + scale).  Else every turn of the main character would swing a
+ * far reactor round it, at d units per radian.
+ */
+void
+pm_keep_side(double scale, const struct pm_pose *m, const struct pm_pose *r,
+    double *tx, double *ty)
+{
+	double dx = *tx - m->x, dy = *ty - m->y, d = sqrt(dx * dx + dy * dy);
+	double a = atan2(dy, dx), own = atan2(r->y - m->y, r->x - m->x);
+
+	a += d / (d + scale) * pm_wrap(own - a);
+	*tx = m->x + d * cos(a);
+	*ty = m->y + d * sin(a);
+}
+
 void
 pm_coherence_vector(const struct pm_frame *f, float v[PM_DIMS])
 {

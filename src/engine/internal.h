@@ -60,6 +60,10 @@ void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
 void pm_situation_vector(const struct pm_frame *f, double near_scale,
     float v[PM_DIMS]);
 
+/* Place target (tx, ty) on reactor r's side of main m (side_scale). */
+void pm_keep_side(double scale, const struct pm_pose *m,
+    const struct pm_pose *r, double *tx, double *ty);
+
 /*
  * params.near_scale: a relative offset at distance d is matched as one
  * at d * s / (s + d), so that near the main character a unit counts for
@@ -119,7 +123,6 @@ struct pm_behavior {
 					   step (params.blend_halflife) */
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
 	double catch_step;		/* params.catch_up per step */
-	int look_avg;			/* looks averaged: look_smooth or 1 */
 	double frame_keep;		/* see struct pm_track */
 };
 

@@ -90,7 +90,7 @@ struct pm_params {
 	double near_scale;	/* units: relative positions are matched as
 				   if drawn in, an offset d as d * s / (s +
 				   d), so a unit counts for more near the
-				   main character than far off (5; paper 0,
+				   main character than far off (8; paper 0,
 				   as they are) */
 	double w_present;	/* the newest step counts this many windows
 				   more in the situation metric, so a user
@@ -115,8 +115,10 @@ struct pm_params {
 	int smooth;		/* moving-average length of the trajectory;
 				   1 = none: blend_halflife smooths the
 				   jumps instead (1; paper 3) */
-	double look_lag;	/* s: the look eases towards the wanted one
-				   with this time constant, as a body turns;
+	double look_lag;	/* s: a look on the reactor's heading eases
+				   towards the wanted one with this time
+				   constant, as a body turns; a look towards
+				   the main character is not eased;
 				   0 = at once (0.1; paper 0) */
 	double turn_rate;	/* limit on the world look direction's rate of
 				   change, radians/s; 0 = learn it from the
@@ -157,7 +159,7 @@ struct pm_params {
 				   paper 0) */
 	double near_jump;	/* s: a jump to within this much training of
 				   where the stretch goes next is no real
-				   change: the stretch plays on (0.5;
+				   change: the stretch plays on (1;
 				   paper 0) */
 	double leave_cost;	/* the stretch plays on unless the metric's
 				   choice is better than its continuation by
@@ -168,15 +170,21 @@ struct pm_params {
 				   much per unit it is behind (as the
 				   matching measures it, drawn in by
 				   near_scale), so it does not trail for ever
-				   (4; paper 0) */
+				   (6; paper 0) */
 	int look_smooth;	/* moving-average length of the wanted look
-				   (5; paper 3, with the trajectory's) */
+				   (3; paper 3, with the trajectory's) */
 	double body_frame;	/* s: "ahead" and "behind" are taken from
 				   the way the main character walks,
 				   its velocity smoothed over this long
 				   (kept while it stands), not from its
 				   look: people follow a body, not a
 				   glance; 0 = its look, as the paper */
+	double side_scale;	/* units: a target d units from the main
+				   character is placed at its distance on
+				   the reactor's own side of the main
+				   character by the share d / (d + this),
+				   so a far reactor is not swung round by
+				   the main character's turns; 0 = off */
 };
 
 /* How the reactor's look is made (params.look_mode). */
@@ -236,11 +244,12 @@ struct pm_synth;
 
 /*
  * Fill *p with the engine's defaults: the paper's values but for
- * look_mode, smooth, look_lag, near_scale, w_present, detail_gain and
- * the transitions (blend_halflife, min_stretch, near_jump, leave_cost,
- * catch_up, look_smooth), which were tuned on the tuning paths of the
- * fidelity benchmark (tests/fidelity.c) and bring the engine closer to
- * its scripted demonstrators.  A macro, so
+ * look_mode, smooth, look_lag, near_scale, w_present, detail_gain, the
+ * transitions (blend_halflife, min_stretch, near_jump, leave_cost,
+ * catch_up) and the placing of targets (body_frame, side_scale), which
+ * were chosen with the fidelity benchmark (tests/fidelity.c, never on
+ * its evaluation paths) and bring the engine closer to its scripted
+ * demonstrators.  A macro, so
  * the size of the caller's struct goes with it.
  */
 #define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))

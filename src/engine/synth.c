@@ -215,6 +215,8 @@ generate(struct pm_synth *s, long g)
 	v = pm_blend(&s->blend[BLEND_SPEED], v, jump, b->blend_keep, 0);
 	tx = m->x + c * fwd - sn * left;
 	ty = m->y + sn * fwd + c * left;
+	if (p->side_scale > 0)
+		pm_keep_side(p->side_scale, m, r, &tx, &ty);
 	ux = tx - r->x;
 	uy = ty - r->y;
 	dist = sqrt(ux * ux + uy * uy);
@@ -282,8 +284,8 @@ generate(struct pm_synth *s, long g)
 	}
 	want = pm_blend(&s->blend[BLEND_LOOK], want, jump, b->blend_keep, 1);
 	/* Smoothed: the mean direction of the last few. */
-	slot = (s->nraw - 1) % b->look_avg;
-	navg = s->nraw < b->look_avg ? s->nraw : b->look_avg;
+	slot = (s->nraw - 1) % p->look_smooth;
+	navg = s->nraw < p->look_smooth ? s->nraw : p->look_smooth;
 	s->look[slot][0] = cos(want);
 	s->look[slot][1] = sin(want);
 	for (long i = 0; i < navg; i++) {

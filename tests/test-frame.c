@@ -1,0 +1,151 @@
+/* SPDX-License-Identifier: ISC */
+/*
+ * test-frame.c - where a target is placed: in the frame of the way the
+ * main character walks, not of where it glances (params.body_frame), and
+ * far off on the reactor's own side of the main character, so the main
+ * character's turns do not swing a far reactor round it
+ * (params.side_scale).
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "engine/internal.h"
+
+#define RATE	40.0
+#define TRAIN_N	(30 * 40)	/* 30 s of demonstration */
+#define HALF_PI	1.57079632679489661923
+
+/*
+ * A demonstration with the reactor at a fixed place behind the main
+ * character, which walks +x at 10 units/s looking where it goes.
+ */
+static struct pm_behavior *
+behind_by(double behind, const struct pm_params *p)
+{
+	struct pm_pose *m = malloc(TRAIN_N * sizeof *m);
+	struct pm_pose *r = malloc(TRAIN_N * sizeof *r);
+	struct pm_behavior *b;
+
+	assert_non_null(m);
+	assert_non_null(r);
+	for (int i = 0; i < TRAIN_N; i++) {
+		m[i] = (struct pm_pose){ 10 * i / RATE, 0, 0 };
+		r[i] = (struct pm_pose){ m[i].x - behind, 0, 0 };
+	}
+	assert_int_equal(pm_behavior_new(&b, m, r, TRAIN_N, p), PM_OK);
+	free(m);
+	free(r);
+	return b;
+}
+
+/*
+ * Walking +x for 3 s, the main character glances 1 rad to its left for
+ * the next second, still walking +x.  Returns how far the reactor is off
+ * the line behind it at the end of the glance.
+ */
+static double
+glance_swing(const struct pm_params *p)
+{
+	struct pm_behavior *b = behind_by(8, p);
+	struct pm_synth *s;
+	struct pm_pose m = { 0 }, r = { 0 };
+
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (int i = 0; i < 4 * RATE; i++) {
+		m = (struct pm_pose){ 10 * i / RATE, 0, i >= 3 * RATE ? 1 : 0 };
+		pm_synth_step(s, &m, &r, NULL);
+	}
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	return fabs(r.y);
+}
+
+static void
+test_glance_does_not_swing_the_follower(void **state)
+{
+	struct pm_params p;
+	double body, look;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_true(p.body_frame > 0);
+	body = glance_swing(&p);
+	p.body_frame = 0;
+	look = glance_swing(&p);
+	print_message("off the line behind after a glance: %.2f units in the "
+	    "walking frame, %.2f in the look frame\n", body, look);
+	assert_true(body < 0.5);
+	assert_true(look > 3);
+}
+
+/*
+ * Place a target at (tx, ty), d units from m = (10, 10) and due south of
+ * it, for a reactor due west: it keeps its distance and turns from south
+ * towards west by the share d / (d + 5).
+ */
+static void
+placed_south_of(double d, double west)
+{
+	struct pm_pose m = { 10, 10, 0 }, r = { 10 - west, 10, 0 };
+	double tx = 10, ty = 10 - d, a;
+
+	pm_keep_side(5, &m, &r, &tx, &ty);
+	a = atan2(ty - 10, tx - 10);
+	if (fabs(hypot(tx - 10, ty - 10) - d) > 1e-9 ||
+	    fabs(a - (-HALF_PI - d / (d + 5) * HALF_PI)) > 1e-9)
+		fail_msg("%.0f off: placed %.6f off at %.6f rad", d,
+		    hypot(tx - 10, ty - 10), a);
+}
+
+/*
+ * Of a target d units off, a reactor keeps its own bearing from the main
+ * character by the share d / (d + side_scale) and takes the distance.
+ */
+static void
+test_far_reactor_keeps_its_side(void **state)
+{
+	struct pm_pose m = { 10, 10, 0 }, r = { -20, 10, 0 };
+	double tx = 10, ty = 10;
+
+	(void)state;
+	placed_south_of(30, 30);	/* 30 / 35 of the way round */
+	placed_south_of(3, 3);		/* 3 / 8 */
+	placed_south_of(3, 30);		/* whatever the reactor's own distance */
+	/* A target on the main character stays there. */
+	pm_keep_side(5, &m, &r, &tx, &ty);
+	assert_true(tx == 10 && ty == 10);
+}
+
+/* The paper has neither: its frame is the look, its targets placed whole. */
+static void
+test_paper_has_neither(void **state)
+{
+	struct pm_params p;
+	double v;
+
+	(void)state;
+	pm_params_paper(&p);
+	assert_true(p.body_frame == 0 && p.side_scale == 0);
+	assert_int_equal(pm_params_get(&p, "body_frame", &v), PM_OK);
+	assert_true(v == 0);
+	assert_int_equal(pm_params_set(&p, "side_scale", -1), PM_ERR_PARAM);
+	assert_int_equal(pm_params_set(&p, "body_frame", 61), PM_ERR_PARAM);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_glance_does_not_swing_the_follower),
+		cmocka_unit_test(test_far_reactor_keeps_its_side),
+		cmocka_unit_test(test_paper_has_neither),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
