@@ -159,7 +159,10 @@ static const struct config config_full = { 16, 45 };
  * - Standing still: the engine's speed during a stand at most
  *   FLOOR_STAND_TIMES the puppeteer's or FLOOR_STAND_PLUS above it,
  *   whichever is more (measured: the follower 0.80 against 0.33 units/s;
- *   the paper's settings 4.4).
+ *   the paper's settings 4.4), and at least 1 / FLOOR_STAND_TIMES of it
+ *   less FLOOR_STAND_PLUS: a circler that froze when the user stood
+ *   (1.5 against 12 units/s, with near_jump 1 s before stand_hold) is as
+ *   wrong as a follower that walks on.
  * - Recognition: all but FLOOR_UNRECOGNISED kinds, and at most one fewer
  *   than the classifier recognises from the puppeteer's own reactions
  *   (measured 6, the puppeteer's own 7: the engine's avoider is taken
@@ -1182,6 +1185,8 @@ floor_kind(const struct kind_result *res, int k)
 	double pj = r->ratio[W_ENGINE][R_PATH_JITTER];
 	double stand = fmax(FLOOR_STAND_TIMES * r->stand[1],
 	    r->stand[1] + FLOOR_STAND_PLUS);
+	double stand_least = r->stand[1] / FLOOR_STAND_TIMES -
+	    FLOOR_STAND_PLUS;
 	int failed = 0;
 
 	if (!(r->start[0] < FLOOR_START_RATIO * r->start[1])) {
@@ -1195,10 +1200,10 @@ floor_kind(const struct kind_result *res, int k)
 		    "puppeteer's, limit %.2f\n", name, lj, pj, FLOOR_JITTER);
 		failed = 1;
 	}
-	if (!(r->stand[0] <= stand)) {
+	if (!(r->stand[0] <= stand && r->stand[0] >= stand_least)) {
 		printf("FLOOR: %s: moves %.2f units/s while the user stands "
-		    "still (the puppeteer %.2f), limit %.2f\n", name,
-		    r->stand[0], r->stand[1], stand);
+		    "still (the puppeteer %.2f), limits %.2f-%.2f\n", name,
+		    r->stand[0], r->stand[1], stand_least, stand);
 		failed = 1;
 	}
 	return failed;

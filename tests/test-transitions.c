@@ -543,6 +543,60 @@ test_defaults_and_paper(void **state)
 	pup_demo_free(r);
 }
 
+/*
+ * stand_hold: a reactor holds while the main character stands only if
+ * its demonstrator stood then too: the follower's stands, the circler's
+ * goes on round.  A demonstration without such stands holds; 0 never.
+ */
+static void
+test_stand_hold_as_demonstrated(void **state)
+{
+	static const struct {
+		enum puppeteer_kind kind;
+		int holds;
+	} want[] = {
+		{ PUP_FOLLOWER, 1 }, { PUP_CIRCLER, 0 }, { PUP_FRIEND, 0 },
+	};
+	struct pm_params p;
+	struct pm_behavior *b;
+	struct pm_pose *m, *r;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_true(p.stand_hold > 0);
+	for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+		struct pup_demo *d = run_new(want[i].kind, 60 * 40, 10);
+
+		assert_int_equal(pm_behavior_new(&b, d->tm, d->tr, d->nt, &p),
+		    PM_OK);
+		if (b->stand_hold != want[i].holds)
+			fail_msg("%s: stand_hold %d", puppeteer_name(want[i].kind),
+			    b->stand_hold);
+		pm_behavior_free(b);
+		p.stand_hold = 0;
+		assert_int_equal(pm_behavior_new(&b, d->tm, d->tr, d->nt, &p),
+		    PM_OK);
+		assert_int_equal(b->stand_hold, 0);
+		pm_behavior_free(b);
+		p.stand_hold = 3;
+		pup_demo_free(d);
+	}
+	/* Walking all the way: no stand to go by, so it holds. */
+	m = malloc(400 * sizeof *m);
+	r = malloc(400 * sizeof *r);
+	assert_non_null(m);
+	assert_non_null(r);
+	for (int i = 0; i < 400; i++) {
+		m[i] = (struct pm_pose){ i * 0.25, 0, 0 };
+		r[i] = (struct pm_pose){ i * 0.25 - 5, 2, 0 };
+	}
+	assert_int_equal(pm_behavior_new(&b, m, r, 400, &p), PM_OK);
+	assert_int_equal(b->stand_hold, 1);
+	pm_behavior_free(b);
+	free(m);
+	free(r);
+}
+
 int
 main(void)
 {
@@ -557,6 +611,7 @@ main(void)
 		cmocka_unit_test(test_catch_up),
 		cmocka_unit_test(test_look_smooth),
 		cmocka_unit_test(test_defaults_and_paper),
+		cmocka_unit_test(test_stand_hold_as_demonstrated),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -127,6 +127,35 @@ turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
 }
 
 /*
+ * Whether the reactor holds while the main character stands
+ * (params.stand_hold): as the demonstrator did, going by its median
+ * speed on the rows where the main character had stood for
+ * STAND_SETTLE_S (a circler goes on round a standing main character, a
+ * follower stands).  A demonstration with hardly such a stand says
+ * nothing, and the reactor holds.
+ */
+#define STAND_SETTLE_S	0.5
+#define STAND_MIN_ROWS	20
+static int
+stand_holds(const struct pm_behavior *b, double *scratch)
+{
+	long settle = lround(STAND_SETTLE_S * b->p.rate), still = 0;
+	size_t n = 0;
+
+	if (b->p.stand_hold <= 0)
+		return 0;
+	for (size_t i = 0; i < b->n; i++) {
+		still = b->sit[PM_SIT_SPEED_M][i] <= b->still_step ? still + 1 : 0;
+		if (still > settle)
+			scratch[n++] = b->sit[PM_SIT_SPEED_R][i];
+	}
+	if (n < STAND_MIN_ROWS)
+		return 1;
+	qsort(scratch, n, sizeof *scratch, cmp_double);
+	return scratch[n / 2] * b->p.rate < b->p.stand_hold;
+}
+
+/*
  * PM_LOOK_AUTO: the frame the demonstrator's look was steadiest in, the
  * way to the main character or its own heading (rows where it stood
  * still have no heading of their own and are left out of both).
@@ -268,6 +297,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
 	b->look_mode = resolve_look(b, scratch);
+	b->stand_hold = stand_holds(b, scratch);
 	/*
 	 * A look on the reactor's own heading eases as a body turns; the
 	 * way to the main character needs no easing, which only made the

@@ -124,6 +124,8 @@ struct pm_behavior {
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
 	double catch_step;		/* params.catch_up per step */
 	double frame_keep;		/* see struct pm_track */
+	int stand_hold;			/* hold while the main stands: the
+					   demonstrator stood then too */
 };
 
 /* Where generation finds a target row's features. */

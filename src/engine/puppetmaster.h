@@ -178,13 +178,22 @@ struct pm_params {
 				   its velocity smoothed over this long
 				   (kept while it stands), not from its
 				   look: people follow a body, not a
-				   glance; 0 = its look, as the paper */
+				   glance; 0 = its look, as the paper
+				   (1) */
 	double side_scale;	/* units: a target d units from the main
 				   character is placed at its distance on
 				   the reactor's own side of the main
 				   character by the share d / (d + this),
 				   so a far reactor is not swung round by
-				   the main character's turns; 0 = off */
+				   the main character's turns; 0 = off (5;
+				   paper 0) */
+	double stand_hold;	/* units/s: while the main character stands
+				   the reactor holds where it is (rather than
+				   play on a stretch where the main character
+				   walked) if its demonstrator moved slower
+				   than this through the training's stands,
+				   or the training has hardly any; 0 = never
+				   (3; paper 0) */
 };
 
 /* How the reactor's look is made (params.look_mode). */

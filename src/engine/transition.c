@@ -44,7 +44,7 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 	 * must when the training has no such stand to play.  Moving, close
 	 * by is no real change either: the stretch plays on.
 	 */
-	if (stands && (j == c - 1 || labs(j - c) <= b->near_rows))
+	if (stands && b->stand_hold && (j == c - 1 || labs(j - c) <= b->near_rows))
 		return c - 1;
 	if (labs(j - c) <= b->near_rows || run < b->min_rows)
 		return c;
