@@ -35,6 +35,7 @@
  *
  * --quick runs the tuning paths only (for make check); --only runs one set; --quantiles
  * prints where each measure's distribution lies, engine and puppeteer;
+ * --evaluation-seed N moves the evaluation paths to other seeds;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -794,11 +795,30 @@ static const struct set_spec set_selection = { "selection", 4, {
 	{ 420, 421, 2, 60, 45, 22000, 22300, 22600 },
 	{ 430, 431, 2, 60, 45, 23000, 23300, 23600 },
 } };
-static const struct set_spec set_evaluation = { "evaluation", 3, {
+static struct set_spec set_evaluation = { "evaluation", 3, {
 	{ 300, 301, 1, 60, 90, 10000, 10300, 10600 },
 	{ 310, 311, 1, 60, 90, 11000, 11300, 11600 },
 	{ 320, 321, 1, 60, 90, 12000, 12300, 12600 },
 } };
+
+/*
+ * --evaluation-seed N: the evaluation paths on other seeds (paths N,
+ * N + 10, N + 20; puppeteers 60 N + 1000 i ...), a set nobody has seen,
+ * to check that a gain on the evaluation paths is not theirs alone.
+ */
+static void
+evaluation_reseed(unsigned long n)
+{
+	for (int i = 0; i < set_evaluation.runs; i++) {
+		struct run_spec *r = &set_evaluation.run[i];
+
+		r->path_a = n + 10 * (uint64_t)i;
+		r->path_b = r->path_a + 1;
+		r->react_a = 60 * (uint64_t)n + 1000 * (uint64_t)i;
+		r->react_c = r->react_a + 300;
+		r->react_d = r->react_a + 600;
+	}
+}
 
 /* Who reacted on the new paths, beside the puppeteer itself. */
 enum who { W_ENGINE, W_AGAIN, W_BLIND, W_COUNT };
@@ -1140,7 +1160,7 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] "
+	    "[--quantiles] [--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
@@ -1283,6 +1303,9 @@ main(int argc, char **argv)
 			floor_ = 1;
 		else if (strcmp(argv[i], "--quantiles") == 0)
 			print_quantiles = 1;
+		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&
+		    i + 1 < argc)
+			evaluation_reseed(strtoul(argv[++i], NULL, 10));
 		else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
 			i++;
 			tuning = strcmp(argv[i], "tuning") == 0;

@@ -44,6 +44,20 @@ else
 	ok
 fi
 
+# The evaluation paths move to other seeds on request, and only they.
+begin fidelity-evaluation-seed
+run "$TOP_BUILDDIR/tests/fidelity" --only evaluation --evaluation-seed 500
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^== evaluation paths: .*path seeds 500 510 520)' "$TMP/out"
+then
+	fail "seeds: $(grep '^==' "$TMP/out")"
+elif grep -q '^== tuning\|^== selection' "$TMP/out"; then
+	fail "other sets ran"
+else
+	ok
+fi
+
 # Bad options are refused.
 begin fidelity-bad-option
 run "$TOP_BUILDDIR/tests/fidelity" --look sideways
