@@ -33,8 +33,9 @@
  * a nearest-centroid classifier, built from puppeteer runs only, says
  * which kind each engine reaction looks like, path by path.
  *
- * --quick runs the tuning paths only (for make check); --only runs one set; --quantiles
- * prints where each measure's distribution lies, engine and puppeteer;
+ * --quick runs the tuning paths only (for make check); --only runs one
+ * set; --quantiles prints where each measure's distribution lies, engine
+ * and puppeteer;
  * --evaluation-seed N moves the evaluation paths to other seeds;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,

@@ -145,7 +145,8 @@ stand_holds(const struct pm_behavior *b, double *scratch)
 	if (b->p.stand_hold <= 0)
 		return 0;
 	for (size_t i = 0; i < b->n; i++) {
-		still = b->sit[PM_SIT_SPEED_M][i] <= b->still_step ? still + 1 : 0;
+		still = b->sit[PM_SIT_SPEED_M][i] <= b->still_step ?
+		    still + 1 : 0;
 		if (still > settle)
 			scratch[n++] = b->sit[PM_SIT_SPEED_R][i];
 	}

@@ -255,11 +255,11 @@ struct pm_synth;
  * Fill *p with the engine's defaults: the paper's values but for
  * look_mode, smooth, look_lag, near_scale, w_present, detail_gain, the
  * transitions (blend_halflife, min_stretch, near_jump, leave_cost,
- * catch_up) and the placing of targets (body_frame, side_scale), which
- * were chosen with the fidelity benchmark (tests/fidelity.c, never on
- * its evaluation paths) and bring the engine closer to its scripted
- * demonstrators.  A macro, so
- * the size of the caller's struct goes with it.
+ * catch_up), the placing of targets (body_frame, side_scale) and the
+ * hold through the user's stands (stand_hold), which were chosen with
+ * the fidelity benchmark (tests/fidelity.c, never on its evaluation
+ * paths) and bring the engine closer to its scripted demonstrators.  A
+ * macro, so the size of the caller's struct goes with it.
  */
 #define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))
 

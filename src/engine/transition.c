@@ -30,8 +30,9 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
     int len, long j, long c, long run, int coherent)
 {
 	double dj, dc;
-	int stands = h->sit[pm_history_slot(h, 0)][PM_SIT_SPEED_M] <=
-	    b->still_step;
+	/* Only a reactor whose demonstrator stood through stands holds. */
+	int holds = b->stand_hold &&
+	    h->sit[pm_history_slot(h, 0)][PM_SIT_SPEED_M] <= b->still_step;
 
 	/* No stretch to play on: the start, the training's end, a gap. */
 	if (c < 0 || c == j || c < len - 1 || c > (long)b->n - 2 ||
@@ -44,7 +45,7 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 	 * must when the training has no such stand to play.  Moving, close
 	 * by is no real change either: the stretch plays on.
 	 */
-	if (stands && b->stand_hold && (j == c - 1 || labs(j - c) <= b->near_rows))
+	if (holds && (j == c - 1 || labs(j - c) <= b->near_rows))
 		return c - 1;
 	if (labs(j - c) <= b->near_rows || run < b->min_rows)
 		return c;
