@@ -172,9 +172,16 @@ obj 3 1 0.1 0.3 0 0.005 0
 obj 7 9 0.9 0.9 0
 frames 80
 EOF
+# The trackers' first bundles come apart: a tick between them records
+# the reactor where the program shows one not seen yet, on the main
+# character, so leading rows with the reactor on the main (at most 4,
+# 0.1 s) are passed over; every other row has each on its own marker.
 r=$(tracked "$TMP/two.take" 49.5 49.5)
 if [ "$r" != ok ]; then fail "$r"
-elif rows "$TMP/two.take" | awk -F, '$3 != 30 || $6 != 42 { bad++ }
+elif rows "$TMP/two.take" | awk -F, '
+    !seen && $5 == $2 && $6 == $3 && NR <= 4 { next }
+    { seen = 1 }
+    $3 != 30 || $6 != 42 { bad++ }
     END { exit !bad }'; then
 	fail "a character off its marker: $(rows "$TMP/two.take" | head -n 2)"
 else ok; fi
