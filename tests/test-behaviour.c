@@ -205,22 +205,36 @@ test_look_mode_from_demonstration(void **state)
 	free(tr);
 }
 
-/* How far the look of a reactor started 0.3 rad off turns in 5 steps. */
+/*
+ * How far the look of a reactor started 0.3 rad off turns in 5 steps,
+ * trained on (tm, tr) with defaults but for the look's mode, lag and
+ * turn limit, and averaging none (the easing alone).
+ */
 static double
-first_turns(const struct pm_behavior *b, const struct pm_pose *im)
+first_turns(const struct pm_pose *tm, const struct pm_pose *tr, int mode,
+    double look_lag, double turn_rate)
 {
+	struct pm_behavior *b;
 	struct pm_synth *s;
-	struct pm_pose r, prev, start = { im[0].x - 8, im[0].y, 0.3 };
+	struct pm_pose r, prev, start = { tm[0].x - 8, tm[0].y, 0.3 };
+	struct pm_params p;
 	double turned = 0;
 
+	pm_params_default(&p);
+	p.look_mode = mode;
+	p.look_lag = look_lag;
+	p.turn_rate = turn_rate;
+	p.look_smooth = 1;
+	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
 	assert_int_equal(pm_synth_new(&s, b, &start), PM_OK);
-	pm_synth_step(s, &im[0], &prev, NULL);
+	pm_synth_step(s, &tm[0], &prev, NULL);
 	for (int i = 1; i <= 5; i++) {
-		pm_synth_step(s, &im[i], &r, NULL);
+		pm_synth_step(s, &tm[i], &r, NULL);
 		turned += fabs(pm_wrap(r.dir - prev.dir));
 		prev = r;
 	}
 	pm_synth_free(s);
+	pm_behavior_free(b);
 	return turned;
 }
 
@@ -235,7 +249,6 @@ test_look_eases(void **state)
 {
 	struct pm_pose *tm = malloc(TRAIN_N * sizeof *tm);
 	struct pm_pose *tr = malloc(TRAIN_N * sizeof *tr);
-	struct pm_behavior *b;
 	struct pm_params p;
 	double eased, at_once, bearing_eased, bearing_at_once;
 
@@ -246,26 +259,11 @@ test_look_eases(void **state)
 	puppeteer_react(PUP_FOLLOWER, tm, TRAIN_N, RATE, NULL, 101, tr);
 	pm_params_default(&p);
 	assert_true(p.look_lag > 0);
-	p.look_mode = PM_LOOK_NORMALISED;
-	p.look_smooth = 1;	/* the easing alone, */
-	p.turn_rate = 1000;	/* unlimited */
-	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
-	eased = first_turns(b, tm);
-	pm_behavior_free(b);
-	p.look_mode = PM_LOOK_BEARING;
-	p.turn_rate = 0;	/* learnt */
-	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
-	bearing_eased = first_turns(b, tm);
-	pm_behavior_free(b);
-	p.look_lag = 0;
-	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
-	bearing_at_once = first_turns(b, tm);
-	pm_behavior_free(b);
-	p.look_mode = PM_LOOK_NORMALISED;
-	p.turn_rate = 1000;
-	assert_int_equal(pm_behavior_new(&b, tm, tr, TRAIN_N, &p), PM_OK);
-	at_once = first_turns(b, tm);
-	pm_behavior_free(b);
+	/* On the heading, with the turn unlimited; towards main, learnt. */
+	eased = first_turns(tm, tr, PM_LOOK_NORMALISED, p.look_lag, 1000);
+	at_once = first_turns(tm, tr, PM_LOOK_NORMALISED, 0, 1000);
+	bearing_eased = first_turns(tm, tr, PM_LOOK_BEARING, p.look_lag, 0);
+	bearing_at_once = first_turns(tm, tr, PM_LOOK_BEARING, 0, 0);
 	print_message("0.3 rad off at the start: turned %.3f rad in 5 steps "
 	    "eased, %.3f at once; towards the main character %.3f and "
 	    "%.3f\n", eased, at_once, bearing_eased, bearing_at_once);

@@ -562,10 +562,11 @@ test_stand_hold_as_demonstrated(void **state)
 	struct pm_pose *m, *r;
 
 	(void)state;
-	pm_params_default(&p);
-	assert_true(p.stand_hold > 0);
 	for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
 		struct pup_demo *d = run_new(want[i].kind, 60 * 40, 10);
+
+		pm_params_default(&p);
+		assert_true(p.stand_hold > 0);
 
 		assert_int_equal(pm_behavior_new(&b, d->tm, d->tr, d->nt, &p),
 		    PM_OK);
@@ -578,9 +579,9 @@ test_stand_hold_as_demonstrated(void **state)
 		    PM_OK);
 		assert_int_equal(b->stand_hold, 0);
 		pm_behavior_free(b);
-		p.stand_hold = 3;
 		pup_demo_free(d);
 	}
+	pm_params_default(&p);
 	/* Walking all the way: no stand to go by, so it holds. */
 	m = malloc(400 * sizeof *m);
 	r = malloc(400 * sizeof *r);
