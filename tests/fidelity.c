@@ -3,12 +3,12 @@
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.
  *
- *	tests/fidelity [--quick] [--floor] [--quantiles]
+ *	tests/fidelity [--quick] [--floor] [--quantiles] [--open]
  *	    [--only tuning|selection|evaluation] [--paper] [engine options]
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
  * (path A, the puppeteer's reaction is the training), drive the engine
- * along other paths (B), and compare what it did with what the puppeteer
+ * along other paths (B) on the puppeteers' stage, and compare what it did with what the puppeteer
  * itself does on B (seed C).  Two references on B frame the numbers: the
  * puppeteer again with other noise (seed D, as good as it gets) and a
  * blind replay of the training reaction, row by row, that ignores the
@@ -37,6 +37,8 @@
  * set; --quantiles prints where each measure's distribution lies, engine
  * and puppeteer;
  * --evaluation-seed N moves the evaluation paths to other seeds;
+ * --open drives the synthesiser alone, off any stage, as an embedder
+ * without walls would (and as this benchmark did up to 0.2.0);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -548,24 +550,40 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 	return b;
 }
 
-/* Drive behaviour b along m (n rows) into r; src gets the target rows. */
+/* --open: drive pm_synth alone, with no stage (as this did up to 0.2.0). */
+static int open_stage;
+
+/*
+ * Drive behaviour b along m (n rows) into r; src gets the target rows.
+ * It plays as the program plays it (puppetmaster synth, the live
+ * session): a cast of one on the puppeteers' stage, kept on the stage as
+ * their walls keep them.  Without it an avoider or an afraid spent half
+ * its time off the stage, where no puppeteer can follow.
+ */
 static void
 drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
     struct pm_pose *r, long *src)
 {
-	struct pm_synth *s;
+	struct pm_cast *c = NULL;
+	struct pm_synth *s = NULL;
 	struct pm_step_info info;
 
-	if (pm_synth_new(&s, b, NULL) != PM_OK) {
+	if (open_stage ? pm_synth_new(&s, b, NULL) != PM_OK :
+	    pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0) != PM_OK ||
+	    pm_cast_add(c, b, NULL) != PM_OK) {
 		fprintf(stderr, "fidelity: out of memory\n");
 		exit(2);
 	}
 	for (size_t i = 0; i < n; i++) {
-		pm_synth_step(s, &m[i], &r[i], &info);
+		if (open_stage)
+			pm_synth_step(s, &m[i], &r[i], &info);
+		else
+			pm_cast_step(c, &m[i], &r[i], &info);
 		if (src != NULL)
 			src[i] = info.source;
 	}
 	pm_synth_free(s);
+	pm_cast_free(c);
 }
 
 /*
@@ -754,6 +772,30 @@ stand_measure(enum puppeteer_kind k, const struct pm_behavior *b,
 }
 
 /*
+ * Against the walls: the share of rows from .. n-1 within WALL_NEAR of
+ * the stage's edge or beyond it (*wall), and beyond it (*off).  The
+ * puppeteers keep room; a reactor driven into a wall by targets behind
+ * it stands there.
+ */
+#define WALL_NEAR	1.5	/* units */
+static void
+wall_measure(const struct pm_pose *r, size_t from, size_t n, double *wall,
+    double *off)
+{
+	size_t near = 0, out = 0;
+
+	for (size_t i = from; i < n; i++) {
+		double room = fmin(fmin(r[i].x, PUP_STAGE_W - r[i].x),
+		    fmin(r[i].y, PUP_STAGE_H - r[i].y));
+
+		near += room < WALL_NEAR;
+		out += room < 0;
+	}
+	*wall = n > from ? (double)near / (double)(n - from) : 0;
+	*off = n > from ? (double)out / (double)(n - from) : 0;
+}
+
+/*
  * One run of a kind: a demonstration on path_a, and the new paths the
  * engine is driven on and the puppeteer plays again (seeds + kind + 64 *
  * path).
@@ -859,6 +901,8 @@ struct kind_result {
 	double start[2];		/* the first WARMUP s: engine, blind */
 	double longest_s, reuse;	/* see loops_measure(); longest: max */
 	double stand[2];		/* see stand_measure(): engine, truth */
+	double wall[2];			/* see wall_measure(): engine, truth */
+	double off;			/* share of the engine's steps off stage */
 	int paths;			/* paths driven */
 	int named, named_again;		/* paths the classifier named right */
 	int confusion[PUP_KIND_COUNT];	/* what it named the engine's */
@@ -944,7 +988,7 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 	b = train(k, ma, ra, na);
 	for (int j = 0; j < sp->paths; j++) {
 		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
-		double longest, reuse, se, st;
+		double longest, reuse, se, st, wall, off;
 		int c;
 
 		path_wander(m, nb, RATE, PUP_STAGE_W, PUP_STAGE_H,
@@ -966,6 +1010,11 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 		res->longest_s = fmax(res->longest_s, longest);
 		res->reuse += w * reuse / sp->paths;
 		stretch_add(src, warm, nb, &steps, &stretches);
+		wall_measure(r[A_ENGINE], warm, nb, &wall, &off);
+		res->wall[0] += w * wall / sp->paths;
+		res->off += w * off / sp->paths;
+		wall_measure(r[A_TRUTH], warm, nb, &wall, &off);
+		res->wall[1] += w * wall / sp->paths;
 		stand_measure(k, b, m, nb, sp->react_c + seed, &se, &st);
 		res->stand[0] += w * se / sp->paths;
 		res->stand[1] += w * st / sp->paths;
@@ -1066,22 +1115,28 @@ extras_print(const struct kind_result *res)
 	printf("\nthe start (first %.0f s, overall distance), coherence loops "
 	    "(longest stretch played straight on, share of steps going back "
 	    "%.0f-%.0f s), mean stretch (steps), lag behind the puppeteer "
-	    "(ms, and the correlation there; the puppeteer again's), orbit rate (rad/s), and standing "
-	    "still (reactor speed, units/s, the last %.0f s of a %.0f s "
-	    "stand):\n", WARMUP, LOOP_MIN_S, LOOP_MAX_S, STAND_MEASURE_S,
-	    STAND_S);
-	printf("  %-9s %6s %6s %8s %6s %7s %5s %4s %5s %4s %6s %6s %6s %6s\n",
+	    "(ms, and the correlation there; the puppeteer again's), orbit "
+	    "rate (rad/s), standing still (reactor speed, units/s, the last "
+	    "%.0f s of a %.0f s stand), and at the wall (share of steps "
+	    "within %.1f units of the stage's edge; the engine's beyond "
+	    "it):\n", WARMUP, LOOP_MIN_S, LOOP_MAX_S, STAND_MEASURE_S,
+	    STAND_S, WALL_NEAR);
+	printf("  %-9s %6s %6s %8s %6s %7s %5s %4s %5s %4s %6s %6s %6s %6s "
+	    "%5s %5s %5s\n",
 	    "kind", "start", "blind", "longest", "back", "stretch", "lag", "r",
-	    "again", "r", "orbit", "pupp", "stand", "pupp");
+	    "again", "r", "orbit", "pupp", "stand", "pupp", "wall", "pupp",
+	    "off");
 	for (int k = 0; k < PUP_KIND_COUNT; k++) {
 		const struct kind_result *r = &res[k];
 
 		printf("  %-9s %6.3f %6.3f %7.2fs %5.1f%% %7.2f %5.0f %4.2f "
-		    "%5.0f %4.2f %6.2f %6.2f %6.2f %6.2f\n", puppeteer_name(k),
+		    "%5.0f %4.2f %6.2f %6.2f %6.2f %6.2f %4.0f%% %4.0f%% %4.0f%%\n",
+		    puppeteer_name(k),
 		    r->start[0], r->start[1], r->longest_s, 100 * r->reuse,
 		    r->stretch, r->lag[0], r->lag_r[0], r->lag[1], r->lag_r[1],
 		    r->orbit_rate[0], r->orbit_rate[1],
-		    r->stand[0], r->stand[1]);
+		    r->stand[0], r->stand[1], 100 * r->wall[0],
+		    100 * r->wall[1], 100 * r->off);
 	}
 }
 
@@ -1161,7 +1216,7 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] [--evaluation-seed N] "
+	    "[--quantiles] [--open] [--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
@@ -1304,6 +1359,8 @@ main(int argc, char **argv)
 			floor_ = 1;
 		else if (strcmp(argv[i], "--quantiles") == 0)
 			print_quantiles = 1;
+		else if (strcmp(argv[i], "--open") == 0)
+			open_stage = 1;
 		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&
 		    i + 1 < argc)
 			evaluation_reseed(strtoul(argv[++i], NULL, 10));

@@ -29,6 +29,26 @@ awk '/^  kind .*stretch/ { t = 1; next }
 	print "again jerk " $5; bad = 1 }
     END { exit bad }' "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
 
+# The engine plays on the puppeteers' stage, as the program does: none
+# of its reactors is ever off it.  --open drives the synthesiser alone,
+# and the afraid (which flees through the walls there) is off it often.
+begin fidelity-on-stage
+awk '/^  kind .*off$/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && $NF != "0%" { print $1 " off stage " $NF; bad = 1 }
+    t { rows++ }
+    END { if (rows != 7) { print rows " rows"; bad = 1 }; exit bad }' \
+    "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
+begin fidelity-open-leaves-stage
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning --open
+awk '/^  kind .*off$/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && $1 == "afraid" { found = 1; if ($NF + 0 < 10) bad = 1;
+	print "afraid off stage " $NF }
+    END { exit !found || bad }' "$TMP/out" >"$TMP/why"
+seen=$?
+[ $rc -eq 0 ] && [ $seen -eq 0 ] && ok || fail "rc $rc: $(cat "$TMP/why")"
+
 # The floors can fail: with the paper's own parameters the engine jitters
 # and keeps walking while the user stands still, and they say so.
 begin fidelity-floor-trips-on-paper-settings
