@@ -105,6 +105,33 @@ test_blend_halves_every_halflife(void **state)
 	assert_true(pm_blend(&none, 0, 1, 0, 0) == 0);
 }
 
+/*
+ * A speed blended out of a jump from a slow stretch into a fast one that
+ * then slows stays at 0 or above: the plain blend goes below 0 there.
+ */
+static void
+test_blend_speed_not_below_zero(void **state)
+{
+	double keep = exp(-log(2) / (0.1 * RATE));
+	struct pm_blend plain = { 0 }, speed = { 0 };
+	int below = 0;
+
+	(void)state;
+	pm_blend(&plain, 0.1, 0, keep, 0);
+	pm_blend_speed(&speed, 0.1, 0, keep);
+	assert_true(fabs(pm_blend(&plain, 2, 1, keep, 0) - 0.1) < 1e-12);
+	assert_true(fabs(pm_blend_speed(&speed, 2, 1, keep) - 0.1) < 1e-12);
+	for (int i = 0; i < 20; i++) {
+		double p = pm_blend(&plain, 0.2, 0, keep, 0);
+		double v = pm_blend_speed(&speed, 0.2, 0, keep);
+
+		below += p < 0;
+		assert_true(v >= 0);
+		assert_true(fabs(v - (p > 0 ? p : 0)) < 1e-12);
+	}
+	assert_true(below > 0);
+}
+
 /* An angle blends the short way round, through pi, not through 0. */
 static void
 test_blend_angle_wraps(void **state)
@@ -603,6 +630,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_blend_halves_every_halflife),
+		cmocka_unit_test(test_blend_speed_not_below_zero),
 		cmocka_unit_test(test_blend_angle_wraps),
 		cmocka_unit_test(test_jumps_do_not_kink_the_path),
 		cmocka_unit_test(test_min_stretch),

@@ -255,6 +255,14 @@ double pm_blend(struct pm_blend *bl, double v, int jump, double keep,
     int angle);
 
 /*
+ * The same for a speed, never below 0: a jump from a slower stretch
+ * leaves a negative offset that can outlast the new stretch's speed, and
+ * a speed below 0 would walk the reactor away from its target (at the
+ * target, 0/0: a pose that is not a number).
+ */
+double pm_blend_speed(struct pm_blend *bl, double v, int jump, double keep);
+
+/*
  * Where the stretch goes on from: given j, the row ending the window the
  * metrics chose (coherence if coherent), and c, the row ending the one
  * that continues the stretch (the last target; -1 at the start), the row

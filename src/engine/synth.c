@@ -212,7 +212,7 @@ generate(struct pm_synth *s, long g)
 	s->last_g = g;
 	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
 	left = pm_blend(&s->blend[BLEND_LEFT], left, jump, b->blend_keep, 0);
-	v = pm_blend(&s->blend[BLEND_SPEED], v, jump, b->blend_keep, 0);
+	v = pm_blend_speed(&s->blend[BLEND_SPEED], v, jump, b->blend_keep);
 	tx = m->x + c * fwd - sn * left;
 	ty = m->y + sn * fwd + c * left;
 	if (p->side_scale > 0)

@@ -25,6 +25,14 @@ pm_blend(struct pm_blend *bl, double v, int jump, double keep, int angle)
 	return out;
 }
 
+double
+pm_blend_speed(struct pm_blend *bl, double v, int jump, double keep)
+{
+	double out = pm_blend(bl, v, jump, keep, 0);
+
+	return out > 0 ? out : 0;
+}
+
 long
 pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
     int len, long j, long c, long run, int coherent)
