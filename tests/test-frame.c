@@ -66,6 +66,37 @@ glance_swing(const struct pm_params *p)
 	return fabs(r.y);
 }
 
+/*
+ * Walking on as in its demonstration, the follower keeps the distance it
+ * was shown from where the main character is now: the target row is the
+ * relation after the matched window, placed on this step's main pose.
+ * Placed on last step's, it trailed by a step (0.25 units at 10 units/s).
+ */
+static void
+test_placed_on_the_main_as_it_is_now(void **state)
+{
+	struct pm_params p;
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_pose m, r;
+	double worst = 0;
+
+	(void)state;
+	pm_params_default(&p);
+	b = behind_by(8, &p);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (int i = 0; i < 6 * RATE; i++) {
+		m = (struct pm_pose){ 10 * i / RATE, 0, 0 };
+		pm_synth_step(s, &m, &r, NULL);
+		if (i >= 3 * RATE)
+			worst = fmax(worst, fabs(hypot(r.x - m.x, r.y - m.y) -
+			    8));
+	}
+	assert_true(worst < 0.05);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+}
+
 static void
 test_glance_does_not_swing_the_follower(void **state)
 {
@@ -143,6 +174,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_glance_does_not_swing_the_follower),
+		cmocka_unit_test(test_placed_on_the_main_as_it_is_now),
 		cmocka_unit_test(test_far_reactor_keeps_its_side),
 		cmocka_unit_test(test_paper_has_neither),
 	};

@@ -22,7 +22,6 @@ struct pm_synth {
 	struct pm_pose start;
 	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
 	struct pm_track tm, tr;
-	double frame_now;		/* main_now's frame direction */
 
 	double (*raw)[2];		/* last `smooth` unsmoothed steps */
 	double (*look)[2];		/* last `look_smooth` wanted looks, as
@@ -179,18 +178,38 @@ near_weight(double near_scale, double fwd, double left)
 }
 
 /*
+ * The main character's frame once its pose m of this step is in: what
+ * history_push() will make of it, from a copy of the track.  The target
+ * row is the relation one step after the matched window, so it is placed
+ * on the main character as it is now, not as it was a step ago (that
+ * trailed a follower by the main character's step, 0.4 units at a walk).
+ */
+static double
+frame_after(const struct pm_synth *s, const struct pm_pose *m)
+{
+	struct pm_track tm = s->tm;
+	double speed, mdir, ddir;
+
+	if (s->h.count == 0)
+		return m->dir;
+	pm_track_step(&tm, m, s->b->still_step, &speed, &mdir, &ddir);
+	return tm.frame_keep > 0 ? tm.fdir : m->dir;
+}
+
+/*
  * Move towards the target's relative position, placed in the main
- * character's current frame, at the target's speed (more if it is far
+ * character's frame as it is now, at the target's speed (more if it is far
  * behind); blend a jump out; smooth; add the target's path detail; turn the look towards the
  * target's, limited.
  */
 static struct pm_pose
-generate(struct pm_synth *s, long g)
+generate(struct pm_synth *s, long g, const struct pm_pose *m)
 {
 	const struct pm_behavior *b = s->b;
 	const struct pm_params *p = &b->p;
-	const struct pm_pose *m = &s->main_now, *r = &s->reactor_now;
-	double c = cos(s->frame_now), sn = sin(s->frame_now);
+	const struct pm_pose *r = &s->reactor_now;
+	double frame = frame_after(s, m);
+	double c = cos(frame), sn = sin(frame);
 	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
 	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
@@ -316,7 +335,6 @@ history_push(struct pm_synth *s, const struct pm_pose *m,
 	pm_coherence_vector(&f, s->h.coh[slot]);
 	s->h.src[slot] = src;
 	s->h.count++;
-	s->frame_now = f.frame_main;
 	s->main_now = *m;
 	s->reactor_now = *r;
 }
@@ -342,7 +360,7 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 		info->coherence = -1;
 	} else {
 		src = best_match(s, info);
-		r = generate(s, src);
+		r = generate(s, src, &m);
 	}
 	s->pending_main = m;
 	s->pending_src = src;
