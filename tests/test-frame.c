@@ -121,15 +121,15 @@ test_glance_does_not_swing_the_follower(void **state)
  * towards west by the share d / (d + 5).
  */
 static void
-placed_south_of(double d, double west)
+placed_south_of(double d, double west, double progress)
 {
 	struct pm_pose m = { 10, 10, 0 }, r = { 10 - west, 10, 0 };
-	double tx = 10, ty = 10 - d, a;
+	double tx = 10, ty = 10 - d, a, share = d / (d + 5);
 
-	pm_keep_side(5, &m, &r, &tx, &ty);
+	pm_keep_side(5, &m, &r, progress, &tx, &ty);
 	a = atan2(ty - 10, tx - 10);
 	if (fabs(hypot(tx - 10, ty - 10) - d) > 1e-9 ||
-	    fabs(a - (-HALF_PI - d / (d + 5) * HALF_PI)) > 1e-9)
+	    fabs(a - (-HALF_PI - share * HALF_PI + share * progress)) > 1e-9)
 		fail_msg("%.0f off: placed %.6f off at %.6f rad", d,
 		    hypot(tx - 10, ty - 10), a);
 }
@@ -145,12 +145,80 @@ test_far_reactor_keeps_its_side(void **state)
 	double tx = 10, ty = 10;
 
 	(void)state;
-	placed_south_of(30, 30);	/* 30 / 35 of the way round */
-	placed_south_of(3, 3);		/* 3 / 8 */
-	placed_south_of(3, 30);		/* whatever the reactor's own distance */
+	placed_south_of(30, 30, 0);	/* 30 / 35 of the way round */
+	placed_south_of(3, 3, 0);	/* 3 / 8 */
+	placed_south_of(3, 30, 0);	/* whatever the reactor's own distance */
+	/* It goes on round by the same share of the row's own step. */
+	placed_south_of(30, 30, 0.1);
+	placed_south_of(3, 3, -0.2);
 	/* A target on the main character stays there. */
-	pm_keep_side(5, &m, &r, &tx, &ty);
+	pm_keep_side(5, &m, &r, 0, &tx, &ty);
 	assert_true(tx == 10 && ty == 10);
+}
+
+/*
+ * Rad/s a reactor goes round the main character, as demonstrated and as
+ * synthesised: the main character walks +x at 5 units/s, the reactor
+ * circles it 12 units off at 1 rad/s, counter-clockwise.
+ */
+static double
+circling_rate(const struct pm_params *p)
+{
+	struct pm_pose *m = malloc(TRAIN_N * sizeof *m);
+	struct pm_pose *r = malloc(TRAIN_N * sizeof *r);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_pose mm, rr;
+	double turned = 0, last = 0;
+	int from = 5 * RATE, n = 25 * RATE;
+
+	assert_non_null(m);
+	assert_non_null(r);
+	for (int i = 0; i < TRAIN_N; i++) {
+		double a = i / RATE;
+
+		m[i] = (struct pm_pose){ 5 * i / RATE, 0, 0 };
+		r[i] = (struct pm_pose){ m[i].x + 12 * cos(a),
+		    12 * sin(a), a + HALF_PI };
+	}
+	assert_int_equal(pm_behavior_new(&b, m, r, TRAIN_N, p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (int i = 0; i < n; i++) {
+		double a;
+
+		mm = (struct pm_pose){ 5 * i / RATE, 0, 0 };
+		pm_synth_step(s, &mm, &rr, NULL);
+		a = atan2(rr.y - mm.y, rr.x - mm.x);
+		if (i > from)
+			turned += pm_wrap(a - last);
+		last = a;
+	}
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	free(m);
+	free(r);
+	return turned / ((n - from - 1) / RATE);
+}
+
+/*
+ * Kept to its own side, a circler still goes round as fast as it was
+ * shown: the side kept is a place, its progress round is the row's.
+ */
+static void
+test_circler_keeps_its_orbit(void **state)
+{
+	struct pm_params p;
+	double rate, paper;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_true(p.side_scale > 0);
+	rate = circling_rate(&p);
+	pm_params_paper(&p);
+	paper = circling_rate(&p);
+	print_message("orbit: %.2f rad/s, the paper's placing %.2f, shown "
+	    "1.00\n", rate, paper);
+	assert_true(rate > 0.9 && rate < 1.1);
 }
 
 /* The paper has neither: its frame is the look, its targets placed whole. */
@@ -176,6 +244,7 @@ main(void)
 		cmocka_unit_test(test_glance_does_not_swing_the_follower),
 		cmocka_unit_test(test_placed_on_the_main_as_it_is_now),
 		cmocka_unit_test(test_far_reactor_keeps_its_side),
+		cmocka_unit_test(test_circler_keeps_its_orbit),
 		cmocka_unit_test(test_paper_has_neither),
 	};
 

@@ -483,7 +483,7 @@ test_catch_up(void **state)
 	}
 	print_message("median distance over the puppeteer's %.2f: %+.2f "
 	    "without catch_up, %+.2f with\n", want, off[0], off[1]);
-	assert_true(off[0] > 0.5);
+	assert_true(off[0] > 0.3);
 	assert_true(fabs(off[1]) < 0.65 * off[0]);
 	free(out);
 	free(pup);

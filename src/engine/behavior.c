@@ -38,6 +38,7 @@ pm_behavior_free(struct pm_behavior *b)
 	}
 	free(b->detail);
 	free(b->bear_look);
+	free(b->orbit);
 	free(b->skipped);
 	free(b);
 }
@@ -196,6 +197,13 @@ pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
 	return pm_behavior_new_masked(out, main, reactor, NULL, n, p);
 }
 
+/* The bearing of r from m, in the world. */
+static double
+bearing(const struct pm_pose *m, const struct pm_pose *r)
+{
+	return atan2(r->y - m->y, r->x - m->x);
+}
+
 /* Prefix counts of skipped rows, or NULL (and 0) if none is skipped. */
 static int
 count_skipped(struct pm_behavior *b, const unsigned char *skip)
@@ -248,10 +256,11 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->reactor0 = reactor[0];
 	b->detail = malloc(n * sizeof *b->detail);
 	b->bear_look = malloc(n * sizeof *b->bear_look);
+	b->orbit = malloc(n * sizeof *b->orbit);
 	mdir = malloc(n * sizeof *mdir);
 	scratch = malloc(n * sizeof *scratch);
-	if (b->detail == NULL || b->bear_look == NULL || mdir == NULL ||
-	    scratch == NULL)
+	if (b->detail == NULL || b->bear_look == NULL || b->orbit == NULL ||
+	    mdir == NULL || scratch == NULL)
 		goto fail;
 	for (int d = 0; d < PM_DIMS; d++) {
 		b->sit[d] = malloc(n * sizeof(float));
@@ -278,6 +287,8 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		mdir[i] = f.mdir_reactor;
 		b->bear_look[i] = (float)pm_wrap(reactor[i].dir -
 		    atan2(main[i].y - reactor[i].y, main[i].x - reactor[i].x));
+		b->orbit[i] = i == 0 ? 0 : (float)pm_wrap(bearing(&main[i],
+		    &reactor[i]) - bearing(&main[i - 1], &reactor[i - 1]));
 	}
 
 	{

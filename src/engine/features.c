@@ -118,16 +118,20 @@ pm_near_expand(double near_scale, double *fwd, double *left)
  * business: of the target at distance d, the reactor takes the distance
  * and keeps its own bearing from the main character by the share
  * d / (d + scale).  Else every turn of the main character would swing a
- * far reactor round it, at d units per radian.
+ * far reactor round it, at d units per radian.  What it keeps is a
+ * place, not a motion: by the same share it goes on round the main
+ * character as its demonstrator went on round at the target row, in the
+ * world.  Else a circler kept to its side lost most of its orbit.
  */
 void
 pm_keep_side(double scale, const struct pm_pose *m, const struct pm_pose *r,
-    double *tx, double *ty)
+    double progress, double *tx, double *ty)
 {
 	double dx = *tx - m->x, dy = *ty - m->y, d = sqrt(dx * dx + dy * dy);
 	double a = atan2(dy, dx), own = atan2(r->y - m->y, r->x - m->x);
+	double share = d / (d + scale);
 
-	a += d / (d + scale) * pm_wrap(own - a);
+	a += share * (pm_wrap(own - a) + progress);
 	*tx = m->x + d * cos(a);
 	*ty = m->y + d * sin(a);
 }

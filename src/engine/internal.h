@@ -60,9 +60,13 @@ void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
 void pm_situation_vector(const struct pm_frame *f, double near_scale,
     float v[PM_DIMS]);
 
-/* Place target (tx, ty) on reactor r's side of main m (side_scale). */
+/*
+ * Place target (tx, ty) on reactor r's side of main m (side_scale), gone
+ * on round m by the same share of progress, the target row's own step
+ * round its main character (0 for a row held).
+ */
 void pm_keep_side(double scale, const struct pm_pose *m,
-    const struct pm_pose *r, double *tx, double *ty);
+    const struct pm_pose *r, double progress, double *tx, double *ty);
 
 /*
  * params.near_scale: a relative offset at distance d is matched as one
@@ -112,6 +116,9 @@ struct pm_behavior {
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
 	float *detail;			/* high-pass movement direction */
 	float *bear_look;		/* look relative to the way to main */
+	float *orbit;			/* the reactor's step round the main
+					   character, rad, in the world: its
+					   bearing from it, row i-1 to i */
 	unsigned *skipped;		/* rows skipped before row i (n + 1
 					   counts), or NULL if none are */
 	double still_step;		/* params.still_speed per step */

@@ -216,7 +216,7 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	double detail = 0;
 	double speed, mdir, want, turn, limit, lx = 0, ly = 0;
 	long navg, slot;
-	int jump;
+	int jump, held;
 	struct pm_pose out;
 
 	pm_near_expand(p->near_scale, &fwd, &left);
@@ -227,6 +227,7 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	 * step that holds the last target is no jump: the stretch pauses.
 	 */
 	jump = s->last_g >= 0 && g != s->last_g + 1 && g != s->last_g;
+	held = g == s->last_g;
 	s->run = jump ? 1 : s->run + 1;
 	s->last_g = g;
 	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
@@ -235,7 +236,8 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	tx = m->x + c * fwd - sn * left;
 	ty = m->y + sn * fwd + c * left;
 	if (p->side_scale > 0)
-		pm_keep_side(p->side_scale, m, r, &tx, &ty);
+		pm_keep_side(p->side_scale, m, r, held ? 0 : b->orbit[g],
+		    &tx, &ty);
 	ux = tx - r->x;
 	uy = ty - r->y;
 	dist = sqrt(ux * ux + uy * uy);
