@@ -102,6 +102,7 @@ test_coherence_continues_recent_regions(void **state)
 	p.min_stretch = 0;
 	p.near_jump = 0;
 	p.leave_cost = 0;
+	p.stand_hold = 0;
 	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, &p), PM_OK);
 	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
 	for (size_t i = 0; i < f->ni; i++) {

@@ -40,6 +40,7 @@ params_plain_transitions(struct pm_params *p)
 	p->min_stretch = 0;
 	p->near_jump = 0;
 	p->leave_cost = 0;
+	p->stand_hold = 0;
 }
 
 /* Drive behaviour-to-be p along r's new path: sources and poses out. */
@@ -362,18 +363,24 @@ test_leave_cost(void **state)
 	assert_int_equal(pm_play_on(b, &h, len, far, far - 21, 100, 0), far);
 
 	/*
-	 * While the main character stands, a choice close by holds the last
-	 * target (the window before the continuation's) instead, and the
-	 * metric's own hold is taken even with no near_jump.
+	 * While the main character stands, a reactor that holds through
+	 * stands holds the last target (the window before the
+	 * continuation's), whatever the metrics chose, close by or far.
 	 */
+	b->stand_hold = 1;
 	h.sit[pm_history_slot(&h, 0)][PM_SIT_SPEED_M] = 0;
 	assert_int_equal(pm_play_on(b, &h, len, far, far + 20, 100, 0),
 	    far + 19);
 	assert_int_equal(pm_play_on(b, &h, len, far, far - 20, 100, 0),
 	    far - 21);
+	assert_int_equal(pm_play_on(b, &h, len, far + 300, far, 100, 1),
+	    far - 1);
 	b->near_rows = 0;
 	b->min_rows = 10;
 	assert_int_equal(pm_play_on(b, &h, len, far - 1, far, 0, 0), far - 1);
+	assert_int_equal(pm_play_on(b, &h, len, far - 2, far, 0, 0), far - 1);
+	/* One that does not hold plays the stretch on (min_stretch). */
+	b->stand_hold = 0;
 	assert_int_equal(pm_play_on(b, &h, len, far - 2, far, 0, 0), far);
 
 	/* With the paper's settings the metric's choice always stands. */

@@ -47,13 +47,16 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 	    !pm_window_ok(b, c, len))
 		return j;
 	/*
-	 * While the main character stands, the metric's hold of the last
-	 * target (the window before c), or a choice close by, holds it: the
-	 * reactor stays where it is relative to the main character, as it
-	 * must when the training has no such stand to play.  Moving, close
-	 * by is no real change either: the stretch plays on.
+	 * While the main character stands, a reactor whose demonstrator
+	 * stood through its stands holds the last target (the window
+	 * before c), whatever the metrics chose: it stays where it is
+	 * relative to the main character, as it must when the training has
+	 * no such stand to play.  A choice far off used to break the hold
+	 * and walk a follower about (up to 1.1 units/s where its puppeteer
+	 * trembles at 0.3).  Moving, close by is no real change either: the
+	 * stretch plays on.
 	 */
-	if (holds && (j == c - 1 || labs(j - c) <= b->near_rows))
+	if (holds)
 		return c - 1;
 	if (labs(j - c) <= b->near_rows || run < b->min_rows)
 		return c;
