@@ -74,9 +74,9 @@ static const struct pm_param_info params[] = {
 	D(body_frame, 1, 0, 0, 60,
 	    "s: the main's frame is its walk, smoothed this long; 0 is its look"),
 	D(side_scale, 5, 0, 0, 1e6,
-	    "units: a target d off keeps the reactor's side by d / (d + s); 0 is off"),
+	    "units: a target d off keeps the side and row's orbit by d / (d + s); 0 is off"),
 	D(stand_hold, 3, 0, 0, 1e6,
-	    "units/s: hold through a stand if the demonstrator moved slower; 0 never"),
+	    "units/s: hold the last target in stands if the demonstrator was slower; 0 never"),
 };
 
 #undef D

@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.2.0"
-#define PM_VERSION_NUMBER	200
+#define PM_VERSION		"0.2.1"
+#define PM_VERSION_NUMBER	201
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -185,12 +185,15 @@ struct pm_params {
 				   the reactor's own side of the main
 				   character by the share d / (d + this),
 				   so a far reactor is not swung round by
-				   the main character's turns; 0 = off (5;
+				   the main character's turns, and goes on
+				   round it by that share of the target
+				   row's own step round it; 0 = off (5;
 				   paper 0) */
 	double stand_hold;	/* units/s: while the main character stands
-				   the reactor holds where it is (rather than
+				   the reactor holds its last target,
+				   whatever the matching chose (rather than
 				   play on a stretch where the main character
-				   walked) if its demonstrator moved slower
+				   walked), if its demonstrator moved slower
 				   than this through the training's stands,
 				   or the training has hardly any; 0 = never
 				   (3; paper 0) */
