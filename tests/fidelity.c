@@ -8,12 +8,13 @@
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
  * (path A, the puppeteer's reaction is the training), drive the engine
- * along other paths (B) on the puppeteers' stage, and compare what it did with what the puppeteer
- * itself does on B (seed C).  Two references on B frame the numbers: the
- * puppeteer again with other noise (seed D, as good as it gets) and a
- * blind replay of the training reaction, row by row, that ignores the
- * main character.  Three sets of paths: the tuning paths the defaults
- * were first chosen on and make check's floors judge (one demonstration,
+ * along other paths (B) on the puppeteers' stage, and compare what it
+ * did with what the puppeteer itself does on B (seed C).  Two
+ * references on B frame the numbers: the puppeteer again with other
+ * noise (seed D, as good as it gets) and a blind replay of the training
+ * reaction, row by row, that ignores the main character.  Three sets of
+ * paths: the tuning paths the defaults were first chosen on and make
+ * check's floors judge (one demonstration,
  * four paths of 45 s); the selection paths they are chosen on since
  * (four demonstrations, two paths of 45 s each); and evaluation paths
  * that nothing was ever chosen on (three demonstrations, each with a new

@@ -221,6 +221,48 @@ test_circler_keeps_its_orbit(void **state)
 	assert_true(rate > 0.9 && rate < 1.1);
 }
 
+/*
+ * A row's step round the main character is the change of its bearing
+ * from the row before, and none across a row skipped (a tracker that
+ * lost the reactor and found it a quarter turn on).
+ */
+static void
+test_orbit_steps(void **state)
+{
+	struct pm_pose *m = malloc(TRAIN_N * sizeof *m);
+	struct pm_pose *r = malloc(TRAIN_N * sizeof *r);
+	unsigned char *skip = calloc(TRAIN_N, 1);
+	struct pm_behavior *b;
+	struct pm_params p;
+	const int lost = 600;
+
+	(void)state;
+	assert_non_null(m);
+	assert_non_null(r);
+	assert_non_null(skip);
+	for (int i = 0; i < TRAIN_N; i++) {
+		/* 0.5 rad/s round, and a quarter turn on from the lost row. */
+		double a = 0.5 * i / RATE + (i >= lost ? HALF_PI : 0);
+
+		m[i] = (struct pm_pose){ 50, 30, 0 };
+		r[i] = (struct pm_pose){ 50 + 10 * cos(a), 30 + 10 * sin(a),
+		    0 };
+	}
+	skip[lost] = 1;
+	pm_params_default(&p);
+	assert_int_equal(pm_behavior_new_masked(&b, m, r, skip, TRAIN_N, &p),
+	    PM_OK);
+	assert_true(b->orbit[0] == 0);
+	assert_true(fabs(b->orbit[1] - 0.5 / RATE) < 1e-6);
+	assert_true(fabs(b->orbit[lost - 1] - 0.5 / RATE) < 1e-6);
+	assert_true(b->orbit[lost] == 0 && b->orbit[lost + 1] == 0);
+	assert_true(fabs(b->orbit[lost + 2] - 0.5 / RATE) < 1e-6);
+	pm_behavior_free(b);
+	free(skip);
+	free(m);
+	free(r);
+}
+
 /* The paper has neither: its frame is the look, its targets placed whole. */
 static void
 test_paper_has_neither(void **state)
@@ -245,6 +287,7 @@ main(void)
 		cmocka_unit_test(test_placed_on_the_main_as_it_is_now),
 		cmocka_unit_test(test_far_reactor_keeps_its_side),
 		cmocka_unit_test(test_circler_keeps_its_orbit),
+		cmocka_unit_test(test_orbit_steps),
 		cmocka_unit_test(test_paper_has_neither),
 	};
 

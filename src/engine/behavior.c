@@ -287,7 +287,9 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		mdir[i] = f.mdir_reactor;
 		b->bear_look[i] = (float)pm_wrap(reactor[i].dir -
 		    atan2(main[i].y - reactor[i].y, main[i].x - reactor[i].x));
-		b->orbit[i] = i == 0 ? 0 : (float)pm_wrap(bearing(&main[i],
+		/* Across a row skipped (lost) there is no step to take. */
+		b->orbit[i] = i == 0 || (skip != NULL && (skip[i] ||
+		    skip[i - 1])) ? 0 : (float)pm_wrap(bearing(&main[i],
 		    &reactor[i]) - bearing(&main[i - 1], &reactor[i - 1]));
 	}
 

@@ -198,9 +198,9 @@ frame_after(const struct pm_synth *s, const struct pm_pose *m)
 
 /*
  * Move towards the target's relative position, placed in the main
- * character's frame as it is now, at the target's speed (more if it is far
- * behind); blend a jump out; smooth; add the target's path detail; turn the look towards the
- * target's, limited.
+ * character's frame as it is now, at the target's speed (more if it is
+ * far behind); blend a jump out; smooth; add the target's path detail;
+ * turn the look towards the target's, limited.
  */
 static struct pm_pose
 generate(struct pm_synth *s, long g, const struct pm_pose *m)
