@@ -58,6 +58,12 @@ pm_track_step(struct pm_track *tr, const struct pm_pose *p, double still_step,
 	*ddir = pm_wrap(tr->mdir - prev);
 }
 
+double
+pm_track_frame(const struct pm_track *tm, const struct pm_pose *p)
+{
+	return tm->frame_keep > 0 ? tm->fdir : p->dir;
+}
+
 void
 pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
     const struct pm_pose *reactor, struct pm_track *tm, struct pm_track *tr,
@@ -70,7 +76,7 @@ pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
 	    &f->ddir_main);
 	pm_track_step(tr, reactor, still_step, &f->speed_reactor,
 	    &f->mdir_reactor, &f->ddir_reactor);
-	f->frame_main = tm->frame_keep > 0 ? tm->fdir : main->dir;
+	f->frame_main = pm_track_frame(tm, main);
 	c = cos(f->frame_main);
 	s = sin(f->frame_main);
 	/* Rotate the offset into the main character's frame. */

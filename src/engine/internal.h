@@ -44,6 +44,9 @@ struct pm_track {
 void pm_track_step(struct pm_track *tr, const struct pm_pose *p,
     double still_step, double *speed, double *mdir, double *ddir);
 
+/* The frame of a main character tracked by tm, now at pose p. */
+double pm_track_frame(const struct pm_track *tm, const struct pm_pose *p);
+
 /* Features of a pair at one step, advancing both tracks. */
 void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
     const struct pm_pose *reactor, struct pm_track *tm, struct pm_track *tr,

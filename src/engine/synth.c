@@ -190,10 +190,8 @@ frame_after(const struct pm_synth *s, const struct pm_pose *m)
 	struct pm_track tm = s->tm;
 	double speed, mdir, ddir;
 
-	if (s->h.count == 0)
-		return m->dir;
 	pm_track_step(&tm, m, s->b->still_step, &speed, &mdir, &ddir);
-	return tm.frame_keep > 0 ? tm.fdir : m->dir;
+	return pm_track_frame(&tm, m);
 }
 
 /*
