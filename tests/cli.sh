@@ -198,6 +198,8 @@ elif ! grep -q '^name: *follower' "$TMP/out"; then fail "name"
 elif ! grep -q '^main: *speed mean' "$TMP/out"; then fail "speeds"
 elif ! grep -q '^look: *relative to the main character' \
     "$TMP/out"; then fail "a follower's look: $(grep '^look' "$TMP/out")"
+elif ! grep '^placing:' "$TMP/out" | awk '{ exit !($2 >= 0.8) }'; then
+	fail "a follower's targets follow the turns: $(grep '^placing' "$TMP/out")"
 else ok; fi
 
 # How the engine takes the look: a circler looks where it goes.
@@ -205,7 +207,8 @@ begin info-look-where-it-goes
 "$MAKE_TAKES" circler 30 31 "$TMP/circ-info.take" || exit 1
 run "$PM" info "$TMP/circ-info.take"
 [ $rc -eq 0 ] && grep -q '^look: *relative to its own heading' "$TMP/out" &&
-    ok || fail "rc $rc: $(grep '^look' "$TMP/out")"
+    grep '^placing:' "$TMP/out" | awk '{ exit !($2 <= 0.3) }' &&
+    ok || fail "rc $rc: $(grep '^look\|^placing' "$TMP/out")"
 
 begin not-a-behaviour
 run "$PM" synth "$TMP/in.take" "$TMP/in.take"

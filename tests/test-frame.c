@@ -157,12 +157,32 @@ test_far_reactor_keeps_its_side(void **state)
 }
 
 /*
+ * A walk at 5 units/s turning left at `turning` rad/s on the mean, by
+ * twice that and by nothing in turns, so that how a reactor turns with
+ * it can be told from a steady pace of its own.
+ */
+static void
+walk_turning(struct pm_pose *m, double turning)
+{
+	double x = 0, y = 0, h = 0;
+
+	for (int i = 0; i < TRAIN_N; i++) {
+		m[i] = (struct pm_pose){ x, y, h };
+		x += 5 / RATE * cos(h);
+		y += 5 / RATE * sin(h);
+		h += turning * (1 + sin(0.6 * i / RATE)) / RATE;
+	}
+}
+
+/*
  * Rad/s a reactor goes round the main character, as demonstrated and as
- * synthesised: the main character walks +x at 5 units/s, the reactor
- * circles it 12 units off at 1 rad/s, counter-clockwise.
+ * synthesised: the reactor circles the main character 12 units off at 1
+ * rad/s, counter-clockwise, in the world, while the main character walks
+ * at 5 units/s turning left at `turning` rad/s in the demonstration, and
+ * straight along +x in the synthesis.
  */
 static double
-circling_rate(const struct pm_params *p)
+circling_rate_turning(const struct pm_params *p, double turning)
 {
 	struct pm_pose *m = malloc(TRAIN_N * sizeof *m);
 	struct pm_pose *r = malloc(TRAIN_N * sizeof *r);
@@ -174,12 +194,12 @@ circling_rate(const struct pm_params *p)
 
 	assert_non_null(m);
 	assert_non_null(r);
+	walk_turning(m, turning);
 	for (int i = 0; i < TRAIN_N; i++) {
 		double a = i / RATE;
 
-		m[i] = (struct pm_pose){ 5 * i / RATE, 0, 0 };
 		r[i] = (struct pm_pose){ m[i].x + 12 * cos(a),
-		    12 * sin(a), a + HALF_PI };
+		    m[i].y + 12 * sin(a), a + HALF_PI };
 	}
 	assert_int_equal(pm_behavior_new(&b, m, r, TRAIN_N, p), PM_OK);
 	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
@@ -198,6 +218,12 @@ circling_rate(const struct pm_params *p)
 	free(m);
 	free(r);
 	return turned / ((n - from - 1) / RATE);
+}
+
+static double
+circling_rate(const struct pm_params *p)
+{
+	return circling_rate_turning(p, 0);
 }
 
 /*
@@ -219,6 +245,78 @@ test_circler_keeps_its_orbit(void **state)
 	print_message("orbit: %.2f rad/s, the paper's placing %.2f, shown "
 	    "1.00\n", rate, paper);
 	assert_true(rate > 0.9 && rate < 1.1);
+}
+
+/*
+ * A circler shown round a main character that turned goes round a main
+ * character that walks straight as fast as it went round in the world:
+ * its bearing was seen not to turn with the main character's frame
+ * (frame_follow learnt near 0).  Placed on the frame, as the paper does,
+ * it would go round by what it went round the frame, 1 - 0.5 rad/s (0.7
+ * with side_scale, which goes on round by a far row's own step).
+ */
+static void
+test_circler_goes_round_at_its_own_pace(void **state)
+{
+	struct pm_params p;
+	double rate, on_frame;
+
+	(void)state;
+	pm_params_default(&p);
+	assert_true(p.frame_follow == -1);
+	rate = circling_rate_turning(&p, 0.5);
+	p.frame_follow = 1;
+	on_frame = circling_rate_turning(&p, 0.5);
+	print_message("orbit: %.2f rad/s, on the frame %.2f, shown 1.00 "
+	    "round a main turning 0.50\n", rate, on_frame);
+	assert_true(rate > 0.9 && rate < 1.1);
+	assert_true(on_frame < 0.8);
+}
+
+/*
+ * frame_follow learnt: the slope of the reactor's turn round the main
+ * character on the main character's own turn.  A reactor that keeps its
+ * place on the main character's right turns with it (1), a circler
+ * round a turning main character not at all (0); a main character that
+ * never turns shows nothing, and the frame is kept (1); a value given is
+ * taken as it is.
+ */
+static void
+test_frame_follow_learnt(void **state)
+{
+	struct pm_pose *m = malloc(TRAIN_N * sizeof *m);
+	struct pm_pose *r = malloc(TRAIN_N * sizeof *r);
+	struct pm_behavior *b;
+	struct pm_params p;
+	double got[4];
+
+	(void)state;
+	assert_non_null(m);
+	assert_non_null(r);
+	pm_params_default(&p);
+	for (int c = 0; c < 4; c++) {
+		walk_turning(m, c == 2 ? 0 : 0.5);
+		for (int i = 0; i < TRAIN_N; i++) {
+			double bear = c == 0 ? m[i].dir - HALF_PI : i / RATE;
+
+			r[i] = (struct pm_pose){ m[i].x + 6 * cos(bear),
+			    m[i].y + 6 * sin(bear), bear + HALF_PI };
+		}
+		p.frame_follow = c == 3 ? 0.25 : -1;
+		assert_int_equal(pm_behavior_new(&b, m, r, TRAIN_N, &p),
+		    PM_OK);
+		got[c] = pm_behavior_frame_follow(b);
+		pm_behavior_free(b);
+	}
+	print_message("frame_follow: beside %.2f, circling %.2f, main "
+	    "straight %.2f, given 0.25: %.2f\n", got[0], got[1], got[2],
+	    got[3]);
+	assert_true(got[0] > 0.9);
+	assert_true(got[1] < 0.05);
+	assert_true(got[2] == 1);
+	assert_true(got[3] == 0.25);
+	free(m);
+	free(r);
 }
 
 /*
@@ -287,6 +385,8 @@ main(void)
 		cmocka_unit_test(test_placed_on_the_main_as_it_is_now),
 		cmocka_unit_test(test_far_reactor_keeps_its_side),
 		cmocka_unit_test(test_circler_keeps_its_orbit),
+		cmocka_unit_test(test_circler_goes_round_at_its_own_pace),
+		cmocka_unit_test(test_frame_follow_learnt),
 		cmocka_unit_test(test_orbit_steps),
 		cmocka_unit_test(test_paper_has_neither),
 	};

@@ -485,6 +485,8 @@ test_catch_up(void **state)
 	for (int q = 0; q < 2; q++) {
 		pm_params_default(&p);
 		p.catch_up = q ? 4 : 0;
+		/* Targets on the frame alone: catch_up is what is measured. */
+		p.frame_follow = 1;
 		drive(r, &p, src, out);
 		off[q] = median_distance(r->im, out, r->ni) - want;
 	}

@@ -39,6 +39,7 @@ pm_behavior_free(struct pm_behavior *b)
 	free(b->detail);
 	free(b->bear_look);
 	free(b->orbit);
+	free(b->turn);
 	free(b->skipped);
 	free(b);
 }
@@ -158,6 +159,45 @@ stand_holds(const struct pm_behavior *b, double *scratch)
 }
 
 /*
+ * How much the reactor's bearing from the main character turns with the
+ * main character's frame (params.frame_follow; -1 learns it): the slope
+ * of the one on the other, second by second.  A follower's bearing turns
+ * with the frame (1); a circler goes round at its own pace whichever way
+ * the main character turns (0).
+ */
+static double
+frame_follow(const struct pm_behavior *b)
+{
+	long w = lround(b->p.rate);
+	double sx = 0, sy = 0, sxx = 0, sxy = 0, cnt = 0, var, beta;
+
+	if (b->p.frame_follow >= 0)
+		return b->p.frame_follow;
+	if (w < 1)
+		w = 1;
+	for (size_t i = 0; i + (size_t)w <= b->n; i += (size_t)w) {
+		double x = 0, y = 0;
+
+		for (long j = 0; j < w; j++) {
+			x += b->turn[i + (size_t)j];
+			y += b->orbit[i + (size_t)j];
+		}
+		sx += x;
+		sy += y;
+		sxx += x * x;
+		sxy += x * y;
+		cnt++;
+	}
+	if (cnt < 2)
+		return 1;
+	var = sxx / cnt - (sx / cnt) * (sx / cnt);
+	if (var < 1e-6)
+		return 1;
+	beta = (sxy / cnt - (sx / cnt) * (sy / cnt)) / var;
+	return beta < 0 ? 0 : beta > 1 ? 1 : beta;
+}
+
+/*
  * PM_LOOK_AUTO: the frame the demonstrator's look was steadiest in, the
  * way to the main character or its own heading (rows where it stood
  * still have no heading of their own and are left out of both).
@@ -188,6 +228,12 @@ int
 pm_behavior_look_mode(const struct pm_behavior *b)
 {
 	return b->look_mode;
+}
+
+double
+pm_behavior_frame_follow(const struct pm_behavior *b)
+{
+	return b->frame_follow;
 }
 
 enum pm_error
@@ -257,10 +303,11 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->detail = malloc(n * sizeof *b->detail);
 	b->bear_look = malloc(n * sizeof *b->bear_look);
 	b->orbit = malloc(n * sizeof *b->orbit);
+	b->turn = malloc(n * sizeof *b->turn);
 	mdir = malloc(n * sizeof *mdir);
 	scratch = malloc(n * sizeof *scratch);
 	if (b->detail == NULL || b->bear_look == NULL || b->orbit == NULL ||
-	    mdir == NULL || scratch == NULL)
+	    b->turn == NULL || mdir == NULL || scratch == NULL)
 		goto fail;
 	for (int d = 0; d < PM_DIMS; d++) {
 		b->sit[d] = malloc(n * sizeof(float));
@@ -274,6 +321,8 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	tm.frame_keep = b->frame_keep;
 	for (size_t i = 0; i < n; i++) {
 		struct pm_frame f;
+		double last_frame = i > 0 ? pm_track_frame(&tm, &main[i - 1]) :
+		    0;
 		float vs[PM_DIMS], vc[PM_DIMS];
 
 		pm_frame_compute(&f, &main[i], &reactor[i], &tm, &tr,
@@ -288,9 +337,14 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		b->bear_look[i] = (float)pm_wrap(reactor[i].dir -
 		    atan2(main[i].y - reactor[i].y, main[i].x - reactor[i].x));
 		/* Across a row skipped (lost) there is no step to take. */
-		b->orbit[i] = i == 0 || (skip != NULL && (skip[i] ||
-		    skip[i - 1])) ? 0 : (float)pm_wrap(bearing(&main[i],
-		    &reactor[i]) - bearing(&main[i - 1], &reactor[i - 1]));
+		if (i == 0 || (skip != NULL && (skip[i] || skip[i - 1]))) {
+			b->orbit[i] = 0;
+			b->turn[i] = 0;
+			continue;
+		}
+		b->orbit[i] = (float)pm_wrap(bearing(&main[i], &reactor[i]) -
+		    bearing(&main[i - 1], &reactor[i - 1]));
+		b->turn[i] = (float)pm_wrap(f.frame_main - last_frame);
 	}
 
 	{
@@ -312,6 +366,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->turn_step = turn_limit(b, reactor, scratch);
 	b->look_mode = resolve_look(b, scratch);
 	b->stand_hold = stand_holds(b, scratch);
+	b->frame_follow = frame_follow(b);
 	/*
 	 * A look on the reactor's own heading eases as a body turns; the
 	 * way to the main character needs no easing, which only made the

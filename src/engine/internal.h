@@ -112,8 +112,9 @@ struct pm_behavior {
 	 * its targets from them too (relative position, drawn in, undone
 	 * by pm_near_expand(); relative look and speed from sit; normalised
 	 * look from coh), so a training row
-	 * costs 10 floats here, one for the detail and one for the look
-	 * relative to the way to the main character: 48 bytes.
+	 * costs 10 floats here, one for the detail, one for the look
+	 * relative to the way to the main character and two for the steps
+	 * round it and of its frame (orbit, turn): 56 bytes.
 	 */
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
@@ -122,6 +123,8 @@ struct pm_behavior {
 	float *orbit;			/* the reactor's step round the main
 					   character, rad, in the world: its
 					   bearing from it, row i-1 to i */
+	float *turn;			/* the main character's frame's turn,
+					   rad, row i-1 to i */
 	unsigned *skipped;		/* rows skipped before row i (n + 1
 					   counts), or NULL if none are */
 	double still_step;		/* params.still_speed per step */
@@ -134,6 +137,7 @@ struct pm_behavior {
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
 	double catch_step;		/* params.catch_up per step */
 	double frame_keep;		/* see struct pm_track */
+	double frame_follow;		/* params.frame_follow, learnt if -1 */
 	int stand_hold;			/* hold while the main stands: the
 					   demonstrator stood then too */
 };

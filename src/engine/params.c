@@ -77,6 +77,8 @@ static const struct pm_param_info params[] = {
 	    "units: a target d off keeps the side and row's orbit by d / (d + s); 0 is off"),
 	D(stand_hold, 3, 0, 0, 1e6,
 	    "units/s: hold the last target in stands if the demonstrator was slower; 0 never"),
+	D(frame_follow, -1, 1, -1, 1,
+	    "share of the main's frame turn a target's bearing follows; -1 learns it"),
 };
 
 #undef D

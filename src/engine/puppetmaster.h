@@ -197,6 +197,13 @@ struct pm_params {
 				   than this through the training's stands,
 				   or the training has hardly any; 0 = never
 				   (3; paper 0) */
+	double frame_follow;	/* how much a target's bearing from the main
+				   character turns with the main character's
+				   frame, 0-1: 1 places a target on the
+				   frame (the paper); 0 lets it go round the
+				   main character as its row went round, in
+				   the world; -1 learns it from the
+				   demonstration (-1; paper 1) */
 };
 
 /* How the reactor's look is made (params.look_mode). */
@@ -355,6 +362,10 @@ size_t pm_behavior_length(const struct pm_behavior *b);
 
 /* The look mode a behaviour uses: params.look_mode, AUTO resolved. */
 int pm_behavior_look_mode(const struct pm_behavior *b);
+
+/* How far its targets turn with the main's frame: params.frame_follow,
+   learnt if -1 (0.2.2). */
+double pm_behavior_frame_follow(const struct pm_behavior *b);
 
 /* The parameters the behaviour was trained with. */
 const struct pm_params *pm_behavior_params(const struct pm_behavior *b);

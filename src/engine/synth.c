@@ -29,6 +29,8 @@ struct pm_synth {
 	long nraw;			/* steps generated */
 
 	long last_g;			/* last step's target row, -1 none */
+	double twist;			/* the stretch's turn of its targets
+					   off the frame (frame_follow) */
 	long run;			/* steps the stretch has played */
 	struct pm_blend blend[BLEND_COUNT];	/* see generate() */
 
@@ -206,8 +208,9 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	const struct pm_behavior *b = s->b;
 	const struct pm_params *p = &b->p;
 	const struct pm_pose *r = &s->reactor_now;
+	double last_frame = pm_track_frame(&s->tm, &s->main_now);
 	double frame = frame_after(s, m);
-	double c = cos(frame), sn = sin(frame);
+	double c, sn;
 	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
 	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
@@ -228,6 +231,26 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	held = g == s->last_g;
 	s->run = jump ? 1 : s->run + 1;
 	s->last_g = g;
+	/*
+	 * Along a stretch, a target whose bearing does not turn with the
+	 * main character's frame (frame_follow < 1) is turned back by the
+	 * share of the frame's turn it does not follow, now and in the
+	 * training; a jump starts afresh from a row that matches now.
+	 */
+	if (jump)
+		s->twist = 0;
+	else if (!held)
+		s->twist = pm_wrap(s->twist + (1 - b->frame_follow) *
+		    (b->turn[g] - pm_wrap(frame - last_frame)));
+	if (s->twist != 0) {
+		double ct = cos(s->twist), st = sin(s->twist);
+		double f2 = ct * fwd - st * left;
+
+		left = st * fwd + ct * left;
+		fwd = f2;
+	}
+	c = cos(frame);
+	sn = sin(frame);
 	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
 	left = pm_blend(&s->blend[BLEND_LEFT], left, jump, b->blend_keep, 0);
 	v = pm_blend_speed(&s->blend[BLEND_SPEED], v, jump, b->blend_keep);
