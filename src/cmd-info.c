@@ -149,9 +149,8 @@ print_look(const struct take *t)
 	printf("look:      %s\n", pm_behavior_look_mode(b) == PM_LOOK_BEARING ?
 	    "relative to the main character (facing it, or looking away)" :
 	    "relative to its own heading (looking where it goes)");
-	printf("placing:   %.2f of the main character's turns followed "
-	    "(1 stays on its frame, 0 goes round it in the world)\n",
-	    pm_behavior_frame_follow(b));
+	printf("placing:   %.2f of the main's turns followed (1: its frame, "
+	    "0: the world)\n", pm_behavior_frame_follow(b));
 	pm_behavior_free(b);
 }
 

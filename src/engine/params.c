@@ -71,7 +71,7 @@ static const struct pm_param_info params[] = {
 	    "1/s: extra speed towards a target per unit the reactor is behind"),
 	I(look_smooth, 3, 3, 1, 64,
 	    "moving-average length of the wanted look, samples"),
-	D(body_frame, 1, 0, 0, 60,
+	D(body_frame, 0.25, 0, 0, 60,
 	    "s: the main's frame is its walk, smoothed this long; 0 is its look"),
 	D(side_scale, 5, 0, 0, 1e6,
 	    "units: a target d off keeps the side and row's orbit by d / (d + s); 0 is off"),

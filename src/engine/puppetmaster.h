@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.2.1"
-#define PM_VERSION_NUMBER	201
+#define PM_VERSION		"0.3.0"
+#define PM_VERSION_NUMBER	300
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -179,7 +179,7 @@ struct pm_params {
 				   (kept while it stands), not from its
 				   look: people follow a body, not a
 				   glance; 0 = its look, as the paper
-				   (1) */
+				   (0.25) */
 	double side_scale;	/* units: a target d units from the main
 				   character is placed at its distance on
 				   the reactor's own side of the main
@@ -265,8 +265,9 @@ struct pm_synth;
  * Fill *p with the engine's defaults: the paper's values but for
  * look_mode, smooth, look_lag, near_scale, w_present, detail_gain, the
  * transitions (blend_halflife, min_stretch, near_jump, leave_cost,
- * catch_up), the placing of targets (body_frame, side_scale) and the
- * hold through the user's stands (stand_hold), which were chosen with
+ * catch_up), the placing of targets (body_frame, side_scale,
+ * frame_follow) and the hold through the user's stands (stand_hold),
+ * which were chosen with
  * the fidelity benchmark (tests/fidelity.c, never on its evaluation
  * paths) and bring the engine closer to its scripted demonstrators.  A
  * macro, so the size of the caller's struct goes with it.
@@ -364,7 +365,7 @@ size_t pm_behavior_length(const struct pm_behavior *b);
 int pm_behavior_look_mode(const struct pm_behavior *b);
 
 /* How far its targets turn with the main's frame: params.frame_follow,
-   learnt if -1 (0.2.2). */
+   learnt if -1 (0.3.0). */
 double pm_behavior_frame_follow(const struct pm_behavior *b);
 
 /* The parameters the behaviour was trained with. */
