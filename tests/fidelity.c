@@ -168,6 +168,11 @@ static const struct config config_full = { 16, 45 };
  *   less FLOOR_STAND_PLUS: a circler that froze when the user stood
  *   (1.5 against 12 units/s, with near_jump 1 s before stand_hold) is as
  *   wrong as a follower that walks on.
+ * - Going round: a reactor whose puppeteer goes round the main character
+ *   at FLOOR_ORBIT_FROM rad/s or more (the circler) goes round at
+ *   FLOOR_ORBIT of its rate or more, the same way (measured 0.94 since
+ *   frame_follow; 0.71 before it, 0.74 with frame_follow 1, 0.30 with
+ *   the paper's settings).
  * - Recognition: all but FLOOR_UNRECOGNISED kinds, and at most one fewer
  *   than the classifier recognises from the puppeteer's own reactions
  *   (measured 6, the puppeteer's own 7: the engine's avoider is taken
@@ -180,6 +185,9 @@ static const struct config config_full = { 16, 45 };
 #define FLOOR_STAND_TIMES	2.0	/* engine / puppeteer standing, or */
 #define FLOOR_STAND_PLUS	2.0	/* ... engine - puppeteer, units/s */
 #define FLOOR_UNRECOGNISED	1	/* kinds the classifier may miss */
+#define FLOOR_ORBIT		0.8	/* engine / puppeteer orbit rate, for */
+#define FLOOR_ORBIT_FROM	0.5	/* ... a puppeteer going round this fast,
+					   rad/s */
 
 static int
 measure_bins(enum measure m)
@@ -1275,6 +1283,14 @@ floor_kind(const struct kind_result *res, int k)
 	if (!(lj <= FLOOR_JITTER && pj <= FLOOR_JITTER)) {
 		printf("FLOOR: %s: jitter %.2f (look), %.2f (path) times the "
 		    "puppeteer's, limit %.2f\n", name, lj, pj, FLOOR_JITTER);
+		failed = 1;
+	}
+	if (fabs(r->orbit_rate[1]) >= FLOOR_ORBIT_FROM &&
+	    !(r->orbit_rate[0] / r->orbit_rate[1] >= FLOOR_ORBIT)) {
+		printf("FLOOR: %s: goes round the main character at %.2f "
+		    "rad/s, the puppeteer at %.2f, less than %.0f%% of it\n",
+		    name, r->orbit_rate[0], r->orbit_rate[1],
+		    100 * FLOOR_ORBIT);
 		failed = 1;
 	}
 	if (!(r->stand[0] <= stand && r->stand[0] >= stand_least)) {

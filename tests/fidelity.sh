@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: ISC
 # The fidelity benchmark, quick, with its floors: the engine's reactions
 # must stay clearly nearer the puppeteers than a blind replay, start well,
-# keep still when the user does, jitter no more than the puppeteers, and
-# be recognised as the kinds they were trained on.
+# keep still when the user does, jitter no more than the puppeteers, go
+# round the main character nearly as fast as they do, and be recognised
+# as the kinds they were trained on.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 begin fidelity-floor
@@ -60,6 +61,20 @@ elif ! grep -q '^FLOOR: follower: moves .* while the user stands still' \
 	fail "no standing-still floor: $(grep '^FLOOR' "$TMP/out" | head -3)"
 elif ! grep -q '^FLOOR: .*: jitter' "$TMP/out"; then
 	fail "no jitter floor"
+else
+	ok
+fi
+
+# The orbit floor can fail: targets placed on the main character's frame
+# whatever the demonstration showed (the paper's placing) carry the
+# circler round with every turn of the user, and it goes round slower.
+begin fidelity-floor-trips-on-frame-placing
+run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --set frame_follow=1
+if [ $rc -ne 1 ]; then
+	fail "rc $rc, wanted 1: $(cat "$TMP/err")"
+elif ! grep -q '^FLOOR: circler: goes round the main character' \
+    "$TMP/out"; then
+	fail "no orbit floor: $(grep '^FLOOR' "$TMP/out" | head -3)"
 else
 	ok
 fi
