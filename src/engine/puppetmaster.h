@@ -267,10 +267,10 @@ struct pm_synth;
  * transitions (blend_halflife, min_stretch, near_jump, leave_cost,
  * catch_up), the placing of targets (body_frame, side_scale,
  * frame_follow) and the hold through the user's stands (stand_hold),
- * which were chosen with
- * the fidelity benchmark (tests/fidelity.c, never on its evaluation
- * paths) and bring the engine closer to its scripted demonstrators.  A
- * macro, so the size of the caller's struct goes with it.
+ * which were chosen with the fidelity benchmark (tests/fidelity.c, never
+ * on its evaluation paths) and bring the engine closer to its scripted
+ * demonstrators.  A macro, so the size of the caller's struct goes with
+ * it.
  */
 #define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))
 

@@ -210,7 +210,7 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	const struct pm_pose *r = &s->reactor_now;
 	double last_frame = pm_track_frame(&s->tm, &s->main_now);
 	double frame = frame_after(s, m);
-	double c, sn;
+	double c = cos(frame), sn = sin(frame);
 	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
 	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
@@ -249,8 +249,6 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 		left = st * fwd + ct * left;
 		fwd = f2;
 	}
-	c = cos(frame);
-	sn = sin(frame);
 	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
 	left = pm_blend(&s->blend[BLEND_LEFT], left, jump, b->blend_keep, 0);
 	v = pm_blend_speed(&s->blend[BLEND_SPEED], v, jump, b->blend_keep);
