@@ -215,4 +215,5 @@ const struct input_ops input_curses_ops = {
 	.fd = curses_fd,
 	.read = curses_read,
 	.close = curses_close,
+	.buffered = 1,
 };

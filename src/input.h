@@ -73,6 +73,13 @@ struct input_ops {
 	int (*read)(struct input *in, struct input_event *ev, int max);
 	/* Close and free what open made.  May be NULL. */
 	void (*close)(struct input *in);
+	/*
+	 * 1 if the backend queues input of its own, beside what its
+	 * descriptor holds, so it is read on every tick as well: ncurses
+	 * takes in a resize while it draws and queues KEY_RESIZE, and
+	 * nothing arrives on the terminal to say so.
+	 */
+	int buffered;
 };
 
 struct input {

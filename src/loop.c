@@ -93,7 +93,7 @@ void
 loop_read_ticked(struct input *in, int n, loop_handler *handler, void *ctx)
 {
 	for (int i = 0; i < n; i++)
-		if (in[i].ops->fd(&in[i]) < 0)
+		if (in[i].ops->fd(&in[i]) < 0 || in[i].ops->buffered)
 			read_one(&in[i], handler, ctx);
 }
 

@@ -43,7 +43,10 @@ double loop_now(void);
 void loop_pump(struct input *in, int n, double deadline,
     volatile sig_atomic_t *stop, loop_handler *handler, void *ctx);
 
-/* Read the inputs that have no descriptor: once a tick. */
+/*
+ * Read the inputs that have no descriptor, and those that queue input of
+ * their own (input_ops.buffered): once a tick.
+ */
 void loop_read_ticked(struct input *in, int n, loop_handler *handler,
     void *ctx);
 

@@ -1,0 +1,183 @@
+/* SPDX-License-Identifier: ISC */
+/*
+ * test-loop.c - the real-time loop's input half: a polled input is read
+ * when its descriptor has something, an input without a descriptor on
+ * every tick, and so is one that queues input of its own (curses, which
+ * takes in a resize while it draws and says so only by a queued
+ * KEY_RESIZE), though nothing arrives on its descriptor.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include <unistd.h>
+
+#include "loop.h"
+
+/* A fake backend: a pipe to poll, and events queued beside it. */
+struct fake {
+	int fds[2];		/* the pipe: [0] polled, [1] written */
+	int use_fd;		/* 0: no descriptor, read every tick */
+	int queued;		/* events waiting in the backend itself */
+	int reads;		/* calls of read */
+};
+
+static int
+fake_fd(struct input *in)
+{
+	struct fake *f = in->priv;
+
+	return f->use_fd ? f->fds[0] : -1;
+}
+
+/* What the backend has queued, a resize each. */
+static int
+fake_read(struct input *in, struct input_event *ev, int max)
+{
+	struct fake *f = in->priv;
+	int n = 0;
+
+	f->reads++;
+	while (n < max && f->queued > 0) {
+		ev[n++] = (struct input_event){ .type = INPUT_RESIZE };
+		f->queued--;
+	}
+	return n;
+}
+
+/* The queue, then a byte of the pipe as a key (called once poll says so). */
+static int
+fake_read_pipe(struct input *in, struct input_event *ev, int max)
+{
+	struct fake *f = in->priv;
+	char c;
+	int n = fake_read(in, ev, max);
+
+	if (n < max && read(f->fds[0], &c, 1) == 1)
+		ev[n++] = (struct input_event){ .type = INPUT_KEY, .key = c };
+	return n;
+}
+
+static const struct input_ops plain_ops = {
+	.name = "plain", .fd = fake_fd, .read = fake_read,
+};
+static const struct input_ops buffered_ops = {
+	.name = "buffered", .fd = fake_fd, .read = fake_read, .buffered = 1,
+};
+static const struct input_ops pipe_ops = {
+	.name = "pipe", .fd = fake_fd, .read = fake_read_pipe,
+};
+
+static int events;
+
+static void
+count(void *ctx, struct input *in, const struct input_event *ev)
+{
+	(void)ctx;
+	(void)in;
+	(void)ev;
+	events++;
+}
+
+static void
+fake_open(struct fake *f, struct input *in, const struct input_ops *ops,
+    int use_fd)
+{
+	f->use_fd = use_fd;
+	f->queued = 0;
+	f->reads = 0;
+	assert_int_equal(pipe(f->fds), 0);
+	*in = (struct input){ .ops = ops, .priv = f };
+}
+
+static void
+fake_close(struct fake *f)
+{
+	close(f->fds[0]);
+	close(f->fds[1]);
+}
+
+/*
+ * A queued resize reaches the handler on the tick after it, though the
+ * descriptor stays empty: before input_ops.buffered, a resize that
+ * ncurses took in while drawing waited for the next key, and the
+ * interface said "too small" at 80x24 until then.
+ */
+static void
+test_buffered_input_read_every_tick(void **state)
+{
+	struct fake fb, fp;
+	struct input in[2];
+	volatile sig_atomic_t stop = 0;
+
+	(void)state;
+	fake_open(&fb, &in[0], &buffered_ops, 1);
+	fake_open(&fp, &in[1], &plain_ops, 1);
+	fb.queued = 1;
+	fp.queued = 1;
+	events = 0;
+	loop_pump(in, 2, loop_now() + 0.02, &stop, count, NULL);
+	/* Nothing on either pipe: poll wakes neither. */
+	assert_int_equal(fb.reads, 0);
+	assert_int_equal(fp.reads, 0);
+	loop_read_ticked(in, 2, count, NULL);
+	assert_int_equal(fb.reads, 1);
+	assert_int_equal(fb.queued, 0);
+	/* A polled input without a queue of its own is left to poll. */
+	assert_int_equal(fp.reads, 0);
+	assert_int_equal(events, 1);
+	fake_close(&fb);
+	fake_close(&fp);
+}
+
+/* An input without a descriptor is read on every tick, and only then. */
+static void
+test_no_descriptor_read_every_tick(void **state)
+{
+	struct fake f;
+	struct input in;
+	volatile sig_atomic_t stop = 0;
+
+	(void)state;
+	fake_open(&f, &in, &plain_ops, 0);
+	f.queued = 2;
+	events = 0;
+	loop_pump(&in, 1, loop_now() + 0.02, &stop, count, NULL);
+	assert_int_equal(f.reads, 0);
+	loop_read_ticked(&in, 1, count, NULL);
+	loop_read_ticked(&in, 1, count, NULL);
+	assert_int_equal(f.reads, 2);
+	assert_int_equal(events, 2);
+	fake_close(&f);
+}
+
+/* A polled input is read as soon as its descriptor has something. */
+static void
+test_polled_input_read_when_ready(void **state)
+{
+	struct fake f;
+	struct input in;
+	volatile sig_atomic_t stop = 0;
+
+	(void)state;
+	fake_open(&f, &in, &pipe_ops, 1);
+	assert_int_equal(write(f.fds[1], "k", 1), 1);
+	events = 0;
+	loop_pump(&in, 1, loop_now() + 0.05, &stop, count, NULL);
+	assert_true(f.reads >= 1);
+	assert_int_equal(events, 1);
+	fake_close(&f);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_buffered_input_read_every_tick),
+		cmocka_unit_test(test_no_descriptor_read_every_tick),
+		cmocka_unit_test(test_polled_input_read_when_ready),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
