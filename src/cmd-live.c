@@ -141,8 +141,14 @@ tick(struct live *l)
 		l->reactor = l->ses.reactor[0];
 		l->have_reactor = 1;
 	}
-	if (!l->have_reactor)
-		l->reactor = l->main;	/* not seen yet: shown on main */
+	/*
+	 * Not seen yet: shown on main, and recorded as lost, or the take
+	 * would teach a reactor standing on the main character.
+	 */
+	if (!l->have_reactor) {
+		l->reactor = l->main;
+		session_lost(&l->ses, INPUT_REACTOR);
+	}
 	if (!session_recording(&l->ses))
 		return;
 	/* A dropout is bridged or marked, as in the interface. */

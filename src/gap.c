@@ -10,7 +10,7 @@ gap_init(struct gap *g)
 {
 	g->n = 0;
 	g->gone_long = 0;
-	g->started = 0;
+	g->seen = 0;
 }
 
 /* The pose a fraction f of the way from p to q (look the short way). */
@@ -33,15 +33,19 @@ pass_on(struct gap *g, const struct pm_pose *m, const struct pm_pose *r,
 	g->last_main = *m;
 	if (r != NULL)
 		g->last_reactor = *r;
-	g->started = 1;
 }
 
-/* The held rows: bridged towards (m, r) if to_m is set, else marked. */
+/*
+ * The held rows: bridged towards (m, r) if to_m is set, else marked.  A
+ * character never seen before has no pose to bridge from: its rows stay
+ * marked either way.
+ */
 static void
 release(struct gap *g, const struct pm_pose *to_m, const struct pm_pose *to_r,
     int with_reactor, gap_emit *emit, void *ctx)
 {
 	struct pm_pose from_m = g->last_main, from_r = g->last_reactor;
+	unsigned bridged = to_m != NULL ? g->seen : 0;
 	int n = g->n;
 
 	g->n = 0;
@@ -49,12 +53,12 @@ release(struct gap *g, const struct pm_pose *to_m, const struct pm_pose *to_r,
 		struct pm_pose m = g->main[i], r = g->reactor[i];
 		double f = (double)(i + 1) / (n + 1);
 
-		if (to_m != NULL && (g->lost[i] & TAKE_LOST_MAIN))
+		if (g->lost[i] & bridged & TAKE_LOST_MAIN)
 			m = between(&from_m, to_m, f);
-		if (to_m != NULL && (g->lost[i] & TAKE_LOST_REACTOR))
+		if (g->lost[i] & bridged & TAKE_LOST_REACTOR)
 			r = between(&from_r, to_r, f);
-		pass_on(g, &m, with_reactor ? &r : NULL,
-		    to_m != NULL ? 0 : g->lost[i], emit, ctx);
+		pass_on(g, &m, with_reactor ? &r : NULL, g->lost[i] & ~bridged,
+		    emit, ctx);
 	}
 }
 
@@ -63,17 +67,19 @@ gap_row(struct gap *g, const struct pm_pose *main,
     const struct pm_pose *reactor, unsigned lost, gap_emit *emit, void *ctx)
 {
 	const struct pm_pose *r = reactor != NULL ? reactor : main;
+	/* Lost before it was ever seen: marked as it comes, never held. */
+	unsigned gone = lost & g->seen;
 
 	g->with_reactor = reactor != NULL;
-	if (lost == 0) {
+	if (gone == 0) {
 		if (g->n > 0)
 			release(g, main, r, reactor != NULL, emit, ctx);
 		g->gone_long = 0;
-		pass_on(g, main, reactor, 0, emit, ctx);
+		pass_on(g, main, reactor, lost, emit, ctx);
+		g->seen |= ~lost & (TAKE_LOST_MAIN | TAKE_LOST_REACTOR);
 		return;
 	}
-	/* Long gone, or lost before it was ever seen: mark as it comes. */
-	if (g->gone_long || (!g->started && g->n == 0)) {
+	if (g->gone_long) {
 		pass_on(g, main, reactor, lost, emit, ctx);
 		return;
 	}

@@ -6,7 +6,8 @@
  * GAP_ROWS rows, the held rows are bridged with a straight line from the
  * last pose seen to the new one; if not, they are passed on marked lost
  * (TAKE_LOST_MAIN, TAKE_LOST_REACTOR), as are the rows after, until it is
- * back.  Shared by the interface's recorder and the headless mode.
+ * back.  A character lost before it was ever seen is marked from the
+ * start: there is no pose to bridge from.  Shared by the interface's recorder and the headless mode.
  */
 #ifndef GAP_H
 #define GAP_H
@@ -22,7 +23,8 @@ typedef void gap_emit(void *ctx, const struct pm_pose *main,
 struct gap {
 	struct pm_pose main[GAP_ROWS], reactor[GAP_ROWS];
 	unsigned char lost[GAP_ROWS];
-	int n, gone_long, started;
+	int n, gone_long;
+	unsigned seen;			/* TAKE_LOST_* of those seen so far */
 	int with_reactor;		/* as the rows came */
 	struct pm_pose last_main, last_reactor;	/* last row passed on */
 };

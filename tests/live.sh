@@ -111,6 +111,10 @@ if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ -n "$missing" ]; then fail "poses not recorded:$missing"
 elif ! grep -Eq ',7.0000,8.0000,1.50000,0$' "$TMP/lines.take"; then
 	fail "reactor pose not recorded"
+elif [ "$(grep -v '^#' "$TMP/lines.take" | sed -n 2p | cut -d, -f8)" != 2 ]
+then
+	# Not seen yet: on the main character, and not learned there.
+	fail "first row not marked reactor lost: $(grep -v "^#" "$TMP/lines.take" | sed -n 2p)"
 elif [ "$(tail -n 1 "$TMP/lines.take" | cut -d, -f8)" != 1 ]; then
 	# The main character was lost to the end: marked, not learned.
 	fail "last rows not marked lost: $(tail -n 1 "$TMP/lines.take")"
@@ -130,8 +134,8 @@ rc=$?
 xs=$(grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f2 | uniq)
 steps=$(echo "$xs" | awk 'NR > 1 && $1 > p { up++ } { p = $1 } END { print up + 0 }')
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-elif grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f8 | grep -qv '^0$'
-then fail "short gap marked lost"
+elif grep -v '^#' "$TMP/gap.take" | tail -n +2 | cut -d, -f8 | grep -qv '^2$'
+then fail "short gap marked lost (or the reactor, never seen, not)"
 elif [ "$steps" -lt 4 ]; then fail "not bridged: x went $(echo $xs)"
 else ok; fi
 

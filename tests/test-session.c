@@ -3,6 +3,7 @@
  * test-session.c - the live session both front ends share: its cast is
  * what synth plays, a recording with further reactors is what
  * take_write() writes, a dropout holds those reactors back in step, a
+ * reactor not seen yet is marked lost, a
  * recording stops at the take limit keeping what it has, and a lost
  * character is hidden after the hold.
  */
@@ -203,6 +204,53 @@ test_dropout_keeps_reactors_in_step(void **state)
 	take_free(&got);
 }
 
+/*
+ * A reactor that a tracker has not seen yet has no pose: its rows are
+ * marked lost from the first, not bridged from wherever it was drawn
+ * (the headless mode draws it on the main character), even when it comes
+ * within a short dropout's rows.  A main character lost meanwhile is
+ * still bridged.
+ */
+static void
+test_reactor_not_seen_yet_is_marked(void **state)
+{
+	struct fx *fx = *state;
+	struct take got;
+
+	assert_int_equal(session_record_open(&fx->s, fx->path, "unseen",
+	    RECORDER_REACTOR, 0, fx->err, sizeof fx->err), 0);
+	session_lost(&fx->s, 1);
+	for (size_t i = 0; i < 40; i++) {
+		/* Main lost on 6-9, the reactor first seen on 10. */
+		if (i == 6)
+			session_lost(&fx->s, 0);
+		if (i == 10) {
+			session_seen(&fx->s, 0);
+			session_seen(&fx->s, 1);
+		}
+		session_tick(&fx->s);
+		session_record_row(&fx->s, &fx->im[i], i < 10 ? &fx->im[i] :
+		    &fx->im[i + 100], TAKE_LOST_MAIN | TAKE_LOST_REACTOR);
+	}
+	assert_int_equal(session_record_close(&fx->s, &got, 0, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(got.n, 40);
+	assert_non_null(got.lost);
+	for (size_t i = 0; i < 40; i++) {
+		assert_int_equal(got.lost[i], i < 10 ? TAKE_LOST_REACTOR : 0);
+		/* Not bridged from the main character's pose. */
+		if (i < 10)
+			assert_float_equal(got.reactor[i].x, fx->im[i].x, 1e-9);
+	}
+	for (size_t i = 6; i < 10; i++) {
+		double f = (double)(i - 5) / 5;
+
+		assert_float_equal(got.main[i].x, fx->im[5].x + f *
+		    (fx->im[10].x - fx->im[5].x), 1e-9);
+	}
+	take_free(&got);
+}
+
 /* At the take limit the recording stops, with all it had on disk. */
 static void
 test_stops_at_the_limit(void **state)
@@ -272,6 +320,8 @@ main(void)
 		    teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_dropout_keeps_reactors_in_step, setup, teardown),
+		cmocka_unit_test_setup_teardown(
+		    test_reactor_not_seen_yet_is_marked, setup, teardown),
 		cmocka_unit_test_setup_teardown(test_stops_at_the_limit, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_hidden_after_hold, setup,

@@ -101,13 +101,22 @@ near() {
 	    exit !(d <= t && -d <= t) }'
 }
 
-# marked TAKE: how many rows are marked lost.
+# leading TAKE: how many rows come first with only the reactor marked
+# lost (2): it was not seen yet, and is drawn on the main character.
+leading() {
+	rows "$1" | awk -F, '$8 != 2 || $2 != $5 || $3 != $6 { exit }
+	    { n++ } END { print n + 0 }'
+}
+
+# marked TAKE: how many rows after those are marked lost.
 marked() {
-	rows "$1" | awk -F, '$8 != "" && $8 != 0 { n++ } END { print n + 0 }'
+	rows "$1" | awk -F, -v skip="$(leading "$1")" \
+	    'NR > skip && $8 != "" && $8 != 0 { n++ } END { print n + 0 }'
 }
 
 # tracked TAKE: "ok" if both characters moved to the end, with no row
-# marked lost, and reached main_x X and reactor_x RX (+-1.5).
+# marked lost once both were seen, and reached main_x X and reactor_x RX
+# (+-1.5).
 tracked() {
 	if [ $rc -ne 0 ]; then echo "rc $rc: $(cat "$TMP/err")"
 	elif [ "$(moves "$1" 2)" != ok ]; then echo "main: $(moves "$1" 2)"
@@ -173,15 +182,14 @@ obj 7 9 0.9 0.9 0
 frames 80
 EOF
 # The trackers' first bundles come apart: a tick between them records
-# the reactor where the program shows one not seen yet, on the main
-# character, so leading rows with the reactor on the main (at most 4,
-# 0.1 s) are passed over; every other row has each on its own marker.
+# the reactor not seen yet, marked lost (at most 4 rows, 0.1 s); every
+# other row has each on its own marker.
 r=$(tracked "$TMP/two.take" 49.5 49.5)
 if [ "$r" != ok ]; then fail "$r"
-elif rows "$TMP/two.take" | awk -F, '
-    !seen && $5 == $2 && $6 == $3 && NR <= 4 { next }
-    { seen = 1 }
-    $3 != 30 || $6 != 42 { bad++ }
+elif [ "$(leading "$TMP/two.take")" -gt 4 ]; then
+	fail "$(leading "$TMP/two.take") rows before the reactor was seen"
+elif rows "$TMP/two.take" | awk -F, -v skip="$(leading "$TMP/two.take")" '
+    NR > skip && ($3 != 30 || $6 != 42) { bad++ }
     END { exit !bad }'; then
 	fail "a character off its marker: $(rows "$TMP/two.take" | head -n 2)"
 else ok; fi
@@ -236,6 +244,9 @@ frames 35
 EOF
 r=$(tracked "$TMP/fingers.take" 29.5 63.5)
 if [ "$r" != ok ]; then fail "$r"
+elif [ "$(leading "$TMP/fingers.take")" -lt 3 ]; then
+	# Before the second finger the reactor is not seen: marked lost.
+	fail "$(leading "$TMP/fingers.take") rows before the reactor marked"
 elif ! rows "$TMP/fingers.take" | tail -n 1 |
     awk -F, '{ exit !($3 == 30 && $6 == 48 && $4 + 0 == 0 &&
     ($7 > 3.14 || $7 < -3.14)) }'; then
