@@ -3,7 +3,7 @@
  * fidelity.c - how much a synthesised reaction feels like the
  * demonstration, measured the same way every time.
  *
- *	tests/fidelity [--quick] [--floor] [--quantiles] [--open]
+ *	tests/fidelity [--quick] [--floor] [--quantiles] [--open] [--style N]
  *	    [--only tuning|selection|evaluation] [--paper] [engine options]
  *
  * For every scripted puppeteer kind: demonstrate on one wandering path
@@ -40,6 +40,9 @@
  * --evaluation-seed N moves the evaluation paths to other seeds;
  * --open drives the synthesiser alone, off any stage, as an embedder
  * without walls would (and as this benchmark did up to 0.2.0);
+ * --style N has other hands play every puppeteer (1 slow and wide, 2
+ * quick and close: puppeteer_set_style()), puppeteers no default was
+ * chosen on;
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -558,6 +561,13 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 	}
 	return b;
 }
+
+/*
+ * --style N: every puppeteer (demonstrations, truth, again, classifier)
+ * played by another hand (puppeteer_set_style()): puppeteers no default
+ * or tuning step was chosen on.
+ */
+static int hand_style;
 
 /* --open: drive pm_synth alone, with no stage (as this did up to 0.2.0). */
 static int open_stage;
@@ -1096,8 +1106,11 @@ set_header(const struct set_spec *sp)
 	    sp->runs > 1 ? "s" : "");
 	for (int i = 0; i < sp->runs; i++)
 		printf(" %llu", (unsigned long long)sp->run[i].path_a);
-	printf("), each with %d new path%s of %.0f s\n", r->paths,
+	printf("), each with %d new path%s of %.0f s", r->paths,
 	    r->paths > 1 ? "s" : "", r->test_s);
+	if (hand_style != 0)
+		printf(", puppeteers of style %d", hand_style);
+	printf("\n");
 }
 
 static void
@@ -1225,7 +1238,7 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] [--open] [--evaluation-seed N] "
+	    "[--quantiles] [--open] [--style N] [--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
@@ -1378,6 +1391,11 @@ main(int argc, char **argv)
 			print_quantiles = 1;
 		else if (strcmp(argv[i], "--open") == 0)
 			open_stage = 1;
+		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
+			hand_style = atoi(argv[++i]);
+			if (puppeteer_set_style(hand_style) != 0)
+				usage();
+		}
 		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&
 		    i + 1 < argc)
 			evaluation_reseed(strtoul(argv[++i], NULL, 10));

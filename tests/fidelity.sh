@@ -93,6 +93,34 @@ else
 	ok
 fi
 
+# Another hand plays the puppeteers (style 1: slower, further off): the
+# puppeteers' reactions change, and the engine trained on them is still
+# recognised as every kind they were.  An unknown style is refused.
+begin fidelity-other-hand
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning
+cp "$TMP/out" "$TMP/hand0"
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning --style 1
+# The follower's distance row: engine, again and blind scores.
+d0=$(awk '/^follower$/ { f = 1 } f && /^  distance/ { print; exit }' \
+    "$TMP/hand0")
+d1=$(awk '/^follower$/ { f = 1 } f && /^  distance/ { print; exit }' \
+    "$TMP/out")
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^== tuning paths: .*, puppeteers of style 1$' "$TMP/out"
+then
+	fail "header: $(grep '^==' "$TMP/out")"
+elif [ "$d0" = "$d1" ]; then
+	fail "the follower's distances are the same with either hand: $d0"
+elif ! grep -q '^engine recognised 7 of 7 kinds' "$TMP/out"; then
+	fail "$(grep '^engine recognised' "$TMP/out")"
+else
+	ok
+fi
+begin fidelity-unknown-hand
+run "$TOP_BUILDDIR/tests/fidelity" --style 3
+[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
+
 # Bad options are refused.
 begin fidelity-bad-option
 run "$TOP_BUILDDIR/tests/fidelity" --look sideways

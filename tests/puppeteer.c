@@ -330,59 +330,110 @@ puppeteer_from_name(const char *name, enum puppeteer_kind *out)
 	return -1;
 }
 
+/*
+ * Whose hand plays the puppets (puppeteer_set_style()): scales of its
+ * reaction time, of its acceleration and turning, of its tremor, of the
+ * distances it keeps and of the speeds it moves at.
+ */
+struct pup_style {
+	double lat, accel, tremor, dist, speed;
+};
+static const struct pup_style pup_styles[] = {
+	{ 1, 1, 1, 1, 1 },
+	{ 1.6, 0.6, 1.5, 1.2, 0.8 },	/* slow and wide */
+	{ 0.7, 1.5, 0.7, 0.8, 1.2 },	/* quick and close */
+};
+static struct pup_style pup_style = { 1, 1, 1, 1, 1 };
+
+int
+puppeteer_set_style(int style)
+{
+	if (style < 0 ||
+	    style >= (int)(sizeof pup_styles / sizeof pup_styles[0]))
+		return -1;
+	pup_style = pup_styles[style];
+	return 0;
+}
+
 /* The hand: limits every puppeteer shares. */
-#define HAND_LATENCY_MIN	0.15	/* reaction time, s */
-#define HAND_LATENCY_MAX	0.25
-#define HAND_SPEED_MAX		30.0	/* units/s */
-#define HAND_ACCEL_MAX		60.0	/* units/s^2 */
-#define HAND_TURN_MAX		6.0	/* look turn rate, rad/s */
+#define HAND_LATENCY_MIN	(0.15 * pup_style.lat)	/* reaction time, s */
+#define HAND_LATENCY_MAX	(0.25 * pup_style.lat)
+#define HAND_SPEED_MAX		(30.0 * pup_style.speed)	/* units/s */
+#define HAND_ACCEL_MAX		(60.0 * pup_style.accel)	/* units/s^2 */
+/* look turn rate, rad/s */
+#define HAND_TURN_MAX		(6.0 * pup_style.accel)
 #define HAND_MOTION_WINDOW	0.2	/* s over which motion is judged */
-#define HAND_TREMOR_REST	0.01	/* sd of the tremor at rest, units */
-#define HAND_TREMOR_MOVE	0.004	/* more per unit/s of speed */
-#define HAND_TREMOR_LOOK	0.015	/* sd of the look tremor, rad */
+/* sd of the tremor at rest, units */
+#define HAND_TREMOR_REST	(0.01 * pup_style.tremor)
+/* more per unit/s of speed */
+#define HAND_TREMOR_MOVE	(0.004 * pup_style.tremor)
+/* sd of the look tremor, rad */
+#define HAND_TREMOR_LOOK	(0.015 * pup_style.tremor)
 #define HAND_TREMOR_TAU		0.1	/* tremor memory, s */
 #define HAND_WALL_GAP		0.5	/* the body keeps this off the walls */
 
 /* The behaviours' distances, world units. */
-#define FOLLOW_DIST		8.0	/* behind the main character */
+/* behind the main character */
+#define FOLLOW_DIST		(8.0 * pup_style.dist)
 #define KEEP_GAIN		4.0	/* 1/s: how fast an offset error closes */
 #define KEEP_DEADBAND		1.5	/* near enough while the main stands */
 #define KEEP_SETTLE		0.3	/* but walk this near before standing */
-#define PERSONAL_SPACE		4.0	/* never closer than this, if it can */
-#define AVOID_NEAR		28.0	/* starts backing off inside this */
-#define AVOID_CALM		32.0	/* and stops again outside this */
-#define AVOID_PANIC		14.0	/* distance band over which it speeds up */
+/* never closer than this, if it can */
+#define PERSONAL_SPACE		(4.0 * pup_style.dist)
+/* starts backing off inside this */
+#define AVOID_NEAR		(28.0 * pup_style.dist)
+/* and stops again outside this */
+#define AVOID_CALM		(32.0 * pup_style.dist)
+/* distance band over which it speeds up */
+#define AVOID_PANIC		(14.0 * pup_style.dist)
 #define AVOID_WALL_RANGE	10.0	/* walls felt within this */
 #define AVOID_FAN		32	/* flight directions weighed */
 #define AVOID_ROOM_WEIGHT	1.0	/* worth of a unit of room to the walls */
 #define AVOID_TURN_COST		3.0	/* cost of turning right round, units */
-#define CIRCLE_RADIUS		12.0
-#define CIRCLE_SPEED		12.0	/* tangential speed around the main */
+#define CIRCLE_RADIUS		(12.0 * pup_style.dist)
+/* tangential speed around the main */
+#define CIRCLE_SPEED		(12.0 * pup_style.speed)
 #define CIRCLE_GAIN		2.5	/* 1/s: radial error correction */
-#define IDLE_SPEED		1.5	/* drifting while nothing happens */
-#define HAND_BRAKE		40.0	/* units/s^2 a hand plans to stop with */
-#define LOVER_DIST		4.5	/* close by the main character */
+/* drifting while nothing happens */
+#define IDLE_SPEED		(1.5 * pup_style.speed)
+/* units/s^2 a hand plans to stop with */
+#define HAND_BRAKE		(40.0 * pup_style.accel)
+/* close by the main character */
+#define LOVER_DIST		(4.5 * pup_style.dist)
 #define LOVER_GAIN		5.0	/* 1/s: eager to close the distance */
-#define LOVER_ORBIT		1.5	/* units/s round a standing main */
+/* units/s round a standing main */
+#define LOVER_ORBIT		(1.5 * pup_style.speed)
 #define LOVER_STAND		3.0	/* main speed it counts as standing */
-#define BULLY_NEAR		2.5	/* in its face, in front of its look */
-#define BULLY_BACK_MIN		6.0	/* backs off to between these */
-#define BULLY_BACK_MAX		9.0
-#define BULLY_BACK_SPEED	7.0	/* backing off is slow */
+/* in its face, in front of its look */
+#define BULLY_NEAR		(2.5 * pup_style.dist)
+/* backs off to between these */
+#define BULLY_BACK_MIN		(6.0 * pup_style.dist)
+#define BULLY_BACK_MAX		(9.0 * pup_style.dist)
+/* backing off is slow */
+#define BULLY_BACK_SPEED	(7.0 * pup_style.speed)
 #define BULLY_GAIN		6.0	/* 1/s: a charge is all out */
-#define FRIEND_DIST_MIN		8.0	/* bounces about between these */
-#define FRIEND_DIST_MAX		15.0
+/* bounces about between these */
+#define FRIEND_DIST_MIN		(8.0 * pup_style.dist)
+#define FRIEND_DIST_MAX		(15.0 * pup_style.dist)
 #define FRIEND_AHEAD_P		0.3	/* chance a new goal is running ahead */
-#define FRIEND_AHEAD		22.0	/* how far ahead it runs */
+/* how far ahead it runs */
+#define FRIEND_AHEAD		(22.0 * pup_style.dist)
 #define FRIEND_GAIN		3.0	/* 1/s: to its goal */
-#define FRIEND_SPEED		24.0	/* its top speed */
-#define FRIEND_ZIG		10.0	/* sideways speed of a zigzag */
-#define FRIEND_HOP		14.0	/* speed of a hop */
-#define AFRAID_FAR		32.0	/* withdraws until this far */
-#define AFRAID_NEAR		20.0	/* flees in earnest inside this */
+/* its top speed */
+#define FRIEND_SPEED		(24.0 * pup_style.speed)
+/* sideways speed of a zigzag */
+#define FRIEND_ZIG		(10.0 * pup_style.speed)
+/* speed of a hop */
+#define FRIEND_HOP		(14.0 * pup_style.speed)
+/* withdraws until this far */
+#define AFRAID_FAR		(32.0 * pup_style.dist)
+/* flees in earnest inside this */
+#define AFRAID_NEAR		(20.0 * pup_style.dist)
 #define AFRAID_SEEN		0.45	/* rad: looked at within this angle */
-#define AFRAID_SEEN_RANGE	50.0	/* ... and this distance */
-#define AFRAID_WITHDRAW		7.0	/* speed of withdrawing, units/s */
+/* ... and this distance */
+#define AFRAID_SEEN_RANGE	(50.0 * pup_style.dist)
+/* speed of withdrawing, units/s */
+#define AFRAID_WITHDRAW		(7.0 * pup_style.speed)
 #define AFRAID_CORNER		8.0	/* walls this near make a corner */
 #define AFRAID_TREMBLE		0.5	/* sd of its trembling look, rad */
 #define STILL_SPEED		1.0	/* the main "stands" below this */
@@ -586,7 +637,8 @@ want_avoid(struct puppeteer *p, const struct percept *m, double *wvx,
 	*wlook = atan2(m->py - p->y, m->px - p->x);
 	if (p->fleeing) {
 		u = clamp((AVOID_CALM - dn) / AVOID_PANIC, 0, 1);
-		speed = 6.0 + (HAND_SPEED_MAX - 6.0) * u;
+		speed = 6.0 * pup_style.speed +
+		    (HAND_SPEED_MAX - 6.0 * pup_style.speed) * u;
 		going = hypot(p->vx, p->vy) > 1 ? atan2(p->vy, p->vx) :
 		    atan2(p->y - m->py, p->x - m->px);
 		best = -INFINITY;
@@ -895,10 +947,11 @@ want_afraid(struct puppeteer *p, const struct percept *m, double *wvx,
 	cornered = room < AFRAID_CORNER && dn < AFRAID_FAR;
 
 	if (dn < AFRAID_NEAR)
-		speed = 22.0 + (HAND_SPEED_MAX - 22.0) *
+		speed = 22.0 * pup_style.speed +
+		    (HAND_SPEED_MAX - 22.0 * pup_style.speed) *
 		    clamp((AFRAID_NEAR - dn) / 10.0, 0, 1);
 	else if (seen)
-		speed = d < AFRAID_FAR ? 22.0 : 16.0;
+		speed = (d < AFRAID_FAR ? 22.0 : 16.0) * pup_style.speed;
 	else if (d < AFRAID_FAR)
 		speed = AFRAID_WITHDRAW;
 	else

@@ -123,6 +123,16 @@ enum puppeteer_kind {
 };
 
 /*
+ * Another hand at the puppets: the same kinds played by someone with
+ * other habits, to measure on puppeteers no default was chosen on.
+ * Style 0 is the one every test uses; 1 is a slow, wide hand (reacts
+ * later, turns and speeds up less, trembles more, keeps further off and
+ * moves slower); 2 a quick, close one.  Lasts until changed; -1 if there
+ * is no such style.
+ */
+int puppeteer_set_style(int style);
+
+/*
  * The kind's lower-case name ("follower", "avoider", "circler", "lover",
  * "bully", "friend", "afraid"); "?" if out of range.
  */
