@@ -136,6 +136,26 @@ locale_utf8(void)
 	return strcmp(nl_langinfo(CODESET), "UTF-8") == 0;
 }
 
+/*
+ * What the reactor does while the main character stands, and whether the
+ * take showed enough to tell: a slow demonstrator is still arriving in
+ * short stands, and reads as one that moves on.
+ */
+#define INFO_STAND_SHOWN_S	2.0
+static void
+print_standing(const struct pm_behavior *b)
+{
+	double longest;
+	int holds = pm_behavior_stand_hold(b, &longest);
+
+	printf("standing:  %s while the main character stands (its longest "
+	    "stand %.1f s)\n", holds ? "holds its place" : "moves on",
+	    longest);
+	if (longest < INFO_STAND_SHOWN_S)
+		printf("           a guess: show a stand of a few seconds to "
+		    "teach it\n");
+}
+
 /* How the engine will take the reactor's look, as it decides on training. */
 static void
 print_look(const struct take *t)
@@ -151,6 +171,7 @@ print_look(const struct take *t)
 	    "relative to its own heading (looking where it goes)");
 	printf("placing:   %.2f of the main's turns followed (1: its frame, "
 	    "0: the world)\n", pm_behavior_frame_follow(b));
+	print_standing(b);
 	pm_behavior_free(b);
 }
 

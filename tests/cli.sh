@@ -210,6 +210,28 @@ run "$PM" info "$TMP/circ-info.take"
     grep '^placing:' "$TMP/out" | awk '{ exit !($2 <= 0.3) }' &&
     ok || fail "rc $rc: $(grep '^look\|^placing' "$TMP/out")"
 
+# What the reactor does while the user stands, and whether the take
+# showed it: a take whose stands are all short says it is a guess; one
+# with a 5 s stand (make-takes -s) does not, and a circler shown it
+# moves on.
+begin info-standing
+"$MAKE_TAKES" -s 5 follower 30 31 "$TMP/stand.take" || exit 1
+"$MAKE_TAKES" -s 5 circler 30 31 "$TMP/circ-stand.take" || exit 1
+run "$PM" info "$TMP/beh.take"
+cp "$TMP/out" "$TMP/short"
+run "$PM" info "$TMP/stand.take"
+cp "$TMP/out" "$TMP/long"
+run "$PM" info "$TMP/circ-stand.take"
+if [ $rc -ne 0 ]; then fail "rc $rc"
+elif ! grep -q '^standing: *holds its place while the main character stands (its longest stand 5.0 s)$' \
+    "$TMP/long"; then fail "follower: $(grep -A1 '^standing' "$TMP/long")"
+elif grep -q 'a guess' "$TMP/long"; then fail "a 5 s stand called a guess"
+elif ! grep -A1 '^standing:' "$TMP/short" | grep -q '^  *a guess: show a stand of a few seconds'
+then fail "short stands: $(grep -A1 '^standing' "$TMP/short")"
+elif ! grep -q '^standing: *moves on while' "$TMP/out"; then
+	fail "circler: $(grep '^standing' "$TMP/out")"
+else ok; fi
+
 begin not-a-behaviour
 run "$PM" synth "$TMP/in.take" "$TMP/in.take"
 [ $rc -eq 1 ] && grep -q "in.take: not a behaviour" "$TMP/err" && ok ||

@@ -3,14 +3,15 @@
  * make-takes.c - write a demonstration take played by a scripted
  * puppeteer: a wandering main character and a rule-based reactor.
  *
- *	make-takes [-n NAME] KIND SECONDS SEED [OUTPUT]
+ *	make-takes [-n NAME] [-s STAND] KIND SECONDS SEED [OUTPUT]
  *
  * KIND is a puppeteer_name() ("follower", "avoider", "circler", "lover",
  * "bully", "friend", "afraid"), or "path" for an input with the main
  * character's path alone; NAME the take's name (default: the kind's).
  * SECONDS the length, SEED an unsigned decimal number that picks the path
  * and the reactor's quirks, OUTPUT the take file ("-", the default, is
- * standard output).  The same arguments always write the same file.  Exit
+ * standard output).  -s STAND has the main character stand still for
+ * STAND seconds halfway through (the wandering path waits for it).  The same arguments always write the same file.  Exit
  * status: 0 written, 1 could not write, 2 usage.
  */
 #ifdef HAVE_CONFIG_H
@@ -34,8 +35,8 @@ usage(void)
 {
 	enum puppeteer_kind k;
 
-	fprintf(stderr, "usage: make-takes [-n NAME] KIND SECONDS SEED "
-	    "[OUTPUT]\nKIND is path (main character only) or one of:");
+	fprintf(stderr, "usage: make-takes [-n NAME] [-s STAND] KIND SECONDS "
+	    "SEED [OUTPUT]\nKIND is path (main character only) or one of:");
 	for (k = 0; k < PUP_KIND_COUNT; k++)
 		fprintf(stderr, " %s", puppeteer_name(k));
 	fprintf(stderr, "\n");
@@ -86,10 +87,19 @@ main(int argc, char **argv)
 	int path_only;
 	char err[512];
 	uint64_t seed;
-	size_t n;
+	size_t n, stand = 0;
 
-	if (argc > 2 && strcmp(argv[1], "-n") == 0) {
-		name = argv[2];
+	for (;;) {
+		if (argc > 2 && strcmp(argv[1], "-n") == 0)
+			name = argv[2];
+		else if (argc > 2 && strcmp(argv[1], "-s") == 0) {
+			if (parse_rows(argv[2], &stand) != 0) {
+				fprintf(stderr, "make-takes: bad stand in "
+				    "seconds: %s\n", argv[2]);
+				usage();
+			}
+		} else
+			break;
 		argc -= 2;
 		argv += 2;
 	}
@@ -123,6 +133,8 @@ main(int argc, char **argv)
 		return 1;
 	}
 	path_wander(t.main, n, t.rate, t.stage_w, t.stage_h, seed);
+	if (stand > 0)
+		path_stand(t.main, n, n / 2, stand);
 	if (!path_only)
 		puppeteer_react_stage(kind, t.main, n, t.rate, t.stage_w,
 		    t.stage_h, NULL, seed, t.reactor);

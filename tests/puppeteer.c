@@ -278,6 +278,14 @@ path_line(struct pm_pose *out, size_t n, double rate, double x0, double y0,
 	}
 }
 
+void
+path_stand(struct pm_pose *out, size_t n, size_t at, size_t rows)
+{
+	/* From the end back, so every pose moved is still the old one. */
+	for (size_t i = n; i-- > at + 1;)
+		out[i] = i >= at + rows ? out[i - rows] : out[at];
+}
+
 size_t
 path_count_outside(const struct pm_pose *p, size_t n, double stage_w,
     double stage_h)

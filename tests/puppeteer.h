@@ -90,6 +90,13 @@ void path_line(struct pm_pose *out, size_t n, double rate, double x0,
     double y0, double dir, double speed);
 
 /*
+ * The main character of path out (n poses) stands still for rows poses
+ * from pose at on, where it was at pose at; the rest of the path comes
+ * after, as late, and the end falls off.
+ */
+void path_stand(struct pm_pose *out, size_t n, size_t at, size_t rows);
+
+/*
  * Number of poses in p[0 .. n) that are not finite or lie outside the
  * stage [0, stage_w] x [0, stage_h]; 0 means all are fine.
  */

@@ -634,6 +634,83 @@ test_stand_hold_as_demonstrated(void **state)
 	free(r);
 }
 
+/*
+ * A slow hand's follower (puppeteer style 1) is still arriving in the
+ * user's short stands of 0.5-1.3 s, so a demonstration with only those
+ * reads as one that moves on, and pm_behavior_stand_hold() says its
+ * longest stand was short.  One stand of 5 s shows it coming to rest: it
+ * holds, and stands still through a 10 s stand of a new user (its
+ * puppeteer trembles at 0.5 units/s there).  A circler shown the same
+ * stand still goes on round.
+ */
+static void
+stand_through(enum puppeteer_kind kind, size_t stand, int *holds,
+    double *longest, double *speed)
+{
+	enum { NT = 60 * 40, NW = 20 * 40, NI = 30 * 40 };
+	struct pm_pose *tm = malloc(NT * sizeof *tm);
+	struct pm_pose *tr = malloc(NT * sizeof *tr);
+	struct pm_pose *im = malloc(NI * sizeof *im);
+	struct pm_pose r, last = { 0, 0, 0 };
+	struct pm_behavior *b;
+	struct pm_cast *c;
+
+	assert_non_null(tm);
+	assert_non_null(tr);
+	assert_non_null(im);
+	path_wander(tm, NT, RATE, PUP_STAGE_W, PUP_STAGE_H, 703);
+	path_stand(tm, NT, NT / 2, stand);
+	assert_int_equal(puppeteer_set_style(1), 0);
+	puppeteer_react(kind, tm, NT, RATE, NULL, 60 * 703 + kind, tr);
+	assert_int_equal(puppeteer_set_style(0), 0);
+	path_wander(im, NI, RATE, PUP_STAGE_W, PUP_STAGE_H, 704);
+	path_stand(im, NI, NW, NI);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, NT, NULL), PM_OK);
+	*holds = pm_behavior_stand_hold(b, longest);
+	assert_int_equal(*holds, pm_behavior_stand_hold(b, NULL));
+	assert_int_equal(pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0),
+	    PM_OK);
+	assert_int_equal(pm_cast_add(c, b, NULL), PM_OK);
+	*speed = 0;
+	for (size_t i = 0; i < NI; i++) {
+		pm_cast_step(c, &im[i], &r, NULL);
+		/* The last 8 s of the stand. */
+		if (i > NW + 80)
+			*speed += hypot(r.x - last.x, r.y - last.y) * RATE /
+			    (NI - NW - 81);
+		last = r;
+	}
+	pm_cast_free(c);
+	pm_behavior_free(b);
+	free(tm);
+	free(tr);
+	free(im);
+}
+
+static void
+test_stand_hold_needs_a_long_stand(void **state)
+{
+	int holds;
+	double longest, speed;
+
+	(void)state;
+	stand_through(PUP_FOLLOWER, 0, &holds, &longest, &speed);
+	print_message("follower, short stands: holds %d, longest %.2f s, "
+	    "stands at %.2f units/s\n", holds, longest, speed);
+	assert_true(longest > 0.5 && longest < 2);
+	stand_through(PUP_FOLLOWER, 5 * 40, &holds, &longest, &speed);
+	print_message("follower, a 5 s stand: holds %d, longest %.2f s, "
+	    "stands at %.2f units/s\n", holds, longest, speed);
+	assert_int_equal(holds, 1);
+	assert_float_equal(longest, 5, 0.05);
+	assert_true(speed < 0.75);
+	stand_through(PUP_CIRCLER, 5 * 40, &holds, &longest, &speed);
+	print_message("circler, a 5 s stand: holds %d, stands at %.2f "
+	    "units/s\n", holds, speed);
+	assert_int_equal(holds, 0);
+	assert_true(speed > 5);
+}
+
 int
 main(void)
 {
@@ -650,6 +727,7 @@ main(void)
 		cmocka_unit_test(test_look_smooth),
 		cmocka_unit_test(test_defaults_and_paper),
 		cmocka_unit_test(test_stand_hold_as_demonstrated),
+		cmocka_unit_test(test_stand_hold_needs_a_long_stand),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

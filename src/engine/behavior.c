@@ -139,19 +139,22 @@ turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
 #define STAND_SETTLE_S	0.5
 #define STAND_MIN_ROWS	20
 static int
-stand_holds(const struct pm_behavior *b, double *scratch)
+stand_holds(struct pm_behavior *b, double *scratch)
 {
 	long settle = lround(STAND_SETTLE_S * b->p.rate), still = 0;
 	size_t n = 0;
 
-	if (b->p.stand_hold <= 0)
-		return 0;
+	b->longest_stand = 0;
 	for (size_t i = 0; i < b->n; i++) {
 		still = b->sit[PM_SIT_SPEED_M][i] <= b->still_step ?
 		    still + 1 : 0;
+		if (still > b->longest_stand)
+			b->longest_stand = still;
 		if (still > settle)
 			scratch[n++] = b->sit[PM_SIT_SPEED_R][i];
 	}
+	if (b->p.stand_hold <= 0)
+		return 0;
 	if (n < STAND_MIN_ROWS)
 		return 1;
 	qsort(scratch, n, sizeof *scratch, cmp_double);
@@ -234,6 +237,14 @@ double
 pm_behavior_frame_follow(const struct pm_behavior *b)
 {
 	return b->frame_follow;
+}
+
+int
+pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s)
+{
+	if (longest_s != NULL)
+		*longest_s = (double)b->longest_stand / b->p.rate;
+	return b->stand_hold;
 }
 
 enum pm_error

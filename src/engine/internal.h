@@ -140,6 +140,7 @@ struct pm_behavior {
 	double frame_follow;		/* params.frame_follow, learnt if -1 */
 	int stand_hold;			/* hold while the main stands: the
 					   demonstrator stood then too */
+	long longest_stand;		/* rows: the main's longest stand */
 };
 
 /* Where generation finds a target row's features. */

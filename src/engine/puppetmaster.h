@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.3.1"
-#define PM_VERSION_NUMBER	301
+#define PM_VERSION		"0.4.0"
+#define PM_VERSION_NUMBER	400
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -367,6 +367,17 @@ int pm_behavior_look_mode(const struct pm_behavior *b);
 /* How far its targets turn with the main's frame: params.frame_follow,
    learnt if -1 (0.3.0). */
 double pm_behavior_frame_follow(const struct pm_behavior *b);
+
+/*
+ * Whether the reactor holds its place while the main character stands
+ * (1; params.stand_hold), or goes on as its demonstrator did (0).
+ * *longest_s, if not NULL, gets the main character's longest stand in
+ * the demonstration, in seconds: a demonstration whose stands are all
+ * short (under about 2 s) shows little of how the reactor stands, and a
+ * slow demonstrator still arriving in them reads as one that moves on
+ * (0.4.0).
+ */
+int pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s);
 
 /* The parameters the behaviour was trained with. */
 const struct pm_params *pm_behavior_params(const struct pm_behavior *b);
