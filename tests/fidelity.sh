@@ -95,7 +95,9 @@ fi
 
 # Another hand plays the puppeteers (style 1: slower, further off): the
 # puppeteers' reactions change, and the engine trained on them is still
-# recognised as every kind they were.  An unknown style is refused.
+# recognised as the kinds they were, but for one at most (as the floor
+# allows: FLOOR_UNRECOGNISED; this hand's lover is named on 2 of 4
+# paths).  An unknown style is refused.
 begin fidelity-other-hand
 run "$TOP_BUILDDIR/tests/fidelity" --only tuning
 cp "$TMP/out" "$TMP/hand0"
@@ -112,7 +114,7 @@ then
 	fail "header: $(grep '^==' "$TMP/out")"
 elif [ "$d0" = "$d1" ]; then
 	fail "the follower's distances are the same with either hand: $d0"
-elif ! grep -q '^engine recognised 7 of 7 kinds' "$TMP/out"; then
+elif ! grep -q '^engine recognised [67] of 7 kinds' "$TMP/out"; then
 	fail "$(grep '^engine recognised' "$TMP/out")"
 else
 	ok

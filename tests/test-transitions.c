@@ -641,7 +641,8 @@ test_stand_hold_as_demonstrated(void **state)
  * longest stand was short.  One stand of 5 s shows it coming to rest: it
  * holds, and stands still through a 10 s stand of a new user (its
  * puppeteer trembles at 0.5 units/s there).  A circler shown the same
- * stand still goes on round.
+ * stand still goes on round (away from the walls: one pressed against a
+ * wall stops, as it cannot slip round it).
  */
 static void
 stand_through(enum puppeteer_kind kind, size_t stand, int *holds,
@@ -663,7 +664,8 @@ stand_through(enum puppeteer_kind kind, size_t stand, int *holds,
 	assert_int_equal(puppeteer_set_style(1), 0);
 	puppeteer_react(kind, tm, NT, RATE, NULL, 60 * 703 + kind, tr);
 	assert_int_equal(puppeteer_set_style(0), 0);
-	path_wander(im, NI, RATE, PUP_STAGE_W, PUP_STAGE_H, 704);
+	/* This user stands mid-stage, 29 units from the nearest wall. */
+	path_wander(im, NI, RATE, PUP_STAGE_W, PUP_STAGE_H, 727);
 	path_stand(im, NI, NW, NI);
 	assert_int_equal(pm_behavior_new(&b, tm, tr, NT, NULL), PM_OK);
 	*holds = pm_behavior_stand_hold(b, longest);

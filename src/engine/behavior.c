@@ -110,8 +110,11 @@ cmp_double(const void *a, const void *b)
 
 /*
  * How fast the look may turn per step: as set, or as fast as the
- * demonstrator turned it but for the fastest 5% of steps (tracker noise
+ * demonstrator turned it but for the fastest 1% of steps (tracker noise
  * and flicks), so the output turns no more sharply than the training.
+ * The fastest 5% held back a look that had to swing round with a main
+ * character walking past (0.3.0's four choosing sets 1.380, 1.348 at
+ * 1%; see README).
  */
 static double
 turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
@@ -125,7 +128,7 @@ turn_limit(const struct pm_behavior *b, const struct pm_pose *reactor,
 		scratch[i] = fabs(pm_wrap(reactor[i + 1].dir -
 		    reactor[i].dir));
 	qsort(scratch, n, sizeof *scratch, cmp_double);
-	return fmax(scratch[n * 95 / 100], TURN_MIN_STEP);
+	return fmax(scratch[n * 99 / 100], TURN_MIN_STEP);
 }
 
 /*

@@ -122,7 +122,7 @@ struct pm_params {
 				   0 = at once (0.1; paper 0) */
 	double turn_rate;	/* limit on the world look direction's rate of
 				   change, radians/s; 0 = learn it from the
-				   demonstration: the 95th percentile of the
+				   demonstration: the 99th percentile of the
 				   reactor's own turning (0) */
 	int look_mode;		/* where the look comes from (PM_LOOK_AUTO;
 				   the paper's is PM_LOOK_NORMALISED; see
