@@ -7,7 +7,8 @@
  * last pose seen to the new one; if not, they are passed on marked lost
  * (TAKE_LOST_MAIN, TAKE_LOST_REACTOR), as are the rows after, until it is
  * back.  A character lost before it was ever seen is marked from the
- * start: there is no pose to bridge from.  Shared by the interface's recorder and the headless mode.
+ * start: there is no pose to bridge from.  Shared by the interface's
+ * recorder and the headless mode.
  */
 #ifndef GAP_H
 #define GAP_H

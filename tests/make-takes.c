@@ -11,8 +11,9 @@
  * SECONDS the length, SEED an unsigned decimal number that picks the path
  * and the reactor's quirks, OUTPUT the take file ("-", the default, is
  * standard output).  -s STAND has the main character stand still for
- * STAND seconds halfway through (the wandering path waits for it).  The same arguments always write the same file.  Exit
- * status: 0 written, 1 could not write, 2 usage.
+ * STAND seconds halfway through (the wandering path waits for it).  The
+ * same arguments always write the same file.  Exit status: 0 written, 1
+ * could not write, 2 usage.
  */
 #ifdef HAVE_CONFIG_H
 #include "config.h"
