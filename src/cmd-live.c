@@ -141,14 +141,8 @@ tick(struct live *l)
 		l->reactor = l->ses.reactor[0];
 		l->have_reactor = 1;
 	}
-	/*
-	 * Not seen yet: shown on main, and recorded as lost, or the take
-	 * would teach a reactor standing on the main character.
-	 */
-	if (!l->have_reactor) {
-		l->reactor = l->main;
-		session_lost(&l->ses, INPUT_REACTOR);
-	}
+	if (!l->have_reactor)
+		l->reactor = l->main;	/* not seen yet: shown on main */
 	if (!session_recording(&l->ses))
 		return;
 	/* A dropout is bridged or marked, as in the interface. */
@@ -188,6 +182,13 @@ live_run(struct live_options *opt, const struct take *beh,
 	if (cast_behaviours(&l.ses, b, beh, beh_path, nbeh,
 	    opt->train_flags) != 0)
 		goto out;
+	/*
+	 * A reactor no behaviour plays is lost until an input shows it, or
+	 * the take would teach one standing on the main character, where it
+	 * is drawn until then.
+	 */
+	if (l.ses.nreactors == 0)
+		session_lost(&l.ses, INPUT_REACTOR);
 	/* Scripts lose nobody: no lost column, as synth writes none. */
 	if (opt->record != NULL && session_record_open(&l.ses, opt->record,
 	    nbeh > 0 && beh[0].name[0] ? beh[0].name : "session",
