@@ -1392,8 +1392,11 @@ main(int argc, char **argv)
 		else if (strcmp(argv[i], "--open") == 0)
 			open_stage = 1;
 		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
-			hand_style = atoi(argv[++i]);
-			if (puppeteer_set_style(hand_style) != 0)
+			char *end;
+
+			hand_style = (int)strtol(argv[++i], &end, 10);
+			if (end == argv[i] || *end != '\0' ||
+			    puppeteer_set_style(hand_style) != 0)
 				usage();
 		}
 		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&

@@ -442,6 +442,11 @@ puppeteer_set_style(int style)
 #define AFRAID_SEEN_RANGE	(50.0 * pup_style.dist)
 /* speed of withdrawing, units/s */
 #define AFRAID_WITHDRAW		(7.0 * pup_style.speed)
+/* running when looked at far off, and near (or flight's least) */
+#define AFRAID_RUN_FAR		(16.0 * pup_style.speed)
+#define AFRAID_RUN		(22.0 * pup_style.speed)
+/* the avoider's least speed of flight */
+#define AVOID_FLEE		(6.0 * pup_style.speed)
 #define AFRAID_CORNER		8.0	/* walls this near make a corner */
 #define AFRAID_TREMBLE		0.5	/* sd of its trembling look, rad */
 #define STILL_SPEED		1.0	/* the main "stands" below this */
@@ -645,8 +650,7 @@ want_avoid(struct puppeteer *p, const struct percept *m, double *wvx,
 	*wlook = atan2(m->py - p->y, m->px - p->x);
 	if (p->fleeing) {
 		u = clamp((AVOID_CALM - dn) / AVOID_PANIC, 0, 1);
-		speed = 6.0 * pup_style.speed +
-		    (HAND_SPEED_MAX - 6.0 * pup_style.speed) * u;
+		speed = AVOID_FLEE + (HAND_SPEED_MAX - AVOID_FLEE) * u;
 		going = hypot(p->vx, p->vy) > 1 ? atan2(p->vy, p->vx) :
 		    atan2(p->y - m->py, p->x - m->px);
 		best = -INFINITY;
@@ -955,11 +959,10 @@ want_afraid(struct puppeteer *p, const struct percept *m, double *wvx,
 	cornered = room < AFRAID_CORNER && dn < AFRAID_FAR;
 
 	if (dn < AFRAID_NEAR)
-		speed = 22.0 * pup_style.speed +
-		    (HAND_SPEED_MAX - 22.0 * pup_style.speed) *
+		speed = AFRAID_RUN + (HAND_SPEED_MAX - AFRAID_RUN) *
 		    clamp((AFRAID_NEAR - dn) / 10.0, 0, 1);
 	else if (seen)
-		speed = (d < AFRAID_FAR ? 22.0 : 16.0) * pup_style.speed;
+		speed = d < AFRAID_FAR ? AFRAID_RUN : AFRAID_RUN_FAR;
 	else if (d < AFRAID_FAR)
 		speed = AFRAID_WITHDRAW;
 	else
