@@ -199,10 +199,15 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 	return 0;
 }
 
+/*
+ * The memory per training row of a behaviour of seconds s and one
+ * reactor stepping on it: a short take's reactor keeps its search's
+ * pairs (src/engine/match.c), a long one's does not.
+ */
 static int
-bench_memory(const struct take *beh)
+bench_memory(const struct take *beh, double seconds, const char *label)
 {
-	size_t rows = (size_t)(3600 * beh->rate);
+	size_t rows = (size_t)(seconds * beh->rate);
 	struct pm_pose *m, *r;
 	struct pm_behavior *b;
 	struct pm_synth *s;
@@ -222,17 +227,28 @@ bench_memory(const struct take *beh)
 		pm_synth_step(s, &m[i], &out, NULL);
 	}
 	live = held();
-	printf("\nMemory the engine holds per training row, 60 min behaviour "
-	    "(%zu rows;\nthe loader's poses, not counted: %zu bytes a row):\n",
-	    rows, 2 * sizeof(struct pm_pose));
-	printf("  behaviour %.1f bytes, one reactor %.1f bytes, together "
-	    "%.1f bytes\n", (double)(trained - before) / (double)rows,
+	printf("  %-8s %7zu %10.1f B %10.1f B %10.1f B\n", label, rows,
+	    (double)(trained - before) / (double)rows,
 	    (double)(live - trained) / (double)rows,
 	    (double)(live - before) / (double)rows);
 	pm_synth_free(s);
 	pm_behavior_free(b);
 	free(m);
 	free(r);
+	return 0;
+}
+
+static int
+bench_memories(const struct take *beh)
+{
+	printf("\nMemory the engine holds per training row (the loader's "
+	    "poses, not counted:\n%zu bytes a row; up to 10 min a reactor "
+	    "keeps its search's pairs):\n", 2 * sizeof(struct pm_pose));
+	printf("  %-8s %7s %12s %12s %12s\n", "training", "rows",
+	    "behaviour", "one reactor", "together");
+	if (bench_memory(beh, 80, "80 s") != 0 ||
+	    bench_memory(beh, 3600, "60 min") != 0)
+		return -1;
 	return 0;
 }
 
@@ -267,7 +283,7 @@ cmd_bench(int argc, char **argv)
 	}
 	if (bench_training(&beh, &in, quick) != 0 ||
 	    bench_crowd(&beh, &in, quick) != 0 ||
-	    (!quick && bench_memory(&beh) != 0)) {
+	    (!quick && bench_memories(&beh) != 0)) {
 		cmd_error("bench: out of memory");
 		rc = 1;
 	}

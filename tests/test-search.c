@@ -39,7 +39,7 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 	struct pm_pose *im = malloc(steps * sizeof *im);
 	struct pm_pose *ir = malloc(steps * sizeof *ir);
 	struct pm_behavior *b;
-	struct pm_situation st;
+	struct pm_situation st, kept;
 	struct pm_history h;
 	struct pm_track tmk = { 0 }, trk = { 0 };
 	float *acc = malloc(rows * sizeof *acc);
@@ -51,7 +51,8 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 	path_wander(im, steps, RATE, 100, 60, 13);
 	puppeteer_react(kind, im, steps, RATE, NULL, 14, ir);
 	assert_int_equal(pm_behavior_new(&b, tm, tr, rows, NULL), PM_OK);
-	assert_int_equal(pm_situation_init(&st, rows), 0);
+	assert_int_equal(pm_situation_init(&st, rows, b->p.window, 0), 0);
+	assert_int_equal(pm_situation_init(&kept, rows, b->p.window, 1), 0);
 	h.cap = n + 1;
 	h.count = 0;
 	h.sit = malloc((size_t)h.cap * sizeof *h.sit);
@@ -61,8 +62,8 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 		struct pm_frame f;
 		int slot = (int)(h.count % h.cap);
 		int len = h.count + 1 < n ? (int)h.count + 1 : n;
-		double dp, di;
-		long jp, ji;
+		double dp, di, dk;
+		long jp, ji, jk;
 
 		pm_frame_compute(&f, &im[i], &ir[i], &tmk, &trk,
 		    b->still_step);
@@ -70,6 +71,11 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 		h.src[slot] = -1;
 		h.count++;
 		ji = pm_match_situation(b, &h, len, &st, &di);
+		/* Pairs kept or computed again: the very same sums. */
+		jk = pm_match_situation(b, &h, len, &kept, &dk);
+		if (jk != ji || dk != di)
+			fail_msg("step %zu: pairs kept chose row %ld (%.17g), "
+			    "computed again %ld (%.17g)", i, jk, dk, ji, di);
 		jp = pm_match_situation_plain(b, &h, len, acc, &dp);
 		if (ji != jp)
 			differ++;
@@ -91,6 +97,7 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 	free(h.src);
 	free(acc);
 	pm_situation_free(&st);
+	pm_situation_free(&kept);
 	pm_behavior_free(b);
 	free(tm);
 	free(tr);

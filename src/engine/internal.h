@@ -194,7 +194,9 @@ pm_history_slot(const struct pm_history *h, int lag)
  * The plain search sums every window afresh each step: rows x len x
  * features.  The incremental one carries each window's sum from the step
  * before along its diagonal, adding the newest pair and dropping the one
- * that left the window: rows x features x 2.  It keeps its sums in a
+ * that left the window: rows x features, the pair dropped read back from
+ * the step it was added (or computed again, rows x features x 2, where
+ * keeping pairs would cost too much memory).  It keeps its sums in a
  * struct pm_situation, which must see every step's history exactly once.
  */
 long pm_match_situation_plain(const struct pm_behavior *b,
@@ -203,10 +205,30 @@ long pm_match_situation_plain(const struct pm_behavior *b,
 struct pm_situation {
 	double *sum[2];		/* window sums by end row, this step and last */
 	float *now;		/* the newest pair's distance by row */
+	/*
+	 * Or, if kept: the last window + 1 steps' newest-pair distances,
+	 * rows floats a step, so the pair that leaves the window is read
+	 * back rather than computed again (now points into them).
+	 */
+	float *pairs;
+	int window;
 	long steps;		/* history frames taken in */
 };
 
-int pm_situation_init(struct pm_situation *st, size_t rows);
+/*
+ * Most floats of kept pairs a reactor holds, 4 MB (a 10 min take at 40 Hz
+ * with the default window fits): a longer take's pairs are computed
+ * again, as they all were up to 0.4.0, so that a crowd on hour-long
+ * takes does not hold 24 MB a reactor.
+ */
+#define PM_PAIRS_MAX	((size_t)1 << 20)
+
+/*
+ * Sums for a search of rows training rows with windows of window steps;
+ * keep_pairs 1 keeps the pairs (window + 1) x rows floats, 0 does not.
+ */
+int pm_situation_init(struct pm_situation *st, size_t rows, int window,
+    int keep_pairs);
 void pm_situation_free(struct pm_situation *st);
 long pm_match_situation(const struct pm_behavior *b,
     const struct pm_history *h, int len, struct pm_situation *st,

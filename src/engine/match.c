@@ -8,7 +8,11 @@
  * squared distance D(a, r) between live step a and training row r.  A
  * window ending at row j is the diagonal D(t, j) + D(t-1, j-1) + ...; the
  * same diagonal one step later gains D(t+1, j+1) and loses its oldest
- * pair.  That is what the incremental versions carry from step to step.
+ * pair.  That is what the incremental versions carry from step to step;
+ * the oldest pair, D(t-n, j-n), is the one the step t-n added, so the
+ * situation's search keeps each step's pairs until they leave rather
+ * than compute them twice (three quarters of tuning's instructions went
+ * to those two distances).
  */
 #include <float.h>
 #include <stdlib.h>
@@ -112,13 +116,20 @@ pm_match_situation_plain(const struct pm_behavior *b,
 }
 
 int
-pm_situation_init(struct pm_situation *st, size_t rows)
+pm_situation_init(struct pm_situation *st, size_t rows, int window,
+    int keep_pairs)
 {
 	memset(st, 0, sizeof *st);
+	st->window = window;
 	st->sum[0] = malloc(rows * sizeof *st->sum[0]);
 	st->sum[1] = malloc(rows * sizeof *st->sum[1]);
-	st->now = malloc(rows * sizeof *st->now);
-	if (st->sum[0] == NULL || st->sum[1] == NULL || st->now == NULL) {
+	if (keep_pairs)
+		st->pairs = malloc((size_t)(window + 1) * rows *
+		    sizeof *st->pairs);
+	else
+		st->now = malloc(rows * sizeof *st->now);
+	if (st->sum[0] == NULL || st->sum[1] == NULL ||
+	    (keep_pairs ? st->pairs == NULL : st->now == NULL)) {
 		pm_situation_free(st);
 		return -1;
 	}
@@ -130,7 +141,10 @@ pm_situation_free(struct pm_situation *st)
 {
 	free(st->sum[0]);
 	free(st->sum[1]);
-	free(st->now);
+	if (st->pairs != NULL)
+		free(st->pairs);
+	else
+		free(st->now);
 	memset(st, 0, sizeof *st);
 }
 
@@ -150,8 +164,18 @@ situation_advance(const struct pm_behavior *b, const struct pm_history *h,
 	const double *restrict prev = st->sum[st->steps & 1];
 	double *restrict next = st->sum[(st->steps + 1) & 1];
 	const float *vn = h->sit[pm_history_slot(h, 0)], *vo;
-	float *restrict now = st->now;
+	float *restrict now;
+	const float *restrict old = NULL;
 	struct sit_cols sc;
+
+	if (st->pairs != NULL) {
+		size_t keep = (size_t)st->window + 1;
+
+		st->now = st->pairs + (size_t)st->steps % keep * rows;
+		/* The step n back: what leaves the window, by row. */
+		old = st->pairs + ((size_t)st->steps + 1) % keep * rows;
+	}
+	now = st->now;
 
 	/*
 	 * The newest pair's distances first, kept for w_present: a loop of
@@ -174,10 +198,15 @@ situation_advance(const struct pm_behavior *b, const struct pm_history *h,
 			next[j] = prev[j - 1] + now[j];
 	} else {
 		/* The pair n steps back leaves: live t - n with row j - n. */
-		vo = h->sit[pm_history_slot(h, (int)n)];
-		for (; j < rows; j++)
-			next[j] = prev[j - 1] + now[j] -
-			    sit_dist(&sc, vo, j - n);
+		if (old != NULL) {
+			for (; j < rows; j++)
+				next[j] = prev[j - 1] + now[j] - old[j - n];
+		} else {
+			vo = h->sit[pm_history_slot(h, (int)n)];
+			for (; j < rows; j++)
+				next[j] = prev[j - 1] + now[j] -
+				    sit_dist(&sc, vo, j - n);
+		}
 	}
 	st->steps++;
 }
