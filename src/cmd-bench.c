@@ -200,7 +200,7 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 }
 
 /*
- * The memory per training row of a behaviour of seconds s and one
+ * The memory per training row of a behaviour `seconds` long and of one
  * reactor stepping on it: a short take's reactor keeps its search's
  * pairs (src/engine/match.c), a long one's does not.
  */

@@ -85,7 +85,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
 	    s->acc == NULL || s->raw == NULL || s->look == NULL ||
 	    pm_situation_init(&s->sit, b->n, b->p.window,
-	    (size_t)cap * b->n <= PM_PAIRS_MAX) != 0 ||
+	    !b->p.plain_search && (size_t)cap * b->n <= PM_PAIRS_MAX) != 0 ||
 	    pm_coherence_init(&s->coh, cap) != 0) {
 		pm_synth_free(s);
 		return PM_ERR_NOMEM;
