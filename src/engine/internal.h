@@ -206,12 +206,12 @@ struct pm_situation {
 	double *sum[2];		/* window sums by end row, this step and last */
 	float *now;		/* the newest pair's distance by row */
 	/*
-	 * Or, if kept: the last window + 1 steps' newest-pair distances,
-	 * rows floats a step, so the pair that leaves the window is read
-	 * back rather than computed again (now points into them).
+	 * Or, if kept: the last window + 1 steps' newest-pair distances
+	 * (params.window), rows floats a step, so the pair that leaves the
+	 * window is read back rather than computed again (now points into
+	 * them).
 	 */
 	float *pairs;
-	int window;
 	long steps;		/* history frames taken in */
 };
 

@@ -120,7 +120,6 @@ pm_situation_init(struct pm_situation *st, size_t rows, int window,
     int keep_pairs)
 {
 	memset(st, 0, sizeof *st);
-	st->window = window;
 	st->sum[0] = malloc(rows * sizeof *st->sum[0]);
 	st->sum[1] = malloc(rows * sizeof *st->sum[1]);
 	if (keep_pairs)
@@ -169,7 +168,7 @@ situation_advance(const struct pm_behavior *b, const struct pm_history *h,
 	struct sit_cols sc;
 
 	if (st->pairs != NULL) {
-		size_t keep = (size_t)st->window + 1;
+		size_t keep = n + 1;
 
 		st->now = st->pairs + (size_t)st->steps % keep * rows;
 		/* The step n back: what leaves the window, by row. */
