@@ -30,8 +30,9 @@
  * twitches, not deliberate turns) and path jerk (second difference of
  * position) are ratios to the puppeteer's own.  Then come the start,
  * coherence loops, the mean stretch played straight on, the lag behind
- * the puppeteer, the orbit rate and standing still (extras_print()), and
- * a nearest-centroid classifier, built from puppeteer runs only, says
+ * the puppeteer, the orbit rate and standing still (extras_print()), how
+ * soon each reaction answers the main character's approach
+ * (response_print()), and a nearest-centroid classifier, built from puppeteer runs only, says
  * which kind each engine reaction looks like, path by path.
  *
  * --quick runs the tuning paths only (for make check); --only runs one
@@ -40,6 +41,8 @@
  * --evaluation-seed N moves the evaluation paths to other seeds;
  * --open drives the synthesiser alone, off any stage, as an embedder
  * without walls would (and as this benchmark did up to 0.2.0);
+ * --delay-engine S plays the engine's reaction S seconds late, a delay
+ * the lag and the response must see (tests/fidelity.sh);
  * --style N has other hands play every puppeteer (1 slow and wide, 2
  * quick and close: puppeteer_set_style()), puppeteers no default was
  * chosen on;
@@ -569,6 +572,22 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
  */
 static int hand_style;
 
+/*
+ * --delay-engine S: the engine's reaction played S seconds late (its
+ * first pose held meanwhile), to check that the lag and the response
+ * measure a delay that is there.
+ */
+static size_t engine_delay;
+
+static void
+delay_poses(struct pm_pose *r, size_t n, size_t d)
+{
+	if (d == 0 || n == 0)
+		return;
+	for (size_t i = n; i-- > 0;)
+		r[i] = r[i >= d ? i - d : 0];
+}
+
 /* --open: drive pm_synth alone, with no stage (as this did up to 0.2.0). */
 static int open_stage;
 
@@ -643,28 +662,95 @@ distance_series(const struct pm_pose *m, const struct pm_pose *r,
 		d[i] = (d[i] - mean) / sd;
 }
 
+/*
+ * Add to l the correlation of the standardised series x, at every row
+ * from .. n-1, with ref that many shifts before: a peak at a positive
+ * shift is x following ref.
+ */
 static void
-lag_add(struct lag *l, const struct pm_pose *m, const struct pm_pose *x,
-    const struct pm_pose *ref, size_t from, size_t n)
+correlation_add(struct lag *l, const double *x, const double *ref,
+    size_t from, size_t n)
 {
-	double *dx = xcalloc(n, sizeof *dx), *dr = xcalloc(n, sizeof *dr);
 	int half = LAG_SHIFTS / 2;
 
-	distance_series(m, x, from, n, dx);
-	distance_series(m, ref, from, n, dr);
 	for (int s = -half; s <= half; s++) {
 		double sum = 0;
 		size_t count = 0;
 
 		for (size_t i = from + (size_t)half; i + (size_t)half < n;
 		    i++) {
-			sum += dx[i] * dr[(size_t)((long)i - s)];
+			sum += x[i] * ref[(size_t)((long)i - s)];
 			count++;
 		}
 		l->corr[s + half] += count > 0 ? sum / (double)count : 0;
 	}
+}
+
+static void
+lag_add(struct lag *l, const struct pm_pose *m, const struct pm_pose *x,
+    const struct pm_pose *ref, size_t from, size_t n)
+{
+	double *dx = xcalloc(n, sizeof *dx), *dr = xcalloc(n, sizeof *dr);
+
+	distance_series(m, x, from, n, dx);
+	distance_series(m, ref, from, n, dr);
+	correlation_add(l, dx, dr, from, n);
 	free(dr);
 	free(dx);
+}
+
+/*
+ * Response: how long after the main character comes on (or draws off)
+ * a reaction answers, whoever it is.  The main character's step towards
+ * the reactor, over LAG_SPAN steps along the way from it to the reactor
+ * at the span's start, is correlated with the reactor's own step along
+ * that way, for every shift of up to LAG_MAX_STEPS; the best shift is
+ * the response time.  The lag above compares two reactions with each
+ * other and means little where they do not move alike; this compares
+ * each with what made it react, so the engine's and the puppeteer's can
+ * be set side by side for any kind that answers approaches at all (a
+ * strong correlation).  A reaction that answers sooner than its
+ * puppeteer has a shorter response: it leads, it does not trail.
+ */
+static void
+approach_series(const struct pm_pose *m, const struct pm_pose *x,
+    size_t from, size_t n, double *a, double *b)
+{
+	double sa = 0, sb = 0;
+
+	for (size_t i = from; i < n; i++) {
+		size_t k = i - LAG_SPAN;
+		double ux = x[k].x - m[k].x, uy = x[k].y - m[k].y;
+		double d = hypot(ux, uy);
+
+		a[i] = b[i] = 0;
+		if (d > 1e-6) {
+			a[i] = ((m[i].x - m[k].x) * ux +
+			    (m[i].y - m[k].y) * uy) / d;
+			b[i] = ((x[i].x - x[k].x) * ux +
+			    (x[i].y - x[k].y) * uy) / d;
+		}
+		sa += a[i] * a[i];
+		sb += b[i] * b[i];
+	}
+	sa = sqrt(fmax(sa / (double)(n - from), 1e-12));
+	sb = sqrt(fmax(sb / (double)(n - from), 1e-12));
+	for (size_t i = from; i < n; i++) {
+		a[i] /= sa;
+		b[i] /= sb;
+	}
+}
+
+static void
+response_add(struct lag *l, const struct pm_pose *m, const struct pm_pose *x,
+    size_t from, size_t n)
+{
+	double *a = xcalloc(n, sizeof *a), *b = xcalloc(n, sizeof *b);
+
+	approach_series(m, x, from, n, a, b);
+	correlation_add(l, b, a, from, n);
+	free(b);
+	free(a);
 }
 
 /* The lag in milliseconds; *peak gets the correlation there. */
@@ -915,6 +1001,9 @@ struct kind_result {
 	double ratio[W_COUNT][R_COUNT];	/* to the puppeteer's own */
 	double lag[2];			/* ms, the engine's and the again */
 	double lag_r[2];		/* the correlation at that shift */
+	double response[3];		/* ms: the engine's, the puppeteer's
+					   and the again's response */
+	double response_r[3];		/* the correlation there */
 	double stretch;			/* mean stretch, steps */
 	double orbit_rate[2];		/* rad/s, the engine's, puppeteer's */
 	double start[2];		/* the first WARMUP s: engine, blind */
@@ -994,11 +1083,12 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 	struct pm_pose *r[A_TRUTH + 1];
 	struct accum *acc = xcalloc(A_COUNT, sizeof *acc);
 	struct profile *pr = xcalloc(A_COUNT, sizeof *pr), path;
-	struct lag lag[2];
+	struct lag lag[2], response[3];
 	long *src = xcalloc(nb, sizeof *src);
 	struct pm_behavior *b;
 
 	memset(lag, 0, sizeof lag);
+	memset(response, 0, sizeof response);
 	for (int i = 0; i <= A_TRUTH; i++)
 		r[i] = xcalloc(nb, sizeof *r[i]);
 	path_wander(ma, na, RATE, PUP_STAGE_W, PUP_STAGE_H, sp->path_a);
@@ -1013,6 +1103,7 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 		path_wander(m, nb, RATE, PUP_STAGE_W, PUP_STAGE_H,
 		    sp->path_b + (uint64_t)j);
 		drive(b, m, nb, r[A_ENGINE], src);
+		delay_poses(r[A_ENGINE], nb, engine_delay);
 		puppeteer_react(k, m, nb, RATE, NULL, sp->react_c + seed,
 		    r[A_TRUTH]);
 		puppeteer_react(k, m, nb, RATE, NULL, sp->react_d + seed,
@@ -1024,6 +1115,9 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 		accum_add(&acc[A_START_TRUTH], m, r[A_TRUTH], 0, warm);
 		lag_add(&lag[0], m, r[A_ENGINE], r[A_TRUTH], warm, nb);
 		lag_add(&lag[1], m, r[A_AGAIN], r[A_TRUTH], warm, nb);
+		response_add(&response[0], m, r[A_ENGINE], warm, nb);
+		response_add(&response[1], m, r[A_TRUTH], warm, nb);
+		response_add(&response[2], m, r[A_AGAIN], warm, nb);
 
 		loops_measure(src, nb, na, &longest, &reuse);
 		res->longest_s = fmax(res->longest_s, longest);
@@ -1068,6 +1162,13 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 
 		res->lag[i] += w * lag_ms(&lag[i], sp->paths, &peak);
 		res->lag_r[i] += w * peak;
+	}
+	for (int i = 0; i < 3; i++) {
+		double peak;
+
+		res->response[i] += w * lag_ms(&response[i], sp->paths,
+		    &peak);
+		res->response_r[i] += w * peak;
 	}
 	res->stretch += w * (double)steps / (double)(stretches > 0 ?
 	    stretches : 1);
@@ -1162,6 +1263,27 @@ extras_print(const struct kind_result *res)
 	}
 }
 
+/* The response to the main character's approach, a line a kind. */
+static void
+response_print(const struct kind_result *res)
+{
+	printf("\nresponse to the main character's approach (ms after its "
+	    "step along the way to the reactor that the reactor's own step "
+	    "along it answers best, and the correlation there; \"behind\" "
+	    "is the engine's less the puppeteer's, negative when it answers "
+	    "sooner):\n");
+	printf("  %-9s %6s %4s %6s %4s %6s %4s %6s\n", "kind", "engine",
+	    "r", "pupp", "r", "again", "r", "behind");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		const struct kind_result *r = &res[k];
+
+		printf("  %-9s %6.0f %4.2f %6.0f %4.2f %6.0f %4.2f %6.0f\n",
+		    puppeteer_name(k), r->response[0], r->response_r[0],
+		    r->response[1], r->response_r[1], r->response[2],
+		    r->response_r[2], r->response[0] - r->response[1]);
+	}
+}
+
 /* The confusion of the classifier; returns the kinds recognised. */
 static int
 recognition_print(const struct config *cf, const struct kind_result *res,
@@ -1199,20 +1321,22 @@ static void
 summary_print(const struct set_spec *sp, const struct kind_result *res)
 {
 	printf("\nsummary, %s paths:\n", sp->name);
-	printf("  %-9s %6s %6s %6s %6s %6s %6s %5s %6s %11s %11s %5s\n",
+	printf("  %-9s %6s %6s %6s %6s %6s %6s %5s %6s %11s %11s %5s %6s\n",
 	    "kind", "engine", "again", "blind", "jerk", "pjit", "ljit", "lag",
-	    "strtch", "orbit(pup)", "stand(pup)", "named");
+	    "strtch", "orbit(pup)", "stand(pup)", "named", "behind");
 	for (int k = 0; k < PUP_KIND_COUNT; k++) {
 		const struct kind_result *r = &res[k];
 
 		printf("  %-9s %6.3f %6.3f %6.3f %6.2f %6.2f %6.2f %5.0f %6.2f "
-		    "%5.2f(%4.2f) %5.2f(%4.2f) %2d/%d\n", puppeteer_name(k),
+		    "%5.2f(%4.2f) %5.2f(%4.2f) %2d/%d %6.0f\n",
+		    puppeteer_name(k),
 		    r->score[W_ENGINE], r->score[W_AGAIN], r->score[W_BLIND],
 		    r->ratio[W_ENGINE][R_PATH_JERK],
 		    r->ratio[W_ENGINE][R_PATH_JITTER],
 		    r->ratio[W_ENGINE][R_LOOK_JITTER], r->lag[0], r->stretch,
 		    r->orbit_rate[0], r->orbit_rate[1], r->stand[0],
-		    r->stand[1], r->named, r->paths);
+		    r->stand[1], r->named, r->paths,
+		    r->response[0] - r->response[1]);
 	}
 }
 
@@ -1228,6 +1352,7 @@ set_report(const struct set_spec *sp, const struct config *cf,
 	for (int k = 0; k < PUP_KIND_COUNT; k++)
 		kind_print(k, &res[k]);
 	extras_print(res);
+	response_print(res);
 	correct = recognition_print(cf, res, ref);
 	summary_print(sp, res);
 	printf("\n");
@@ -1238,12 +1363,28 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] [--open] [--style N] [--evaluation-seed N] "
+	    "[--quantiles] [--open] [--delay-engine S] [--style N] "
+	    "[--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
 	    "[--set NAME=VALUE] [--tune TRIALS]\n");
 	exit(2);
+}
+
+/* --delay-engine S: seconds from 0 to 2, in steps. */
+static size_t
+delay_steps(const char *arg)
+{
+	char *end;
+	double v = strtod(arg, &end);
+
+	if (end == arg || *end != '\0' || !(v >= 0 && v <= 2)) {
+		fprintf(stderr, "fidelity: --delay-engine: %s is not a number "
+		    "of seconds from 0 to 2\n", arg);
+		exit(2);
+	}
+	return (size_t)lround(v * RATE);
 }
 
 /* --set NAME=VALUE: any engine parameter by its name in the table. */
@@ -1391,6 +1532,9 @@ main(int argc, char **argv)
 			print_quantiles = 1;
 		else if (strcmp(argv[i], "--open") == 0)
 			open_stage = 1;
+		else if (strcmp(argv[i], "--delay-engine") == 0 &&
+		    i + 1 < argc)
+			engine_delay = delay_steps(argv[++i]);
 		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
 			char *end;
 

@@ -30,6 +30,21 @@ awk '/^  kind .*stretch/ { t = 1; next }
 	print "again jerk " $5; bad = 1 }
     END { exit bad }' "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
 
+# The response measure measures: the puppeteer again answers the main
+# character's approach when the puppeteer does (within 60 ms, strongly
+# correlated) for the follower, the circler and the lover.
+begin fidelity-response
+awk '/^response to the main/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && ($1 == "follower" || $1 == "circler" || $1 == "lover") {
+	seen++
+	d = $6 - $4
+	if (!(d > -60 && d < 60 && $5 > 0.9 && $7 > 0.9)) {
+	    print $1 " again " $6 " r " $7 " puppeteer " $4 " r " $5; bad = 1 }
+    }
+    END { if (seen != 3) { print seen " rows"; bad = 1 }; exit bad }' \
+    "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
+
 # The engine plays on the puppeteers' stage, as the program does: none
 # of its reactors is ever off it.  --open drives the synthesiser alone,
 # and the afraid (which flees through the walls there) is off it often.
@@ -40,6 +55,40 @@ awk '/^  kind .*off$/ { t = 1; next }
     t { rows++ }
     END { if (rows != 7) { print rows " rows"; bad = 1 }; exit bad }' \
     "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
+
+# Both delay measures see a delay that is there: the engine's reaction
+# played 0.3 s late answers the follower's and the circler's approaches
+# 200-400 ms later than it did, and trails their puppeteers in the
+# summary's "behind" by more than 100 ms.
+begin fidelity-delay-measured
+response_of() { awk -v k="$1" '/^response to the main/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && $1 == k { print $2; exit }' "$2"; }
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning
+cp "$TMP/out" "$TMP/prompt"
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning --delay-engine 0.3
+why=
+for k in follower circler; do
+	a=$(response_of $k "$TMP/prompt")
+	b=$(response_of $k "$TMP/out")
+	behind=$(awk -v k=$k '/^summary/ { t = 1 } t && $1 == k { print $NF }' \
+	    "$TMP/out")
+	awk -v a="$a" -v b="$b" -v c="$behind" \
+	    'BEGIN { exit !(b - a >= 200 && b - a <= 400 && c > 100) }' ||
+	    why="$why $k: $a -> $b ms, behind $behind;"
+done
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif [ -n "$why" ]; then
+	fail "$why"
+else
+	ok
+fi
+begin fidelity-bad-delay
+run "$TOP_BUILDDIR/tests/fidelity" --delay-engine 3
+[ $rc -eq 2 ] && grep -q 'fidelity: --delay-engine: 3 is not' "$TMP/err" &&
+    ok || fail "rc $rc: $(cat "$TMP/err")"
+
 begin fidelity-open-leaves-stage
 run "$TOP_BUILDDIR/tests/fidelity" --only tuning --open
 awk '/^  kind .*off$/ { t = 1; next }
