@@ -218,7 +218,7 @@ app_add_reactor(struct app *a, const struct take *t, const char *name)
 		return -1;
 	}
 	memset(e, 0, sizeof *e);
-	err = take_train(t, 0, &e->beh);
+	err = take_train(t, a->train_flags, &e->beh);
 	if (err != PM_OK) {
 		app_say(a, "'%s': %s", name, pm_strerror(err));
 		return -1;
@@ -295,13 +295,14 @@ int
 app_activate(struct app *a, struct take *t, const char *name)
 {
 	struct pm_behavior *b = NULL;
+	struct take_tuning tu;
 	enum pm_error e;
 
 	if (t->reactor == NULL) {
 		app_say(a, "'%s' has no reactor: not a behaviour", name);
 		return -1;
 	}
-	e = take_train(t, 0, &b);
+	e = take_train_tuned(t, a->train_flags, &b, &tu);
 	if (e != PM_OK) {
 		app_say(a, "'%s': %s%s", name, pm_strerror(e),
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
@@ -317,8 +318,10 @@ app_activate(struct app *a, struct take *t, const char *name)
 	snprintf(a->active_from, sizeof a->active_from, "%s", name);
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
-	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s)",
-	    a->active.name, a->active.n, (double)a->active.n / a->active.rate);
+	/* Why it is not tuned is for info to say: the line is short. */
+	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
+	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
+	    tu.tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
 	return 0;
 }
 
@@ -327,9 +330,10 @@ static int relist_takes(struct app *a, double budget, char *err,
 
 int
 app_init(struct app *a, struct store *store, struct take *behaviour,
-    const char *name)
+    const char *name, unsigned train_flags)
 {
 	memset(a, 0, sizeof *a);
+	a->train_flags = train_flags;
 	a->rate = 40;
 	a->stage_w = 100;
 	a->stage_h = 60;

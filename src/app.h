@@ -94,6 +94,7 @@ struct app {
 	double rate;			/* 40 */
 	double stage_w, stage_h;
 	enum app_mode mode;
+	unsigned train_flags;		/* take_train()'s, for every behaviour */
 	double t;			/* seconds since the mode began */
 	long ticks;
 
@@ -161,12 +162,13 @@ struct app {
 
 /*
  * Set up: stage and rate from behaviour (if non-NULL, made active; name
- * names it) or the defaults.  The app takes ownership of *behaviour (it
+ * names it) or the defaults.  Every behaviour is trained with
+ * train_flags (take_train(): TAKE_TRAIN_TUNE tunes untuned ones).  The app takes ownership of *behaviour (it
  * is moved, and *behaviour left empty).  store may be NULL (no saving).
  * Returns 0, or -1 with a message in a->message.
  */
 int app_init(struct app *a, struct store *store, struct take *behaviour,
-    const char *name);
+    const char *name, unsigned train_flags);
 
 /* Close a recording in progress (it stays on disk) and free everything. */
 void app_finish(struct app *a);

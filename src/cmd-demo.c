@@ -90,7 +90,7 @@ cmd_demo(int argc, char **argv)
 	    in.name[0] ? in.name : "unnamed", inpath, in.n,
 	    (double)in.n / in.rate);
 	if (cmd_synthesize(&beh, (const char *const[]){ behpath }, 1, &in,
-	    inpath, NULL, 1, DEFAULT_SPACING, 0, &out) == 0) {
+	    inpath, NULL, 1, DEFAULT_SPACING, take_train_flags(), &out) == 0) {
 		report(&out);
 		take_free(&out);
 		rc = 0;

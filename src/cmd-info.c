@@ -175,9 +175,12 @@ print_look(const struct take *t)
 	pm_behavior_free(b);
 }
 
-/* The engine parameters the take carries, and how they were chosen. */
+/*
+ * The engine parameters the take carries, and how they were chosen; tu
+ * says whether they were chosen just now (take_tune_untuned()).
+ */
 static void
-print_params(const struct take *t)
+print_params(const struct take *t, const struct take_tuning *tu)
 {
 	printf("params:    ");
 	if (t->nparam == 0)
@@ -185,25 +188,40 @@ print_params(const struct take *t)
 	for (size_t i = 0; i < t->nparam; i++)
 		printf("%s%s %g", i > 0 ? ", " : "", t->param[i].name,
 		    t->param[i].value);
+	if (tu->why[0] != '\0')
+		printf(" (not tuned: %s)", tu->why);
 	printf("\n");
 	if (t->tuned)
 		printf("tuned:     held-out score %.3f, the defaults' %.3f "
 		    "(%ld trials; lower is closer)\n", t->tune_score,
 		    t->tune_base, t->tune_trials);
+	if (tu->tuned)
+		printf("           chosen now: the take has none of its own, "
+		    "so it plays tuned so\n"
+		    "           (puppetmaster tune writes them in; --no-tune "
+		    "plays the defaults)\n");
 }
+
+enum { INFO_ASCII, INFO_NO_TUNE };
 
 static int
 cmd_info(int argc, char **argv)
 {
 	struct take t;
+	struct take_tuning tu;
 	struct speeds ms, rs;
 	struct cmd_args p;
 	const char *path;
+	unsigned flags = take_train_flags();
 	int c, ascii = 0;
 
 	cmd_args_start(&p, &cmd_info_entry, argc, argv);
-	while ((c = cmd_args_next(&p)) >= 0)
-		ascii = 1;	/* the one option */
+	while ((c = cmd_args_next(&p)) >= 0) {
+		if (c == INFO_ASCII)
+			ascii = 1;
+		else if (c == INFO_NO_TUNE)
+			flags &= ~(unsigned)TAKE_TRAIN_TUNE;
+	}
 	if (c == CMD_ARGS_EXIT)
 		return p.status;
 	if (p.nrest != 1)
@@ -241,8 +259,10 @@ cmd_info(int argc, char **argv)
 		    rs.mean, rs.max);
 		printf("distance:  mean %.2f, min %.2f, max %.2f units\n",
 		    dmean, dmin, dmax);
+		/* What synth and the interface will play. */
+		(void)take_tune_untuned(&t, flags, &tu);
 		print_look(&t);
-		print_params(&t);
+		print_params(&t, &tu);
 	}
 	print_sparklines(&t, !ascii && locale_utf8());
 	take_free(&t);
@@ -250,8 +270,10 @@ cmd_info(int argc, char **argv)
 }
 
 static const struct cmd_option info_options[] = {
-	{ "ascii", 0, NULL, "sparklines in ASCII, even under a UTF-8 "
-	    "locale" },
+	[INFO_ASCII] = { "ascii", 0, NULL, "sparklines in ASCII, even under "
+	    "a UTF-8 locale" },
+	[INFO_NO_TUNE] = { "no-tune", 0, NULL, "show an untuned take "
+	    "untuned, as --no-tune plays it" },
 	{ NULL, 0, NULL, NULL }
 };
 

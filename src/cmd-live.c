@@ -117,7 +117,8 @@ cast_behaviours(struct session *s, struct pm_behavior **b,
 			    "behaviour's %g Hz", path[i], beh[i].rate, s->rate);
 			return -1;
 		}
-		if ((e = take_train(&beh[i], train_flags, &b[i])) != PM_OK) {
+		if ((e = cmd_train(&beh[i], path[i], train_flags, &b[i])) !=
+		    PM_OK) {
 			cmd_error("%s: %s", path[i], pm_strerror(e));
 			return -1;
 		}

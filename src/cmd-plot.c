@@ -348,7 +348,7 @@ plot_takes(const char *path, const char *const *synth, size_t nsynth,
 		if (cmd_load_behavior(synth[loaded], &beh[loaded]) != 0)
 			goto done;
 	if (cmd_synthesize(beh, synth, nsynth, &in, path, NULL, 0,
-	    DEFAULT_SPACING, 0, &out) != 0)
+	    DEFAULT_SPACING, take_train_flags(), &out) != 0)
 		goto done;
 	snprintf(left, sizeof left, "demonstrated: %s", synth[0]);
 	snprintf(right, sizeof right, "synthesised along %s", path);

@@ -49,7 +49,7 @@ cast_new(struct cast *c, const struct take *beh, const char *const *path,
 			return -1;
 		}
 		c->n = i + 1;
-		e = take_train(&beh[i], train_flags, &c->beh[i]);
+		e = cmd_train(&beh[i], path[i], train_flags, &c->beh[i]);
 		if (e == PM_OK)
 			e = pm_cast_add(c->cast, c->beh[i],
 			    i == 0 ? start : NULL);
@@ -149,7 +149,7 @@ parse_pose(const char *arg, struct pm_pose *p)
 
 enum {
 	SYNTH_START, SYNTH_TRACE, SYNTH_OUTPUT, SYNTH_REACTOR, SYNTH_PLAIN,
-	SYNTH_PAPER,
+	SYNTH_PAPER, SYNTH_NO_TUNE,
 };
 
 static const struct cmd_option synth_options[] = {
@@ -165,6 +165,8 @@ static const struct cmd_option synth_options[] = {
 	    "sum every window afresh, as the paper does" },
 	[SYNTH_PAPER] = { "paper", 0, NULL,
 	    "train with the paper's own parameters" },
+	[SYNTH_NO_TUNE] = { "no-tune", 0, NULL,
+	    "train an untuned take on the defaults, untuned" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -176,7 +178,7 @@ cmd_synth(int argc, char **argv)
 	struct safe_output o;
 	const char *output = "-", *path[TAKE_EXTRA_MAX + 1];
 	int has_start = 0, trace = 0, c, rc = 1, written = 0;
-	unsigned flags = 0;
+	unsigned flags = take_train_flags();
 	size_t nbeh = 1, loaded = 0;
 	char err[512];
 	struct cmd_args p;
@@ -201,6 +203,9 @@ cmd_synth(int argc, char **argv)
 			break;
 		case SYNTH_PAPER:
 			flags |= TAKE_TRAIN_PAPER;
+			break;
+		case SYNTH_NO_TUNE:
+			flags &= ~(unsigned)TAKE_TRAIN_TUNE;
 			break;
 		case SYNTH_REACTOR:
 			if (nbeh > TAKE_EXTRA_MAX)

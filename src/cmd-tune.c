@@ -20,38 +20,11 @@ static const struct cmd_option tune_options[] = {
 	{ NULL, 0, NULL, NULL }
 };
 
-/*
- * Put the parameters p has other than the defaults into t, with the
- * scores; the take's earlier parameters go.
- */
-static void
-tune_store(struct take *t, const struct pm_params *p,
-    const struct pm_tune_report *rep)
-{
-	struct pm_params def;
-	const char *name;
-
-	take_params(t, TAKE_TRAIN_DEFAULTS, &def);
-	t->nparam = 0;
-	for (size_t i = 0; (name = pm_tune_param(i)) != NULL; i++) {
-		double v, d;
-
-		if (pm_params_get(p, name, &v) == PM_OK &&
-		    pm_params_get(&def, name, &d) == PM_OK && v != d)
-			(void)take_set_param(t, name, v);
-	}
-	t->tuned = 1;
-	t->tune_score = rep->score;
-	t->tune_base = rep->base_score;
-	t->tune_trials = rep->trials;
-}
-
 static int
 cmd_tune(int argc, char **argv)
 {
 	const char *output = "-";
 	struct pm_tune_report rep;
-	struct pm_params p;
 	struct cmd_args a;
 	struct take t;
 	enum pm_error e;
@@ -82,9 +55,7 @@ cmd_tune(int argc, char **argv)
 		    a.nrest);
 	if (cmd_load_behavior(a.rest[0], &t) != 0)
 		return 1;
-	/* From the defaults, so that tuning a tuned take changes nothing. */
-	take_params(&t, TAKE_TRAIN_DEFAULTS, &p);
-	e = pm_tune(t.main, t.reactor, t.lost, t.n, &p, (int)trials, &rep);
+	e = take_tune(&t, (int)trials, &rep);
 	if (e != PM_OK) {
 		cmd_error("tune: %s: %s", a.rest[0], e == PM_ERR_SHORT ?
 		    "too short to tune (it needs 16 s or more)" :
@@ -92,7 +63,6 @@ cmd_tune(int argc, char **argv)
 		take_free(&t);
 		return 1;
 	}
-	tune_store(&t, &p, &rep);
 	if (take_write(output, &t, err, sizeof err) != 0) {
 		cmd_error("%s", err);
 		take_free(&t);

@@ -38,7 +38,7 @@ parse_seconds(const char *s, double *out)
 enum {
 	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
 	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
-	UI_FAST,
+	UI_FAST, UI_NO_TUNE,
 };
 
 static const struct cmd_option ui_options[] = {
@@ -67,6 +67,8 @@ static const struct cmd_option ui_options[] = {
 	    "headless: train with the paper's own parameters" },
 	[UI_FAST] = { "fast", 0, NULL,
 	    "headless, script inputs only: run as fast as they go" },
+	[UI_NO_TUNE] = { "no-tune", 0, NULL,
+	    "play an untuned take on the defaults, untuned" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -158,6 +160,7 @@ cmd_ui(int argc, char **argv)
 	struct cmd_args p;
 	int c, rc;
 
+	live.train_flags = take_train_flags();
 	cmd_args_start(&p, &cmd_ui_entry, argc, argv);
 	while ((c = cmd_args_next(&p)) >= 0) {
 		switch (c) {
@@ -196,6 +199,9 @@ cmd_ui(int argc, char **argv)
 		case UI_FAST:
 			live.fast = 1;
 			break;
+		case UI_NO_TUNE:
+			live.train_flags &= ~(unsigned)TAKE_TRAIN_TUNE;
+			break;
 		case UI_HOLD:
 			if (parse_seconds(p.arg, &hold) != 0)
 				return cmd_usage_error(NULL, "--hold "
@@ -227,8 +233,8 @@ cmd_ui(int argc, char **argv)
 	if (headless)
 		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
 		    nmore, hold_given);
-	if (live.duration > 0 || live.record != NULL || live.train_flags ||
-	    live.fast)
+	if (live.duration > 0 || live.record != NULL ||
+	    (live.train_flags & TAKE_TRAIN_PAPER) || live.fast)
 		return cmd_usage_error(NULL, "--duration, --record, --fast "
 		    "and --paper go with --headless");
 #ifndef HAVE_INTERFACE
@@ -244,7 +250,8 @@ cmd_ui(int argc, char **argv)
 	}
 	if (cmd_load_behavior(path, &t) != 0)
 		return 1;
-	if (app_init(&a, &store, &t, t.name[0] ? t.name : "behaviour") != 0) {
+	if (app_init(&a, &store, &t, t.name[0] ? t.name : "behaviour",
+	    live.train_flags) != 0) {
 		cmd_error("%s: %s", path, a.message);
 		take_free(&t);
 		app_finish(&a);

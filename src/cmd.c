@@ -50,6 +50,19 @@ cmd_load_input(const char *path, struct take *t)
 	return 0;
 }
 
+enum pm_error
+cmd_train(const struct take *t, const char *path, unsigned flags,
+    struct pm_behavior **out)
+{
+	struct take_tuning tu;
+	enum pm_error e = take_train_tuned(t, flags, out, &tu);
+
+	if (e == PM_OK && tu.why[0] != '\0')
+		fprintf(stderr, "puppetmaster: %s: not tuned: %s\n", path,
+		    tu.why);
+	return e;
+}
+
 int
 cmd_load_behavior(const char *path, struct take *t)
 {

@@ -55,6 +55,14 @@ char *datadir_path(const char *name, char *buf, size_t len);
  */
 int cmd_load_behavior(const char *path, struct take *t);
 
+/*
+ * Train behaviour t, loaded from path, as take_train_tuned(); a take
+ * that asked for tuning and could not have it says why on standard
+ * error (it trains on the defaults).
+ */
+enum pm_error cmd_train(const struct take *t, const char *path,
+    unsigned flags, struct pm_behavior **out);
+
 /* Read a take used as the main character's input; -1 on error. */
 int cmd_load_input(const char *path, struct take *t);
 

@@ -142,6 +142,29 @@ int take_format_poses(char *buf, size_t len, const struct pm_pose *p,
 #define TAKE_TRAIN_PLAIN	1	/* params.plain_search */
 #define TAKE_TRAIN_PAPER	2	/* pm_params_paper(), not the defaults */
 #define TAKE_TRAIN_DEFAULTS	4	/* the defaults, not the take's params */
+#define TAKE_TRAIN_TUNE		8	/* tune a take that chose nothing */
+
+/*
+ * Takes up to this long are tuned when they are trained, if they chose
+ * no parameters of their own (TAKE_TRAIN_TUNE): a 60 s take tunes in
+ * about 1 s, a 120 s one in 4; longer ones want puppetmaster tune.
+ */
+#define TAKE_TUNE_MAX_S		120.0
+
+/*
+ * What the commands train with by default: TAKE_TRAIN_TUNE, unless the
+ * environment's PUPPETMASTER_NO_TUNE is set and not empty.
+ */
+unsigned take_train_flags(void);
+
+/* What take_train_tuned() did about tuning. */
+struct take_tuning {
+	int tuned;		/* 1: tuned now, by pm_tune() */
+	double score, base;	/* held-out score: chosen, the defaults' */
+	int trials;
+	size_t changed;		/* parameters changed from the defaults */
+	char why[80];		/* not tuned although asked: why, or "" */
+};
 
 /*
  * The parameters take_train() uses for t: the engine's defaults with the
@@ -165,6 +188,34 @@ int take_set_param(struct take *t, const char *name, double value);
  */
 enum pm_error take_train(const struct take *t, unsigned flags,
     struct pm_behavior **out);
+
+/*
+ * Tune behaviour t by its own demonstration (pm_tune(), trials at most,
+ * from the defaults): its parameters become the chosen ones that differ
+ * from the defaults, with a # tuned: line's scores.  As pm_tune(); on
+ * failure t is unchanged.
+ */
+enum pm_error take_tune(struct take *t, int trials,
+    struct pm_tune_report *rep);
+
+/*
+ * With TAKE_TRAIN_TUNE in flags, and neither TAKE_TRAIN_PAPER nor
+ * TAKE_TRAIN_DEFAULTS, tune behaviour t (take_tune(), PM_TUNE_TRIALS) if
+ * it carries no parameters of its own (no # param: or # tuned: line),
+ * as puppetmaster tune would.  A take under 16 s or over
+ * TAKE_TUNE_MAX_S is left untuned and tu->why says why.  1 if t was
+ * tuned, else 0; tu gets what was done.
+ */
+int take_tune_untuned(struct take *t, unsigned flags,
+    struct take_tuning *tu);
+
+/*
+ * take_train() of t as take_tune_untuned() would leave it (t itself is
+ * left as it is); tu (may be NULL) gets what was done.
+ */
+enum pm_error take_train_tuned(const struct take *t, unsigned flags,
+    struct pm_behavior **out, struct take_tuning *tu);
+
 
 /* The name of a mode as written in the trace column. */
 const char *take_mode_name(enum pm_mode m);

@@ -5,6 +5,10 @@
 set -u
 
 PM=${PUPPETMASTER:?run through make check}
+# The commands tune a take with no parameters of its own before they
+# play it, a second or more each time (4 s at 120 s); the tests are not
+# about that but for those in tune.sh, which unset this.
+export PUPPETMASTER_NO_TUNE=1
 MAKE_TAKES=${TOP_BUILDDIR:?}/tests/make-takes
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/pm-test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT

@@ -104,7 +104,7 @@ main(int argc, char **argv)
 	memcpy(beh.main, t.main, t.n * sizeof *t.main);
 	memcpy(beh.reactor, t.reactor, t.n * sizeof *t.reactor);
 	t0 = now_ms();
-	if (app_init(&a, &store, &beh, "follower") != 0)
+	if (app_init(&a, &store, &beh, "follower", 0) != 0)
 		return 1;
 	printf("  start (names and dates, none read):    %8.1f ms\n",
 	    now_ms() - t0);

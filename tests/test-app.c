@@ -51,7 +51,7 @@ setup(void **state)
 	if (store_open(&fx->store, fx->dir, err, sizeof err) != 0)
 		return -1;
 	make_behaviour(&t, 20 * 40);
-	if (app_init(&fx->a, &fx->store, &t, "follower") != 0)
+	if (app_init(&fx->a, &fx->store, &t, "follower", 0) != 0)
 		return -1;
 	*state = fx;
 	return 0;
@@ -740,7 +740,7 @@ test_finish_keeps_recording(void **state)
 	free(e);
 	assert_int_equal(n, 1);
 	assert_int_equal(rows, 100);
-	app_init(a, &fx->store, NULL, NULL);	/* for teardown */
+	app_init(a, &fx->store, NULL, NULL, 0);	/* for teardown */
 }
 
 static void
@@ -851,7 +851,7 @@ test_takes_read_in_the_background(void **state)
 	save_takes(fx, 5);
 	app_finish(a);
 	make_behaviour(&t, 20 * 40);
-	assert_int_equal(app_init(a, &fx->store, &t, "follower"), 0);
+	assert_int_equal(app_init(a, &fx->store, &t, "follower", 0), 0);
 	/* Listed at start, none read yet. */
 	assert_int_equal(a->nentries, 5);
 	assert_int_equal(a->takes_pending, 5);

@@ -71,6 +71,90 @@ else
 	ok
 fi
 
+# Played, a take with no parameters of its own is tuned first, as
+# puppetmaster tune would tune it (25 trials): synth, --headless and info
+# play and show the tuned behaviour; --no-tune and --paper do not tune;
+# a take that has parameters is not tuned again.  The other tests run
+# with PUPPETMASTER_NO_TUNE set (lib.sh); these take it away.
+tuning() { env -u PUPPETMASTER_NO_TUNE "$@"; }
+"$PM" tune -o "$TMP/tuned25.take" "$TMP/bully.take" 2>/dev/null
+"$PM" synth -o "$TMP/t25.take" "$TMP/tuned25.take" "$TMP/walk.take"
+
+begin synth-tunes-untuned-take
+run tuning "$PM" synth -o "$TMP/auto.take" "$TMP/bully.take" "$TMP/walk.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ -s "$TMP/err" ]; then fail "said: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/auto.take" "$TMP/t25.take"; then
+	fail "not what the tuned take plays: $(cmp "$TMP/auto.take" \
+	    "$TMP/t25.take")"
+elif cmp -s "$TMP/auto.take" "$TMP/o1.take"; then
+	fail "plays as the defaults do"
+else ok; fi
+
+begin no-tune-and-paper-do-not-tune
+bad=
+tuning "$PM" synth --no-tune -o "$TMP/nt.take" "$TMP/bully.take" \
+    "$TMP/walk.take"
+cmp -s "$TMP/nt.take" "$TMP/o1.take" || bad="$bad [--no-tune]"
+tuning "$PM" synth --paper -o "$TMP/tp.take" "$TMP/bully.take" \
+    "$TMP/walk.take"
+cmp -s "$TMP/tp.take" "$TMP/p1.take" || bad="$bad [--paper]"
+tuning "$PM" synth -o "$TMP/t12.take" "$TMP/tuned.take" "$TMP/walk.take"
+cmp -s "$TMP/t12.take" "$TMP/o2.take" || bad="$bad [tuned again]"
+[ -z "$bad" ] && ok || fail "$bad"
+
+begin headless-tunes-untuned-take
+run tuning "$PM" --headless --fast --input "script:$TMP/walk.take" \
+    --record "$TMP/live.take" "$TMP/bully.take"
+"$PM" --headless --fast --input "script:$TMP/walk.take" \
+    --record "$TMP/live25.take" "$TMP/tuned25.take" 2>/dev/null
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/live.take" "$TMP/live25.take"; then
+	fail "not what the tuned take plays"
+else
+	run tuning "$PM" --headless --fast --no-tune --input \
+	    "script:$TMP/walk.take" --record "$TMP/live0.take" \
+	    "$TMP/bully.take"
+	[ $rc -eq 0 ] && ! cmp -s "$TMP/live0.take" "$TMP/live.take" && ok ||
+	    fail "--no-tune: rc $rc, or tuned all the same"
+fi
+
+begin info-shows-tuning-at-load
+run tuning "$PM" info "$TMP/bully.take"
+want=$(sed -n 's/^# param: \([a-z_]*\) \(.*\)/\1 \2/p' "$TMP/tuned25.take" |
+    head -1)
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q "^params: .*$want" "$TMP/out" ||
+    ! grep -q '^ *chosen now: the take has none of its own' "$TMP/out"; then
+	fail "no '$want' chosen now: $(grep -A2 '^params' "$TMP/out")"
+else
+	run tuning "$PM" info --no-tune "$TMP/bully.take"
+	grep -q "^params: *the engine's defaults$" "$TMP/out" &&
+	    ! grep -q 'chosen now' "$TMP/out" && ok ||
+	    fail "--no-tune: $(grep -A2 '^params' "$TMP/out")"
+fi
+
+# Too short or too long to tune at load: it plays the defaults and says
+# why in one line; it is not an error.
+begin untunable-take-says-why
+"$MAKE_TAKES" bully 10 7 "$TMP/ten.take"
+"$MAKE_TAKES" bully 121 7 "$TMP/long.take"
+bad=
+for t in ten long; do
+	run tuning "$PM" synth -o "$TMP/$t-auto.take" "$TMP/$t.take" \
+	    "$TMP/walk.take"
+	"$PM" synth -o "$TMP/$t-def.take" "$TMP/$t.take" "$TMP/walk.take"
+	case $t in
+	ten) why='too short to tune (under 16 s)' ;;
+	long) why='longer than 120 s; puppetmaster tune tunes it' ;;
+	esac
+	{ [ $rc -eq 0 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "^puppetmaster: .*$t.take: not tuned: $why$" "$TMP/err" &&
+	    cmp -s "$TMP/$t-auto.take" "$TMP/$t-def.take"; } ||
+	    bad="$bad [$t: rc $rc $(cat "$TMP/err")]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
 # A take's parameters survive trim, which rewrites the take.
 begin trim-keeps-params
 "$PM" trim -o "$TMP/trimmed.take" "$TMP/tuned.take" 2>/dev/null

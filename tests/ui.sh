@@ -405,4 +405,17 @@ else
 	else fail "not renamed: $(ls "$TAKES" | head -n 3)"; fi
 fi
 
+# The interface tunes a behaviour that has no parameters of its own
+# before it plays it, and says so (the other tests here run with
+# PUPPETMASTER_NO_TUNE set, lib.sh; empty, it is unset).
+begin interface-tunes-untuned-take
+"$MAKE_TAKES" -n bully bully 30 9 "$TMP/bully30.take" || exit 1
+start PUPPETMASTER_NO_TUNE= -- --ascii "$TMP/bully30.take"
+if wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s, tuned\)" 20
+then
+	start -- --ascii "$TMP/bully30.take"
+	wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s\)" && ok ||
+	    fail "PUPPETMASTER_NO_TUNE: not untuned"
+else fail "not tuned"; fi
+
 finish
