@@ -321,7 +321,8 @@ app_activate(struct app *a, struct take *t, const char *name)
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
-	    tu.tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
+	    tu.tuned || a->active.tuned ? ", tuned" : tu.why[0] ?
+	    ", not tuned" : "");
 	return 0;
 }
 
