@@ -318,11 +318,11 @@ app_activate(struct app *a, struct take *t, const char *name)
 	snprintf(a->active_from, sizeof a->active_from, "%s", name);
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
+	a->active_tuned = tu.tuned || a->active.tuned;
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
-	    tu.tuned || a->active.tuned ? ", tuned" : tu.why[0] ?
-	    ", not tuned" : "");
+	    a->active_tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
 	return 0;
 }
 
@@ -535,8 +535,13 @@ review_accept(struct app *a)
 		return;
 	}
 	start_play(a);
-	app_say(a, "accepted %s: play against it (saved as %s)",
-	    a->active.name, a->review_name);
+	if (strcmp(a->active.name, a->review_name) == 0)
+		app_say(a, "accepted %s%s: play against it (saved)",
+		    a->active.name, a->active_tuned ? ", tuned" : "");
+	else
+		app_say(a, "accepted %s%s: play against it (saved as %s)",
+		    a->active.name, a->active_tuned ? ", tuned" : "",
+		    a->review_name);
 }
 
 /* Take the pauses out of t, saved in the store as name (replaced). */

@@ -95,6 +95,7 @@ struct app {
 	double stage_w, stage_h;
 	enum app_mode mode;
 	unsigned train_flags;		/* take_train()'s, for every behaviour */
+	int active_tuned;		/* the active behaviour plays tuned */
 	double t;			/* seconds since the mode began */
 	long ticks;
 

@@ -219,6 +219,40 @@ test_record_accept_play(void **state)
 	assert_true(a->info.situation_count > 0);
 }
 
+/*
+ * With tuning asked for (as the program asks unless --no-tune), an
+ * accepted recording of 16 s or more is tuned before it plays, and the
+ * status line says so.
+ */
+static void
+test_record_accept_tunes(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	static const int walk[] = { KEY_APP_RIGHT, KEY_APP_UP, KEY_APP_LEFT,
+	    KEY_APP_DOWN };
+
+	a->train_flags = TAKE_TRAIN_TUNE;
+	app_key(a, 'r');
+	app_key(a, ' ');
+	for (int i = 0; i < 8; i++)
+		hold(a, walk[i % 4], i % 2 == 0 ? 120 : 60);
+	app_key(a, ' ');
+	app_key(a, ' ');
+	for (int i = 0; i < 2000 && a->rec_phase == REC_REACTOR; i++)
+		hold(a, walk[(i / 40) % 4], 1);
+	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_true(a->review.n >= 16 * 40);
+	app_key(a, KEY_APP_ENTER);
+	assert_int_equal(a->mode, MODE_PLAY);
+	if (strstr(a->message, ", tuned: play against it") == NULL)
+		fail_msg("%s", a->message);
+	/* The take itself is as it was recorded: nothing written into it. */
+	assert_int_equal(a->active.nparam, 0);
+	ticks(a, 40);
+	assert_true(a->info.situation_count > 0);
+}
+
 /* Simultaneous recording with a key set each; discard removes it. */
 static void
 test_record_simultaneous_discard(void **state)
@@ -928,6 +962,7 @@ main(void)
 		T(test_keys_move_and_reactor_answers),
 		T(test_pointer_walks_there),
 		T(test_record_accept_play),
+	T(test_record_accept_tunes),
 		T(test_record_simultaneous_discard),
 		T(test_short_recording_refused),
 		T(test_save_as_after_recording),
