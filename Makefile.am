@@ -131,6 +131,7 @@ SHELL_TESTS = \
 	tests/determinism.sh \
 	tests/live.sh \
 	tests/fidelity.sh \
+	tests/fidelity-sets.sh \
 	tests/tune.sh \
 	tests/plot.sh \
 	tests/no-cycles.sh \

@@ -4,12 +4,15 @@
 # must stay clearly nearer the puppeteers than a blind replay, start well,
 # keep still when the user does, jitter no more than the puppeteers, go
 # round the main character nearly as fast as they do, and be recognised
-# as the kinds they were trained on.
+# as the kinds they were trained on; and its measures measure.  The
+# benchmark's other sets and options are fidelity-sets.sh (two scripts,
+# each well within the test timeout under the sanitizers).
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 begin fidelity-floor
 run "$TOP_BUILDDIR/tests/fidelity" --quick --floor
 cat "$TMP/out"
+cp "$TMP/out" "$TMP/quick"
 if [ $rc -eq 0 ]; then
 	ok
 else
@@ -64,12 +67,10 @@ begin fidelity-delay-measured
 response_of() { awk -v k="$1" '/^response to the main/ { t = 1; next }
     t && NF == 0 { t = 0 }
     t && $1 == k { print $2; exit }' "$2"; }
-run "$TOP_BUILDDIR/tests/fidelity" --only tuning
-cp "$TMP/out" "$TMP/prompt"
-run "$TOP_BUILDDIR/tests/fidelity" --only tuning --delay-engine 0.3
+run "$TOP_BUILDDIR/tests/fidelity" --quick --delay-engine 0.3
 why=
 for k in follower circler; do
-	a=$(response_of $k "$TMP/prompt")
+	a=$(response_of $k "$TMP/quick")
 	b=$(response_of $k "$TMP/out")
 	behind=$(awk -v k=$k '/^summary/ { t = 1 } t && $1 == k { print $NF }' \
 	    "$TMP/out")
@@ -98,86 +99,5 @@ awk '/^  kind .*off$/ { t = 1; next }
     END { exit !found || bad }' "$TMP/out" >"$TMP/why"
 seen=$?
 [ $rc -eq 0 ] && [ $seen -eq 0 ] && ok || fail "rc $rc: $(cat "$TMP/why")"
-
-# The floors can fail: with the paper's own parameters the engine jitters
-# and keeps walking while the user stands still, and they say so.
-begin fidelity-floor-trips-on-paper-settings
-run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --paper
-if [ $rc -ne 1 ]; then
-	fail "rc $rc, wanted 1: $(cat "$TMP/err")"
-elif ! grep -q '^FLOOR: follower: moves .* while the user stands still' \
-    "$TMP/out"; then
-	fail "no standing-still floor: $(grep '^FLOOR' "$TMP/out" | head -3)"
-elif ! grep -q '^FLOOR: .*: jitter' "$TMP/out"; then
-	fail "no jitter floor"
-else
-	ok
-fi
-
-# The orbit floor can fail: targets placed on the main character's frame
-# whatever the demonstration showed (the paper's placing) carry the
-# circler round with every turn of the user, and it goes round slower.
-begin fidelity-floor-trips-on-frame-placing
-run "$TOP_BUILDDIR/tests/fidelity" --quick --floor --set frame_follow=1
-if [ $rc -ne 1 ]; then
-	fail "rc $rc, wanted 1: $(cat "$TMP/err")"
-elif ! grep -q '^FLOOR: circler: goes round the main character' \
-    "$TMP/out"; then
-	fail "no orbit floor: $(grep '^FLOOR' "$TMP/out" | head -3)"
-else
-	ok
-fi
-
-# The evaluation paths move to other seeds on request, and only they.
-begin fidelity-evaluation-seed
-run "$TOP_BUILDDIR/tests/fidelity" --only evaluation --evaluation-seed 500
-if [ $rc -ne 0 ]; then
-	fail "rc $rc: $(cat "$TMP/err")"
-elif ! grep -q '^== evaluation paths: .*path seeds 500 510 520)' "$TMP/out"
-then
-	fail "seeds: $(grep '^==' "$TMP/out")"
-elif grep -q '^== tuning\|^== selection' "$TMP/out"; then
-	fail "other sets ran"
-else
-	ok
-fi
-
-# Another hand plays the puppeteers (style 1: slower, further off): the
-# puppeteers' reactions change, and the engine trained on them is still
-# recognised as the kinds they were, but for one at most (as the floor
-# allows: FLOOR_UNRECOGNISED; this hand's lover is named on 2 of 4
-# paths).  An unknown style is refused.
-begin fidelity-other-hand
-run "$TOP_BUILDDIR/tests/fidelity" --only tuning
-cp "$TMP/out" "$TMP/hand0"
-run "$TOP_BUILDDIR/tests/fidelity" --only tuning --style 1
-# The follower's distance row: engine, again and blind scores.
-d0=$(awk '/^follower$/ { f = 1 } f && /^  distance/ { print; exit }' \
-    "$TMP/hand0")
-d1=$(awk '/^follower$/ { f = 1 } f && /^  distance/ { print; exit }' \
-    "$TMP/out")
-if [ $rc -ne 0 ]; then
-	fail "rc $rc: $(cat "$TMP/err")"
-elif ! grep -q '^== tuning paths: .*, puppeteers of style 1$' "$TMP/out"
-then
-	fail "header: $(grep '^==' "$TMP/out")"
-elif [ "$d0" = "$d1" ]; then
-	fail "the follower's distances are the same with either hand: $d0"
-elif ! grep -q '^engine recognised [67] of 7 kinds' "$TMP/out"; then
-	fail "$(grep '^engine recognised' "$TMP/out")"
-else
-	ok
-fi
-begin fidelity-unknown-hand
-run "$TOP_BUILDDIR/tests/fidelity" --style 3
-[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
-
-# Bad options are refused.
-begin fidelity-bad-option
-run "$TOP_BUILDDIR/tests/fidelity" --look sideways
-[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
-begin fidelity-bad-set
-run "$TOP_BUILDDIR/tests/fidelity" --only training
-[ $rc -eq 2 ] && grep -q usage "$TMP/err" && ok || fail "rc $rc"
 
 finish

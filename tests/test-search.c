@@ -28,9 +28,14 @@ same_or_tie(long got, double got_d, long want, double want_d)
 
 /*
  * Situation: a live history of `steps` frames (a new main path with the
- * puppeteer's own answer) against `rows` of training, compared at every
- * step.
+ * puppeteer's own answer) against `rows` of training.  The two carried-on
+ * searches are compared at every step; the plain one, which carries
+ * nothing from step to step, at the first PLAIN_FIRST and then every
+ * PLAIN_EVERY-th (it costs a window's worth of the others; under the
+ * sanitizers every step of it took most of the test's time limit).
  */
+#define PLAIN_FIRST	200
+#define PLAIN_EVERY	4
 static void
 check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 {
@@ -76,6 +81,8 @@ check_situation(enum puppeteer_kind kind, size_t rows, size_t steps)
 		if (jk != ji || dk != di)
 			fail_msg("step %zu: pairs kept chose row %ld (%.17g), "
 			    "computed again %ld (%.17g)", i, jk, dk, ji, di);
+		if (i >= PLAIN_FIRST && i % PLAIN_EVERY != 0)
+			continue;
 		jp = pm_match_situation_plain(b, &h, len, acc, &dp);
 		if (ji != jp)
 			differ++;
