@@ -19,7 +19,7 @@ PKG_PROG_PKG_CONFIG
 
 # libpuppetmaster's interface version, current:revision:age (libtool's
 # rules): change it on every release whose engine changed.
-AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [3:1:3])
+AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [3:2:3])
 
 # C11 with POSIX.1-2008, the same on gcc and clang, for every file: the
 # project's own flags, in AM_CFLAGS and AM_CPPFLAGS (Makefile.am), so the

@@ -2,7 +2,8 @@
 /*
  * test-tune.c - pm_tune(): deterministic, better on held-out blocks than
  * the defaults for a scripted puppeteer (by its own score, re-measured),
- * within its budget, and refusing what it cannot tune.
+ * a shaky look scored as such, within its budget, and refusing what it
+ * cannot tune.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -86,6 +87,48 @@ test_improves_held_out(void **state)
 	    &again), PM_OK);
 	assert_memory_equal(&p, &q, sizeof p);
 	assert_true(fabs(again.base_score - r.score) < 1e-12);
+}
+
+/*
+ * A look that shakes more than the demonstrator's costs held-out score
+ * (as a jerky path does).  The circler looks where it goes; unsmoothed
+ * and uneased, its look follows every wobble of its path.  A one-trial
+ * tune measures a start.
+ */
+static double
+base_score(const struct demo *d, const struct pm_params *p)
+{
+	struct pm_params q = *p;
+	struct pm_tune_report r;
+
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &q, 1, &r),
+	    PM_OK);
+	return r.base_score;
+}
+
+static void
+test_look_jitter_costs(void **state)
+{
+	struct demo *d = malloc(sizeof *d);
+	struct pm_params p, shaky;
+	double calm, shook;
+
+	(void)state;
+	assert_non_null(d);
+	path_wander(d->main, N, RATE, PUP_STAGE_W, PUP_STAGE_H, 23);
+	puppeteer_react(PUP_CIRCLER, d->main, N, RATE, NULL, 24, d->reactor);
+	pm_params_default(&p);
+	shaky = p;
+	shaky.look_smooth = 1;
+	shaky.look_lag = 0;
+	shaky.detail_gain = 1;
+	calm = base_score(d, &p);
+	shook = base_score(d, &shaky);
+	print_message("held-out score %.4f, with a shaky look %.4f\n", calm,
+	    shook);
+	/* Without the look's jitter in the score: 0.251 and 0.296. */
+	assert_true(shook > calm + 0.3);
+	free(d);
 }
 
 /* No more trials than allowed; one trial only measures the start. */
@@ -190,6 +233,7 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_improves_held_out),
+		cmocka_unit_test(test_look_jitter_costs),
 		cmocka_unit_test(test_budget),
 		cmocka_unit_test(test_only_tuned_change),
 		cmocka_unit_test(test_refuses),

@@ -510,7 +510,8 @@ void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
  * synthesis is from what the demonstrator did there: distribution
  * distances of distance, bearing, facing, speed and orbit, each over the
  * demonstrator's spread, plus the log of the path jerk ratio where the
- * synthesis is jerkier than the demonstrator (lower is closer; 0 would
+ * synthesis is jerkier than the demonstrator and of the look jitter
+ * ratio where its look shakes more (lower is closer; 0 would
  * be the demonstrator itself).  Starting from *p, it
  * walks the parameters pm_tune_param() names, one grid step at a time,
  * keeping what lowers the score, and writes the chosen values into *p

@@ -9,10 +9,13 @@
  * rows: the 1-D earth mover's distance between the synthesis' and the
  * demonstrator's distance, bearing, facing, speed and orbit, each over the
  * demonstrator's spread of it, plus how far the path's jerk (second
- * difference of position) is above the demonstrator's, as log ratio.
- * Without the jerk, held-out distances alone pick settings that track
- * better but shake; a path smoother than the demonstrator's costs
- * nothing, as the distributions already say what smoothing loses.
+ * difference of position) and the look's jitter (second difference of
+ * the look) are above the demonstrator's, as log ratios.  Without the
+ * jerk, held-out distances alone pick settings that track better but
+ * shake; without the jitter, a look left uneased (the circler's jittered
+ * at 1.33 times its puppeteer's on the benchmark's evaluation paths).  A
+ * path or look steadier than the demonstrator's costs nothing, as the
+ * distributions already say what smoothing loses.
  *
  * The search walks each parameter's grid (tune_axes[]) from the current
  * value, one neighbour at a time, while that helps; a change must gain
@@ -35,7 +38,7 @@
 #define TUNE_COST	1.0e8	/* held-out steps x training rows a trial */
 #define TUNE_MARGIN	0.01	/* share of the score a change must gain */
 #define TUNE_AGREE	3	/* blocks whose own score it must lower */
-#define TUNE_JERK_WEIGHT 0.25	/* weight of log jerk ratio, if above 0 */
+#define TUNE_JERK_WEIGHT 0.25	/* weight of each log ratio, if above 0 */
 
 /*
  * What is tuned, in this order, and the values tried.  A name the engine
@@ -108,6 +111,8 @@ struct tuner {
 	double spread[T_COUNT];		/* the truth's */
 	double jerk_truth;		/* mean |d2 position| */
 	double jerk_fold[TUNE_FOLDS];	/* the same, block by block */
+	double jitter_truth;		/* mean |d2 look| */
+	double jitter_fold[TUNE_FOLDS];
 	double best_fold[TUNE_FOLDS];	/* the best trial's, by block */
 	struct pm_tune_report *rep;
 };
@@ -122,14 +127,17 @@ cmp_double(const void *a, const void *b)
 
 /*
  * The measures of reactor r against main m (a block of len rows) from
- * row prime on, into v[][at ...]; returns the sum of |d2 position|.
+ * row prime on, into v[][at ...]; returns the sum of |d2 position|, and
+ * in *jitter that of |d2 look|.
  */
 static double
 measure(const struct tuner *t, const struct pm_pose *m,
     const struct pm_pose *r, size_t len, double *const v[T_COUNT],
-    size_t at)
+    size_t at, double *jitter)
 {
 	double jerk = 0;
+
+	*jitter = 0;
 
 	for (size_t i = t->prime; i < len; i++, at++) {
 		double dx = r[i].x - m[i].x, dy = r[i].y - m[i].y;
@@ -145,6 +153,8 @@ measure(const struct tuner *t, const struct pm_pose *m,
 		    t->rate;
 		jerk += hypot(r[i].x - 2 * r[i - 1].x + r[i - 2].x,
 		    r[i].y - 2 * r[i - 1].y + r[i - 2].y);
+		*jitter += fabs(pm_wrap(pm_wrap(r[i].dir - r[i - 1].dir) -
+		    pm_wrap(r[i - 1].dir - r[i - 2].dir)));
 	}
 	return jerk;
 }
@@ -177,7 +187,7 @@ settle(const struct tuner *t, double *const v[T_COUNT])
  */
 static double
 score_of(const struct tuner *t, size_t from, size_t len, double jerk,
-    double jerk_truth)
+    double jerk_truth, double jitter, double jitter_truth)
 {
 	double score = 0;
 
@@ -188,8 +198,9 @@ score_of(const struct tuner *t, size_t from, size_t len, double jerk,
 			w += fabs(t->synth[k][i] - t->truth[k][i]);
 		score += w / (double)len / t->spread[k] / T_COUNT;
 	}
-	return score + TUNE_JERK_WEIGHT * fmax(0, log(fmax(jerk, 1e-12) /
-	    fmax(jerk_truth, 1e-12)));
+	return score + TUNE_JERK_WEIGHT * (fmax(0, log(fmax(jerk, 1e-12) /
+	    fmax(jerk_truth, 1e-12))) + fmax(0, log(fmax(jitter, 1e-12) /
+	    fmax(jitter_truth, 1e-12))));
 }
 
 /* The truth's measures, centres and spreads, once. */
@@ -197,18 +208,21 @@ static void
 truth_measure(struct tuner *t)
 {
 	size_t at = 0, n = t->count, seg = n / TUNE_FOLDS;
-	double jerk = 0;
+	double jerk = 0, jitter = 0;
 
 	for (int f = 0; f < TUNE_FOLDS; f++) {
 		const struct tune_block *bl = &t->block[f];
 
 		t->jerk_fold[f] = measure(t, t->main + bl->from, t->reactor +
-		    bl->from, bl->len, t->truth, at);
+		    bl->from, bl->len, t->truth, at, &t->jitter_fold[f]);
 		jerk += t->jerk_fold[f];
+		jitter += t->jitter_fold[f];
 		t->jerk_fold[f] /= (double)seg;
+		t->jitter_fold[f] /= (double)seg;
 		at += seg;
 	}
 	t->jerk_truth = jerk / (double)n;
+	t->jitter_truth = jitter / (double)n;
 	for (int k = 0; k < T_COUNT; k++) {
 		double c = 0, s = 0;
 
@@ -244,7 +258,7 @@ truth_measure(struct tuner *t)
  */
 static double
 block_synth(struct tuner *t, const struct pm_behavior *b, int f, size_t at,
-    enum pm_error *err)
+    double *jitter, enum pm_error *err)
 {
 	const struct tune_block *bl = &t->block[f];
 	const struct pm_pose *m = t->main + bl->from;
@@ -261,7 +275,7 @@ block_synth(struct tuner *t, const struct pm_behavior *b, int f, size_t at,
 	}
 	pm_synth_free(s);
 	t->rep->steps += (long)bl->len;
-	return measure(t, m, t->out, bl->len, t->synth, at);
+	return measure(t, m, t->out, bl->len, t->synth, at, jitter);
 }
 
 /*
@@ -274,7 +288,7 @@ trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
     enum pm_error *err)
 {
 	size_t at = 0, seg = t->count / TUNE_FOLDS;
-	double jerk = 0, jf[TUNE_FOLDS];
+	double jerk = 0, jf[TUNE_FOLDS], jitter = 0, lf[TUNE_FOLDS];
 
 	*err = PM_OK;
 	t->rep->trials++;
@@ -289,8 +303,9 @@ trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
 		e = pm_behavior_new_masked(&b, t->main, t->reactor, t->mask,
 		    t->n, p);
 		if (e == PM_OK) {
-			jf[f] = block_synth(t, b, f, at, &e);
+			jf[f] = block_synth(t, b, f, at, &lf[f], &e);
 			jerk += jf[f];
+			jitter += lf[f];
 			pm_behavior_free(b);
 		}
 		if (e == PM_ERR_NOMEM)
@@ -302,9 +317,10 @@ trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
 	settle(t, t->synth);
 	for (int f = 0; f < TUNE_FOLDS; f++)
 		fold[f] = score_of(t, (size_t)f * seg, seg, jf[f] /
-		    (double)seg, t->jerk_fold[f]);
+		    (double)seg, t->jerk_fold[f], lf[f] / (double)seg,
+		    t->jitter_fold[f]);
 	return score_of(t, t->count, t->count, jerk / (double)t->count,
-	    t->jerk_truth);
+	    t->jerk_truth, jitter / (double)t->count, t->jitter_truth);
 }
 
 /*
