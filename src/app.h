@@ -164,9 +164,10 @@ struct app {
 /*
  * Set up: stage and rate from behaviour (if non-NULL, made active; name
  * names it) or the defaults.  Every behaviour is trained with
- * train_flags (take_train(): TAKE_TRAIN_TUNE tunes untuned ones).  The app takes ownership of *behaviour (it
- * is moved, and *behaviour left empty).  store may be NULL (no saving).
- * Returns 0, or -1 with a message in a->message.
+ * train_flags (take_train()'s: TAKE_TRAIN_TUNE tunes untuned ones).  The
+ * app takes ownership of *behaviour (it is moved, and *behaviour left
+ * empty).  store may be NULL (no saving).  Returns 0, or -1 with a
+ * message in a->message.
  */
 int app_init(struct app *a, struct store *store, struct take *behaviour,
     const char *name, unsigned train_flags);

@@ -817,10 +817,6 @@ take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
 		return 0;
 	}
 	tu->tuned = 1;
-	tu->score = rep.score;
-	tu->base = rep.base_score;
-	tu->trials = rep.trials;
-	tu->changed = t->nparam;
 	return 1;
 }
 

@@ -157,12 +157,9 @@ int take_format_poses(char *buf, size_t len, const struct pm_pose *p,
  */
 unsigned take_train_flags(void);
 
-/* What take_train_tuned() did about tuning. */
+/* What take_tune_untuned() did about tuning. */
 struct take_tuning {
 	int tuned;		/* 1: tuned now, by pm_tune() */
-	double score, base;	/* held-out score: chosen, the defaults' */
-	int trials;
-	size_t changed;		/* parameters changed from the defaults */
 	char why[80];		/* not tuned although asked: why, or "" */
 };
 

@@ -112,7 +112,7 @@ struct tuner {
 	double jerk_truth;		/* mean |d2 position| */
 	double jerk_fold[TUNE_FOLDS];	/* the same, block by block */
 	double jitter_truth;		/* mean |d2 look| */
-	double jitter_fold[TUNE_FOLDS];
+	double jitter_fold[TUNE_FOLDS];	/* the same, block by block */
 	double best_fold[TUNE_FOLDS];	/* the best trial's, by block */
 	struct pm_tune_report *rep;
 };
@@ -138,7 +138,6 @@ measure(const struct tuner *t, const struct pm_pose *m,
 	double jerk = 0;
 
 	*jitter = 0;
-
 	for (size_t i = t->prime; i < len; i++, at++) {
 		double dx = r[i].x - m[i].x, dy = r[i].y - m[i].y;
 		double px = r[i - 1].x - m[i - 1].x, py = r[i - 1].y -
@@ -180,6 +179,13 @@ settle(const struct tuner *t, double *const v[T_COUNT])
 	}
 }
 
+/* How far above the truth's x is, as log ratio; 0 at or below it. */
+static double
+log_above(double x, double truth)
+{
+	return fmax(0, log(fmax(x, 1e-12) / fmax(truth, 1e-12)));
+}
+
 /*
  * The score of len sorted values from `from` (a block's, or the pool's)
  * with the synthesis' mean jerk: the distances over the spreads, and the
@@ -198,9 +204,8 @@ score_of(const struct tuner *t, size_t from, size_t len, double jerk,
 			w += fabs(t->synth[k][i] - t->truth[k][i]);
 		score += w / (double)len / t->spread[k] / T_COUNT;
 	}
-	return score + TUNE_JERK_WEIGHT * (fmax(0, log(fmax(jerk, 1e-12) /
-	    fmax(jerk_truth, 1e-12))) + fmax(0, log(fmax(jitter, 1e-12) /
-	    fmax(jitter_truth, 1e-12))));
+	return score + TUNE_JERK_WEIGHT * (log_above(jerk, jerk_truth) +
+	    log_above(jitter, jitter_truth));
 }
 
 /* The truth's measures, centres and spreads, once. */
