@@ -32,8 +32,9 @@
  * coherence loops, the mean stretch played straight on, the lag behind
  * the puppeteer, the orbit rate and standing still (extras_print()), how
  * soon each reaction answers the main character's approach
- * (response_print()), and a nearest-centroid classifier, built from puppeteer runs only, says
- * which kind each engine reaction looks like, path by path.
+ * (response_print()), and a nearest-centroid classifier, built from
+ * puppeteer runs only, says which kind each engine reaction looks like,
+ * path by path.
  *
  * --quick runs the tuning paths only (for make check); --only runs one
  * set; --quantiles prints where each measure's distribution lies, engine
@@ -663,9 +664,9 @@ distance_series(const struct pm_pose *m, const struct pm_pose *r,
 }
 
 /*
- * Add to l the correlation of the standardised series x, at every row
- * from .. n-1, with ref that many shifts before: a peak at a positive
- * shift is x following ref.
+ * Add to l the correlation of series x, at every row from .. n-1, with
+ * ref that many shifts before (both of unit mean square): a peak at a
+ * positive shift is x following ref.
  */
 static void
 correlation_add(struct lag *l, const double *x, const double *ref,
@@ -704,13 +705,15 @@ lag_add(struct lag *l, const struct pm_pose *m, const struct pm_pose *x,
  * a reaction answers, whoever it is.  The main character's step towards
  * the reactor, over LAG_SPAN steps along the way from it to the reactor
  * at the span's start, is correlated with the reactor's own step along
- * that way, for every shift of up to LAG_MAX_STEPS; the best shift is
- * the response time.  The lag above compares two reactions with each
- * other and means little where they do not move alike; this compares
- * each with what made it react, so the engine's and the puppeteer's can
- * be set side by side for any kind that answers approaches at all (a
- * strong correlation).  A reaction that answers sooner than its
- * puppeteer has a shorter response: it leads, it does not trail.
+ * that way (each scaled to unit mean square, not centred: standing
+ * still is no step either way), for every shift of up to LAG_MAX_STEPS;
+ * the best shift is the response time.  The lag above compares two
+ * reactions with each other and means little where they do not move
+ * alike; this compares each with what made it react, so the engine's
+ * and the puppeteer's can be set side by side for any kind that answers
+ * approaches at all (a strong correlation).  A reaction that answers
+ * sooner than its puppeteer has a shorter response: it leads, it does
+ * not trail.
  */
 static void
 approach_series(const struct pm_pose *m, const struct pm_pose *x,
