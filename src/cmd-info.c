@@ -260,7 +260,7 @@ cmd_info(int argc, char **argv)
 		printf("distance:  mean %.2f, min %.2f, max %.2f units\n",
 		    dmean, dmin, dmax);
 		/* What synth and the interface will play. */
-		(void)take_tune_untuned(&t, flags, &tu);
+		take_tune_untuned(&t, flags, &tu);
 		print_look(&t);
 		print_params(&t, &tu);
 	}

@@ -795,7 +795,7 @@ take_tune(struct take *t, int trials, struct pm_tune_report *rep)
 	return e;
 }
 
-int
+void
 take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
 {
 	struct pm_tune_report rep;
@@ -805,19 +805,18 @@ take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
 	if (!(flags & TAKE_TRAIN_TUNE) || (flags & (TAKE_TRAIN_PAPER |
 	    TAKE_TRAIN_DEFAULTS)) || t->nparam > 0 || t->tuned ||
 	    t->reactor == NULL)
-		return 0;
+		return;
 	if (!(t->rate > 0 && (double)t->n / t->rate <= TAKE_TUNE_MAX_S)) {
 		snprintf(tu->why, sizeof tu->why, "longer than %.0f s; "
 		    "puppetmaster tune tunes it", TAKE_TUNE_MAX_S);
-		return 0;
+		return;
 	}
 	if ((e = take_tune(t, PM_TUNE_TRIALS, &rep)) != PM_OK) {
 		snprintf(tu->why, sizeof tu->why, "%s", e == PM_ERR_SHORT ?
 		    "too short to tune (under 16 s)" : pm_strerror(e));
-		return 0;
+		return;
 	}
 	tu->tuned = 1;
-	return 1;
 }
 
 enum pm_error
@@ -832,7 +831,7 @@ take_train_tuned(const struct take *t, unsigned flags,
 	struct take c = *t;
 	struct pm_params p;
 
-	(void)take_tune_untuned(&c, flags, tu != NULL ? tu : &dummy);
+	take_tune_untuned(&c, flags, tu != NULL ? tu : &dummy);
 	take_params(&c, flags, &p);
 	return pm_behavior_new_masked(out, c.main, c.reactor, c.lost, c.n,
 	    &p);

@@ -200,10 +200,10 @@ enum pm_error take_tune(struct take *t, int trials,
  * TAKE_TRAIN_DEFAULTS, tune behaviour t (take_tune(), PM_TUNE_TRIALS) if
  * it carries no parameters of its own (no # param: or # tuned: line),
  * as puppetmaster tune would.  A take under 16 s or over
- * TAKE_TUNE_MAX_S is left untuned and tu->why says why.  1 if t was
- * tuned, else 0; tu gets what was done.
+ * TAKE_TUNE_MAX_S is left untuned and tu->why says why; tu->tuned says
+ * whether t was tuned.
  */
-int take_tune_untuned(struct take *t, unsigned flags,
+void take_tune_untuned(struct take *t, unsigned flags,
     struct take_tuning *tu);
 
 /*
