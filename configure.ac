@@ -1,7 +1,7 @@
 dnl SPDX-License-Identifier: ISC
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
-AC_INIT([puppetmaster], [0.4.2],
+AC_INIT([puppetmaster], [0.4.3],
 	[maintainers@users.noreply.puppetmaster.example], [puppetmaster])
 AC_CONFIG_SRCDIR([src/engine/puppetmaster.h])
 AC_CONFIG_AUX_DIR([build-aux])

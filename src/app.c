@@ -302,7 +302,17 @@ app_activate(struct app *a, struct take *t, const char *name)
 		app_say(a, "'%s' has no reactor: not a behaviour", name);
 		return -1;
 	}
-	e = take_train_tuned(t, a->train_flags, &b, &tu);
+	/*
+	 * Tuned in place, so that the take saved or shown later carries
+	 * what it plays; say so first, since it stalls the loop.
+	 */
+	if (take_tunes_now(t, a->train_flags)) {
+		app_say(a, "tuning '%s' by its demonstration...", name);
+		if (a->busy != NULL)
+			a->busy(a, a->busy_ctx);
+	}
+	take_tune_untuned(t, a->train_flags, &tu);
+	e = take_train(t, a->train_flags & ~TAKE_TRAIN_TUNE, &b);
 	if (e != PM_OK) {
 		app_say(a, "'%s': %s%s", name, pm_strerror(e),
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
@@ -318,7 +328,8 @@ app_activate(struct app *a, struct take *t, const char *name)
 	snprintf(a->active_from, sizeof a->active_from, "%s", name);
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
-	a->active_tuned = tu.tuned || a->active.tuned;
+	a->active_tuned = a->active.tuned;
+	a->tuned_now = tu.tuned;
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
@@ -535,6 +546,17 @@ review_accept(struct app *a)
 		return;
 	}
 	start_play(a);
+	/* The recorder saved it untuned: save it with what it plays. */
+	if (a->tuned_now) {
+		char err[256];
+
+		if (store_save(a->store, a->review_name, &a->active, 1, err,
+		    sizeof err) != 0) {
+			app_say(a, "accepted %s, tuned, but %s", a->review_name,
+			    err);
+			return;
+		}
+	}
 	if (strcmp(a->active.name, a->review_name) == 0)
 		app_say(a, "accepted %s%s: play against it (saved)",
 		    a->active.name, a->active_tuned ? ", tuned" : "");

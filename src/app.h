@@ -96,6 +96,13 @@ struct app {
 	enum app_mode mode;
 	unsigned train_flags;		/* take_train()'s, for every behaviour */
 	int active_tuned;		/* the active behaviour plays tuned */
+	int tuned_now;			/* ... and was tuned as it came */
+	/*
+	 * Called (if set) before work that stalls the loop, such as
+	 * tuning, so that the front end can show a->message first.
+	 */
+	void (*busy)(struct app *, void *);
+	void *busy_ctx;
 	double t;			/* seconds since the mode began */
 	long ticks;
 

@@ -795,6 +795,28 @@ take_tune(struct take *t, int trials, struct pm_tune_report *rep)
 	return e;
 }
 
+/* Asked to tune t, and t chose nothing of its own. */
+static int
+wants_tuning(const struct take *t, unsigned flags)
+{
+	return (flags & TAKE_TRAIN_TUNE) && !(flags & (TAKE_TRAIN_PAPER |
+	    TAKE_TRAIN_DEFAULTS)) && t->nparam == 0 && !t->tuned &&
+	    t->reactor != NULL;
+}
+
+static int
+short_enough_to_tune(const struct take *t)
+{
+	return t->rate > 0 && (double)t->n / t->rate <= TAKE_TUNE_MAX_S;
+}
+
+int
+take_tunes_now(const struct take *t, unsigned flags)
+{
+	return wants_tuning(t, flags) && short_enough_to_tune(t) &&
+	    (double)t->n / t->rate >= TAKE_TUNE_MIN_S;
+}
+
 void
 take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
 {
@@ -802,11 +824,9 @@ take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
 	enum pm_error e;
 
 	memset(tu, 0, sizeof *tu);
-	if (!(flags & TAKE_TRAIN_TUNE) || (flags & (TAKE_TRAIN_PAPER |
-	    TAKE_TRAIN_DEFAULTS)) || t->nparam > 0 || t->tuned ||
-	    t->reactor == NULL)
+	if (!wants_tuning(t, flags))
 		return;
-	if (!(t->rate > 0 && (double)t->n / t->rate <= TAKE_TUNE_MAX_S)) {
+	if (!short_enough_to_tune(t)) {
 		snprintf(tu->why, sizeof tu->why, "longer than %.0f s; "
 		    "puppetmaster tune tunes it", TAKE_TUNE_MAX_S);
 		return;

@@ -150,6 +150,8 @@ int take_format_poses(char *buf, size_t len, const struct pm_pose *p,
  * about 1 s, a 120 s one in 4; longer ones want puppetmaster tune.
  */
 #define TAKE_TUNE_MAX_S		120.0
+/* pm_tune() holds out four blocks of at least 4 s each. */
+#define TAKE_TUNE_MIN_S		16.0
 
 /*
  * What the commands train with by default: TAKE_TRAIN_TUNE, unless the
@@ -194,6 +196,13 @@ enum pm_error take_train(const struct take *t, unsigned flags,
  */
 enum pm_error take_tune(struct take *t, int trials,
     struct pm_tune_report *rep);
+
+/*
+ * Whether take_tune_untuned() with these flags would tune t (rather
+ * than leave it be or say why not): for a front end to say "tuning"
+ * before the wait.
+ */
+int take_tunes_now(const struct take *t, unsigned flags);
 
 /*
  * With TAKE_TRAIN_TUNE in flags, and neither TAKE_TRAIN_PAPER nor

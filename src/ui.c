@@ -92,6 +92,13 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 	}
 }
 
+/* Show the app's message now: it is about to stall (app.h, busy). */
+static void
+draw_busy(struct app *a, void *ctx)
+{
+	ui_draw(ctx, a);
+}
+
 int
 ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
     int nspecs)
@@ -164,6 +171,8 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	ui_layout(&u.lay, a, COLS, LINES);
 	a->takes_page = u.lay.rows - 1;
 
+	a->busy = draw_busy;
+	a->busy_ctx = &u;
 	next = fps_t = loop_now();
 	while (!a->quit && !loop_stop) {
 		double t;
@@ -192,6 +201,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		}
 	}
 
+	a->busy = NULL;
 	loop_close(in, nin);
 	endwin();
 	delscreen(scr);

@@ -219,11 +219,20 @@ test_record_accept_play(void **state)
 	assert_true(a->info.situation_count > 0);
 }
 
+/* A front end's busy hook: keeps the message it was called with. */
+static void
+note_busy(struct app *a, void *ctx)
+{
+	snprintf(ctx, sizeof a->message, "%s", a->message);
+}
+
 /*
  * With tuning asked for (as the program asks unless --no-tune), an
- * accepted recording of 16 s or more is tuned before it plays, and the
- * status line says so.
+ * accepted recording of 16 s or more is tuned before it plays, after
+ * the front end was asked to show "tuning"; the status line says so,
+ * and the take is saved again with what it plays.
  */
+
 static void
 test_record_accept_tunes(void **state)
 {
@@ -231,6 +240,8 @@ test_record_accept_tunes(void **state)
 	struct app *a = &fx->a;
 	static const int walk[] = { KEY_APP_RIGHT, KEY_APP_UP, KEY_APP_LEFT,
 	    KEY_APP_DOWN };
+	char name[STORE_NAME_MAX], err[256], busy[sizeof a->message] = "";
+	struct take back;
 
 	a->train_flags = TAKE_TRAIN_TUNE;
 	app_key(a, 'r');
@@ -243,14 +254,43 @@ test_record_accept_tunes(void **state)
 		hold(a, walk[(i / 40) % 4], 1);
 	assert_int_equal(a->rec_phase, REC_REVIEW);
 	assert_true(a->review.n >= 16 * 40);
+	snprintf(name, sizeof name, "%s", a->review_name);
+	assert_int_equal(store_load(&fx->store, name, &back, err, sizeof err),
+	    0);
+	assert_false(back.tuned);	/* the recorder saved it untuned */
+	take_free(&back);
+	a->busy = note_busy;
+	a->busy_ctx = busy;
 	app_key(a, KEY_APP_ENTER);
+	a->busy = NULL;
+	/* Before the wait, the front end was asked to say what it does. */
+	if (strstr(busy, "tuning") == NULL || strstr(busy, name) == NULL)
+		fail_msg("before tuning: '%s'", busy);
 	assert_int_equal(a->mode, MODE_PLAY);
 	if (strstr(a->message, ", tuned: play against it") == NULL)
 		fail_msg("%s", a->message);
-	/* The take itself is as it was recorded: nothing written into it. */
-	assert_int_equal(a->active.nparam, 0);
+	/* What it plays is saved with it: loaded again, it is not retuned. */
+	assert_true(a->active.tuned);
+	assert_int_equal(store_load(&fx->store, name, &back, err, sizeof err),
+	    0);
+	assert_true(back.tuned);
+	assert_int_equal(back.nparam, a->active.nparam);
+	assert_int_equal(back.n, a->active.n);
+	for (size_t i = 0; i < back.nparam; i++) {
+		assert_string_equal(back.param[i].name, a->active.param[i].name);
+		assert_true(back.param[i].value == a->active.param[i].value);
+	}
 	ticks(a, 40);
 	assert_true(a->info.situation_count > 0);
+	busy[0] = '\0';
+	a->busy = note_busy;
+	assert_int_equal(app_activate(a, &back, name), 0);
+	a->busy = NULL;
+	assert_string_equal(busy, "");
+	assert_int_equal(a->tuned_now, 0);
+	assert_true(a->active_tuned);
+	if (strstr(a->message, ", tuned)") == NULL)
+		fail_msg("%s", a->message);
 }
 
 /* Simultaneous recording with a key set each; discard removes it. */

@@ -418,4 +418,21 @@ then
 	    fail "PUPPETMASTER_NO_TUNE: not untuned"
 else fail "not tuned"; fi
 
+# Loading one says "tuning" while it tunes (the loop stalls meanwhile),
+# then plays it tuned.
+begin interface-says-tuning
+"$MAKE_TAKES" -n bully bully 100 9 "$TMP/bully100.take" || exit 1
+start PUPPETMASTER_NO_TUNE= -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+wait_for 'TAKES' || fail "no takes list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "$TMP/bully100.take"
+keys Enter
+if wait_for "tuning 'bully' by its demonstration\.\.\." 20; then
+	wait_for "behaviour 'bully' is active \(4000 rows, 100.0 s, tuned\)" 120 &&
+	    ok || fail "not tuned after 'tuning'"
+else fail "no 'tuning' message"; fi
+
 finish
