@@ -152,6 +152,7 @@ UNIT_TESTS = \
 	tests/test-take \
 	tests/test-behaviour \
 	tests/test-tune \
+	tests/test-units \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
@@ -264,6 +265,9 @@ tests_test_behaviour_LDADD = $(TEST_LIBS)
 tests_test_tune_SOURCES = tests/test-tune.c tests/puppeteer.c tests/puppeteer.h
 tests_test_tune_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_tune_LDADD = $(TEST_LIBS)
+tests_test_units_SOURCES = tests/test-units.c tests/puppeteer.c tests/puppeteer.h
+tests_test_units_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_trim_SOURCES = tests/test-trim.c
 tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_trim_LDADD = $(TEST_LIBS)

@@ -171,6 +171,12 @@ print_look(const struct take *t)
 	    "relative to its own heading (looking where it goes)");
 	printf("placing:   %.2f of the main's turns followed (1: its frame, "
 	    "0: the world)\n", pm_behavior_frame_follow(b));
+	printf("units:     %.4g world unit%s to the engine's, %s\n",
+	    pm_behavior_units(b), pm_behavior_units(b) == 1 ? "" : "s",
+	    pm_behavior_params(b)->units > 0 ?
+	    "as set" : pm_behavior_units(b) == 1 ?
+	    "as given (the main's pace is the defaults')" :
+	    "from the main's pace");
 	print_standing(b);
 	pm_behavior_free(b);
 }

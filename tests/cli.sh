@@ -202,6 +202,42 @@ elif ! grep '^placing:' "$TMP/out" | awk '{ exit !($2 >= 0.8) }'; then
 	fail "a follower's targets follow the turns: $(grep '^placing' "$TMP/out")"
 else ok; fi
 
+# The same world in units 64 times smaller (centimetres for metres):
+# the stalker learns its units from the main character's pace and keeps
+# as near as before; with its units as given (units 1) it trails.
+begin units-learnt-from-the-pace
+scaled() { # FACTOR WITH_REACTOR < TAKE > TAKE
+	awk -F, -v f="$1" -v r="$2" 'BEGIN { OFS = "," }
+	    /^[0-9]/ { $2 *= f; $3 *= f; if (r) { $5 *= f; $6 *= f } }
+	    /^# stage:/ { $0 = "# stage: " 100 * f " " 60 * f } { print }'
+}
+apart() { # TAKE FACTOR: the mean distance, in units of the factor
+	awk -F, -v f="$2" '/^[0-9]/ { dx = $2 - $5; dy = $3 - $6
+	    s += sqrt(dx * dx + dy * dy) / f; n++ }
+	    END { printf "%.2f\n", s / n }' "$1"
+}
+D=$TOP_SRCDIR/data
+scaled 64 1 <"$D/stalker.take" >"$TMP/s64.take"
+scaled 64 0 <"$D/walk.take" >"$TMP/w64.take"
+sed '4a\
+# param: units 1' "$TMP/s64.take" >"$TMP/s64-given.take"
+"$PM" synth -o "$TMP/o1.take" "$D/stalker.take" "$D/walk.take" &&
+"$PM" synth -o "$TMP/o64.take" "$TMP/s64.take" "$TMP/w64.take" &&
+"$PM" synth -o "$TMP/o64g.take" "$TMP/s64-given.take" "$TMP/w64.take" ||
+    fail "synth"
+run "$PM" info "$TMP/s64.take"
+d1=$(apart "$TMP/o1.take" 1)
+d64=$(apart "$TMP/o64.take" 64)
+dg=$(apart "$TMP/o64g.take" 64)
+if ! grep -q '^units: *4[0-9.]* world units to the engine.s, from the main.s pace$' "$TMP/out"; then
+	fail "info: $(grep '^units' "$TMP/out")"
+elif ! "$PM" info "$D/stalker.take" | grep -q '^units: *1 world unit to the engine.s, as given'; then
+	fail "info of the stalker: $("$PM" info "$D/stalker.take" | grep '^units')"
+elif ! awk -v a="$d1" -v b="$d64" -v g="$dg" 'BEGIN {
+    exit !(b - a < 0.5 && a - b < 0.5 && g - a > 1) }'; then
+	fail "mean distance $d1, in units 64 times smaller $d64, units as given $dg"
+else ok; fi
+
 # How the engine takes the look: a circler looks where it goes.
 begin info-look-where-it-goes
 "$MAKE_TAKES" circler 30 31 "$TMP/circ-info.take" || exit 1

@@ -46,7 +46,8 @@
  * the lag and the response must see (tests/fidelity.sh);
  * --style N has other hands play every puppeteer (1 slow and wide, 2
  * quick and close: puppeteer_set_style()), puppeteers no default was
- * chosen on;
+ * chosen on; --units F shows the engine the world in units F times
+ * smaller (tests/fidelity.sh);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -513,6 +514,27 @@ classifier_classify(const struct classifier *cl, const struct profile *p)
 	return arg;
 }
 
+/*
+ * --units F: the engine sees the world in units F times smaller (every
+ * position it is given, the stage too, times F; what it answers divided
+ * by F before it is measured), as an embedder counting in centimetres
+ * or metres would show it the same puppeteers.  The puppeteers and the
+ * measures are as before, so an engine that does not depend on its
+ * units scores the same.
+ */
+static double engine_units = 1;
+
+/* A copy of n poses with positions times f. */
+static struct pm_pose *
+scaled_copy(const struct pm_pose *p, size_t n, double f)
+{
+	struct pm_pose *q = xcalloc(n, sizeof *q);
+
+	for (size_t i = 0; i < n; i++)
+		q[i] = (struct pm_pose){ f * p[i].x, f * p[i].y, p[i].dir };
+	return q;
+}
+
 /* The engine's parameters for the run (--paper, --look, --detail...). */
 static struct pm_params engine_params;
 
@@ -547,16 +569,20 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 	struct pm_behavior *b;
 	struct pm_params p = engine_params;
 	enum pm_error e = PM_OK;
+	struct pm_pose *mu = scaled_copy(ma, na, engine_units);
+	struct pm_pose *ru = scaled_copy(ra, na, engine_units);
 
 	if (tune_trials > 0) {
 		struct pm_tune_report rep;
 
-		e = pm_tune(ma, ra, NULL, na, &p, tune_trials, &rep);
+		e = pm_tune(mu, ru, NULL, na, &p, tune_trials, &rep);
 		if (e == PM_OK)
 			tuned_print(k, &p, &rep);
 	}
 	if (e == PM_OK)
-		e = pm_behavior_new(&b, ma, ra, na, &p);
+		e = pm_behavior_new(&b, mu, ru, na, &p);
+	free(ru);
+	free(mu);
 
 	if (e != PM_OK) {
 		fprintf(stderr, "fidelity: %s: %s\n", puppeteer_name(k),
@@ -606,21 +632,26 @@ drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
 	struct pm_cast *c = NULL;
 	struct pm_synth *s = NULL;
 	struct pm_step_info info;
+	struct pm_pose *mu = scaled_copy(m, n, engine_units);
 
 	if (open_stage ? pm_synth_new(&s, b, NULL) != PM_OK :
-	    pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0) != PM_OK ||
+	    pm_cast_new(&c, 1, engine_units * PUP_STAGE_W,
+	    engine_units * PUP_STAGE_H, 0) != PM_OK ||
 	    pm_cast_add(c, b, NULL) != PM_OK) {
 		fprintf(stderr, "fidelity: out of memory\n");
 		exit(2);
 	}
 	for (size_t i = 0; i < n; i++) {
 		if (open_stage)
-			pm_synth_step(s, &m[i], &r[i], &info);
+			pm_synth_step(s, &mu[i], &r[i], &info);
 		else
-			pm_cast_step(c, &m[i], &r[i], &info);
+			pm_cast_step(c, &mu[i], &r[i], &info);
+		r[i].x /= engine_units;
+		r[i].y /= engine_units;
 		if (src != NULL)
 			src[i] = info.source;
 	}
+	free(mu);
 	pm_synth_free(s);
 	pm_cast_free(c);
 }
@@ -1366,7 +1397,7 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] [--open] [--delay-engine S] [--style N] "
+	    "[--quantiles] [--open] [--delay-engine S] [--units F] [--style N] "
 	    "[--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
@@ -1388,6 +1419,21 @@ delay_steps(const char *arg)
 		exit(2);
 	}
 	return (size_t)lround(v * RATE);
+}
+
+/* --units F: a factor from 0.001 to 1000. */
+static double
+units_factor(const char *arg)
+{
+	char *end;
+	double v = strtod(arg, &end);
+
+	if (end == arg || *end != '\0' || !(v >= 0.001 && v <= 1000)) {
+		fprintf(stderr, "fidelity: --units: %s is not a factor from "
+		    "0.001 to 1000\n", arg);
+		exit(2);
+	}
+	return v;
 }
 
 /* --set NAME=VALUE: any engine parameter by its name in the table. */
@@ -1538,6 +1584,8 @@ main(int argc, char **argv)
 		else if (strcmp(argv[i], "--delay-engine") == 0 &&
 		    i + 1 < argc)
 			engine_delay = delay_steps(argv[++i]);
+		else if (strcmp(argv[i], "--units") == 0 && i + 1 < argc)
+			engine_units = units_factor(argv[++i]);
 		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
 			char *end;
 

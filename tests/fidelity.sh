@@ -100,4 +100,27 @@ awk '/^  kind .*off$/ { t = 1; next }
 seen=$?
 [ $rc -eq 0 ] && [ $seen -eq 0 ] && ok || fail "rc $rc: $(cat "$TMP/why")"
 
+# The engine learns its units (params.units): shown the same puppeteers
+# in units 4 or 256 times smaller, it scores the same, byte for byte (64
+# is a power of two, so the world it plays is the same bit for bit).
+# With its units as given the follower trails at 256 (0.81 against
+# 0.44), so the check can fail.
+begin fidelity-units
+F=$TOP_BUILDDIR/tests/fidelity
+"$F" --quick --units 4 >"$TMP/u4" 2>&1 &&
+"$F" --quick --units 256 >"$TMP/u256" 2>&1 &&
+"$F" --quick --units 4 --set units=1 >"$TMP/g4" 2>&1 &&
+"$F" --quick --units 256 --set units=1 >"$TMP/g256" 2>&1 || fail "a run failed"
+follower() { awk '/^summary/ { t = 1 } t && $1 == "follower" { print $2; exit }' "$1"; }
+if ! cmp -s "$TMP/u4" "$TMP/u256"; then
+	fail "learnt units: 4 and 256 differ: $(diff "$TMP/u4" "$TMP/u256" | head -4)"
+elif ! awk -v a="$(follower "$TMP/g4")" -v b="$(follower "$TMP/g256")" \
+    'BEGIN { exit !(b > 1.5 * a) }'; then
+	fail "units as given: the follower $(follower "$TMP/g4") at 4, $(follower "$TMP/g256") at 256"
+else ok; fi
+begin fidelity-bad-units
+run "$F" --units 0
+[ $rc -eq 2 ] && grep -q 'fidelity: --units: 0 is not a factor' "$TMP/err" &&
+    ok || fail "rc $rc: $(cat "$TMP/err")"
+
 finish

@@ -295,9 +295,11 @@ history_of_rows(const struct pup_demo *r, const struct pm_behavior *b,
 	for (long i = 0; i < from + len; i++) {
 		struct pm_frame f;
 		int slot = (int)(h->count % h->cap);
+		/* In the behaviour's units, as the synthesiser sees them. */
+		struct pm_pose m = pm_pose_scaled(&r->tm[i], 1 / b->units);
+		struct pm_pose q = pm_pose_scaled(&r->tr[i], 1 / b->units);
 
-		pm_frame_compute(&f, &r->tm[i], &r->tr[i], &tm, &tr,
-		    b->still_step);
+		pm_frame_compute(&f, &m, &q, &tm, &tr, b->still_step);
 		pm_situation_vector(&f, b->p.near_scale, h->sit[slot]);
 		pm_coherence_vector(&f, h->coh[slot]);
 		h->src[slot] = i;

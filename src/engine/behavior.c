@@ -242,6 +242,12 @@ pm_behavior_frame_follow(const struct pm_behavior *b)
 	return b->frame_follow;
 }
 
+double
+pm_behavior_units(const struct pm_behavior *b)
+{
+	return b->units;
+}
+
 int
 pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s)
 {
@@ -282,6 +288,59 @@ count_skipped(struct pm_behavior *b, const unsigned char *skip)
 	return 0;
 }
 
+static int
+by_value(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+
+	return (x > y) - (x < y);
+}
+
+/*
+ * World units per unit of the parameters (params.units, -1): the main
+ * character's pace, its 90th-percentile speed, over PM_UNITS_SPEED, and
+ * only as far as it lies beyond PM_UNITS_BAND of it.  The pace is the
+ * user's, not the behaviour's, so every kind of demonstration in one
+ * world reads about the same; the 90th percentile still reads a walk in
+ * a demonstration that stands half the time.  Within the band, the
+ * user's own pace from take to take (up to 1.4 times apart in the
+ * benchmark's demonstrations), the units are as given, so that one
+ * world's takes keep one meaning of their parameters; a world in other
+ * units (centimetres for metres) is brought to the band's edge.  A main
+ * character that never moves leaves the units as given.
+ */
+static double
+learn_units(const struct pm_pose *main, const unsigned char *skip, size_t n,
+    double rate, double *scratch)
+{
+	size_t m = 0;
+	double v;
+
+	for (size_t i = 1; i < n; i++)
+		if (skip == NULL || (!skip[i] && !skip[i - 1]))
+			scratch[m++] = rate * hypot(main[i].x - main[i - 1].x,
+			    main[i].y - main[i - 1].y);
+	if (m == 0)
+		return 1;
+	qsort(scratch, m, sizeof *scratch, by_value);
+	v = scratch[(size_t)(0.9 * (double)(m - 1))] / PM_UNITS_SPEED;
+	if (!(v > 1e-9 && v < 1e9))
+		return 1;
+	return v > PM_UNITS_BAND ? v / PM_UNITS_BAND :
+	    v < 1 / PM_UNITS_BAND ? v * PM_UNITS_BAND : 1;
+}
+
+/* The n poses of world in the behaviour's units, or NULL. */
+static struct pm_pose *
+in_units(const struct pm_pose *world, size_t n, double units)
+{
+	struct pm_pose *q = malloc(n * sizeof *q);
+
+	for (size_t i = 0; q != NULL && i < n; i++)
+		q[i] = pm_pose_scaled(&world[i], 1 / units);
+	return q;
+}
+
 enum pm_error
 pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
     const struct pm_pose *reactor, const unsigned char *skip, size_t n,
@@ -291,6 +350,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	struct pm_params full;
 	struct pm_track tm = { 0 }, tr = { 0 };
 	double *mdir = NULL, *scratch = NULL;
+	struct pm_pose *um = NULL, *ur = NULL;
 	enum pm_error err = PM_ERR_NOMEM;
 
 	*out = NULL;
@@ -312,8 +372,6 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->p = *p;
 	b->n = n;
 	b->still_step = p->still_speed / p->rate;
-	b->main0 = main[0];
-	b->reactor0 = reactor[0];
 	b->detail = malloc(n * sizeof *b->detail);
 	b->bear_look = malloc(n * sizeof *b->bear_look);
 	b->orbit = malloc(n * sizeof *b->orbit);
@@ -323,6 +381,16 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	if (b->detail == NULL || b->bear_look == NULL || b->orbit == NULL ||
 	    b->turn == NULL || mdir == NULL || scratch == NULL)
 		goto fail;
+	/* From here on the demonstration is in the behaviour's units. */
+	b->units = p->units > 0 ? p->units :
+	    learn_units(main, skip, n, p->rate, scratch);
+	if ((um = in_units(main, n, b->units)) == NULL ||
+	    (ur = in_units(reactor, n, b->units)) == NULL)
+		goto fail;
+	main = um;
+	reactor = ur;
+	b->main0 = main[0];
+	b->reactor0 = reactor[0];
 	for (int d = 0; d < PM_DIMS; d++) {
 		b->sit[d] = malloc(n * sizeof(float));
 		b->coh[d] = malloc(n * sizeof(float));
@@ -399,11 +467,15 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	if (make_detail(b, mdir) != 0)
 		goto fail;
 
+	free(um);
+	free(ur);
 	free(mdir);
 	free(scratch);
 	*out = b;
 	return PM_OK;
 fail:
+	free(um);
+	free(ur);
 	free(mdir);
 	free(scratch);
 	pm_behavior_free(b);

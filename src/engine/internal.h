@@ -101,6 +101,15 @@ pm_wrapf(float d)
  */
 int pm_params_import(struct pm_params *out, const struct pm_params *p);
 
+/* Pose p with its position times f (the behaviour's units, in or out). */
+static inline struct pm_pose
+pm_pose_scaled(const struct pm_pose *p, double f)
+{
+	struct pm_pose q = { f * p->x, f * p->y, p->dir };
+
+	return q;
+}
+
 struct pm_behavior {
 	struct pm_params p;
 	size_t n;			/* training rows */
@@ -138,6 +147,9 @@ struct pm_behavior {
 	double catch_step;		/* params.catch_up per step */
 	double frame_keep;		/* see struct pm_track */
 	double frame_follow;		/* params.frame_follow, learnt if -1 */
+	double units;			/* params.units, learnt if -1: the
+					   world is divided by it on the way
+					   in, multiplied on the way out */
 	int stand_hold;			/* hold while the main stands: the
 					   demonstrator stood then too */
 	long longest_stand;		/* rows: the main's longest stand */

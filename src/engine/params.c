@@ -79,6 +79,8 @@ static const struct pm_param_info params[] = {
 	    "units/s: hold the last target in stands if the demonstrator was slower; 0 never"),
 	D(frame_follow, -1, 1, -1, 1,
 	    "share of the main's frame turn a target's bearing follows; -1 learns it"),
+	D(units, -1, 1, -1, 1e9,
+	    "world units per unit of the parameters with units; -1 learns it"),
 };
 
 #undef D
@@ -128,6 +130,10 @@ static int
 param_valid(const struct pm_param_info *q, double v)
 {
 	if (!isfinite(v) || v < q->min || v > q->max)
+		return 0;
+	/* The one range with a hole: -1 learns, or a scale above 0. */
+	if (q->offset == offsetof(struct pm_params, units) && v != -1 &&
+	    v <= 0)
 		return 0;
 	return q->type != PM_PARAM_INT || v == floor(v);
 }
@@ -241,7 +247,8 @@ pm_params_explain(const struct pm_params *p, char *buf, size_t size)
 	    param_read(q, &full),
 	    q->type == PM_PARAM_INT ? "an integer" : "a number", q->min,
 	    q->max, strcmp(q->name, "balance_k0") == 0 ?
-	    " and at most balance_kmax" : "", q->doc);
+	    " and at most balance_kmax" : strcmp(q->name, "units") == 0 ?
+	    ", -1 or above 0" : "", q->doc);
 	return PM_ERR_PARAM;
 }
 

@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.4.3"
-#define PM_VERSION_NUMBER	403
+#define PM_VERSION		"0.5.0"
+#define PM_VERSION_NUMBER	500
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -204,7 +204,27 @@ struct pm_params {
 				   main character as its row went round, in
 				   the world; -1 learns it from the
 				   demonstration (-1; paper 1) */
+	double units;		/* world units per unit of the parameters
+				   that have units (near_scale, side_scale,
+				   still_speed, stand_hold,
+				   look_heading_speed) and of the engine's
+				   own lengths: it plays the world divided
+				   by this, so a take in centimetres plays
+				   as the same take in metres would; -1
+				   learns it from the main character's
+				   pace in the demonstration, 1 if that is
+				   within PM_UNITS_BAND of PM_UNITS_SPEED
+				   (-1; paper 1, the units as given;
+				   0.5.0) */
 };
+
+/*
+ * units/s: the main character's 90th-percentile speed (its pace) for
+ * which the defaults were chosen; a demonstration whose pace is within
+ * PM_UNITS_BAND times of it learns units 1 (params.units).
+ */
+#define PM_UNITS_SPEED	22.5
+#define PM_UNITS_BAND	1.4142135623730951
 
 /* How the reactor's look is made (params.look_mode). */
 enum pm_look {
@@ -367,6 +387,10 @@ int pm_behavior_look_mode(const struct pm_behavior *b);
 /* How far its targets turn with the main's frame: params.frame_follow,
    learnt if -1 (0.3.0). */
 double pm_behavior_frame_follow(const struct pm_behavior *b);
+
+/* World units per unit of its parameters: params.units, learnt if -1
+   (0.5.0). */
+double pm_behavior_units(const struct pm_behavior *b);
 
 /*
  * Whether the reactor holds its place while the main character stands

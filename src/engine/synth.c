@@ -92,7 +92,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	}
 	if (start != NULL) {
 		s->has_start = 1;
-		s->start = *start;
+		s->start = pm_pose_scaled(start, 1 / b->units);
 	}
 	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
 	s->last_g = -1;
@@ -366,7 +366,7 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
     struct pm_pose *reactor, struct pm_step_info *info)
 {
 	struct pm_step_info dummy;
-	struct pm_pose m = *main, r;
+	struct pm_pose m = pm_pose_scaled(main, 1 / s->b->units), r;
 	long src = -1;
 
 	if (info == NULL)
@@ -391,13 +391,13 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 	info->k = s->k;
 	info->situation_count = s->n_situation;
 	info->coherence_count = s->n_coherence;
-	*reactor = r;
+	*reactor = pm_pose_scaled(&r, s->b->units);
 }
 
 void
 pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
 {
-	struct pm_pose r = *reactor;
+	struct pm_pose r = pm_pose_scaled(reactor, 1 / s->b->units);
 
 	if (!(isfinite(r.x) && isfinite(r.y) && isfinite(r.dir)))
 		r = s->h.count > 0 ? s->reactor_now : s->pending_main;
