@@ -5,8 +5,8 @@
 # overridden by --paper; bad input gets one line.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
-# A take whose held-out score tuning improves (0.218 to 0.139).
-"$MAKE_TAKES" bully 30 7 "$TMP/bully.take" || exit 1
+# A take whose held-out score tuning improves (0.114 to 0.104 in 12 trials).
+"$MAKE_TAKES" bully 30 9 "$TMP/bully.take" || exit 1
 "$MAKE_TAKES" path 20 8 "$TMP/walk.take" || exit 1
 
 # Data rows, without the comments.

@@ -309,9 +309,9 @@ by_value(const void *a, const void *b)
  * units (centimetres for metres) is brought to the band's edge.  A main
  * character that never moves leaves the units as given.
  */
-static double
-learn_units(const struct pm_pose *main, const unsigned char *skip, size_t n,
-    double rate, double *scratch)
+double
+pm_learn_units(const struct pm_pose *main, const unsigned char *skip,
+    size_t n, double rate, double *scratch)
 {
 	size_t m = 0;
 	double v;
@@ -383,7 +383,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		goto fail;
 	/* From here on the demonstration is in the behaviour's units. */
 	b->units = p->units > 0 ? p->units :
-	    learn_units(main, skip, n, p->rate, scratch);
+	    pm_learn_units(main, skip, n, p->rate, scratch);
 	if ((um = in_units(main, n, b->units)) == NULL ||
 	    (ur = in_units(reactor, n, b->units)) == NULL)
 		goto fail;

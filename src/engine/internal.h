@@ -101,6 +101,13 @@ pm_wrapf(float d)
  */
 int pm_params_import(struct pm_params *out, const struct pm_params *p);
 
+/*
+ * The units params.units -1 learns from a demonstration's main character
+ * (rows skip marks left out); scratch holds n doubles.
+ */
+double pm_learn_units(const struct pm_pose *main, const unsigned char *skip,
+    size_t n, double rate, double *scratch);
+
 /* Pose p with its position times f (the behaviour's units, in or out). */
 static inline struct pm_pose
 pm_pose_scaled(const struct pm_pose *p, double f)

@@ -476,6 +476,18 @@ pm_tune(const struct pm_pose *main, const struct pm_pose *reactor,
 		    isfinite(main[i].dir) && isfinite(reactor[i].x) &&
 		    isfinite(reactor[i].y) && isfinite(reactor[i].dir)))
 			return PM_ERR_VALUE;
+	/*
+	 * Units learnt from the whole demonstration, not from each fold's
+	 * rows, so that every trial plays the world the behaviour will.
+	 */
+	if (cur.units == -1) {
+		double *scratch = malloc(n * sizeof *scratch);
+
+		if (scratch == NULL)
+			return PM_ERR_NOMEM;
+		cur.units = pm_learn_units(main, skip, n, cur.rate, scratch);
+		free(scratch);
+	}
 	e = tuner_init(&t, main, reactor, skip, n, cur.rate, rep);
 	if (e == PM_OK) {
 		best = trial(&t, &cur, t.best_fold, &e);
