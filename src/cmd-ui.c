@@ -250,6 +250,10 @@ cmd_ui(int argc, char **argv)
 	}
 	if (cmd_load_behavior(path, &t) != 0)
 		return 1;
+	/* The screen is not up yet: say why it takes a moment. */
+	if (take_tunes_now(&t, live.train_flags))
+		fprintf(stderr, "puppetmaster: %s: tuning by its "
+		    "demonstration...\n", path);
 	if (app_init(&a, &store, &t, t.name[0] ? t.name : "behaviour",
 	    live.train_flags) != 0) {
 		cmd_error("%s: %s", path, a.message);

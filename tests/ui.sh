@@ -410,13 +410,17 @@ fi
 # PUPPETMASTER_NO_TUNE set, lib.sh; empty, it is unset).
 begin interface-tunes-untuned-take
 "$MAKE_TAKES" -n bully bully 30 9 "$TMP/bully30.take" || exit 1
-start PUPPETMASTER_NO_TUNE= -- --ascii "$TMP/bully30.take"
-if wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s, tuned\)" 20
-then
-	start -- --ascii "$TMP/bully30.take"
-	wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s\)" && ok ||
-	    fail "PUPPETMASTER_NO_TUNE: not untuned"
-else fail "not tuned"; fi
+start PUPPETMASTER_NO_TUNE= -- --ascii "$TMP/bully30.take" "2>$TMP/ui-err"
+if ! wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s, tuned\)" 20
+then fail "not tuned"
+elif ! grep -qx "puppetmaster: $TMP/bully30.take: tuning by its demonstration\.\.\." \
+    "$TMP/ui-err"; then fail "before the screen: '$(cat "$TMP/ui-err")'"
+else
+	start -- --ascii "$TMP/bully30.take" "2>$TMP/ui-err"
+	wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s\)" &&
+	    [ ! -s "$TMP/ui-err" ] && ok ||
+	    fail "PUPPETMASTER_NO_TUNE: not untuned, or '$(cat "$TMP/ui-err")'"
+fi
 
 # Loading one says "tuning" while it tunes (the loop stalls meanwhile),
 # then plays it tuned.
