@@ -47,7 +47,7 @@
  * --style N has other hands play every puppeteer (1 slow and wide, 2
  * quick and close: puppeteer_set_style()), puppeteers no default was
  * chosen on; --units F shows the engine the world in units F times
- * smaller (tests/fidelity.sh);
+ * smaller, --engine-rate R sampled R times a second (tests/fidelity.sh);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one
@@ -535,6 +535,62 @@ scaled_copy(const struct pm_pose *p, size_t n, double f)
 	return q;
 }
 
+/*
+ * --engine-rate R: the engine sees the world sampled R times a second
+ * (params.rate R; the puppeteers' 40 Hz poses interpolated, its answer
+ * interpolated back to 40 Hz before it is measured), as an embedder
+ * whose loop runs at another rate would show it the same puppeteers.
+ */
+static double engine_rate = RATE;
+
+/* n poses sampled at from Hz, at to Hz instead (*nout of them). */
+static struct pm_pose *
+resampled(const struct pm_pose *p, size_t n, double from, double to,
+    size_t *nout)
+{
+	size_t m = (size_t)floor((double)(n - 1) * to / from) + 1;
+	struct pm_pose *q = xcalloc(m, sizeof *q);
+
+	for (size_t j = 0; j < m; j++) {
+		double t = (double)j * from / to;
+		size_t i = (size_t)t;
+		double a = t - (double)i;
+
+		if (i + 1 >= n) {
+			q[j] = p[n - 1];
+			continue;
+		}
+		q[j].x = p[i].x + a * (p[i + 1].x - p[i].x);
+		q[j].y = p[i].y + a * (p[i + 1].y - p[i].y);
+		q[j].dir = pm_wrap(p[i].dir + a * pm_wrap(p[i + 1].dir -
+		    p[i].dir));
+	}
+	*nout = m;
+	return q;
+}
+
+/*
+ * The engine's target rows su (nu steps at engine_rate) as n steps at
+ * RATE for the stretch measure: a row after the last step's where no
+ * jump came between the two steps' times, another row where one did, so
+ * that stretches keep their length in time.
+ */
+static void
+stretches_back(const long *su, size_t nu, long *src, size_t n)
+{
+	size_t k = 0;
+
+	for (size_t i = 0; i < n; i++) {
+		size_t to = (size_t)((double)i * engine_rate / RATE);
+		int jump = i == 0;
+
+		for (to = to < nu ? to : nu - 1; k < to; k++)
+			jump |= su[k + 1] < 0 || su[k + 1] != su[k] + 1;
+		src[i] = su[to] < 0 ? -1 : i == 0 || src[i - 1] < 0 ? 0 :
+		    src[i - 1] + (jump ? 2 : 1);
+	}
+}
+
 /* The engine's parameters for the run (--paper, --look, --detail...). */
 static struct pm_params engine_params;
 
@@ -569,18 +625,25 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 	struct pm_behavior *b;
 	struct pm_params p = engine_params;
 	enum pm_error e = PM_OK;
-	struct pm_pose *mu = scaled_copy(ma, na, engine_units);
-	struct pm_pose *ru = scaled_copy(ra, na, engine_units);
+	struct pm_pose *ms = scaled_copy(ma, na, engine_units);
+	struct pm_pose *rs = scaled_copy(ra, na, engine_units);
+	size_t nu;
+	struct pm_pose *mu = resampled(ms, na, RATE, engine_rate, &nu);
+	struct pm_pose *ru = resampled(rs, na, RATE, engine_rate, &nu);
+
+	free(rs);
+	free(ms);
+	p.rate = engine_rate;
 
 	if (tune_trials > 0) {
 		struct pm_tune_report rep;
 
-		e = pm_tune(mu, ru, NULL, na, &p, tune_trials, &rep);
+		e = pm_tune(mu, ru, NULL, nu, &p, tune_trials, &rep);
 		if (e == PM_OK)
 			tuned_print(k, &p, &rep);
 	}
 	if (e == PM_OK)
-		e = pm_behavior_new(&b, mu, ru, na, &p);
+		e = pm_behavior_new(&b, mu, ru, nu, &p);
 	free(ru);
 	free(mu);
 
@@ -632,8 +695,13 @@ drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
 	struct pm_cast *c = NULL;
 	struct pm_synth *s = NULL;
 	struct pm_step_info info;
-	struct pm_pose *mu = scaled_copy(m, n, engine_units);
+	struct pm_pose *ms = scaled_copy(m, n, engine_units);
+	size_t nu;
+	struct pm_pose *mu = resampled(ms, n, RATE, engine_rate, &nu);
+	struct pm_pose *ru = xcalloc(nu, sizeof *ru);
+	long *su = xcalloc(nu, sizeof *su);
 
+	free(ms);
 	if (open_stage ? pm_synth_new(&s, b, NULL) != PM_OK :
 	    pm_cast_new(&c, 1, engine_units * PUP_STAGE_W,
 	    engine_units * PUP_STAGE_H, 0) != PM_OK ||
@@ -641,16 +709,32 @@ drive(const struct pm_behavior *b, const struct pm_pose *m, size_t n,
 		fprintf(stderr, "fidelity: out of memory\n");
 		exit(2);
 	}
-	for (size_t i = 0; i < n; i++) {
+	for (size_t i = 0; i < nu; i++) {
 		if (open_stage)
-			pm_synth_step(s, &mu[i], &r[i], &info);
+			pm_synth_step(s, &mu[i], &ru[i], &info);
 		else
-			pm_cast_step(c, &mu[i], &r[i], &info);
-		r[i].x /= engine_units;
-		r[i].y /= engine_units;
-		if (src != NULL)
-			src[i] = info.source;
+			pm_cast_step(c, &mu[i], &ru[i], &info);
+		ru[i].x /= engine_units;
+		ru[i].y /= engine_units;
+		su[i] = info.source;
 	}
+	if (engine_rate == RATE) {
+		memcpy(r, ru, n * sizeof *r);
+		if (src != NULL)
+			memcpy(src, su, n * sizeof *src);
+	} else {
+		size_t nb;
+		struct pm_pose *back = resampled(ru, nu, engine_rate, RATE,
+		    &nb);
+
+		for (size_t i = 0; i < n; i++)
+			r[i] = back[i < nb ? i : nb - 1];
+		free(back);
+		if (src != NULL)
+			stretches_back(su, nu, src, n);
+	}
+	free(su);
+	free(ru);
 	free(mu);
 	pm_synth_free(s);
 	pm_cast_free(c);
@@ -1397,7 +1481,8 @@ static void
 usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
-	    "[--quantiles] [--open] [--delay-engine S] [--units F] [--style N] "
+	    "[--quantiles] [--open] [--delay-engine S] [--units F] "
+	    "[--engine-rate R] [--style N] "
 	    "[--evaluation-seed N] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
@@ -1419,6 +1504,21 @@ delay_steps(const char *arg)
 		exit(2);
 	}
 	return (size_t)lround(v * RATE);
+}
+
+/* --engine-rate R: samples per second from 10 to 1000. */
+static double
+rate_of(const char *arg)
+{
+	char *end;
+	double v = strtod(arg, &end);
+
+	if (end == arg || *end != '\0' || !(v >= 10 && v <= 1000)) {
+		fprintf(stderr, "fidelity: --engine-rate: %s is not a rate "
+		    "from 10 to 1000 Hz\n", arg);
+		exit(2);
+	}
+	return v;
 }
 
 /* --units F: a factor from 0.001 to 1000. */
@@ -1586,6 +1686,8 @@ main(int argc, char **argv)
 			engine_delay = delay_steps(argv[++i]);
 		else if (strcmp(argv[i], "--units") == 0 && i + 1 < argc)
 			engine_units = units_factor(argv[++i]);
+		else if (strcmp(argv[i], "--engine-rate") == 0 && i + 1 < argc)
+			engine_rate = rate_of(argv[++i]);
 		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
 			char *end;
 

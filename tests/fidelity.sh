@@ -123,4 +123,29 @@ run "$F" --units 0
 [ $rc -eq 2 ] && grep -q 'fidelity: --units: 0 is not a factor' "$TMP/err" &&
     ok || fail "rc $rc: $(cat "$TMP/err")"
 
+# Nor on its rate: shown the puppeteers sampled 60 or 120 times a second
+# (params.rate too), every kind scores within 1.5 times its score at 40
+# (measured 0.88-1.24 times) and the sum within a quarter (1.121 and
+# 0.958 against 1.058).
+begin fidelity-engine-rate
+"$F" --quick --engine-rate 60 >"$TMP/r60" 2>&1 &&
+"$F" --quick --engine-rate 120 >"$TMP/r120" 2>&1 || fail "a run failed"
+scores() { awk '/^summary/ { t = 1; next } t && NF == 0 { t = 0 } t && NF > 5 && $1 != "kind" { print $1, $2 }' "$1"; }
+scores "$TMP/quick" >"$TMP/s40"
+why=
+for r in 60 120; do
+	scores "$TMP/r$r" | paste -d' ' "$TMP/s40" - | awk -v r="$r" '
+	    NF != 4 || $1 != $3 { print "rows at " r; bad = 1; next }
+	    { a += $2; b += $4 }
+	    !($4 <= 1.5 * $2) { print $1 " " $4 " at " r " Hz, " $2 " at 40"; bad = 1 }
+	    END { if (NR != 7 || b > 1.25 * a || b < 0.75 * a) {
+		print "sum " b " at " r " Hz, " a " at 40"; bad = 1 }
+		exit bad }' >>"$TMP/why-rate" || why=1
+done
+[ -z "$why" ] && ok || fail "$(cat "$TMP/why-rate")"
+begin fidelity-bad-rate
+run "$F" --engine-rate 5
+[ $rc -eq 2 ] && grep -q 'fidelity: --engine-rate: 5 is not a rate' "$TMP/err" &&
+    ok || fail "rc $rc: $(cat "$TMP/err")"
+
 finish
