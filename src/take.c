@@ -379,7 +379,7 @@ parse_param(struct reader *r, struct take *t, char *val)
 		    "from %g to %g%s", val, quote(q, sizeof q, v),
 		    info->type == PM_PARAM_INT ? " whole" : "", info->min,
 		    info->max, strcmp(val, "units") == 0 ?
-		    ", -1 or above 0" : "");
+		    ", -1 or at least 1e-09" : "");
 		return -1;
 	}
 	return 0;

@@ -253,7 +253,7 @@ test_still_main(void **state)
 	pup_demo_free(d);
 }
 
-/* -1 learns, above 0 is taken as it is, anything else is refused. */
+/* -1 learns, 1e-9 and more are taken as they are, the rest refused. */
 static void
 test_range(void **state)
 {
@@ -261,7 +261,7 @@ test_range(void **state)
 	struct pm_behavior *b;
 	struct pm_params p;
 	char why[256];
-	static const double bad[] = { 0, -0.5, -2, -1e-9, NAN, INFINITY };
+	static const double bad[] = { 0, -0.5, -2, -1e-9, 1e-10, NAN, INFINITY };
 
 	(void)state;
 	pm_params_default(&p);
@@ -273,7 +273,7 @@ test_range(void **state)
 		assert_int_equal(pm_params_explain(&p, why, sizeof why),
 		    PM_ERR_PARAM);
 		if (strstr(why, "units") == NULL ||
-		    strstr(why, "-1 or above 0") == NULL)
+		    strstr(why, "-1 or at least 1e-09") == NULL)
 			fail_msg("%s", why);
 		assert_int_equal(pm_behavior_new(&b, d->tm, d->tr, d->nt, &p),
 		    PM_ERR_PARAM);

@@ -194,7 +194,7 @@ for line in 'param: sideways 3' 'param: smooth 99' 'param: smooth 2.5' \
 	run "$PM" info "$TMP/badp.take"
 	case $line in
 	*sideways*) want="badp.take:1: unknown engine parameter 'sideways'" ;;
-	*units*) want="badp.take:1: param units: .* is not a number from -1 to 1e+09, -1 or above 0$" ;;
+	*units*) want="badp.take:1: param units: .* is not a number from -1 to 1e+09, -1 or at least 1e-09$" ;;
 	param*) want='badp.take:1: param [a-z_]*: .* is not a .*number from' ;;
 	*) want="badp.take:1: tuned '.*' is not a score" ;;
 	esac

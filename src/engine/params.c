@@ -131,9 +131,9 @@ param_valid(const struct pm_param_info *q, double v)
 {
 	if (!isfinite(v) || v < q->min || v > q->max)
 		return 0;
-	/* The one range with a hole: -1 learns, or a scale above 0. */
+	/* The one range with a hole: -1 learns, or a scale of 1e-9 on. */
 	if (q->offset == offsetof(struct pm_params, units) && v != -1 &&
-	    v <= 0)
+	    v < 1e-9)
 		return 0;
 	return q->type != PM_PARAM_INT || v == floor(v);
 }
@@ -248,7 +248,7 @@ pm_params_explain(const struct pm_params *p, char *buf, size_t size)
 	    q->type == PM_PARAM_INT ? "an integer" : "a number", q->min,
 	    q->max, strcmp(q->name, "balance_k0") == 0 ?
 	    " and at most balance_kmax" : strcmp(q->name, "units") == 0 ?
-	    ", -1 or above 0" : "", q->doc);
+	    ", -1 or at least 1e-09" : "", q->doc);
 	return PM_ERR_PARAM;
 }
 
