@@ -132,6 +132,8 @@ SHELL_TESTS = \
 	tests/live.sh \
 	tests/fidelity.sh \
 	tests/fidelity-sets.sh \
+	tests/fidelity-units.sh \
+	tests/fidelity-rate.sh \
 	tests/tune.sh \
 	tests/plot.sh \
 	tests/no-cycles.sh \

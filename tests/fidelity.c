@@ -47,7 +47,8 @@
  * --style N has other hands play every puppeteer (1 slow and wide, 2
  * quick and close: puppeteer_set_style()), puppeteers no default was
  * chosen on; --units F shows the engine the world in units F times
- * smaller, --engine-rate R sampled R times a second (tests/fidelity.sh);
+ * smaller, --engine-rate R sampled R times a second
+ * (tests/fidelity-units.sh, tests/fidelity-rate.sh);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
  * engine with the paper's parameters (pm_params_paper()); --look,
  * --detail, --smooth, --look-lag, --present, --near and --target set one

@@ -5,8 +5,9 @@
 # keep still when the user does, jitter no more than the puppeteers, go
 # round the main character nearly as fast as they do, and be recognised
 # as the kinds they were trained on; and its measures measure.  The
-# benchmark's other sets and options are fidelity-sets.sh (two scripts,
-# each well within the test timeout under the sanitizers).
+# benchmark's other sets and options are fidelity-sets.sh, its units
+# fidelity-units.sh and its rates fidelity-rate.sh (scripts of their
+# own, each well within the test timeout under the sanitizers).
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 begin fidelity-floor
@@ -99,53 +100,5 @@ awk '/^  kind .*off$/ { t = 1; next }
     END { exit !found || bad }' "$TMP/out" >"$TMP/why"
 seen=$?
 [ $rc -eq 0 ] && [ $seen -eq 0 ] && ok || fail "rc $rc: $(cat "$TMP/why")"
-
-# The engine learns its units (params.units): shown the same puppeteers
-# in units 4 or 256 times smaller, it scores the same, byte for byte (64
-# is a power of two, so the world it plays is the same bit for bit).
-# With its units as given the follower trails at 256 (0.81 against
-# 0.44), so the check can fail.
-begin fidelity-units
-F=$TOP_BUILDDIR/tests/fidelity
-"$F" --quick --units 4 >"$TMP/u4" 2>&1 &&
-"$F" --quick --units 256 >"$TMP/u256" 2>&1 &&
-"$F" --quick --units 4 --set units=1 >"$TMP/g4" 2>&1 &&
-"$F" --quick --units 256 --set units=1 >"$TMP/g256" 2>&1 || fail "a run failed"
-follower() { awk '/^summary/ { t = 1 } t && $1 == "follower" { print $2; exit }' "$1"; }
-if ! cmp -s "$TMP/u4" "$TMP/u256"; then
-	fail "learnt units: 4 and 256 differ: $(diff "$TMP/u4" "$TMP/u256" | head -4)"
-elif ! awk -v a="$(follower "$TMP/g4")" -v b="$(follower "$TMP/g256")" \
-    'BEGIN { exit !(b > 1.5 * a) }'; then
-	fail "units as given: the follower $(follower "$TMP/g4") at 4, $(follower "$TMP/g256") at 256"
-else ok; fi
-begin fidelity-bad-units
-run "$F" --units 0
-[ $rc -eq 2 ] && grep -q 'fidelity: --units: 0 is not a factor' "$TMP/err" &&
-    ok || fail "rc $rc: $(cat "$TMP/err")"
-
-# Nor on its rate: shown the puppeteers sampled 60 or 120 times a second
-# (params.rate too), every kind scores within 1.5 times its score at 40
-# (measured 0.88-1.24 times) and the sum within a quarter (1.121 and
-# 0.958 against 1.058).
-begin fidelity-engine-rate
-"$F" --quick --engine-rate 60 >"$TMP/r60" 2>&1 &&
-"$F" --quick --engine-rate 120 >"$TMP/r120" 2>&1 || fail "a run failed"
-scores() { awk '/^summary/ { t = 1; next } t && NF == 0 { t = 0 } t && NF > 5 && $1 != "kind" { print $1, $2 }' "$1"; }
-scores "$TMP/quick" >"$TMP/s40"
-why=
-for r in 60 120; do
-	scores "$TMP/r$r" | paste -d' ' "$TMP/s40" - | awk -v r="$r" '
-	    NF != 4 || $1 != $3 { print "rows at " r; bad = 1; next }
-	    { a += $2; b += $4 }
-	    !($4 <= 1.5 * $2) { print $1 " " $4 " at " r " Hz, " $2 " at 40"; bad = 1 }
-	    END { if (NR != 7 || b > 1.25 * a || b < 0.75 * a) {
-		print "sum " b " at " r " Hz, " a " at 40"; bad = 1 }
-		exit bad }' >>"$TMP/why-rate" || why=1
-done
-[ -z "$why" ] && ok || fail "$(cat "$TMP/why-rate")"
-begin fidelity-bad-rate
-run "$F" --engine-rate 5
-[ $rc -eq 2 ] && grep -q 'fidelity: --engine-rate: 5 is not a rate' "$TMP/err" &&
-    ok || fail "rc $rc: $(cat "$TMP/err")"
 
 finish
