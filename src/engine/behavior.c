@@ -384,11 +384,13 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	/* From here on the demonstration is in the behaviour's units. */
 	b->units = p->units > 0 ? p->units :
 	    pm_learn_units(main, skip, n, p->rate, scratch);
-	if ((um = in_units(main, n, b->units)) == NULL ||
-	    (ur = in_units(reactor, n, b->units)) == NULL)
-		goto fail;
-	main = um;
-	reactor = ur;
+	if (b->units != 1) {
+		if ((um = in_units(main, n, b->units)) == NULL ||
+		    (ur = in_units(reactor, n, b->units)) == NULL)
+			goto fail;
+		main = um;
+		reactor = ur;
+	}
 	b->main0 = main[0];
 	b->reactor0 = reactor[0];
 	for (int d = 0; d < PM_DIMS; d++) {
