@@ -329,7 +329,6 @@ app_activate(struct app *a, struct take *t, const char *name)
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
 	a->active_tuned = a->active.tuned;
-	a->tuned_now = tu.tuned;
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
@@ -539,6 +538,7 @@ static void
 review_accept(struct app *a)
 {
 	struct take t = a->review;
+	int tunes = take_tunes_now(&t, a->train_flags);
 
 	take_init(&a->review);
 	if (app_activate(a, &t, a->review_name) != 0) {
@@ -547,7 +547,7 @@ review_accept(struct app *a)
 	}
 	start_play(a);
 	/* The recorder saved it untuned: save it with what it plays. */
-	if (a->tuned_now) {
+	if (tunes && a->active.tuned) {
 		char err[256];
 
 		if (store_save(a->store, a->review_name, &a->active, 1, err,

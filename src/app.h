@@ -96,7 +96,6 @@ struct app {
 	enum app_mode mode;
 	unsigned train_flags;		/* take_train()'s, for every behaviour */
 	int active_tuned;		/* the active behaviour plays tuned */
-	int tuned_now;			/* ... and was tuned as it came */
 	/*
 	 * Called (if set) before work that stalls the loop, such as
 	 * tuning, so that the front end can show a->message first.

@@ -283,11 +283,11 @@ test_record_accept_tunes(void **state)
 	ticks(a, 40);
 	assert_true(a->info.situation_count > 0);
 	busy[0] = '\0';
+	assert_false(take_tunes_now(&back, a->train_flags));
 	a->busy = note_busy;
 	assert_int_equal(app_activate(a, &back, name), 0);
 	a->busy = NULL;
 	assert_string_equal(busy, "");
-	assert_int_equal(a->tuned_now, 0);
 	assert_true(a->active_tuned);
 	if (strstr(a->message, ", tuned)") == NULL)
 		fail_msg("%s", a->message);
