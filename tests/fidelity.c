@@ -1492,46 +1492,20 @@ usage(void)
 	exit(2);
 }
 
-/* --delay-engine S: seconds from 0 to 2, in steps. */
-static size_t
-delay_steps(const char *arg)
-{
-	char *end;
-	double v = strtod(arg, &end);
-
-	if (end == arg || *end != '\0' || !(v >= 0 && v <= 2)) {
-		fprintf(stderr, "fidelity: --delay-engine: %s is not a number "
-		    "of seconds from 0 to 2\n", arg);
-		exit(2);
-	}
-	return (size_t)lround(v * RATE);
-}
-
-/* --engine-rate R: samples per second from 10 to 1000. */
+/*
+ * The number arg of option opt, from lo to hi; anything else exits 2
+ * with one line naming the option, saying it is not what (and unit).
+ */
 static double
-rate_of(const char *arg)
+number_in(const char *opt, const char *arg, double lo, double hi,
+    const char *what, const char *unit)
 {
 	char *end;
 	double v = strtod(arg, &end);
 
-	if (end == arg || *end != '\0' || !(v >= 10 && v <= 1000)) {
-		fprintf(stderr, "fidelity: --engine-rate: %s is not a rate "
-		    "from 10 to 1000 Hz\n", arg);
-		exit(2);
-	}
-	return v;
-}
-
-/* --units F: a factor from 0.001 to 1000. */
-static double
-units_factor(const char *arg)
-{
-	char *end;
-	double v = strtod(arg, &end);
-
-	if (end == arg || *end != '\0' || !(v >= 0.001 && v <= 1000)) {
-		fprintf(stderr, "fidelity: --units: %s is not a factor from "
-		    "0.001 to 1000\n", arg);
+	if (end == arg || *end != '\0' || !(v >= lo && v <= hi)) {
+		fprintf(stderr, "fidelity: %s: %s is not %s from %g to %g%s\n",
+		    opt, arg, what, lo, hi, unit);
 		exit(2);
 	}
 	return v;
@@ -1683,12 +1657,20 @@ main(int argc, char **argv)
 		else if (strcmp(argv[i], "--open") == 0)
 			open_stage = 1;
 		else if (strcmp(argv[i], "--delay-engine") == 0 &&
-		    i + 1 < argc)
-			engine_delay = delay_steps(argv[++i]);
-		else if (strcmp(argv[i], "--units") == 0 && i + 1 < argc)
-			engine_units = units_factor(argv[++i]);
-		else if (strcmp(argv[i], "--engine-rate") == 0 && i + 1 < argc)
-			engine_rate = rate_of(argv[++i]);
+		    i + 1 < argc) {
+			engine_delay = (size_t)lround(RATE * number_in(argv[i],
+			    argv[i + 1], 0, 2, "a number of seconds", ""));
+			i++;
+		} else if (strcmp(argv[i], "--units") == 0 && i + 1 < argc) {
+			engine_units = number_in(argv[i], argv[i + 1], 0.001,
+			    1000, "a factor", "");
+			i++;
+		} else if (strcmp(argv[i], "--engine-rate") == 0 &&
+		    i + 1 < argc) {
+			engine_rate = number_in(argv[i], argv[i + 1], 10, 1000,
+			    "a rate", " Hz");
+			i++;
+		}
 		else if (strcmp(argv[i], "--style") == 0 && i + 1 < argc) {
 			char *end;
 
