@@ -461,15 +461,33 @@ draw_help(const struct app *a)
 	attr_set(A_NORMAL, 0, NULL);
 }
 
+/* Centre s on row y, cut at the width. */
+static void
+draw_centred(int y, const char *s)
+{
+	int len = (int)strlen(s);
+
+	mvaddnstr(y, COLS > len ? (COLS - len) / 2 : 0, s, COLS);
+}
+
+/*
+ * What it has and what it needs, on one line if it fits, else on two:
+ * a terminal too narrow for the line must still show the size it needs.
+ */
 static void
 draw_too_small(void)
 {
-	char line[128];
+	char sizes[64], line[128];
 
-	snprintf(line, sizeof line, "Terminal too small: %dx%d, need %dx%d",
-	    COLS, LINES, UI_MIN_COLS, UI_MIN_ROWS);
-	mvaddnstr(LINES / 2, COLS > (int)strlen(line) ?
-	    (COLS - (int)strlen(line)) / 2 : 0, line, COLS);
+	snprintf(sizes, sizeof sizes, "%dx%d, need %dx%d", COLS, LINES,
+	    UI_MIN_COLS, UI_MIN_ROWS);
+	snprintf(line, sizeof line, "Terminal too small: %s", sizes);
+	if ((int)strlen(line) <= COLS) {
+		draw_centred(LINES / 2, line);
+	} else {
+		draw_centred(LINES / 2 - (LINES > 1), "Terminal too small:");
+		draw_centred(LINES / 2 + (LINES == 1), sizes);
+	}
 }
 
 void

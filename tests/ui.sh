@@ -164,10 +164,14 @@ wait_for 'PLAY' || fail start
 T resize-window -t pm -x 100 -y 30
 if wait_for '^ {5,}\+-{80}\+$'; then
 	T resize-window -t pm -x 30 -y 10
-	if wait_for 'Terminal too small: 30x10'; then
-		T resize-window -t pm -x 80 -y 24
-		wait_for '^         \+-{60}\+$' && wait_for 'p play' && ok ||
-		    fail "not back"
+	if wait_for 'Terminal too small:' && wait_for '30x10, need 40x12'; then
+		# Narrower than the line: it breaks, and still says what it needs.
+		T resize-window -t pm -x 20 -y 6
+		if wait_for '^ *20x6, need 40x12'; then
+			T resize-window -t pm -x 80 -y 24
+			wait_for '^         \+-{60}\+$' && wait_for 'p play' &&
+			    ok || fail "not back"
+		else fail "the size it needs cut off at 20x6"; fi
 	else fail "no too-small message"; fi
 else fail "no wider stage"; fi
 
