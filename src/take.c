@@ -374,12 +374,11 @@ parse_param(struct reader *r, struct take *t, char *val)
 		return -1;
 	}
 	if (!parse_double(v, &x) || take_set_param(t, val, x) != 0) {
-		/* units has a hole in its range: -1 learns it. */
-		read_error(r, r->lineno, 0, "param %s: '%s' is not a%s number "
-		    "from %g to %g%s", val, quote(q, sizeof q, v),
-		    info->type == PM_PARAM_INT ? " whole" : "", info->min,
-		    info->max, strcmp(val, "units") == 0 ?
-		    ", -1 or at least 1e-09" : "");
+		char range[128];
+
+		pm_param_range(info, range, sizeof range);
+		read_error(r, r->lineno, 0, "param %s: '%s' is not %s", val,
+		    quote(q, sizeof q, v), range);
 		return -1;
 	}
 	return 0;

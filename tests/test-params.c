@@ -231,8 +231,9 @@ test_manual_lists_the_table(void **state)
 	fclose(f);
 	for (size_t i = 0; (q = pm_param_info(i)) != NULL; i++) {
 		snprintf(head, sizeof head, "%s, default %g; paper %g, range "
-		    "%g to %g", q->type == PM_PARAM_INT ? "int" : "double",
-		    q->def, q->paper, q->min, q->max);
+		    "%g to %g%s%s", q->type == PM_PARAM_INT ? "int" : "double",
+		    q->def, q->paper, q->min, q->max,
+		    q->also != NULL ? ", " : "", q->also != NULL ? q->also : "");
 		snprintf(doc, sizeof doc, "%c%s.", toupper((unsigned char)
 		    q->doc[0]), q->doc + 1);
 		snprintf(line, sizeof line, ".TP\n.BR %s \" (", q->name);
@@ -247,6 +248,58 @@ test_manual_lists_the_table(void **state)
 	free(page);
 }
 
+/*
+ * The range in words comes from the table; a parameter has `also` just
+ * where min..max is not the whole story: without it, min, max and a
+ * value between are all taken; with it, one of them, or 0, is refused.
+ */
+static void
+test_range_in_words(void **state)
+{
+	const struct pm_param_info *q;
+	char buf[128];
+	int n;
+
+	(void)state;
+	q = pm_param_find("smooth");
+	n = pm_param_range(q, buf, sizeof buf);
+	assert_string_equal(buf, "an integer from 1 to 64");
+	assert_int_equal(n, (int)strlen(buf));
+	pm_param_range(pm_param_find("units"), buf, sizeof buf);
+	assert_string_equal(buf, "a number from -1 to 1e+09, -1 or at least "
+	    "1e-09");
+	pm_param_range(pm_param_find("balance_k0"), buf, sizeof buf);
+	assert_string_equal(buf, "a number from 0 to 1e+09, at most "
+	    "balance_kmax");
+	/* Cut to the buffer, still a string; the length is the whole. */
+	assert_int_equal(pm_param_range(q, buf, 5), n);
+	assert_string_equal(buf, "an i");
+
+	for (size_t i = 0; (q = pm_param_info(i)) != NULL; i++) {
+		double mid = q->type == PM_PARAM_INT ?
+		    floor((q->min + q->max) / 2) : (q->min + q->max) / 2;
+		const double v[] = { q->min, mid, q->max, 0 };
+		int refused = 0;
+
+		for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
+			struct pm_params p;
+
+			if (v[k] < q->min || v[k] > q->max)
+				continue;
+			pm_params_default(&p);
+			/* balance_kmax's own range is whole: k0 is the bound. */
+			if (strcmp(q->name, "balance_kmax") == 0)
+				p.balance_k0 = 0;
+			refused += pm_params_set(&p, q->name, v[k]) != PM_OK ||
+			    pm_params_check(&p) != PM_OK;
+		}
+		if ((q->also != NULL) != (refused > 0))
+			fail_msg("%s: also %s, but %d of its range refused",
+			    q->name, q->also != NULL ? q->also : "NULL",
+			    refused);
+	}
+}
+
 int
 main(void)
 {
@@ -258,6 +311,7 @@ main(void)
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_older_caller),
 		cmocka_unit_test(test_manual_lists_the_table),
+		cmocka_unit_test(test_range_in_words),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -195,7 +195,8 @@ for line in 'param: sideways 3' 'param: smooth 99' 'param: smooth 2.5' \
 	case $line in
 	*sideways*) want="badp.take:1: unknown engine parameter 'sideways'" ;;
 	*units*) want="badp.take:1: param units: .* is not a number from -1 to 1e+09, -1 or at least 1e-09$" ;;
-	param*) want='badp.take:1: param [a-z_]*: .* is not a .*number from' ;;
+	*smooth*) want="badp.take:1: param smooth: .* is not an integer from 1 to 64$" ;;
+	param*) want='badp.take:1: param [a-z_]*: .* is not a number from' ;;
 	*) want="badp.take:1: tuned '.*' is not a score" ;;
 	esac
 	{ [ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&

@@ -14,10 +14,14 @@
 
 #define D(field, def, paper, min, max, doc) \
 	{ #field, PM_PARAM_DOUBLE, def, paper, min, max, doc, \
-	  offsetof(struct pm_params, field) }
+	  offsetof(struct pm_params, field), NULL }
+/* A double whose range has more to it than min and max (param_valid()). */
+#define DX(field, def, paper, min, max, also, doc) \
+	{ #field, PM_PARAM_DOUBLE, def, paper, min, max, doc, \
+	  offsetof(struct pm_params, field), also }
 #define I(field, def, paper, min, max, doc) \
 	{ #field, PM_PARAM_INT, def, paper, min, max, doc, \
-	  offsetof(struct pm_params, field) }
+	  offsetof(struct pm_params, field), NULL }
 
 /* In the order of struct pm_params; new fields go at the end of both. */
 static const struct pm_param_info params[] = {
@@ -36,7 +40,7 @@ static const struct pm_param_info params[] = {
 	    "weight of the change of movement direction"),
 	D(balance_target, 0.5, 0.5, 0.001, 0.999,
 	    "wanted share of steps chosen by situation"),
-	D(balance_k0, 1, 1, 0, 1e9,
+	DX(balance_k0, 1, 1, 0, 1e9, "at most balance_kmax",
 	    "initial balancing weight k, at most balance_kmax"),
 	D(balance_step, 0.02, 0.02, 1e-9, 1e9,
 	    "step of k per decision"),
@@ -79,11 +83,12 @@ static const struct pm_param_info params[] = {
 	    "units/s: hold the last target in stands if the demonstrator was slower; 0 never"),
 	D(frame_follow, -1, 1, -1, 1,
 	    "share of the main's frame turn a target's bearing follows; -1 learns it"),
-	D(units, -1, 1, -1, 1e9,
+	DX(units, -1, 1, -1, 1e9, "-1 or at least 1e-09",
 	    "world units per unit of the parameters with units; -1 learns it"),
 };
 
 #undef D
+#undef DX
 #undef I
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -131,7 +136,7 @@ param_valid(const struct pm_param_info *q, double v)
 {
 	if (!isfinite(v) || v < q->min || v > q->max)
 		return 0;
-	/* The one range with a hole: -1 learns, or a scale of 1e-9 on. */
+	/* The one hole in a range (its also says so): -1 learns, 1e-9 on. */
 	if (q->offset == offsetof(struct pm_params, units) && v != -1 &&
 	    v < 1e-9)
 		return 0;
@@ -231,6 +236,7 @@ pm_params_explain(const struct pm_params *p, char *buf, size_t size)
 	struct pm_params full;
 	long bad = params_first_bad(p, &full);
 	const struct pm_param_info *q;
+	char range[128];
 
 	if (size == 0)
 		return bad < 0 ? PM_OK : PM_ERR_PARAM;
@@ -243,13 +249,19 @@ pm_params_explain(const struct pm_params *p, char *buf, size_t size)
 		return PM_ERR_PARAM;
 	}
 	q = &params[bad];
-	snprintf(buf, size, "%s is %g: %s from %g to %g%s (%s)", q->name,
-	    param_read(q, &full),
-	    q->type == PM_PARAM_INT ? "an integer" : "a number", q->min,
-	    q->max, strcmp(q->name, "balance_k0") == 0 ?
-	    " and at most balance_kmax" : strcmp(q->name, "units") == 0 ?
-	    ", -1 or at least 1e-09" : "", q->doc);
+	pm_param_range(q, range, sizeof range);
+	snprintf(buf, size, "%s is %g: %s (%s)", q->name,
+	    param_read(q, &full), range, q->doc);
 	return PM_ERR_PARAM;
+}
+
+int
+pm_param_range(const struct pm_param_info *q, char *buf, size_t size)
+{
+	return snprintf(buf, size, "%s from %g to %g%s%s",
+	    q->type == PM_PARAM_INT ? "an integer" : "a number", q->min,
+	    q->max, q->also != NULL ? ", " : "",
+	    q->also != NULL ? q->also : "");
 }
 
 const struct pm_param_info *

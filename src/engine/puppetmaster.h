@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.5.0"
-#define PM_VERSION_NUMBER	500
+#define PM_VERSION		"0.5.1"
+#define PM_VERSION_NUMBER	501
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -335,13 +335,25 @@ struct pm_param_info {
 	enum pm_param_type type;
 	double def;		/* pm_params_default()'s value */
 	double paper;		/* pm_params_paper()'s value */
-	double min, max;	/* the range pm_params_check() allows */
+	double min, max;	/* the range pm_params_check() allows,
+				   with also */
 	const char *doc;	/* one line of documentation */
 	size_t offset;		/* offsetof(struct pm_params, the field) */
+	const char *also;	/* what else bounds the range, in words,
+				   or NULL: "-1 or at least 1e-09" for
+				   units, "at most balance_kmax" (0.5.1) */
 };
 
 const struct pm_param_info *pm_param_info(size_t i);
 const struct pm_param_info *pm_param_find(const char *name);
+
+/*
+ * The values q allows, in words, for a message: "an integer from 1 to
+ * 64", "a number from -1 to 1e+09, -1 or at least 1e-09".  The same
+ * snprintf() contract as pm_params_explain(); returns the length the
+ * whole text needs (0.5.1).
+ */
+int pm_param_range(const struct pm_param_info *q, char *buf, size_t size);
 
 /*
  * Set or read a field by name.  pm_params_set() refuses (PM_ERR_PARAM,
