@@ -273,8 +273,9 @@ cmd_bench(int argc, char **argv)
 	if (p.nrest != 0)
 		return cmd_usage_error("bench", "takes no file, got '%s'",
 		    p.rest[0]);
-	datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
-	datadir_path("walk.take", inpath, sizeof inpath);
+	if (datadir_find(DEFAULT_BEHAVIOR, behpath, sizeof behpath) != 0 ||
+	    datadir_find("walk.take", inpath, sizeof inpath) != 0)
+		return 1;
 	if (cmd_load_behavior(behpath, &beh) != 0)
 		return 1;
 	if (cmd_load_input(inpath, &in) != 0) {

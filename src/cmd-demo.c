@@ -71,9 +71,10 @@ cmd_demo(int argc, char **argv)
 		    "got %d", p.nrest);
 	if (p.nrest == 1)
 		snprintf(behpath, sizeof behpath, "%s", p.rest[0]);
-	else
-		datadir_path(DEFAULT_BEHAVIOR, behpath, sizeof behpath);
-	datadir_path(DEMO_INPUT, inpath, sizeof inpath);
+	else if (datadir_find(DEFAULT_BEHAVIOR, behpath, sizeof behpath) != 0)
+		return 1;
+	if (datadir_find(DEMO_INPUT, inpath, sizeof inpath) != 0)
+		return 1;
 
 	if (cmd_load_behavior(behpath, &beh) != 0)
 		return 1;

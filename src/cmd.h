@@ -48,6 +48,8 @@ int cmd_usage_error(const char *cmd, const char *fmt, ...)
  * directory; $PUPPETMASTER_DATADIR overrides both.  Returns buf.
  */
 char *datadir_path(const char *name, char *buf, size_t len);
+/* The same, or -1 with one line saying how to get them if it is not there. */
+int datadir_find(const char *name, char *buf, size_t len);
 
 /*
  * Read a take that must be a behaviour (reactor columns present) and

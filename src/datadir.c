@@ -7,8 +7,11 @@
  */
 #include "config.h"
 
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 #include "cmd.h"
 
@@ -21,4 +24,24 @@ datadir_path(const char *name, char *buf, size_t len)
 		dir = PM_DATADIR;
 	snprintf(buf, len, "%s/%s", dir, name);
 	return buf;
+}
+
+int
+datadir_find(const char *name, char *buf, size_t len)
+{
+	const char *dir = getenv("PUPPETMASTER_DATADIR");
+
+	datadir_path(name, buf, len);
+	if (access(buf, R_OK) == 0)
+		return 0;
+	/* Most often a build run from its own tree before make install. */
+	if (dir != NULL && *dir != '\0')
+		cmd_error("%s: %s (PUPPETMASTER_DATADIR is set to a folder "
+		    "without the bundled behaviours)", buf, strerror(errno));
+	else
+		cmd_error("%s: %s (the bundled behaviours are not installed: "
+		    "run 'make install', set PUPPETMASTER_DATADIR to the "
+		    "source's data folder, or name a take)", buf,
+		    strerror(errno));
+	return -1;
 }

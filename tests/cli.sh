@@ -55,6 +55,26 @@ else
 	    ok || fail "command after an option: rc $rc $(cat "$TMP/err")"
 fi
 
+# Without the bundled behaviours (a build run from its own tree before
+# make install, or PUPPETMASTER_DATADIR wrong), the commands that start on
+# them say so in one line, before any terminal is touched, and give 1.
+begin bundled-behaviours-missing-say-how
+bad=
+mkdir -p "$TMP/nodata"
+for args in "" "demo" "bench --quick"; do
+	# shellcheck disable=SC2086
+	PUPPETMASTER_DATADIR="$TMP/nodata" run "$PM" $args
+	if [ $rc -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+	    ! grep -q "nodata/.*\.take: No such file or directory (PUPPETMASTER_DATADIR is set to a folder without the bundled behaviours)$" "$TMP/err"
+	then bad="$bad [${args:-interface}: rc $rc $(cat "$TMP/err")]"; fi
+done
+# The walk alone missing: demo names it.
+cp "$TOP_SRCDIR/data/stalker.take" "$TMP/nodata/"
+PUPPETMASTER_DATADIR="$TMP/nodata" run "$PM" demo
+grep -q "nodata/walk.take: No such" "$TMP/err" ||
+    bad="$bad [walk: rc $rc $(cat "$TMP/err")]"
+[ -z "$bad" ] && ok || fail "$bad"
+
 # A missing take file (a path) is still bad input, not a usage error.
 begin missing-behaviour-file-exit-1
 run "$PM" "$TMP/none.take"
