@@ -48,7 +48,10 @@ int cmd_usage_error(const char *cmd, const char *fmt, ...)
  * directory; $PUPPETMASTER_DATADIR overrides both.  Returns buf.
  */
 char *datadir_path(const char *name, char *buf, size_t len);
-/* The same, or -1 with one line saying how to get them if it is not there. */
+/*
+ * datadir_path(), then 0 if the file is there to read, else -1 and one
+ * line saying how to get the bundled takes.
+ */
 int datadir_find(const char *name, char *buf, size_t len);
 
 /*

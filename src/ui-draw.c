@@ -484,9 +484,11 @@ draw_too_small(void)
 	snprintf(line, sizeof line, "Terminal too small: %s", sizes);
 	if ((int)strlen(line) <= COLS) {
 		draw_centred(LINES / 2, line);
+	} else if (LINES < 2) {
+		draw_centred(0, sizes);
 	} else {
-		draw_centred(LINES / 2 - (LINES > 1), "Terminal too small:");
-		draw_centred(LINES / 2 + (LINES == 1), sizes);
+		draw_centred(LINES / 2 - 1, "Terminal too small:");
+		draw_centred(LINES / 2, sizes);
 	}
 }
 
