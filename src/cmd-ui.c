@@ -244,8 +244,7 @@ cmd_ui(int argc, char **argv)
 	return 1;
 #endif
 
-	if (p.nrest == 0 && datadir_find(DEFAULT_BEHAVIOR, def,
-	    sizeof def) != 0)
+	if (p.nrest == 0 && datadir_check(path) != 0)
 		return 1;
 	if (store_open(&store, dir, err, sizeof err) != 0) {
 		cmd_error("%s", err);

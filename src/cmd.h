@@ -49,10 +49,11 @@ int cmd_usage_error(const char *cmd, const char *fmt, ...)
  */
 char *datadir_path(const char *name, char *buf, size_t len);
 /*
- * datadir_path(), then 0 if the file is there to read, else -1 and one
- * line saying how to get the bundled takes.
+ * datadir_path(), then datadir_check(): 0 if the file at path is there to
+ * read, else -1 and one line saying how to get the bundled takes.
  */
 int datadir_find(const char *name, char *buf, size_t len);
+int datadir_check(const char *path);
 
 /*
  * Read a take that must be a behaviour (reactor columns present) and

@@ -29,19 +29,24 @@ datadir_path(const char *name, char *buf, size_t len)
 int
 datadir_find(const char *name, char *buf, size_t len)
 {
+	return datadir_check(datadir_path(name, buf, len));
+}
+
+int
+datadir_check(const char *path)
+{
 	const char *dir = getenv("PUPPETMASTER_DATADIR");
 
-	datadir_path(name, buf, len);
-	if (access(buf, R_OK) == 0)
+	if (access(path, R_OK) == 0)
 		return 0;
 	/* Most often a build run from its own tree before make install. */
 	if (dir != NULL && *dir != '\0')
 		cmd_error("%s: %s (PUPPETMASTER_DATADIR is set to a folder "
-		    "without the bundled behaviours)", buf, strerror(errno));
+		    "without the bundled behaviours)", path, strerror(errno));
 	else
 		cmd_error("%s: %s (the bundled behaviours are not installed: "
 		    "run 'make install', set PUPPETMASTER_DATADIR to the "
-		    "source's data folder, or name a take)", buf,
+		    "source's data folder, or name a take)", path,
 		    strerror(errno));
 	return -1;
 }
