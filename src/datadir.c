@@ -15,14 +15,21 @@
 
 #include "cmd.h"
 
-char *
-datadir_path(const char *name, char *buf, size_t len)
+/* $PUPPETMASTER_DATADIR, or NULL if it is not set or empty. */
+static const char *
+datadir_override(void)
 {
 	const char *dir = getenv("PUPPETMASTER_DATADIR");
 
-	if (dir == NULL || *dir == '\0')
-		dir = PM_DATADIR;
-	snprintf(buf, len, "%s/%s", dir, name);
+	return dir != NULL && *dir != '\0' ? dir : NULL;
+}
+
+char *
+datadir_path(const char *name, char *buf, size_t len)
+{
+	const char *dir = datadir_override();
+
+	snprintf(buf, len, "%s/%s", dir != NULL ? dir : PM_DATADIR, name);
 	return buf;
 }
 
@@ -35,18 +42,19 @@ datadir_find(const char *name, char *buf, size_t len)
 int
 datadir_check(const char *path)
 {
-	const char *dir = getenv("PUPPETMASTER_DATADIR");
+	int e;
 
 	if (access(path, R_OK) == 0)
 		return 0;
+	e = errno;
 	/* Most often a build run from its own tree before make install. */
-	if (dir != NULL && *dir != '\0')
+	if (datadir_override() != NULL)
 		cmd_error("%s: %s (PUPPETMASTER_DATADIR is set to a folder "
-		    "without the bundled behaviours)", path, strerror(errno));
+		    "without the bundled behaviours)", path, strerror(e));
 	else
 		cmd_error("%s: %s (the bundled behaviours are not installed: "
 		    "run 'make install', set PUPPETMASTER_DATADIR to the "
 		    "source's data folder, or name a take)", path,
-		    strerror(errno));
+		    strerror(e));
 	return -1;
 }
