@@ -28,7 +28,8 @@ libpmengine_la_SOURCES = \
 	src/engine/transition.c \
 	src/engine/crowd.c \
 	src/engine/cast.c \
-	src/engine/tune.c
+	src/engine/tune.c \
+	src/engine/reaction.c
 
 lib_LTLIBRARIES = libpuppetmaster.la
 include_HEADERS = src/engine/puppetmaster.h
@@ -155,6 +156,7 @@ UNIT_TESTS = \
 	tests/test-behaviour \
 	tests/test-tune \
 	tests/test-units \
+	tests/test-reaction \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
@@ -270,6 +272,9 @@ tests_test_tune_LDADD = $(TEST_LIBS)
 tests_test_units_SOURCES = tests/test-units.c tests/puppeteer.c tests/puppeteer.h
 tests_test_units_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_units_LDADD = $(TEST_LIBS)
+tests_test_reaction_SOURCES = tests/test-reaction.c tests/puppeteer.c tests/puppeteer.h
+tests_test_reaction_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_reaction_LDADD = $(TEST_LIBS)
 tests_test_trim_SOURCES = tests/test-trim.c
 tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_trim_LDADD = $(TEST_LIBS)

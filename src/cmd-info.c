@@ -142,6 +142,23 @@ locale_utf8(void)
  * short stands, and reads as one that moves on.
  */
 #define INFO_STAND_SHOWN_S	2.0
+/* How late the reactor answers, and what it was learnt from. */
+static void
+print_reaction(const struct pm_behavior *b)
+{
+	double response, reaction = pm_behavior_reaction(b, &response);
+
+	printf("reaction:  %.3g s late, ", reaction);
+	if (pm_behavior_params(b)->reaction >= 0)
+		printf("as set\n");
+	else if (response < 0)
+		printf("learnt: the demonstrator never answered an approach "
+		    "(or the take is too short)\n");
+	else
+		printf("learnt: the demonstrator answered in %.3g s\n",
+		    response);
+}
+
 static void
 print_standing(const struct pm_behavior *b)
 {
@@ -177,6 +194,7 @@ print_look(const struct take *t)
 	    "as set" : pm_behavior_units(b) == 1 ?
 	    "as given (the main's pace is the defaults')" :
 	    "from the main's pace");
+	print_reaction(b);
 	print_standing(b);
 	pm_behavior_free(b);
 }

@@ -220,6 +220,19 @@ elif ! grep -q '^look: *relative to the main character' \
     "$TMP/out"; then fail "a follower's look: $(grep '^look' "$TMP/out")"
 elif ! grep '^placing:' "$TMP/out" | awk '{ exit !($2 >= 0.8) }'; then
 	fail "a follower's targets follow the turns: $(grep '^placing' "$TMP/out")"
+elif ! grep '^reaction:' "$TMP/out" | awk '{ exit !($2 >= 0 &&
+    $2 <= 0.25 && / s late, learnt: the demonstrator answered in /) }'; then
+	fail "a follower's reaction: $(grep '^reaction' "$TMP/out")"
+else ok; fi
+
+# A reaction set in the take is played as set, and info says so.
+begin info-reaction-as-set
+sed '4a\
+# param: reaction 0.2' "$TMP/beh.take" >"$TMP/late.take"
+run "$PM" info "$TMP/late.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^reaction: *0.2 s late, as set$' "$TMP/out"; then
+	fail "$(grep '^reaction' "$TMP/out")"
 else ok; fi
 
 # The same world in units 64 times smaller (centimetres for metres):

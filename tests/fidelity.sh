@@ -49,6 +49,29 @@ awk '/^response to the main/ { t = 1; next }
     END { if (seen != 3) { print seen " rows"; bad = 1 }; exit bad }' \
     "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
 
+# The engine answers an approach about when its puppeteer does
+# (params.reaction, learnt): within 60 ms for the follower, the circler
+# and the lover, as the puppeteer again does.  Placing targets on the
+# main character as it is (reaction 0) answers the follower's sooner
+# (107 ms).
+begin fidelity-engine-answers-in-time
+run "$TOP_BUILDDIR/tests/fidelity" --quick --set reaction=0
+cp "$TMP/out" "$TMP/now"
+awk '/^response to the main/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && ($1 == "follower" || $1 == "circler" || $1 == "lover") {
+	seen++
+	if (!($8 > -60 && $8 < 60 && $3 > 0.85)) {
+	    print $1 " engine " $2 " r " $3 " behind " $8; bad = 1 }
+    }
+    END { if (seen != 3) { print seen " rows"; bad = 1 }; exit bad }' \
+    "$TMP/quick" >"$TMP/why"
+awk '/^response to the main/ { t = 1; next }
+    t && NF == 0 { t = 0 }
+    t && $1 == "follower" && !($8 < -60) {
+	print "reaction 0: follower behind " $8 }' "$TMP/now" >>"$TMP/why"
+[ -s "$TMP/why" ] && fail "$(cat "$TMP/why")" || ok
+
 # The engine plays on the puppeteers' stage, as the program does: none
 # of its reactors is ever off it.  --open drives the synthesiser alone,
 # and the afraid (which flees through the walls there) is off it often.

@@ -291,24 +291,18 @@ drawn_in(double d)
 
 /*
  * near_scale draws relative positions in, d to d * s / (s + d), keeping
- * their direction, and pm_near_expand() gives them back; 0 leaves them.
+ * their direction; 0 leaves them.
  */
 static void
 test_near_scale(void **state)
 {
 	struct pm_frame f = { .rel_fwd = 6, .rel_left = 8 };	/* d = 10 */
 	float v[PM_DIMS];
-	double fwd, left;
 
 	(void)state;
 	pm_situation_vector(&f, 5, v);
 	close_to(v[0], 6 * 5.0 / 15, 1e-6);
 	close_to(v[1], 8 * 5.0 / 15, 1e-6);
-	fwd = v[0];
-	left = v[1];
-	pm_near_expand(5, &fwd, &left);
-	close_to(fwd, 6, 1e-5);
-	close_to(left, 8, 1e-5);
 	/* One unit nearer counts for more near than far. */
 	assert_true(drawn_in(3) - drawn_in(2) > 10 * (drawn_in(41) -
 	    drawn_in(40)));
@@ -316,10 +310,6 @@ test_near_scale(void **state)
 	f.rel_left = 0;
 	pm_situation_vector(&f, 0, v);
 	assert_true(v[0] == 41 && v[1] == 0);
-	fwd = 3;
-	left = -4;
-	pm_near_expand(0, &fwd, &left);
-	assert_true(fwd == 3 && left == -4);
 }
 
 static void

@@ -250,8 +250,8 @@ test_manual_lists_the_table(void **state)
 
 /*
  * The range in words comes from the table; a parameter has `also` just
- * where min..max is not the whole story: without it, min, max and a
- * value between are all taken; with it, one of them, or 0, is refused.
+ * where min..max is not the whole story: without it, min, max and two
+ * values between are all taken; with it, one of them, or 0, is refused.
  */
 static void
 test_range_in_words(void **state)
@@ -268,6 +268,8 @@ test_range_in_words(void **state)
 	pm_param_range(pm_param_find("units"), buf, sizeof buf);
 	assert_string_equal(buf, "a number from -1 to 1e+09, -1 or at least "
 	    "1e-09");
+	pm_param_range(pm_param_find("reaction"), buf, sizeof buf);
+	assert_string_equal(buf, "a number from -1 to 1, -1 or from 0 to 1");
 	pm_param_range(pm_param_find("balance_k0"), buf, sizeof buf);
 	assert_string_equal(buf, "a number from 0 to 1e+09, at most "
 	    "balance_kmax");
@@ -278,7 +280,10 @@ test_range_in_words(void **state)
 	for (size_t i = 0; (q = pm_param_info(i)) != NULL; i++) {
 		double mid = q->type == PM_PARAM_INT ?
 		    floor((q->min + q->max) / 2) : (q->min + q->max) / 2;
-		const double v[] = { q->min, mid, q->max, 0 };
+		double quarter = q->type == PM_PARAM_INT ?
+		    floor(q->min + (q->max - q->min) / 4) :
+		    q->min + (q->max - q->min) / 4;
+		const double v[] = { q->min, quarter, mid, q->max, 0 };
 		int refused = 0;
 
 		for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {

@@ -41,6 +41,8 @@ pm_behavior_free(struct pm_behavior *b)
 	free(b->orbit);
 	free(b->turn);
 	free(b->skipped);
+	free(b->react_fwd);
+	free(b->react_left);
 	free(b);
 }
 
@@ -248,6 +250,14 @@ pm_behavior_units(const struct pm_behavior *b)
 	return b->units;
 }
 
+double
+pm_behavior_reaction(const struct pm_behavior *b, double *response_s)
+{
+	if (response_s != NULL)
+		*response_s = b->response;
+	return (double)b->react_rows / b->p.rate;
+}
+
 int
 pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s)
 {
@@ -376,10 +386,13 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->bear_look = malloc(n * sizeof *b->bear_look);
 	b->orbit = malloc(n * sizeof *b->orbit);
 	b->turn = malloc(n * sizeof *b->turn);
+	b->react_fwd = malloc(n * sizeof *b->react_fwd);
+	b->react_left = malloc(n * sizeof *b->react_left);
 	mdir = malloc(n * sizeof *mdir);
 	scratch = malloc(n * sizeof *scratch);
 	if (b->detail == NULL || b->bear_look == NULL || b->orbit == NULL ||
-	    b->turn == NULL || mdir == NULL || scratch == NULL)
+	    b->turn == NULL || b->react_fwd == NULL || b->react_left == NULL ||
+	    mdir == NULL || scratch == NULL)
 		goto fail;
 	/* From here on the demonstration is in the behaviour's units. */
 	b->units = p->units > 0 ? p->units :
@@ -418,6 +431,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 			b->coh[d][i] = vc[d];
 		}
 		mdir[i] = f.mdir_reactor;
+		scratch[i] = f.frame_main;	/* for the targets, below */
 		b->bear_look[i] = (float)pm_wrap(reactor[i].dir -
 		    atan2(main[i].y - reactor[i].y, main[i].x - reactor[i].x));
 		/* Across a row skipped (lost) there is no step to take. */
@@ -430,6 +444,10 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		    bearing(&main[i - 1], &reactor[i - 1]));
 		b->turn[i] = (float)pm_wrap(f.frame_main - last_frame);
 	}
+
+	b->response = pm_learn_response(main, reactor, skip, n, p->rate);
+	b->react_rows = pm_reaction_rows(p, b->response);
+	pm_reaction_offsets(b, main, reactor, skip, scratch);
 
 	{
 		double ms = SPREAD_MIN_SPEED / p->rate;

@@ -104,21 +104,6 @@ pm_situation_vector(const struct pm_frame *f, double near_scale,
 	v[4] = (float)f->speed_reactor;
 }
 
-void
-pm_near_expand(double near_scale, double *fwd, double *left)
-{
-	double d = sqrt(*fwd * *fwd + *left * *left), u;
-
-	if (near_scale <= 0)
-		return;
-	/* Stored offsets are all nearer than s; rounding could reach it. */
-	if (d > 0.999 * near_scale)
-		d = 0.999 * near_scale;
-	u = near_scale / (near_scale - d);
-	*fwd *= u;
-	*left *= u;
-}
-
 /*
  * Far off, which side of the main character a reactor is on is its own
  * business: of the target at distance d, the reactor takes the distance

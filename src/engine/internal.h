@@ -60,6 +60,11 @@ void pm_frame_compute(struct pm_frame *f, const struct pm_pose *main,
  * reactor speed.
  */
 #define PM_DIMS 5
+/*
+ * params.near_scale: a relative offset at distance d is matched as one
+ * at d * s / (s + d), so that near the main character a unit counts for
+ * more than far off.  s = 0: unchanged.
+ */
 void pm_situation_vector(const struct pm_frame *f, double near_scale,
     float v[PM_DIMS]);
 
@@ -71,12 +76,6 @@ void pm_situation_vector(const struct pm_frame *f, double near_scale,
 void pm_keep_side(double scale, const struct pm_pose *m,
     const struct pm_pose *r, double progress, double *tx, double *ty);
 
-/*
- * params.near_scale: a relative offset at distance d is matched as one
- * at d * s / (s + d), so that near the main character a unit counts for
- * more than far off; pm_near_expand() undoes it.  s = 0: unchanged.
- */
-void pm_near_expand(double near_scale, double *fwd, double *left);
 void pm_coherence_vector(const struct pm_frame *f, float v[PM_DIMS]);
 
 /* Which of the PM_DIMS are angles (compared as wrapped differences). */
@@ -125,12 +124,12 @@ struct pm_behavior {
 	/*
 	 * Feature tables, one flat array per dimension so the search runs
 	 * along contiguous memory: sit[d][i], coh[d][i].  Generation reads
-	 * its targets from them too (relative position, drawn in, undone
-	 * by pm_near_expand(); relative look and speed from sit; normalised
-	 * look from coh), so a training row
+	 * its targets' look and speed from them too (relative look and
+	 * speed from sit, normalised look from coh), so a training row
 	 * costs 10 floats here, one for the detail, one for the look
-	 * relative to the way to the main character and two for the steps
-	 * round it and of its frame (orbit, turn): 56 bytes.
+	 * relative to the way to the main character, two for the steps
+	 * round it and of its frame (orbit, turn) and two for the target's
+	 * place (react_fwd, react_left): 64 bytes.
 	 */
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
@@ -160,7 +159,25 @@ struct pm_behavior {
 	int stand_hold;			/* hold while the main stands: the
 					   demonstrator stood then too */
 	long longest_stand;		/* rows: the main's longest stand */
+	double response;		/* s: the demonstrator's, -1 unknown */
+	long react_rows;		/* params.reaction, learnt if -1 */
+	float *react_fwd, *react_left;	/* the reactor relative to the main
+					   character react_rows before, in
+					   its frame then: the targets */
 };
+
+/*
+ * reaction.c: how soon the demonstrator x answered m's approach, s, or -1
+ * if the demonstration is too short or it never did; the reaction in
+ * rows params p ask for with that response; b's targets, react_rows after
+ * the main character's poses m and frames frame they are placed on.
+ */
+double pm_learn_response(const struct pm_pose *m, const struct pm_pose *x,
+    const unsigned char *skip, size_t n, double rate);
+long pm_reaction_rows(const struct pm_params *p, double response_s);
+void pm_reaction_offsets(struct pm_behavior *b, const struct pm_pose *m,
+    const struct pm_pose *x, const unsigned char *skip,
+    const double *frame);
 
 /* Where generation finds a target row's features. */
 #define PM_SIT_FWD	0

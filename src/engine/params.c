@@ -85,6 +85,8 @@ static const struct pm_param_info params[] = {
 	    "share of the main's frame turn a target's bearing follows; -1 learns it"),
 	DX(units, -1, 1, -1, 1e9, "-1 or at least 1e-09",
 	    "world units per unit of the parameters with units; -1 learns it"),
+	DX(reaction, -1, 0, -1, 1, "-1 or from 0 to 1",
+	    "s: targets are placed on the main as it was this long ago; -1 learns it"),
 };
 
 #undef D
@@ -136,9 +138,15 @@ param_valid(const struct pm_param_info *q, double v)
 {
 	if (!isfinite(v) || v < q->min || v > q->max)
 		return 0;
-	/* The one hole in a range (its also says so): -1 learns, 1e-9 on. */
+	/*
+	 * The holes in ranges (their also says so): -1 learns, and units
+	 * go on from 1e-9, a reaction from 0.
+	 */
 	if (q->offset == offsetof(struct pm_params, units) && v != -1 &&
 	    v < 1e-9)
+		return 0;
+	if (q->offset == offsetof(struct pm_params, reaction) && v != -1 &&
+	    v < 0)
 		return 0;
 	return q->type != PM_PARAM_INT || v == floor(v);
 }

@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.5.1"
-#define PM_VERSION_NUMBER	501
+#define PM_VERSION		"0.6.0"
+#define PM_VERSION_NUMBER	600
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
@@ -216,6 +216,17 @@ struct pm_params {
 				   within PM_UNITS_BAND of PM_UNITS_SPEED
 				   (-1; paper 1, the units as given;
 				   0.5.0) */
+	double reaction;	/* s: a target is placed on the main
+				   character as it was this long ago, and
+				   the training's targets are taken from
+				   the main character as it was as long
+				   before them, so that the reactor
+				   answers the main character's moves as
+				   late as its demonstrator did; -1 learns
+				   it from the demonstration's response
+				   (pm_behavior_reaction()); 0 places
+				   targets on the main character as it is
+				   (-1; paper 0; 0.6.0) */
 };
 
 /*
@@ -225,6 +236,15 @@ struct pm_params {
  */
 #define PM_UNITS_SPEED	22.5
 #define PM_UNITS_BAND	1.4142135623730951
+
+/*
+ * s: the engine's own response to a target that moves, and the longest
+ * reaction params.reaction -1 learns (an avoider that answers only a
+ * near approach reads as answering late, 0.5-1 s, and a reactor that
+ * late would be pressed into the walls).
+ */
+#define PM_REACTION_OWN	0.05
+#define PM_REACTION_MAX	0.25
 
 /* How the reactor's look is made (params.look_mode). */
 enum pm_look {
@@ -403,6 +423,19 @@ double pm_behavior_frame_follow(const struct pm_behavior *b);
 /* World units per unit of its parameters: params.units, learnt if -1
    (0.5.0). */
 double pm_behavior_units(const struct pm_behavior *b);
+
+/*
+ * The reaction time a behaviour plays with, in seconds: params.reaction,
+ * or if that is -1, learnt.  *response_s, if not NULL, gets how soon the
+ * demonstrator answered the main character's approach (the shift of up
+ * to 1 s that best matches the main character's step towards it over
+ * 0.25 s with its own step along that way), or -1 if the demonstration
+ * is too short to tell.  The reaction learnt is that response less
+ * PM_REACTION_OWN, the engine's own (its easing towards the target
+ * answers that much later than the target moves), within 0 and
+ * PM_REACTION_MAX (0.6.0).
+ */
+double pm_behavior_reaction(const struct pm_behavior *b, double *response_s);
 
 /*
  * Whether the reactor holds its place while the main character stands

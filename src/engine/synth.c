@@ -40,6 +40,14 @@ struct pm_synth {
 	double k;			/* balancing weight */
 	long n_situation, n_coherence;
 
+	/*
+	 * The main character's last react_rows + 1 poses, each with its
+	 * frame for dir: targets are placed on the oldest
+	 * (params.reaction).
+	 */
+	struct pm_pose *past;
+	long npast;			/* steps generated and committed */
+
 	struct pm_pose pending_main;	/* between propose and commit */
 	long pending_src;
 };
@@ -57,6 +65,7 @@ pm_synth_free(struct pm_synth *s)
 	free(s->acc);
 	free(s->raw);
 	free(s->look);
+	free(s->past);
 	free(s);
 }
 
@@ -82,8 +91,10 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->acc = malloc((b->p.plain_search ? b->n : 1) * sizeof *s->acc);
 	s->raw = malloc((size_t)b->p.smooth * sizeof *s->raw);
 	s->look = malloc((size_t)b->p.look_smooth * sizeof *s->look);
+	s->past = malloc((size_t)(b->react_rows + 1) * sizeof *s->past);
 	if (s->h.sit == NULL || s->h.coh == NULL || s->h.src == NULL ||
 	    s->acc == NULL || s->raw == NULL || s->look == NULL ||
+	    s->past == NULL ||
 	    pm_situation_init(&s->sit, b->n, b->p.window,
 	    !b->p.plain_search && (size_t)cap * b->n <= PM_PAIRS_MAX) != 0 ||
 	    pm_coherence_init(&s->coh, cap) != 0) {
@@ -198,8 +209,24 @@ frame_after(const struct pm_synth *s, const struct pm_pose *m)
 }
 
 /*
+ * The main character as the target is placed on, its frame for dir: as
+ * it was react_rows steps ago (or as early as there is), now at m in
+ * frame.
+ */
+static struct pm_pose
+anchor(struct pm_synth *s, const struct pm_pose *m, double frame)
+{
+	long cap = s->b->react_rows + 1, back = s->b->react_rows;
+
+	s->past[s->npast % cap] = (struct pm_pose){ m->x, m->y, frame };
+	if (back > s->npast)
+		back = s->npast;
+	return s->past[(s->npast - back) % cap];
+}
+
+/*
  * Move towards the target's relative position, placed in the main
- * character's frame as it is now, at the target's speed (more if it is
+ * character's frame as it was a reaction time ago, at the target's speed (more if it is
  * far behind); blend a jump out; smooth; add the target's path detail;
  * turn the look towards the target's, limited.
  */
@@ -211,8 +238,9 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	const struct pm_pose *r = &s->reactor_now;
 	double last_frame = pm_track_frame(&s->tm, &s->main_now);
 	double frame = frame_after(s, m);
-	double c = cos(frame), sn = sin(frame);
-	double fwd = b->sit[PM_SIT_FWD][g], left = b->sit[PM_SIT_LEFT][g];
+	struct pm_pose at = anchor(s, m, frame);
+	double c = cos(at.dir), sn = sin(at.dir);
+	double fwd = b->react_fwd[g], left = b->react_left[g];
 	double tx, ty, ux, uy, dist;
 	double v = b->sit[PM_SIT_SPEED_R][g], scale, sx = 0, sy = 0;
 	double detail = 0;
@@ -221,7 +249,6 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	int jump, held;
 	struct pm_pose out;
 
-	pm_near_expand(p->near_scale, &fwd, &left);
 	/*
 	 * At a jump the target's relative position and speed go on from
 	 * the old stretch's and blend into the new one's (inertialization),
@@ -253,10 +280,10 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	fwd = pm_blend(&s->blend[BLEND_FWD], fwd, jump, b->blend_keep, 0);
 	left = pm_blend(&s->blend[BLEND_LEFT], left, jump, b->blend_keep, 0);
 	v = pm_blend_speed(&s->blend[BLEND_SPEED], v, jump, b->blend_keep);
-	tx = m->x + c * fwd - sn * left;
-	ty = m->y + sn * fwd + c * left;
+	tx = at.x + c * fwd - sn * left;
+	ty = at.y + sn * fwd + c * left;
 	if (p->side_scale > 0)
-		pm_keep_side(p->side_scale, m, r, held ? 0 : b->orbit[g],
+		pm_keep_side(p->side_scale, &at, r, held ? 0 : b->orbit[g],
 		    &tx, &ty);
 	ux = tx - r->x;
 	uy = ty - r->y;
@@ -401,6 +428,8 @@ pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
 
 	if (!(isfinite(r.x) && isfinite(r.y) && isfinite(r.dir)))
 		r = s->h.count > 0 ? s->reactor_now : s->pending_main;
+	if (s->pending_src >= 0)
+		s->npast++;
 	history_push(s, &s->pending_main, &r, s->pending_src);
 }
 

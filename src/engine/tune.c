@@ -488,6 +488,11 @@ pm_tune(const struct pm_pose *main, const struct pm_pose *reactor,
 		cur.units = pm_learn_units(main, skip, n, cur.rate, scratch);
 		free(scratch);
 	}
+	/* The reaction too: a fold's rows would answer a little otherwise. */
+	if (cur.reaction == -1)
+		cur.reaction = (double)pm_reaction_rows(&cur,
+		    pm_learn_response(main, reactor, skip, n, cur.rate)) /
+		    cur.rate;
 	e = tuner_init(&t, main, reactor, skip, n, cur.rate, rep);
 	if (e == PM_OK) {
 		best = trial(&t, &cur, t.best_fold, &e);
