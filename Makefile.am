@@ -125,43 +125,50 @@ AM_TESTS_ENVIRONMENT = \
 	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
 	MAKE CC CFLAGS CXX CXXFLAGS;
 
+# The longest first (ui.sh and the live ones mostly wait on the
+# terminal), so that make -j starts them at once instead of ending on
+# them alone.
 SHELL_TESTS = \
+	tests/ui.sh \
+	tests/live.sh \
+	tests/fidelity-sets.sh \
+	tests/fidelity.sh \
+	tests/fidelity-rate.sh \
+	tests/fidelity-units.sh \
+	tests/tune.sh \
 	tests/cli.sh \
 	tests/bad-takes.sh \
 	tests/output-paths.sh \
 	tests/determinism.sh \
-	tests/live.sh \
-	tests/fidelity.sh \
-	tests/fidelity-sets.sh \
-	tests/fidelity-units.sh \
-	tests/fidelity-rate.sh \
-	tests/tune.sh \
 	tests/plot.sh \
 	tests/no-cycles.sh \
-	tests/ui.sh \
 	tests/library.sh \
 	tests/embed.sh \
 	tests/manuals.sh \
 	tests/licence.sh
-TESTS = $(SHELL_TESTS)
+TESTS =
+if HAVE_LIBLO
+TESTS += tests/tuio-live.sh
+endif
+TESTS += $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 
 if HAVE_CMOCKA
 UNIT_TESTS = \
+	tests/test-search \
+	tests/test-take \
+	tests/test-tune \
 	tests/test-features \
 	tests/test-params \
 	tests/test-haar \
 	tests/test-match \
-	tests/test-take \
 	tests/test-behaviour \
-	tests/test-tune \
 	tests/test-units \
 	tests/test-reaction \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
 	tests/test-recorder \
-	tests/test-search \
 	tests/test-transitions \
 	tests/test-frame \
 	tests/test-crowd \
@@ -325,7 +332,6 @@ endif
 # A reacTIVision-like TUIO sender playing scenarios for the tests.
 if HAVE_LIBLO
 check_PROGRAMS += tests/tuio-send
-TESTS += tests/tuio-live.sh
 tests_tuio_send_SOURCES = tests/tuio-send.c
 tests_tuio_send_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_tuio_send_LDADD = $(LIBLO_LIBS)

@@ -84,7 +84,8 @@ test)
 	install_missing
 	build
 	rc=0
-	make -j"$(nproc)" check || rc=$?
+	# Twice as many jobs as cores: the terminal tests mostly wait.
+	make -j"$((2 * $(nproc)))" check || rc=$?
 	if [ "$rc" -ne 0 ]; then
 		for trs in tests/*.trs; do
 			grep -q '^:test-result: \(FAIL\|ERROR\)' "$trs" &&
