@@ -194,9 +194,11 @@ near_weight(double near_scale, double fwd, double left)
 /*
  * The main character's frame once its pose m of this step is in: what
  * history_push() will make of it, from a copy of the track.  The target
- * row is the relation one step after the matched window, so it is placed
- * on the main character as it is now, not as it was a step ago (that
- * trailed a follower by the main character's step, 0.4 units at a walk).
+ * row is the relation one step after the matched window, so with no
+ * reaction time it is placed on the main character as it is now, not as
+ * it was a step ago (that trailed a follower by the main character's
+ * step, 0.4 units at a walk); a reaction time moves both the training's
+ * targets and their placing back together (reaction.c).
  */
 static double
 frame_after(const struct pm_synth *s, const struct pm_pose *m)
@@ -226,9 +228,9 @@ anchor(struct pm_synth *s, const struct pm_pose *m, double frame)
 
 /*
  * Move towards the target's relative position, placed in the main
- * character's frame as it was a reaction time ago, at the target's speed (more if it is
- * far behind); blend a jump out; smooth; add the target's path detail;
- * turn the look towards the target's, limited.
+ * character's frame as it was a reaction time ago, at the target's speed
+ * (more if it is far behind); blend a jump out; smooth; add the target's
+ * path detail; turn the look towards the target's, limited.
  */
 static struct pm_pose
 generate(struct pm_synth *s, long g, const struct pm_pose *m)
