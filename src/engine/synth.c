@@ -46,7 +46,6 @@ struct pm_synth {
 	 * (params.reaction).
 	 */
 	struct pm_pose *past;
-	long npast;			/* steps generated and committed */
 
 	struct pm_pose pending_main;	/* between propose and commit */
 	long pending_src;
@@ -218,12 +217,12 @@ frame_after(const struct pm_synth *s, const struct pm_pose *m)
 static struct pm_pose
 anchor(struct pm_synth *s, const struct pm_pose *m, double frame)
 {
-	long cap = s->b->react_rows + 1, back = s->b->react_rows;
+	/* Steps generated before this one: the first is the start's. */
+	long now = s->h.count - 1, cap = s->b->react_rows + 1;
+	long back = s->b->react_rows < now ? s->b->react_rows : now;
 
-	s->past[s->npast % cap] = (struct pm_pose){ m->x, m->y, frame };
-	if (back > s->npast)
-		back = s->npast;
-	return s->past[(s->npast - back) % cap];
+	s->past[now % cap] = (struct pm_pose){ m->x, m->y, frame };
+	return s->past[(now - back) % cap];
 }
 
 /*
@@ -430,8 +429,6 @@ pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
 
 	if (!(isfinite(r.x) && isfinite(r.y) && isfinite(r.dir)))
 		r = s->h.count > 0 ? s->reactor_now : s->pending_main;
-	if (s->pending_src >= 0)
-		s->npast++;
 	history_push(s, &s->pending_main, &r, s->pending_src);
 }
 
