@@ -188,7 +188,8 @@ begin take-bad-params
 bad=
 for line in 'param: sideways 3' 'param: smooth 99' 'param: smooth 2.5' \
     'param: smooth' 'param: look_lag fast' 'param: units 0' \
-    'param: units -0.5' 'tuned: 0.3' 'tuned: a b c' 'tuned: 0.3 0.5 0'; do
+    'param: units -0.5' 'param: reaction -0.5' 'param: reaction 2' \
+    'tuned: 0.3' 'tuned: a b c' 'tuned: 0.3 0.5 0'; do
 	{ echo "# $line"; grep -v '^# \(param\|tuned\):' "$TMP/tuned.take"; } \
 	    >"$TMP/badp.take"
 	run "$PM" info "$TMP/badp.take"
@@ -196,6 +197,7 @@ for line in 'param: sideways 3' 'param: smooth 99' 'param: smooth 2.5' \
 	*sideways*) want="badp.take:1: unknown engine parameter 'sideways'" ;;
 	*units*) want="badp.take:1: param units: .* is not a number from -1 to 1e+09, -1 or at least 1e-09$" ;;
 	*smooth*) want="badp.take:1: param smooth: .* is not an integer from 1 to 64$" ;;
+	*reaction*) want="badp.take:1: param reaction: .* is not a number from -1 to 1, -1 or from 0 to 1$" ;;
 	param*) want='badp.take:1: param [a-z_]*: .* is not a number from' ;;
 	*) want="badp.take:1: tuned '.*' is not a score" ;;
 	esac
