@@ -142,6 +142,7 @@ locale_utf8(void)
  * short stands, and reads as one that moves on.
  */
 #define INFO_STAND_SHOWN_S	2.0
+
 /* How late the reactor answers, and what it was learnt from. */
 static void
 print_reaction(const struct pm_behavior *b)
