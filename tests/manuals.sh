@@ -1,7 +1,8 @@
 #!/bin/sh
 # SPDX-License-Identifier: ISC
 # The manuals as configure wrote them: mandoc -Tlint finds nothing in
-# any, each carries this version, and none is left with an @VARIABLE@.
+# any, each carries this version, and none is left with an @VARIABLE@;
+# their sources keep theirs.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 if ! command -v mandoc >/dev/null; then
@@ -25,6 +26,21 @@ for page in puppetmaster.1 puppetmaster-take.5 puppetmaster.3; do
 		ok
 	fi
 done
+
+# The sources are not built pages: a page copied back over its source
+# (as a change to the built page can be) would fix the folder, the date
+# and the address of one build in the repository.
+begin sources-keep-their-variables
+bad=
+for src in "$TOP_SRCDIR"/man/*.in; do
+	grep -m 1 '^\.TH' "$src" | grep -q '@PM_DATE@ "puppetmaster @VERSION@"' ||
+	    bad="$bad $(basename "$src"):TH"
+done
+for v in @PM_PKGDATADIR@ @PACKAGE_BUGREPORT@; do
+	grep -q "$v" "$TOP_SRCDIR/man/puppetmaster.1.in" ||
+	    bad="$bad puppetmaster.1.in:$v"
+done
+[ -z "$bad" ] && ok || fail "filled in:$bad"
 
 begin files-names-every-bundled-take
 missing=
