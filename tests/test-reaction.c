@@ -30,10 +30,11 @@
  * keeps ahead of it: the main character walks at most 39 units/s).
  */
 static void
-late_pair(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag)
+late_pair_at(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag,
+    double rate)
 {
 	for (size_t i = 0; i < n; i++) {
-		double t = (double)i / RATE;
+		double t = (double)i / rate;
 
 		m[i] = (struct pm_pose){ 30 * sin(0.7 * t) + 8 * sin(2.3 * t),
 		    4 * sin(0.31 * t), 0 };
@@ -43,6 +44,12 @@ late_pair(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag)
 
 		r[i] = (struct pm_pose){ m[k].x + 30, m[k].y, PM_PI };
 	}
+}
+
+static void
+late_pair(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag)
+{
+	late_pair_at(m, r, n, lag, RATE);
 }
 
 static struct pm_behavior *
@@ -86,6 +93,35 @@ test_learns_the_response(void **state)
 			    lags[i], reaction, want);
 		pm_behavior_free(b);
 	}
+	free(m);
+	free(r);
+}
+
+/*
+ * At 1000 Hz (a take's fastest) the shifts are tried 10 rows apart, and
+ * a reactor 0.2 s late is still read within 5 ms.
+ */
+static void
+test_fast_rate(void **state)
+{
+	size_t n = 60 * 1000;
+	struct pm_pose *m = malloc(n * sizeof *m);
+	struct pm_pose *r = malloc(n * sizeof *r);
+	struct pm_behavior *b;
+	struct pm_params p;
+	double response;
+
+	(void)state;
+	assert_non_null(m);
+	assert_non_null(r);
+	late_pair_at(m, r, n, 200, 1000);
+	pm_params_default(&p);
+	p.rate = 1000;
+	assert_int_equal(pm_behavior_new(&b, m, r, n, &p), PM_OK);
+	pm_behavior_reaction(b, &response);
+	if (fabs(response - 0.2) > 0.005)
+		fail_msg("response %.4f s, want 0.2", response);
+	pm_behavior_free(b);
 	free(m);
 	free(r);
 }
@@ -141,7 +177,7 @@ test_set_or_unknown(void **state)
 	late_pair(m, r, ROWS, 8);
 	b = trained(m, r, NULL, ROWS, 0.1);
 	assert_true(fabs(pm_behavior_reaction(b, &response) - 0.1) < 1e-12);
-	assert_true(fabs(response - 0.2) <= 0.5 / RATE);
+	assert_true(response == -1);	/* not learnt: not needed */
 	pm_behavior_free(b);
 	b = trained(m, r, NULL, ROWS, 0);
 	assert_true(pm_behavior_reaction(b, NULL) == 0);
@@ -250,6 +286,7 @@ main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_learns_the_response),
+		cmocka_unit_test(test_fast_rate),
 		cmocka_unit_test(test_skipped_rows),
 		cmocka_unit_test(test_set_or_unknown),
 		cmocka_unit_test(test_answers_later),

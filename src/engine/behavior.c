@@ -445,7 +445,9 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		b->turn[i] = (float)pm_wrap(f.frame_main - last_frame);
 	}
 
-	b->response = pm_learn_response(main, reactor, skip, n, p->rate);
+	/* Only learnt if asked for: the tuner's folds are given it. */
+	b->response = p->reaction < 0 ?
+	    pm_learn_response(main, reactor, skip, n, p->rate) : -1;
 	b->react_rows = pm_reaction_rows(p, b->response);
 	pm_reaction_offsets(b, main, reactor, skip, scratch);
 

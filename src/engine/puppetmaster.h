@@ -430,10 +430,10 @@ double pm_behavior_units(const struct pm_behavior *b);
  * demonstrator answered the main character's approach (the shift of up
  * to 1 s that best matches the main character's step towards it over
  * 0.25 s with its own step along that way), or -1 if the demonstration
- * is too short to tell.  The reaction learnt is that response less
- * PM_REACTION_OWN, the engine's own (its easing towards the target
- * answers that much later than the target moves), within 0 and
- * PM_REACTION_MAX (0.6.0).
+ * is too short to tell, it never answered, or the reaction was set.
+ * The reaction learnt is that response less PM_REACTION_OWN, the
+ * engine's own (its easing towards the target answers that much later
+ * than the target moves), within 0 and PM_REACTION_MAX (0.6.0).
  */
 double pm_behavior_reaction(const struct pm_behavior *b, double *response_s);
 

@@ -20,6 +20,7 @@
 
 #define RESPONSE_SPAN_S		0.25	/* the steps compared, s */
 #define RESPONSE_MAX_S		1.0	/* the latest answer looked for */
+#define RESPONSE_SHIFTS_S	100	/* shifts tried per second, at most */
 
 /*
  * The main character's step towards the reactor over span rows ending at
@@ -59,6 +60,9 @@ pm_learn_response(const struct pm_pose *m, const struct pm_pose *x,
 {
 	size_t span = (size_t)fmax(1, lround(RESPONSE_SPAN_S * rate));
 	size_t most = (size_t)fmax(1, lround(RESPONSE_MAX_S * rate));
+	/* Every stride-th shift: at 1000 Hz, 100 sums over the take, not 1000. */
+	size_t stride = (size_t)fmax(1, lround(rate / RESPONSE_SHIFTS_S));
+	size_t shifts = most / stride;
 	double *a, *b, *corr, best = 0, shift;
 	size_t at = 0;
 
@@ -66,7 +70,7 @@ pm_learn_response(const struct pm_pose *m, const struct pm_pose *x,
 		return -1;
 	a = malloc(n * sizeof *a);
 	b = malloc(n * sizeof *b);
-	corr = malloc((most + 1) * sizeof *corr);
+	corr = malloc((shifts + 1) * sizeof *corr);
 	if (a == NULL || b == NULL || corr == NULL) {
 		free(a);
 		free(b);
@@ -75,25 +79,26 @@ pm_learn_response(const struct pm_pose *m, const struct pm_pose *x,
 	}
 	approach_steps(m, x, skip, n, span, a, b);
 	/* Not centred: standing still is no step either way. */
-	for (size_t s = 0; s <= most; s++) {
+	for (size_t j = 0; j <= shifts; j++) {
 		double sum = 0;
 
 		for (size_t i = span + most; i < n; i++)
-			sum += b[i] * a[i - s];
-		corr[s] = sum;
+			sum += b[i] * a[i - j * stride];
+		corr[j] = sum;
 		if (sum > best) {
 			best = sum;
-			at = s;
+			at = j;
 		}
 	}
 	shift = (double)at;
-	/* Between rows, where the parabola through the peak tops. */
-	if (at > 0 && at < most) {
+	/* Between shifts, where the parabola through the peak tops. */
+	if (at > 0 && at < shifts) {
 		double den = corr[at - 1] - 2 * corr[at] + corr[at + 1];
 
 		if (den < 0)
 			shift += 0.5 * (corr[at - 1] - corr[at + 1]) / den;
 	}
+	shift *= (double)stride;
 	free(a);
 	free(b);
 	free(corr);
