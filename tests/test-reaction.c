@@ -25,14 +25,22 @@
 #define ROWS	(60 * 40)
 
 /*
- * A main character pacing to and fro along x at changing speeds, and a
- * reactor 30 units ahead along x of where it was lag rows before (it
- * keeps ahead of it: the main character walks at most 39 units/s).
+ * n rows at rate Hz, allocated into *mp and *rp: a main character pacing
+ * to and fro along x at changing speeds, and a reactor 30 units ahead
+ * along x of where it was lag rows before (it keeps ahead of it: the main
+ * character walks at most 39 units/s).
  */
 static void
-late_pair_at(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag,
+late_pair(struct pm_pose **mp, struct pm_pose **rp, size_t n, size_t lag,
     double rate)
 {
+	struct pm_pose *m = malloc(n * sizeof *m);
+	struct pm_pose *r = malloc(n * sizeof *r);
+
+	assert_non_null(m);
+	assert_non_null(r);
+	*mp = m;
+	*rp = r;
 	for (size_t i = 0; i < n; i++) {
 		double t = (double)i / rate;
 
@@ -44,12 +52,6 @@ late_pair_at(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag,
 
 		r[i] = (struct pm_pose){ m[k].x + 30, m[k].y, PM_PI };
 	}
-}
-
-static void
-late_pair(struct pm_pose *m, struct pm_pose *r, size_t n, size_t lag)
-{
-	late_pair_at(m, r, n, lag, RATE);
 }
 
 static struct pm_behavior *
@@ -71,17 +73,14 @@ static void
 test_learns_the_response(void **state)
 {
 	static const size_t lags[] = { 0, 4, 8, 16 };
-	struct pm_pose *m = malloc(ROWS * sizeof *m);
-	struct pm_pose *r = malloc(ROWS * sizeof *r);
 
 	(void)state;
-	assert_non_null(m);
-	assert_non_null(r);
 	for (size_t i = 0; i < sizeof lags / sizeof lags[0]; i++) {
 		double want = (double)lags[i] / RATE, response, reaction;
 		struct pm_behavior *b;
+		struct pm_pose *m, *r;
 
-		late_pair(m, r, ROWS, lags[i]);
+		late_pair(&m, &r, ROWS, lags[i], RATE);
 		b = trained(m, r, NULL, ROWS, -1);
 		reaction = pm_behavior_reaction(b, &response);
 		if (fabs(response - want) > 0.5 / RATE)
@@ -92,9 +91,9 @@ test_learns_the_response(void **state)
 			fail_msg("lag %zu rows: reaction %.4f s, want %.4f",
 			    lags[i], reaction, want);
 		pm_behavior_free(b);
+		free(m);
+		free(r);
 	}
-	free(m);
-	free(r);
 }
 
 /*
@@ -105,16 +104,13 @@ static void
 test_fast_rate(void **state)
 {
 	size_t n = 60 * 1000;
-	struct pm_pose *m = malloc(n * sizeof *m);
-	struct pm_pose *r = malloc(n * sizeof *r);
+	struct pm_pose *m, *r;
 	struct pm_behavior *b;
 	struct pm_params p;
 	double response;
 
 	(void)state;
-	assert_non_null(m);
-	assert_non_null(r);
-	late_pair_at(m, r, n, 200, 1000);
+	late_pair(&m, &r, n, 200, 1000);
 	pm_params_default(&p);
 	p.rate = 1000;
 	assert_int_equal(pm_behavior_new(&b, m, r, n, &p), PM_OK);
@@ -133,17 +129,14 @@ test_fast_rate(void **state)
 static void
 test_skipped_rows(void **state)
 {
-	struct pm_pose *m = malloc(ROWS * sizeof *m);
-	struct pm_pose *r = malloc(ROWS * sizeof *r);
 	unsigned char *skip = calloc(ROWS, 1);
+	struct pm_pose *m, *r;
 	struct pm_behavior *b;
 	double response;
 
 	(void)state;
-	assert_non_null(m);
-	assert_non_null(r);
 	assert_non_null(skip);
-	late_pair(m, r, ROWS, 8);
+	late_pair(&m, &r, ROWS, 8, RATE);
 	for (size_t i = 1000; i < 1100; i++) {
 		skip[i] = 1;
 		m[i] = (struct pm_pose){ 5000, -5000, 0 };
@@ -165,16 +158,13 @@ test_skipped_rows(void **state)
 static void
 test_set_or_unknown(void **state)
 {
-	struct pm_pose *m = malloc(ROWS * sizeof *m);
-	struct pm_pose *r = malloc(ROWS * sizeof *r);
+	struct pm_pose *m, *r;
 	struct pm_behavior *b;
 	struct pm_params p;
 	double response;
 
 	(void)state;
-	assert_non_null(m);
-	assert_non_null(r);
-	late_pair(m, r, ROWS, 8);
+	late_pair(&m, &r, ROWS, 8, RATE);
 	b = trained(m, r, NULL, ROWS, 0.1);
 	assert_true(fabs(pm_behavior_reaction(b, &response) - 0.1) < 1e-12);
 	assert_true(response == -1);	/* not learnt: not needed */
