@@ -159,7 +159,8 @@ struct pm_behavior {
 	int stand_hold;			/* hold while the main stands: the
 					   demonstrator stood then too */
 	long longest_stand;		/* rows: the main's longest stand */
-	double response;		/* s: the demonstrator's, -1 unknown */
+	double response;		/* s: the demonstrator's, -1 unknown
+					   or not learnt (reaction set) */
 	long react_rows;		/* params.reaction, learnt if -1 */
 	float *react_fwd, *react_left;	/* the reactor relative to the main
 					   character react_rows before, in
