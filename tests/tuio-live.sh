@@ -206,16 +206,23 @@ obj 1 0 0.9 0.5 0
 obj 2 1 0.9 0.3 0
 frames 20
 EOF
+# The way back is a jump of about 70 units.  A step counts as one above
+# 30: a loaded machine that stalls the sender has it send the frames it
+# owes back to back (absolute deadlines), 0.5 units each, and a row then
+# moves some units at once (one such run failed at 2).  The first jump's
+# two rows go into the message, to see what moved.
 jumps=$(rows "$TMP/silent.take" | awk -F, '
     NR > 1 && $8 + 0 == 0 && plost == 0 &&
-    ($2 - px > 2 || px - $2 > 2 || $5 - prx > 2 || prx - $5 > 2) { n++ }
-    { px = $2; prx = $5; plost = $8 + 0 } END { print n + 0 }')
+    ($2 - px > 30 || px - $2 > 30 || $5 - prx > 30 || prx - $5 > 30) {
+	if (n++ == 0) first = " (" prev " then " $0 ")" }
+    { px = $2; prx = $5; plost = $8 + 0; prev = $0 }
+    END { print n + 0 first }')
 n=$(marked "$TMP/silent.take")
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ "$n" -lt 40 ]; then fail "$n rows marked lost in 1.5 s of silence"
 elif [ "$(rows "$TMP/silent.take" | awk -F, '$8 == 3 { n++ }
     END { print n + 0 }')" -ne "$n" ]; then fail "not both lost"
-elif [ "$jumps" -ne 0 ]; then fail "$jumps jumps recorded as moves"
+elif [ "${jumps%% *}" -ne 0 ]; then fail "$jumps jumps recorded as moves"
 elif ! near "$(last "$TMP/silent.take" 2)" 90 0.1; then
 	fail "not back: $(last "$TMP/silent.take" 2)"
 else ok; fi
