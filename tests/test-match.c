@@ -54,16 +54,22 @@ situation_share(const struct pm_params *p, struct pup_demo *f, size_t from,
 	return (double)nsit / (double)(to - from);
 }
 
-/* Over a long run, situation and coherence share the steps 1:1. */
+/*
+ * Over a long run, situation and coherence share the steps 1:1: the
+ * paper's balancing, without drift_share's veto, which takes more steps
+ * from the coherence (below).
+ */
 static void
 test_balance_holds_ratio(void **state)
 {
 	struct pup_demo *f = fixture_new(PUP_CIRCLER, 60 * 40, 240 * 40);
 	struct pm_params p;
-	double all, late, quarter;
+	double all, late, quarter, vetoed;
 
 	(void)state;
 	pm_params_default(&p);
+	vetoed = situation_share(&p, f, 1, f->ni);
+	p.drift_share = 0;
 	all = situation_share(&p, f, 1, f->ni);
 	late = situation_share(&p, f, f->ni / 2, f->ni);
 	print_message("situation share: %.3f overall, %.3f second half\n", all,
@@ -76,6 +82,83 @@ test_balance_holds_ratio(void **state)
 	quarter = situation_share(&p, f, 1, f->ni);
 	print_message("with target 0.25: %.3f\n", quarter);
 	assert_true(fabs(quarter - 0.25) < 0.03);
+	print_message("with drift_share's default: %.3f\n", vetoed);
+	assert_true(vetoed > all + 0.05);
+	pup_demo_free(f);
+}
+
+/*
+ * The afraid idles while the main character stands 40 units off, then
+ * the main character runs at it, at 15 units/s for 4 s, on the
+ * puppeteers' stage.  The least distance it lets the main character
+ * come to: the engine's through a cast on that stage, with or without
+ * drift_share (a step that plays on a stretch of the training where the
+ * main character stood or walked slowly, because the coherence compares
+ * only the reactor's own motion, lets it come on), or the puppeteer's.
+ */
+#define RUN_AT_STEPS	(9 * 40)
+static void
+run_at(struct pm_pose *m)
+{
+	for (int i = 0; i < RUN_AT_STEPS; i++)
+		m[i] = (struct pm_pose){ 20 + (i < 200 ? 0 :
+		    15 * (i - 200) / RATE), 30, 0 };
+}
+
+static double
+least_distance(const struct pm_pose *m, const struct pm_pose *r)
+{
+	double least = INFINITY;
+
+	for (int i = 200; i < RUN_AT_STEPS; i++)
+		least = fmin(least, hypot(r[i].x - m[i].x, r[i].y - m[i].y));
+	return least;
+}
+
+static double
+engine_least(const struct pup_demo *f, const struct pm_pose *m, int drift)
+{
+	struct pm_behavior *b;
+	struct pm_cast *c;
+	struct pm_params p;
+	struct pm_pose r[RUN_AT_STEPS], start = { 60, 30, PM_PI };
+
+	pm_params_default(&p);
+	if (!drift)
+		p.drift_share = 0;
+	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, &p), PM_OK);
+	assert_int_equal(pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0),
+	    PM_OK);
+	assert_int_equal(pm_cast_add(c, b, &start), PM_OK);
+	for (int i = 0; i < RUN_AT_STEPS; i++)
+		pm_cast_step(c, &m[i], &r[i], NULL);
+	pm_cast_free(c);
+	pm_behavior_free(b);
+	return least_distance(m, r);
+}
+
+static void
+test_drift_leaves_a_stretch_the_situation_left(void **state)
+{
+	struct pup_demo *f = fixture_new(PUP_AFRAID, 60 * 40, 10 * 40);
+	struct pm_pose m[RUN_AT_STEPS], r[RUN_AT_STEPS];
+	struct pm_pose start = { 60, 30, PM_PI };
+	double on, off, pup = 0;
+
+	(void)state;
+	run_at(m);
+	for (uint64_t seed = 1; seed <= 4; seed++) {
+		puppeteer_react(PUP_AFRAID, m, RUN_AT_STEPS, RATE, &start,
+		    seed, r);
+		pup += least_distance(m, r) / 4;
+	}
+	on = engine_least(f, m, 1);
+	off = engine_least(f, m, 0);
+	print_message("least distance as the main character runs at the "
+	    "afraid: %.1f, %.1f without drift_share, the puppeteer %.1f\n",
+	    on, off, pup);
+	assert_true(on > off + 3);
+	assert_true(fabs(on - pup) < fabs(off - pup));
 	pup_demo_free(f);
 }
 
@@ -337,6 +420,7 @@ main(void)
 		cmocka_unit_test(test_balance_holds_ratio),
 		cmocka_unit_test(test_coherence_continues_recent_regions),
 		cmocka_unit_test(test_coherence_when_situation_weak),
+		cmocka_unit_test(test_drift_leaves_a_stretch_the_situation_left),
 		cmocka_unit_test(test_situation_matches_direct_search),
 		cmocka_unit_test(test_start_pose),
 	};

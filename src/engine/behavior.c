@@ -471,6 +471,9 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	b->look_mode = resolve_look(b, scratch);
 	b->stand_hold = stand_holds(b, scratch);
 	b->frame_follow = frame_follow(b);
+	b->drift_rows = (int)lround(PM_DRIFT_SPAN * p->rate);
+	if (b->drift_rows < 1)
+		b->drift_rows = 1;
 	/*
 	 * A look on the reactor's own heading eases as a body turns; the
 	 * way to the main character needs no easing, which only made the

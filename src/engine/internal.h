@@ -133,6 +133,7 @@ struct pm_behavior {
 	 */
 	float *sit[PM_DIMS], *coh[PM_DIMS];
 	float w_sit[PM_DIMS], w_coh[PM_DIMS];	/* weight / spread^2 */
+	int drift_rows;			/* PM_DRIFT_SPAN in rows, at least 1 */
 	float *detail;			/* high-pass movement direction */
 	float *bear_look;		/* look relative to the way to main */
 	float *orbit;			/* the reactor's step round the main
@@ -305,6 +306,13 @@ long pm_match_coherence(const struct pm_behavior *b,
  */
 double pm_situation_score(const struct pm_behavior *b,
     const struct pm_history *h, int len, long row);
+/*
+ * How far the history's last span steps are from the rows ending at row,
+ * as the situation measures it, without the newest step's extra
+ * (params.drift_share).
+ */
+double pm_situation_recent(const struct pm_behavior *b,
+    const struct pm_history *h, int span, long row);
 double pm_coherence_score(const struct pm_behavior *b,
     const struct pm_history *h, int len, long row);
 

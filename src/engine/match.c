@@ -378,19 +378,34 @@ pm_match_coherence(const struct pm_behavior *b, const struct pm_history *h,
 	return arg;
 }
 
+/* Situation distances of the history's steps from..len-1 to the rows. */
+static double
+situation_sum(const struct pm_behavior *b, const struct pm_history *h,
+    int from, int len, long row)
+{
+	struct sit_cols sc;
+	double sum = 0;
+
+	sit_cols_of(b, &sc);
+	for (int k = from; k < len; k++)
+		sum += sit_dist(&sc, h->sit[pm_history_slot(h, k)],
+		    (size_t)(row - k));
+	return sum;
+}
+
 double
 pm_situation_score(const struct pm_behavior *b, const struct pm_history *h,
     int len, long row)
 {
-	struct sit_cols sc;
-	double sum = 0, now;
+	return (situation_sum(b, h, 1, len, row) +
+	    (1 + b->p.w_present * len) * situation_sum(b, h, 0, 1, row)) / len;
+}
 
-	sit_cols_of(b, &sc);
-	now = sit_dist(&sc, h->sit[pm_history_slot(h, 0)], (size_t)row);
-	for (int k = 1; k < len; k++)
-		sum += sit_dist(&sc, h->sit[pm_history_slot(h, k)],
-		    (size_t)(row - k));
-	return (sum + (1 + b->p.w_present * len) * now) / len;
+double
+pm_situation_recent(const struct pm_behavior *b, const struct pm_history *h,
+    int span, long row)
+{
+	return situation_sum(b, h, 0, span, row) / span;
 }
 
 double

@@ -60,7 +60,7 @@ static const struct pm_param_info params[] = {
 	I(haar_levels, 4, 4, 0, 10,
 	    "Haar levels removed from the detail: cut at rate / 2^levels"),
 	I(detail_patch, 16, 16, 1, 4096, "samples per detail patch"),
-	D(detail_gain, 0.2, 1, 0, 100, "scale of the added detail; 0 is off"),
+	D(detail_gain, 0.1, 1, 0, 100, "scale of the added detail; 0 is off"),
 	I(plain_search, 0, 0, 0, 1,
 	    "1 sums every window afresh each step (checks, benchmarks)"),
 	D(blend_halflife, 0.1, 0, 0, 60,
@@ -87,6 +87,8 @@ static const struct pm_param_info params[] = {
 	    "world units per unit of the parameters with units; -1 learns it"),
 	DX(reaction, -1, 0, -1, 1, "-1 or from 0 to 1",
 	    "s: targets are placed on the main as it was this long ago; -1 learns it"),
+	D(drift_share, 0.67, 0, 0, 1,
+	    "a coherent stretch yields to a situation match this share as far off; 0 never"),
 };
 
 #undef D

@@ -227,6 +227,17 @@ struct pm_params {
 				   (pm_behavior_reaction()); 0 places
 				   targets on the main character as it is
 				   (-1; paper 0; 0.6.0) */
+	double drift_share;	/* a continuation the coherence chose is
+				   not taken when the situation's own
+				   choice is closer to the live situation
+				   over the last PM_DRIFT_SPAN than this
+				   share of the continuation's distance:
+				   the coherence compares only the
+				   reactor's own motion, so without it a
+				   stretch of an idle reactor played on
+				   while the main character ran at it;
+				   0 = never, 1 = whenever it is closer
+				   at all (0.67; paper 0; 0.7.0) */
 };
 
 /*
@@ -235,6 +246,9 @@ struct pm_params {
  * PM_UNITS_BAND times of it learns units 1 (params.units).
  */
 #define PM_UNITS_SPEED	22.5
+
+/* s: the span of the live situation params.drift_share compares. */
+#define PM_DRIFT_SPAN	0.1
 #define PM_UNITS_BAND	1.4142135623730951
 
 /*

@@ -131,7 +131,13 @@ derived_start(const struct pm_behavior *b, const struct pm_pose *m)
  * Choose the target row: the best situation match, or the continuation of
  * a recent region when its coherence distance is at most k times the
  * situation's.  k moves linearly after each choice so that situation
- * matches keep their target share over time (the paper's 1:1).
+ * matches keep their target share over time (the paper's 1:1).  The
+ * coherence compares the reactor's own motion only, so a continuation
+ * whose situation has drifted off the live one (params.drift_share) is
+ * not taken: an idle afraid played on at rest while the main character
+ * ran at it, from 32 units to 14.  Where no row fits the situation (a
+ * main character far past the training), neither fits it much better,
+ * and the coherence still rules, as the paper meant.
  */
 static long
 best_match(struct pm_synth *s, struct pm_step_info *info)
@@ -149,6 +155,13 @@ best_match(struct pm_synth *s, struct pm_step_info *info)
 		sj = pm_match_situation(b, &s->h, len, &s->sit, &sd);
 	cj = pm_match_coherence(b, &s->h, len, &s->coh, p->plain_search, &cd);
 	coherent = cj >= 0 && cd <= s->k * sd;
+	if (coherent && p->drift_share > 0) {
+		int span = len < b->drift_rows ? len : b->drift_rows;
+
+		if (pm_situation_recent(b, &s->h, span, sj) <
+		    p->drift_share * pm_situation_recent(b, &s->h, span, cj))
+			coherent = 0;
+	}
 	if (cj >= 0) {
 		double t = p->balance_target;
 
