@@ -1,7 +1,7 @@
 dnl SPDX-License-Identifier: ISC
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
-AC_INIT([puppetmaster], [0.6.0],
+AC_INIT([puppetmaster], [0.7.0],
 	[maintainers@users.noreply.puppetmaster.example], [puppetmaster])
 AC_CONFIG_SRCDIR([src/engine/puppetmaster.h])
 AC_CONFIG_AUX_DIR([build-aux])
@@ -19,7 +19,7 @@ PKG_PROG_PKG_CONFIG
 
 # libpuppetmaster's interface version, current:revision:age (libtool's
 # rules): change it on every release whose engine changed.
-AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [6:0:6])
+AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [7:0:7])
 
 # C11 with POSIX.1-2008, the same on gcc and clang, for every file: the
 # project's own flags, in AM_CFLAGS and AM_CPPFLAGS (Makefile.am), so the

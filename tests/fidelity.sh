@@ -72,6 +72,28 @@ awk '/^response to the main/ { t = 1; next }
 	print "reaction 0: follower behind " $8 }' "$TMP/now" >>"$TMP/why"
 [ -s "$TMP/why" ] && fail "$(cat "$TMP/why")" || ok
 
+# A stretch the coherence chose yields to the situation's choice once the
+# live situation has left it (params.drift_share): on the quick paths the
+# seven kinds sum 0.989, against 1.022 without (the follower 0.080
+# against 0.105).  Fails if the veto is gone or reversed.
+begin fidelity-drift-share
+run "$TOP_BUILDDIR/tests/fidelity" --quick --set drift_share=0
+sum7() {
+	awk '/^summary, / { s = 1; next }
+	    s && /^  [a-z]+ +[0-9]/ { t += $2; n++ }
+	    END { if (n == 7) printf "%.4f\n", t }' "$1"
+}
+with=$(sum7 "$TMP/quick")
+without=$(sum7 "$TMP/out")
+if [ -z "$with" ] || [ -z "$without" ]; then
+	fail "no sums: '$with' '$without'"
+elif awk -v a="$with" -v b="$without" 'BEGIN { exit !(a < 0.98 * b) }'
+then
+	ok
+else
+	fail "sum $with with drift_share, $without without"
+fi
+
 # The engine plays on the puppeteers' stage, as the program does: none
 # of its reactors is ever off it.  --open drives the synthesiser alone,
 # and the afraid (which flees through the walls there) is off it often.
