@@ -119,9 +119,13 @@ if listen 3; then
 	send s alive		# nothing alive any more
 	send si fseq 2
 	finished
+	# The helper prints a read's events before the bad count it saw in
+	# it: a loaded machine that reads the last three packets at once
+	# prints the loss first (seen in CI under the sanitizers).
+	two="$(event 2)|$(event 3)"
 	if [ $rc -ne 0 ]; then fail "helper rc $rc: $(cat "$TMP/events")"
-	elif [ "$(event 2)" != "bad 1" ]; then fail "got '$(event 2)'"
-	elif [ "$(event 3)" != "lost main" ]; then fail "got '$(event 3)'"
+	elif [ "$two" != "bad 1|lost main" ] &&
+	    [ "$two" != "lost main|bad 1" ]; then fail "got '$two'"
 	elif [ -s "$TMP/listen.err" ]; then
 		fail "printed: $(cat "$TMP/listen.err")"
 	else ok; fi
