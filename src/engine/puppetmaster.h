@@ -246,10 +246,10 @@ struct pm_params {
  * PM_UNITS_BAND times of it learns units 1 (params.units).
  */
 #define PM_UNITS_SPEED	22.5
+#define PM_UNITS_BAND	1.4142135623730951
 
 /* s: the span of the live situation params.drift_share compares. */
 #define PM_DRIFT_SPAN	0.1
-#define PM_UNITS_BAND	1.4142135623730951
 
 /*
  * s: the engine's own response to a target that moves, and the longest
