@@ -39,9 +39,10 @@ free_port() {
 
 # record TAKE OPTIONS: the program records TAKE with --input
 # tuio:port=P,OPTIONS while tuio-send plays the scenario on stdin to it;
-# then SIGTERM stops it (the take is written; rc 0 then).  Sends only once the
-# program has its port (a loaded machine is slow), and tries another
-# port if someone took that one first.  Sets rc; messages in $TMP/err.
+# then, 0.1 s later, SIGTERM stops it (the take is written; rc 0 then).
+# Sends only once the program has its port (a loaded machine is slow),
+# and tries another port if someone took that one first.  Sets rc;
+# messages in $TMP/err.
 record() {
 	take=$1 opts=${2:+,$2}
 	cat >"$TMP/scenario"
@@ -60,6 +61,11 @@ record() {
 		done
 		if listening "$port" && kill -0 "$pid" 2>/dev/null; then
 			"$SEND" "$port" <"$TMP/scenario" 2>>"$TMP/send.err"
+			# A moment to take in the last frames before the stop:
+			# CI once lost the last four of oscsendfile's, which
+			# has no pause after its last as tuio-send has.  Well
+			# under the 0.25 s timeout, or the last rows are lost.
+			sleep 0.1
 			kill -TERM "$pid"
 			wait "$pid"
 			rc=$?
