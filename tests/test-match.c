@@ -116,12 +116,13 @@ least_distance(const struct pm_pose *m, const struct pm_pose *r)
 }
 
 static double
-engine_least(const struct pup_demo *f, const struct pm_pose *m, int drift)
+engine_least(const struct pup_demo *f, const struct pm_pose *m,
+    const struct pm_pose *start, int drift)
 {
 	struct pm_behavior *b;
 	struct pm_cast *c;
 	struct pm_params p;
-	struct pm_pose r[RUN_AT_STEPS], start = { 60, 30, PM_PI };
+	struct pm_pose r[RUN_AT_STEPS];
 
 	pm_params_default(&p);
 	if (!drift)
@@ -129,7 +130,7 @@ engine_least(const struct pup_demo *f, const struct pm_pose *m, int drift)
 	assert_int_equal(pm_behavior_new(&b, f->tm, f->tr, f->nt, &p), PM_OK);
 	assert_int_equal(pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0),
 	    PM_OK);
-	assert_int_equal(pm_cast_add(c, b, &start), PM_OK);
+	assert_int_equal(pm_cast_add(c, b, start), PM_OK);
 	for (int i = 0; i < RUN_AT_STEPS; i++)
 		pm_cast_step(c, &m[i], &r[i], NULL);
 	pm_cast_free(c);
@@ -152,8 +153,8 @@ test_drift_leaves_a_stretch_the_situation_left(void **state)
 		    seed, r);
 		pup += least_distance(m, r) / 4;
 	}
-	on = engine_least(f, m, 1);
-	off = engine_least(f, m, 0);
+	on = engine_least(f, m, &start, 1);
+	off = engine_least(f, m, &start, 0);
 	print_message("least distance as the main character runs at the "
 	    "afraid: %.1f, %.1f without drift_share, the puppeteer %.1f\n",
 	    on, off, pup);
