@@ -42,10 +42,12 @@ free_port() {
 # then, 0.1 s later, SIGTERM stops it (the take is written; rc 0 then).
 # Sends only once the program has its port (a loaded machine is slow),
 # and tries another port if someone took that one first.  Sets rc;
-# messages in $TMP/err.
+# messages in $TMP/err.  Sets stalled to what kept the frames apart for
+# longer than the receiver waits, if anything did (see again()).
 record() {
 	take=$1 opts=${2:+,$2}
 	cat >"$TMP/scenario"
+	stalled=
 	rc=99
 	tries=0
 	while [ $tries -lt 5 ]; do
@@ -60,18 +62,24 @@ record() {
 			i=$((i + 1))
 		done
 		if listening "$port" && kill -0 "$pid" 2>/dev/null; then
-			"$SEND" "$port" <"$TMP/scenario" 2>>"$TMP/send.err"
+			"$SEND" "$port" <"$TMP/scenario" 2>"$TMP/send.last"
+			sent=$(date +%s%N)
 			# A moment to take in the last frames before the stop:
 			# CI once lost the last four of oscsendfile's, which
 			# has no pause after its last as tuio-send has.  Well
 			# under the 0.25 s timeout, or the last rows are lost.
 			sleep 0.1
+			waited=$((($(date +%s%N) - sent) / 1000000))
 			kill -TERM "$pid"
 			wait "$pid"
 			rc=$?
 			pid=
 			# 128 + SIGTERM's 15: stopped as asked, take written.
 			[ $rc -eq 143 ] && rc=0
+			cat "$TMP/send.last" >>"$TMP/send.err"
+			stalled=$(grep 'stalled' "$TMP/send.last")
+			[ "$waited" -gt 200 ] &&
+			    stalled="the stop came $waited ms after the last frame"
 			return
 		fi
 		kill "$pid" 2>/dev/null
@@ -79,6 +87,24 @@ record() {
 		pid=
 		tries=$((tries + 1))
 	done
+}
+
+# again RESULT: whether to run a case again.  A loaded machine can stall
+# the sender (or the stop) for longer than the receiver's 0.25 s timeout;
+# the receiver then loses its objects, as it must, and the case fails
+# though nothing is wrong (a stressed make check lost 5 rows so).  Such a
+# run proves nothing either way: a case that was not ok on a run that
+# stalled runs again, at most twice.  A real loss fails every time, and
+# a failure on a run that did not stall fails at once.
+retries=2
+again() {
+	if [ "$1" != ok ] && [ -n "$stalled" ] && [ $retries -gt 0 ]; then
+		retries=$((retries - 1))
+		echo "inconclusive ($1: $stalled): again"
+		return 0
+	fi
+	retries=2
+	return 1
 }
 
 # rows TAKE: its data rows.
@@ -138,6 +164,7 @@ tracked() {
 # A restarted tracker gives its session ids to other fiducials: each
 # character follows its own marker again at once, none freezes.
 begin tuio-restart-sessions-on-other-fiducials
+while :; do
 record "$TMP/restart.take" <<EOF
 tracker lab
 fseq 1000
@@ -150,6 +177,8 @@ obj 10 1 0.3 0.3 0 0.005 0
 frames 40
 EOF
 r=$(tracked "$TMP/restart.take" 49.5 49.5)
+again "$r" || break
+done
 [ "$r" = ok ] && ok || fail "$r"
 
 # A restart within a second: its first frames are not dropped as late,
@@ -163,6 +192,7 @@ obj 2 1 0.25 0.3 0 0.005 0"
 	else
 		restart="fseq 1"
 	fi
+	while :; do
 	record "$TMP/quick.take" <<EOF
 obj 1 0 0.1 0.5 0 0.005 0
 obj 2 1 0.1 0.3 0 0.005 0
@@ -171,12 +201,15 @@ $restart
 frames 30
 EOF
 	r=$(tracked "$TMP/quick.take" 39.5 39.5)
+	again "$r" || break
+	done
 	[ "$r" = ok ] && ok || fail "$r"
 done
 
 # Two trackers on one port, each with its own source, fseq (one a little
 # behind the other) and session ids (one the same as the other's).
 begin tuio-two-trackers-one-port
+while :; do
 record "$TMP/two.take" <<EOF
 tracker left
 fseq 100
@@ -191,6 +224,8 @@ EOF
 # the reactor not seen yet, marked lost (at most 4 rows, 0.1 s); every
 # other row has each on its own marker.
 r=$(tracked "$TMP/two.take" 49.5 49.5)
+again "$r" || break
+done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/two.take")" -gt 4 ]; then
 	fail "$(leading "$TMP/two.take") rows before the reactor was seen"
@@ -249,6 +284,7 @@ else ok; fi
 # Fingers on a touch table (2Dcur): the first down drives the main
 # character, the second the reactor, each looking where it goes.
 begin tuio-fingers-drive-characters
+while :; do
 record "$TMP/fingers.take" fingers <<EOF
 cur 9 0.1 0.5 0.005 0
 frames 5
@@ -256,6 +292,8 @@ cur 4 0.8 0.2 -0.005 0
 frames 35
 EOF
 r=$(tracked "$TMP/fingers.take" 29.5 63.5)
+again "$r" || break
+done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/fingers.take")" -lt 3 ]; then
 	# Before the second finger the reactor is not seen: marked lost.
@@ -268,12 +306,15 @@ else ok; fi
 
 # A finger for one, a marker for the other.
 begin tuio-finger-and-marker
+while :; do
 record "$TMP/mixed.take" main=finger <<EOF
 cur 9 0.1 0.5 0.005 0
 obj 3 1 0.2 0.3 0 0.005 0
 frames 40
 EOF
 r=$(tracked "$TMP/mixed.take" 29.5 39.5)
+again "$r" || break
+done
 [ "$r" = ok ] && ok || fail "$r"
 
 # A recording replayed by liblo's oscsendfile: bundles with no fseq.

@@ -22,6 +22,8 @@
  *   sleep SECONDS            silence
  *
  * Usage: tuio-send PORT <SCENARIO.  Exits 1 with a message on a bad line.
+ * Two frames sent more than 0.2 s apart (the machine stalled it; sleeps
+ * aside) are reported on standard error, "tuio-send: stalled: ...".
  */
 #include <errno.h>
 #include <stdint.h>
@@ -35,6 +37,7 @@
 #define TRACKERS	4
 #define THINGS		16
 #define RATE		40
+#define STALL		0.2	/* s between frames reported as a stall */
 
 struct thing {
 	int cursor;
@@ -142,6 +145,35 @@ add_time(struct timespec *ts, double s)
 	ts->tv_nsec = ns % 1000000000L;
 }
 
+/*
+ * The longest gap between two frames' sends, in seconds, over the whole
+ * scenario but its sleeps: a loaded machine that stalls this sender
+ * for longer than a receiver's timeout makes the receiver lose its
+ * objects though nothing is wrong with it.  Reported at the end, so a
+ * test can tell such a run from a real loss (tests/tuio-live.sh).
+ */
+static double worst_gap;
+static struct timespec last_send;
+static int sent_any;
+
+static double
+seconds(const struct timespec *ts)
+{
+	return (double)ts->tv_sec + (double)ts->tv_nsec * 1e-9;
+}
+
+static void
+frame_sent(void)
+{
+	struct timespec now;
+
+	clock_gettime(CLOCK_MONOTONIC, &now);
+	if (sent_any && seconds(&now) - seconds(&last_send) > worst_gap)
+		worst_gap = seconds(&now) - seconds(&last_send);
+	last_send = now;
+	sent_any = 1;
+}
+
 static void
 frames(long n)
 {
@@ -149,6 +181,7 @@ frames(long n)
 
 	clock_gettime(CLOCK_MONOTONIC, &next);
 	for (long f = 0; f < n; f++) {
+		frame_sent();
 		for (int i = 0; i < ntrackers; i++) {
 			struct tracker *k = &trackers[i];
 
@@ -242,6 +275,7 @@ main(int argc, char **argv)
 
 			add_time(&ts, strtod(buf + 5, NULL));
 			nanosleep(&ts, NULL);
+			sent_any = 0;	/* a silence asked for is no stall */
 			continue;
 		}
 		if (k == NULL)
@@ -288,5 +322,8 @@ main(int argc, char **argv)
 	}
 	for (int i = 0; i < ntrackers; i++)
 		lo_address_free(trackers[i].to);
+	if (worst_gap > STALL)
+		fprintf(stderr, "tuio-send: stalled: two frames %.0f ms apart\n",
+		    worst_gap * 1000);
 	return 0;
 }
