@@ -48,6 +48,32 @@ else
 	ok
 fi
 
+# --train S makes the demonstrations S s long: a third as long a
+# demonstration shows the engine less, and it does worse (the sum of the
+# seven kinds 1.274 against 0.989 on the tuning paths; at least 10%).
+# A length out of range is refused in one line.
+begin fidelity-train-length
+sum() {
+	awk '/^summary, /{ s = 1; next } s && /^  [a-z]+ +[0-9]/{ t += $2 }
+	    END { print t + 0 }' "$1"
+}
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning
+cp "$TMP/out" "$TMP/train60"
+run "$TOP_BUILDDIR/tests/fidelity" --only tuning --train 20
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^== tuning paths: 1 demonstration of 20 s' "$TMP/out"; then
+	fail "header: $(grep '^==' "$TMP/out")"
+elif ! awk -v a="$(sum "$TMP/out")" -v b="$(sum "$TMP/train60")" \
+    'BEGIN { exit !(a > 1.1 * b) }'; then
+	fail "20 s scored $(sum "$TMP/out"), 60 s $(sum "$TMP/train60")"
+else
+	run "$TOP_BUILDDIR/tests/fidelity" --train 5
+	[ $rc -eq 2 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q -- '--train: 5 is not a number of seconds' "$TMP/err" &&
+	    ok || fail "--train 5: rc $rc: $(cat "$TMP/err")"
+fi
+
 # Another hand plays the puppeteers (style 1: slower, further off): the
 # puppeteers' reactions change, and the engine trained on them is still
 # recognised as the kinds they were, but for one at most (as the floor

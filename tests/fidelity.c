@@ -40,6 +40,8 @@
  * set; --quantiles prints where each measure's distribution lies, engine
  * and puppeteer;
  * --evaluation-seed N moves the evaluation paths to other seeds;
+ * --train S makes every demonstration S seconds long, to see how much a
+ * longer one would help (tests/fidelity-sets.sh);
  * --open drives the synthesiser alone, off any stage, as an embedder
  * without walls would (and as this benchmark did up to 0.2.0);
  * --delay-engine S plays the engine's reaction S seconds late, a delay
@@ -1069,6 +1071,18 @@ static struct set_spec set_evaluation = { "evaluation", 3, {
 } };
 
 /*
+ * --train S: every set's demonstrations S seconds long instead of their
+ * own length (0: their own).
+ */
+static double train_seconds;
+
+static double
+train_s_of(const struct run_spec *r)
+{
+	return train_seconds > 0 ? train_seconds : r->train_s;
+}
+
+/*
  * --evaluation-seed N: the evaluation paths on other seeds (paths N,
  * N + 10, N + 20; puppeteers 60 N + 1000 i ...), a set nobody has seen,
  * to check that a gain on the evaluation paths is not theirs alone.
@@ -1193,7 +1207,7 @@ static void
 kind_run(enum puppeteer_kind k, const struct run_spec *sp,
     const struct classifier *cl, double w, struct kind_result *res)
 {
-	size_t na = (size_t)(sp->train_s * RATE), nb = (size_t)(sp->test_s *
+	size_t na = (size_t)(train_s_of(sp) * RATE), nb = (size_t)(sp->test_s *
 	    RATE), warm = (size_t)(WARMUP * RATE), steps = 0, stretches = 0;
 	struct pm_pose *ma = xcalloc(na, sizeof *ma);
 	struct pm_pose *ra = xcalloc(na, sizeof *ra);
@@ -1322,7 +1336,7 @@ set_header(const struct set_spec *sp)
 	const struct run_spec *r = &sp->run[0];
 
 	printf("== %s paths: %d demonstration%s of %.0f s (path seed%s", sp->name,
-	    sp->runs, sp->runs > 1 ? "s" : "", r->train_s,
+	    sp->runs, sp->runs > 1 ? "s" : "", train_s_of(r),
 	    sp->runs > 1 ? "s" : "");
 	for (int i = 0; i < sp->runs; i++)
 		printf(" %llu", (unsigned long long)sp->run[i].path_a);
@@ -1484,7 +1498,7 @@ usage(void)
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
 	    "[--quantiles] [--open] [--delay-engine S] [--units F] "
 	    "[--engine-rate R] [--style N] "
-	    "[--evaluation-seed N] "
+	    "[--evaluation-seed N] [--train S] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
 	    "[--look-lag S] [--present W] [--near S] [--target SHARE] "
@@ -1682,6 +1696,11 @@ main(int argc, char **argv)
 		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&
 		    i + 1 < argc)
 			evaluation_reseed(strtoul(argv[++i], NULL, 10));
+		else if (strcmp(argv[i], "--train") == 0 && i + 1 < argc) {
+			train_seconds = number_in(argv[i], argv[i + 1], 10,
+			    3600, "a number of seconds", "");
+			i++;
+		}
 		else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) {
 			i++;
 			tuning = strcmp(argv[i], "tuning") == 0;
