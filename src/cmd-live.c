@@ -164,7 +164,7 @@ live_run(struct live_options *opt, const struct take *beh,
 	struct live l = { .have_main = 0 };
 	char err[512];
 	double period, next;
-	long ticks = 0, bad = 0;
+	long ticks = 0, bad = 0, late = 0;
 	size_t rows = 0;
 	int nin, rc = 1, scripts;
 
@@ -205,8 +205,16 @@ live_run(struct live_options *opt, const struct take *beh,
 	while (!loop_stop && !l.ended &&
 	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
 		/* The virtual clock: no waiting when nothing is polled. */
-		if (!opt->fast)
+		if (!opt->fast) {
 			loop_pump(in, nin, next, &loop_stop, on_event, &l);
+			/*
+			 * A tick taken a whole period late (the machine was
+			 * busy) can merge two poses sent a tick apart into
+			 * one row: counted, so the summary can say so.
+			 */
+			if (loop_now() - next > period)
+				late++;
+		}
 		loop_read_ticked(in, nin, on_event, &l);
 		/* An input that ends with a pose still has it recorded. */
 		if (loop_stop || (l.ended && !l.fresh))
@@ -225,9 +233,11 @@ live_run(struct live_options *opt, const struct take *beh,
 	for (int i = 0; i < nin; i++)
 		bad += in[i].bad;
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
-	    "ignored, %ld command%s%s\n", rows, (double)rows * period,
-	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s",
-	    loop_stop ? ", stopped by a signal" : "");
+	    "ignored, %ld command%s", rows, (double)rows * period,
+	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s");
+	if (late > 0)
+		fprintf(stderr, ", %ld tick%s late", late, late == 1 ? "" : "s");
+	fprintf(stderr, "%s\n", loop_stop ? ", stopped by a signal" : "");
 	rc = 0;
 	if (session_recording(&l.ses)) {
 		int closed = session_record_close(&l.ses, NULL, 1, err,

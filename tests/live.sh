@@ -83,7 +83,15 @@ ready() {
 }
 
 # Poses sent a tick or more apart are all recorded; garbage is counted.
+# A run where the program's ticks came late (the summary says so: a
+# loaded machine kept it off the CPU for longer than 0.06 s) may merge
+# two poses into one row, as it must, so it proves nothing: such a run
+# that misses a pose is run again, at most twice (a stressed make check
+# missed pose 4 so).  A miss with no late tick fails at once.
 begin headless-lines-records-what-was-sent
+tries=0
+while :; do
+rm -f "$TMP/lines.take"
 {
 	ready "$TMP/lines.take"
 	for i in 1 2 3 4 5 6; do
@@ -107,6 +115,14 @@ for i in 1 2 3 4 5 6; do
 	grep -q "^[0-9.]*,$((i * 10)).0000,$((i * 5)).0000,0.25000," \
 	    "$TMP/lines.take" || missing="$missing $i"
 done
+if [ -n "$missing" ] && grep -q ' ticks\{0,1\} late' "$TMP/err" &&
+    [ $tries -lt 2 ]; then
+	tries=$((tries + 1))
+	echo "inconclusive (poses not recorded:$missing; $(cat "$TMP/err")): again"
+	continue
+fi
+break
+done
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ -n "$missing" ]; then fail "poses not recorded:$missing"
 elif ! grep -Eq ',7.0000,8.0000,1.50000,0$' "$TMP/lines.take"; then
@@ -120,6 +136,29 @@ elif [ "$(tail -n 1 "$TMP/lines.take" | cut -d, -f8)" != 1 ]; then
 	fail "last rows not marked lost: $(tail -n 1 "$TMP/lines.take")"
 elif ! grep -q ' 4 bad inputs ignored' "$TMP/err"; then
 	fail "bad count: $(cat "$TMP/err")"
+else ok; fi
+
+# A session kept off the CPU (stopped for 0.3 s) takes its ticks late,
+# and the summary says how many: 12 of them, 0.3 s at 40 Hz (at least 8
+# here).  The rows are still one a tick: 40 in 1 s, less those before
+# the first pose came (1 here).
+begin headless-late-ticks-said
+{ echo "main 1 2 0"; sleep 1.5; } |
+    "$PM" --headless --input lines --duration 1 >"$TMP/out" 2>"$TMP/err" &
+pid=$!
+sleep 0.3
+kill -STOP $pid
+sleep 0.3
+kill -CONT $pid
+wait $pid
+rc=$?
+n=$(sed -n 's/.*, \([0-9]*\) ticks late.*/\1/p' "$TMP/err")
+rows=$(sed -n 's/^puppetmaster: \([0-9]*\) rows .*/\1/p' "$TMP/err")
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ -z "$n" ] || [ "$n" -lt 8 ]; then
+	fail "late ticks not said: $(cat "$TMP/err")"
+elif [ -z "$rows" ] || [ "$rows" -lt 35 ] || [ "$rows" -gt 40 ]; then
+	fail "rows: $(cat "$TMP/err")"
 else ok; fi
 
 # A short dropout is bridged, not recorded as standing still.
