@@ -951,14 +951,17 @@ tuio_read(struct input *in, struct input_event *ev, int max)
 {
 	struct tuio *t = in->priv;
 	uint64_t fired;
-	int n, packets = 0;
+	int n, packets = 0, drained = 0;
 
 	if (max <= 0)
 		return 0;
 	n = drain(t, ev, max);
 	/* A packet gives at most WHO_N events: take one only if they fit. */
-	while (max - n >= WHO_N && packets < TUIO_PACKETS_PER_READ &&
-	    take_packet(in, t) == 0) {
+	while (max - n >= WHO_N && packets < TUIO_PACKETS_PER_READ) {
+		if (take_packet(in, t) != 0) {
+			drained = 1;
+			break;
+		}
 		packets++;
 		n += drain(t, ev + n, max - n);
 	}
@@ -966,12 +969,26 @@ tuio_read(struct input *in, struct input_event *ev, int max)
 	 * max was below WHO_N: let one packet in and keep what does not fit
 	 * for the next read (after the tracker's next packet, at worst).
 	 */
-	if (max < WHO_N && n == 0 && take_packet(in, t) == 0)
-		n = drain(t, ev, max);
-	/* Clear the timer's wake-up; expire() looks at the clock itself. */
-	while (read(t->timer, &fired, sizeof fired) < 0 && errno == EINTR)
-		continue;
-	expire(t);
+	if (max < WHO_N && n == 0) {
+		if (take_packet(in, t) == 0)
+			n = drain(t, ev, max);
+		else
+			drained = 1;
+	}
+	/*
+	 * Sources time out only with nothing left unread: after a stall (a
+	 * busy machine) a tracker's frames can wait behind another's, and
+	 * it is not silent (tuio-live.sh lost a row so).  Left unread, the
+	 * packets, or the timer's wake-up, keep the epoll set readable, so
+	 * the next read comes at once and expires then.  Clear the wake-up
+	 * only here; expire() looks at the clock itself and arms it again.
+	 */
+	if (drained) {
+		while (read(t->timer, &fired, sizeof fired) < 0 &&
+		    errno == EINTR)
+			continue;
+		expire(t);
+	}
 	return n + drain(t, ev + n, max - n);
 }
 

@@ -569,6 +569,61 @@ test_silence_is_lost(void **state)
 	assert_pose(&fx->ev[2], INPUT_MAIN, 50, 30, 0);
 }
 
+/*
+ * A tracker whose frames wait unread behind another's is not silent: a
+ * busy machine that kept the front end off the CPU past the timeout has
+ * a backlog, and a read with room for only part of it must not time out
+ * the tracker whose frame is further back (tuio-live.sh lost a row so).
+ */
+static void
+test_backlog_not_timed_out(void **state)
+{
+	struct fx *fx = *state;
+	const struct obj b = { 7, 1, 0.9f, 0.5f, 0 };
+	const struct obj b2 = { 7, 1, 0.8f, 0.5f, 0 };
+	struct input_event ev[8];
+	double end;
+	int n, reactor_lost = 0, a_poses = 0, last_b = -1;
+
+	reopen(fx, "timeout=0.1");
+	send_named(fx, "/tuio/2Dobj", "b@host", 1, msg_set(&b), 7);
+	wait_events(fx, 1);
+	assert_pose(&fx->ev[0], INPUT_REACTOR, 90, 30, 0);
+	/* 40 frames of a, each a move of the main character, then b's. */
+	for (int i = 0; i < 40; i++) {
+		const struct obj a = { 3, 0, 0.1f + 0.01f * (float)i, 0.5f, 0 };
+
+		send_named(fx, "/tuio/2Dobj", "a@host", 1 + i, msg_set(&a), 3);
+	}
+	send_named(fx, "/tuio/2Dobj", "b@host", 2, msg_set(&b2), 7);
+	/* The front end is away for longer than the timeout. */
+	nanosleep(&(struct timespec){ 0, 200 * 1000 * 1000 }, NULL);
+	end = now_ms() + WAIT_MS;
+	do {
+		/* Room for a few events a read: the backlog takes several. */
+		n = fx->in.ops->read(&fx->in, ev, 8);
+		for (int i = 0; i < n; i++) {
+			if (ev[i].who == INPUT_REACTOR &&
+			    ev[i].type == INPUT_LOST)
+				reactor_lost++;
+			else if (ev[i].who == INPUT_REACTOR)
+				last_b = (int)lround(ev[i].pose.x);
+			else if (ev[i].type == INPUT_POSE)
+				a_poses++;
+		}
+	} while ((last_b != 80 || a_poses < 40) && now_ms() < end);
+	assert_int_equal(a_poses, 40);
+	assert_int_equal(last_b, 80);
+	if (reactor_lost != 0)
+		fail_msg("b timed out behind a's frames (%d lost)",
+		    reactor_lost);
+	/* Then silence: both are lost after the timeout, as before. */
+	fx->nev = 0;
+	wait_events(fx, 2);
+	assert_int_equal(fx->ev[0].type, INPUT_LOST);
+	assert_int_equal(fx->ev[1].type, INPUT_LOST);
+}
+
 /* The 1€ filter smooths the look the short way round, across pi too. */
 static void
 test_filter_wraps_the_look(void **state)
@@ -967,6 +1022,8 @@ main(int argc, char **argv)
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(
 		    test_session_on_other_fiducial, setup, teardown),
+		cmocka_unit_test_setup_teardown(test_backlog_not_timed_out,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_silence_is_lost,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_finger_drives_main,
