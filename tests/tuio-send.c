@@ -166,10 +166,12 @@ static void
 frame_sent(void)
 {
 	struct timespec now;
+	double gap;
 
 	clock_gettime(CLOCK_MONOTONIC, &now);
-	if (sent_any && seconds(&now) - seconds(&last_send) > worst_gap)
-		worst_gap = seconds(&now) - seconds(&last_send);
+	gap = seconds(&now) - seconds(&last_send);
+	if (sent_any && gap > worst_gap)
+		worst_gap = gap;
 	last_send = now;
 	sent_any = 1;
 }
