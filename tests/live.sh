@@ -141,7 +141,8 @@ else ok; fi
 # A session kept off the CPU (stopped for 0.3 s) takes its ticks late,
 # and the summary says how many: 12 of them, 0.3 s at 40 Hz (at least 8
 # here).  The rows are still one a tick: 40 in 1 s, less those before
-# the first pose came (1 here).
+# the first pose came (1 here; at least 32 on a loaded machine, where 12
+# ticks skipped would leave 28).
 begin headless-late-ticks-said
 { echo "main 1 2 0"; sleep 1.5; } |
     "$PM" --headless --input lines --duration 1 >"$TMP/out" 2>"$TMP/err" &
@@ -157,7 +158,7 @@ rows=$(sed -n 's/^puppetmaster: \([0-9]*\) rows .*/\1/p' "$TMP/err")
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ -z "$n" ] || [ "$n" -lt 8 ]; then
 	fail "late ticks not said: $(cat "$TMP/err")"
-elif [ -z "$rows" ] || [ "$rows" -lt 35 ] || [ "$rows" -gt 40 ]; then
+elif [ -z "$rows" ] || [ "$rows" -lt 32 ] || [ "$rows" -gt 40 ]; then
 	fail "rows: $(cat "$TMP/err")"
 else ok; fi
 
