@@ -45,6 +45,25 @@ expect() {
 	if "$@"; then :; else fail "$msg"; return 1; fi
 }
 
+# again RESULT STALL: whether to run a real-time case again.  A loaded
+# machine can keep a sender or the program off the CPU for longer than a
+# case's timing allows (a tracker's timeout, the time between two
+# poses); the program then loses or merges input, as it must, and the
+# case fails though nothing is wrong.  Such a run proves nothing either
+# way: a case whose RESULT is not "ok" on a run that shows a STALL (what
+# showed it: not empty) runs again, at most twice.  A real loss fails
+# every time, and a failure on a run that did not stall fails at once.
+retries=2
+again() {
+	if [ "$1" != ok ] && [ -n "$2" ] && [ $retries -gt 0 ]; then
+		retries=$((retries - 1))
+		echo "inconclusive ($1: $2): again"
+		return 0
+	fi
+	retries=2
+	return 1
+}
+
 # input_of TAKE OUT: a copy of a take with only the t and main_* columns.
 input_of() {
 	awk -F, '/^#/ { print; next } { print $1 "," $2 "," $3 "," $4 }' \

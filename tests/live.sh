@@ -85,11 +85,9 @@ ready() {
 # Poses sent a tick or more apart are all recorded; garbage is counted.
 # A run where the program's ticks came late (the summary says so: a
 # loaded machine kept it off the CPU for longer than 0.06 s) may merge
-# two poses into one row, as it must, so it proves nothing: such a run
-# that misses a pose is run again, at most twice (a stressed make check
-# missed pose 4 so).  A miss with no late tick fails at once.
+# two poses into one row, as it must, so a miss then runs again (again()
+# in lib.sh; a stressed make check missed pose 4 so).
 begin headless-lines-records-what-was-sent
-tries=0
 while :; do
 rm -f "$TMP/lines.take"
 {
@@ -115,13 +113,9 @@ for i in 1 2 3 4 5 6; do
 	grep -q "^[0-9.]*,$((i * 10)).0000,$((i * 5)).0000,0.25000," \
 	    "$TMP/lines.take" || missing="$missing $i"
 done
-if [ -n "$missing" ] && grep -q ' ticks\{0,1\} late' "$TMP/err" &&
-    [ $tries -lt 2 ]; then
-	tries=$((tries + 1))
-	echo "inconclusive (poses not recorded:$missing; $(cat "$TMP/err")): again"
-	continue
-fi
-break
+r=ok
+[ -n "$missing" ] && r="poses not recorded:$missing"
+again "$r" "$(grep -o '[0-9]* ticks\{0,1\} late' "$TMP/err")" || break
 done
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif [ -n "$missing" ]; then fail "poses not recorded:$missing"

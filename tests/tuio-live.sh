@@ -43,7 +43,8 @@ free_port() {
 # Sends only once the program has its port (a loaded machine is slow),
 # and tries another port if someone took that one first.  Sets rc;
 # messages in $TMP/err.  Sets stalled to what kept the frames apart for
-# longer than the receiver waits, if anything did (see again()).
+# longer than the receiver waits, if anything did (see again() in
+# lib.sh): a stressed make check lost 5 rows so.
 record() {
 	take=$1 opts=${2:+,$2}
 	cat >"$TMP/scenario"
@@ -87,24 +88,6 @@ record() {
 		pid=
 		tries=$((tries + 1))
 	done
-}
-
-# again RESULT: whether to run a case again.  A loaded machine can stall
-# the sender (or the stop) for longer than the receiver's 0.25 s timeout;
-# the receiver then loses its objects, as it must, and the case fails
-# though nothing is wrong (a stressed make check lost 5 rows so).  Such a
-# run proves nothing either way: a case that was not ok on a run that
-# stalled runs again, at most twice.  A real loss fails every time, and
-# a failure on a run that did not stall fails at once.
-retries=2
-again() {
-	if [ "$1" != ok ] && [ -n "$stalled" ] && [ $retries -gt 0 ]; then
-		retries=$((retries - 1))
-		echo "inconclusive ($1: $stalled): again"
-		return 0
-	fi
-	retries=2
-	return 1
 }
 
 # rows TAKE: its data rows.
@@ -177,7 +160,7 @@ obj 10 1 0.3 0.3 0 0.005 0
 frames 40
 EOF
 r=$(tracked "$TMP/restart.take" 49.5 49.5)
-again "$r" || break
+again "$r" "$stalled" || break
 done
 [ "$r" = ok ] && ok || fail "$r"
 
@@ -201,7 +184,7 @@ $restart
 frames 30
 EOF
 	r=$(tracked "$TMP/quick.take" 39.5 39.5)
-	again "$r" || break
+	again "$r" "$stalled" || break
 	done
 	[ "$r" = ok ] && ok || fail "$r"
 done
@@ -224,7 +207,7 @@ EOF
 # the reactor not seen yet, marked lost (at most 4 rows, 0.1 s); every
 # other row has each on its own marker.
 r=$(tracked "$TMP/two.take" 49.5 49.5)
-again "$r" || break
+again "$r" "$stalled" || break
 done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/two.take")" -gt 4 ]; then
@@ -292,7 +275,7 @@ cur 4 0.8 0.2 -0.005 0
 frames 35
 EOF
 r=$(tracked "$TMP/fingers.take" 29.5 63.5)
-again "$r" || break
+again "$r" "$stalled" || break
 done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/fingers.take")" -lt 3 ]; then
@@ -313,7 +296,7 @@ obj 3 1 0.2 0.3 0 0.005 0
 frames 40
 EOF
 r=$(tracked "$TMP/mixed.take" 29.5 39.5)
-again "$r" || break
+again "$r" "$stalled" || break
 done
 [ "$r" = ok ] && ok || fail "$r"
 
