@@ -144,11 +144,22 @@ tracked() {
 	else echo ok; fi
 }
 
+# record_tracked TAKE X RX [OPTIONS]: record() TAKE from the scenario on
+# stdin, with OPTIONS, and set r to what tracked() says of it with X and
+# RX; a run that stalled is recorded again (again() in lib.sh).
+record_tracked() {
+	cat >"$TMP/tracked"
+	while :; do
+		record "$1" "${4:-}" <"$TMP/tracked"
+		r=$(tracked "$1" "$2" "$3")
+		again "$r" "$stalled" || break
+	done
+}
+
 # A restarted tracker gives its session ids to other fiducials: each
 # character follows its own marker again at once, none freezes.
 begin tuio-restart-sessions-on-other-fiducials
-while :; do
-record "$TMP/restart.take" <<EOF
+record_tracked "$TMP/restart.take" 49.5 49.5 <<EOF
 tracker lab
 fseq 1000
 obj 10 0 0.1 0.5 0 0.005 0
@@ -159,9 +170,6 @@ obj 11 0 0.3 0.5 0 0.005 0
 obj 10 1 0.3 0.3 0 0.005 0
 frames 40
 EOF
-r=$(tracked "$TMP/restart.take" 49.5 49.5)
-again "$r" "$stalled" || break
-done
 [ "$r" = ok ] && ok || fail "$r"
 
 # A restart within a second: its first frames are not dropped as late,
@@ -175,25 +183,23 @@ obj 2 1 0.25 0.3 0 0.005 0"
 	else
 		restart="fseq 1"
 	fi
-	while :; do
-	record "$TMP/quick.take" <<EOF
+	record_tracked "$TMP/quick.take" 39.5 39.5 <<EOF
 obj 1 0 0.1 0.5 0 0.005 0
 obj 2 1 0.1 0.3 0 0.005 0
 frames 30
 $restart
 frames 30
 EOF
-	r=$(tracked "$TMP/quick.take" 39.5 39.5)
-	again "$r" "$stalled" || break
-	done
 	[ "$r" = ok ] && ok || fail "$r"
 done
 
 # Two trackers on one port, each with its own source, fseq (one a little
 # behind the other) and session ids (one the same as the other's).
 begin tuio-two-trackers-one-port
-while :; do
-record "$TMP/two.take" <<EOF
+# The trackers' first bundles come apart: a tick between them records
+# the reactor not seen yet, marked lost (at most 4 rows, 0.1 s); every
+# other row has each on its own marker.
+record_tracked "$TMP/two.take" 49.5 49.5 <<EOF
 tracker left
 fseq 100
 obj 7 0 0.1 0.5 0 0.005 0
@@ -203,12 +209,6 @@ obj 3 1 0.1 0.3 0 0.005 0
 obj 7 9 0.9 0.9 0
 frames 80
 EOF
-# The trackers' first bundles come apart: a tick between them records
-# the reactor not seen yet, marked lost (at most 4 rows, 0.1 s); every
-# other row has each on its own marker.
-r=$(tracked "$TMP/two.take" 49.5 49.5)
-again "$r" "$stalled" || break
-done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/two.take")" -gt 4 ]; then
 	fail "$(leading "$TMP/two.take") rows before the reactor was seen"
@@ -267,16 +267,12 @@ else ok; fi
 # Fingers on a touch table (2Dcur): the first down drives the main
 # character, the second the reactor, each looking where it goes.
 begin tuio-fingers-drive-characters
-while :; do
-record "$TMP/fingers.take" fingers <<EOF
+record_tracked "$TMP/fingers.take" 29.5 63.5 fingers <<EOF
 cur 9 0.1 0.5 0.005 0
 frames 5
 cur 4 0.8 0.2 -0.005 0
 frames 35
 EOF
-r=$(tracked "$TMP/fingers.take" 29.5 63.5)
-again "$r" "$stalled" || break
-done
 if [ "$r" != ok ]; then fail "$r"
 elif [ "$(leading "$TMP/fingers.take")" -lt 3 ]; then
 	# Before the second finger the reactor is not seen: marked lost.
@@ -289,15 +285,11 @@ else ok; fi
 
 # A finger for one, a marker for the other.
 begin tuio-finger-and-marker
-while :; do
-record "$TMP/mixed.take" main=finger <<EOF
+record_tracked "$TMP/mixed.take" 29.5 39.5 main=finger <<EOF
 cur 9 0.1 0.5 0.005 0
 obj 3 1 0.2 0.3 0 0.005 0
 frames 40
 EOF
-r=$(tracked "$TMP/mixed.take" 29.5 39.5)
-again "$r" "$stalled" || break
-done
 [ "$r" = ok ] && ok || fail "$r"
 
 # A recording replayed by liblo's oscsendfile: bundles with no fseq.
