@@ -98,8 +98,11 @@ const char *keys_mode_manual(enum key_mode m);
  */
 size_t keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols);
 
-/* The hints of the modes, "label help" two spaces apart, into buf. */
+/*
+ * The hints of the modes, "label help" two spaces apart, into buf: as
+ * many whole ones as fit in cols columns (0: all of them).
+ */
 void keys_hints(const enum key_mode *modes, size_t nmodes, char *buf,
-    size_t len);
+    size_t len, int cols);
 
 #endif

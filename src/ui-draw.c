@@ -302,7 +302,7 @@ draw_hints(const struct app *a, int row)
 	for (size_t i = 0; i < n; i++)
 		if (m[i] != KEYS_MODES && m[i] != KEYS_ALWAYS)
 			own[k++] = m[i];
-	keys_hints(own, k, line, sizeof line);
+	keys_hints(own, k, line, sizeof line, COLS);
 	mvhline(row, 0, ' ', COLS);
 	mvaddnstr(row, 0, line, COLS);
 }

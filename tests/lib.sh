@@ -14,21 +14,26 @@ TMP=$(mktemp -d "${TMPDIR:-/tmp}/pm-test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
 failures=0
 case_name=
+case_failed=0
 
 # begin NAME: start a case.
 begin() {
 	case_name=$1
+	case_failed=0
 	echo "[ RUN      ] $case_name"
 }
 
-# ok: the case passed (unless it already failed).
+# ok: the case passed (unless it already failed: a case that failed and
+# then went on to its ok would be counted as passed).
 ok() {
-	echo "[       OK ] $case_name"
+	[ "$case_failed" -eq 0 ] && echo "[       OK ] $case_name"
+	return 0
 }
 
 # fail MESSAGE: the case failed; say why.
 fail() {
 	echo "[  FAILED  ] $case_name: $*"
+	case_failed=1
 	failures=$((failures + 1))
 }
 

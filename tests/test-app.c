@@ -776,10 +776,24 @@ test_key_modes(void **state)
 	assert_int_equal(n, 4);
 	assert_int_equal(m[0], KEYS_DRIVE);
 	assert_int_equal(m[1], KEYS_PLAY);
-	keys_hints(m, 2, hints, sizeof hints);
+	keys_hints(m, 2, hints, sizeof hints, 0);
 	assert_non_null(strstr(hints, "arrows/WASD move"));
 	assert_non_null(strstr(hints, "Space restart"));
 	app_key(a, 'r');
+	/* Sequential, ready: its hints are wider than 80 columns, and at 80
+	   the last that fits whole ends the line, not a label cut off. */
+	n = app_key_modes(a, m);
+	assert_int_equal(m[2], KEYS_DRIVE);	/* the panel's own three */
+	keys_hints(m, 3, hints, sizeof hints, 0);
+	assert_true(strlen(hints) > 80);
+	assert_non_null(strstr(hints, "Q/E turn  mouse walk to the pointer"));
+	keys_hints(m, 3, hints, sizeof hints, 80);
+	assert_true(strlen(hints) <= 80);
+	assert_null(strstr(hints, "mouse"));
+	assert_int_equal(strcmp(hints + strlen(hints) - strlen("Q/E turn"),
+	    "Q/E turn"), 0);
+	keys_hints(m, 3, hints, sizeof hints, 5);
+	assert_string_equal(hints, "");
 	app_key(a, KEY_APP_TAB);		/* simultaneous */
 	n = app_key_modes(a, m);
 	assert_int_equal(m[0], KEYS_RECORD);

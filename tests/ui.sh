@@ -57,6 +57,10 @@ else fail "no help"; fi
 begin record-accept-play
 keys r
 wait_for 'RECORD: ready \(sequential\)' || fail "no record mode"
+# Its hints are wider than 80 columns: the line ends with the last whole
+# one, not with a label cut from its help ("Q/E turn  mouse").
+wait_for 'arrows/WASD move  Q/E turn *$' ||
+    fail "record hints: $(screen | grep 'Space start/stop')"
 keys Space
 wait_for 'recording the path' || fail "not recording"
 press Up 30
