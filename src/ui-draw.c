@@ -58,7 +58,7 @@ put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
 static void
 draw_status(struct ui *u, const struct app *a)
 {
-	char bal[64] = "", phase[64] = "";
+	char bal[64] = "", phase[64] = "", fps[16] = "--";
 	const char *name = a->active.n > 0 ? a->active.name : "no behaviour";
 	long ns = a->info.situation_count, nc = a->info.coherence_count;
 
@@ -80,10 +80,13 @@ draw_status(struct ui *u, const struct app *a)
 			snprintf(bal + l, sizeof bal - l, "  bad %ld",
 			    a->bad_inputs);
 		}
+		/* Measured over a second: "--" until there is one, not 0. */
+		if (u->fps > 0)
+			snprintf(fps, sizeof fps, "%2.0f", u->fps);
 		snprintf(u->status, sizeof u->status,
-		    " %s  %s%s  %5.1fs  %2.0f fps%s", name,
+		    " %s  %s%s  %5.1fs  %s fps%s", name,
 		    app_mode_name(a->mode), phase,
-		    floor(a->t * 4) / 4, u->fps, bal);
+		    floor(a->t * 4) / 4, fps, bal);
 		u->status_tick = a->ticks;
 		u->status_mode = a->mode;
 	}

@@ -5,6 +5,10 @@
 
 begin startup-screen
 start -- --ascii
+# The frame rate is measured over a second: before that it says "--",
+# not a rate of 0 that reads as a frozen screen.
+wait_for 'stalker  PLAY' && ! screen | grep -q ' 0 fps' ||
+    fail "frame rate before a second: $(screen | head -n 1)"
 if wait_for 'stalker  PLAY' && wait_for 'p play  r record  v replay  t takes' &&
     wait_for 'arrows/WASD move' && wait_for "behaviour 'stalker' is active" &&
     screen | grep -q '^         +-----'; then
