@@ -203,8 +203,6 @@ add_hint(char *buf, size_t len, const struct key_binding *b)
 void
 keys_hints(const enum key_mode *m, size_t n, char *buf, size_t len, int cols)
 {
-	char hint[KEYS_LINE_MAX];
-
 	buf[0] = '\0';
 	for (size_t i = 0; i < n; i++)
 		for (const struct key_binding *b = keys_table; b->key != -1;
@@ -213,10 +211,9 @@ keys_hints(const enum key_mode *m, size_t n, char *buf, size_t len, int cols)
 				continue;
 			/* Whole hints only: a label cut from its help reads
 			   as a key that does nothing ("?" lists them all). */
-			hint[0] = '\0';
-			add_hint(hint, sizeof hint, b);
 			if (cols > 0 && strlen(buf) + (buf[0] ? 2 : 0) +
-			    strlen(hint) > (size_t)cols)
+			    strlen(b->label) + 1 + strlen(b->help) >
+			    (size_t)cols)
 				return;
 			add_hint(buf, len, b);
 		}
