@@ -133,6 +133,7 @@ SHELL_TESTS = \
 	tests/live.sh \
 	tests/fidelity-sets.sh \
 	tests/fidelity.sh \
+	tests/fidelity-panel.sh \
 	tests/fidelity-rate.sh \
 	tests/fidelity-units.sh \
 	tests/tune.sh \
@@ -355,7 +356,8 @@ tests_fidelity_LDADD = libpmengine.la
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
-	tools/reproducible.sh tools/no-interface-check.sh .ci/run \
+	tools/reproducible.sh tools/no-interface-check.sh \
+	tools/fidelity-panel.sh .ci/run \
 	data/README.md \
 	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
 	examples/embed.c

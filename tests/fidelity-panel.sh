@@ -1,0 +1,107 @@
+#!/bin/sh
+# SPDX-License-Identifier: ISC
+# tools/fidelity-panel.sh plays the fidelity benchmark on a panel of
+# sets and pairs two panels set by set; bad input is refused in a line.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+PANEL=$TOP_SRCDIR/tools/fidelity-panel.sh
+FIDELITY=$TOP_BUILDDIR/tests/fidelity
+
+# A panel of 2 sets has 2 of this hand and 1 of each other: 4 sets of 7
+# kinds, named by hand and seed, each score the benchmark's own.
+begin fidelity-panel-run
+run sh "$PANEL" run -n 2 -b 2000 "$TMP/a" "$FIDELITY"
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(wc -l <"$TMP/a")" -ne 28 ]; then
+	fail "$(wc -l <"$TMP/a") lines, wanted 28"
+elif [ "$(cut -d' ' -f1 "$TMP/a" | sort -u | tr '\n' ' ')" != \
+    "s0-2000 s0-2100 s1-2000 s2-2000 " ]; then
+	fail "sets: $(cut -d' ' -f1 "$TMP/a" | sort -u | tr '\n' ' ')"
+else
+	"$FIDELITY" --style 1 --only evaluation --evaluation-seed 2000 \
+	    >"$TMP/one" 2>/dev/null
+	want=$(awk '/^summary, /{ s = 1; next }
+	    s && $1 == "afraid" { print $2 }' "$TMP/one")
+	got=$(awk '$1 == "s1-2000" && $2 == "afraid" { print $3 }' "$TMP/a")
+	if [ -z "$want" ] || [ "$got" != "$want" ]; then
+		fail "s1-2000 afraid $got, the benchmark says $want"
+	else
+		ok
+	fi
+fi
+
+# A panel against itself changes nothing; against the paper's settings,
+# which do far worse, every set is higher, and the sign test says how
+# sure that is for 4 sets (two-sided: 2/16).
+begin fidelity-panel-compare
+run sh "$PANEL" run -n 2 -b 2000 "$TMP/p" "$FIDELITY" --paper
+sh "$PANEL" compare "$TMP/a" "$TMP/a" >"$TMP/same" 2>&1
+if [ $rc -ne 0 ]; then
+	fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^all  *4 sets .* +0\.0%  B lower on 0, higher on 0 ' \
+    "$TMP/same"; then
+	fail "against itself: $(head -n 1 "$TMP/same")"
+else
+	run sh "$PANEL" compare "$TMP/a" "$TMP/p"
+	if [ $rc -ne 0 ]; then
+		fail "compare rc $rc: $(cat "$TMP/err")"
+	elif ! grep -q '^all  *4 sets .*B lower on 0, higher on 4  sign p 0\.125 ' \
+	    "$TMP/out"; then
+		fail "against the paper's: $(head -n 1 "$TMP/out")"
+	elif ! grep -q '^hand 1  *1 sets .* paired t -$' "$TMP/out"; then
+		fail "one set's t: $(grep '^hand 1' "$TMP/out")"
+	elif [ "$(grep -c '^  [a-z]* .* [0-9]/4$' "$TMP/out")" -ne 7 ]; then
+		fail "per kind: $(sed -n '/^per kind/,$p' "$TMP/out")"
+	else
+		ok
+	fi
+fi
+
+# A set the benchmark fails is named, and what was already saved stays.
+begin fidelity-panel-bad-run
+cp "$TMP/a" "$TMP/kept"
+run sh "$PANEL" run -n 2 "$TMP/kept" "$FIDELITY" --set no_such=1
+if [ $rc -ne 1 ]; then
+	fail "rc $rc, wanted 1"
+elif [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+    ! grep -q '^fidelity-panel: set s[0-2]-[0-9]*: .* failed (status [1-9]' \
+    "$TMP/err"; then
+	fail "error: $(cat "$TMP/err")"
+elif ! cmp -s "$TMP/a" "$TMP/kept"; then
+	fail "the panel already saved was overwritten"
+else
+	ok
+fi
+
+# Bad options and bad panels: one line each, naming what and where.
+begin fidelity-panel-bad-input
+printf 's0-1 follower 0.1\ns0-1 follower 0.2\n' >"$TMP/twice"
+printf 's0-1 follower\n' >"$TMP/short"
+: >"$TMP/empty"
+for c in "run -n 1 $TMP/x $FIDELITY|-n 1: want a whole number" \
+    "run -b x $TMP/x $FIDELITY|-b x: want a seed" \
+    "run $TMP/x $TMP/nothing|$TMP/nothing: not an executable" \
+    "run -n 2 $TMP/no/x $FIDELITY|$TMP/no/x: cannot write" \
+    "compare $TMP/a $TMP/twice|$TMP/twice:2: set s0-1 kind follower twice" \
+    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE\"" \
+    "compare $TMP/a $TMP/empty|$TMP/empty: empty" \
+    "compare $TMP/a $TMP/none|$TMP/none: cannot read" \
+    "compare $TMP/a|usage:" "frobnicate|usage:"; do
+	# Word splitting of the arguments is wanted here.
+	# shellcheck disable=SC2086
+	run sh "$PANEL" ${c%%|*}
+	if [ $rc -eq 0 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+	    ! grep -qF -e "${c#*|}" "$TMP/err"; then
+		fail "${c%%|*}: rc $rc: $(cat "$TMP/err")"
+	fi
+done
+printf 's9-1 follower 0.1\n' >"$TMP/other"
+run sh "$PANEL" compare "$TMP/a" "$TMP/other"
+if [ $rc -eq 0 ] || ! grep -q 'no set in common' "$TMP/err"; then
+	fail "no common set: rc $rc: $(cat "$TMP/err")"
+fi
+[ -e "$TMP/x" ] && fail "a refused run wrote its panel"
+ok
+
+finish

@@ -1,0 +1,213 @@
+#!/bin/sh
+# SPDX-License-Identifier: ISC
+# fidelity-panel.sh - tell a change of the engine's fidelity from noise.
+#
+#   tools/fidelity-panel.sh run [-n SETS] [-b BASE] OUT FIDELITY [ARGS...]
+#   tools/fidelity-panel.sh compare A B
+#
+# A set of the fidelity benchmark's paths moves its sum of the seven
+# kinds' scores by 0.05 or so from seed to seed, so a change that lowers
+# the mean of a few sets by 2% may be nothing.  `run` plays FIDELITY
+# (tests/fidelity, with ARGS: --set NAME=VALUE, --tune N...) on a panel
+# of evaluation sets no choice has seen: SETS seeds (20) from BASE (2000)
+# in steps of 100 by this hand's puppeteers, and half as many by each of
+# the other two hands (--style 1 and 2), and writes one line per set and
+# kind, "SET KIND SCORE", to OUT.  `compare` pairs two such panels set by
+# set: the mean sums, how many sets B scores lower on, the two-sided sign
+# test's p of that, the paired t of the change, and the same per hand
+# and per kind.  Choose on one panel (BASE 2000) and confirm on another
+# (BASE 4000): a change chosen on a panel has seen it.
+set -u
+prog=fidelity-panel
+
+die() {
+	echo "$prog: $*" >&2
+	exit 1
+}
+
+usage() {
+	echo "usage: $prog run [-n SETS] [-b BASE] OUT FIDELITY [ARGS...]" \
+	    "| $prog compare A B" >&2
+	exit 2
+}
+
+is_count() {
+	case $1 in '' | *[!0-9]*) return 1 ;; esac
+	[ "$1" -ge "$2" ]
+}
+
+# One set: FIDELITY's summary table, as "SET KIND SCORE" lines.
+one_set() {
+	name=$1 style=$2 seed=$3 dir=$4
+	shift 4
+	"$@" --style "$style" --only evaluation --evaluation-seed "$seed" \
+	    >"$dir/$name.out" 2>"$dir/$name.err"
+	echo $? >"$dir/$name.rc"
+	awk -v set="$name" '/^summary, /{ s = 1; next }
+	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2 }' \
+	    "$dir/$name.out" >"$dir/$name.rows"
+}
+
+run_panel() {
+	sets=20 base=2000
+	while [ $# -gt 0 ]; do
+		case $1 in
+		-n) [ $# -ge 2 ] || usage; sets=$2; shift 2 ;;
+		-b) [ $# -ge 2 ] || usage; base=$2; shift 2 ;;
+		-*) usage ;;
+		*) break ;;
+		esac
+	done
+	[ $# -ge 2 ] || usage
+	is_count "$sets" 2 || die "-n $sets: want a whole number of sets, 2 or more"
+	is_count "$base" 1 || die "-b $base: want a seed, 1 or more"
+	out=$1
+	shift
+	[ -x "$1" ] || die "$1: not an executable fidelity benchmark"
+	dir=$(mktemp -d "${TMPDIR:-/tmp}/$prog.XXXXXX") || exit 1
+	trap 'rm -rf "$dir"' EXIT
+	jobs=$(nproc 2>/dev/null || echo 2)
+	list=
+	i=0
+	while [ "$i" -lt "$sets" ]; do
+		list="$list 0:$((base + 100 * i))"
+		i=$((i + 1))
+	done
+	for style in 1 2; do
+		i=0
+		while [ "$i" -lt $((sets / 2)) ]; do
+			list="$list $style:$((base + 100 * i))"
+			i=$((i + 1))
+		done
+	done
+	n=0
+	for s in $list; do
+		one_set "s${s%%:*}-${s#*:}" "${s%%:*}" "${s#*:}" "$dir" "$@" &
+		n=$((n + 1))
+		[ $((n % jobs)) -eq 0 ] && wait
+	done
+	wait
+	for s in $list; do
+		name="s${s%%:*}-${s#*:}"
+		rc=$(cat "$dir/$name.rc")
+		[ "$rc" -eq 0 ] ||
+		    die "set $name: $1 failed (status $rc): $(head -n 1 "$dir/$name.err")"
+		[ "$(wc -l <"$dir/$name.rows")" -gt 0 ] ||
+		    die "set $name: $1 printed no summary"
+		cat "$dir/$name.rows"
+	done >"$dir/panel"
+	# Whole or not at all: an OUT already there is not half overwritten.
+	if ! cp "$dir/panel" "$out.$$" 2>/dev/null ||
+	    ! mv "$out.$$" "$out" 2>/dev/null; then
+		rm -f "$out.$$"
+		die "$out: cannot write"
+	fi
+	echo "$prog: $n sets, $(wc -l <"$out") scores in $out"
+}
+
+compare() {
+	[ $# -eq 2 ] || usage
+	for f in "$1" "$2"; do
+		[ -r "$f" ] || die "$f: cannot read"
+		[ -s "$f" ] || die "$f: empty"
+	done
+	awk -v prog="$prog" '
+	function bad(msg) { printf "%s: %s:%d: %s\n", prog, FILENAME, FNR,
+	    msg > "/dev/stderr"; failed = 1; exit 1 }
+	FNR == 1 { file++ }
+	{
+		if (NF != 3 || $3 !~ /^[0-9.]+$/)
+			bad("not \"SET KIND SCORE\"")
+		if ((file, $1, $2) in score)
+			bad("set " $1 " kind " $2 " twice")
+		score[file, $1, $2] = $3 + 0
+		sum[file, $1] += $3
+		sets[file, $1] = 1
+		if (file == 1 && !($2 in kseen)) { kseen[$2] = 1; kind[++nk] = $2 }
+	}
+	# Two-sided sign test: p of w or fewer (or more) of n, at p = 1/2.
+	function sign_p(w, n,   k, i, c, p) {
+		k = w < n - w ? w : n - w
+		c = 0.5 ^ n
+		p = 0
+		for (i = 0; i <= k; i++) {
+			p += c
+			c = c * (n - i) / (i + 1)
+		}
+		p *= 2
+		return p > 1 ? 1 : p
+	}
+	# One line: the mean sums of the sets whose name starts with pre.
+	function line(label, pre,   s, n, a, b, d, dd, lower, higher, md, sd, t,
+	    pct, ts) {
+		n = a = b = dd = lower = higher = 0
+		for (s in common) {
+			if (index(s, pre) != 1)
+				continue
+			n++
+			a += sum[1, s]
+			b += sum[2, s]
+			d[n] = sum[2, s] - sum[1, s]
+			if (d[n] < 0) lower++
+			else if (d[n] > 0) higher++
+		}
+		if (n == 0)
+			return
+		md = (b - a) / n
+		for (s = 1; s <= n; s++)
+			dd += (d[s] - md) ^ 2
+		sd = n > 1 ? sqrt(dd / (n - 1)) : 0
+		t = sd > 0 ? md / (sd / sqrt(n)) : 0
+		pct = a > 0 ? 100 * (b - a) / a : 0
+		ts = n > 1 ? sprintf("%+.2f", t) : "-"
+		printf "%-8s %3d sets  A %.3f  B %.3f  %+5.1f%%  B lower on %d, " \
+		    "higher on %d  sign p %.3f  paired t %s\n", label, n,
+		    a / n, b / n, pct, lower, higher,
+		    sign_p(lower, lower + higher), ts
+	}
+	END {
+		if (failed)
+			exit 1
+		ncommon = 0
+		for (k in sets) {
+			split(k, part, SUBSEP)
+			if (part[1] == 1 && ((2, part[2]) in sets)) {
+				common[part[2]] = 1
+				ncommon++
+			}
+		}
+		if (ncommon == 0) {
+			printf "%s: %s and %s have no set in common\n", prog,
+			    ARGV[1], ARGV[2] > "/dev/stderr"
+			exit 1
+		}
+		line("all", "")
+		for (h = 0; h <= 2; h++)
+			line("hand " h, "s" h "-")
+		printf "per kind (A, B, sets B is lower on):\n"
+		for (i = 1; i <= nk; i++) {
+			a = b = lower = n = 0
+			for (s in common) {
+				if (!((1, s, kind[i]) in score) ||
+				    !((2, s, kind[i]) in score))
+					continue
+				n++
+				a += score[1, s, kind[i]]
+				b += score[2, s, kind[i]]
+				lower += score[2, s, kind[i]] < score[1, s, kind[i]]
+			}
+			if (n > 0)
+				printf "  %-9s %.3f %.3f %d/%d\n", kind[i], a / n,
+				    b / n, lower, n
+		}
+	}' "$1" "$2"
+}
+
+[ $# -ge 1 ] || usage
+cmd=$1
+shift
+case $cmd in
+run) run_panel "$@" ;;
+compare) compare "$@" ;;
+*) usage ;;
+esac
