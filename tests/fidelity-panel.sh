@@ -8,7 +8,8 @@ PANEL=$TOP_SRCDIR/tools/fidelity-panel.sh
 FIDELITY=$TOP_BUILDDIR/tests/fidelity
 
 # A panel of 2 sets has 2 of this hand and 1 of each other: 4 sets of 7
-# kinds, named by hand and seed, each score the benchmark's own.
+# kinds, named by hand and seed, each score and count of paths named
+# right the benchmark's own.
 begin fidelity-panel-run
 run sh "$PANEL" run -n 2 -b 2000 "$TMP/a" "$FIDELITY"
 if [ $rc -ne 0 ]; then
@@ -22,8 +23,9 @@ else
 	"$FIDELITY" --style 1 --only evaluation --evaluation-seed 2000 \
 	    >"$TMP/one" 2>/dev/null
 	want=$(awk '/^summary, /{ s = 1; next }
-	    s && $1 == "afraid" { print $2 }' "$TMP/one")
-	got=$(awk '$1 == "s1-2000" && $2 == "afraid" { print $3 }' "$TMP/a")
+	    s && $1 == "afraid" { print $2, $(NF - 1) }' "$TMP/one")
+	got=$(awk '$1 == "s1-2000" && $2 == "afraid" { print $3, $4 }' \
+	    "$TMP/a")
 	if [ -z "$want" ] || [ "$got" != "$want" ]; then
 		fail "s1-2000 afraid $got, the benchmark says $want"
 	else
@@ -35,6 +37,10 @@ fi
 # which do far worse, every set is higher, and the sign test says how
 # sure that is for 4 sets (two-sided: 2/16).
 begin fidelity-panel-compare
+# The afraid's paths named right in panel $1.
+named() {
+	awk '$2 == "afraid" { split($4, p, "/"); n += p[1] } END { print n }' "$1"
+}
 run sh "$PANEL" run -n 2 -b 2000 "$TMP/p" "$FIDELITY" --paper
 sh "$PANEL" compare "$TMP/a" "$TMP/a" >"$TMP/same" 2>&1
 if [ $rc -ne 0 ]; then
@@ -51,8 +57,13 @@ else
 		fail "against the paper's: $(head -n 1 "$TMP/out")"
 	elif ! grep -q '^hand 1  *1 sets .* paired t -$' "$TMP/out"; then
 		fail "one set's t: $(grep '^hand 1' "$TMP/out")"
-	elif [ "$(grep -c '^  [a-z]* .* [0-9]/4$' "$TMP/out")" -ne 7 ]; then
+	elif [ "$(grep -c '^  [a-z]* .* [0-9]/4  named [0-9]*/12 [0-9]*/12$' \
+	    "$TMP/out")" -ne 7 ]; then
 		fail "per kind: $(sed -n '/^per kind/,$p' "$TMP/out")"
+	elif ! grep -q "^  afraid .* named $(named "$TMP/a")/12 $(named "$TMP/p")/12\$" \
+	    "$TMP/out"; then
+		fail "the afraid named $(named "$TMP/a") and $(named "$TMP/p"):" \
+		    "$(grep '^  afraid' "$TMP/out")"
 	else
 		ok
 	fi
@@ -76,15 +87,17 @@ fi
 
 # Bad options and bad panels: one line each, naming what and where.
 begin fidelity-panel-bad-input
-printf 's0-1 follower 0.1\ns0-1 follower 0.2\n' >"$TMP/twice"
-printf 's0-1 follower\n' >"$TMP/short"
+printf 's0-1 follower 0.1 1/3\ns0-1 follower 0.2 1/3\n' >"$TMP/twice"
+printf 's0-1 follower 0.1\n' >"$TMP/short"
+printf 's0-1 follower 0.1 one\n' >"$TMP/word"
 : >"$TMP/empty"
 for c in "run -n 1 $TMP/x $FIDELITY|-n 1: want a whole number" \
     "run -b x $TMP/x $FIDELITY|-b x: want a seed" \
     "run $TMP/x $TMP/nothing|$TMP/nothing: not an executable" \
     "run -n 2 $TMP/no/x $FIDELITY|$TMP/no/x: cannot write" \
     "compare $TMP/a $TMP/twice|$TMP/twice:2: set s0-1 kind follower twice" \
-    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE\"" \
+    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE NAMED/PATHS\"" \
+    "compare $TMP/a $TMP/word|$TMP/word:1: not \"SET KIND SCORE NAMED/PATHS\"" \
     "compare $TMP/a $TMP/empty|$TMP/empty: empty" \
     "compare $TMP/a $TMP/none|$TMP/none: cannot read" \
     "compare $TMP/a|usage:" "frobnicate|usage:"; do
@@ -96,7 +109,7 @@ for c in "run -n 1 $TMP/x $FIDELITY|-n 1: want a whole number" \
 		fail "${c%%|*}: rc $rc: $(cat "$TMP/err")"
 	fi
 done
-printf 's9-1 follower 0.1\n' >"$TMP/other"
+printf 's9-1 follower 0.1 1/3\n' >"$TMP/other"
 run sh "$PANEL" compare "$TMP/a" "$TMP/other"
 if [ $rc -eq 0 ] || ! grep -q 'no set in common' "$TMP/err"; then
 	fail "no common set: rc $rc: $(cat "$TMP/err")"

@@ -12,10 +12,11 @@
 # of evaluation sets no choice has seen: SETS seeds (20) from BASE (2000)
 # in steps of 100 by this hand's puppeteers, and half as many by each of
 # the other two hands (--style 1 and 2), and writes one line per set and
-# kind, "SET KIND SCORE", to OUT.  `compare` pairs two such panels set by
-# set: the mean sums, how many sets B scores lower on, the two-sided sign
-# test's p of that, the paired t of the change, and the same per hand
-# and per kind.  Choose on one panel (BASE 2000) and confirm on another
+# kind, "SET KIND SCORE NAMED/PATHS" (NAMED: the paths the benchmark's
+# classifier named right), to OUT.  `compare` pairs two such panels set
+# by set: the mean sums, how many sets B scores lower on, the two-sided
+# sign test's p of that, the paired t of the change, and the same per
+# hand and per kind, with the paths each kind was named right on.  Choose on one panel (BASE 2000) and confirm on another
 # (BASE 4000): a change chosen on a panel has seen it.
 set -u
 prog=fidelity-panel
@@ -36,7 +37,7 @@ is_count() {
 	[ "$1" -ge "$2" ]
 }
 
-# One set: FIDELITY's summary table, as "SET KIND SCORE" lines.
+# One set: FIDELITY's summary table, as "SET KIND SCORE NAMED/PATHS".
 one_set() {
 	name=$1 style=$2 seed=$3 dir=$4
 	shift 4
@@ -44,7 +45,7 @@ one_set() {
 	    >"$dir/$name.out" 2>"$dir/$name.err"
 	echo $? >"$dir/$name.rc"
 	awk -v set="$name" '/^summary, /{ s = 1; next }
-	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2 }' \
+	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1) }' \
 	    "$dir/$name.out" >"$dir/$name.rows"
 }
 
@@ -116,11 +117,14 @@ compare() {
 	    msg > "/dev/stderr"; failed = 1; exit 1 }
 	FNR == 1 { file++ }
 	{
-		if (NF != 3 || $3 !~ /^[0-9.]+$/)
-			bad("not \"SET KIND SCORE\"")
+		if (NF != 4 || $3 !~ /^[0-9.]+$/ || $4 !~ /^[0-9]+\/[0-9]+$/)
+			bad("not \"SET KIND SCORE NAMED/PATHS\"")
 		if ((file, $1, $2) in score)
 			bad("set " $1 " kind " $2 " twice")
 		score[file, $1, $2] = $3 + 0
+		split($4, part, "/")
+		named[file, $1, $2] = part[1] + 0
+		paths[file, $1, $2] = part[2] + 0
 		sum[file, $1] += $3
 		sets[file, $1] = 1
 		if (file == 1 && !($2 in kseen)) { kseen[$2] = 1; kind[++nk] = $2 }
@@ -184,9 +188,10 @@ compare() {
 		line("all", "")
 		for (h = 0; h <= 2; h++)
 			line("hand " h, "s" h "-")
-		printf "per kind (A, B, sets B is lower on):\n"
+		printf "per kind (A, B, sets B is lower on; paths named right," \
+		    " A and B):\n"
 		for (i = 1; i <= nk; i++) {
-			a = b = lower = n = 0
+			a = b = lower = n = na = nb = pa = pb = 0
 			for (s in common) {
 				if (!((1, s, kind[i]) in score) ||
 				    !((2, s, kind[i]) in score))
@@ -195,10 +200,14 @@ compare() {
 				a += score[1, s, kind[i]]
 				b += score[2, s, kind[i]]
 				lower += score[2, s, kind[i]] < score[1, s, kind[i]]
+				na += named[1, s, kind[i]]
+				nb += named[2, s, kind[i]]
+				pa += paths[1, s, kind[i]]
+				pb += paths[2, s, kind[i]]
 			}
 			if (n > 0)
-				printf "  %-9s %.3f %.3f %d/%d\n", kind[i], a / n,
-				    b / n, lower, n
+				printf "  %-9s %.3f %.3f %d/%d  named %d/%d %d/%d\n",
+				    kind[i], a / n, b / n, lower, n, na, pa, nb, pb
 		}
 	}' "$1" "$2"
 }
