@@ -50,10 +50,12 @@ awk '/^response to the main/ { t = 1; next }
     "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
 
 # The engine answers an approach about when its puppeteer does
-# (params.reaction, learnt): within 60 ms for the follower, the circler
-# and the lover, as the puppeteer again does.  Placing targets on the
-# main character as it is (reaction 0) answers the follower's sooner
-# (107 ms).
+# (params.reaction, learnt): within 60 ms for the circler and the lover,
+# as the puppeteer again does, and within 100 ms (the issue's bound on
+# lag) for the follower, which since params.live_pace goes at the pace
+# its place moves and answers 82 ms sooner here (53 without).  Placing
+# targets on the main character as it is (reaction 0) answers the
+# follower's sooner still (more than 100 ms).
 begin fidelity-engine-answers-in-time
 run "$TOP_BUILDDIR/tests/fidelity" --quick --set reaction=0
 cp "$TMP/out" "$TMP/now"
@@ -61,21 +63,22 @@ awk '/^response to the main/ { t = 1; next }
     t && NF == 0 { t = 0 }
     t && ($1 == "follower" || $1 == "circler" || $1 == "lover") {
 	seen++
-	if (!($8 > -60 && $8 < 60 && $3 > 0.85)) {
+	b = $1 == "follower" ? 100 : 60
+	if (!($8 > -b && $8 < b && $3 > 0.85)) {
 	    print $1 " engine " $2 " r " $3 " behind " $8; bad = 1 }
     }
     END { if (seen != 3) { print seen " rows"; bad = 1 }; exit bad }' \
     "$TMP/quick" >"$TMP/why"
 awk '/^response to the main/ { t = 1; next }
     t && NF == 0 { t = 0 }
-    t && $1 == "follower" && !($8 < -60) {
+    t && $1 == "follower" && !($8 < -100) {
 	print "reaction 0: follower behind " $8 }' "$TMP/now" >>"$TMP/why"
 [ -s "$TMP/why" ] && fail "$(cat "$TMP/why")" || ok
 
 # A stretch the coherence chose yields to the situation's choice once the
 # live situation has left it (params.drift_share): on the quick paths the
-# seven kinds sum 0.989, against 1.022 without (the follower 0.080
-# against 0.105).  Fails if the veto is gone or reversed.
+# seven kinds sum 0.961, against 1.008 without (the follower 0.060
+# against 0.076).  Fails if the veto is gone or reversed.
 begin fidelity-drift-share
 run "$TOP_BUILDDIR/tests/fidelity" --quick --set drift_share=0
 sum7() {

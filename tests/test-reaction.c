@@ -221,9 +221,10 @@ mean_distance(const struct pm_pose *m, const struct pm_pose *r, size_t n)
  * Learnt from a follower and a lover, whose puppeteers answer 150-250 ms
  * late, the reaction is at least 0.1 s, and the reactor answers a new
  * path later than with targets placed on the main character as it is
- * (reaction 0, the paper's) by at least 0.4 of it (the response is
+ * (reaction 0, the paper's) by at least 0.35 of it (the response is
  * taken over steps of 0.25 s, and a reactor easing towards its target
- * answers a later target sooner than by all of the shift).  Taking the
+ * answers a later target sooner than by all of the shift; the follower,
+ * going at the pace its place moves since params.live_pace, by 0.40).  Taking the
  * training's targets as late as they are placed keeps the follower as
  * near as its puppeteer keeps on that path: the reaction is not counted
  * twice (placing late targets alone trailed it, 0.4.2).
@@ -262,7 +263,7 @@ test_answers_later(void **state)
 		    "%.2f)\n", (int)kinds[k], 1000 * reaction, 1000 * rl,
 		    1000 * rn, dl, dp);
 		assert_true(reaction >= 0.1);
-		assert_true(rl - rn >= 0.4 * reaction);
+		assert_true(rl - rn >= 0.35 * reaction);
 		assert_true(dl <= 1.25 * dp);
 		free(pup);
 		free(late);

@@ -502,6 +502,65 @@ test_catch_up(void **state)
 	pup_demo_free(r);
 }
 
+/* Mean over steps after 2 s of how far r's distance to m is from x's. */
+static double
+distance_error(const struct pm_pose *m, const struct pm_pose *r,
+    const struct pm_pose *x, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = 80; i < n; i++)
+		sum += fabs(hypot(r[i].x - m[i].x, r[i].y - m[i].y) -
+		    hypot(x[i].x - m[i].x, x[i].y - m[i].y));
+	return sum / (double)(n - 80);
+}
+
+/*
+ * live_pace: a follower's row speed was its demonstrator's, for the
+ * demonstration's main character; going at the pace its place moves
+ * now, it keeps nearer its puppeteer's distance, step by step, on a new
+ * path.  A target that does not turn with the main character's frame
+ * (frame_follow 0) is not paced so: the same reaction, bit for bit.
+ */
+static void
+test_live_pace(void **state)
+{
+	struct pup_demo *r = run_new(PUP_FOLLOWER, 60 * 40, 60 * 40);
+	struct pm_pose *out[2], *pup = malloc(r->ni * sizeof *pup);
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+	double err[2], off[2], want;
+
+	(void)state;
+	puppeteer_react(PUP_FOLLOWER, r->im, r->ni, RATE, NULL, 74, pup);
+	want = median_distance(r->im, pup, r->ni);
+	for (int q = 0; q < 2; q++) {
+		out[q] = malloc(r->ni * sizeof *out[q]);
+		pm_params_default(&p);
+		p.live_pace = q ? 20 : 0;
+		drive(r, &p, src, out[q]);
+		err[q] = distance_error(r->im, out[q], pup, r->ni);
+		off[q] = median_distance(r->im, out[q], r->ni) - want;
+	}
+	print_message("distance off the puppeteer's, step by step: %.3f "
+	    "without live_pace, %.3f with; median %+.2f, %+.2f\n", err[0],
+	    err[1], off[0], off[1]);
+	assert_true(err[1] < 0.9 * err[0]);
+	assert_true(fabs(off[1]) < fabs(off[0]));
+	for (int q = 0; q < 2; q++) {
+		pm_params_default(&p);
+		p.frame_follow = 0;
+		p.live_pace = q ? 20 : 0;
+		drive(r, &p, src, out[q]);
+	}
+	assert_memory_equal(out[0], out[1], r->ni * sizeof *out[0]);
+	free(out[0]);
+	free(out[1]);
+	free(pup);
+	free(src);
+	pup_demo_free(r);
+}
+
 /* Mean change of the change of look per step. */
 static double
 look_jitter(const struct pm_pose *r, size_t n)
@@ -728,6 +787,7 @@ main(void)
 		cmocka_unit_test(test_leave_cost),
 		cmocka_unit_test(test_leave_cost_lengthens_stretches),
 		cmocka_unit_test(test_catch_up),
+		cmocka_unit_test(test_live_pace),
 		cmocka_unit_test(test_look_smooth),
 		cmocka_unit_test(test_defaults_and_paper),
 		cmocka_unit_test(test_stand_hold_as_demonstrated),

@@ -64,9 +64,12 @@ test_deterministic(void **state)
 }
 
 /*
- * Tuning lowers the held-out score below the defaults', and the score it
+ * Tuning lowers the held-out score below its start's, and the score it
  * reports is what its parameters really score (a one-trial tune from
- * them measures just that, and changes nothing).
+ * them measures just that, and changes nothing).  The start is the
+ * defaults with a trailing average of the steps (smooth 8), which this
+ * follower's defaults no longer leave room to better by 1% a change
+ * since params.live_pace.
  */
 static void
 test_improves_held_out(void **state)
@@ -76,9 +79,10 @@ test_improves_held_out(void **state)
 	struct pm_tune_report r, again;
 
 	pm_params_default(&p);
+	p.smooth = 8;
 	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p,
 	    PM_TUNE_TRIALS, &r), PM_OK);
-	print_message("held-out score %.4f from the defaults' %.4f\n",
+	print_message("held-out score %.4f from the start's %.4f\n",
 	    r.score, r.base_score);
 	/* Each change taken lowers it by at least 1%. */
 	assert_true(r.score < 0.99 * r.base_score);

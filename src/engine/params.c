@@ -89,6 +89,8 @@ static const struct pm_param_info params[] = {
 	    "s: targets are placed on the main as it was this long ago; -1 learns it"),
 	D(drift_share, 0.67, 0, 0, 1,
 	    "a coherent stretch yields to a situation match this share as far off; 0 never"),
+	D(live_pace, 20, 0, 0, 1e6,
+	    "units: a target on the main's frame goes at its place's live pace; 0 is off"),
 };
 
 #undef D

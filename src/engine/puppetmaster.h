@@ -238,6 +238,19 @@ struct pm_params {
 				   while the main character ran at it;
 				   0 = never, 1 = whenever it is closer
 				   at all (0.67; paper 0; 0.7.0) */
+	double live_pace;	/* units: a target whose bearing turns with
+				   the main character's frame (frame_follow
+				   f) goes at the speed its place moves now,
+				   in the live world, instead of its
+				   training row's speed, by the share
+				   (f s / (s + d))^2 at the target's
+				   distance d from the main character: its
+				   row's speed was its demonstrator's, for
+				   another main character's walk, and a
+				   follower trailed a main character that
+				   turned or hurried where the
+				   demonstration's had not; 0 = off (20;
+				   paper 0; after 0.7.0) */
 };
 
 /*
