@@ -207,7 +207,8 @@ struct pm_params {
 	double units;		/* world units per unit of the parameters
 				   that have units (near_scale, side_scale,
 				   still_speed, stand_hold,
-				   look_heading_speed) and of the engine's
+				   look_heading_speed, live_pace) and of
+				   the engine's
 				   own lengths: it plays the world divided
 				   by this, so a take in centimetres plays
 				   as the same take in metres would; -1
