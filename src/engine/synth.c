@@ -34,8 +34,8 @@ struct pm_synth {
 	long run;			/* steps the stretch has played */
 	struct pm_blend blend[BLEND_COUNT];	/* see generate() */
 
-	int has_target;			/* the last step's target place, */
-	double last_tx, last_ty;	/* for params.live_pace */
+	double last_tx, last_ty;	/* the last step's target place, for
+					   params.live_pace */
 	long patch_src;			/* detail patch being played */
 	int patch_pos;
 
@@ -305,15 +305,15 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	 * A target on the main character's frame goes at the pace its
 	 * place moves now: its row's speed was for the demonstration's
 	 * main character, and a follower trailed one that turned or
-	 * hurried where that one had not.  A jump's new place is no pace.
+	 * hurried where that one had not.  A jump's new place (or the
+	 * first, run 1) is no pace.
 	 */
-	if (p->live_pace > 0 && s->has_target && !jump) {
+	if (p->live_pace > 0 && s->run > 1) {
 		double w = b->frame_follow * p->live_pace /
 		    (p->live_pace + sqrt(fwd * fwd + left * left));
 
 		v += w * w * (hypot(tx - s->last_tx, ty - s->last_ty) - v);
 	}
-	s->has_target = 1;
 	s->last_tx = tx;
 	s->last_ty = ty;
 	ux = tx - r->x;
