@@ -224,10 +224,10 @@ mean_distance(const struct pm_pose *m, const struct pm_pose *r, size_t n)
  * (reaction 0, the paper's) by at least 0.35 of it (the response is
  * taken over steps of 0.25 s, and a reactor easing towards its target
  * answers a later target sooner than by all of the shift; the follower,
- * going at the pace its place moves since params.live_pace, by 0.40).  Taking the
- * training's targets as late as they are placed keeps the follower as
- * near as its puppeteer keeps on that path: the reaction is not counted
- * twice (placing late targets alone trailed it, 0.4.2).
+ * going at the pace its place moves since params.live_pace, by 0.40).
+ * Taking the training's targets as late as they are placed keeps the
+ * follower as near as its puppeteer keeps on that path: the reaction is
+ * not counted twice (placing late targets alone trailed it, 0.4.2).
  */
 static void
 test_answers_later(void **state)

@@ -67,9 +67,9 @@ test_deterministic(void **state)
  * Tuning lowers the held-out score below its start's, and the score it
  * reports is what its parameters really score (a one-trial tune from
  * them measures just that, and changes nothing).  The start is the
- * defaults with a trailing average of the steps (smooth 8), which this
- * follower's defaults no longer leave room to better by 1% a change
- * since params.live_pace.
+ * defaults with a trailing average of the steps (smooth 8): since
+ * params.live_pace the defaults themselves leave this follower no change
+ * worth 1%.
  */
 static void
 test_improves_held_out(void **state)

@@ -208,13 +208,13 @@ struct pm_params {
 				   that have units (near_scale, side_scale,
 				   still_speed, stand_hold,
 				   look_heading_speed, live_pace) and of
-				   the engine's
-				   own lengths: it plays the world divided
-				   by this, so a take in centimetres plays
-				   as the same take in metres would; -1
-				   learns it from the main character's
-				   pace in the demonstration, 1 if that is
-				   within PM_UNITS_BAND of PM_UNITS_SPEED
+				   the engine's own lengths: it plays the
+				   world divided by this, so a take in
+				   centimetres plays as the same take in
+				   metres would; -1 learns it from the
+				   main character's pace in the
+				   demonstration, 1 if that is within
+				   PM_UNITS_BAND of PM_UNITS_SPEED
 				   (-1; paper 1, the units as given;
 				   0.5.0) */
 	double reaction;	/* s: a target is placed on the main
