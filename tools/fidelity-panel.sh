@@ -4,6 +4,7 @@
 #
 #   tools/fidelity-panel.sh run [-n SETS] [-b BASE] OUT FIDELITY [ARGS...]
 #   tools/fidelity-panel.sh compare A B
+#   tools/fidelity-panel.sh floor PANEL
 #
 # A set of the fidelity benchmark's paths moves its sum of the seven
 # kinds' scores by 0.05 or so from seed to seed, so a change that lowers
@@ -12,12 +13,15 @@
 # of evaluation sets no choice has seen: SETS seeds (20) from BASE (2000)
 # in steps of 100 by this hand's puppeteers, and half as many by each of
 # the other two hands (--style 1 and 2), and writes one line per set and
-# kind, "SET KIND SCORE NAMED/PATHS" (NAMED: the paths the benchmark's
-# classifier named right), to OUT.  `compare` pairs two such panels set
+# kind, "SET KIND SCORE NAMED/PATHS AGAIN" (NAMED: the paths the
+# benchmark's classifier named right; AGAIN: the puppeteer again's score,
+# a second take of the same puppeteer), to OUT.  `compare` pairs two such panels set
 # by set: the mean sums, how many sets B scores lower on, the two-sided
 # sign test's p of that, the paired t of the change, and the same per
 # hand and per kind, with the paths each kind was named right on.  Choose on one panel (BASE 2000) and confirm on another
-# (BASE 4000): a change chosen on a panel has seen it.
+# (BASE 4000): a change chosen on a panel has seen it.  `floor` puts a
+# panel's engine beside the puppeteer again, kind by kind: a goal below
+# what a second take scores asks more than the demonstrator gives.
 set -u
 prog=fidelity-panel
 
@@ -28,7 +32,7 @@ die() {
 
 usage() {
 	echo "usage: $prog run [-n SETS] [-b BASE] OUT FIDELITY [ARGS...]" \
-	    "| $prog compare A B" >&2
+	    "| $prog compare A B | $prog floor PANEL" >&2
 	exit 2
 }
 
@@ -37,7 +41,7 @@ is_count() {
 	[ "$1" -ge "$2" ]
 }
 
-# One set: FIDELITY's summary table, as "SET KIND SCORE NAMED/PATHS".
+# One set: FIDELITY's summary table, as "SET KIND SCORE NAMED/PATHS AGAIN".
 one_set() {
 	name=$1 style=$2 seed=$3 dir=$4
 	shift 4
@@ -45,7 +49,7 @@ one_set() {
 	    >"$dir/$name.out" 2>"$dir/$name.err"
 	echo $? >"$dir/$name.rc"
 	awk -v set="$name" '/^summary, /{ s = 1; next }
-	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1) }' \
+	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3 }' \
 	    "$dir/$name.out" >"$dir/$name.rows"
 }
 
@@ -106,29 +110,46 @@ run_panel() {
 	echo "$prog: $n sets, $(wc -l <"$out") scores in $out"
 }
 
-compare() {
-	[ $# -eq 2 ] || usage
-	for f in "$1" "$2"; do
-		[ -r "$f" ] || die "$f: cannot read"
-		[ -s "$f" ] || die "$f: empty"
-	done
-	awk -v prog="$prog" '
+# The panels' lines, read by compare and floor: score[file, set, kind],
+# named[] and paths[] of it, again[] (or none, in a panel from before the
+# puppeteer again was kept), sum[file, set], sets[file, set], and the
+# kinds in their order, kind[1..nk].  A bad line stops it, named.
+# The awk program is meant to be in single quotes.
+# shellcheck disable=SC2016
+read_panels='
 	function bad(msg) { printf "%s: %s:%d: %s\n", prog, FILENAME, FNR,
 	    msg > "/dev/stderr"; failed = 1; exit 1 }
 	FNR == 1 { file++ }
 	{
-		if (NF != 4 || $3 !~ /^[0-9.]+$/ || $4 !~ /^[0-9]+\/[0-9]+$/)
-			bad("not \"SET KIND SCORE NAMED/PATHS\"")
+		if ((NF != 4 && NF != 5) || $3 !~ /^[0-9.]+$/ ||
+		    $4 !~ /^[0-9]+\/[0-9]+$/ || (NF == 5 && $5 !~ /^[0-9.]+$/))
+			bad("not \"SET KIND SCORE NAMED/PATHS [AGAIN]\"")
 		if ((file, $1, $2) in score)
 			bad("set " $1 " kind " $2 " twice")
 		score[file, $1, $2] = $3 + 0
 		split($4, part, "/")
 		named[file, $1, $2] = part[1] + 0
 		paths[file, $1, $2] = part[2] + 0
+		if (NF == 5)
+			again[file, $1, $2] = $5 + 0
 		sum[file, $1] += $3
 		sets[file, $1] = 1
 		if (file == 1 && !($2 in kseen)) { kseen[$2] = 1; kind[++nk] = $2 }
 	}
+'
+
+# Each of the panels named is there to read and not empty.
+readable() {
+	for f in "$@"; do
+		[ -r "$f" ] || die "$f: cannot read"
+		[ -s "$f" ] || die "$f: empty"
+	done
+}
+
+compare() {
+	[ $# -eq 2 ] || usage
+	readable "$1" "$2"
+	awk -v prog="$prog" "$read_panels"'
 	# Two-sided sign test: p of w or fewer (or more) of n, at p = 1/2.
 	function sign_p(w, n,   k, i, c, p) {
 		k = w < n - w ? w : n - w
@@ -212,11 +233,51 @@ compare() {
 	}' "$1" "$2"
 }
 
+# One panel's engine beside the puppeteer again, kind by kind: the mean
+# scores, the engine's as times the again's, and the sets the engine
+# scores at or below the again on.
+floor() {
+	[ $# -eq 1 ] || usage
+	readable "$1"
+	awk -v prog="$prog" "$read_panels"'
+	END {
+		if (failed)
+			exit 1
+		printf "%-9s %4s %7s %7s %6s  %s\n", "kind", "sets", "engine",
+		    "again", "times", "sets at or below the again"
+		for (i = 1; i <= nk; i++) {
+			n = e = a = below = 0
+			for (k in score) {
+				split(k, part, SUBSEP)
+				if (part[3] != kind[i])
+					continue
+				if (!(k in again)) {
+					printf "%s: %s: no puppeteer again" \
+					    " (a panel from before it was kept)\n",
+					    prog, ARGV[1] > "/dev/stderr"
+					exit 1
+				}
+				n++
+				e += score[k]
+				a += again[k]
+				below += score[k] <= again[k]
+			}
+			printf "%-9s %4d %7.3f %7.3f %6.2f  %d\n", kind[i], n,
+			    e / n, a / n, (a > 0 ? e / a : 0), below
+			te += e / n
+			ta += a / n
+		}
+		printf "%-9s %4s %7.3f %7.3f %6.2f\n", "sum", "", te, ta,
+		    (ta > 0 ? te / ta : 0)
+	}' "$1"
+}
+
 [ $# -ge 1 ] || usage
 cmd=$1
 shift
 case $cmd in
 run) run_panel "$@" ;;
 compare) compare "$@" ;;
+floor) floor "$@" ;;
 *) usage ;;
 esac
