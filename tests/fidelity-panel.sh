@@ -8,8 +8,8 @@ PANEL=$TOP_SRCDIR/tools/fidelity-panel.sh
 FIDELITY=$TOP_BUILDDIR/tests/fidelity
 
 # A panel of 2 sets has 2 of this hand and 1 of each other: 4 sets of 7
-# kinds, named by hand and seed, each score, count of paths named right
-# and the puppeteer again's score the benchmark's own.
+# kinds, named by hand and seed, each score, count of paths named right,
+# the puppeteer again's score and both lags the benchmark's own.
 begin fidelity-panel-run
 run sh "$PANEL" run -n 2 -b 2000 "$TMP/a" "$FIDELITY"
 if [ $rc -ne 0 ]; then
@@ -22,10 +22,12 @@ elif [ "$(cut -d' ' -f1 "$TMP/a" | sort -u | tr '\n' ' ')" != \
 else
 	"$FIDELITY" --style 1 --only evaluation --evaluation-seed 2000 \
 	    >"$TMP/one" 2>/dev/null
-	want=$(awk '/^summary, /{ s = 1; next }
-	    s && $1 == "afraid" { print $2, $(NF - 1), $3 }' "$TMP/one")
-	got=$(awk '$1 == "s1-2000" && $2 == "afraid" { print $3, $4, $5 }' \
-	    "$TMP/a")
+	want=$(awk '/^the start /{ t = 1 }
+	    t && $1 == "afraid" { lag = $7 " " $8 " " $9 " " $10; t = 0 }
+	    /^summary, /{ s = 1; next }
+	    s && $1 == "afraid" { print $2, $(NF - 1), $3, lag }' "$TMP/one")
+	got=$(awk '$1 == "s1-2000" && $2 == "afraid" {
+	    print $3, $4, $5, $6, $7, $8, $9 }' "$TMP/a")
 	if [ -z "$want" ] || [ "$got" != "$want" ]; then
 		fail "s1-2000 afraid $got, the benchmark says $want"
 	else
@@ -70,7 +72,8 @@ else
 fi
 
 # The engine beside the puppeteer again: per kind, the means of the
-# panel's own scores, their ratio, and the sets at or below the again.
+# panel's own scores, their ratio, and the sets at or below the again;
+# then the lags under 100 ms, the engine's and the again's.
 # A panel from before the again was kept (4 fields) still compares, but
 # has no floor.
 begin fidelity-panel-floor
@@ -78,7 +81,7 @@ run sh "$PANEL" floor "$TMP/a"
 want=$(awk '$2 == "afraid" { n++; e += $3; a += $5; b += $3 <= $5 }
     END { printf "afraid 4 %.3f %.3f %.2f %d", e / n, a / n, e / a, b }' \
     "$TMP/a")
-got=$(awk '$1 == "afraid" { print $1, $2, $3, $4, $5, $6 }' "$TMP/out")
+got=$(awk '$1 == "afraid" { print $1, $2, $3, $4, $5, $6; exit }' "$TMP/out")
 if [ $rc -ne 0 ]; then
 	fail "rc $rc: $(cat "$TMP/err")"
 elif [ "$(grep -c '^[a-z]*  *4  *[0-9.]*  *[0-9.]*  *[0-9.]*  *[0-4]$' \
@@ -89,6 +92,11 @@ elif [ "$got" != "$want" ]; then
 elif ! awk '$1 == "sum" { exit !($2 > $3 && $3 > 0) }' "$TMP/out"; then
 	# The engine is not yet a second take, on any panel of these sets.
 	fail "sum: $(grep '^sum' "$TMP/out")"
+elif [ "$(awk '/^lag / { t = 1 } t && $1 == "afraid" { print $5, $6 }' \
+    "$TMP/out")" != "$(awk '$2 == "afraid" { n++; e += $6 < 100 &&
+    $6 > -100; a += $8 < 100 && $8 > -100 } END { print e "/" n, a "/" n }' \
+    "$TMP/a")" ]; then
+	fail "the afraid's lags under 100 ms: $(grep -A 8 '^lag ' "$TMP/out")"
 else
 	cut -d' ' -f1-4 "$TMP/a" >"$TMP/old"
 	run sh "$PANEL" compare "$TMP/old" "$TMP/a"
@@ -126,16 +134,18 @@ begin fidelity-panel-bad-input
 printf 's0-1 follower 0.1 1/3\ns0-1 follower 0.2 1/3\n' >"$TMP/twice"
 printf 's0-1 follower 0.1\n' >"$TMP/short"
 printf 's0-1 follower 0.1 one\n' >"$TMP/word"
-printf 's0-1 follower 0.1 1/3 x\n' >"$TMP/again"
+printf 's0-1 follower 0.1 1/3 x 1 0.5 2 0.9\n' >"$TMP/again"
+printf 's0-1 follower 0.1 1/3 0.05\n' >"$TMP/five"
 : >"$TMP/empty"
 for c in "run -n 1 $TMP/x $FIDELITY|-n 1: want a whole number" \
     "run -b x $TMP/x $FIDELITY|-b x: want a seed" \
     "run $TMP/x $TMP/nothing|$TMP/nothing: not an executable" \
     "run -n 2 $TMP/no/x $FIDELITY|$TMP/no/x: cannot write" \
     "compare $TMP/a $TMP/twice|$TMP/twice:2: set s0-1 kind follower twice" \
-    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN]\"" \
-    "compare $TMP/a $TMP/word|$TMP/word:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN]\"" \
-    "floor $TMP/again|$TMP/again:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN]\"" \
+    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
+    "compare $TMP/a $TMP/word|$TMP/word:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
+    "floor $TMP/again|$TMP/again:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
+    "compare $TMP/five $TMP/a|$TMP/five:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
     "floor $TMP/none|$TMP/none: cannot read" "floor $TMP/a $TMP/a|usage:" \
     "compare $TMP/a $TMP/empty|$TMP/empty: empty" \
     "compare $TMP/a $TMP/none|$TMP/none: cannot read" \

@@ -13,15 +13,19 @@
 # of evaluation sets no choice has seen: SETS seeds (20) from BASE (2000)
 # in steps of 100 by this hand's puppeteers, and half as many by each of
 # the other two hands (--style 1 and 2), and writes one line per set and
-# kind, "SET KIND SCORE NAMED/PATHS AGAIN" (NAMED: the paths the
-# benchmark's classifier named right; AGAIN: the puppeteer again's score,
-# a second take of the same puppeteer), to OUT.  `compare` pairs two such panels set
+# kind, "SET KIND SCORE NAMED/PATHS AGAIN LAG R AGAIN_LAG AGAIN_R" (NAMED:
+# the paths the benchmark's classifier named right; AGAIN: the puppeteer
+# again's score, a second take of the same puppeteer; LAG and R: the
+# shift in ms that best aligns the reaction's distance to the main
+# character with its puppeteer's, and their correlation there; then the
+# puppeteer again's), to OUT.  `compare` pairs two such panels set
 # by set: the mean sums, how many sets B scores lower on, the two-sided
 # sign test's p of that, the paired t of the change, and the same per
 # hand and per kind, with the paths each kind was named right on.  Choose on one panel (BASE 2000) and confirm on another
 # (BASE 4000): a change chosen on a panel has seen it.  `floor` puts a
 # panel's engine beside the puppeteer again, kind by kind: a goal below
-# what a second take scores asks more than the demonstrator gives.
+# what a second take scores asks more than the demonstrator gives; and
+# the same of the lag, which means something only where it correlates.
 set -u
 prog=fidelity-panel
 
@@ -41,15 +45,21 @@ is_count() {
 	[ "$1" -ge "$2" ]
 }
 
-# One set: FIDELITY's summary table, as "SET KIND SCORE NAMED/PATHS AGAIN".
+# One set: FIDELITY's scores and lags, as the lines of a panel.
 one_set() {
 	name=$1 style=$2 seed=$3 dir=$4
 	shift 4
 	"$@" --style "$style" --only evaluation --evaluation-seed "$seed" \
 	    >"$dir/$name.out" 2>"$dir/$name.err"
 	echo $? >"$dir/$name.rc"
-	awk -v set="$name" '/^summary, /{ s = 1; next }
-	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3 }' \
+	# The lag (ms) and its correlation, the engine's and the again's,
+	# are in the table of the start; the scores in the summary after it.
+	awk -v set="$name" '/^the start /{ t = 1; next }
+	    t && /^  kind /{ next }
+	    t && /^  [a-z]+ +[0-9]/{ lag[$1] = $7 " " $8 " " $9 " " $10 }
+	    t && /^$/{ t = 0 }
+	    /^summary, /{ s = 1; next }
+	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3, lag[$1] }' \
 	    "$dir/$name.out" >"$dir/$name.rows"
 }
 
@@ -111,9 +121,10 @@ run_panel() {
 }
 
 # The panels' lines, read by compare and floor: score[file, set, kind],
-# named[] and paths[] of it, again[] (or none, in a panel from before the
-# puppeteer again was kept), sum[file, set], sets[file, set], and the
-# kinds in their order, kind[1..nk].  A bad line stops it, named.
+# named[] and paths[] of it, again[], lag[], r[], again_lag[] and
+# again_r[] (or none, in a panel from before they were kept), sum[file,
+# set], sets[file, set], and the kinds in their order, kind[1..nk].  A
+# bad line stops it, named.
 # The awk program is meant to be in single quotes.
 # shellcheck disable=SC2016
 read_panels='
@@ -121,17 +132,26 @@ read_panels='
 	    msg > "/dev/stderr"; failed = 1; exit 1 }
 	FNR == 1 { file++ }
 	{
-		if ((NF != 4 && NF != 5) || $3 !~ /^[0-9.]+$/ ||
-		    $4 !~ /^[0-9]+\/[0-9]+$/ || (NF == 5 && $5 !~ /^[0-9.]+$/))
-			bad("not \"SET KIND SCORE NAMED/PATHS [AGAIN]\"")
+		if ((NF != 4 && NF != 9) || $3 !~ /^[0-9.]+$/ ||
+		    $4 !~ /^[0-9]+\/[0-9]+$/ || (NF == 9 &&
+		    ($5 !~ /^[0-9.]+$/ || $6 !~ /^-?[0-9]+$/ ||
+		    $7 !~ /^-?[0-9.]+$/ || $8 !~ /^-?[0-9]+$/ ||
+		    $9 !~ /^-?[0-9.]+$/)))
+			bad("not \"SET KIND SCORE NAMED/PATHS" \
+			    " [AGAIN LAG R AGAIN_LAG AGAIN_R]\"")
 		if ((file, $1, $2) in score)
 			bad("set " $1 " kind " $2 " twice")
 		score[file, $1, $2] = $3 + 0
 		split($4, part, "/")
 		named[file, $1, $2] = part[1] + 0
 		paths[file, $1, $2] = part[2] + 0
-		if (NF == 5)
+		if (NF == 9) {
 			again[file, $1, $2] = $5 + 0
+			lag[file, $1, $2] = $6 + 0
+			r[file, $1, $2] = $7 + 0
+			again_lag[file, $1, $2] = $8 + 0
+			again_r[file, $1, $2] = $9 + 0
+		}
 		sum[file, $1] += $3
 		sets[file, $1] = 1
 		if (file == 1 && !($2 in kseen)) { kseen[$2] = 1; kind[++nk] = $2 }
@@ -235,11 +255,24 @@ compare() {
 
 # One panel's engine beside the puppeteer again, kind by kind: the mean
 # scores, the engine's as times the again's, and the sets the engine
-# scores at or below the again on.
+# scores at or below the again on; then the median size of the lag, the
+# sets it is under 100 ms on (the issue's bound), and the mean
+# correlation it was read at, each the engine's and the again's.
 floor() {
 	[ $# -eq 1 ] || usage
 	readable "$1"
 	awk -v prog="$prog" "$read_panels"'
+	# The median of v[1..n], sorted in place.
+	function median(v, n,   i, j, x) {
+		for (i = 2; i <= n; i++) {
+			x = v[i]
+			for (j = i - 1; j >= 1 && v[j] > x; j--)
+				v[j + 1] = v[j]
+			v[j + 1] = x
+		}
+		return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2
+	}
+	function abs(x) { return x < 0 ? -x : x }
 	END {
 		if (failed)
 			exit 1
@@ -269,6 +302,27 @@ floor() {
 		}
 		printf "%-9s %4s %7.3f %7.3f %6.2f\n", "sum", "", te, ta,
 		    (ta > 0 ? te / ta : 0)
+		printf "\n%-9s %4s %13s %17s %11s\n", "lag", "sets",
+		    "median ms", "under 100 ms", "mean r"
+		for (i = 1; i <= nk; i++) {
+			n = under = again_under = sr = sar = 0
+			split("", el)
+			split("", al)
+			for (k in score) {
+				split(k, part, SUBSEP)
+				if (part[3] != kind[i])
+					continue
+				el[++n] = abs(lag[k])
+				al[n] = abs(again_lag[k])
+				under += el[n] < 100
+				again_under += al[n] < 100
+				sr += r[k]
+				sar += again_r[k]
+			}
+			printf "%-9s %4d %6.0f %6.0f   %7s %7s   %5.2f %5.2f\n",
+			    kind[i], n, median(el, n), median(al, n),
+			    under "/" n, again_under "/" n, sr / n, sar / n
+		}
 	}' "$1"
 }
 
