@@ -279,7 +279,9 @@ floor() {
 		printf "%-9s %4s %7s %7s %6s  %s\n", "kind", "sets", "engine",
 		    "again", "times", "sets at or below the again"
 		for (i = 1; i <= nk; i++) {
-			n = e = a = below = 0
+			n = e = a = below = under = again_under = sr = sar = 0
+			split("", el)
+			split("", al)
 			for (k in score) {
 				split(k, part, SUBSEP)
 				if (part[3] != kind[i])
@@ -294,35 +296,28 @@ floor() {
 				e += score[k]
 				a += again[k]
 				below += score[k] <= again[k]
-			}
-			printf "%-9s %4d %7.3f %7.3f %6.2f  %d\n", kind[i], n,
-			    e / n, a / n, (a > 0 ? e / a : 0), below
-			te += e / n
-			ta += a / n
-		}
-		printf "%-9s %4s %7.3f %7.3f %6.2f\n", "sum", "", te, ta,
-		    (ta > 0 ? te / ta : 0)
-		printf "\n%-9s %4s %13s %17s %11s\n", "lag", "sets",
-		    "median ms", "under 100 ms", "mean r"
-		for (i = 1; i <= nk; i++) {
-			n = under = again_under = sr = sar = 0
-			split("", el)
-			split("", al)
-			for (k in score) {
-				split(k, part, SUBSEP)
-				if (part[3] != kind[i])
-					continue
-				el[++n] = abs(lag[k])
+				el[n] = abs(lag[k])
 				al[n] = abs(again_lag[k])
 				under += el[n] < 100
 				again_under += al[n] < 100
 				sr += r[k]
 				sar += again_r[k]
 			}
-			printf "%-9s %4d %6.0f %6.0f   %7s %7s   %5.2f %5.2f\n",
-			    kind[i], n, median(el, n), median(al, n),
-			    under "/" n, again_under "/" n, sr / n, sar / n
+			printf "%-9s %4d %7.3f %7.3f %6.2f  %d\n", kind[i], n,
+			    e / n, a / n, (a > 0 ? e / a : 0), below
+			te += e / n
+			ta += a / n
+			lags[i] = sprintf("%-9s %4d %6.0f %6.0f   %7s %7s   " \
+			    "%5.2f %5.2f", kind[i], n, median(el, n),
+			    median(al, n), under "/" n, again_under "/" n,
+			    sr / n, sar / n)
 		}
+		printf "%-9s %4s %7.3f %7.3f %6.2f\n", "sum", "", te, ta,
+		    (ta > 0 ? te / ta : 0)
+		printf "\n%-9s %4s %13s %17s %11s\n", "lag", "sets",
+		    "median ms", "under 100 ms", "mean r"
+		for (i = 1; i <= nk; i++)
+			print lags[i]
 	}' "$1"
 }
 
