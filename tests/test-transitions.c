@@ -41,6 +41,7 @@ params_plain_transitions(struct pm_params *p)
 	p->near_jump = 0;
 	p->leave_cost = 0;
 	p->stand_hold = 0;
+	p->jump_ahead = 0;
 }
 
 /* Drive behaviour-to-be p along r's new path: sources and poses out. */
@@ -60,6 +61,24 @@ drive(const struct pup_demo *r, const struct pm_params *p, long *src,
 		src[i] = info.source;
 	}
 	pm_synth_free(s);
+	pm_behavior_free(b);
+}
+
+/* The same on the puppeteers' stage, as the program plays it. */
+static void
+drive_on_stage(const struct pup_demo *r, const struct pm_params *p,
+    struct pm_pose *out)
+{
+	struct pm_behavior *b;
+	struct pm_cast *c;
+
+	assert_int_equal(pm_behavior_new(&b, r->tm, r->tr, r->nt, p), PM_OK);
+	assert_int_equal(pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0),
+	    PM_OK);
+	assert_int_equal(pm_cast_add(c, b, NULL), PM_OK);
+	for (size_t i = 0; i < r->ni; i++)
+		pm_cast_step(c, &r->im[i], &out[i], NULL);
+	pm_cast_free(c);
 	pm_behavior_free(b);
 }
 
@@ -561,6 +580,86 @@ test_live_pace(void **state)
 	pup_demo_free(r);
 }
 
+/* Mean angular speed of r round the main character m after 2 s, rad/s. */
+static double
+orbit_rate(const struct pm_pose *m, const struct pm_pose *r, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = 81; i < n; i++)
+		sum += pm_wrap(atan2(r[i].y - m[i].y, r[i].x - m[i].x) -
+		    atan2(r[i - 1].y - m[i - 1].y, r[i - 1].x - m[i - 1].x));
+	return sum * RATE / (double)(n - 81);
+}
+
+/*
+ * jump_ahead: the situation matches where the reactor has been, behind
+ * its target, so each jump of a circler took back the lead its target
+ * had and it went round slower than its puppeteer; entering the new
+ * stretch where the target goes on from the last keeps it.  On the
+ * stage, over eight demonstrations and new paths (one alone can go
+ * either way).  A target on the main character's frame (frame_follow 1)
+ * is left as it was, bit for bit.
+ */
+static void
+test_jump_ahead(void **state)
+{
+	double orbit[2] = { 0, 0 }, want = 0;
+	int sets = 8;
+
+	(void)state;
+	for (int k = 0; k < sets; k++) {
+		const uint64_t seeds[3] = { 300 + 10 * k, 301 + 10 * k,
+		    777 + k };
+		struct pup_demo *r = pup_demo_new(PUP_CIRCLER, 60 * 40,
+		    90 * 40, RATE, seeds);
+		struct pm_pose *out = malloc(r->ni * sizeof *out);
+		struct pm_pose *pup = malloc(r->ni * sizeof *pup);
+		struct pm_params p;
+
+		puppeteer_react(PUP_CIRCLER, r->im, r->ni, RATE, NULL,
+		    900 + k, pup);
+		want += orbit_rate(r->im, pup, r->ni) / sets;
+		for (int q = 0; q < 2; q++) {
+			pm_params_default(&p);
+			p.jump_ahead = q ? 0.1 : 0;
+			drive_on_stage(r, &p, out);
+			orbit[q] += orbit_rate(r->im, out, r->ni) / sets;
+		}
+		free(out);
+		free(pup);
+		pup_demo_free(r);
+	}
+	print_message("orbit %.3f rad/s without jump_ahead, %.3f with; the "
+	    "puppeteers %.3f\n", orbit[0], orbit[1], want);
+	assert_true(orbit[1] > orbit[0] + 0.02);
+	assert_true(fabs(orbit[1] - want) < fabs(orbit[0] - want));
+}
+
+/* With targets on the main character's frame, jump_ahead is not used. */
+static void
+test_jump_ahead_not_on_the_frame(void **state)
+{
+	struct pup_demo *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
+	struct pm_pose *out[2];
+	long *src = malloc(r->ni * sizeof *src);
+	struct pm_params p;
+
+	(void)state;
+	for (int q = 0; q < 2; q++) {
+		out[q] = malloc(r->ni * sizeof *out[q]);
+		pm_params_default(&p);
+		p.frame_follow = 1;
+		p.jump_ahead = q ? 0.1 : 0;
+		drive(r, &p, src, out[q]);
+	}
+	assert_memory_equal(out[0], out[1], r->ni * sizeof *out[0]);
+	free(out[0]);
+	free(out[1]);
+	free(src);
+	pup_demo_free(r);
+}
+
 /* Mean change of the change of look per step. */
 static double
 look_jitter(const struct pm_pose *r, size_t n)
@@ -788,6 +887,8 @@ main(void)
 		cmocka_unit_test(test_leave_cost_lengthens_stretches),
 		cmocka_unit_test(test_catch_up),
 		cmocka_unit_test(test_live_pace),
+		cmocka_unit_test(test_jump_ahead),
+		cmocka_unit_test(test_jump_ahead_not_on_the_frame),
 		cmocka_unit_test(test_look_smooth),
 		cmocka_unit_test(test_defaults_and_paper),
 		cmocka_unit_test(test_stand_hold_as_demonstrated),

@@ -486,6 +486,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	    exp(-log(2) / (p->blend_halflife * p->rate)) : 0;
 	b->min_rows = lround(p->min_stretch * p->rate);
 	b->near_rows = lround(p->near_jump * p->rate);
+	b->ahead_rows = lround(p->jump_ahead * p->rate);
 	b->catch_step = p->catch_up / p->rate;
 	if (count_skipped(b, skip) != 0)
 		goto fail;

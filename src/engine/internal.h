@@ -151,6 +151,7 @@ struct pm_behavior {
 	double blend_keep;		/* share of a jump's offset kept each
 					   step (params.blend_halflife) */
 	long min_rows, near_rows;	/* params.min_stretch, near_jump */
+	long ahead_rows;		/* params.jump_ahead */
 	double catch_step;		/* params.catch_up per step */
 	double frame_keep;		/* see struct pm_track */
 	double frame_follow;		/* params.frame_follow, learnt if -1 */
@@ -354,5 +355,14 @@ double pm_blend_speed(struct pm_blend *bl, double v, int jump, double keep);
  */
 long pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
     int len, long j, long c, long run, int coherent);
+
+/*
+ * Where a jump to target row g enters its stretch (params.jump_ahead):
+ * g, or up to b->ahead_rows later the row whose target lies nearest
+ * (fwd, left), the last step's target relative to the main character,
+ * but not within near_rows of next, the row the old stretch went on to.
+ */
+long pm_jump_ahead(const struct pm_behavior *b, long g, long next,
+    double fwd, double left);
 
 #endif

@@ -91,6 +91,8 @@ static const struct pm_param_info params[] = {
 	    "a coherent stretch yields to a situation match this share as far off; 0 never"),
 	D(live_pace, 20, 0, 0, 1e6,
 	    "units: a target on the main's frame goes at its place's live pace; 0 is off"),
+	D(jump_ahead, 0.1, 0, 0, 1,
+	    "s: a jump to a near world-kept target enters where it goes on; 0 off"),
 };
 
 #undef D

@@ -252,7 +252,29 @@ struct pm_params {
 				   turned or hurried where the
 				   demonstration's had not; 0 = off (20;
 				   paper 0; after 0.7.0) */
+	double jump_ahead;	/* s: a jump enters its new stretch up to
+				   this much later, at the row whose target
+				   lies nearest the last step's: the
+				   situation matched where the reactor is,
+				   behind its target, so every jump took
+				   back the target's lead (a circler went
+				   round a walking main character at 0.73
+				   rad/s where its rows went at 0.92); only
+				   for a target that keeps the world's
+				   bearing (frame_follow below
+				   PM_AHEAD_FOLLOW) within PM_AHEAD_NEAR
+				   units of the main character; 0 = off
+				   (0.1; paper 0; after 0.7.0) */
 };
+
+/*
+ * The targets params.jump_ahead is for: one whose bearing follows the
+ * main character's frame less than this (a target on the frame is kept
+ * up with by live_pace), within this many units of the main character
+ * (farther off, the afraid's and the avoider's scores rose with it).
+ */
+#define PM_AHEAD_FOLLOW	0.5
+#define PM_AHEAD_NEAR	15.0
 
 /*
  * units/s: the main character's 90th-percentile speed (its pace) for

@@ -440,6 +440,9 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 		info->coherence = -1;
 	} else {
 		src = best_match(s, info);
+		if (s->last_g >= 0 && src != s->last_g + 1 && src != s->last_g)
+			src = pm_jump_ahead(s->b, src, s->last_g + 1,
+			    s->blend[BLEND_FWD].last, s->blend[BLEND_LEFT].last);
 		r = generate(s, src, &m);
 	}
 	s->pending_main = m;

@@ -6,6 +6,7 @@
  * is blended out over a half-life (inertialization, as motion matching
  * does) instead of averaging every step.
  */
+#include <math.h>
 #include <stdlib.h>
 
 #include "internal.h"
@@ -70,4 +71,41 @@ pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 		dc = pm_situation_score(b, h, len, c);
 	}
 	return dc - dj <= b->p.leave_cost * dc ? c : j;
+}
+
+/*
+ * The situation matches the window of where the reactor has been, and a
+ * reactor trails its target, so the row it matches is behind where the
+ * target had got to; blended out, each jump took that lead back.  A
+ * circler lost a fifth of its orbit so, round a walking main character:
+ * its rows went round at 0.92 rad/s, its targets at 0.73, 0.13 rad
+ * behind at each jump.  Entering the new stretch where its target goes
+ * on from the last one (the least offset to blend out) keeps the lead.
+ */
+long
+pm_jump_ahead(const struct pm_behavior *b, long g, long next, double fwd,
+    double left)
+{
+	long best = g;
+	double d = hypot(b->react_fwd[g], b->react_left[g]), least;
+
+	if (b->ahead_rows <= 0 || b->frame_follow >= PM_AHEAD_FOLLOW ||
+	    d >= PM_AHEAD_NEAR)
+		return g;
+	least = hypot(b->react_fwd[g] - fwd, b->react_left[g] - left);
+	for (long k = g + 1; k <= g + b->ahead_rows && k < (long)b->n; k++) {
+		double e = hypot(b->react_fwd[k] - fwd, b->react_left[k] - left);
+
+		/* A stretch does not run on over a cut of the take. */
+		if (b->skipped != NULL && b->skipped[k] != b->skipped[g])
+			break;
+		/* Nor does a jump land next door (params.near_jump). */
+		if (labs(k - next) <= b->near_rows)
+			break;
+		if (e < least) {
+			least = e;
+			best = k;
+		}
+	}
+	return best;
 }
