@@ -82,6 +82,24 @@ drive_on_stage(const struct pup_demo *r, const struct pm_params *p,
 	pm_behavior_free(b);
 }
 
+/* Behaviours-to-be a and b react to r's new path the same, bit for bit. */
+static void
+assert_same_reaction(const struct pup_demo *r, const struct pm_params *a,
+    const struct pm_params *b)
+{
+	struct pm_pose *out[2];
+	long *src = malloc(r->ni * sizeof *src);
+
+	for (int q = 0; q < 2; q++) {
+		out[q] = malloc(r->ni * sizeof *out[q]);
+		drive(r, q ? b : a, src, out[q]);
+	}
+	assert_memory_equal(out[0], out[1], r->ni * sizeof *out[0]);
+	free(out[0]);
+	free(out[1]);
+	free(src);
+}
+
 /* Steps over stretches: how long a stretch plays on average. */
 static double
 mean_stretch(const long *src, size_t n)
@@ -547,7 +565,7 @@ test_live_pace(void **state)
 	struct pup_demo *r = run_new(PUP_FOLLOWER, 60 * 40, 60 * 40);
 	struct pm_pose *out[2], *pup = malloc(r->ni * sizeof *pup);
 	long *src = malloc(r->ni * sizeof *src);
-	struct pm_params p;
+	struct pm_params p, p2;
 	double err[2], off[2], want;
 
 	(void)state;
@@ -566,13 +584,12 @@ test_live_pace(void **state)
 	    err[1], off[0], off[1]);
 	assert_true(err[1] < 0.9 * err[0]);
 	assert_true(fabs(off[1]) < fabs(off[0]));
-	for (int q = 0; q < 2; q++) {
-		pm_params_default(&p);
-		p.frame_follow = 0;
-		p.live_pace = q ? 20 : 0;
-		drive(r, &p, src, out[q]);
-	}
-	assert_memory_equal(out[0], out[1], r->ni * sizeof *out[0]);
+	pm_params_default(&p);
+	p.frame_follow = 0;
+	p.live_pace = 0;
+	p2 = p;
+	p2.live_pace = 20;
+	assert_same_reaction(r, &p, &p2);
 	free(out[0]);
 	free(out[1]);
 	free(pup);
@@ -641,22 +658,15 @@ static void
 test_jump_ahead_not_on_the_frame(void **state)
 {
 	struct pup_demo *r = run_new(PUP_CIRCLER, 60 * 40, 60 * 40);
-	struct pm_pose *out[2];
-	long *src = malloc(r->ni * sizeof *src);
-	struct pm_params p;
+	struct pm_params p, p2;
 
 	(void)state;
-	for (int q = 0; q < 2; q++) {
-		out[q] = malloc(r->ni * sizeof *out[q]);
-		pm_params_default(&p);
-		p.frame_follow = 1;
-		p.jump_ahead = q ? 0.1 : 0;
-		drive(r, &p, src, out[q]);
-	}
-	assert_memory_equal(out[0], out[1], r->ni * sizeof *out[0]);
-	free(out[0]);
-	free(out[1]);
-	free(src);
+	pm_params_default(&p);
+	p.frame_follow = 1;
+	p.jump_ahead = 0;
+	p2 = p;
+	p2.jump_ahead = 0.1;
+	assert_same_reaction(r, &p, &p2);
 	pup_demo_free(r);
 }
 

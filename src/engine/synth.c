@@ -240,6 +240,13 @@ anchor(struct pm_synth *s, const struct pm_pose *m, double frame)
 	return s->past[(now - back) % cap];
 }
 
+/* Whether target row g leaves the stretch: neither its next row nor a hold. */
+static int
+is_jump(const struct pm_synth *s, long g)
+{
+	return s->last_g >= 0 && g != s->last_g + 1 && g != s->last_g;
+}
+
 /*
  * Move towards the target's relative position, placed in the main
  * character's frame as it was a reaction time ago, at the target's speed
@@ -271,7 +278,7 @@ generate(struct pm_synth *s, long g, const struct pm_pose *m)
 	 * so the reactor neither jumps nor needs averaging every step.  A
 	 * step that holds the last target is no jump: the stretch pauses.
 	 */
-	jump = s->last_g >= 0 && g != s->last_g + 1 && g != s->last_g;
+	jump = is_jump(s, g);
 	held = g == s->last_g;
 	s->run = jump ? 1 : s->run + 1;
 	s->last_g = g;
@@ -440,7 +447,7 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 		info->coherence = -1;
 	} else {
 		src = best_match(s, info);
-		if (s->last_g >= 0 && src != s->last_g + 1 && src != s->last_g)
+		if (is_jump(s, src))
 			src = pm_jump_ahead(s->b, src, s->last_g + 1,
 			    s->blend[BLEND_FWD].last, s->blend[BLEND_LEFT].last);
 		r = generate(s, src, &m);
