@@ -190,6 +190,13 @@ keys_name(int key, char *buf, size_t len)
 	return buf;
 }
 
+/* How much add_hint() adds to buf: its format, counted. */
+static size_t
+hint_width(const char *buf, const struct key_binding *b)
+{
+	return (buf[0] ? 2 : 0) + strlen(b->label) + 1 + strlen(b->help);
+}
+
 /* Append "label help" to buf, two spaces after what is there. */
 static void
 add_hint(char *buf, size_t len, const struct key_binding *b)
@@ -211,9 +218,8 @@ keys_hints(const enum key_mode *m, size_t n, char *buf, size_t len, int cols)
 				continue;
 			/* Whole hints only: a label cut from its help reads
 			   as a key that does nothing ("?" lists them all). */
-			if (cols > 0 && strlen(buf) + (buf[0] ? 2 : 0) +
-			    strlen(b->label) + 1 + strlen(b->help) >
-			    (size_t)cols)
+			if (cols > 0 &&
+			    strlen(buf) + hint_width(buf, b) > (size_t)cols)
 				return;
 			add_hint(buf, len, b);
 		}
