@@ -138,6 +138,8 @@ SHELL_TESTS = \
 	tests/fidelity-units.sh \
 	tests/tune.sh \
 	tests/cli.sh \
+	tests/nothing-lost.sh \
+	tests/nothing-lost-ui.sh \
 	tests/bad-takes.sh \
 	tests/output-paths.sh \
 	tests/determinism.sh \
