@@ -350,6 +350,22 @@ tests_takes_bench_SOURCES = tests/takes-bench.c tests/puppeteer.c \
 	tests/puppeteer.h
 tests_takes_bench_LDADD = libpmcore.a libpmengine.la
 
+# puppetmaster(3)'s list of parameters, printed from the engine's table
+# (make manual-params writes it into the page; tests/manuals.sh checks).
+check_PROGRAMS += tools/params-manual
+tools_params_manual_SOURCES = tools/params-manual.c
+tools_params_manual_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/src/engine
+tools_params_manual_LDADD = libpmengine.la
+manual-params: tools/params-manual
+	$(AM_V_GEN)page=$(srcdir)/man/puppetmaster.3.in; \
+	tools/params-manual >$$page.list && \
+	awk -v list=$$page.list \
+	    '/^\.\\" END PARAMETERS/ { while ((getline l <list) > 0) \
+	    print l; skip = 0 } !skip { print } \
+	    /^\.\\" BEGIN PARAMETERS/ { skip = 1 }' $$page >$$page.tmp && \
+	mv $$page.tmp $$page && rm -f $$page.list
+.PHONY: manual-params
+
 # The fidelity benchmark: the engine against the scripted puppeteers.
 check_PROGRAMS += tests/fidelity
 tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h

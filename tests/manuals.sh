@@ -51,4 +51,19 @@ for take in "$TOP_SRCDIR"/data/*.take; do
 done
 [ -z "$missing" ] && ok || fail "FILES of puppetmaster(1) lacks:$missing"
 
+# The parameters' list in puppetmaster(3) is the engine's table, as
+# tools/params-manual prints it (make manual-params writes it in).
+begin parameters-from-the-table
+sed -n '/^\.\\" BEGIN PARAMETERS/,/^\.\\" END PARAMETERS/p' \
+    "$TOP_SRCDIR/man/puppetmaster.3.in" | sed '1d;$d' >"$TMP/page-params"
+if ! "$TOP_BUILDDIR/tools/params-manual" >"$TMP/table-params"; then
+	fail "tools/params-manual failed"
+elif [ ! -s "$TMP/page-params" ]; then
+	fail "puppetmaster.3.in has no BEGIN/END PARAMETERS list"
+elif ! diff "$TMP/table-params" "$TMP/page-params" >"$TMP/diff"; then
+	fail "puppetmaster.3.in's list differs from the table (make manual-params): $(head -n 4 "$TMP/diff" | tr '\n' ' ')"
+else
+	ok
+fi
+
 finish

@@ -14,7 +14,6 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
-#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -194,63 +193,6 @@ test_older_caller(void **state)
 	pm_behavior_free(b);
 }
 
-/* Append s to out (of size n) with roff's escape for '-'. */
-static void
-roff_append(char *out, size_t n, const char *s)
-{
-	size_t len = strlen(out);
-
-	for (; *s != '\0' && len + 3 < n; s++) {
-		if (*s == '-')
-			out[len++] = '\\';
-		out[len++] = *s;
-	}
-	out[len] = '\0';
-}
-
-/*
- * puppetmaster(3) lists every parameter with the table's type, default,
- * paper value, range and documentation, word for word.
- */
-static void
-test_manual_lists_the_table(void **state)
-{
-	const struct pm_param_info *q;
-	char path[4096], *page, line[512], head[256], doc[256];
-	const char *top = getenv("TOP_SRCDIR");
-	FILE *f;
-	long size;
-
-	(void)state;
-	if (top == NULL)
-		skip();
-	snprintf(path, sizeof path, "%s/man/puppetmaster.3.in", top);
-	assert_non_null(f = fopen(path, "r"));
-	assert_int_equal(fseek(f, 0, SEEK_END), 0);
-	assert_true((size = ftell(f)) > 0);
-	rewind(f);
-	assert_non_null(page = calloc(1, (size_t)size + 1));
-	assert_int_equal(fread(page, 1, (size_t)size, f), (size_t)size);
-	fclose(f);
-	for (size_t i = 0; (q = pm_param_info(i)) != NULL; i++) {
-		snprintf(head, sizeof head, "%s, default %g; paper %g, range "
-		    "%g to %g%s%s", q->type == PM_PARAM_INT ? "int" : "double",
-		    q->def, q->paper, q->min, q->max,
-		    q->also != NULL ? ", " : "", q->also != NULL ? q->also : "");
-		snprintf(doc, sizeof doc, "%c%s.", toupper((unsigned char)
-		    q->doc[0]), q->doc + 1);
-		snprintf(line, sizeof line, ".TP\n.BR %s \" (", q->name);
-		roff_append(line, sizeof line, head);
-		roff_append(line, sizeof line, ")\"\n");
-		roff_append(line, sizeof line, doc);
-		roff_append(line, sizeof line, "\n");
-		if (strstr(page, line) == NULL)
-			fail_msg("%s does not say, for %s:\n%s", path, q->name,
-			    line);
-	}
-	free(page);
-}
-
 /*
  * The range in words comes from the table; a parameter has `also` just
  * where min..max is not the whole story: without it, min, max and two
@@ -318,7 +260,6 @@ main(void)
 		cmocka_unit_test(test_set),
 		cmocka_unit_test(test_check),
 		cmocka_unit_test(test_older_caller),
-		cmocka_unit_test(test_manual_lists_the_table),
 		cmocka_unit_test(test_range_in_words),
 	};
 

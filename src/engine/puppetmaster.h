@@ -58,11 +58,13 @@ struct pm_pose {
 
 /*
  * Every tunable of the engine.  pm_params_default() fills in the
- * defaults, pm_params_paper() the paper's values; each comment gives the
- * default, and the paper's where it differs (the table in params.c,
- * pm_param_info(), is the reference: range and documentation too).
- * Times and speeds are in seconds and world units per second so they do
- * not change meaning with the sample rate.
+ * defaults, pm_params_paper() the paper's values.  Each field's
+ * default, paper value, range and one line of documentation are in one
+ * place only, the table in params.c: pm_param_info() and
+ * pm_param_find() read it, and puppetmaster(3) lists it; the comments
+ * here say what a field means.  Times and speeds are in seconds and
+ * world units per second so they do not change meaning with the sample
+ * rate; "units" are world units, divided by the units field.
  *
  * A struct rather than an opaque object, so a caller keeps it on the
  * stack and sets fields by the names documented here, with no call per
@@ -77,27 +79,27 @@ struct pm_pose {
  */
 struct pm_params {
 	size_t size;		/* sizeof the caller's struct pm_params */
-	double rate;		/* samples per second (40) */
-	int window;		/* movement-history neighbourhood n, samples (40) */
+	double rate;		/* samples per second */
+	int window;		/* movement-history neighbourhood n, samples */
 
 	/*
 	 * Feature weights, applied after each feature is scaled by its
 	 * spread in the training data (so no unit dominates).
 	 */
-	double w_relpos;	/* relative position, both axes (1) */
-	double w_rellook;	/* relative look direction (1) */
-	double w_speed;		/* velocity magnitude (1) */
-	double near_scale;	/* units: relative positions are matched as
-				   if drawn in, an offset d as d * s / (s +
-				   d), so a unit counts for more near the
-				   main character than far off (8; paper 0,
-				   as they are) */
+	double w_relpos;	/* relative position, both axes */
+	double w_rellook;	/* relative look direction */
+	double w_speed;		/* velocity magnitude */
+	double near_scale;	/* units s: relative positions are matched
+				   as if drawn in, an offset d as
+				   d * s / (s + d), so a unit counts for
+				   more near the main character than far
+				   off; 0 = as they are */
 	double w_present;	/* the newest step counts this many windows
 				   more in the situation metric, so a user
 				   who has just stopped is matched with a
-				   demonstration that stood (1; paper 0) */
-	double w_normlook;	/* normalised look direction (1) */
-	double w_deltadir;	/* change of movement direction (1) */
+				   demonstration that stood */
+	double w_normlook;	/* normalised look direction */
+	double w_deltadir;	/* change of movement direction */
 
 	/*
 	 * Dynamic balancing: coherence is chosen when its mean distance is
@@ -105,43 +107,39 @@ struct pm_params {
 	 * each step that had both choices, towards the target share of
 	 * situation matches (0.5 is the paper's 1:1).
 	 */
-	double balance_target;	/* wanted share of situation matches (0.5) */
-	double balance_k0;	/* initial k (1) */
-	double balance_step;	/* linear step of k per decision (0.02) */
-	double balance_kmax;	/* upper clamp of k (100) */
+	double balance_target;	/* wanted share of situation matches */
+	double balance_k0;	/* initial k, at most balance_kmax */
+	double balance_step;	/* linear step of k per decision */
+	double balance_kmax;	/* upper clamp of k */
 
-	double still_speed;	/* below this (units/s) an entity stands still
-				   and keeps its last movement direction (0.5) */
-	int smooth;		/* moving-average length of the trajectory;
-				   1 = none: blend_halflife smooths the
-				   jumps instead (1; paper 3) */
+	double still_speed;	/* units/s below which an entity stands still
+				   and keeps its last movement direction */
+	int smooth;		/* moving-average length of the trajectory,
+				   samples; 1 = none */
 	double look_lag;	/* s: a look on the reactor's heading eases
 				   towards the wanted one with this time
 				   constant, as a body turns; a look towards
 				   the main character is not eased;
-				   0 = at once (0.1; paper 0) */
-	double turn_rate;	/* limit on the world look direction's rate of
-				   change, radians/s; 0 = learn it from the
-				   demonstration: the 99th percentile of the
-				   reactor's own turning (0) */
-	int look_mode;		/* where the look comes from (PM_LOOK_AUTO;
-				   the paper's is PM_LOOK_NORMALISED; see
-				   enum pm_look) */
+				   0 = at once */
+	double turn_rate;	/* radians/s limit on the world look's turn;
+				   0 = learnt from the demonstration (the
+				   99th percentile of the reactor's own
+				   turning) */
+	int look_mode;		/* where the look comes from: enum pm_look */
 	double look_heading_speed; /* PM_LOOK_NORMALISED: target speed
 				   (units/s) from which the look follows the
 				   heading alone; slower targets blend towards
-				   their look relative to the main (5) */
+				   their look relative to the main */
 
 	int haar_levels;	/* Haar levels removed from the detail: cut at
-				   rate / 2^levels (4, i.e. fs/16) */
-	int detail_patch;	/* samples per detail patch (16) */
-	double detail_gain;	/* scale of the added detail; 0 = off
-				   (0.2; paper 1) */
+				   rate / 2^levels */
+	int detail_patch;	/* samples per detail patch */
+	double detail_gain;	/* scale of the added detail; 0 = off */
 
 	int plain_search;	/* 1: sum every window afresh each step, as
 				   the paper states it, instead of carrying
-				   the sums on (same choices, much slower;
-				   for checks and benchmarks) (0) */
+				   the sums on (the same choices, much
+				   slower; for checks and benchmarks) */
 
 	/*
 	 * Transitions.  A stretch is a run of training rows played in
@@ -153,118 +151,87 @@ struct pm_params {
 	double blend_halflife;	/* s: at a jump, the step and the wanted look
 				   keep their offset from the old stretch's
 				   and the offset halves every this long
-				   (inertialization); 0 = off (0.1; paper 0) */
+				   (inertialization); 0 = off */
 	double min_stretch;	/* s: a stretch plays at least this long
-				   unless it runs out of training (0.2;
-				   paper 0) */
+				   unless it runs out of training */
 	double near_jump;	/* s: a jump to within this much training of
 				   where the stretch goes next is no real
-				   change: the stretch plays on (1;
-				   paper 0) */
+				   change: the stretch plays on */
 	double leave_cost;	/* the stretch plays on unless the metric's
 				   choice is better than its continuation by
 				   more than this share of the continuation's
-				   distance (0.2; paper 0) */
+				   distance */
 	double catch_up;	/* 1/s: a reactor behind its target goes
 				   faster than the target's speed by this
 				   much per unit it is behind (as the
 				   matching measures it, drawn in by
-				   near_scale), so it does not trail for ever
-				   (6; paper 0) */
-	int look_smooth;	/* moving-average length of the wanted look
-				   (3; paper 3, with the trajectory's) */
+				   near_scale) */
+	int look_smooth;	/* moving-average length of the wanted look */
 	double body_frame;	/* s: "ahead" and "behind" are taken from
-				   the way the main character walks,
-				   its velocity smoothed over this long
-				   (kept while it stands), not from its
-				   look: people follow a body, not a
-				   glance; 0 = its look, as the paper
-				   (0.25) */
+				   the way the main character walks, its
+				   velocity smoothed over this long (kept
+				   while it stands), not from its look;
+				   0 = its look, as the paper */
 	double side_scale;	/* units: a target d units from the main
 				   character is placed at its distance on
 				   the reactor's own side of the main
 				   character by the share d / (d + this),
-				   so a far reactor is not swung round by
-				   the main character's turns, and goes on
-				   round it by that share of the target
-				   row's own step round it; 0 = off (5;
-				   paper 0) */
+				   and goes on round it by that share of
+				   the target row's own step round it;
+				   0 = off */
 	double stand_hold;	/* units/s: while the main character stands
-				   the reactor holds its last target,
-				   whatever the matching chose (rather than
-				   play on a stretch where the main character
-				   walked), if its demonstrator moved slower
-				   than this through the training's stands,
-				   or the training has hardly any; 0 = never
-				   (3; paper 0) */
+				   the reactor holds its last target if its
+				   demonstrator moved slower than this
+				   through the training's stands (or the
+				   training has hardly any); 0 = never */
 	double frame_follow;	/* how much a target's bearing from the main
 				   character turns with the main character's
 				   frame, 0-1: 1 places a target on the
 				   frame (the paper); 0 lets it go round the
 				   main character as its row went round, in
-				   the world; -1 learns it from the
-				   demonstration (-1; paper 1) */
+				   the world; -1 = learnt from the
+				   demonstration */
 	double units;		/* world units per unit of the parameters
 				   that have units (near_scale, side_scale,
 				   still_speed, stand_hold,
 				   look_heading_speed, live_pace) and of
-				   the engine's own lengths: it plays the
-				   world divided by this, so a take in
-				   centimetres plays as the same take in
-				   metres would; -1 learns it from the
-				   main character's pace in the
+				   the engine's own lengths: the world is
+				   played divided by this; -1 = learnt from
+				   the main character's pace in the
 				   demonstration, 1 if that is within
-				   PM_UNITS_BAND of PM_UNITS_SPEED
-				   (-1; paper 1, the units as given;
-				   0.5.0) */
+				   PM_UNITS_BAND of PM_UNITS_SPEED */
 	double reaction;	/* s: a target is placed on the main
 				   character as it was this long ago, and
 				   the training's targets are taken from
 				   the main character as it was as long
-				   before them, so that the reactor
-				   answers the main character's moves as
-				   late as its demonstrator did; -1 learns
-				   it from the demonstration's response
-				   (pm_behavior_reaction()); 0 places
-				   targets on the main character as it is
-				   (-1; paper 0; 0.6.0) */
+				   before them, so the reactor answers as
+				   late as its demonstrator did; -1 = learnt
+				   (pm_behavior_reaction()); 0 = on the main
+				   character as it is */
 	double drift_share;	/* a continuation the coherence chose is
 				   not taken when the situation's own
 				   choice is closer to the live situation
 				   over the last PM_DRIFT_SPAN than this
-				   share of the continuation's distance:
-				   the coherence compares only the
-				   reactor's own motion, so without it a
-				   stretch of an idle reactor played on
-				   while the main character ran at it;
-				   0 = never, 1 = whenever it is closer
-				   at all (0.67; paper 0; 0.7.0) */
-	double live_pace;	/* units: a target whose bearing turns with
-				   the main character's frame (frame_follow
-				   f) goes at the speed its place moves now,
-				   in the live world, instead of its
-				   training row's speed, by the share
-				   (f s / (s + d))^2 at the target's
-				   distance d from the main character: its
-				   row's speed was its demonstrator's, for
-				   another main character's walk, and a
-				   follower trailed a main character that
-				   turned or hurried where the
-				   demonstration's had not; 0 = off (20;
-				   paper 0; after 0.7.0) */
+				   share of the continuation's distance
+				   (the coherence compares only the
+				   reactor's own motion); 0 = never,
+				   1 = whenever it is closer at all */
+	double live_pace;	/* units s: a target whose bearing turns
+				   with the main character's frame
+				   (frame_follow f) goes at the speed its
+				   place moves now, in the live world,
+				   instead of its training row's speed, by
+				   the share (f s / (s + d))^2 at the
+				   target's distance d from the main
+				   character; 0 = off */
 	double jump_ahead;	/* s: a jump enters its new stretch up to
 				   this much later, at the row whose target
-				   lies nearest the last step's: the
-				   situation matched where the reactor is,
-				   behind its target, so every jump took
-				   back the target's lead (a circler went
-				   round a walking main character at 0.73
-				   rad/s where its rows went at 0.92); only
-				   for a target that keeps the world's
-				   bearing (frame_follow below
-				   PM_AHEAD_FOLLOW) within PM_AHEAD_NEAR
-				   units of the main character; 0 = off
-				   (0.1; paper 0; after 0.7.0) */
+				   lies nearest the last step's, so a jump
+				   keeps the target's lead; only for a
+				   target that keeps the world's bearing
+				   (frame_follow below PM_AHEAD_FOLLOW)
+				   within PM_AHEAD_NEAR units of the main
+				   character; 0 = off */
 };
 
 /*
@@ -352,15 +319,10 @@ struct pm_behavior;
 struct pm_synth;
 
 /*
- * Fill *p with the engine's defaults: the paper's values but for
- * look_mode, smooth, look_lag, near_scale, w_present, detail_gain, the
- * transitions (blend_halflife, min_stretch, near_jump, leave_cost,
- * catch_up), the placing of targets (body_frame, side_scale,
- * frame_follow) and the hold through the user's stands (stand_hold),
- * which were chosen with the fidelity benchmark (tests/fidelity.c, never
- * on its evaluation paths) and bring the engine closer to its scripted
- * demonstrators.  A macro, so the size of the caller's struct goes with
- * it.
+ * Fill *p with the engine's defaults: the paper's values where the
+ * fidelity benchmark (tests/fidelity.c, never on its evaluation paths)
+ * found none better; pm_param_info()'s def and paper say which differ.
+ * A macro, so the size of the caller's struct goes with it.
  */
 #define pm_params_default(p)	pm_params_init_default((p), sizeof *(p))
 
