@@ -148,6 +148,7 @@ SHELL_TESTS = \
 	tests/library.sh \
 	tests/embed.sh \
 	tests/manuals.sh \
+	tests/release.sh \
 	tests/licence.sh
 TESTS =
 if HAVE_LIBLO
@@ -374,6 +375,7 @@ tests_fidelity_LDADD = libpmengine.la
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
+	tools/bump-version.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
 	data/README.md \

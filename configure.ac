@@ -143,7 +143,7 @@ AM_CONDITIONAL([HAVE_CMOCKA], [test "x$have_cmocka" = xyes])
 # The manuals carry the version and the date of this release (not the
 # day of the build, so two builds give the same pages), and the data
 # directory as installed.
-AC_SUBST([PM_DATE], [2026-12-17])
+AC_SUBST([PM_DATE], [2026-12-24])
 pm_save_prefix=$prefix pm_save_exec_prefix=$exec_prefix
 test "x$prefix" = xNONE && prefix=$ac_default_prefix
 test "x$exec_prefix" = xNONE && exec_prefix=$prefix

@@ -1,0 +1,54 @@
+#!/bin/sh
+# SPDX-License-Identifier: ISC
+# The release's one command, tools/bump-version.sh, on a copy of the
+# files it edits; and the manuals' date is the newest release's in NEWS.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+export LC_ALL=C TZ=UTC
+
+tree=$TMP/tree
+mkdir -p "$tree/tools" "$tree/src/engine"
+cp "$TOP_SRCDIR/tools/bump-version.sh" "$tree/tools/"
+cp "$TOP_SRCDIR/configure.ac" "$TOP_SRCDIR/NEWS" "$tree/"
+cp "$TOP_SRCDIR/src/engine/puppetmaster.h" "$tree/src/engine/"
+
+begin bump-version-writes-every-copy
+run sh "$tree/tools/bump-version.sh" 12.3.4 2027-01-02
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^AC_INIT(\[puppetmaster\], \[12\.3\.4\],' "$tree/configure.ac"
+then fail "AC_INIT not moved"
+elif ! grep -q '^AC_SUBST(\[PM_DATE\], \[2027-01-02\])' "$tree/configure.ac"
+then fail "PM_DATE not moved"
+elif ! grep -q '^#define PM_VERSION[	 ]*"12\.3\.4"' \
+    "$tree/src/engine/puppetmaster.h"; then fail "PM_VERSION not moved"
+elif ! grep -q '^#define PM_VERSION_NUMBER[	 ]*120304$' \
+    "$tree/src/engine/puppetmaster.h"; then fail "PM_VERSION_NUMBER not moved"
+elif grep -q 'not released' "$tree/NEWS" ||
+    ! grep -q '^12\.3\.4 (2027-01-02)$' "$tree/NEWS"; then
+	fail "NEWS heading not moved"
+else ok; fi
+
+begin bump-version-again-changes-nothing
+cp -r "$tree" "$TMP/before"
+run sh "$tree/tools/bump-version.sh" 12.3.4 2027-01-02
+[ $rc -eq 0 ] && diff -r "$TMP/before" "$tree" >/dev/null && ok ||
+    fail "rc $rc, or a second run changed the files"
+
+begin bump-version-refuses-a-bad-version
+cp -r "$tree" "$TMP/before2"
+run sh "$tree/tools/bump-version.sh" 1.2 2027-01-02
+if [ $rc -eq 0 ]; then fail "took 1.2"
+elif ! grep -q '^bump-version: 1\.2: not a version' "$TMP/err"; then
+	fail "message '$(cat "$TMP/err")'"
+elif ! diff -r "$TMP/before2" "$tree" >/dev/null; then fail "files changed"
+else ok; fi
+
+# The manuals carry the date of the release they describe: the newest
+# dated heading of NEWS (0.7.0's pages said the release before's).
+begin manual-date-is-the-newest-release
+news=$(sed -n 's/^[0-9][0-9.]* (\([0-9-]*\))$/\1/p' "$TOP_SRCDIR/NEWS" | head -n 1)
+page=$(sed -n 's/^\.TH [^ ]* [0-9] \([0-9-]*\) .*/\1/p' \
+    "$TOP_BUILDDIR/man/puppetmaster.1")
+[ -n "$news" ] && [ "$news" = "$page" ] && ok ||
+    fail "the manual says '$page', NEWS' newest release '$news'"
+
+finish
