@@ -365,4 +365,22 @@ long pm_play_on(const struct pm_behavior *b, const struct pm_history *h,
 long pm_jump_ahead(const struct pm_behavior *b, long g, long next,
     double fwd, double left);
 
+/*
+ * Multi-level Haar transform of n samples in place; n must be a multiple
+ * of 2^levels.  After pm_haar_forward, x[0 .. n>>levels) holds the
+ * averages and the rest the details of each level; pm_haar_inverse undoes
+ * it exactly (up to rounding).
+ */
+void pm_haar_forward(double *x, size_t n, int levels, double *tmp);
+void pm_haar_inverse(double *x, size_t n, int levels, double *tmp);
+
+/*
+ * The high-frequency part of x (n samples, any n): x minus its Haar
+ * reconstruction with the detail of all `levels` levels removed.  The tail
+ * that does not fill a block of 2^levels is padded with its last value.
+ * tmp needs room for 2 * (n rounded up to 2^levels) doubles.
+ */
+void pm_haar_highpass(const double *x, size_t n, int levels, double *out,
+    double *tmp);
+
 #endif
