@@ -105,7 +105,8 @@ tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
 dist_pkgdata_DATA = data/stalker.take data/walk.take data/lover.take \
 	data/bully.take data/friend.take data/afraid.take
 # Documentation: the README, what changed and the licence.
-dist_doc_DATA = README.md NEWS COPYING
+dist_doc_DATA = README.md NEWS COPYING docs/design.md docs/fidelity.md \
+	docs/releasing.md
 
 # The manuals: configure writes the version, date and data directory in.
 man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
@@ -149,6 +150,7 @@ SHELL_TESTS = \
 	tests/embed.sh \
 	tests/manuals.sh \
 	tests/release.sh \
+	tests/readme.sh \
 	tests/licence.sh
 TESTS =
 if HAVE_LIBLO
@@ -378,7 +380,7 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tools/bump-version.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
-	data/README.md \
+	data/README.md docs/notes \
 	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
 	examples/embed.c
 
