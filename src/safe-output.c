@@ -225,12 +225,64 @@ follow_links(const char *path)
 	return NULL;
 }
 
+char *
+safe_output_follow(const char *path)
+{
+	return follow_links(path);
+}
+
+/*
+ * Give the temporary file fd what the file old it replaces has: its
+ * owner (only root can give a file away) and its mode, less setuid,
+ * setgid and sticky, which a file written anew must not inherit.  A new
+ * file (old NULL) gets what open(2) gives.  0 or -1, errno set.
+ */
+static int
+take_mode(int fd, const struct stat *old)
+{
+	mode_t mode;
+
+	if (old != NULL) {
+		if (old->st_uid != geteuid() || old->st_gid != getegid())
+			(void)!fchown(fd, old->st_uid, old->st_gid);
+		mode = old->st_mode & 0777;
+	} else {
+		/* mkstemp() makes 0600. */
+		mode = umask(0);
+		umask(mode);
+		mode = 0666 & ~mode;
+	}
+	return fchmod(fd, mode);
+}
+
+int
+safe_output_temp(const char *target, const struct stat *old, char **tmp)
+{
+	int fd, e;
+
+	if ((fd = make_temp(target, tmp)) < 0)
+		return -1;
+	if (take_mode(fd, old) != 0) {
+		e = errno;
+		close(fd);
+		drop_temp(*tmp, 1);
+		errno = e;
+		return -1;
+	}
+	return fd;
+}
+
+void
+safe_output_temp_done(char *tmp, int remove)
+{
+	drop_temp(tmp, remove);
+}
+
 /* Open the temporary file beside o->target, as the file it replaces. */
 static int
 open_temp(struct safe_output *o, const struct stat *old, char *err,
     size_t errlen)
 {
-	mode_t mode;
 	char *dir;
 	int fd;
 
@@ -248,18 +300,7 @@ open_temp(struct safe_output *o, const struct stat *old, char *err,
 		free(dir);
 		return -1;
 	}
-	if (old != NULL) {
-		/* Only root can give a file away; then it keeps its owner. */
-		if (old->st_uid != geteuid() || old->st_gid != getegid())
-			(void)!fchown(fd, old->st_uid, old->st_gid);
-		mode = old->st_mode & 07777;
-	} else {
-		/* mkstemp() makes 0600; a new file gets what open(2) gives. */
-		mode = umask(0);
-		umask(mode);
-		mode = 0666 & ~mode;
-	}
-	if (fchmod(fd, mode) != 0 ||
+	if (take_mode(fd, old) != 0 ||
 	    (o->f = fdopen(fd, "w")) == NULL) {
 		errmsg_set(err, errlen, o->path, "%s", strerror(errno));
 		close(fd);

@@ -6,7 +6,8 @@
  * temporary file beside it and renamed over it on success, so a reader
  * sees the old file or the new one, never half of one.  A symbolic link
  * is followed to its final target: the target is replaced (keeping its
- * mode and owner) and the link stays.  Anything else (a terminal, a
+ * mode, less setuid, setgid and sticky, and its owner) and the link
+ * stays.  Anything else (a terminal, a
  * device, a FIFO, a pipe, /dev/stdout, a shell's >(...)) is opened as it
  * is and written in place: a device is never replaced by a file.  "-" is
  * the standard output.
@@ -21,6 +22,8 @@
 
 #include <stddef.h>
 #include <stdio.h>
+
+struct stat;
 
 /* safe_output_open() flags. */
 #define SAFE_OUTPUT_NEW	1	/* the path must not exist: never replace */
@@ -49,6 +52,26 @@ int safe_output_close(struct safe_output *o, char *err, size_t errlen);
 
 /* Give up: remove the temporary file, release o. */
 void safe_output_discard(struct safe_output *o);
+
+/*
+ * Path with its symbolic links followed, as safe_output_open() does:
+ * the name a replaced file is written at.  malloc'd, or NULL with errno.
+ */
+char *safe_output_follow(const char *path);
+
+/*
+ * For a writer of its own (recorder.c): a temporary file beside target
+ * (links followed) to be renamed over it, with what safe_output_open()
+ * gives one: the mode and owner of old, the file it replaces, or a new
+ * file's if old is NULL.  It is in the registry until
+ * safe_output_temp_done().  The descriptor with its name in *tmp, or -1
+ * with errno set.
+ */
+int safe_output_temp(const char *target, const struct stat *old,
+    char **tmp);
+
+/* The temporary file tmp was renamed (or is removed): out of the registry. */
+void safe_output_temp_done(char *tmp, int remove);
 
 /* fsync the directory holding path, which makes a new name durable. */
 void safe_output_sync_dir(const char *path);

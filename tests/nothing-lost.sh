@@ -13,6 +13,19 @@ mkdir -p "$HOME"
 
 # --- recording, the take reader, trim, tune and plot ---
 
+# recording
+D=${PUPPETMASTER_DATADIR:?}
+
+# Replacing a file drops setuid and setgid: what is written is not the
+# program that was there.
+begin output-replacing-a-setuid-file-drops-the-bits
+cp "$D/walk.take" "$TMP/s.take" && chmod 6755 "$TMP/s.take"
+run "$PM" synth -o "$TMP/s.take" "$D/stalker.take" "$D/walk.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(stat -c %a "$TMP/s.take")" != 755 ]; then
+	fail "mode $(stat -c %a "$TMP/s.take"), want 755"
+else ok; fi
+
 # --- inputs ---
 
 finish
