@@ -28,6 +28,8 @@ struct live {
 	int have_main, have_reactor;
 	int fresh;			/* a pose came since the last row */
 	int ended;
+	int failed;			/* the recording failed: said, and the
+					   run ends */
 	long commands;
 };
 
@@ -149,9 +151,11 @@ tick(struct live *l)
 	/* A dropout is bridged or marked, as in the interface. */
 	err = session_record_row(&l->ses, &l->main, &l->reactor,
 	    TAKE_LOST_MAIN | (l->ses.nreactors == 0 ? TAKE_LOST_REACTOR : 0));
-	if (err != NULL)
+	if (err != NULL) {
+		/* Once: nothing the run does now would be kept. */
 		cmd_error("%s", err);
-	if (!session_recording(&l->ses))
+		l->failed = 1;
+	} else if (!session_recording(&l->ses))
 		cmd_error("%s", l->ses.message);
 }
 
@@ -166,7 +170,7 @@ live_run(struct live_options *opt, const struct take *beh,
 	double period, next;
 	long ticks = 0, bad = 0, late = 0;
 	size_t rows = 0;
-	int nin, rc = 1, scripts;
+	int nin, rc = 1, scripts, closed = 0;
 
 	session_init(&l.ses, nbeh > 0 ? beh[0].rate : 40,
 	    nbeh > 0 ? beh[0].stage_w : 100, nbeh > 0 ? beh[0].stage_h : 60);
@@ -202,7 +206,7 @@ live_run(struct live_options *opt, const struct take *beh,
 
 	loop_catch_stop();
 	next = loop_now();
-	while (!loop_stop && !l.ended &&
+	while (!loop_stop && !l.ended && !l.failed &&
 	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
 		/* The virtual clock: no waiting when nothing is polled. */
 		if (!opt->fast) {
@@ -230,6 +234,11 @@ live_run(struct live_options *opt, const struct take *beh,
 		l.fresh = 0;
 	}
 
+	/* Closed first, so the summary counts the rows the file holds. */
+	if (session_recording(&l.ses))
+		closed = session_record_close(&l.ses, NULL, 1, err, sizeof err);
+	if (opt->record != NULL)
+		rows = l.ses.written;
 	for (int i = 0; i < nin; i++)
 		bad += in[i].bad;
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
@@ -238,20 +247,12 @@ live_run(struct live_options *opt, const struct take *beh,
 	if (late > 0)
 		fprintf(stderr, ", %ld tick%s late", late, late == 1 ? "" : "s");
 	fprintf(stderr, "%s\n", loop_stop ? ", stopped by a signal" : "");
-	rc = 0;
-	if (session_recording(&l.ses)) {
-		int closed = session_record_close(&l.ses, NULL, 1, err,
-		    sizeof err);
-
-		if (closed == 1) {
-			cmd_error("%s: not written: no rows (no main pose came)",
-			    opt->record);
-			rc = 1;
-		} else if (closed != 0) {
-			cmd_error("%s", err);
-			rc = 1;
-		}
-	}
+	if (closed == 1)
+		cmd_error("%s: not written: no rows (no main pose came)",
+		    opt->record);
+	else if (closed != 0 && !l.failed)
+		cmd_error("%s", err);	/* a failure already said is not again */
+	rc = closed != 0 || l.failed ? 1 : 0;
 out:
 	loop_close(in, nin);
 	session_finish(&l.ses);

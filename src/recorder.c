@@ -5,10 +5,15 @@
  * The header goes out when the file is created.  Each row is kept twice:
  * as poses, so the finished take comes back without rereading, and as
  * text in a pending buffer that write(2) empties once a second's worth
- * has gathered.  The buffer only ever holds whole rows and is written
- * from where the last write stopped, so the file is always a prefix of
- * what take_write() would write, cut at a row boundary unless a write
- * failed half-way (then the next write completes that row).
+ * has gathered.  The buffer only ever holds whole rows, so the file is
+ * always a prefix of what take_write() would write, cut at a row
+ * boundary: a write that fails half-way is cut back to the last whole
+ * row, and the recording stops there (a full disk would only fail
+ * again, and a row written after a gap would be a tick early).
+ *
+ * An existing file a recording replaces is left as it was until the
+ * first rows are written: they go to a temporary file beside it, which
+ * is renamed over it then, so a recording of nothing changes nothing.
  */
 #ifdef HAVE_CONFIG_H
 #include "config.h"
@@ -17,6 +22,7 @@
 #include "recorder.h"
 
 #include "errmsg.h"
+#include "safe-output.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -33,6 +39,14 @@
 struct recorder {
 	char *path;
 	int fd;
+	int created;		/* path is a new file: ours to remove */
+	int regular;		/* fd is a file: it can be cut back */
+	char *tmp;		/* replacing target: the temporary file, until
+				   the first rows are in it; else NULL */
+	char *target;		/* the file tmp replaces (links followed) */
+	off_t whole;		/* bytes on disk up to the last whole row */
+	size_t written;		/* rows on disk */
+	int stopped;		/* a row failed: nothing more is added */
 	struct take meta;	/* rate, stage, name, t0 and nextra; no rows */
 	int with_reactor, with_lost;
 
@@ -43,6 +57,7 @@ struct recorder {
 
 	char *buf;		/* formatted rows not yet written */
 	size_t len, size;	/* bytes in buf, bytes allocated */
+	size_t pending;		/* rows in buf */
 	size_t since;		/* rows added since the last write attempt */
 	size_t every;		/* rows in a second: write after that many */
 
@@ -129,8 +144,8 @@ write_header(struct recorder *r)
 	rc = take_write_stream(f, &hdr);
 	if (fclose(f) != 0)
 		rc = -1;
-	if (rc == 0)
-		rc = write_all(r->fd, text, len, &done);
+	if (rc == 0 && (rc = write_all(r->fd, text, len, &done)) == 0)
+		r->whole = (off_t)len;
 	e = errno;
 	free(text);
 	errno = e;
@@ -138,39 +153,81 @@ write_header(struct recorder *r)
 }
 
 /*
- * Open path for writing: created; or, with RECORDER_REPLACE, "-" (the
- * standard output), an existing file emptied (through a symbolic link:
- * the target keeps its mode), or anything else (a device, a FIFO, a
- * pipe) written in place, never replaced.  The descriptor, or -1 with
- * errno set.
+ * Open r->path for writing.  A new file is created, never through a
+ * symbolic link.  With RECORDER_REPLACE, "-" is the standard output; an
+ * existing file, or the file a link leads to, is replaced: the recording
+ * goes to a temporary file beside it (with its mode, less setuid and
+ * setgid) until rows are written; anything else (a device, a FIFO, a
+ * pipe) is written in place, never replaced.  0, or -1 with the reason
+ * in err.
  */
 static int
-open_take(const char *path, unsigned flags)
+open_take(struct recorder *r, unsigned flags, char *err, size_t errlen)
 {
-	struct stat st;
-	int fd;
+	struct stat st, lst;
 
-	if ((flags & RECORDER_REPLACE) && strcmp(path, "-") == 0)
-		return fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+	if ((flags & RECORDER_REPLACE) && strcmp(r->path, "-") == 0) {
+		r->fd = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+		goto done;
+	}
 	/* 0644 less the umask: a take is a document, not a secret. */
-	fd = open(path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-	if (fd >= 0 || errno != EEXIST || !(flags & RECORDER_REPLACE))
-		return fd;
-	if (stat(path, &st) != 0)	/* a dangling link: make its target */
-		return open(path, O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
-	return open(path, O_WRONLY | O_CLOEXEC |
-	    (S_ISREG(st.st_mode) ? O_TRUNC : 0));
+	r->fd = open(r->path, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW |
+	    O_CLOEXEC, 0644);
+	if (r->fd >= 0) {
+		r->created = r->regular = 1;
+		return 0;
+	}
+	if (errno != EEXIST || !(flags & RECORDER_REPLACE))
+		goto done;
+	if (stat(r->path, &st) != 0) {
+		/* Making a dangling link's target would follow the link. */
+		if (errno == ENOENT && lstat(r->path, &lst) == 0 &&
+		    S_ISLNK(lst.st_mode)) {
+			errmsg_set(err, errlen, r->path, "a symbolic link to "
+			    "nothing: not followed");
+			return -1;
+		}
+		goto done;
+	}
+	if (!S_ISREG(st.st_mode)) {
+		r->fd = open(r->path, O_WRONLY | O_NOCTTY | O_CLOEXEC);
+		goto done;
+	}
+	if ((r->target = safe_output_follow(r->path)) == NULL)
+		goto done;
+	r->fd = safe_output_temp(r->target, &st, &r->tmp);
+	if (r->fd < 0) {
+		errmsg_set(err, errlen, r->path, "cannot create a temporary "
+		    "file beside it: %s", strerror(errno));
+		return -1;
+	}
+	r->regular = 1;
+	return 0;
+done:
+	if (r->fd >= 0)
+		return 0;
+	errmsg_set(err, errlen, r->path, "%s", strerror(errno));
+	return -1;
 }
 
-/* Remove what the recorder wrote, if it is a file (never a device). */
+/* Remove what the recorder made: its temporary file or its new file. */
 static void
-remove_file(int fd, const char *path)
+remove_file(struct recorder *r)
 {
-	struct stat st;
+	if (r->tmp != NULL) {
+		safe_output_temp_done(r->tmp, 1);
+		r->tmp = NULL;
+	} else if (r->created)
+		unlink(r->path);
+}
 
-	if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
-	    strcmp(path, "-") != 0)
-		unlink(path);
+/* Free what recorder_open() allocated before any row. */
+static void
+free_open(struct recorder *r)
+{
+	free(r->target);
+	free(r->path);
+	free(r);
 }
 
 int
@@ -207,20 +264,17 @@ recorder_open(struct recorder **out, const char *path,
 	/* At least once a second: never wait for more than rate rows. */
 	r->every = (size_t)floor(meta->rate);
 
-	r->fd = open_take(path, flags);
-	if (r->fd < 0) {
-		errmsg_set(err, errlen, path, "%s", strerror(errno));
-		free(r->path);
-		free(r);
+	r->fd = -1;
+	if (open_take(r, flags, err, errlen) != 0) {
+		free_open(r);
 		return -1;
 	}
 	if (write_header(r) != 0) {
 		e = errno;
-		remove_file(r->fd, path);
+		remove_file(r);
 		close(r->fd);
 		errmsg_set(err, errlen, path, "%s", strerror(e));
-		free(r->path);
-		free(r);
+		free_open(r);
 		return -1;
 	}
 	*out = r;
@@ -300,6 +354,46 @@ recorder_add_lost(struct recorder *r, const struct pm_pose *main,
 	return recorder_add_row(r, main, reactor, NULL, lost);
 }
 
+/*
+ * The file is cut back to its last whole row and the recording stops,
+ * with the reason in r->error: why, or errno e's text.  -1.
+ */
+static int
+halt(struct recorder *r, int e, const char *why)
+{
+	r->stopped = 1;
+	r->len = r->pending = 0;
+	if (r->regular)
+		(void)!ftruncate(r->fd, r->whole);
+	if (r->tmp != NULL && r->written == 0)
+		errmsg_set(r->error, sizeof r->error, r->path, "%s: not "
+		    "recorded; the file is left as it was",
+		    why != NULL ? why : strerror(e));
+	else
+		errmsg_set(r->error, sizeof r->error, r->path, "%s: recording "
+		    "stopped after %zu rows", why != NULL ? why : strerror(e),
+		    r->written);
+	errno = e;
+	return -1;
+}
+
+/*
+ * A row that cannot be added (why, or errno's text): the rows before it
+ * go out and the recording stops, never to go on a row short.  -1.
+ */
+static int
+refuse(struct recorder *r, const char *why)
+{
+	char what[ERROR_MAX];
+	int e = errno;
+
+	if (recorder_flush(r) != 0)
+		return -1;	/* the write failed first: that is said */
+	snprintf(what, sizeof what, "row %zu: %s", r->n + 1,
+	    why != NULL ? why : strerror(e));
+	return halt(r, e, what);
+}
+
 int
 recorder_add_row(struct recorder *r, const struct pm_pose *main,
     const struct pm_pose *reactor, const struct pm_pose *extra,
@@ -313,26 +407,29 @@ recorder_add_row(struct recorder *r, const struct pm_pose *main,
 		errno = EINVAL;
 		return -1;
 	}
+	if (r->stopped) {
+		errno = ECANCELED;
+		return -1;
+	}
 	if (!r->with_reactor)
 		reactor = NULL;
 	/* Refuses non-finite poses, which would break the file. */
 	len = take_format_row(row, sizeof row - 1, &r->meta, r->n, main,
 	    reactor);
-	if (len < 0)
-		return -1;
-	more = take_format_poses(row + len, sizeof row - 1 - (size_t)len,
-	    extra, r->meta.nextra);
+	more = len < 0 ? -1 : take_format_poses(row + len,
+	    sizeof row - 1 - (size_t)len, extra, r->meta.nextra);
 	if (more < 0)
-		return -1;
+		return refuse(r, "a pose is not a finite number");
 	len += more;
 	if (r->with_lost)
 		len += snprintf(row + len, sizeof row - (size_t)len - 1, ",%u",
 		    lost & (TAKE_LOST_MAIN | TAKE_LOST_REACTOR));
 	row[len++] = '\n';
 	if (grow_rows(r) != 0 || grow_buf(r, (size_t)len) != 0)
-		return -1;
+		return refuse(r, NULL);
 	memcpy(r->buf + r->len, row, (size_t)len);
 	r->len += (size_t)len;
+	r->pending++;
 	r->main[r->n] = *main;
 	if (r->with_reactor) {
 		r->reactor[r->n] = *reactor;
@@ -342,35 +439,76 @@ recorder_add_row(struct recorder *r, const struct pm_pose *main,
 	for (size_t k = 0; k < r->meta.nextra; k++)
 		r->extra[k][r->n] = extra[k];
 	r->n++;
-	/* After a failed write, wait another second before trying again. */
 	if (++r->since >= r->every)
 		return recorder_flush(r);
+	return 0;
+}
+
+/*
+ * The first rows are in the temporary file: it replaces the file now,
+ * made durable first.  0 or -1, errno set.
+ */
+static int
+put_in_place(struct recorder *r)
+{
+	if (fsync(r->fd) != 0 || rename(r->tmp, r->target) != 0)
+		return -1;
+	safe_output_temp_done(r->tmp, 0);
+	r->tmp = NULL;
+	safe_output_sync_dir(r->target);
 	return 0;
 }
 
 int
 recorder_flush(struct recorder *r)
 {
-	size_t done;
-	int rc;
+	size_t done, i, last;
+	int rc, e;
 
 	r->since = 0;
+	if (r->stopped)
+		return -1;
 	if (r->len == 0)
 		return 0;
 	rc = write_all(r->fd, r->buf, r->len, &done);
+	e = errno;
+	if (rc == 0) {
+		r->whole += (off_t)r->len;
+		r->written += r->pending;
+		r->len = r->pending = 0;
+	} else {
+		/* What went out counts up to its last newline; cut there. */
+		for (i = 0, last = 0; i < done; i++) {
+			if (r->buf[i] == '\n') {
+				last = i + 1;
+				r->written++;
+			}
+		}
+		r->whole += (off_t)last;
+		if (r->regular)
+			(void)!ftruncate(r->fd, r->whole);
+	}
+	/* Whole rows written, even before a failure, are the user's. */
+	if (r->tmp != NULL && r->written > 0 && put_in_place(r) != 0 &&
+	    rc == 0) {
+		rc = -1;
+		e = errno;
+	}
 	if (rc != 0)
-		errmsg_set(r->error, sizeof r->error, r->path, "%s",
-		    strerror(errno));
-	/* Keep what did not go out, to be written next time. */
-	memmove(r->buf, r->buf + done, r->len - done);
-	r->len -= done;
-	return rc;
+		return halt(r, e, NULL);
+	return 0;
 }
 
 size_t
 recorder_rows(const struct recorder *r)
 {
 	return r->n;
+}
+
+size_t
+recorder_written(const struct recorder *r)
+{
+	return r->written;
 }
 
 const char *
@@ -429,8 +567,7 @@ release(struct recorder *r, struct take *t)
 			free(r->extra[k]);
 	}
 	free(r->buf);
-	free(r->path);
-	free(r);
+	free_open(r);
 }
 
 int
@@ -451,6 +588,9 @@ recorder_close(struct recorder *r, struct take *t, char *err, size_t errlen)
 		rc = -1;
 		snprintf(err, errlen, "%s", r->error);
 	}
+	/* No row written: the file it would replace stays as it was. */
+	if (r->tmp != NULL)
+		remove_file(r);
 	/* A pipe or a device has nothing to make durable (EINVAL). */
 	if (fsync(r->fd) != 0 && errno != EINVAL && rc == 0) {
 		rc = -1;
@@ -471,7 +611,7 @@ recorder_discard(struct recorder *r)
 {
 	if (r == NULL)
 		return;
-	remove_file(r->fd, r->path);
+	remove_file(r);
 	close(r->fd);
 	release(r, NULL);
 }

@@ -140,6 +140,8 @@ session_record_open(struct session *s, const char *path, const char *name,
 	s->nextra = nextra;
 	s->held_first = s->held_n = 0;
 	s->message[0] = '\0';
+	s->failure_said = 0;
+	s->written = 0;
 	return 0;
 }
 
@@ -149,7 +151,10 @@ session_recording(const struct session *s)
 	return s->rec != NULL;
 }
 
-/* Where the gap's decided rows go: out with the oldest held extras. */
+/*
+ * Where the gap's decided rows go: out with the oldest held extras.  A
+ * row the recorder refuses stops it (recorder_error() says why).
+ */
 static void
 emit(void *ctx, const struct pm_pose *m, const struct pm_pose *r,
     unsigned lost)
@@ -196,6 +201,9 @@ session_record_row(struct session *s, const struct pm_pose *main,
 	memcpy(s->held[last], &s->reactor[1], s->nextra * sizeof *s->reactor);
 	s->held_n++;
 	gap_row(&s->gap, main, reactor, lost, emit, s);
+	if (recorder_error(s->rec) == NULL || s->failure_said)
+		return NULL;
+	s->failure_said = 1;
 	return recorder_error(s->rec);
 }
 
@@ -211,11 +219,15 @@ session_record_close(struct session *s, struct take *into,
 	}
 	/* A dropout still open when the recording stops stays marked. */
 	gap_finish(&s->gap, emit, s);
-	if (discard_empty && recorder_rows(s->rec) == 0) {
+	if (discard_empty && recorder_rows(s->rec) == 0 &&
+	    recorder_error(s->rec) == NULL) {
 		recorder_discard(s->rec);
 		s->rec = NULL;
+		s->written = 0;
 		return 1;
 	}
+	(void)recorder_flush(s->rec);	/* a failure is close's too */
+	s->written = recorder_written(s->rec);
 	rc = recorder_close(s->rec, into, err, errlen);
 	s->rec = NULL;
 	return rc;

@@ -55,6 +55,8 @@ struct session {
 	size_t rows_max;		/* the take limit (TAKE_ROWS_MAX);
 					   tests lower it */
 	char message[SESSION_MSG_MAX];	/* why the recording stopped, or "" */
+	int failure_said;		/* the recorder's error was returned */
+	size_t written;			/* rows on disk when it was closed */
 };
 
 /* An empty session on a stage: no reactors, nobody lost, no recording. */
@@ -110,7 +112,8 @@ int session_recording(const struct session *s);
  * tracker (TAKE_LOST_MAIN, TAKE_LOST_REACTOR): of those, the lost ones'
  * dropouts are bridged or marked.  A recording that would pass the take
  * limit stops one row before it, keeping what it has, with the reason in
- * s->message.  The recorder's last write error, or NULL.
+ * s->message.  The recorder's error, on the row it stopped at (a full
+ * disk: recorder.h), and NULL on every other, so it is said once.
  */
 const char *session_record_row(struct session *s, const struct pm_pose *main,
     const struct pm_pose *reactor, unsigned tracked);
@@ -120,8 +123,9 @@ size_t session_record_rows(const struct session *s);
 
 /*
  * End the recording: rows held back go out marked, and the file is
- * closed (the recorder's *into, if not NULL, gets the whole take).  With
- * discard_empty, a recording of no rows is deleted instead and 1
+ * closed (the recorder's *into, if not NULL, gets the whole take);
+ * s->written is how many rows the file holds.  With discard_empty, a
+ * recording of no rows is discarded instead (recorder_discard()) and 1
  * returned.  0, or -1 with a message in err.
  */
 int session_record_close(struct session *s, struct take *into,

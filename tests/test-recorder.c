@@ -20,6 +20,7 @@
 #include <sys/types.h>
 #include <sys/wait.h>
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -536,91 +537,113 @@ bad_metadata(void **state)
 	assert_int_equal(access(fx->path, F_OK), -1);
 }
 
-/* A pose that would not read back is refused; the recording goes on. */
+/*
+ * A pose that would not read back is refused, and the recording stops
+ * there with the rows before it on disk: a row left out would put every
+ * later one a tick early.
+ */
 static void
-non_finite_refused(void **state)
+non_finite_stops(void **state)
 {
 	struct fx *fx = *state;
 	struct recorder *r = start(fx, 40, 1);
 	struct pm_pose m, re;
 	struct take got;
 
+	/* A missing argument is the caller's mistake: nothing stops. */
+	pose_at(0, &m, &re);
+	assert_int_equal(recorder_add(r, &m, NULL), -1);
+	assert_int_equal(errno, EINVAL);
+	assert_null(recorder_error(r));
 	add_rows(r, 0, 5);
 	pose_at(5, &m, &re);
 	m.x = NAN;
 	errno = 0;
 	assert_int_equal(recorder_add(r, &m, &re), -1);
 	assert_int_equal(errno, EINVAL);
+	snprintf(fx->want, sizeof fx->want, "%s: row 6: a pose is not a "
+	    "finite number: recording stopped after 5 rows", fx->path);
+	assert_non_null(recorder_error(r));
+	assert_string_equal(recorder_error(r), fx->want);
+	reads_back(fx, 5, 1);
+	/* Nothing after it, good or not. */
 	pose_at(5, &m, &re);
-	re.dir = INFINITY;
 	assert_int_equal(recorder_add(r, &m, &re), -1);
-	/* A behaviour recording needs its reactor. */
-	assert_int_equal(recorder_add(r, &m, NULL), -1);
-	assert_int_equal(errno, EINVAL);
+	assert_int_equal(errno, ECANCELED);
 	assert_int_equal(recorder_rows(r), 5);
-	assert_null(recorder_error(r));
-	add_rows(r, 5, 40);
-	reads_back(fx, 40, 1);
-	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), 0);
-	assert_int_equal(got.n, 40);
+	assert_int_equal(recorder_written(r), 5);
+	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), -1);
+	assert_string_equal(fx->err, fx->want);
+	assert_int_equal(got.n, 5);
+	reads_back(fx, 5, 1);
 	take_free(&got);
+}
+
+/* Lower the file size limit to bytes (or skip); the old one in *old. */
+static void
+limit_size(struct rlimit *old, rlim_t bytes)
+{
+	struct rlimit lim;
+
+	assert_int_equal(getrlimit(RLIMIT_FSIZE, old), 0);
+	if (old->rlim_cur != RLIM_INFINITY && old->rlim_cur < bytes + 100000)
+		skip();
+	lim = *old;
+	lim.rlim_cur = bytes;
+	assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
 }
 
 /*
  * A write that fails (here the file size limit, part-way through a
- * row) is remembered; rows gather in memory and the next write goes on
- * from the byte where the last one stopped.
+ * row) cuts the file back to its last whole row and stops the
+ * recording, with one error; the file reads as a take of those rows.
  */
 static void
-write_error_recovers(void **state)
+write_error_stops(void **state)
 {
 	struct fx *fx = *state;
 	struct recorder *r = start(fx, 40, 1);
 	struct take got;
 	struct pm_pose m, re;
-	struct rlimit old, lim;
+	struct rlimit old;
 	void (*oldsig)(int);
 	off_t header;
+	char *text;
 	int rc;
 
-	assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
 	header = file_size(fx->path);
-	if (old.rlim_cur != RLIM_INFINITY &&
-	    old.rlim_cur < (rlim_t)header + 100000)
-		skip();
 	oldsig = signal(SIGXFSZ, SIG_IGN);
-	lim = old;
-	lim.rlim_cur = (rlim_t)header + 100;	/* mid-row */
-	assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
-
+	limit_size(&old, (rlim_t)header + 100);		/* mid-row */
 	add_rows(r, 0, 39);
 	pose_at(39, &m, &re);
 	rc = recorder_add(r, &m, &re);
 	assert_int_equal(rc, -1);
-	assert_non_null(recorder_error(r));
-	snprintf(fx->want, sizeof fx->want, "%s: %s", fx->path,
-	    strerror(EFBIG));
-	assert_string_equal(recorder_error(r), fx->want);
-	assert_int_equal(file_size(fx->path), header + 100);
-	assert_int_equal(recorder_rows(r), 40);
-
-	/* Rows go on in memory; the next try waits another second. */
-	add_rows(r, 40, 79);
-	assert_int_equal(recorder_rows(r), 79);
-	assert_int_equal(file_size(fx->path), header + 100);
-	assert_int_equal(recorder_flush(r), -1);
-
-	/* Room again: the half row is completed, then the rest follows. */
 	assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
-	assert_int_equal(recorder_flush(r), 0);
-	reads_back(fx, 79, 1);
-	/* The error is still there to see: it was the last one. */
-	assert_string_equal(recorder_error(r), fx->want);
-	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), 0);
 	signal(SIGXFSZ, oldsig);
-	assert_int_equal(got.n, 79);
-	written_as_take(fx, &got);
+	snprintf(fx->want, sizeof fx->want, "%s: %s: recording stopped "
+	    "after 1 rows", fx->path, strerror(EFBIG));
+	assert_non_null(recorder_error(r));
+	assert_string_equal(recorder_error(r), fx->want);
+	/* The 100 bytes held one row and part of the next: cut there. */
+	text = slurp(fx->path);
+	assert_int_equal(strlen(text), file_size(fx->path));
+	assert_true(file_size(fx->path) < header + 100);
+	assert_int_equal(text[strlen(text) - 1], '\n');
+	free(text);
+	reads_back(fx, 1, 1);
+	assert_int_equal(recorder_written(r), 1);
+
+	/* Room again, but the recording stays stopped. */
+	assert_int_equal(recorder_add(r, &m, &re), -1);
+	assert_int_equal(recorder_flush(r), -1);
+	assert_int_equal(recorder_rows(r), 40);
+	reads_back(fx, 1, 1);
+	assert_int_equal(recorder_close(r, &got, fx->err, sizeof fx->err), -1);
+	assert_string_equal(fx->err, fx->want);
+	/* The take handed back has every row, for a save elsewhere. */
+	assert_int_equal(got.n, 40);
 	take_free(&got);
+	reads_back(fx, 1, 1);
 }
 
 /* Close fails if the last rows cannot be written, but gives the take. */
@@ -630,32 +653,147 @@ close_error_keeps_take(void **state)
 	struct fx *fx = *state;
 	struct recorder *r = start(fx, 40, 1);
 	struct take got;
-	struct rlimit old, lim;
+	struct rlimit old;
 	void (*oldsig)(int);
 	off_t header;
 	int rc;
 
-	assert_int_equal(getrlimit(RLIMIT_FSIZE, &old), 0);
 	header = file_size(fx->path);
-	if (old.rlim_cur != RLIM_INFINITY &&
-	    old.rlim_cur < (rlim_t)header + 100000)
-		skip();
 	add_rows(r, 0, 10);
 	oldsig = signal(SIGXFSZ, SIG_IGN);
-	lim = old;
-	lim.rlim_cur = (rlim_t)header;
-	assert_int_equal(setrlimit(RLIMIT_FSIZE, &lim), 0);
+	limit_size(&old, (rlim_t)header);
 	rc = recorder_close(r, &got, fx->err, sizeof fx->err);
 	assert_int_equal(setrlimit(RLIMIT_FSIZE, &old), 0);
 	signal(SIGXFSZ, oldsig);
 	assert_int_equal(rc, -1);
-	snprintf(fx->want, sizeof fx->want, "%s: %s", fx->path,
-	    strerror(EFBIG));
+	snprintf(fx->want, sizeof fx->want, "%s: %s: recording stopped "
+	    "after 0 rows", fx->path, strerror(EFBIG));
 	assert_string_equal(fx->err, fx->want);
 	assert_int_equal(got.n, 10);
 	assert_non_null(got.reactor);
 	assert_int_equal(file_size(fx->path), header);
 	take_free(&got);
+}
+
+/* --- replacing a file --- */
+
+/* Write text to path with mode. */
+static void
+put_file(const char *path, const char *text, mode_t mode)
+{
+	FILE *f = fopen(path, "w");
+
+	assert_non_null(f);
+	fputs(text, f);
+	assert_int_equal(fclose(f), 0);
+	assert_int_equal(chmod(path, mode), 0);
+}
+
+/* How many files the test's folder holds (a temporary file too). */
+static int
+files_in(struct fx *fx)
+{
+	struct dirent *e;
+	DIR *d = opendir(fx->dir);
+	int n = 0;
+
+	assert_non_null(d);
+	while ((e = readdir(d)) != NULL)
+		n += e->d_name[0] != '.';
+	closedir(d);
+	return n;
+}
+
+/* The file put_file() wrote is still there, alone in its folder. */
+static void
+still_precious(struct fx *fx, int others)
+{
+	char *text = slurp(fx->path);
+
+	assert_string_equal(text, "precious\n");
+	free(text);
+	assert_int_equal(files_in(fx), 1 + others);
+}
+
+static struct recorder *
+start_replacing(struct fx *fx)
+{
+	struct recorder *r;
+	struct take meta;
+
+	meta_init(&meta, 40);
+	if (recorder_open(&r, fx->path, &meta, RECORDER_REACTOR |
+	    RECORDER_REPLACE, fx->err, sizeof fx->err) != 0)
+		fail_msg("%s", fx->err);
+	return r;
+}
+
+/*
+ * An existing file is left as it was until the first rows are written,
+ * then replaced whole, with its mode less setuid and setgid.
+ */
+static void
+replace_at_first_rows(void **state)
+{
+	struct fx *fx = *state;
+	struct recorder *r;
+	struct stat st;
+
+	put_file(fx->path, "precious\n", 06750);
+	r = start_replacing(fx);
+	add_rows(r, 0, 39);
+	still_precious(fx, 1);		/* and the temporary file */
+	add_rows(r, 39, 40);
+	reads_back(fx, 40, 1);
+	assert_int_equal(files_in(fx), 1);
+	assert_int_equal(stat(fx->path, &st), 0);
+	assert_int_equal(st.st_mode & 07777, 0750);
+	add_rows(r, 40, 45);
+	assert_int_equal(recorder_close(r, NULL, fx->err, sizeof fx->err), 0);
+	reads_back(fx, 45, 1);
+	assert_int_equal(files_in(fx), 1);
+}
+
+/* Nothing recorded: the file is untouched, discarded or closed. */
+static void
+replace_nothing_keeps_file(void **state)
+{
+	struct fx *fx = *state;
+	struct recorder *r;
+	struct stat st;
+
+	put_file(fx->path, "precious\n", 0640);
+	r = start_replacing(fx);
+	add_rows(r, 0, 10);
+	recorder_discard(r);
+	still_precious(fx, 0);
+
+	r = start_replacing(fx);
+	assert_int_equal(recorder_close(r, NULL, fx->err, sizeof fx->err), 0);
+	still_precious(fx, 0);
+	assert_int_equal(stat(fx->path, &st), 0);
+	assert_int_equal(st.st_mode & 07777, 0640);
+	assert_int_equal(files_in(fx), 1);
+}
+
+/* A link to nothing is not followed to make a file, replacing or not. */
+static void
+dangling_link_refused(void **state)
+{
+	struct fx *fx = *state;
+	struct recorder *r;
+	struct take meta;
+
+	assert_int_equal(symlink(fx->other, fx->path), 0);
+	meta_init(&meta, 40);
+	assert_int_equal(recorder_open(&r, fx->path, &meta, RECORDER_REACTOR |
+	    RECORDER_REPLACE, fx->err, sizeof fx->err), -1);
+	snprintf(fx->want, sizeof fx->want, "%s: a symbolic link to nothing: "
+	    "not followed", fx->path);
+	assert_string_equal(fx->err, fx->want);
+	assert_int_equal(recorder_open(&r, fx->path, &meta, RECORDER_REACTOR,
+	    fx->err, sizeof fx->err), -1);
+	assert_int_equal(access(fx->other, F_OK), -1);
 }
 
 /* A decimal-comma locale must not reach the file. */
@@ -690,9 +828,12 @@ main(void)
 		T(discard_removes),
 		T(open_existing_fails),
 		T(bad_metadata),
-		T(non_finite_refused),
-		T(write_error_recovers),
+		T(non_finite_stops),
+		T(write_error_stops),
 		T(close_error_keeps_take),
+		T(replace_at_first_rows),
+		T(replace_nothing_keeps_file),
+		T(dangling_link_refused),
 		T(locale_decimal_comma),
 	};
 
