@@ -340,6 +340,12 @@ tests_tuio_send_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_tuio_send_LDADD = $(LIBLO_LIBS)
 endif
 
+# A full disk for one file, preloaded by nothing-lost.sh.
+check_LTLIBRARIES = tests/enospc-shim.la
+tests_enospc_shim_la_SOURCES = tests/enospc-shim.c
+tests_enospc_shim_la_LDFLAGS = -module -avoid-version -shared \
+	-rpath $(abs_builddir)/tests
+
 # The scripted puppeteer that writes demonstration takes (tests and data/).
 tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
 tests_make_takes_LDADD = libpmcore.a libpmengine.la

@@ -15,6 +15,7 @@ mkdir -p "$HOME"
 
 # recording
 D=${PUPPETMASTER_DATADIR:?}
+SHIM=$TOP_BUILDDIR/tests/.libs/enospc-shim.so
 
 # untouched FILE MODE: FILE is still data/walk.take with its MODE, and no
 # temporary file is left beside it.
@@ -62,6 +63,35 @@ elif [ -e "$TMP/elsewhere.take" ]; then fail "the link was followed"
 elif ! grep -q "link.take: a symbolic link to nothing" "$TMP/err"; then
 	fail "message: $(cat "$TMP/err")"
 else ok; fi
+
+# A full disk part-way: one error, a non-zero exit, and a take that reads
+# back with every whole row written, as synth would have written them.
+begin record-on-a-full-disk-keeps-every-whole-row
+if [ ! -f "$SHIM" ]; then
+	echo "[  SKIPPED ] $case_name: no $SHIM (shared objects not built)"
+else
+	rm -f "$TMP/rec.take"
+	"$PM" synth "$D/stalker.take" "$D/walk.take" >"$TMP/want" 2>/dev/null
+	run env ENOSPC_NAME=rec.take ENOSPC_BYTES=5000 LD_PRELOAD="$SHIM" \
+	    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
+	    "$PM" --headless --fast --input "script:$D/walk.take" \
+	    --record "$TMP/rec.take" "$D/stalker.take"
+	said=$(sed -n 's/^puppetmaster: \([0-9]*\) rows .*/\1/p' "$TMP/err")
+	errors=$(grep -c 'No space left on device' "$TMP/err")
+	n=$("$PM" info "$TMP/rec.take" 2>&1 | sed -n 's/^rows: *//p')
+	# The first n rows synth writes, header and all.
+	awk -v n="${n:-0}" '/^[#t]/ { print; next } n-- > 0' "$TMP/want" \
+	    >"$TMP/want-rows"
+	if [ $rc -eq 0 ]; then fail "exit 0 after a write error"
+	elif [ "$errors" -ne 1 ]; then fail "$errors error lines: $(head -3 "$TMP/err")"
+	elif [ -z "$n" ] || [ "$n" -lt 40 ]; then
+		fail "the take does not read back: $("$PM" info "$TMP/rec.take" 2>&1 | head -1)"
+	elif ! cmp -s "$TMP/want-rows" "$TMP/rec.take"; then
+		fail "the $n rows are not synth's first $n"
+	elif [ $((n * 60)) -lt 4000 ]; then fail "only $n rows in 5000 bytes"
+	elif [ "$said" != "$n" ]; then fail "summary says $said rows, the take has $n"
+	else ok; fi
+fi
 
 # Replacing a file drops setuid and setgid: what is written is not the
 # program that was there.
