@@ -13,6 +13,96 @@ mkdir -p "$HOME"
 
 # --- recording, the take reader, trim, tune and plot ---
 
+# recording
+D=${PUPPETMASTER_DATADIR:?}
+SHIM=$TOP_BUILDDIR/tests/.libs/enospc-shim.so
+
+# untouched FILE MODE: FILE is still data/walk.take with its MODE, and no
+# temporary file is left beside it.
+untouched() {
+	if ! cmp -s "$D/walk.take" "$1"; then fail "$1 changed or gone"
+	elif [ "$(stat -c %a "$1")" != "$2" ]; then
+		fail "mode $(stat -c %a "$1"), was $2"
+	elif find "$TMP" -name '*.tmp.*' | grep -q .; then
+		fail "temporary file left: $(find "$TMP" -name '*.tmp.*')"
+	elif [ $rc -eq 0 ]; then fail "exit 0 with nothing recorded"
+	else ok; fi
+}
+
+for how in no-input garbage sigterm; do
+	begin "record-onto-a-take-that-gets-no-rows-keeps-it-$how"
+	cp "$D/walk.take" "$TMP/p.take" && chmod 640 "$TMP/p.take"
+	case $how in
+	no-input)
+		run "$PM" --headless --input lines --record "$TMP/p.take" \
+		    "$D/stalker.take" </dev/null ;;
+	garbage)
+		printf 'main x y z\nwho knows\n' >"$TMP/garbage"
+		run "$PM" --headless --input lines --record "$TMP/p.take" \
+		    "$D/stalker.take" <"$TMP/garbage" ;;
+	sigterm)
+		# A pipe that stays open and sends nothing, then SIGTERM.
+		sleep 5 | "$PM" --headless --input lines --record \
+		    "$TMP/p.take" "$D/stalker.take" >"$TMP/out" 2>"$TMP/err" &
+		pid=$!
+		sleep 1
+		kill -TERM $pid
+		wait $pid
+		rc=$? ;;
+	esac
+	untouched "$TMP/p.take" 640
+done
+
+# A link to nothing is not followed to make a file where it points.
+begin record-onto-a-dangling-link-is-refused
+ln -s "$TMP/elsewhere.take" "$TMP/link.take"
+run "$PM" --headless --fast --input "script:$D/walk.take" \
+    --record "$TMP/link.take" "$D/stalker.take"
+if [ $rc -eq 0 ]; then fail "exit 0"
+elif [ -e "$TMP/elsewhere.take" ]; then fail "the link was followed"
+elif ! grep -q "link.take: a symbolic link to nothing" "$TMP/err"; then
+	fail "message: $(cat "$TMP/err")"
+else ok; fi
+
+# A full disk part-way: one error, a non-zero exit, and a take that reads
+# back with every whole row written, as synth would have written them.
+begin record-on-a-full-disk-keeps-every-whole-row
+if [ ! -f "$SHIM" ]; then
+	echo "[  SKIPPED ] $case_name: no $SHIM (shared objects not built)"
+else
+	rm -f "$TMP/rec.take"
+	"$PM" synth "$D/stalker.take" "$D/walk.take" >"$TMP/want" 2>/dev/null
+	run env ENOSPC_NAME=rec.take ENOSPC_BYTES=5000 LD_PRELOAD="$SHIM" \
+	    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" \
+	    "$PM" --headless --fast --input "script:$D/walk.take" \
+	    --record "$TMP/rec.take" "$D/stalker.take"
+	said=$(sed -n 's/^puppetmaster: \([0-9]*\) rows .*/\1/p' "$TMP/err")
+	errors=$(grep -c 'No space left on device' "$TMP/err")
+	n=$("$PM" info "$TMP/rec.take" 2>&1 | sed -n 's/^rows: *//p')
+	# The first n rows synth writes, header and all.
+	awk -v n="${n:-0}" '/^[#t]/ { print; next } n-- > 0' "$TMP/want" \
+	    >"$TMP/want-rows"
+	if [ $rc -eq 0 ]; then fail "exit 0 after a write error"
+	elif [ "$errors" -ne 1 ]; then fail "$errors error lines: $(head -3 "$TMP/err")"
+	elif [ -z "$n" ] || [ "$n" -lt 40 ]; then
+		fail "the take does not read back: $("$PM" info "$TMP/rec.take" 2>&1 | head -1)"
+	elif ! cmp -s "$TMP/want-rows" "$TMP/rec.take"; then
+		fail "the $n rows are not synth's first $n"
+	elif [ $((n * 60)) -lt 4000 ]; then fail "only $n rows in 5000 bytes"
+	elif [ "$said" != "$n" ]; then fail "summary says $said rows, the take has $n"
+	else ok; fi
+fi
+
+# Replacing a file drops setuid and setgid: what is written is not the
+# program that was there.
+begin output-replacing-a-setuid-file-drops-the-bits
+cp "$D/walk.take" "$TMP/s.take" && chmod 6755 "$TMP/s.take"
+run "$PM" synth -o "$TMP/s.take" "$D/stalker.take" "$D/walk.take"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(stat -c %a "$TMP/s.take")" != 755 ]; then
+	fail "mode $(stat -c %a "$TMP/s.take"), want 755"
+else ok; fi
+
 # --- inputs ---
 
 finish
