@@ -260,6 +260,46 @@ store_path(const struct store *s, const char *name, char *buf, size_t len)
 	return buf;
 }
 
+/* Whether anything is at take name's path; a path too long counts. */
+static int
+name_taken(const struct store *s, const char *name)
+{
+	char path[PATH_MAX];
+
+	return store_path(s, name, path, sizeof path)[0] == '\0' ||
+	    exists(path);
+}
+
+int
+store_free_name(const struct store *s, const char *stem, const char *also,
+    char *buf, char *err, size_t errlen)
+{
+	char name[STORE_NAME_MAX], with[STORE_NAME_MAX * 2];
+	/* Room for the stem, "-999" and also. */
+	int room = STORE_NAME_MAX - 1 - 4 - (also != NULL ? (int)strlen(also) :
+	    0);
+
+	if (room < 1) {
+		set_error(err, errlen, "%s: no room for a take name", s->dir);
+		return -1;
+	}
+	for (int i = 1; i < 1000; i++) {
+		if (i == 1)
+			snprintf(name, sizeof name, "%.*s", room, stem);
+		else
+			snprintf(name, sizeof name, "%.*s-%d", room, stem, i);
+		snprintf(with, sizeof with, "%s%s", name, also ? also : "");
+		if (!name_taken(s, name) && (also == NULL ||
+		    !name_taken(s, with))) {
+			memcpy(buf, name, sizeof name);
+			return 0;
+		}
+	}
+	set_error(err, errlen, "%s: no free take name for %.*s (up to -999)",
+	    s->dir, room, stem);
+	return -1;
+}
+
 /* Check name and put its path in buf (PATH_MAX bytes).  0, or -1. */
 static int
 name_path(const struct store *s, const char *name, char *buf, char *err,
@@ -428,6 +468,40 @@ head_end(const char *buf, size_t n)
 }
 
 /*
+ * Open path to read if it is a regular file: never waits on a FIFO that
+ * took a listed take's place (it was a file when listed), and reads no
+ * device.  NULL with a message in err otherwise.
+ */
+static FILE *
+open_regular(const char *path, char *err, size_t errlen)
+{
+	struct stat st;
+	FILE *f;
+	int fd, flags;
+
+	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC)) == -1)
+		goto fail;
+	if (fstat(fd, &st) != 0)
+		goto fail;
+	if (!S_ISREG(st.st_mode)) {
+		close(fd);
+		set_error(err, errlen, "%s: not a regular file", path);
+		return NULL;
+	}
+	if ((flags = fcntl(fd, F_GETFL)) == -1 ||
+	    fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == -1 ||
+	    (f = fdopen(fd, "r")) == NULL)
+		goto fail;
+	return f;
+
+fail:
+	set_error(err, errlen, "%s: %s", path, strerror(errno));
+	if (fd != -1)
+		close(fd);
+	return NULL;
+}
+
+/*
  * What the list shows of a take without reading every row, so hundreds
  * of takes list at once: the metadata, header and first rows checked by
  * the reader itself, the rows counted by their lines.  A fault further
@@ -443,10 +517,8 @@ read_one(const struct store *s, struct store_entry *e)
 	FILE *f, *head;
 
 	e->pending = 0;
-	f = fopen(e->path, "r");
-	if (f == NULL) {
-		snprintf(err, sizeof err, "%s: %s", e->path, strerror(errno));
-	} else {
+	f = open_regular(e->path, err, sizeof err);
+	if (f != NULL) {
 		n = fread(buf, 1, sizeof buf, f);
 		/* An empty file reads as one blank line: "no header row". */
 		if (n == 0)

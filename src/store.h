@@ -87,6 +87,16 @@ size_t store_fill(const struct store *s, struct store_entry *v, size_t n,
 char *store_path(const struct store *s, const char *name, char *buf,
     size_t len);
 
+/*
+ * A take name free in the store into buf (STORE_NAME_MAX bytes): stem,
+ * else stem-2, stem-3 ... (the stem cut to make room).  A name is taken
+ * when anything, a dangling link too, is at its path, or, if also is not
+ * NULL, at the path of the name with also appended (a recording's
+ * "-path" pass).  0, or -1 with a message.
+ */
+int store_free_name(const struct store *s, const char *stem,
+    const char *also, char *buf, char *err, size_t errlen);
+
 /* Read take name.  0, or -1 with a message. */
 int store_load(const struct store *s, const char *name, struct take *t,
     char *err, size_t errlen);

@@ -623,6 +623,56 @@ delete_take(void **state)
 	assert_string_equal(fx->err, "take 'doomed' does not exist");
 }
 
+/*
+ * A free name is free of anything at its path, a dangling link too, and
+ * of the name with also appended; a long stem is cut to leave room.
+ */
+static void
+free_name_skips_everything_there(void **state)
+{
+	struct fx *fx = *state;
+	char name[STORE_NAME_MAX], link[PATH_MAX], stem[STORE_NAME_MAX + 8];
+
+	assert_int_equal(store_free_name(&fx->s, "rec", "-path", name,
+	    fx->err, sizeof fx->err), 0);
+	assert_string_equal(name, "rec");
+	save(fx, "rec", 2, 0, 1);
+	store_path(&fx->s, "rec-2", link, sizeof link);
+	assert_int_equal(symlink("/nonexistent/rec-2", link), 0);
+	save(fx, "rec-3-path", 2, 0, 1);
+	assert_int_equal(store_free_name(&fx->s, "rec", "-path", name,
+	    fx->err, sizeof fx->err), 0);
+	assert_string_equal(name, "rec-4");
+	/* Without also, rec-3's own path file does not take it. */
+	assert_int_equal(store_free_name(&fx->s, "rec", NULL, name, fx->err,
+	    sizeof fx->err), 0);
+	assert_string_equal(name, "rec-3");
+	memset(stem, 'a', sizeof stem - 1);
+	stem[sizeof stem - 1] = '\0';
+	assert_int_equal(store_free_name(&fx->s, stem, "-path", name, fx->err,
+	    sizeof fx->err), 0);
+	assert_true(strlen(name) + strlen("-999-path") < STORE_NAME_MAX);
+	assert_true(store_name_ok(name));
+}
+
+/* A FIFO named like a take is not listed, and the list does not wait. */
+static void
+list_skips_fifo(void **state)
+{
+	struct fx *fx = *state;
+	struct store_entry *v;
+	size_t n;
+
+	save(fx, "real", 2, 0, 1);
+	store_path(&fx->s, "pipe", fx->path, sizeof fx->path);
+	assert_int_equal(mkfifo(fx->path, 0600), 0);
+	assert_int_equal(store_list(&fx->s, &v, &n, fx->err, sizeof fx->err),
+	    0);
+	assert_int_equal(n, 1);
+	assert_string_equal(v[0].name, "real");
+	free(v);
+}
+
 /* --- names --- */
 
 static void
@@ -984,6 +1034,8 @@ main(void)
 		T(rename_take),
 		T(rename_broken),
 		T(delete_take),
+		T(free_name_skips_everything_there),
+		T(list_skips_fifo),
 		T(names),
 		T(bad_names_refused),
 		T(relist_reads_only_changes),
