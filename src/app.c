@@ -3,6 +3,8 @@
  * app.c - modes, the record/replay panel, the takes list and the user's
  * characters, as plain C (see app.h).
  */
+#include <sys/stat.h>
+
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -401,49 +403,46 @@ app_finish(struct app *a)
 	take_free(&a->active);
 	take_free(&a->rec_path);
 	take_free(&a->review);
+	take_free(&a->trimmed);
 	take_free(&a->replay);
 	free(a->entries);
 	a->beh = NULL;
 	a->entries = NULL;
 }
 
-/* A new store name for a recording: rec-YYYYMMDD-HHMMSS[-N]. */
-static void
-recording_name(struct app *a, char *buf, size_t len)
-{
-	time_t now = time(NULL);
-	struct tm tm;
-	char stamp[32], path[PATH_MAX];
-	FILE *f;
-
-	localtime_r(&now, &tm);
-	strftime(stamp, sizeof stamp, "rec-%Y%m%d-%H%M%S", &tm);
-	snprintf(buf, len, "%s", stamp);
-	for (int i = 2; i < 100; i++) {
-		store_path(a->store, buf, path, sizeof path);
-		if ((f = fopen(path, "r")) == NULL)
-			return;
-		fclose(f);
-		snprintf(buf, len, "%s-%d", stamp, i);
-	}
-}
-
+/*
+ * Open the recorder on a free store name from stem, put in name: a take
+ * of the reactor, or the main character's path (pass 1, stored as
+ * NAME-path).  Free is against anything at the path, a dangling link
+ * too, and, but in pass 2 whose own path is there, at NAME-path.  The
+ * recorder creates the file exclusively and never through a link, so a
+ * name another interface took since the look fails: try the next.
+ */
 static int
-open_recorder(struct app *a, const char *name, int with_reactor)
+record_open(struct app *a, const char *stem, char *name, int pass)
 {
-	char path[PATH_MAX], err[256];
+	char path[PATH_MAX], file[STORE_NAME_MAX + 8], err[PATH_MAX + 256];
+	struct stat st;
 
 	if (a->store == NULL) {
 		app_say(a, "no takes directory: cannot record");
 		return -1;
 	}
-	store_path(a->store, name, path, sizeof path);
-	if (session_record_open(&a->ses, path, name,
-	    with_reactor ? RECORDER_REACTOR : 0, 0, err, sizeof err) != 0) {
-		app_say(a, "%s", err);
-		return -1;
+	for (int tries = 0; tries < 10; tries++) {
+		if (store_free_name(a->store, stem, pass == 2 ? NULL : "-path",
+		    name, err, sizeof err) != 0)
+			break;
+		snprintf(file, sizeof file, "%s%s", name, pass == 1 ? "-path" :
+		    "");
+		store_path(a->store, file, path, sizeof path);
+		if (session_record_open(&a->ses, path, file, pass == 1 ? 0 :
+		    RECORDER_REACTOR, 0, err, sizeof err) == 0)
+			return 0;
+		if (lstat(path, &st) != 0)
+			break;		/* not taken meanwhile: say why */
 	}
-	return 0;
+	app_say(a, "%s", err);
+	return -1;
 }
 
 static void
@@ -466,24 +465,23 @@ start_record_mode(struct app *a)
 static void
 record_space(struct app *a)
 {
-	char name[STORE_NAME_MAX];
+	char stamp[STORE_NAME_MAX];
+	time_t now = time(NULL);
+	struct tm tm;
 
 	switch (a->rec_phase) {
 	case REC_READY:
-		recording_name(a, name, sizeof name);
+		localtime_r(&now, &tm);
+		strftime(stamp, sizeof stamp, "rec-%Y%m%d-%H%M%S", &tm);
+		if (record_open(a, stamp, a->review_name,
+		    a->rec_kind == REC_SIMULTANEOUS ? 0 : 1) != 0)
+			return;
 		if (a->rec_kind == REC_SIMULTANEOUS) {
-			if (open_recorder(a, name, 1) != 0)
-				return;
-			snprintf(a->review_name, sizeof a->review_name, "%s",
-			    name);
 			a->rec_phase = REC_BOTH;
 		} else {
-			snprintf(a->path_name, sizeof a->path_name, "%.50s-path",
-			    name);
-			snprintf(a->review_name, sizeof a->review_name, "%s",
-			    name);
-			if (open_recorder(a, a->path_name, 0) != 0)
-				return;
+			/* The free name left room for it. */
+			snprintf(a->path_name, sizeof a->path_name, "%.*s-path",
+			    STORE_NAME_MAX - 6, a->review_name);
 			a->rec_phase = REC_MAIN;
 		}
 		a->t = 0;
@@ -508,7 +506,8 @@ record_space(struct app *a)
 		    a->rate);
 		break;
 	case REC_READY_REACTOR:
-		if (open_recorder(a, a->review_name, 1) != 0)
+		snprintf(stamp, sizeof stamp, "%s", a->review_name);
+		if (record_open(a, stamp, a->review_name, 2) != 0)
 			return;
 		a->rec_pos = 0;
 		a->rec_phase = REC_REACTOR;
