@@ -355,6 +355,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	take_init(&a->active);
 	take_init(&a->rec_path);
 	take_init(&a->review);
+	take_init(&a->trimmed);
 	take_init(&a->replay);
 	if (behaviour != NULL) {
 		a->rate = behaviour->rate;
@@ -451,6 +452,8 @@ start_record_mode(struct app *a)
 	stop_recorder(a, NULL);
 	take_free(&a->rec_path);
 	take_free(&a->review);
+	a->review_name[0] = '\0';
+	a->review_saved = 0;
 	(void)session_cast(&a->ses, NULL, 0);
 	enter_mode(a, MODE_RECORD);
 	a->rec_phase = REC_READY;
@@ -565,39 +568,142 @@ review_accept(struct app *a)
 		    a->review_name);
 }
 
-/* Take the pauses out of t, saved in the store as name (replaced). */
 static void
-trim_take(struct app *a, struct take *t, const char *name)
+start_prompt(struct app *a, enum prompt_for what, const char *initial)
+{
+	a->prompt = what;
+	a->prompt_ask[0] = '\0';
+	snprintf(a->prompt_buf, sizeof a->prompt_buf, "%s", initial);
+	a->prompt_len = strlen(a->prompt_buf);
+}
+
+/* A y/n prompt whose question names what it is about. */
+static void
+ask(struct app *a, enum prompt_for what, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static void
+ask(struct app *a, enum prompt_for what, const char *fmt, ...)
+{
+	va_list ap;
+
+	start_prompt(a, what, "");
+	va_start(ap, fmt);
+	vsnprintf(a->prompt_ask, sizeof a->prompt_ask, fmt, ap);
+	va_end(ap);
+}
+
+/* Whether the prompt takes y or n, anything else being no. */
+static int
+prompt_confirms(enum prompt_for p)
+{
+	return p == PROMPT_DELETE || p == PROMPT_TRIM;
+}
+
+/*
+ * Ask before trimming the pauses out of take name (of the review if
+ * review): a->trimmed holds the trimmed take until the answer.
+ */
+static void
+trim_ask(struct app *a, const char *name, int review)
 {
 	struct trim_result res;
-	char err[256];
+	char err[PATH_MAX + 256];
 
-	take_trim_idle(t, TRIM_IDLE, TRIM_KEEP, TRIM_STILL_SPEED,
+	take_free(&a->trimmed);
+	if (a->store == NULL || store_load(a->store, name, &a->trimmed, err,
+	    sizeof err) != 0) {
+		app_say(a, "%s", a->store == NULL ? "no takes directory" : err);
+		return;
+	}
+	take_trim_idle(&a->trimmed, TRIM_IDLE, TRIM_KEEP, TRIM_STILL_SPEED,
 	    TRIM_STILL_TURN, &res);
 	if (res.stretches == 0) {
+		take_free(&a->trimmed);
 		app_say(a, "no pause longer than %g s in %s", TRIM_IDLE, name);
 		return;
 	}
-	if (store_save(a->store, name, t, 1, err, sizeof err) != 0) {
+	snprintf(a->trim_from, sizeof a->trim_from, "%s", name);
+	a->trim_review = review;
+	/* An unsaved recording is trimmed in place, a saved take never. */
+	ask(a, PROMPT_TRIM, "trim %zu pause%s (%.1f s) out of %s%s? (y/n) ",
+	    res.stretches, res.stretches == 1 ? "" : "s",
+	    (double)res.rows / a->trimmed.rate, name,
+	    review && !a->review_saved ? "" : " into a copy");
+}
+
+/*
+ * The answer: write the trimmed take, untuned (its tuning was for the
+ * longer demonstration), over the unsaved recording under review, else
+ * beside the original as NAME-trimmed (-2, -3 ...).
+ */
+static void
+trim_done(struct app *a, int yes)
+{
+	char name[STORE_NAME_MAX], stem[STORE_NAME_MAX + 8];
+	char err[PATH_MAX + 256];
+	int in_place = a->trim_review && !a->review_saved;
+
+	if (!yes) {
+		take_free(&a->trimmed);
+		app_say(a, "not trimmed");
+		return;
+	}
+	a->trimmed.nparam = 0;
+	a->trimmed.tuned = 0;
+	snprintf(stem, sizeof stem, "%s-trimmed", a->trim_from);
+	if (in_place)
+		snprintf(name, sizeof name, "%s", a->trim_from);
+	else if (store_free_name(a->store, stem, NULL, name, err,
+	    sizeof err) != 0) {
+		take_free(&a->trimmed);
 		app_say(a, "%s", err);
 		return;
 	}
-	app_say(a, "%s: %zu pause%s trimmed, %.1f s taken out", name,
-	    res.stretches, res.stretches == 1 ? "" : "s",
-	    (double)res.rows / t->rate);
+	if (store_save(a->store, name, &a->trimmed, in_place, err,
+	    sizeof err) != 0) {
+		take_free(&a->trimmed);
+		app_say(a, "%s", err);
+		return;
+	}
+	if (a->trim_review) {
+		take_free(&a->review);
+		a->review = a->trimmed;
+		take_init(&a->trimmed);
+		snprintf(a->review_name, sizeof a->review_name, "%s", name);
+		snprintf(a->review.name, sizeof a->review.name, "%s", name);
+	}
+	take_free(&a->trimmed);
+	if (in_place)
+		app_say(a, "trimmed %s", name);
+	else
+		app_say(a, "trimmed %s into %s (%s kept)", a->trim_from, name,
+		    a->trim_from);
 }
 
+/*
+ * x or r in review: the recording goes, unless s saved it as the user's;
+ * then back to RECORD, saying which.
+ */
 static void
-review_discard(struct app *a)
+review_discard(struct app *a, int retry)
 {
-	char err[256];
+	char name[STORE_NAME_MAX], err[256];
+	int saved = a->review_saved, rc = 0;
 
-	if (store_delete(a->store, a->review_name, err, sizeof err) != 0)
+	snprintf(name, sizeof name, "%s", a->review_name);
+	if (!saved)
+		rc = store_delete(a->store, name, err, sizeof err);
+	start_record_mode(a);
+	if (rc != 0)
 		app_say(a, "%s", err);
+	else if (retry)
+		app_say(a, "retry: Space to record again%s%s%s", saved ?
+		    " (" : "", saved ? name : "", saved ? " is kept)" : "");
+	else if (saved)
+		app_say(a, "%s is kept: x in the takes list deletes it", name);
 	else
-		app_say(a, "discarded %s", a->review_name);
-	take_free(&a->review);
-	a->review_name[0] = '\0';
+		app_say(a, "discarded %s", name);
 }
 
 static void
@@ -690,14 +796,6 @@ selected(const struct app *a)
 	return a->sel < a->nentries ? &a->entries[a->sel] : NULL;
 }
 
-static void
-start_prompt(struct app *a, enum prompt_for what, const char *initial)
-{
-	a->prompt = what;
-	snprintf(a->prompt_buf, sizeof a->prompt_buf, "%s", initial);
-	a->prompt_len = strlen(a->prompt_buf);
-}
-
 /* Act on a finished prompt. */
 static void
 prompt_done(struct app *a)
@@ -706,6 +804,7 @@ prompt_done(struct app *a)
 	const char *text = a->prompt_buf;
 	enum prompt_for what = a->prompt;
 	char err[256];
+	struct stat st;
 	struct take t;
 
 	a->prompt = PROMPT_NONE;
@@ -722,6 +821,7 @@ prompt_done(struct app *a)
 			    STORE_NAME_MAX - 1, text);
 			snprintf(a->review.name, sizeof a->review.name, "%.*s",
 			    STORE_NAME_MAX - 1, text);
+			a->review_saved = 1;
 			app_say(a, "saved as %s", text);
 		} else if (store_save(a->store, text, &a->active, 0, err,
 		    sizeof err) != 0) {
@@ -753,7 +853,15 @@ prompt_done(struct app *a)
 		else
 			app_say(a, "deleted %s", e->name);
 		break;
+	case PROMPT_TRIM:
+		trim_done(a, text[0] == 'y' || text[0] == 'Y');
+		break;
 	case PROMPT_LOAD:
+		/* Opening a FIFO would wait for a writer, a device forever. */
+		if (stat(text, &st) == 0 && !S_ISREG(st.st_mode)) {
+			app_say(a, "%s: not a regular file", text);
+			break;
+		}
 		if (take_read(text, &t, err, sizeof err) != 0) {
 			app_say(a, "%s", err);
 			break;
@@ -847,17 +955,18 @@ takes_action(struct app *a, enum key_action act)
 		break;
 	case ACT_DELETE:
 		if (e != NULL)
-			start_prompt(a, PROMPT_DELETE, "");
+			ask(a, PROMPT_DELETE, "delete %s? (y/n) ", e->name);
 		break;
 	case ACT_LOAD:
 		start_prompt(a, PROMPT_LOAD, "");
 		break;
 	case ACT_TRIM_SELECTED:
-		if (load_selected(a, &t) != 0)
+		if (e == NULL)
 			break;
-		trim_take(a, &t, e->name);
-		take_free(&t);
-		app_refresh_takes(a);
+		if (e->badname)
+			app_say(a, "%s: n renames it", e->error);
+		else
+			trim_ask(a, e->name, 0);
 		break;
 	default:
 		break;
@@ -922,13 +1031,10 @@ record_action(struct app *a, enum key_action act)
 		break;
 	case ACT_DISCARD:
 	case ACT_RETRY:
-		review_discard(a);
-		start_record_mode(a);
-		if (act == ACT_RETRY)
-			app_say(a, "retry: Space to record again");
+		review_discard(a, act == ACT_RETRY);
 		break;
 	case ACT_TRIM_REVIEW:
-		trim_take(a, &a->review, a->review_name);
+		trim_ask(a, a->review_name, 1);
 		break;
 	case ACT_REC_SPACE:
 		record_space(a);
@@ -1019,6 +1125,8 @@ act(struct app *a, enum key_action what)
 		prompt_done(a);
 		break;
 	case ACT_PROMPT_CANCEL:
+		if (a->prompt == PROMPT_TRIM)
+			take_free(&a->trimmed);
 		a->prompt = PROMPT_NONE;
 		app_say(a, "cancelled");
 		break;
@@ -1049,7 +1157,7 @@ app_key_modes(const struct app *a, enum key_mode *m)
 	size_t n = 0;
 
 	if (a->prompt != PROMPT_NONE) {
-		m[n++] = a->prompt == PROMPT_DELETE ? KEYS_CONFIRM :
+		m[n++] = prompt_confirms(a->prompt) ? KEYS_CONFIRM :
 		    KEYS_PROMPT;
 		return n;
 	}
@@ -1096,7 +1204,7 @@ app_key(struct app *a, int key)
 
 	if (b != NULL)
 		act(a, b->action);
-	else if (a->prompt == PROMPT_DELETE)
+	else if (prompt_confirms(a->prompt))
 		act(a, ACT_NO);		/* anything but yes is no */
 	else if (a->prompt != PROMPT_NONE)
 		prompt_type(a, key);

@@ -52,6 +52,7 @@ enum prompt_for {
 	PROMPT_RENAME,		/* rename the selected take */
 	PROMPT_LOAD,		/* load a take file from a path */
 	PROMPT_DELETE,		/* confirm deleting the selected take (y/n) */
+	PROMPT_TRIM,		/* confirm writing the trimmed take (y/n) */
 };
 
 /* Keys beyond plain characters, as the front end reports them. */
@@ -134,6 +135,12 @@ struct app {
 	struct take review;		/* the finished recording */
 	char review_name[STORE_NAME_MAX]; /* its store name (rec-...) */
 	char path_name[STORE_NAME_MAX];	/* pass 1 file's store name */
+	int review_saved;		/* s named it: it is the user's now */
+
+	/* Trim: the trimmed take while its prompt asks, and whose it is. */
+	struct take trimmed;
+	char trim_from[STORE_NAME_MAX];
+	int trim_review;		/* of the take under review */
 
 	/* Replay. */
 	struct take replay;
@@ -154,6 +161,7 @@ struct app {
 
 	/* Prompt: a one-line editor in the panel. */
 	enum prompt_for prompt;
+	char prompt_ask[192];		/* a question naming its take, or "" */
 	char prompt_buf[256];
 	size_t prompt_len;
 

@@ -318,6 +318,7 @@ prompt_label(enum prompt_for p)
 	case PROMPT_RENAME: return "rename to: ";
 	case PROMPT_LOAD: return "load file: ";
 	case PROMPT_DELETE: return "delete it? (y/n) ";
+	case PROMPT_TRIM: return "trim it? (y/n) ";
 	case PROMPT_NONE: break;
 	}
 	return "";
@@ -371,8 +372,8 @@ draw_panel(const struct ui *u, const struct app *a)
 	draw_hints(a, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
 	if (a->prompt != PROMPT_NONE) {
-		snprintf(line, sizeof line, "%s%s_", prompt_label(a->prompt),
-		    a->prompt_buf);
+		snprintf(line, sizeof line, "%s%s_", a->prompt_ask[0] != '\0' ?
+		    a->prompt_ask : prompt_label(a->prompt), a->prompt_buf);
 		attr_set(A_BOLD, 0, NULL);
 		mvaddnstr(row + 2, 0, line, COLS);
 		attr_set(A_NORMAL, 0, NULL);

@@ -446,6 +446,7 @@ test_takes_list(void **state)
 	app_key(a, 't');
 	app_key(a, 'x');
 	assert_int_equal(a->prompt, PROMPT_DELETE);
+	assert_string_equal(a->prompt_ask, "delete stalky? (y/n) ");
 	app_key(a, 'n');			/* no: kept */
 	assert_int_equal(a->nentries, 1);
 	app_key(a, 'x');
@@ -549,7 +550,11 @@ test_lost_hold(void **state)
 	assert_false(app_hidden(a, 0));
 }
 
-/* i in the review trims the pauses of the take, on disk too. */
+/*
+ * i in the review asks, saying what it takes out; on a y it trims the
+ * unsaved recording, on disk too.  Once saved with s, the take is the
+ * user's: i writes the trimmed copy beside it, and x leaves it.
+ */
 static void
 test_trim_in_review(void **state)
 {
@@ -568,7 +573,14 @@ test_trim_in_review(void **state)
 	assert_int_equal(a->rec_phase, REC_REVIEW);
 	assert_true(a->review.n > 230);
 	app_key(a, 'i');
-	assert_non_null(strstr(a->message, "1 pause trimmed"));
+	assert_int_equal(a->prompt, PROMPT_TRIM);
+	assert_non_null(strstr(a->prompt_ask, "trim 1 pause ("));
+	app_key(a, 'n');
+	assert_true(a->review.n > 230);
+	assert_string_equal(a->message, "not trimmed");
+	app_key(a, 'i');
+	app_key(a, 'y');
+	assert_non_null(strstr(a->message, "trimmed rec-"));
 	assert_true(a->review.n < 120);
 	assert_int_equal(store_load(&fx->store, a->review_name, &back, err,
 	    sizeof err), 0);
@@ -576,6 +588,35 @@ test_trim_in_review(void **state)
 	take_free(&back);
 	app_key(a, 'i');			/* nothing more to trim */
 	assert_non_null(strstr(a->message, "no pause"));
+
+	/* Saved: trimmed beside it, and x keeps it. */
+	app_key(a, 'r');
+	app_key(a, ' ');
+	hold(a, 'd', 20);
+	ticks(a, 160);
+	hold(a, 'd', 20);
+	app_key(a, ' ');
+	app_key(a, 's');
+	for (const char *c = "mine"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_true(a->review_saved);
+	app_key(a, 'i');
+	assert_non_null(strstr(a->prompt_ask, "out of mine into a copy?"));
+	app_key(a, 'y');
+	assert_string_equal(a->review_name, "mine-trimmed");
+	assert_int_equal(store_load(&fx->store, "mine", &back, err,
+	    sizeof err), 0);
+	assert_true(back.n > 230);
+	take_free(&back);
+	app_key(a, 'x');
+	assert_int_equal(a->rec_phase, REC_READY);
+	assert_int_equal(store_load(&fx->store, "mine", &back, err,
+	    sizeof err), 0);
+	take_free(&back);
+	assert_int_equal(store_load(&fx->store, "mine-trimmed", &back, err,
+	    sizeof err), 0);
+	take_free(&back);
 }
 
 /* Buttons or a script: record, stop, play (accept), next take. */
