@@ -41,6 +41,7 @@
 
 #include "input.h"
 #include "quadrature.h"
+#include "regular-file.h"
 
 #define CONSUMER	"puppetmaster"
 #define MAX_LINES	24	/* 6 encoders, 2 joysticks, 3 buttons */
@@ -458,13 +459,14 @@ read_config(const char *path, const char *opts, char *err, size_t errlen)
 		"record", "play", "stop", "scale", "turn", "speed",
 		"debounce", "active-low", "bias", NULL
 	};
-	FILE *f = fopen(path, "r");
+	const char *cause;
+	FILE *f = regular_fopen(path, &cause);
 	char line[256], why[128], *all;
 	size_t len = 0, cap = strlen(opts) + 2;
 	int n = 0;
 
 	if (f == NULL) {
-		snprintf(err, errlen, "config %s: %s", path, strerror(errno));
+		snprintf(err, errlen, "config %s: %s", path, cause);
 		return NULL;
 	}
 	if ((all = malloc(cap)) == NULL) {

@@ -15,6 +15,7 @@
 #include "take.h"
 
 #include "errmsg.h"
+#include "regular-file.h"
 
 #include <sys/stat.h>
 
@@ -881,14 +882,14 @@ take_mode_name(enum pm_mode m)
 int
 take_read(const char *path, struct take *t, char *err, size_t errlen)
 {
+	const char *why;
 	FILE *f;
 	int rc;
 
 	if (strcmp(path, "-") == 0)
 		return take_read_stream(stdin, "<stdin>", t, err, errlen);
-	f = fopen(path, "r");
-	if (f == NULL) {
-		errmsg_set(err, errlen, path, "%s", strerror(errno));
+	if ((f = regular_fopen(path, &why)) == NULL) {
+		errmsg_set(err, errlen, path, "%s", why);
 		take_init(t);
 		return -1;
 	}
