@@ -294,8 +294,14 @@ static int
 plot_output(const char *path, struct plot *pl)
 {
 	struct safe_output o;
-	char err[512];
+	char err[512], why[160];
 
+	/* A value the SVG cannot hold (-nan) fails the plot, not the file. */
+	for (size_t i = 0; i < pl->npanels; i++)
+		if (take_check(pl->panel[i].t, why, sizeof why) != 0) {
+			cmd_error("%s: not plotted: %s", path, why);
+			return -1;
+		}
 	if (safe_output_open(&o, path, 0, err, sizeof err) != 0) {
 		cmd_error("%s", err);
 		return -1;

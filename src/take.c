@@ -533,6 +533,17 @@ parse_header(struct reader *r, char *s)
 }
 
 /*
+ * An x or y: the engine keeps these in floats, which a value of 3.4e38
+ * would overflow, so no position goes beyond the largest stage.
+ */
+static int
+is_position(int c)
+{
+	return c == COL_MAIN_X || c == COL_MAIN_Y || c == COL_REACTOR_X ||
+	    c == COL_REACTOR_Y;
+}
+
+/*
  * One data row: the known columns into v[], and where the time field
  * sits so a later row can quote it.
  */
@@ -569,6 +580,13 @@ parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 			read_error(r, r->lineno, (long)i + 1,
 			    "%s: '%s' is not a finite number", column_names[c],
 			    quote(q, sizeof q, f));
+			return -1;
+		}
+		if (is_position(c) && fabs(v[c]) > TAKE_STAGE_MAX) {
+			read_error(r, r->lineno, (long)i + 1,
+			    "%s: '%s' is beyond the stage's limit (at most "
+			    "%.0f either way)", column_names[c],
+			    quote(q, sizeof q, f), TAKE_STAGE_MAX);
 			return -1;
 		}
 		if (c == COL_T)
@@ -1049,14 +1067,27 @@ pose_not_finite(const struct pm_pose *p)
 	return NULL;
 }
 
-/*
- * Why t cannot be written so that it reads back, in why; -1 if so.
- * take_write() refuses such a take instead of leaving a broken file.
- */
-static int
+/* Which coordinate of a pose the reader would refuse, or NULL. */
+static const char *
+pose_bad(const struct pm_pose *p, const char **why)
+{
+	const char *bad = pose_not_finite(p);
+
+	*why = "is not a finite number";
+	if (bad != NULL)
+		return bad;
+	*why = "is beyond the stage's limit";
+	if (fabs(p->x) > TAKE_STAGE_MAX)
+		return "x";
+	if (fabs(p->y) > TAKE_STAGE_MAX)
+		return "y";
+	return NULL;
+}
+
+int
 take_check(const struct take *t, char *why, size_t len)
 {
-	const char *bad;
+	const char *bad, *what;
 	size_t i, nlen;
 
 	if (!(t->rate >= TAKE_RATE_MIN && t->rate <= TAKE_RATE_MAX)) {
@@ -1102,21 +1133,21 @@ take_check(const struct take *t, char *why, size_t len)
 		return -1;
 	}
 	for (i = 0; i < t->n; i++) {
-		if ((bad = pose_not_finite(&t->main[i])) != NULL) {
-			snprintf(why, len, "row %zu: main_%s is not a finite "
-			    "number", i + 1, bad);
+		if ((bad = pose_bad(&t->main[i], &what)) != NULL) {
+			snprintf(why, len, "row %zu: main_%s %s", i + 1, bad,
+			    what);
 			return -1;
 		}
 		if (t->reactor != NULL &&
-		    (bad = pose_not_finite(&t->reactor[i])) != NULL) {
-			snprintf(why, len, "row %zu: reactor_%s is not a "
-			    "finite number", i + 1, bad);
+		    (bad = pose_bad(&t->reactor[i], &what)) != NULL) {
+			snprintf(why, len, "row %zu: reactor_%s %s", i + 1,
+			    bad, what);
 			return -1;
 		}
 		for (size_t k = 0; k < t->nextra; k++) {
-			if ((bad = pose_not_finite(&t->extra[k][i])) != NULL) {
-				snprintf(why, len, "row %zu: reactor%zu_%s is "
-				    "not a finite number", i + 1, k + 2, bad);
+			if ((bad = pose_bad(&t->extra[k][i], &what)) != NULL) {
+				snprintf(why, len, "row %zu: reactor%zu_%s %s",
+				    i + 1, k + 2, bad, what);
 				return -1;
 			}
 		}
@@ -1214,12 +1245,13 @@ take_format_row(char *buf, size_t len, const struct take *meta, size_t i,
     const struct pm_pose *main, const struct pm_pose *reactor)
 {
 	struct c_numeric cn;
+	const char *why;
 	size_t n;
 
 	/* What take_check() would refuse must not reach a file either. */
 	if (!(meta->rate >= TAKE_RATE_MIN && meta->rate <= TAKE_RATE_MAX) ||
-	    !isfinite(meta->t0) || pose_not_finite(main) != NULL ||
-	    (reactor != NULL && pose_not_finite(reactor) != NULL)) {
+	    !isfinite(meta->t0) || pose_bad(main, &why) != NULL ||
+	    (reactor != NULL && pose_bad(reactor, &why) != NULL)) {
 		errno = EINVAL;
 		return -1;
 	}
@@ -1237,12 +1269,13 @@ int
 take_format_poses(char *buf, size_t len, const struct pm_pose *p, size_t n)
 {
 	struct c_numeric cn;
+	const char *why;
 	size_t off = 0;
 
 	if (len > 0)
 		buf[0] = '\0';
 	for (size_t k = 0; k < n; k++)
-		if (pose_not_finite(&p[k]) != NULL) {
+		if (pose_bad(&p[k], &why) != NULL) {
 			errno = EINVAL;
 			return -1;
 		}

@@ -24,7 +24,8 @@
 #define TAKE_ROWS_MAX	(40L * 3600 * 24) /* a day at 40 Hz */
 #define TAKE_RATE_MIN	1.0
 #define TAKE_RATE_MAX	1000.0
-#define TAKE_STAGE_MAX	1e6		/* world units, each axis */
+#define TAKE_STAGE_MAX	1e6		/* world units: a stage's side, and
+					   how far a position may be from 0 */
 #define TAKE_EXTRA_MAX	31		/* reactors beyond the first */
 #define TAKE_PARAMS_MAX	32		/* engine parameters a take carries */
 #define TAKE_PARAM_NAME	32		/* bytes of a parameter's name */
@@ -116,6 +117,13 @@ int take_write(const char *path, const struct take *t, char *err,
 int take_write_output(struct safe_output *o, const struct take *t,
     char *err, size_t errlen);
 
+/*
+ * Whether t would read back if written: 0, or -1 with why it would not
+ * in why ("row 3: main_x is not a finite number").  take_write() refuses
+ * such a take instead of leaving a broken file.
+ */
+int take_check(const struct take *t, char *why, size_t len);
+
 /* Write t to an open stream; returns 0, or -1 if a write failed. */
 int take_write_stream(FILE *f, const struct take *t);
 
@@ -133,7 +141,8 @@ int take_format_row(char *buf, size_t len, const struct take *meta,
 /*
  * Format n more poses (a row's further reactors) as take_write() writes
  * them: ",x,y,dir" each, in the C locale.  The length, or -1 with errno
- * EINVAL (a pose is not finite) or ENOBUFS (len too small).
+ * EINVAL (a pose is not finite, or beyond TAKE_STAGE_MAX) or ENOBUFS
+ * (len too small).
  */
 int take_format_poses(char *buf, size_t len, const struct pm_pose *p,
     size_t n);
