@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cmd.h"
 
@@ -20,13 +21,44 @@ static const struct cmd_option tune_options[] = {
 	{ NULL, 0, NULL, NULL }
 };
 
+/*
+ * Tuning starts from the defaults and writes only what it chose: say,
+ * a line each, which of the take's own parameters (in old) stay and
+ * which go, and what takes their place.
+ */
+static void
+tell_kept(const char *path, const struct take *old, const struct take *t)
+{
+	struct pm_params p;
+	double v;
+
+	take_params(t, 0, &p);
+	for (size_t i = 0; i < old->nparam; i++) {
+		const char *name = old->param[i].name;
+		size_t j;
+
+		for (j = 0; j < t->nparam; j++)
+			if (strcmp(t->param[j].name, name) == 0)
+				break;
+		if (pm_params_get(&p, name, &v) != PM_OK)
+			continue;
+		if (v == old->param[i].value)
+			fprintf(stderr, "puppetmaster: %s: keeps param %s %g\n",
+			    path, name, v);
+		else
+			fprintf(stderr, "puppetmaster: %s: drops param %s %g "
+			    "for %g%s\n", path, name, old->param[i].value, v,
+			    j < t->nparam ? "" : ", the default");
+	}
+}
+
 static int
 cmd_tune(int argc, char **argv)
 {
 	const char *output = "-";
 	struct pm_tune_report rep;
 	struct cmd_args a;
-	struct take t;
+	struct take t, old;
 	enum pm_error e;
 	char err[512], *end;
 	long trials = PM_TUNE_TRIALS;
@@ -55,6 +87,8 @@ cmd_tune(int argc, char **argv)
 		    a.nrest);
 	if (cmd_load_behavior(a.rest[0], &t) != 0)
 		return 1;
+	/* Only the metadata: take_tune() leaves the rows where they are. */
+	old = t;
 	e = take_tune(&t, (int)trials, &rep);
 	if (e != PM_OK) {
 		cmd_error("tune: %s: %s", a.rest[0], e == PM_ERR_SHORT ?
@@ -68,6 +102,7 @@ cmd_tune(int argc, char **argv)
 		take_free(&t);
 		return 1;
 	}
+	tell_kept(a.rest[0], &old, &t);
 	fprintf(stderr, "puppetmaster: tuned in %d trials: held-out score "
 	    "%.3f, the defaults' %.3f; %zu parameter%s changed\n", rep.trials,
 	    rep.score, rep.base_score, t.nparam, t.nparam == 1 ? "" : "s");

@@ -70,6 +70,9 @@ struct reader {
 
 	/* Known column of each field of the header row, or -1. */
 	signed char which[TAKE_LINE_MAX + 1];
+
+	/* The line of each of the take's parameters, as take.param[]. */
+	long param_line[TAKE_PARAMS_MAX];
 };
 
 /* While reading or writing numbers, LC_NUMERIC is "C" on this thread. */
@@ -382,7 +385,50 @@ parse_param(struct reader *r, struct take *t, char *val)
 		    quote(q, sizeof q, v), range);
 		return -1;
 	}
+	for (size_t i = 0; i < t->nparam; i++)
+		if (strcmp(t->param[i].name, val) == 0)
+			r->param_line[i] = r->lineno;
 	return 0;
+}
+
+/*
+ * The parameters together, once the metadata are settled: a range that
+ * depends on another parameter (balance_k0 at most balance_kmax) is
+ * checked here, at the line of the parameter out of it or, if that is
+ * a default, of the one that moved its bound.
+ */
+static int
+check_params(struct reader *r, const struct take *t)
+{
+	const struct pm_param_info *info;
+	struct pm_params p;
+	const char *bad;
+	char range[128];
+	double v;
+	size_t i;
+
+	if (t->nparam == 0)
+		return 0;
+	take_params(t, 0, &p);
+	if ((bad = pm_params_check_field(&p)) == NULL ||
+	    (info = pm_param_find(bad)) == NULL ||
+	    pm_params_get(&p, bad, &v) != PM_OK)
+		return 0;
+	pm_param_range(info, range, sizeof range);
+	for (i = 0; i < t->nparam; i++)
+		if (strcmp(t->param[i].name, bad) == 0) {
+			read_error(r, r->param_line[i], 0,
+			    "param %s: '%g' is not %s", bad, v, range);
+			return -1;
+		}
+	/* The bound's name is in the range's words. */
+	for (i = t->nparam - 1; i > 0; i--)
+		if (info->also != NULL &&
+		    strstr(info->also, t->param[i].name) != NULL)
+			break;
+	read_error(r, r->param_line[i], 0, "param %s: leaves %s at its "
+	    "default %g, which is not %s", t->param[i].name, bad, v, range);
+	return -1;
 }
 
 /* "tuned: SCORE BASE TRIALS": how puppetmaster tune chose the params. */
@@ -986,6 +1032,8 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			    (long)TAKE_ROWS_MAX);
 			goto out;
 		}
+		if (t.n == 0 && check_params(r, &t) != 0)
+			goto out;
 		if (parse_row(r, s, v, &t_text) != 0)
 			goto out;
 		if (t.n == 0) {
