@@ -71,6 +71,15 @@ cmd_trim(int argc, char **argv)
 	}
 	take_trim_idle(&t, idle, keep, TRIM_STILL_SPEED, TRIM_STILL_TURN,
 	    &res);
+	/* A take of no rows does not read back: keep what was there. */
+	if (t.n == 0) {
+		cmd_error("%s: all %.2f s stand still: trimming leaves no "
+		    "rows, nothing written", p.rest[0],
+		    (double)res.rows / t.rate);
+		safe_output_discard(&o);
+		take_free(&t);
+		return 1;
+	}
 	if (take_write_output(&o, &t, err, sizeof err) != 0) {
 		cmd_error("%s", err);
 		take_free(&t);
