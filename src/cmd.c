@@ -47,6 +47,9 @@ cmd_load_input(const char *path, struct take *t)
 		cmd_error("%s", err);
 		return -1;
 	}
+	/* A recovered take: what was left out. */
+	if (err[0] != '\0')
+		cmd_error("%s", err);
 	return 0;
 }
 

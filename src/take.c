@@ -61,6 +61,7 @@ struct reader {
 	char *err;
 	size_t errlen;
 	long lineno;		/* of the line in line[] */
+	int cut;		/* line[] ended at the end, without LF */
 
 	/* The longest line, a CR before its LF and the NUL. */
 	char line[TAKE_LINE_MAX + 2];
@@ -227,7 +228,8 @@ read_line(struct reader *r)
 			}
 			if (!any)
 				return LINE_EOF;
-			break;		/* a last line without LF */
+			r->cut = 1;	/* a last line without LF */
+			break;
 		}
 		any = 1;
 		if (c == '\n')
@@ -992,8 +994,11 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 	r->err = err;
 	r->errlen = errlen;
 	r->lineno = 0;
+	r->cut = 0;
 	r->nfields = 0;
 	memset(v, 0, sizeof v);
+	if (errlen > 0)
+		err[0] = '\0';
 
 	c_numeric_enter(&cn);
 	flockfile(f);
@@ -1031,6 +1036,15 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			read_error(r, r->lineno, 0, "more than %ld rows",
 			    (long)TAKE_ROWS_MAX);
 			goto out;
+		}
+		/*
+		 * A recording cut by a crash or a full disk: the whole rows
+		 * before it are kept, as a journal is recovered.
+		 */
+		if (r->cut && t.n > 0 && count_fields(s) < r->nfields) {
+			read_error(r, r->lineno, 0, "last row cut short; read "
+			    "the %zu whole rows", t.n);
+			break;
 		}
 		if (t.n == 0 && check_params(r, &t) != 0)
 			goto out;

@@ -91,9 +91,13 @@ int take_alloc(struct take *t, size_t n, int with_reactor);
 void take_free(struct take *t);
 
 /*
- * Read the take file at path ("-" is standard input).  On success returns
- * 0 and fills *t (take_free() it).  On failure returns -1, leaves *t empty
- * and writes one line, without newline, to err: "PATH:LINE: what" or
+ * Read the take file at path ("-" is standard input), which must be a
+ * regular file (a FIFO or a device is refused, without blocking).  On
+ * success returns 0 and fills *t (take_free() it); err is "" or, if the
+ * last line was cut short (no line end, too few fields) and left out, a
+ * warning for the caller to show: "PATH:LINE: last row cut short; read
+ * the N whole rows".  On failure returns -1, leaves *t empty and writes
+ * one line, without newline, to err: "PATH:LINE: what" or
  * "PATH:LINE:COLUMN: what" where a line or column applies.
  */
 int take_read(const char *path, struct take *t, char *err, size_t errlen);
