@@ -75,6 +75,17 @@ bad rate 1 "rate 0 is out of range" "# rate: 0\n$H\n$R1\n"
 bad rate-text 1 "rate 'fast' is not a number" "# rate: fast\n$H\n$R1\n"
 bad stage 1 "stage '1e9 60' is out of range" \
     "# stage: 1e9 60\n$H\n$R1\n"
+# Beyond what the engine's floats hold (3.4e38 is NaN there), and beyond
+# the largest stage.
+bad huge-coordinate 3:2 "main_x: '3.4e38' is beyond the stage's limit" \
+    "$H\n$R1\n0.025,3.4e38,30,0\n"
+bad far-reactor 2:6 "reactor_y: '-1e7' is beyond the stage's limit" \
+    "$H,reactor_x,reactor_y,reactor_dir\n0.000,50,30,0,1,-1e7,0\n"
+# A range that another parameter sets, checked when the file is read.
+bad param-bound 2 "param balance_k0: '500' is not a number from 0 to \
+1e\\+09, at most balance_kmax" "# rate: 40\n# param: balance_k0 500\n$H\n$R1\n"
+bad param-bound-default 1 "param balance_kmax: leaves balance_k0 at its \
+default 1, which is not" "# param: balance_kmax 0.5\n$H\n$R1\n"
 long=$(head -c 5000 /dev/zero | tr '\0' '1')
 bad long-line 3 "line is longer than 4096 bytes" "$H\n$R1\n0.025,$long,1,1\n"
 
