@@ -356,6 +356,29 @@ check_PROGRAMS += tests/fidelity
 tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
 tests_fidelity_LDADD = libpmengine.la
 
+# The take reader's fuzz target (tests/fuzz-take.c).  make check runs it
+# as a plain program over seeds and fixed mutations; make fuzz builds it
+# for libFuzzer with clang and the sanitizers:
+#	make fuzz && tests/fuzz-take-libfuzzer -max_total_time=60 data/
+check_PROGRAMS += tests/fuzz-take
+TESTS += tests/fuzz-take
+tests_fuzz_take_SOURCES = tests/fuzz-take.c
+tests_fuzz_take_LDADD = libpmcore.a libpmengine.la
+FUZZ_CC = clang
+FUZZ_FILES = tests/fuzz-take.c src/take.c src/errmsg.c \
+	src/regular-file.c src/safe-output.c src/engine/params.c \
+	src/engine/features.c src/engine/haar.c src/engine/behavior.c \
+	src/engine/match.c src/engine/synth.c src/engine/transition.c \
+	src/engine/crowd.c src/engine/cast.c src/engine/tune.c \
+	src/engine/reaction.c
+fuzz:
+	cd $(srcdir) && $(FUZZ_CC) -std=c11 -g -O1 \
+	    -fsanitize=fuzzer,address,undefined -DFUZZ_LIBFUZZER \
+	    -DHAVE_CONFIG_H $(PM_CPPFLAGS) -I$(abs_top_builddir) -Isrc \
+	    -Isrc/engine $(FUZZ_FILES) $(LIBM) \
+	    -o $(abs_top_builddir)/tests/fuzz-take-libfuzzer
+.PHONY: fuzz
+
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
@@ -380,6 +403,6 @@ fidelity: tests/fidelity
 	tests/fidelity
 .PHONY: fidelity
 
-CLEANFILES += tests/*.tmp
+CLEANFILES += tests/*.tmp tests/fuzz-take-libfuzzer
 clean-local:
 	rm -rf tests/out
