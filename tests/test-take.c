@@ -555,6 +555,94 @@ err_field_count(void **state)
 	FAILS(fx, HEAD4 "0,1,2,3,\n", ":2: 5 fields, header has 4");
 }
 
+/*
+ * A recording cut by a full disk: only a short last line without its line
+ * end is left out, with a warning; with its LF, or before another row,
+ * it is an error as any short line.
+ */
+static void
+read_cut_last_row(void **state)
+{
+	struct fx *fx = *state;
+	struct take t;
+
+	reads_ok(fx, HEAD7 ROW0 ROW1 "0.050,51.0", &t);
+	assert_int_equal(t.n, 2);
+	assert_true(t.reactor[1].x == 59.5);
+	snprintf(fx->want, sizeof fx->want, "%s:4: last row cut short; read "
+	    "the 2 whole rows", fx->path);
+	assert_string_equal(fx->err, fx->want);
+	take_free(&t);
+
+	/* A whole take leaves no warning behind. */
+	strcpy(fx->err, "stale");
+	reads_ok(fx, HEAD7 ROW0 ROW1, &t);
+	assert_string_equal(fx->err, "");
+	take_free(&t);
+
+	FAILS(fx, HEAD7 ROW0 ROW1 "0.050,51.0\n",
+	    ":4: 2 fields, header has 7");
+	FAILS(fx, HEAD7 ROW0 "0.025,50.5\n" ROW2,
+	    ":3: 2 fields, header has 7");
+	/* No whole row to keep. */
+	FAILS(fx, HEAD7 "0.000,50", ":2: 2 fields, header has 7");
+}
+
+/* Positions beyond the largest stage would overflow the engine's floats. */
+static void
+err_beyond_stage(void **state)
+{
+	struct fx *fx = *state;
+	struct take t;
+
+	reads_ok(fx, HEAD7 "0,1000000,-1000000,1e300,-1e6,1e6,0\n", &t);
+	assert_true(t.main[0].x == 1e6 && t.reactor[0].y == 1e6);
+	take_free(&t);
+	FAILS(fx, HEAD4 "0,1000000.5,0,0\n", ":2:2: main_x: '1000000.5' is "
+	    "beyond the stage's limit (at most 1000000 either way)");
+	FAILS(fx, HEAD4 "0,1,2,3\n0.025,0,-3.4e38,0\n", ":3:3: main_y: '-3.4e38' "
+	    "is beyond the stage's limit (at most 1000000 either way)");
+	FAILS(fx, HEAD7 "0,1,2,3,4,5e6,6\n", ":2:6: reactor_y: '5e6' is "
+	    "beyond the stage's limit (at most 1000000 either way)");
+}
+
+/* A range one parameter sets for another, named at the line. */
+static void
+err_param_bound(void **state)
+{
+	struct fx *fx = *state;
+	struct take t;
+
+	reads_ok(fx, "# param: balance_kmax 600\n# param: balance_k0 500\n"
+	    HEAD4 "0,1,2,3\n", &t);
+	assert_int_equal(t.nparam, 2);
+	take_free(&t);
+	FAILS(fx, "# name: x\n# param: balance_k0 500\n" HEAD4 "0,1,2,3\n",
+	    ":2: param balance_k0: '500' is not a number from 0 to 1e+09, "
+	    "at most balance_kmax");
+	FAILS(fx, "# param: smooth 2\n# param: balance_kmax 0.5\n"
+	    "# param: window 20\n" HEAD4 "0,1,2,3\n",
+	    ":2: param balance_kmax: leaves balance_k0 at its default 1, "
+	    "which is not a number from 0 to 1e+09, at most balance_kmax");
+}
+
+/* A FIFO would block the open until a writer came: refused at once. */
+static void
+err_not_regular(void **state)
+{
+	struct fx *fx = *state;
+	struct take t;
+
+	path_of(fx, "fifo.take");
+	assert_int_equal(mkfifo(fx->path, 0600), 0);
+	memset(&t, 0x5a, sizeof t);
+	assert_int_equal(take_read(fx->path, &t, fx->err, sizeof fx->err), -1);
+	assert_empty(&t);
+	snprintf(fx->want, sizeof fx->want, "%s: not a regular file",
+	    fx->path);
+	assert_string_equal(fx->err, fx->want);
+}
+
 static void
 err_not_a_number(void **state)
 {
@@ -1186,6 +1274,14 @@ write_refuses_unreadable_take(void **state)
 	assert_string_equal(fx->err, fx->want);
 	t.reactor[4].dir = 0;
 
+	/* What the reader would refuse as beyond the stage's limit. */
+	t.reactor[2].x = -1000001;
+	assert_int_equal(take_write(fx->path, &t, fx->err, sizeof fx->err), -1);
+	snprintf(fx->want, sizeof fx->want, "%s: not written: row 3: "
+	    "reactor_x is beyond the stage's limit", fx->path);
+	assert_string_equal(fx->err, fx->want);
+	t.reactor[2].x = 0;
+
 	t.rate = 0;
 	assert_int_equal(take_write(fx->path, &t, fx->err, sizeof fx->err), -1);
 	snprintf(fx->want, sizeof fx->want, "%s: not written: rate 0 is out "
@@ -1380,6 +1476,10 @@ main(void)
 		T(err_missing_column),
 		T(err_duplicate_column),
 		T(err_field_count),
+		T(read_cut_last_row),
+		T(err_beyond_stage),
+		T(err_param_bound),
+		T(err_not_regular),
 		T(err_not_a_number),
 		T(err_not_finite),
 		T(err_time_backwards),
