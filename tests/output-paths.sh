@@ -149,18 +149,22 @@ elif ! no_temp; then fail "temporary file left"
 else ok; fi
 
 # killed SIG NUMBER: trim -o writes its temporary file first, then blocks
-# opening its input, a FIFO nobody writes to; SIG then comes while the
-# temporary file surely exists.  env puts back the default of signals a
-# shell's background job would ignore.
+# reading its input, standard input from a FIFO nobody writes to (the
+# shell holds it open both ways, so the open does not block; a FIFO
+# named as TAKE is refused); SIG then comes while the temporary file
+# surely exists.  env puts back the default of signals a shell's
+# background job would ignore.
 killed() {
 	sig=$1 num=$2
 	begin "killed-by-$sig-leaves-no-temp"
 	printf 'keep me\n' >"$TMP/kill.take"
 	rm -f "$TMP/in.fifo"
 	mkfifo "$TMP/in.fifo"
-	env --default-signal="$sig" "$PM" trim -o "$TMP/kill.take" \
-	    "$TMP/in.fifo" 2>"$TMP/err" &
+	exec 3<>"$TMP/in.fifo"
+	env --default-signal="$sig" "$PM" trim -o "$TMP/kill.take" - <&3 \
+	    2>"$TMP/err" &
 	pid=$!
+	exec 3>&-
 	for i in $(seq 50); do
 		find "$TMP" -name 'kill.take.tmp.*' | grep -q . && break
 		sleep 0.1
