@@ -15,6 +15,7 @@
 #include "take.h"
 
 #include "errmsg.h"
+#include "regular-file.h"
 
 #include <sys/stat.h>
 
@@ -60,6 +61,7 @@ struct reader {
 	char *err;
 	size_t errlen;
 	long lineno;		/* of the line in line[] */
+	int cut;		/* line[] ended at the end, without LF */
 
 	/* The longest line, a CR before its LF and the NUL. */
 	char line[TAKE_LINE_MAX + 2];
@@ -69,6 +71,9 @@ struct reader {
 
 	/* Known column of each field of the header row, or -1. */
 	signed char which[TAKE_LINE_MAX + 1];
+
+	/* The line of each of the take's parameters, as take.param[]. */
+	long param_line[TAKE_PARAMS_MAX];
 };
 
 /* While reading or writing numbers, LC_NUMERIC is "C" on this thread. */
@@ -223,7 +228,8 @@ read_line(struct reader *r)
 			}
 			if (!any)
 				return LINE_EOF;
-			break;		/* a last line without LF */
+			r->cut = 1;	/* a last line without LF */
+			break;
 		}
 		any = 1;
 		if (c == '\n')
@@ -381,7 +387,50 @@ parse_param(struct reader *r, struct take *t, char *val)
 		    quote(q, sizeof q, v), range);
 		return -1;
 	}
+	for (size_t i = 0; i < t->nparam; i++)
+		if (strcmp(t->param[i].name, val) == 0)
+			r->param_line[i] = r->lineno;
 	return 0;
+}
+
+/*
+ * The parameters together, once the metadata are settled: a range that
+ * depends on another parameter (balance_k0 at most balance_kmax) is
+ * checked here, at the line of the parameter out of it or, if that is
+ * a default, of the one that moved its bound.
+ */
+static int
+check_params(struct reader *r, const struct take *t)
+{
+	const struct pm_param_info *info;
+	struct pm_params p;
+	const char *bad;
+	char range[128];
+	double v;
+	size_t i;
+
+	if (t->nparam == 0)
+		return 0;
+	take_params(t, 0, &p);
+	if ((bad = pm_params_check_field(&p)) == NULL ||
+	    (info = pm_param_find(bad)) == NULL ||
+	    pm_params_get(&p, bad, &v) != PM_OK)
+		return 0;
+	pm_param_range(info, range, sizeof range);
+	for (i = 0; i < t->nparam; i++)
+		if (strcmp(t->param[i].name, bad) == 0) {
+			read_error(r, r->param_line[i], 0,
+			    "param %s: '%g' is not %s", bad, v, range);
+			return -1;
+		}
+	/* The bound's name is in the range's words. */
+	for (i = t->nparam - 1; i > 0; i--)
+		if (info->also != NULL &&
+		    strstr(info->also, t->param[i].name) != NULL)
+			break;
+	read_error(r, r->param_line[i], 0, "param %s: leaves %s at its "
+	    "default %g, which is not %s", t->param[i].name, bad, v, range);
+	return -1;
 }
 
 /* "tuned: SCORE BASE TRIALS": how puppetmaster tune chose the params. */
@@ -532,6 +581,17 @@ parse_header(struct reader *r, char *s)
 }
 
 /*
+ * An x or y: the engine keeps these in floats, which a value of 3.4e38
+ * would overflow, so no position goes beyond the largest stage.
+ */
+static int
+is_position(int c)
+{
+	return c == COL_MAIN_X || c == COL_MAIN_Y || c == COL_REACTOR_X ||
+	    c == COL_REACTOR_Y;
+}
+
+/*
  * One data row: the known columns into v[], and where the time field
  * sits so a later row can quote it.
  */
@@ -568,6 +628,13 @@ parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 			read_error(r, r->lineno, (long)i + 1,
 			    "%s: '%s' is not a finite number", column_names[c],
 			    quote(q, sizeof q, f));
+			return -1;
+		}
+		if (is_position(c) && fabs(v[c]) > TAKE_STAGE_MAX) {
+			read_error(r, r->lineno, (long)i + 1,
+			    "%s: '%s' is beyond the stage's limit (at most "
+			    "%.0f either way)", column_names[c],
+			    quote(q, sizeof q, f), TAKE_STAGE_MAX);
 			return -1;
 		}
 		if (c == COL_T)
@@ -881,14 +948,14 @@ take_mode_name(enum pm_mode m)
 int
 take_read(const char *path, struct take *t, char *err, size_t errlen)
 {
+	const char *why;
 	FILE *f;
 	int rc;
 
 	if (strcmp(path, "-") == 0)
 		return take_read_stream(stdin, "<stdin>", t, err, errlen);
-	f = fopen(path, "r");
-	if (f == NULL) {
-		errmsg_set(err, errlen, path, "%s", strerror(errno));
+	if ((f = regular_fopen(path, &why)) == NULL) {
+		errmsg_set(err, errlen, path, "%s", why);
 		take_init(t);
 		return -1;
 	}
@@ -927,8 +994,11 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 	r->err = err;
 	r->errlen = errlen;
 	r->lineno = 0;
+	r->cut = 0;
 	r->nfields = 0;
 	memset(v, 0, sizeof v);
+	if (errlen > 0)
+		err[0] = '\0';
 
 	c_numeric_enter(&cn);
 	flockfile(f);
@@ -967,6 +1037,17 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			    (long)TAKE_ROWS_MAX);
 			goto out;
 		}
+		/*
+		 * A recording cut by a crash or a full disk: the whole rows
+		 * before it are kept, as a journal is recovered.
+		 */
+		if (r->cut && t.n > 0 && count_fields(s) < r->nfields) {
+			read_error(r, r->lineno, 0, "last row cut short; read "
+			    "the %zu whole rows", t.n);
+			break;
+		}
+		if (t.n == 0 && check_params(r, &t) != 0)
+			goto out;
 		if (parse_row(r, s, v, &t_text) != 0)
 			goto out;
 		if (t.n == 0) {
@@ -1048,14 +1129,27 @@ pose_not_finite(const struct pm_pose *p)
 	return NULL;
 }
 
-/*
- * Why t cannot be written so that it reads back, in why; -1 if so.
- * take_write() refuses such a take instead of leaving a broken file.
- */
-static int
+/* Which coordinate of a pose the reader would refuse, or NULL. */
+static const char *
+pose_bad(const struct pm_pose *p, const char **why)
+{
+	const char *bad = pose_not_finite(p);
+
+	*why = "is not a finite number";
+	if (bad != NULL)
+		return bad;
+	*why = "is beyond the stage's limit";
+	if (fabs(p->x) > TAKE_STAGE_MAX)
+		return "x";
+	if (fabs(p->y) > TAKE_STAGE_MAX)
+		return "y";
+	return NULL;
+}
+
+int
 take_check(const struct take *t, char *why, size_t len)
 {
-	const char *bad;
+	const char *bad, *what;
 	size_t i, nlen;
 
 	if (!(t->rate >= TAKE_RATE_MIN && t->rate <= TAKE_RATE_MAX)) {
@@ -1101,21 +1195,21 @@ take_check(const struct take *t, char *why, size_t len)
 		return -1;
 	}
 	for (i = 0; i < t->n; i++) {
-		if ((bad = pose_not_finite(&t->main[i])) != NULL) {
-			snprintf(why, len, "row %zu: main_%s is not a finite "
-			    "number", i + 1, bad);
+		if ((bad = pose_bad(&t->main[i], &what)) != NULL) {
+			snprintf(why, len, "row %zu: main_%s %s", i + 1, bad,
+			    what);
 			return -1;
 		}
 		if (t->reactor != NULL &&
-		    (bad = pose_not_finite(&t->reactor[i])) != NULL) {
-			snprintf(why, len, "row %zu: reactor_%s is not a "
-			    "finite number", i + 1, bad);
+		    (bad = pose_bad(&t->reactor[i], &what)) != NULL) {
+			snprintf(why, len, "row %zu: reactor_%s %s", i + 1,
+			    bad, what);
 			return -1;
 		}
 		for (size_t k = 0; k < t->nextra; k++) {
-			if ((bad = pose_not_finite(&t->extra[k][i])) != NULL) {
-				snprintf(why, len, "row %zu: reactor%zu_%s is "
-				    "not a finite number", i + 1, k + 2, bad);
+			if ((bad = pose_bad(&t->extra[k][i], &what)) != NULL) {
+				snprintf(why, len, "row %zu: reactor%zu_%s %s",
+				    i + 1, k + 2, bad, what);
 				return -1;
 			}
 		}
@@ -1213,12 +1307,13 @@ take_format_row(char *buf, size_t len, const struct take *meta, size_t i,
     const struct pm_pose *main, const struct pm_pose *reactor)
 {
 	struct c_numeric cn;
+	const char *why;
 	size_t n;
 
 	/* What take_check() would refuse must not reach a file either. */
 	if (!(meta->rate >= TAKE_RATE_MIN && meta->rate <= TAKE_RATE_MAX) ||
-	    !isfinite(meta->t0) || pose_not_finite(main) != NULL ||
-	    (reactor != NULL && pose_not_finite(reactor) != NULL)) {
+	    !isfinite(meta->t0) || pose_bad(main, &why) != NULL ||
+	    (reactor != NULL && pose_bad(reactor, &why) != NULL)) {
 		errno = EINVAL;
 		return -1;
 	}
@@ -1236,12 +1331,13 @@ int
 take_format_poses(char *buf, size_t len, const struct pm_pose *p, size_t n)
 {
 	struct c_numeric cn;
+	const char *why;
 	size_t off = 0;
 
 	if (len > 0)
 		buf[0] = '\0';
 	for (size_t k = 0; k < n; k++)
-		if (pose_not_finite(&p[k]) != NULL) {
+		if (pose_bad(&p[k], &why) != NULL) {
 			errno = EINVAL;
 			return -1;
 		}
