@@ -33,6 +33,16 @@ next_item(const char **p, const char **k, size_t *klen, const char **v,
 	return 1;
 }
 
+/* Whether the key of klen bytes at k is in the NULL-terminated list. */
+static int
+is_known(const char *const *known, const char *k, size_t klen)
+{
+	for (const char *const *q = known; *q != NULL; q++)
+		if (strlen(*q) == klen && strncmp(*q, k, klen) == 0)
+			return 1;
+	return 0;
+}
+
 int
 input_option(const char *options, const char *key, char *buf, size_t len)
 {
@@ -61,15 +71,44 @@ input_options_check(const char *options, const char *const *known,
 	size_t klen, vlen;
 
 	while (next_item(&p, &k, &klen, &v, &vlen)) {
-		int ok = 0;
-
-		for (const char *const *q = known; *q != NULL && !ok; q++)
-			ok = strlen(*q) == klen && strncmp(*q, k, klen) == 0;
-		if (!ok) {
+		if (!is_known(known, k, klen)) {
 			snprintf(err, errlen, "unknown option '%.*s'",
 			    (int)klen, k);
 			return -1;
 		}
 	}
 	return 0;
+}
+
+int
+input_options_main(const char *options, const char *const *known,
+    const char *key, char *buf, size_t len, char *err, size_t errlen)
+{
+	const char *p = options, *k, *v;
+	size_t klen, vlen;
+	char seen[1];
+	int found;
+
+	/* A bare first item that is not a flag is the value of key. */
+	if (next_item(&p, &k, &klen, &v, &vlen) && k + klen == p &&
+	    !is_known(known, k, klen)) {
+		if (input_options_check(p, known, err, errlen) != 0)
+			return -1;
+		if (input_option(p, key, seen, sizeof seen) != 0) {
+			snprintf(err, errlen, "%s given twice", key);
+			return -1;
+		}
+		found = klen < len ? 1 : -1;
+		if (found == 1) {
+			memcpy(buf, k, klen);
+			buf[klen] = '\0';
+		}
+	} else {
+		if (input_options_check(options, known, err, errlen) != 0)
+			return -1;
+		found = input_option(options, key, buf, len);
+	}
+	if (found < 0)
+		snprintf(err, errlen, "%s is too long", key);
+	return found;
 }

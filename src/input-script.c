@@ -3,7 +3,7 @@
  * input-script.c - a take's path fed as if a user drove it: one row per
  * tick at the take's rate, for demos and scripted replay tests.
  *
- *	--input script:PATH		or script:file=PATH[,reactor][,loop]
+ *	--input script:[file=]PATH[,reactor][,loop]
  *
  * With `reactor` the take's reactor is fed as well (a whole
  * demonstration, for recording); with `loop` it starts again at the end,
@@ -30,19 +30,13 @@ script_open(struct input *in, const char *options, char *err, size_t errlen)
 	static const char *const known[] = { "file", "reactor", "loop", NULL };
 	char path[4096], flag[8], why[512];
 	struct script *s;
+	int found;
 
-	/* A bare path is the common case: script:walk.take. */
-	if (strchr(options, '=') == NULL && strchr(options, ',') == NULL) {
-		snprintf(path, sizeof path, "%s", options);
-	} else {
-		if (input_options_check(options, known, err, errlen) != 0)
-			return -1;
-		if (input_option(options, "file", path, sizeof path) != 1) {
-			snprintf(err, errlen, "wants a take file: script:PATH");
-			return -1;
-		}
-	}
-	if (path[0] == '\0') {
+	/* script:TAKE, the common case, is script:file=TAKE. */
+	if ((found = input_options_main(options, known, "file", path,
+	    sizeof path, err, errlen)) < 0)
+		return -1;
+	if (found == 0 || path[0] == '\0') {
 		snprintf(err, errlen, "wants a take file: script:PATH");
 		return -1;
 	}

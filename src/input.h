@@ -118,6 +118,16 @@ int input_option(const char *options, const char *key, char *buf,
 int input_options_check(const char *options, const char *const *known,
     char *err, size_t errlen);
 
+/*
+ * The value of a backend's main option, key (file, path), given as
+ * key=VALUE or as a bare first item (script:TAKE,loop: one that is not
+ * one of the known keys), into buf; and the options checked as
+ * input_options_check() does.  Returns 1 if given, 0 if not, -1 with a
+ * message in err (an unknown option, key given twice, or too long).
+ */
+int input_options_main(const char *options, const char *const *known,
+    const char *key, char *buf, size_t len, char *err, size_t errlen);
+
 extern const struct input_ops input_curses_ops;
 
 /* What turns the curses input's mouse off ("" if it never went on). */
