@@ -230,8 +230,13 @@ live_run(struct live_options *opt, const struct take *beh,
 		l.fresh = 0;
 	}
 
-	for (int i = 0; i < nin; i++)
+	for (int i = 0; i < nin; i++) {
 		bad += in[i].bad;
+		/* The first bad input of each, said where it was. */
+		if (in[i].bad_what[0] != '\0')
+			fprintf(stderr, "puppetmaster: %s: %s\n",
+			    in[i].ops->name, in[i].bad_what);
+	}
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
 	    "ignored, %ld command%s", rows, (double)rows * period,
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s");

@@ -8,19 +8,27 @@
  *	record			play		stop		next
  *
  * Blank lines and lines starting with # are skipped; anything else, or a
- * position off the stage, or a line holding a NUL byte, is counted as bad
- * and skipped.  A last line with no newline is a line all the same, also
- * when the writer of a kept pipe goes.  Lines are taken as they come: the
- * front end keeps the latest pose of each tick, so a whole file written
- * at once is one pose, its last.
+ * position off the stage, or a line holding a NUL byte, or one longer
+ * than the buffer, is counted as bad and skipped (the first is said, with
+ * its line number, in in->bad_what).  A last line with no newline is a
+ * line all the same, also when the writer of a kept pipe goes.  Lines are
+ * taken as they come: the front end keeps the latest pose of each tick,
+ * so a whole file written at once is one pose, its last.
  *
  *	--input lines			standard input
- *	--input lines:path=FIFO[,keep]	a named pipe; keep: carry on when
+ *	--input lines:[path=]FIFO[,keep] a named pipe; keep: carry on when
  *					the writer goes (else the input ends)
+ *
+ * Standard input is shared with whoever reads it after us, so its flags
+ * are never changed: it is read only when poll() says a read will not
+ * wait.  A named pipe is our own, opened non-blocking.  One read takes
+ * at most LINES_READ_MAX bytes; an input with more to give is then read
+ * once a tick, so a flood (/dev/zero) cannot hold up the loop.
  */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <poll.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,6 +37,8 @@
 #include "input.h"
 
 #define LINE_MAX_BYTES 256
+#define LINE_MAX_TEXT "256"	/* the same, for messages */
+#define LINES_READ_MAX 4096	/* bytes one read call takes at most */
 
 struct lines {
 	char path[4096];	/* "" for standard input */
@@ -36,7 +46,18 @@ struct lines {
 	char buf[LINE_MAX_BYTES + 1];
 	size_t len;
 	int skipping;		/* in a line too long: drop to its end */
+	long line;		/* the number of the line being read */
+	int more;		/* the last read stopped at its limit */
 };
+
+/* A line dropped as bad: counted, and the first said with where it is. */
+static void
+bad_line(struct input *in, const struct lines *l, const char *why)
+{
+	if (in->bad++ == 0)
+		snprintf(in->bad_what, sizeof in->bad_what, "%.160s:%ld: %s",
+		    l->path[0] != '\0' ? l->path : "stdin", l->line, why);
+}
 
 static int
 lines_open(struct input *in, const char *options, char *err, size_t errlen)
@@ -46,17 +67,16 @@ lines_open(struct input *in, const char *options, char *err, size_t errlen)
 	struct lines *l;
 	int found;
 
-	if (input_options_check(options, known, err, errlen) != 0)
+	/* lines:FIFO is lines:path=FIFO. */
+	if ((found = input_options_main(options, known, "path", path,
+	    sizeof path, err, errlen)) < 0)
 		return -1;
-	if ((found = input_option(options, "path", path, sizeof path)) < 0) {
-		snprintf(err, errlen, "path is too long");
-		return -1;
-	}
 	if ((l = calloc(1, sizeof *l)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
 	l->keep = input_option(options, "keep", flag, sizeof flag) == 1;
+	l->line = 1;
 	if (found) {
 		snprintf(l->path, sizeof l->path, "%s", path);
 		/* O_NONBLOCK: a pipe with no writer yet must not hang us. */
@@ -66,10 +86,8 @@ lines_open(struct input *in, const char *options, char *err, size_t errlen)
 			return -1;
 		}
 		l->own = 1;
-	} else {
+	} else
 		l->fd = STDIN_FILENO;
-		fcntl(l->fd, F_SETFL, fcntl(l->fd, F_GETFL) | O_NONBLOCK);
-	}
 	in->priv = l;
 	return 0;
 }
@@ -79,7 +97,8 @@ lines_fd(struct input *in)
 {
 	struct lines *l = in->priv;
 
-	return l->ended ? -1 : l->fd;
+	/* With more to give than one read takes: read on the tick. */
+	return l->ended || l->more ? -1 : l->fd;
 }
 
 /* A finite number that is the whole word. */
@@ -96,7 +115,8 @@ number(const char *w, double *v)
 
 /* One line into at most one event; 1 if it made one, 0 if none. */
 static int
-parse(struct input *in, char *line, struct input_event *ev)
+parse(struct input *in, const struct lines *l, char *line,
+    struct input_event *ev)
 {
 	static const char *const cmds[] = { "record", "play", "stop", "next" };
 	char *save = NULL, *w[5];
@@ -135,7 +155,7 @@ parse(struct input *in, char *line, struct input_event *ev)
 			return 1;
 		}
 	}
-	in->bad++;
+	bad_line(in, l, "not a command, nor a pose on the stage");
 	return 0;
 }
 
@@ -144,25 +164,37 @@ static int
 take_line(struct input *in, struct lines *l, size_t len,
     struct input_event *ev)
 {
+	int made = 0;
+
 	l->buf[len] = '\0';
-	if (l->skipping) {
+	if (l->skipping)
 		l->skipping = 0;
-		return 0;
-	}
 	/* A NUL is not text: it would hide the rest of the line. */
-	if (memchr(l->buf, '\0', len) != NULL) {
-		in->bad++;
-		return 0;
-	}
-	return parse(in, l->buf, ev);
+	else if (memchr(l->buf, '\0', len) != NULL)
+		bad_line(in, l, "a NUL byte");
+	else
+		made = parse(in, l, l->buf, ev);
+	l->line++;
+	return made;
+}
+
+/* Whether a read of fd returns at once (data, the end, or an error). */
+static int
+readable(int fd)
+{
+	struct pollfd p = { .fd = fd, .events = POLLIN };
+
+	return poll(&p, 1, 0) > 0;
 }
 
 static int
 lines_read(struct input *in, struct input_event *ev, int max)
 {
 	struct lines *l = in->priv;
+	size_t taken = 0;
 	int n = 0;
 
+	l->more = 0;
 	while (n < max && !l->ended) {
 		char *nl;
 		ssize_t got;
@@ -175,18 +207,24 @@ lines_read(struct input *in, struct input_event *ev, int max)
 			memmove(l->buf, l->buf + used, l->len - used);
 			l->len -= used;
 		}
-		if (n >= max)
+		if (n >= max || taken >= LINES_READ_MAX) {
+			l->more = 1;	/* the rest on the next tick */
 			break;
+		}
 		if (l->len == LINE_MAX_BYTES) {
 			/* Too long to be a command: bad, skip to its end. */
 			if (!l->skipping)
-				in->bad++;
+				bad_line(in, l, "longer than "
+				    LINE_MAX_TEXT " bytes");
 			l->skipping = 1;
 			l->len = 0;
 		}
+		if (!l->own && !readable(l->fd))
+			break;
 		got = read(l->fd, l->buf + l->len, LINE_MAX_BYTES - l->len);
 		if (got > 0) {
 			l->len += (size_t)got;
+			taken += (size_t)got;
 		} else if (got == 0) {
 			int fd;
 
@@ -208,8 +246,13 @@ lines_read(struct input *in, struct input_event *ev, int max)
 			ev[n++] = (struct input_event){ .type = INPUT_END };
 		} else if (errno == EINTR) {
 			continue;
+		} else if (errno == EAGAIN) {
+			break;		/* nothing more for now */
 		} else {
-			break;		/* EAGAIN: nothing more for now */
+			/* Not readable at all (a folder): said, and ended. */
+			bad_line(in, l, strerror(errno));
+			l->ended = 1;
+			ev[n++] = (struct input_event){ .type = INPUT_END };
 		}
 	}
 	return n;
@@ -230,7 +273,7 @@ lines_close(struct input *in)
 
 const struct input_ops input_lines_ops = {
 	.name = "lines",
-	.help = "lines[:path=FIFO][,keep]  'main X Y DIR', 'reactor X Y DIR', "
+	.help = "lines[:[path=]FIFO][,keep]  'main X Y DIR', 'reactor X Y DIR', "
 	    "'main lost', record/play/stop/next, one a line (stdin by "
 	    "default)",
 	.open = lines_open,

@@ -88,6 +88,7 @@ struct input {
 	double stage_w, stage_h;	/* to map device units to the stage */
 	double rate;		/* the tick, Hz */
 	long bad;		/* inputs dropped as malformed */
+	char bad_what[256];	/* the first of them said, or "" */
 };
 
 /* The backends built in, NULL-terminated. */

@@ -4,13 +4,18 @@
  * when its descriptor has something, an input without a descriptor on
  * every tick, and so is one that queues input of its own (curses, which
  * takes in a resize while it draws and says so only by a queued
- * KEY_RESIZE), though nothing arrives on its descriptor.
+ * KEY_RESIZE), though nothing arrives on its descriptor.  And the lines
+ * input on a flood: a bounded amount a tick, standard input's flags left
+ * as they were.
  */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <cmocka.h>
 
+#include <fcntl.h>
+#include <string.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 #include "loop.h"
@@ -170,6 +175,60 @@ test_polled_input_read_when_ready(void **state)
 	fake_close(&f);
 }
 
+/* Bytes waiting in a pipe. */
+static int
+pending(int fd)
+{
+	int n = -1;
+
+	assert_int_equal(ioctl(fd, FIONREAD, &n), 0);
+	return n;
+}
+
+/*
+ * Standard input a pipe full of a line with no end: a tick's pump and
+ * the tick's read take 8 KiB at most, so the loop keeps its deadline
+ * (before, the read went on as long as the flood did: /dev/zero never
+ * let it return); and stdin's flags are not changed, for whoever reads
+ * it next.
+ */
+static void
+test_lines_flood_bounded_a_tick(void **state)
+{
+	static char flood[32768];
+	volatile sig_atomic_t stop = 0;
+	struct input in;
+	char err[256];
+	int fds[2], saved, flags;
+	double t0;
+
+	(void)state;
+	assert_int_equal(pipe(fds), 0);
+	memset(flood, 'x', sizeof flood);
+	assert_int_equal(write(fds[1], flood, sizeof flood),
+	    (ssize_t)sizeof flood);
+	saved = dup(STDIN_FILENO);
+	assert_true(dup2(fds[0], STDIN_FILENO) == STDIN_FILENO);
+	flags = fcntl(STDIN_FILENO, F_GETFL);
+	in = (struct input){ .ops = &input_lines_ops, .stage_w = 100,
+	    .stage_h = 60, .rate = 40 };
+	assert_int_equal(in.ops->open(&in, "", err, sizeof err), 0);
+	t0 = loop_now();
+	loop_pump(&in, 1, t0 + 0.025, &stop, count, NULL);
+	assert_true(loop_now() - t0 < 0.5);
+	loop_read_ticked(&in, 1, count, NULL);
+	assert_true(pending(fds[0]) >= (int)sizeof flood - 8192);
+	assert_true(pending(fds[0]) < (int)sizeof flood);
+	assert_int_equal(in.bad, 1);	/* the one endless line */
+	assert_int_equal(fcntl(STDIN_FILENO, F_GETFL), flags);
+	loop_close(&in, 1);
+	assert_int_equal(fcntl(STDIN_FILENO, F_GETFL), flags);
+	assert_true(dup2(saved, STDIN_FILENO) == STDIN_FILENO);
+	close(saved);
+	close(fds[0]);
+	close(fds[1]);
+}
+
 int
 main(void)
 {
@@ -177,6 +236,7 @@ main(void)
 		cmocka_unit_test(test_buffered_input_read_every_tick),
 		cmocka_unit_test(test_no_descriptor_read_every_tick),
 		cmocka_unit_test(test_polled_input_read_when_ready),
+		cmocka_unit_test(test_lines_flood_bounded_a_tick),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
