@@ -862,12 +862,15 @@ prompt_done(struct app *a)
 			app_say(a, "%s: not a regular file", text);
 			break;
 		}
+		err[0] = '\0';
 		if (take_read(text, &t, err, sizeof err) != 0) {
 			app_say(a, "%s", err);
 			break;
 		}
 		if (app_activate(a, &t, t.name[0] ? t.name : "loaded") == 0)
 			start_play(a);
+		if (err[0] != '\0')	/* a last row cut short, left out */
+			app_say(a, "%s", err);
 		take_free(&t);
 		break;
 	case PROMPT_NONE:
@@ -900,10 +903,13 @@ load_selected(struct app *a, struct take *t)
 		app_say(a, "%s: n renames it", e->error);
 		return -1;
 	}
+	err[0] = '\0';
 	if (store_load(a->store, e->name, t, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
+	if (err[0] != '\0')	/* a last row cut short, left out */
+		app_say(a, "%s", err);
 	return 0;
 }
 
@@ -1342,8 +1348,12 @@ rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 	err = session_record_row(&a->ses, m, r,
 	    (a->rec_phase != REC_REACTOR ? TAKE_LOST_MAIN : 0) |
 	    (a->rec_phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
-	if (err != NULL)
+	if (err != NULL) {
+		/* The recorder stopped (a full disk): so does the pass. */
+		record_space(a);
 		app_say(a, "%s", err);
+		return;
+	}
 	if (session_record_rows(&a->ses) + 1 >= a->ses.rows_max) {
 		record_space(a);
 		app_say(a, "the take limit of %zu rows is reached: pass ended",

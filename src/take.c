@@ -1039,9 +1039,11 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 		}
 		/*
 		 * A recording cut by a crash or a full disk: the whole rows
-		 * before it are kept, as a journal is recovered.
+		 * before it are kept, as a journal is recovered.  A cut just
+		 * after a comma leaves the last field empty.
 		 */
-		if (r->cut && t.n > 0 && count_fields(s) < r->nfields) {
+		if (r->cut && t.n > 0 && (count_fields(s) < r->nfields ||
+		    (*s != '\0' && s[strlen(s) - 1] == ','))) {
 			read_error(r, r->lineno, 0, "last row cut short; read "
 			    "the %zu whole rows", t.n);
 			break;

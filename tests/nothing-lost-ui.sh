@@ -131,6 +131,20 @@ if wait_for 'pipe.take: not a regular file' 5; then
 	wait_for 'PLAY' && ok || fail "not answering"
 else fail "no refusal"; fi
 
+# A take whose last row a crash cut short loads with its whole rows, and
+# the interface says what was left out (it was refused whole before).
+begin load-cut-take-says-so
+fresh
+head -c -9 "$TOP_SRCDIR/data/stalker.take" >"$TMP/cut.take"
+keys t
+wait_for 'TAKES' || fail "no list"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "$TMP/cut.take"
+keys Enter
+wait_for 'cut.take:[0-9]+: last row cut short' 5 && ok ||
+    fail "no warning: $(screen | tail -n 3)"
+
 # A FIFO in the takes folder does not hang the list.
 begin takes-list-with-fifo
 fresh

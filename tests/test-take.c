@@ -574,6 +574,12 @@ read_cut_last_row(void **state)
 	assert_string_equal(fx->err, fx->want);
 	take_free(&t);
 
+	/* Cut just after a comma: every field but the last one's. */
+	reads_ok(fx, HEAD7 ROW0 ROW1 "0.050,51.0,30.0,0.0,59.0,30.2,", &t);
+	assert_int_equal(t.n, 2);
+	assert_string_equal(fx->err, fx->want);
+	take_free(&t);
+
 	/* A whole take leaves no warning behind. */
 	strcpy(fx->err, "stale");
 	reads_ok(fx, HEAD7 ROW0 ROW1, &t);
