@@ -51,7 +51,8 @@ CLEANFILES = libpuppetmaster.sym
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
 	src/errmsg.h src/errmsg.c \
-	src/take.h src/take.c src/safe-output.h src/safe-output.c \
+	src/take.h src/take.c src/take-train.h src/take-train.c \
+	src/safe-output.h src/safe-output.c \
 	src/regular-file.h src/regular-file.c \
 	src/cmd.h src/cmd.c src/args.h src/args.c src/cmd-synth.c src/cmd-info.c \
 	src/cmd-demo.c \

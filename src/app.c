@@ -15,6 +15,7 @@
 #include "app.h"
 #include "keys.h"
 #include "trim.h"
+#include "take-train.h"
 
 #define DRIVE_SPEED	20.0	/* keyboard walking speed, units/s */
 #define POINTER_SPEED	30.0	/* fastest walk to the pointer, units/s */

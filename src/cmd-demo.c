@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "take-train.h"
 
 #define DEMO_INPUT "walk.take"
 #define RAD2DEG (180.0 / 3.14159265358979323846)

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "take-train.h"
 
 #define SPARK_COLUMNS	60
 

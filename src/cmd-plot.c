@@ -20,6 +20,7 @@
 
 #include "cmd.h"
 #include "svg.h"
+#include "take-train.h"
 
 #define STAGE_PX_W	800.0	/* largest stage drawn, pixels */
 #define STAGE_PX_H	560.0

@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "take-train.h"
 
 /* The behaviours of a run and the cast that plays them. */
 struct cast {

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "cmd.h"
+#include "take-train.h"
 
 enum { TUNE_OPT_TRIALS, TUNE_OPT_OUTPUT };
 
@@ -91,9 +92,11 @@ cmd_tune(int argc, char **argv)
 	old = t;
 	e = take_tune(&t, (int)trials, &rep);
 	if (e != PM_OK) {
-		cmd_error("tune: %s: %s", a.rest[0], e == PM_ERR_SHORT ?
-		    "too short to tune (it needs 16 s or more)" :
-		    pm_strerror(e));
+		if (e == PM_ERR_SHORT)
+			cmd_error("tune: %s: too short to tune (it needs %g s "
+			    "or more)", a.rest[0], PM_TUNE_MIN_S);
+		else
+			cmd_error("tune: %s: %s", a.rest[0], pm_strerror(e));
 		take_free(&t);
 		return 1;
 	}

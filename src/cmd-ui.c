@@ -15,6 +15,7 @@
 #include "input.h"
 #include "live.h"
 #include "ui.h"
+#include "take-train.h"
 
 static void
 list_inputs(void)

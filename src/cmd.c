@@ -10,6 +10,7 @@
 #include <stdio.h>
 
 #include "cmd.h"
+#include "take-train.h"
 
 void
 cmd_error(const char *fmt, ...)

@@ -411,7 +411,8 @@ check_params(struct reader *r, const struct take *t)
 
 	if (t->nparam == 0)
 		return 0;
-	take_params(t, 0, &p);
+	pm_params_default(&p);
+	take_apply_params(t, &p);
 	if ((bad = pm_params_check_field(&p)) == NULL ||
 	    (info = pm_param_find(bad)) == NULL ||
 	    pm_params_get(&p, bad, &v) != PM_OK)
@@ -777,20 +778,11 @@ take_free(struct take *t)
 }
 
 void
-take_params(const struct take *t, unsigned flags, struct pm_params *p)
+take_apply_params(const struct take *t, struct pm_params *p)
 {
-	if (flags & TAKE_TRAIN_PAPER) {
-		pm_params_paper(p);
-	} else {
-		pm_params_default(p);
-		/* Each was checked when it was set. */
-		for (size_t i = 0; !(flags & TAKE_TRAIN_DEFAULTS) &&
-		    i < t->nparam; i++)
-			(void)pm_params_set(p, t->param[i].name,
-			    t->param[i].value);
-	}
-	p->rate = t->rate;
-	p->plain_search = (flags & TAKE_TRAIN_PLAIN) != 0;
+	/* Each was checked alone when it was set. */
+	for (size_t i = 0; i < t->nparam; i++)
+		(void)pm_params_set(p, t->param[i].name, t->param[i].value);
 }
 
 int
@@ -813,122 +805,6 @@ take_set_param(struct take *t, const char *name, double value)
 	strcpy(t->param[i].name, name);
 	t->param[i].value = value;
 	return 0;
-}
-
-unsigned
-take_train_flags(void)
-{
-	const char *no = getenv("PUPPETMASTER_NO_TUNE");
-
-	return no != NULL && *no != '\0' ? 0 : TAKE_TRAIN_TUNE;
-}
-
-/*
- * Put the parameters p has other than the defaults into t, with the
- * tuning's scores (a # tuned: line); t's earlier parameters go.
- */
-static void
-take_store_tuning(struct take *t, const struct pm_params *p,
-    const struct pm_tune_report *rep)
-{
-	struct pm_params def;
-	const char *name;
-
-	take_params(t, TAKE_TRAIN_DEFAULTS, &def);
-	t->nparam = 0;
-	for (size_t i = 0; (name = pm_tune_param(i)) != NULL; i++) {
-		double v, d;
-
-		if (pm_params_get(p, name, &v) == PM_OK &&
-		    pm_params_get(&def, name, &d) == PM_OK && v != d)
-			(void)take_set_param(t, name, v);
-	}
-	t->tuned = 1;
-	t->tune_score = rep->score;
-	t->tune_base = rep->base_score;
-	t->tune_trials = rep->trials;
-}
-
-enum pm_error
-take_tune(struct take *t, int trials, struct pm_tune_report *rep)
-{
-	struct pm_params p;
-	enum pm_error e;
-
-	/* From the defaults, so that tuning a tuned take changes nothing. */
-	take_params(t, TAKE_TRAIN_DEFAULTS, &p);
-	e = pm_tune(t->main, t->reactor, t->lost, t->n, &p, trials, rep);
-	if (e == PM_OK)
-		take_store_tuning(t, &p, rep);
-	return e;
-}
-
-/* Asked to tune t, and t chose nothing of its own. */
-static int
-wants_tuning(const struct take *t, unsigned flags)
-{
-	return (flags & TAKE_TRAIN_TUNE) && !(flags & (TAKE_TRAIN_PAPER |
-	    TAKE_TRAIN_DEFAULTS)) && t->nparam == 0 && !t->tuned &&
-	    t->reactor != NULL;
-}
-
-static int
-short_enough_to_tune(const struct take *t)
-{
-	return t->rate > 0 && (double)t->n / t->rate <= TAKE_TUNE_MAX_S;
-}
-
-int
-take_tunes_now(const struct take *t, unsigned flags)
-{
-	return wants_tuning(t, flags) && short_enough_to_tune(t) &&
-	    (double)t->n / t->rate >= TAKE_TUNE_MIN_S;
-}
-
-void
-take_tune_untuned(struct take *t, unsigned flags, struct take_tuning *tu)
-{
-	struct pm_tune_report rep;
-	enum pm_error e;
-
-	memset(tu, 0, sizeof *tu);
-	if (!wants_tuning(t, flags))
-		return;
-	if (!short_enough_to_tune(t)) {
-		snprintf(tu->why, sizeof tu->why, "longer than %.0f s; "
-		    "puppetmaster tune tunes it", TAKE_TUNE_MAX_S);
-		return;
-	}
-	if ((e = take_tune(t, PM_TUNE_TRIALS, &rep)) != PM_OK) {
-		snprintf(tu->why, sizeof tu->why, "%s", e == PM_ERR_SHORT ?
-		    "too short to tune (under 16 s)" : pm_strerror(e));
-		return;
-	}
-	tu->tuned = 1;
-}
-
-enum pm_error
-take_train_tuned(const struct take *t, unsigned flags,
-    struct pm_behavior **out, struct take_tuning *tu)
-{
-	struct take_tuning dummy;
-	/*
-	 * A shallow copy: its parameters are its own, its rows t's, which
-	 * tuning only reads.
-	 */
-	struct take c = *t;
-	struct pm_params p;
-
-	take_tune_untuned(&c, flags, tu != NULL ? tu : &dummy);
-	take_params(&c, flags, &p);
-	return pm_behavior_new_masked(out, c.main, c.reactor, c.lost, c.n,
-	    &p);
-}
-
-enum pm_error
-take_train(const struct take *t, unsigned flags, struct pm_behavior **out)
-{
-	return take_train_tuned(t, flags, out, NULL);
 }
 
 const char *

@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include "take.h"
+#include "take-train.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -21,6 +21,7 @@
 #include "puppeteer.h"
 #include "testutil.h"
 #include "ui.h"
+#include "take-train.h"
 
 struct fx {
 	char dir[64];

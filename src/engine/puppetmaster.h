@@ -604,8 +604,8 @@ void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
  * Deterministic; allocates; no I/O.
  *
  * PM_OK; PM_ERR_PARAM (p out of range, max_trials < 1), PM_ERR_VALUE (a
- * pose not finite), PM_ERR_SHORT (under 16 s, or nothing trains on what
- * is left), PM_ERR_NOMEM.  On failure *p is unchanged.
+ * pose not finite), PM_ERR_SHORT (under PM_TUNE_MIN_S, or nothing trains
+ * on what is left), PM_ERR_NOMEM.  On failure *p is unchanged.
  */
 struct pm_tune_report {
 	double base_score;	/* held-out score of the starting *p */
@@ -615,6 +615,8 @@ struct pm_tune_report {
 };
 
 #define PM_TUNE_TRIALS	25	/* a budget that suits most takes */
+/* s: the shortest take pm_tune() tunes: four held-out blocks of 4 s. */
+#define PM_TUNE_MIN_S	16.0
 
 enum pm_error pm_tune(const struct pm_pose *main,
     const struct pm_pose *reactor, const unsigned char *skip, size_t n,

@@ -34,7 +34,7 @@
 
 #define TUNE_FOLDS	4	/* blocks per take, each held out in turn */
 #define TUNE_PRIME_S	1.0	/* s of a block played from the truth first */
-#define TUNE_MIN_BLOCK_S 4.0	/* s: shortest held-out block */
+#define TUNE_MIN_BLOCK_S (PM_TUNE_MIN_S / TUNE_FOLDS) /* s: shortest block */
 #define TUNE_COST	1.0e8	/* held-out steps x training rows a trial */
 #define TUNE_MARGIN	0.01	/* share of the score a change must gain */
 #define TUNE_AGREE	3	/* blocks whose own score it must lower */
