@@ -50,7 +50,7 @@ CLEANFILES = libpuppetmaster.sym
 # What the program and the tests share: take files and the commands.
 noinst_LIBRARIES = libpmcore.a
 libpmcore_a_SOURCES = \
-	src/errmsg.h src/errmsg.c \
+	src/errmsg.h src/errmsg.c src/clock.h src/clock.c \
 	src/take.h src/take.c src/take-train.h src/take-train.c \
 	src/safe-output.h src/safe-output.c \
 	src/regular-file.h src/regular-file.c \

@@ -22,15 +22,7 @@
 #include <time.h>
 
 #include "cmd.h"
-
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
+#include "clock.h"
 
 /*
  * Bytes the allocator has handed out and not had back.  The resident set
@@ -91,10 +83,10 @@ time_steps(const struct pm_behavior *b, const struct take *in, size_t steps)
 
 	if (pm_synth_new(&s, b, NULL) != PM_OK)
 		return -1;
-	t0 = now();
+	t0 = clock_now();
 	for (size_t i = 0; i < steps; i++)
 		pm_synth_step(s, &in->main[i % in->n], &r, NULL);
-	t1 = now();
+	t1 = clock_now();
 	pm_synth_free(s);
 	return (t1 - t0) / (double)steps * 1e6;
 }
@@ -179,14 +171,14 @@ bench_crowd(const struct take *beh, const struct take *in, int quick)
 		/* Warm up past the start (they all begin on one spot and
 		   spread out), then time whole ticks: every reactor
 		   proposes, they are kept apart, every one commits. */
-		t0 = now();
+		t0 = clock_now();
 		for (int t = 0; t < 60 + ticks; t++) {
 			if (t == 60)
-				t0 = now();
+				t0 = clock_now();
 			pm_cast_step(cast, &in->main[(size_t)t % in->n], pose,
 			    NULL);
 		}
-		dt = (now() - t0) / ticks;
+		dt = (clock_now() - t0) / ticks;
 		printf("  %8d %9.3f ms %9.1f%%\n", n, dt * 1e3,
 		    100 * dt / 0.025);
 		fflush(stdout);

@@ -21,6 +21,7 @@
 #include "live.h"
 #include "loop.h"
 #include "session.h"
+#include "clock.h"
 
 struct live {
 	struct session ses;
@@ -205,7 +206,7 @@ live_run(struct live_options *opt, const struct take *beh,
 	}
 
 	loop_catch_stop();
-	next = loop_now();
+	next = clock_now();
 	while (!loop_stop && !l.ended && !l.failed &&
 	    (opt->duration <= 0 || (double)ticks * period < opt->duration)) {
 		/* The virtual clock: no waiting when nothing is polled. */
@@ -216,7 +217,7 @@ live_run(struct live_options *opt, const struct take *beh,
 			 * busy) can merge two poses sent a tick apart into
 			 * one row: counted, so the summary can say so.
 			 */
-			if (loop_now() - next > period)
+			if (clock_now() - next > period)
 				late++;
 		}
 		loop_read_ticked(in, nin, on_event, &l);
@@ -224,8 +225,8 @@ live_run(struct live_options *opt, const struct take *beh,
 		if (loop_stop || (l.ended && !l.fresh))
 			break;
 		next += period;
-		if (!opt->fast && loop_now() - next > 0.5)
-			next = loop_now() + period;
+		if (!opt->fast && clock_now() - next > 0.5)
+			next = clock_now() + period;
 		ticks++;
 		if (!l.have_main)
 			continue;	/* nothing to record before the first pose */

@@ -42,6 +42,7 @@
 #include "input.h"
 #include "quadrature.h"
 #include "regular-file.h"
+#include "clock.h"
 
 #define CONSUMER	"puppetmaster"
 #define MAX_LINES	24	/* 6 encoders, 2 joysticks, 3 buttons */
@@ -127,15 +128,6 @@ struct gpio {
 	enum input_command cmds[CMD_QUEUE];
 	int ncmds;
 };
-
-static uint64_t
-now_ns(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (uint64_t)ts.tv_sec * 1000000000u + (uint64_t)ts.tv_nsec;
-}
 
 /* Parsing the options. */
 
@@ -1200,7 +1192,7 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 				quad_init(&e->q, g->lines[e->a].level,
 				    g->lines[e->b].level);
 		}
-	g->joy_t_ns = now_ns();
+	g->joy_t_ns = clock_now_ns();
 	timer_set(in, g, joy_held(g));
 	return 0;
 fail:
@@ -1222,7 +1214,7 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 {
 	struct gpio *g = in->priv;
 	struct edge edges[EDGE_BATCH];
-	uint64_t ticks, now = now_ns();
+	uint64_t ticks, now = clock_now_ns();
 	int n = 0, k, room;
 
 	if (g->dead)

@@ -53,6 +53,7 @@
 
 #include "input.h"
 #include "one-euro.h"
+#include "clock.h"
 
 #define TUIO_DEFAULT_PORT	"3333"
 #define TUIO_DEFAULT_BIND	"127.0.0.1"
@@ -144,15 +145,6 @@ static const char *const tuio_options[] = {
 	"port", "bind", "main", "reactor", "fingers", "timeout", "filter",
 	"mincutoff", "beta", NULL
 };
-
-static double
-now_s(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
 
 /* Parse a whole decimal integer in [lo, hi]; 0, or -1. */
 static int
@@ -676,7 +668,7 @@ static void
 frame_commit(struct tuio *t, int prof, int has_f, int32_t f,
     const struct sockaddr *from, socklen_t fromlen)
 {
-	double now = now_s();
+	double now = clock_now();
 	struct tuio_source *s = frame_source(t, from, fromlen);
 	struct tuio_part *p = &t->part[prof];
 
@@ -706,7 +698,7 @@ frame_commit(struct tuio *t, int prof, int has_f, int32_t f,
 static void
 expire(struct tuio *t)
 {
-	double now = now_s(), next = 0;
+	double now = clock_now(), next = 0;
 	struct itimerspec its;
 	int gone = 0;
 

@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include "loop.h"
+#include "clock.h"
 
 volatile sig_atomic_t loop_stop;
 
@@ -37,15 +38,6 @@ loop_exit_status(int rc)
 	return loop_stop != 0 ? 128 + loop_stop : rc;
 }
 
-double
-loop_now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec / 1e9;
-}
-
 static void
 read_one(struct input *in, loop_handler *handler, void *ctx)
 {
@@ -64,7 +56,7 @@ loop_pump(struct input *in, int n, double deadline,
 	int who[LOOP_INPUTS_MAX];
 
 	while (!*stop) {
-		double left = deadline - loop_now();
+		double left = deadline - clock_now();
 		int np = 0, ready;
 
 		if (left <= 0)

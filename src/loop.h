@@ -31,11 +31,8 @@ void loop_catch_stop(void);
  */
 int loop_exit_status(int rc);
 
-/* Seconds on the monotonic clock. */
-double loop_now(void);
-
 /*
- * Wait until deadline (loop_now() seconds), handing every event of the
+ * Wait until deadline (clock_now() seconds), handing every event of the
  * polled inputs to handler as it comes; returns early if *stop is set.
  * A signal wakes it too, and every input is then read once (curses
  * reports a resize as a key).

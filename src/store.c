@@ -14,6 +14,7 @@
 #endif
 
 #include "store.h"
+#include "clock.h"
 
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -572,15 +573,6 @@ same_file(const struct store_entry *c, const struct store_entry *e)
 	    c->dev == e->dev;
 }
 
-static double
-now(void)
-{
-	struct timespec ts;
-
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
-
 int
 store_list(const struct store *s, struct store_entry **out, size_t *n,
     char *err, size_t errlen)
@@ -598,7 +590,7 @@ store_relist(const struct store *s, struct store_entry **v, size_t *n,
 	const struct store_entry *c;
 	struct dirent *d;
 	size_t len = 0, cap = 0, ncap;
-	double until = now() + budget;
+	double until = clock_now() + budget;
 	DIR *dp;
 	int e;
 
@@ -628,7 +620,7 @@ store_relist(const struct store *s, struct store_entry **v, size_t *n,
 		    NULL;
 		if (c != NULL && same_file(c, &nv[len]))
 			nv[len] = *c;
-		else if (now() < until)
+		else if (clock_now() < until)
 			read_one(s, &nv[len]);
 		len++;
 	}
@@ -656,13 +648,13 @@ size_t
 store_fill(const struct store *s, struct store_entry *v, size_t n,
     double budget)
 {
-	double until = now() + budget;
+	double until = clock_now() + budget;
 	size_t left = 0, read = 0;
 
 	for (size_t i = 0; i < n; i++) {
 		if (!v[i].pending)
 			continue;
-		if (read == 0 || now() < until) {
+		if (read == 0 || clock_now() < until) {
 			read_one(s, &v[i]);
 			read++;
 		} else

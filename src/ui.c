@@ -15,6 +15,7 @@
 #include "input.h"
 #include "loop.h"
 #include "ui.h"
+#include "clock.h"
 
 /* Unicode arrows only where the locale and the terminal can show them. */
 static int
@@ -173,7 +174,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 
 	a->busy = draw_busy;
 	a->busy_ctx = &u;
-	next = fps_t = loop_now();
+	next = fps_t = clock_now();
 	while (!a->quit && !loop_stop) {
 		double t;
 		long bad = 0;
@@ -186,7 +187,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 			bad += in[i].bad;
 		a->bad_inputs = bad;
 		app_tick(a);
-		t = loop_now();
+		t = clock_now();
 		next += period;
 		/* Far behind (suspended, slow terminal): do not catch up. */
 		if (t - next > 0.5)

@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "loop.h"
+#include "clock.h"
 
 /* A fake backend: a pipe to poll, and events queued beside it. */
 struct fake {
@@ -122,7 +123,7 @@ test_buffered_input_read_every_tick(void **state)
 	fb.queued = 1;
 	fp.queued = 1;
 	events = 0;
-	loop_pump(in, 2, loop_now() + 0.02, &stop, count, NULL);
+	loop_pump(in, 2, clock_now() + 0.02, &stop, count, NULL);
 	/* Nothing on either pipe: poll wakes neither. */
 	assert_int_equal(fb.reads, 0);
 	assert_int_equal(fp.reads, 0);
@@ -148,7 +149,7 @@ test_no_descriptor_read_every_tick(void **state)
 	fake_open(&f, &in, &plain_ops, 0);
 	f.queued = 2;
 	events = 0;
-	loop_pump(&in, 1, loop_now() + 0.02, &stop, count, NULL);
+	loop_pump(&in, 1, clock_now() + 0.02, &stop, count, NULL);
 	assert_int_equal(f.reads, 0);
 	loop_read_ticked(&in, 1, count, NULL);
 	loop_read_ticked(&in, 1, count, NULL);
@@ -169,7 +170,7 @@ test_polled_input_read_when_ready(void **state)
 	fake_open(&f, &in, &pipe_ops, 1);
 	assert_int_equal(write(f.fds[1], "k", 1), 1);
 	events = 0;
-	loop_pump(&in, 1, loop_now() + 0.05, &stop, count, NULL);
+	loop_pump(&in, 1, clock_now() + 0.05, &stop, count, NULL);
 	assert_true(f.reads >= 1);
 	assert_int_equal(events, 1);
 	fake_close(&f);
@@ -213,9 +214,9 @@ test_lines_flood_bounded_a_tick(void **state)
 	in = (struct input){ .ops = &input_lines_ops, .stage_w = 100,
 	    .stage_h = 60, .rate = 40 };
 	assert_int_equal(in.ops->open(&in, "", err, sizeof err), 0);
-	t0 = loop_now();
+	t0 = clock_now();
 	loop_pump(&in, 1, t0 + 0.025, &stop, count, NULL);
-	assert_true(loop_now() - t0 < 0.5);
+	assert_true(clock_now() - t0 < 0.5);
 	loop_read_ticked(&in, 1, count, NULL);
 	assert_true(pending(fds[0]) >= (int)sizeof flood - 8192);
 	assert_true(pending(fds[0]) < (int)sizeof flood);
