@@ -278,7 +278,7 @@ cmd_ui(int argc, char **argv)
 			return 1;
 		}
 	}
-	a.ses.hold = hold;
+	session_set_hold(&a.ses, hold);
 	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
 	app_finish(&a);
 	return rc;

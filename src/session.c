@@ -3,6 +3,7 @@
  * session.c - the reactors, the tracker's dropouts and the recording of
  * one live session (session.h).
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -16,7 +17,7 @@ session_init(struct session *s, double rate, double stage_w,
 	s->rate = rate;
 	s->stage_w = stage_w;
 	s->stage_h = stage_h;
-	s->hold = 2;
+	session_set_hold(s, 2);
 	s->rows_max = (size_t)TAKE_ROWS_MAX;
 }
 
@@ -83,6 +84,13 @@ session_step(struct session *s, const struct pm_pose *main)
 }
 
 void
+session_set_hold(struct session *s, double seconds)
+{
+	/* Whole ticks: a sum of 1 / rate drifts (2 s at 40 Hz, one late). */
+	s->hold = lround(seconds * s->rate);
+}
+
+void
 session_seen(struct session *s, int who)
 {
 	s->lost[who != 0] = 0;
@@ -103,7 +111,7 @@ session_tick(struct session *s)
 {
 	for (int w = 0; w < 2; w++)
 		if (s->lost[w])
-			s->lost_for[w] += 1.0 / s->rate;
+			s->lost_for[w]++;
 }
 
 int

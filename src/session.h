@@ -33,8 +33,9 @@
 
 struct session {
 	double rate, stage_w, stage_h;
-	double hold;			/* a lost character is shown this long
-					   (s), holding its last pose (2) */
+	long hold;			/* a lost character is shown this many
+					   ticks, holding its last pose
+					   (session_set_hold(); 2 s) */
 
 	/* The reactors: the cast plays behaviours the caller owns. */
 	struct pm_cast *cast;		/* NULL: none synthesised */
@@ -43,7 +44,7 @@ struct session {
 	struct pm_step_info info[SESSION_REACTORS_MAX];
 
 	int lost[2];			/* main, reactor: lost to a tracker */
-	double lost_for[2];		/* seconds since */
+	long lost_for[2];		/* ticks since */
 
 	/* The recording. */
 	struct recorder *rec;
@@ -88,7 +89,13 @@ void session_lost(struct session *s, int who);
 /* One tick passed: the lost are lost for longer. */
 void session_tick(struct session *s);
 
-/* Whether who is lost and has been for hold seconds: no longer shown. */
+/*
+ * A lost character is shown for seconds (2 by default), counted in
+ * ticks: seconds times the rate, rounded to the nearest tick.
+ */
+void session_set_hold(struct session *s, double seconds);
+
+/* Whether who is lost and has been for the hold's ticks: not shown. */
 int session_hidden(const struct session *s, int who);
 
 /*

@@ -272,15 +272,19 @@ test_stops_at_the_limit(void **state)
 	take_free(&got);
 }
 
-/* A lost character is held for hold seconds, then hidden. */
+/*
+ * A lost character is held for hold seconds, counted in ticks, then
+ * hidden: at 2 s and 40 Hz exactly at tick 80, where a sum of 1 / 40
+ * per tick (79.99... short at 80) would hide it a tick late.
+ */
 static void
 test_hidden_after_hold(void **state)
 {
 	struct fx *fx = *state;
 
-	fx->s.hold = 0.5;
+	session_set_hold(&fx->s, 2);
 	session_lost(&fx->s, 1);
-	for (int i = 0; i < 19; i++) {
+	for (int i = 0; i < 79; i++) {
 		session_tick(&fx->s);
 		/* Lost again while lost: the time runs on from the first. */
 		session_lost(&fx->s, 1);
@@ -288,9 +292,26 @@ test_hidden_after_hold(void **state)
 	assert_false(session_hidden(&fx->s, 1));
 	session_tick(&fx->s);
 	assert_true(session_hidden(&fx->s, 1));
+	session_tick(&fx->s);
+	assert_true(session_hidden(&fx->s, 1));
 	assert_false(session_hidden(&fx->s, 0));
 	session_seen(&fx->s, 1);
 	assert_false(session_hidden(&fx->s, 1));
+}
+
+/* The hold rounds to the nearest tick: 0.51 s at 40 Hz is 20 ticks. */
+static void
+test_hold_rounded_to_ticks(void **state)
+{
+	struct fx *fx = *state;
+
+	session_set_hold(&fx->s, 0.51);
+	session_lost(&fx->s, 0);
+	for (int i = 0; i < 19; i++)
+		session_tick(&fx->s);
+	assert_false(session_hidden(&fx->s, 0));
+	session_tick(&fx->s);
+	assert_true(session_hidden(&fx->s, 0));
 }
 
 /* Without reactors, asking to record further ones is refused. */
@@ -326,6 +347,8 @@ main(void)
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_hidden_after_hold, setup,
 		    teardown),
+		cmocka_unit_test_setup_teardown(test_hold_rounded_to_ticks,
+		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_refuses, setup, teardown),
 	};
 
