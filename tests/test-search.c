@@ -2,7 +2,8 @@
 /*
  * test-search.c - the carried-on searches choose what the plain ones
  * choose, step after step over long runs (ties aside: where two windows
- * are equal to rounding, either may win).
+ * are equal to rounding, either may win), and exact ties go to the
+ * earliest row (situation) or to the newest step's region (coherence).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -194,6 +195,156 @@ test_coherence_long_run(void **state)
 	free(im);
 }
 
+/*
+ * A behaviour whose rows from..to (and their features) are written again
+ * TWIN rows on: windows there and TWIN rows later tie exactly.
+ */
+#define TWIN	400
+static struct pm_behavior *
+twin_behavior(const struct pm_params *p, long from, long to)
+{
+	enum { ROWS = 30 * 40 };
+	struct pm_pose *tm = malloc(ROWS * sizeof *tm);
+	struct pm_pose *tr = malloc(ROWS * sizeof *tr);
+	struct pm_behavior *b;
+
+	path_wander(tm, ROWS, RATE, 100, 60, 71);
+	puppeteer_react(PUP_FOLLOWER, tm, ROWS, RATE, NULL, 72, tr);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, ROWS, p), PM_OK);
+	assert_true(to + TWIN < (long)b->n && b->skipped == NULL);
+	for (int d = 0; d < PM_DIMS; d++)
+		for (long r = from; r <= to; r++) {
+			b->sit[d][r + TWIN] = b->sit[d][r];
+			b->coh[d][r + TWIN] = b->coh[d][r];
+		}
+	free(tm);
+	free(tr);
+	return b;
+}
+
+static void
+history_new(struct pm_history *h, int cap)
+{
+	h->cap = cap;
+	h->count = 0;
+	h->sit = calloc((size_t)cap, sizeof *h->sit);
+	h->coh = calloc((size_t)cap, sizeof *h->coh);
+	h->src = calloc((size_t)cap, sizeof *h->src);
+	assert_true(h->sit != NULL && h->coh != NULL && h->src != NULL);
+}
+
+static void
+history_free(struct pm_history *h)
+{
+	free(h->sit);
+	free(h->coh);
+	free(h->src);
+}
+
+/*
+ * The carried-on situation search, live along rows R.. a little off
+ * them: at every step the window ending at R + t and its twin TWIN rows
+ * on tie exactly (the same pairs summed in the same order), and the
+ * earliest wins, as the plain search documents; with w_present (its
+ * extra tied too) and without.
+ */
+static void
+test_situation_tie_earliest(void **state)
+{
+	enum { R = 200, STEPS = 100 };
+	struct pm_params p;
+	double w_present;
+
+	(void)state;
+	pm_params_default(&p);
+	w_present = p.w_present;
+	assert_true(w_present > 0);
+	for (int q = 0; q < 2; q++) {
+		struct pm_behavior *b;
+		struct pm_situation st;
+		struct pm_history h;
+		int n;
+
+		p.w_present = q ? w_present : 0;
+		b = twin_behavior(&p, R, R + STEPS);
+		n = b->p.window;
+		assert_int_equal(pm_situation_init(&st, b->n, n, 0), 0);
+		history_new(&h, n + 1);
+		for (long t = 0; t < STEPS; t++) {
+			int slot = (int)(h.count % h.cap), len;
+			const double *sum;
+			double best;
+			long j;
+
+			for (int d = 0; d < PM_DIMS; d++)
+				h.sit[slot][d] = b->sit[d][R + t] +
+				    (d == 0 ? 0.05f : 0);
+			h.src[slot] = -1;
+			h.count++;
+			len = h.count < n ? (int)h.count : n;
+			j = pm_match_situation(b, &h, len, &st, &best);
+			sum = st.sum[st.steps & 1];
+			/* The tie is there, or this proves nothing. */
+			assert_true(sum[R + t] == sum[R + t + TWIN]);
+			if (j != R + t)
+				fail_msg("w_present %g, step %ld: row %ld "
+				    "(%.17g), not %ld (%.17g)", p.w_present, t,
+				    j, sum[j], (long)(R + t), sum[R + t]);
+		}
+		history_free(&h);
+		pm_situation_free(&st);
+		pm_behavior_free(b);
+	}
+}
+
+/*
+ * Coherence: two candidate regions whose windows tie exactly.  The one
+ * the newest step came from (lag 0) goes on, whichever row is earlier.
+ */
+static void
+test_coherence_tie_newest_region(void **state)
+{
+	enum { J = 300 };
+	struct pm_behavior *b;
+	struct pm_coherence co;
+	struct pm_history h;
+	int n;
+
+	(void)state;
+	b = twin_behavior(NULL, J - 60, J + 1);
+	n = b->p.window;
+	assert_true(n < 60);
+	assert_int_equal(pm_coherence_init(&co, n + 1), 0);
+	history_new(&h, n + 1);
+	/* Live steps just off rows J - n + 1 .. J. */
+	for (int k = n - 1; k >= 0; k--) {
+		int slot = (int)(h.count % h.cap);
+
+		for (int d = 0; d < PM_DIMS; d++)
+			h.coh[slot][d] = b->coh[d][J - k] + 0.05f;
+		h.src[slot] = -1;
+		h.count++;
+	}
+	for (int q = 0; q < 2; q++) {
+		long newest = q ? J : J + TWIN, other = q ? J + TWIN : J;
+		double best;
+		long c;
+
+		/* The newest step from newest, the one before from other - 1. */
+		h.src[pm_history_slot(&h, 0)] = newest;
+		h.src[pm_history_slot(&h, 1)] = other - 1;
+		c = pm_match_coherence(b, &h, n, &co, 1, &best);
+		assert_int_equal(co.n, 2);
+		assert_true(co.e[0].sum == co.e[1].sum && best > 0);
+		if (c != newest)
+			fail_msg("row %ld, not the newest step's %ld", c,
+			    newest);
+	}
+	history_free(&h);
+	pm_coherence_free(&co);
+	pm_behavior_free(b);
+}
+
 /* Whole runs: a synthesiser with each search makes the same reaction. */
 static void
 test_same_reaction(void **state)
@@ -308,6 +459,8 @@ main(void)
 		cmocka_unit_test(test_situation_long_runs),
 		cmocka_unit_test(test_coherence_long_run),
 		cmocka_unit_test(test_same_reaction),
+		cmocka_unit_test(test_situation_tie_earliest),
+		cmocka_unit_test(test_coherence_tie_newest_region),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
