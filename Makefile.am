@@ -78,7 +78,7 @@ libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
 	src/input-curses.c
 endif
 if HAVE_LIBLO
-libpmui_a_SOURCES += src/input-tuio.c
+libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c
 endif
 if HAVE_LIBGPIOD
 libpmui_a_SOURCES += src/input-gpio.c

@@ -52,6 +52,7 @@
 #include <lo/lo.h>
 
 #include "input.h"
+#include "input-tuio.h"
 #include "one-euro.h"
 
 #define TUIO_DEFAULT_PORT	"3333"
@@ -62,7 +63,6 @@
 #define TUIO_PACKET_MAX		65536	/* the most a UDP datagram holds */
 #define TUIO_PACKETS_PER_READ	64	/* then let the front end draw */
 #define TUIO_BUNDLE_DEPTH	8	/* nested bundles deeper are bad */
-#define TUIO_LATE		8	/* an fseq this far back or less: late */
 #define TUIO_SOURCES		8	/* trackers at once; the oldest goes */
 #define TUIO_OBJECTS		64	/* per source and profile */
 #define TUIO_ALIVE_MAX		256	/* a longer alive deletes nothing */
@@ -668,6 +668,22 @@ apply(struct tuio *t, struct tuio_source *s, int prof,
 	}
 }
 
+enum tuio_order
+tuio_order(int32_t last, int32_t f)
+{
+	int64_t back = (int64_t)last - f;
+
+	if (back <= 0)
+		return TUIO_TAKEN;
+	return back <= TUIO_LATE ? TUIO_DROPPED : TUIO_RESTARTED;
+}
+
+int
+tuio_silent(double last, double now, double timeout)
+{
+	return now - last >= timeout;
+}
+
 /*
  * The frame's part for prof is complete (its fseq f, or has_f 0): apply
  * it, unless it came late, then let the characters follow.
@@ -682,14 +698,16 @@ frame_commit(struct tuio *t, int prof, int has_f, int32_t f,
 
 	s->last = now;
 	if (has_f && s->have_fseq[prof]) {
-		int64_t back = (int64_t)s->fseq[prof] - f;
-
-		if (back > 0 && back <= TUIO_LATE) {
+		switch (tuio_order(s->fseq[prof], f)) {
+		case TUIO_DROPPED:
 			part_reset(p);
 			return;
-		}
-		if (back > TUIO_LATE)
+		case TUIO_RESTARTED:
 			source_restart(s, prof);
+			break;
+		case TUIO_TAKEN:
+			break;
+		}
 	}
 	if (has_f) {
 		s->have_fseq[prof] = 1;
@@ -715,7 +733,7 @@ expire(struct tuio *t)
 
 		if (!s->used)
 			continue;
-		if (now - s->last >= t->timeout) {
+		if (tuio_silent(s->last, now, t->timeout)) {
 			source_clear(s);
 			gone = 1;
 		} else if (next == 0 || s->last + t->timeout < next) {

@@ -20,6 +20,7 @@
 #endif
 
 #include "input.h"
+#include "input-tuio.h"
 
 #include <sys/types.h>
 #include <sys/socket.h>
@@ -370,35 +371,87 @@ test_new_object_takes_over(void **state)
 	assert_pose(&fx->ev[3], INPUT_MAIN, 30, 48, 0);
 }
 
+/*
+ * Frames numbered fseq[0 .. n) of fiducial 0 moving right, the ith at x
+ * = x0 + i / 10; then the main character's poses are those at x[0 .. nx).
+ */
+static void
+play(struct fx *fx, const int32_t *fseq, int n, float x0, const double *x,
+    int nx)
+{
+	struct obj o = { 10, 0, 0, 0.5f, 0 };
+
+	for (int i = 0; i < n; i++) {
+		o.x = x0 + 0.1f * (float)i;
+		send_frame(fx, fseq[i], &o, 1, NULL, -1);
+	}
+	wait_events(fx, nx);
+	assert_int_equal(fx->nev, nx);
+	for (int i = 0; i < nx; i++)
+		assert_pose(&fx->ev[i], INPUT_MAIN, x[i], 30, 0);
+	fx->nev = 0;
+}
+
 static void
 test_late_frame_dropped(void **state)
 {
 	struct fx *fx = *state;
-	struct obj o = { 10, 0, 0.1f, 0.5f, 0 };
 
-	send_frame(fx, 10, &o, 1, NULL, -1);
-	o.x = 0.2f;
-	send_frame(fx, 9, &o, 1, NULL, -1);	/* late: dropped */
-	o.x = 0.3f;
-	send_frame(fx, 10, &o, 1, NULL, -1);	/* the same: taken */
-	o.x = 0.4f;
-	send_frame(fx, -1, &o, 1, NULL, -1);	/* no sequence: taken */
-	o.x = 0.5f;
-	send_frame(fx, 11, &o, 1, NULL, -1);
-	wait_events(fx, 4);
-	assert_int_equal(fx->nev, 4);
-	assert_pose(&fx->ev[0], INPUT_MAIN, 10, 30, 0);
-	assert_pose(&fx->ev[1], INPUT_MAIN, 30, 30, 0);
-	assert_pose(&fx->ev[2], INPUT_MAIN, 40, 30, 0);
-	assert_pose(&fx->ev[3], INPUT_MAIN, 50, 30, 0);
+	/* 9 late: dropped; 10 the same: taken; -1 no sequence: taken. */
+	play(fx, (const int32_t[]){ 10, 9, 10, -1, 11 }, 5, 0.1f,
+	    (const double[]){ 10, 30, 40, 50 }, 4);
 	/* A late frame's alive is dropped too: no loss from it. */
 	send_frame(fx, 5, NULL, 0, NULL, 0);
-	o.x = 0.6f;
-	send_frame(fx, 12, &o, 1, NULL, -1);
-	wait_events(fx, 5);
-	assert_int_equal(fx->nev, 5);
-	assert_pose(&fx->ev[4], INPUT_MAIN, 60, 30, 0);
+	play(fx, (const int32_t[]){ 12 }, 1, 0.6f, (const double[]){ 60 },
+	    1);
 	assert_int_equal(fx->in.bad, 0);
+}
+
+/*
+ * The late rule at its edge, through the socket: after fseq 100, frames
+ * 7 and 8 back are late and dropped, 9 back is the tracker restarted and
+ * taken at once, and so are the frames after it; a frame sent after
+ * them shows that nothing else came.
+ */
+static void
+test_late_and_restart_edges(void **state)
+{
+	struct fx *fx = *state;
+
+	play(fx, (const int32_t[]){ 100, 93, 92, 91, 92, 93 }, 6, 0.1f,
+	    (const double[]){ 10, 40, 50, 60 }, 4);
+}
+
+/* The same rule, without a socket, across the whole range of fseq. */
+static void
+test_order_rule(void **state)
+{
+	(void)state;
+	assert_int_equal(tuio_order(100, 100), TUIO_TAKEN);
+	assert_int_equal(tuio_order(100, 101), TUIO_TAKEN);
+	assert_int_equal(tuio_order(100, 99), TUIO_DROPPED);
+	assert_int_equal(tuio_order(100, 100 - TUIO_LATE + 1), TUIO_DROPPED);
+	assert_int_equal(tuio_order(100, 100 - TUIO_LATE), TUIO_DROPPED);
+	assert_int_equal(tuio_order(100, 100 - TUIO_LATE - 1),
+	    TUIO_RESTARTED);
+	assert_int_equal(tuio_order(INT32_MAX, INT32_MIN), TUIO_RESTARTED);
+	assert_int_equal(tuio_order(INT32_MIN, INT32_MAX), TUIO_TAKEN);
+}
+
+/*
+ * Silence: a source is silent from exactly the timeout after its last
+ * frame, not a hair before (the clock's own values, not a sleep).
+ */
+static void
+test_silence_rule(void **state)
+{
+	(void)state;
+	assert_false(tuio_silent(10, nextafter(10.25, 0), 0.25));
+	assert_true(tuio_silent(10, 10.25, 0.25));
+	assert_true(tuio_silent(10, nextafter(10.25, 11), 0.25));
+	assert_false(tuio_silent(10, 10, 0.25));
+	assert_false(tuio_silent(1e6, 1e6 + 0.2, 0.25));
+	assert_true(tuio_silent(1e6, 1e6 + 0.25, 0.25));
 }
 
 static void
@@ -1010,6 +1063,10 @@ main(int argc, char **argv)
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_late_frame_dropped,
 		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_late_and_restart_edges,
+		    setup, teardown),
+		cmocka_unit_test(test_order_rule),
+		cmocka_unit_test(test_silence_rule),
 		cmocka_unit_test_setup_teardown(test_tracker_restart_accepted,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_unknown_fiducial_ignored,
