@@ -13,8 +13,8 @@ if ! "$PM" --list-inputs | grep -q '^  tuio '; then
 	echo "built without the tuio input: skipped"
 	exit 77
 fi
-pid=
-trap 'if [ -n "$pid" ]; then kill "$pid" 2>/dev/null; fi; rm -rf "$TMP"' EXIT
+pid= spid=
+trap 'for p in $pid $spid; do kill "$p" 2>/dev/null; done; rm -rf "$TMP"' EXIT
 
 # listening PORT: someone has UDP PORT open on this machine.
 listening() {
@@ -37,50 +37,85 @@ free_port() {
 	echo 41000
 }
 
+# within SECONDS CMD...: poll CMD until it succeeds or SECONDS pass.
+within() {
+	end=$(($(date +%s) + $1))
+	shift
+	until "$@"; do
+		[ "$(date +%s)" -ge "$end" ] && return 1
+		sleep 0.05
+	done
+}
+
+# up: the program listens on $port, or has ended.
+up() {
+	listening "$port" || ! kill -0 "$pid" 2>/dev/null
+}
+
+# holding: the sender has played its scenario and holds its last frame,
+# or has ended.
+holding() {
+	grep -q '^holding' "$TMP/send.out" || ! kill -0 "$spid" 2>/dev/null
+}
+
+# lines TAKE: its lines but comments (the column names and the rows).
+lines() {
+	grep -vc '^#' "$1" 2>/dev/null
+}
+
+# grown TAKE N: TAKE has more than N such lines, or the program ended.
+grown() {
+	[ "$(lines "$1")" -gt "$2" ] || ! kill -0 "$pid" 2>/dev/null
+}
+
 # record TAKE OPTIONS: the program records TAKE with --input
-# tuio:port=P,OPTIONS while tuio-send plays the scenario on stdin to it;
-# then, 0.1 s later, SIGTERM stops it (the take is written; rc 0 then).
+# tuio:port=P,OPTIONS while tuio-send plays the scenario on stdin to it,
+# then holds its last frame (nothing moving) until the program has been
+# stopped by SIGTERM (the take is written; rc 0 then).  A tracker that
+# went quiet before the stop had its last rows marked lost when a loaded
+# machine delayed the stop past the timeout (a stressed make check lost
+# 1 to 6 rows so); one still sending loses nothing however late it
+# comes.  The stop comes once the take has a second of rows more than
+# when the hold began: the program writes a second's rows at a time, so
+# the last of them were recorded after every frame that moved was sent.
 # Sends only once the program has its port (a loaded machine is slow),
 # and tries another port if someone took that one first.  Sets rc;
 # messages in $TMP/err.  Sets stalled to what kept the frames apart for
 # longer than the receiver waits, if anything did (see again() in
-# lib.sh): a stressed make check lost 5 rows so.
+# lib.sh).
 record() {
 	take=$1 opts=${2:+,$2}
-	cat >"$TMP/scenario"
+	{ cat; echo hold; } >"$TMP/scenario"
 	stalled=
 	rc=99
 	tries=0
 	while [ $tries -lt 5 ]; do
 		port=$(free_port)
-		"$PM" --headless --input "tuio:port=$port$opts" --duration 60 \
+		"$PM" --headless --input "tuio:port=$port$opts" --duration 600 \
 		    --record "$take" 2>"$TMP/err" &
 		pid=$!
-		i=0
-		while ! listening "$port" && kill -0 "$pid" 2>/dev/null &&
-		    [ $i -lt 200 ]; do
-			sleep 0.025
-			i=$((i + 1))
-		done
+		within 10 up
 		if listening "$port" && kill -0 "$pid" 2>/dev/null; then
-			"$SEND" "$port" <"$TMP/scenario" 2>"$TMP/send.last"
-			sent=$(date +%s%N)
-			# A moment to take in the last frames before the stop:
-			# CI once lost the last four of oscsendfile's, which
-			# has no pause after its last as tuio-send has.  Well
-			# under the 0.25 s timeout, or the last rows are lost.
-			sleep 0.1
-			waited=$((($(date +%s%N) - sent) / 1000000))
+			# Emptied first: the sender's own redirection comes
+			# after holding() may have looked.
+			: >"$TMP/send.out"
+			"$SEND" "$port" <"$TMP/scenario" >"$TMP/send.out" \
+			    2>"$TMP/send.last" &
+			spid=$!
+			within 120 holding
+			n=$(lines "$take")
+			within 60 grown "$take" $((${n:-0} + 40))
 			kill -TERM "$pid"
 			wait "$pid"
 			rc=$?
 			pid=
+			kill -TERM "$spid" 2>/dev/null
+			wait "$spid"
+			spid=
 			# 128 + SIGTERM's 15: stopped as asked, take written.
 			[ $rc -eq 143 ] && rc=0
 			cat "$TMP/send.last" >>"$TMP/send.err"
 			stalled=$(grep 'stalled' "$TMP/send.last")
-			[ "$waited" -gt 200 ] &&
-			    stalled="the stop came $waited ms after the last frame"
 			return
 		fi
 		kill "$pid" 2>/dev/null
@@ -308,12 +343,16 @@ else
 	        tt, 0.1 + i * 0.005
 	    printf "%s /tuio/2Dobj siiffffffff \"set\" 6 1 %f 0.3 0 0 0 0 0 0\n",
 	        tt, 0.1 + i * 0.005 } }' >"$TMP/replay.txt"
+	# oscsendfile cannot hold its last frame as tuio-send does: the
+	# timeout is long enough that a late stop loses nothing.
 	cat >"$TMP/tuio-send" <<EOF
 #!/bin/sh
 oscsendfile 127.0.0.1 "\$1" "$TMP/replay.txt"
+echo holding
+exec sleep 600
 EOF
 	chmod +x "$TMP/tuio-send"
-	SEND=$TMP/tuio-send record "$TMP/replay.take" </dev/null
+	SEND=$TMP/tuio-send record "$TMP/replay.take" timeout=60 </dev/null
 	r=$(tracked "$TMP/replay.take" 29.5 29.5)
 	[ "$r" = ok ] && ok || fail "$r"
 fi

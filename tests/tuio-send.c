@@ -20,12 +20,17 @@
  *   jitter D                 from now on every frame shakes each place
  *                            by up to D (a tracker's noise; reproducible)
  *   sleep SECONDS            silence
+ *   hold                     "holding" on standard output, then frames
+ *                            with nothing moving until SIGTERM, so the
+ *                            tracker is not silent before the receiver
+ *                            stops, however late that comes
  *
  * Usage: tuio-send PORT <SCENARIO.  Exits 1 with a message on a bad line.
  * Two frames sent more than 0.2 s apart (the machine stalled it; sleeps
  * aside) are reported on standard error, "tuio-send: stalled: ...".
  */
 #include <errno.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -60,6 +65,7 @@ static int ntrackers;
 static const char *port;
 static double jitter;
 static uint32_t seed = 1;
+static volatile sig_atomic_t stop;
 
 /* Noise in [-d, d], the same every run. */
 static double
@@ -177,12 +183,20 @@ frame_sent(void)
 }
 
 static void
+on_term(int sig)
+{
+	(void)sig;
+	stop = 1;
+}
+
+/* n frames, or with n < 0 frames of nothing moving until SIGTERM. */
+static void
 frames(long n)
 {
 	struct timespec next;
 
 	clock_gettime(CLOCK_MONOTONIC, &next);
-	for (long f = 0; f < n; f++) {
+	for (long f = 0; n < 0 ? !stop : f < n; f++) {
 		frame_sent();
 		for (int i = 0; i < ntrackers; i++) {
 			struct tracker *k = &trackers[i];
@@ -191,7 +205,7 @@ frames(long n)
 				if (k->used_profile[c])
 					send_profile(k, c);
 			k->fseq++;
-			for (int j = 0; j < k->n; j++) {
+			for (int j = 0; j < k->n && n >= 0; j++) {
 				struct thing *t = &k->thing[j];
 
 				t->x = clamp01(t->x + t->vx);
@@ -200,7 +214,7 @@ frames(long n)
 		}
 		add_time(&next, 1.0 / RATE);
 		while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next,
-		    NULL) == EINTR)
+		    NULL) == EINTR && !stop)
 			continue;
 	}
 }
@@ -270,6 +284,17 @@ main(int argc, char **argv)
 		}
 		if (strcmp(cmd, "frames") == 0) {
 			frames(strtol(buf + 6, NULL, 10));
+			continue;
+		}
+		if (strcmp(cmd, "hold") == 0) {
+			struct sigaction sa;
+
+			memset(&sa, 0, sizeof sa);
+			sa.sa_handler = on_term;
+			sigaction(SIGTERM, &sa, NULL);
+			printf("holding\n");
+			fflush(stdout);
+			frames(-1);
 			continue;
 		}
 		if (strcmp(cmd, "sleep") == 0) {
