@@ -3,7 +3,8 @@
  * test-tuio.c - the TUIO input backend, fed real OSC packets over
  * loopback with liblo: poses and losses from frames, late frames and
  * unknown fiducials ignored, sources kept apart, restarts, the silence
- * timeout, fingers, malformed packets counted, options.
+ * timeout (both rules also at their edges, without a socket), fingers,
+ * malformed packets counted, options.
  *
  * Every wait polls the backend's descriptor against a deadline; the
  * packets of one sender arrive over loopback in the order sent, so a
