@@ -248,18 +248,27 @@ elif [ "$(cat "$TMP/after")" != "the rest" ]; then
 	fail "the next reader got '$(cat "$TMP/after")': $(cat "$TMP/cat-err")"
 else ok; fi
 
+# The same run on an input that stays open and says nothing: how long a
+# run of --duration 1 takes on this machine and build, training and all
+# (a sanitizer build on a loaded machine takes seconds).  The cases below
+# are bounded by it, plus half a second.
+t0=$(ms)
+sleep 4 | timeout -k 1 10 "$PM" --headless --input lines --duration 1 \
+    "$BEH" 2>/dev/null
+control=$(($(ms) - t0))
+bound=$((control + 500))
+
 # An input that never gives a newline cannot hold up the loop: /dev/zero
-# ends at its --duration of 1 s.  The bound, 1.5 s of wall time, is not a
-# benchmark: the old program never ended (it is cut at 10 s), and a run
-# that keeps to its duration ends some milliseconds after it; half a
-# second is left for a loaded machine.  The endless line is one bad input,
-# said with its line number.
+# ends at its --duration of 1 s, as a silent input does.  The bound is not
+# a benchmark: the old program never ended (it is cut at 10 s), and a run
+# that keeps to its duration ends some milliseconds after it.  The
+# endless line is one bad input, said with its line number.
 begin lines-dev-zero-ends-at-duration
 t0=$(ms)
 run timeout -k 1 10 "$PM" --headless --input lines --duration 1 "$BEH" </dev/zero
 took=$(($(ms) - t0))
 if [ $rc -ne 0 ]; then fail "rc $rc (124: cut by timeout): $(cat "$TMP/err")"
-elif [ $took -ge 1500 ]; then fail "took $took ms"
+elif [ $took -ge $bound ]; then fail "took $took ms, a silent input $control"
 elif ! grep -q ', 1 bad input ignored' "$TMP/err"; then
 	fail "summary: $(cat "$TMP/err")"
 elif ! grep -q 'lines: stdin:1: longer than' "$TMP/err"; then
@@ -316,7 +325,8 @@ for form in path bare; do
 	kill $writer 2>/dev/null
 	wait $writer 2>/dev/null
 	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
-	elif [ $took -ge 1500 ]; then fail "took $took ms"
+	elif [ $took -ge $bound ]; then
+		fail "took $took ms, a silent input $control"
 	elif ! grep -q '^puppetmaster: [1-9][0-9]* rows' "$TMP/err"; then
 		fail "summary: $(cat "$TMP/err")"
 	else ok; fi
