@@ -252,11 +252,15 @@ else ok; fi
 # run of --duration 1 takes on this machine and build, training and all
 # (a sanitizer build on a loaded machine takes seconds).  The cases below
 # are bounded by it, plus half a second.
-t0=$(ms)
-sleep 4 | timeout -k 1 10 "$PM" --headless --input lines --duration 1 \
-    "$BEH" 2>/dev/null
-control=$(($(ms) - t0))
+sleep 3 | {
+	t0=$(ms)
+	timeout -k 1 10 "$PM" --headless --input lines --duration 1 "$BEH" \
+	    2>/dev/null
+	echo $(($(ms) - t0)) >"$TMP/control"
+}
+control=$(cat "$TMP/control")
 bound=$((control + 500))
+echo "a silent input's run of 1 s took $control ms"
 
 # An input that never gives a newline cannot hold up the loop: /dev/zero
 # ends at its --duration of 1 s, as a silent input does.  The bound is not
