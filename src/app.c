@@ -348,9 +348,9 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 {
 	memset(a, 0, sizeof *a);
 	a->train_flags = train_flags;
-	a->rate = 40;
-	a->stage_w = 100;
-	a->stage_h = 60;
+	a->rate = TAKE_RATE;
+	a->stage_w = TAKE_STAGE_W;
+	a->stage_h = TAKE_STAGE_H;
 	a->store = store;
 	a->replay_speed = 1;
 	take_init(&a->active);

@@ -173,8 +173,9 @@ live_run(struct live_options *opt, const struct take *beh,
 	size_t rows = 0;
 	int nin, rc = 1, scripts, closed = 0;
 
-	session_init(&l.ses, nbeh > 0 ? beh[0].rate : 40,
-	    nbeh > 0 ? beh[0].stage_w : 100, nbeh > 0 ? beh[0].stage_h : 60);
+	session_init(&l.ses, nbeh > 0 ? beh[0].rate : TAKE_RATE,
+	    nbeh > 0 ? beh[0].stage_w : TAKE_STAGE_W,
+	    nbeh > 0 ? beh[0].stage_h : TAKE_STAGE_H);
 	period = 1.0 / l.ses.rate;
 	if ((nin = open_inputs(in, opt, &l.ses)) < 0)
 		return 1;
@@ -224,9 +225,8 @@ live_run(struct live_options *opt, const struct take *beh,
 		/* An input that ends with a pose still has it recorded. */
 		if (loop_stop || (l.ended && !l.fresh))
 			break;
-		next += period;
-		if (!opt->fast && clock_now() - next > 0.5)
-			next = clock_now() + period;
+		next = opt->fast ? next + period :
+		    loop_next_tick(next, period, clock_now());
 		ticks++;
 		if (!l.have_main)
 			continue;	/* nothing to record before the first pose */

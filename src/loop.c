@@ -32,6 +32,13 @@ loop_catch_stop(void)
 	signal(SIGPIPE, SIG_IGN);
 }
 
+double
+loop_next_tick(double next, double period, double now)
+{
+	next += period;
+	return now - next > LOOP_BEHIND_S ? now + period : next;
+}
+
 int
 loop_exit_status(int rc)
 {

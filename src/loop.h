@@ -32,6 +32,15 @@ void loop_catch_stop(void);
 int loop_exit_status(int rc);
 
 /*
+ * The deadline of the tick after the one due at next, period seconds
+ * on; or a period from now if the loop has fallen behind by more than
+ * LOOP_BEHIND_S (suspended, a slow terminal), so it never races to
+ * catch up.
+ */
+#define LOOP_BEHIND_S	0.5
+double loop_next_tick(double next, double period, double now);
+
+/*
  * Wait until deadline (clock_now() seconds), handing every event of the
  * polled inputs to handler as it comes; returns early if *stop is set.
  * A signal wakes it too, and every input is then read once (curses

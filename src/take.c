@@ -705,22 +705,8 @@ shrink(struct take *t)
 void
 take_init(struct take *t)
 {
-	t->rate = 40;
-	t->stage_w = 100;
-	t->stage_h = 60;
-	t->name[0] = '\0';
-	t->t0 = 0;
-	t->n = 0;
-	t->main = NULL;
-	t->reactor = NULL;
-	t->source = NULL;
-	t->mode = NULL;
-	t->lost = NULL;
-	t->nextra = 0;
-	t->nparam = 0;
-	t->tuned = 0;
-	t->tune_score = t->tune_base = 0;
-	t->tune_trials = 0;
+	*t = (struct take){ .rate = TAKE_RATE, .stage_w = TAKE_STAGE_W,
+	    .stage_h = TAKE_STAGE_H };
 }
 
 /* Free every row array a take holds; its metadata stays. */
@@ -739,10 +725,6 @@ free_rows(struct take *t)
 	t->mode = NULL;
 	t->lost = NULL;
 	t->nextra = 0;
-	t->nparam = 0;
-	t->tuned = 0;
-	t->tune_score = t->tune_base = 0;
-	t->tune_trials = 0;
 }
 
 int
@@ -762,8 +744,15 @@ take_alloc(struct take *t, size_t n, int with_reactor)
 		errno = ENOMEM;
 		return -1;
 	}
-	/* Rows are replaced, metadata kept: callers set it first. */
+	/*
+	 * Rows are replaced, the rate, stage and name kept (callers set
+	 * them first); parameters chosen for the old rows are forgotten.
+	 */
 	free_rows(t);
+	t->nparam = 0;
+	t->tuned = 0;
+	t->tune_score = t->tune_base = 0;
+	t->tune_trials = 0;
 	t->main = m;
 	t->reactor = r;
 	t->n = n;

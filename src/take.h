@@ -32,9 +32,17 @@
 #define TAKE_LOST_MAIN		1
 #define TAKE_LOST_REACTOR	2
 
+/*
+ * What a take without "# rate:" or "# stage:" lines has, and what the
+ * program plays when it has no take to say.
+ */
+#define TAKE_RATE	40.0		/* Hz */
+#define TAKE_STAGE_W	100.0		/* world units */
+#define TAKE_STAGE_H	60.0
+
 struct take {
-	double rate;			/* Hz, default 40 */
-	double stage_w, stage_h;	/* world units, default 100 x 60 */
+	double rate;			/* Hz, default TAKE_RATE */
+	double stage_w, stage_h;	/* world units, TAKE_STAGE_W x _H */
 	char name[TAKE_NAME_MAX];	/* "" if none */
 	double t0;			/* time of the first row, seconds */
 	size_t n;			/* rows */

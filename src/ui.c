@@ -188,10 +188,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		a->bad_inputs = bad;
 		app_tick(a);
 		t = clock_now();
-		next += period;
-		/* Far behind (suspended, slow terminal): do not catch up. */
-		if (t - next > 0.5)
-			next = t + period;
+		next = loop_next_tick(next, period, t);
 		ui_help_fit(a, COLS, LINES);
 		ui_draw(&u, a);
 		frames++;

@@ -230,6 +230,23 @@ test_lines_flood_bounded_a_tick(void **state)
 	close(fds[1]);
 }
 
+/*
+ * A tick is a period after the last one's deadline, even late; fallen
+ * behind by more than LOOP_BEHIND_S, the ticks start again from now
+ * instead of racing to catch up.
+ */
+static void
+test_next_tick_does_not_catch_up(void **state)
+{
+	(void)state;
+	assert_true(loop_next_tick(10.0, 0.025, 10.0) == 10.025);
+	/* Late, but by no more than the limit: the old rhythm holds. */
+	assert_true(loop_next_tick(10.0, 0.025, 10.025 + LOOP_BEHIND_S) ==
+	    10.025);
+	/* Beyond it: a period from now. */
+	assert_true(loop_next_tick(10.0, 0.025, 10.6) == 10.6 + 0.025);
+}
+
 int
 main(void)
 {
@@ -238,6 +255,7 @@ main(void)
 		cmocka_unit_test(test_no_descriptor_read_every_tick),
 		cmocka_unit_test(test_polled_input_read_when_ready),
 		cmocka_unit_test(test_lines_flood_bounded_a_tick),
+		cmocka_unit_test(test_next_tick_does_not_catch_up),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
