@@ -7,6 +7,7 @@
 #include "errmsg.h"
 
 #include <stdio.h>
+#include <string.h>
 
 void
 errmsg_vset(char *err, size_t errlen, const char *path, long line, long col,
@@ -41,4 +42,14 @@ errmsg_set(char *err, size_t errlen, const char *path, const char *fmt, ...)
 	va_start(ap, fmt);
 	errmsg_vset(err, errlen, path, 0, 0, fmt, ap);
 	va_end(ap);
+}
+
+char *
+errmsg_clip(char *buf, size_t len, const char *s)
+{
+	if (strlen(s) <= ERRMSG_CLIP_MAX)
+		snprintf(buf, len, "%s", s);
+	else
+		snprintf(buf, len, "%.*s...", ERRMSG_CLIP_MAX, s);
+	return buf;
 }

@@ -16,6 +16,14 @@
 #define ERRMSG_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
 #define ERRMSG_PRINTF(f, a)
+/*
+ * A value quoted in a message, cut to its first ERRMSG_CLIP_MAX bytes
+ * and "..." when longer, so a long field or name never swamps the
+ * message; buf needs ERRMSG_CLIP_MAX + 4 bytes.  Returns buf.
+ */
+#define ERRMSG_CLIP_MAX	32
+char *errmsg_clip(char *buf, size_t len, const char *s);
+
 #endif
 
 /* line and col count only when above 0; err NULL or errlen 0 is a no-op. */
@@ -25,5 +33,13 @@ void errmsg_vset(char *err, size_t errlen, const char *path, long line,
 /* "PATH: message". */
 void errmsg_set(char *err, size_t errlen, const char *path,
     const char *fmt, ...) ERRMSG_PRINTF(4, 5);
+
+/*
+ * A value quoted in a message, cut to its first ERRMSG_CLIP_MAX bytes
+ * and "..." when longer, so a long field or name never swamps the
+ * message; buf needs ERRMSG_CLIP_MAX + 4 bytes.  Returns buf.
+ */
+#define ERRMSG_CLIP_MAX	32
+char *errmsg_clip(char *buf, size_t len, const char *s);
 
 #endif

@@ -14,6 +14,7 @@
 #endif
 
 #include "store.h"
+#include "errmsg.h"
 #include "clock.h"
 
 #include <sys/stat.h>
@@ -39,7 +40,6 @@
 
 #define SUFFIX		".take"
 #define SUFFIX_LEN	(sizeof SUFFIX - 1)
-#define QUOTE_MAX	32		/* bytes of a bad name quoted */
 
 /*
  * Bytes a path in the store may add to the directory: "/", a name, the
@@ -70,22 +70,11 @@ set_error(char *err, size_t errlen, const char *fmt, ...)
 	one_line(err);
 }
 
-/* A name for a message: shortened so a huge argument cannot drown it. */
-static const char *
-quote(char *buf, size_t len, const char *s)
-{
-	if (strlen(s) <= QUOTE_MAX)
-		snprintf(buf, len, "%s", s);
-	else
-		snprintf(buf, len, "%.*s...", QUOTE_MAX, s);
-	return buf;
-}
-
 /* Refuse a bad name with a message saying what a good one is. */
 static int
 check_name(const char *name, char *err, size_t errlen)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 
 	if (store_name_ok(name))
 		return 0;
@@ -94,7 +83,7 @@ check_name(const char *name, char *err, size_t errlen)
 	else
 		set_error(err, errlen, "'%s' is not a take name: use up to %d "
 		    "letters, digits, '-', '_' and '.', not starting with '.'",
-		    quote(q, sizeof q, name), STORE_NAME_MAX - 1);
+		    errmsg_clip(q, sizeof q, name), STORE_NAME_MAX - 1);
 	return -1;
 }
 
@@ -818,12 +807,12 @@ int
 store_rename_entry(const struct store *s, const struct store_entry *e,
     const char *to, char *err, size_t errlen)
 {
-	char to_path[PATH_MAX], q[QUOTE_MAX + 4];
+	char to_path[PATH_MAX], q[ERRMSG_CLIP_MAX + 4];
 	const char *file = entry_file(s, e, err, errlen);
 
 	if (file == NULL || name_path(s, to, to_path, err, errlen) != 0)
 		return -1;
-	return rename_file(s, quote(q, sizeof q, file), e->path, to, to_path,
+	return rename_file(s, errmsg_clip(q, sizeof q, file), e->path, to, to_path,
 	    err, errlen);
 }
 
@@ -831,10 +820,10 @@ int
 store_delete_entry(const struct store *s, const struct store_entry *e,
     char *err, size_t errlen)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	const char *file = entry_file(s, e, err, errlen);
 
 	if (file == NULL)
 		return -1;
-	return delete_file(s, quote(q, sizeof q, file), e->path, err, errlen);
+	return delete_file(s, errmsg_clip(q, sizeof q, file), e->path, err, errlen);
 }

@@ -35,7 +35,6 @@
 #endif
 
 #define TAKE_VERSION	"v1"
-#define QUOTE_MAX	32		/* bytes of a field quoted in a message */
 
 /* The columns the reader knows, in the order take_write() puts them. */
 enum column {
@@ -123,19 +122,6 @@ read_error(struct reader *r, long line, long col, const char *fmt, ...)
 	va_start(ap, fmt);
 	errmsg_vset(r->err, r->errlen, r->path, line, col, fmt, ap);
 	va_end(ap);
-}
-
-/* Copy s for a message, shortened so a 4 KB field cannot drown it. */
-static const char *
-quote(char *buf, size_t len, const char *s)
-{
-	size_t n = strlen(s);
-
-	if (n <= QUOTE_MAX)
-		snprintf(buf, len, "%s", s);
-	else
-		snprintf(buf, len, "%.*s...", QUOTE_MAX, s);
-	return buf;
 }
 
 static int
@@ -268,7 +254,7 @@ is_key_char(char c)
 static int
 parse_version(struct reader *r, char *s)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	char *end;
 
 	s = skip_blanks(s);
@@ -280,7 +266,7 @@ parse_version(struct reader *r, char *s)
 	if (strcmp(s, TAKE_VERSION) != 0) {
 		read_error(r, r->lineno, 0, "unsupported take version '%s' "
 		    "(this program reads " TAKE_VERSION ")",
-		    quote(q, sizeof q, s));
+		    errmsg_clip(q, sizeof q, s));
 		return -1;
 	}
 	return 0;
@@ -289,18 +275,18 @@ parse_version(struct reader *r, char *s)
 static int
 parse_rate(struct reader *r, struct take *t, const char *val)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	double v;
 
 	if (!parse_double(val, &v)) {
 		read_error(r, r->lineno, 0, "rate '%s' is not a number",
-		    quote(q, sizeof q, val));
+		    errmsg_clip(q, sizeof q, val));
 		return -1;
 	}
 	if (!(v >= TAKE_RATE_MIN && v <= TAKE_RATE_MAX)) {
 		read_error(r, r->lineno, 0,
 		    "rate %s is out of range (%g to %g Hz)",
-		    quote(q, sizeof q, val), TAKE_RATE_MIN, TAKE_RATE_MAX);
+		    errmsg_clip(q, sizeof q, val), TAKE_RATE_MIN, TAKE_RATE_MAX);
 		return -1;
 	}
 	t->rate = v;
@@ -310,11 +296,11 @@ parse_rate(struct reader *r, struct take *t, const char *val)
 static int
 parse_stage(struct reader *r, struct take *t, char *val)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	char *h;
 	double w, hh;
 
-	quote(q, sizeof q, val);
+	errmsg_clip(q, sizeof q, val);
 	for (h = val; *h != '\0' && !is_blank(*h); h++)
 		continue;
 	if (*h == '\0') {
@@ -364,7 +350,7 @@ parse_name(struct reader *r, struct take *t, const char *val)
 static int
 parse_param(struct reader *r, struct take *t, char *val)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	const struct pm_param_info *info;
 	char *v;
 	double x;
@@ -376,7 +362,7 @@ parse_param(struct reader *r, struct take *t, char *val)
 	v = skip_blanks(v);
 	if ((info = pm_param_find(val)) == NULL) {
 		read_error(r, r->lineno, 0, "unknown engine parameter '%s'",
-		    quote(q, sizeof q, val));
+		    errmsg_clip(q, sizeof q, val));
 		return -1;
 	}
 	if (!parse_double(v, &x) || take_set_param(t, val, x) != 0) {
@@ -384,7 +370,7 @@ parse_param(struct reader *r, struct take *t, char *val)
 
 		pm_param_range(info, range, sizeof range);
 		read_error(r, r->lineno, 0, "param %s: '%s' is not %s", val,
-		    quote(q, sizeof q, v), range);
+		    errmsg_clip(q, sizeof q, v), range);
 		return -1;
 	}
 	for (size_t i = 0; i < t->nparam; i++)
@@ -438,7 +424,7 @@ check_params(struct reader *r, const struct take *t)
 static int
 parse_tuned(struct reader *r, struct take *t, const char *val)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	double s, b;
 	long n;
 	int end = 0;
@@ -448,7 +434,7 @@ parse_tuned(struct reader *r, struct take *t, const char *val)
 	    isfinite(b)) || n < 1) {
 		read_error(r, r->lineno, 0, "tuned '%s' is not a score, the "
 		    "defaults' score and a count of trials",
-		    quote(q, sizeof q, val));
+		    errmsg_clip(q, sizeof q, val));
 		return -1;
 	}
 	t->tuned = 1;
@@ -521,7 +507,7 @@ sniff_binary(struct reader *r)
 static int
 parse_header(struct reader *r, char *s)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	char **names, *cursor = s;
 	size_t i, j, nf = count_fields(s);
 	int c, known = 0, reactor = 0;
@@ -544,7 +530,7 @@ parse_header(struct reader *r, char *s)
 			if (strcmp(names[i], names[j]) == 0) {
 				read_error(r, r->lineno, (long)i + 1,
 				    "duplicated column '%s' (also column %zu)",
-				    quote(q, sizeof q, names[i]), j + 1);
+				    errmsg_clip(q, sizeof q, names[i]), j + 1);
 				free(names);
 				return -1;
 			}
@@ -599,7 +585,7 @@ is_position(int c)
 static int
 parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 {
-	char q[QUOTE_MAX + 4];
+	char q[ERRMSG_CLIP_MAX + 4];
 	char *cursor = s, *f;
 	size_t i, nf = count_fields(s);
 	int c;
@@ -622,20 +608,20 @@ parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 		if (!parse_double(f, &v[c])) {
 			read_error(r, r->lineno, (long)i + 1,
 			    "%s: '%s' is not a number", column_names[c],
-			    quote(q, sizeof q, f));
+			    errmsg_clip(q, sizeof q, f));
 			return -1;
 		}
 		if (!isfinite(v[c])) {
 			read_error(r, r->lineno, (long)i + 1,
 			    "%s: '%s' is not a finite number", column_names[c],
-			    quote(q, sizeof q, f));
+			    errmsg_clip(q, sizeof q, f));
 			return -1;
 		}
 		if (is_position(c) && fabs(v[c]) > TAKE_STAGE_MAX) {
 			read_error(r, r->lineno, (long)i + 1,
 			    "%s: '%s' is beyond the stage's limit (at most "
 			    "%.0f either way)", column_names[c],
-			    quote(q, sizeof q, f), TAKE_STAGE_MAX);
+			    errmsg_clip(q, sizeof q, f), TAKE_STAGE_MAX);
 			return -1;
 		}
 		if (c == COL_T)
@@ -644,7 +630,7 @@ parse_row(struct reader *r, char *s, double v[NCOLUMNS], char **t_text)
 		    v[c] > (TAKE_LOST_MAIN | TAKE_LOST_REACTOR))) {
 			read_error(r, r->lineno, (long)i + 1,
 			    "lost: '%s' is not 0, 1, 2 or 3",
-			    quote(q, sizeof q, f));
+			    errmsg_clip(q, sizeof q, f));
 			return -1;
 		}
 	}
@@ -836,8 +822,8 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 	struct reader *r;
 	struct take t;
 	struct c_numeric cn;
-	char prev_t[QUOTE_MAX + 4] = "";
-	char q[QUOTE_MAX + 4];
+	char prev_t[ERRMSG_CLIP_MAX + 4] = "";
+	char q[ERRMSG_CLIP_MAX + 4];
 	char *s, *t_text = NULL;
 	double v[NCOLUMNS], expected, prev = 0, tol = 0;
 	size_t cap = 0;
@@ -926,7 +912,7 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 			if (v[COL_T] < prev) {
 				read_error(r, r->lineno, r->col[COL_T] + 1,
 				    "time %s goes backwards (previous row %s)",
-				    quote(q, sizeof q, t_text), prev_t);
+				    errmsg_clip(q, sizeof q, t_text), prev_t);
 				goto out;
 			}
 			/* Against t0, so small errors cannot add up. */
@@ -935,13 +921,13 @@ take_read_stream(FILE *f, const char *path, struct take *out, char *err,
 				read_error(r, r->lineno, r->col[COL_T] + 1,
 				    "time %s is not 1/%g s after the previous "
 				    "row (expected %.3f)",
-				    quote(q, sizeof q, t_text), t.rate,
+				    errmsg_clip(q, sizeof q, t_text), t.rate,
 				    expected);
 				goto out;
 			}
 		}
 		prev = v[COL_T];
-		quote(prev_t, sizeof prev_t, t_text);
+		errmsg_clip(prev_t, sizeof prev_t, t_text);
 
 		if (grow(&t, &cap, reactor, lost) != 0) {
 			read_error(r, r->lineno, 0, "%s", strerror(ENOMEM));
