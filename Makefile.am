@@ -192,10 +192,14 @@ tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
 tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 endif
-UNIT_TESTS += tests/test-quadrature tests/test-one-euro tests/test-loop
+UNIT_TESTS += tests/test-quadrature tests/test-one-euro tests/test-loop \
+	tests/test-input-options
 tests_test_loop_SOURCES = tests/test-loop.c
 tests_test_loop_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_loop_LDADD = libpmui.a $(TEST_LIBS)
+tests_test_input_options_SOURCES = tests/test-input-options.c
+tests_test_input_options_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_input_options_LDADD = libpmui.a $(TEST_LIBS)
 tests_test_one_euro_SOURCES = tests/test-one-euro.c
 tests_test_one_euro_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_one_euro_LDADD = $(TEST_LIBS)

@@ -131,28 +131,6 @@ struct gpio {
 
 /* Parsing the options. */
 
-static int
-parse_double(const char *opts, const char *key, double def, double min,
-    double *out, char *err, size_t errlen)
-{
-	char buf[64], *end;
-	int r = input_option(opts, key, buf, sizeof buf);
-
-	*out = def;
-	if (r == 0)
-		return 0;
-	errno = 0;
-	if (r > 0)
-		*out = strtod(buf, &end);
-	if (r < 0 || errno != 0 || end == buf || *end != '\0' ||
-	    !isfinite(*out) || *out < min) {
-		snprintf(err, errlen, "%s: '%s' is not a number >= %g", key,
-		    r < 0 ? "(too long)" : buf, min);
-		return -1;
-	}
-	return 0;
-}
-
 /* Split "A/B/..." into n line specs; -1 if the count or a name is wrong. */
 static int
 split_specs(const char *val, char specs[][SPEC_MAX], int n)
@@ -381,13 +359,14 @@ parse_options(struct gpio *g, const char *opts, char *err, size_t errlen)
 	snprintf(g->chip_name, sizeof g->chip_name, "%s",
 	    r > 0 ? buf : "gpiochip0");
 	g->chip_given = r > 0;
-	if (parse_double(opts, "scale", 0.5, 1e-9, &g->scale, err,
-	    errlen) != 0 ||
-	    parse_double(opts, "turn", PI / 24, 1e-9, &g->turn, err,
-	    errlen) != 0 ||
-	    parse_double(opts, "speed", 20, 0, &g->speed, err, errlen) != 0 ||
-	    parse_double(opts, "debounce", 2000, 0, &debounce, err,
-	    errlen) != 0)
+	if (input_option_number(opts, "scale", 0.5, 0, 0, HUGE_VAL,
+	    &g->scale, err, errlen) != 0 ||
+	    input_option_number(opts, "turn", PI / 24, 0, 0, HUGE_VAL,
+	    &g->turn, err, errlen) != 0 ||
+	    input_option_number(opts, "speed", 20, 0, 1, HUGE_VAL, &g->speed,
+	    err, errlen) != 0 ||
+	    input_option_number(opts, "debounce", 2000, 0, 1, 1000000,
+	    &debounce, err, errlen) != 0)
 		return -1;
 	if (debounce > 1000000 || debounce != floor(debounce)) {
 		snprintf(err, errlen, "debounce: %g is not a whole number of "

@@ -5,7 +5,10 @@
  */
 #include "config.h"
 
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "input.h"
@@ -111,4 +114,61 @@ input_options_main(const char *options, const char *const *known,
 	if (found < 0)
 		snprintf(err, errlen, "%s is too long", key);
 	return found;
+}
+
+int
+input_option_string(const char *options, const char *key, const char *def,
+    char *buf, size_t len, char *err, size_t errlen)
+{
+	switch (input_option(options, key, buf, len)) {
+	case 1:
+		return 0;
+	case 0:
+		snprintf(buf, len, "%s", def);
+		return 0;
+	default:
+		snprintf(err, errlen, "%s: value too long", key);
+		return -1;
+	}
+}
+
+int
+input_option_number(const char *options, const char *key, double def,
+    double lo, int lo_in, double hi, double *v, char *err, size_t errlen)
+{
+	char buf[64], *end = buf;
+	int r = input_option(options, key, buf, sizeof buf);
+
+	*v = def;
+	if (r == 0)
+		return 0;
+	errno = 0;
+	if (r > 0)
+		*v = strtod(buf, &end);
+	if (r < 0 || buf[0] == '\0' || *end != '\0' || errno != 0 ||
+	    !isfinite(*v) || *v < lo || (*v == lo && !lo_in) || *v > hi) {
+		if (hi == HUGE_VAL)
+			snprintf(err, errlen, "%s '%s': not a number %s %g", key,
+			    r < 0 ? "(too long)" : buf,
+			    lo_in ? "of at least" : "above", lo);
+		else
+			snprintf(err, errlen, "%s '%s': not a number %s %g to "
+			    "%g", key, r < 0 ? "(too long)" : buf,
+			    lo_in ? "from" : "above", lo, hi);
+		*v = def;
+		return -1;
+	}
+	return 0;
+}
+
+int
+input_parse_long(const char *s, long lo, long hi, long *v)
+{
+	char *end;
+
+	errno = 0;
+	*v = strtol(s, &end, 10);
+	if (*s == '\0' || *end != '\0' || errno != 0 || *v < lo || *v > hi)
+		return -1;
+	return 0;
 }

@@ -58,9 +58,9 @@
 
 #define TUIO_DEFAULT_PORT	"3333"
 #define TUIO_DEFAULT_BIND	"127.0.0.1"
-#define TUIO_DEFAULT_TIMEOUT	"0.25"	/* s: ten frames at 40 Hz */
-#define TUIO_DEFAULT_MINCUTOFF	"1"	/* Hz, the 1€ paper's start */
-#define TUIO_DEFAULT_BETA	"0.05"
+#define TUIO_DEFAULT_TIMEOUT	0.25	/* s: ten frames at 40 Hz */
+#define TUIO_DEFAULT_MINCUTOFF	1.0	/* Hz, the 1€ paper's start */
+#define TUIO_DEFAULT_BETA	0.05
 #define TUIO_PACKET_MAX		65536	/* the most a UDP datagram holds */
 #define TUIO_PACKETS_PER_READ	64	/* then let the front end draw */
 #define TUIO_BUNDLE_DEPTH	8	/* nested bundles deeper are bad */
@@ -146,36 +146,6 @@ static const char *const tuio_options[] = {
 	"mincutoff", "beta", NULL
 };
 
-/* Parse a whole decimal integer in [lo, hi]; 0, or -1. */
-static int
-parse_int(const char *s, long lo, long hi, long *v)
-{
-	char *end;
-
-	errno = 0;
-	*v = strtol(s, &end, 10);
-	if (*s == '\0' || *end != '\0' || errno != 0 || *v < lo || *v > hi)
-		return -1;
-	return 0;
-}
-
-/* An option's value into buf, or dflt; 0, or -1 with a message. */
-static int
-get_option(const char *options, const char *key, const char *dflt,
-    char *buf, size_t len, char *err, size_t errlen)
-{
-	switch (input_option(options, key, buf, len)) {
-	case 1:
-		return 0;
-	case 0:
-		snprintf(buf, len, "%s", dflt);
-		return 0;
-	default:
-		snprintf(err, errlen, "%s: value too long", key);
-		return -1;
-	}
-}
-
 /* A character's option: a fiducial id, or "finger". */
 static int
 get_char(const char *options, const char *key, const char *dflt,
@@ -184,38 +154,18 @@ get_char(const char *options, const char *key, const char *dflt,
 	char buf[32];
 	long v;
 
-	if (get_option(options, key, dflt, buf, sizeof buf, err, errlen) != 0)
+	if (input_option_string(options, key, dflt, buf, sizeof buf, err, errlen) != 0)
 		return -1;
 	if (strcmp(buf, "finger") == 0) {
 		c->finger = 1;
 		return 0;
 	}
-	if (parse_int(buf, 0, INT32_MAX, &v) != 0) {
+	if (input_parse_long(buf, 0, INT32_MAX, &v) != 0) {
 		snprintf(err, errlen, "%s '%s': not a fiducial id (0 or more) "
 		    "nor 'finger'", key, buf);
 		return -1;
 	}
 	c->fiducial = (int32_t)v;
-	return 0;
-}
-
-/* A number option in (lo, hi] (or [lo, hi] if lo_in); 0, or -1. */
-static int
-get_number(const char *options, const char *key, const char *dflt,
-    double lo, int lo_in, double hi, double *v, char *err, size_t errlen)
-{
-	char buf[32], *end;
-
-	if (get_option(options, key, dflt, buf, sizeof buf, err, errlen) != 0)
-		return -1;
-	errno = 0;
-	*v = strtod(buf, &end);
-	if (buf[0] == '\0' || *end != '\0' || errno != 0 || !isfinite(*v) ||
-	    *v < lo || (*v == lo && !lo_in) || *v > hi) {
-		snprintf(err, errlen, "%s '%s': not a number %s %g to %g", key,
-		    buf, lo_in ? "from" : "above", lo, hi);
-		return -1;
-	}
 	return 0;
 }
 
@@ -310,20 +260,20 @@ tuio_configure(struct tuio *t, const char *options, char *port_s,
 	filter = input_option(options, "filter", flag, sizeof flag) != 0 ||
 	    input_option(options, "mincutoff", flag, sizeof flag) != 0 ||
 	    input_option(options, "beta", flag, sizeof flag) != 0;
-	if (get_option(options, "port", TUIO_DEFAULT_PORT, port_s, port_len,
+	if (input_option_string(options, "port", TUIO_DEFAULT_PORT, port_s, port_len,
 	    err, errlen) != 0 ||
-	    get_option(options, "bind", TUIO_DEFAULT_BIND, addr, addr_len,
+	    input_option_string(options, "bind", TUIO_DEFAULT_BIND, addr, addr_len,
 	    err, errlen) != 0 ||
 	    get_char(options, "main", fingers ? "finger" : "0",
 	    &t->ch[INPUT_MAIN], err, errlen) != 0 ||
 	    get_char(options, "reactor", fingers ? "finger" : "1",
 	    &t->ch[INPUT_REACTOR], err, errlen) != 0 ||
-	    get_number(options, "timeout", TUIO_DEFAULT_TIMEOUT, 0, 0, 3600,
-	    &t->timeout, err, errlen) != 0 ||
-	    get_number(options, "mincutoff", TUIO_DEFAULT_MINCUTOFF, 0, 0,
-	    1000, &mincutoff, err, errlen) != 0 ||
-	    get_number(options, "beta", TUIO_DEFAULT_BETA, 0, 1, 1000, &beta,
-	    err, errlen) != 0)
+	    input_option_number(options, "timeout", TUIO_DEFAULT_TIMEOUT, 0, 0,
+	    3600, &t->timeout, err, errlen) != 0 ||
+	    input_option_number(options, "mincutoff", TUIO_DEFAULT_MINCUTOFF,
+	    0, 0, 1000, &mincutoff, err, errlen) != 0 ||
+	    input_option_number(options, "beta", TUIO_DEFAULT_BETA, 0, 1,
+	    1000, &beta, err, errlen) != 0)
 		return -1;
 	if (!t->ch[INPUT_MAIN].finger && !t->ch[INPUT_REACTOR].finger &&
 	    t->ch[INPUT_MAIN].fiducial == t->ch[INPUT_REACTOR].fiducial) {
@@ -356,7 +306,7 @@ tuio_open(struct input *in, const char *options, char *err, size_t errlen)
 		tuio_free(t);
 		return -1;
 	}
-	if (parse_int(port_s, 1, 65535, &port) != 0) {
+	if (input_parse_long(port_s, 1, 65535, &port) != 0) {
 		snprintf(err, errlen, "port '%s': not a port (1 to 65535)",
 		    port_s);
 		tuio_free(t);

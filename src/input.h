@@ -129,6 +129,21 @@ int input_options_check(const char *options, const char *const *known,
 int input_options_main(const char *options, const char *const *known,
     const char *key, char *buf, size_t len, char *err, size_t errlen);
 
+/*
+ * Typed options, with one wording for every backend.  Each leaves its
+ * default when the key is absent; 0, or -1 with "KEY: ..." in err.
+ * input_option_string(): the value into buf ("KEY: value too long").
+ * input_option_number(): a finite number from lo (above lo unless
+ * lo_in) to hi (HUGE_VAL for no bound): "KEY 'V': not a number from
+ * LO to HI".  input_parse_long(): a whole decimal number from lo to hi
+ * in s, 0 or -1, for a value that may also be a word.
+ */
+int input_option_string(const char *options, const char *key,
+    const char *def, char *buf, size_t len, char *err, size_t errlen);
+int input_option_number(const char *options, const char *key, double def,
+    double lo, int lo_in, double hi, double *v, char *err, size_t errlen);
+int input_parse_long(const char *s, long lo, long hi, long *v);
+
 extern const struct input_ops input_curses_ops;
 
 /* What turns the curses input's mouse off ("" if it never went on). */
