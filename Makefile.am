@@ -72,7 +72,7 @@ libpmui_a_SOURCES = \
 	src/ui.h src/ui-layout.c \
 	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
-	src/loop.h src/loop.c src/live.h src/cmd-live.c \
+	src/loop.h src/loop.c src/headless.h src/headless.c \
 	src/cmd-ui.c src/commands.c
 # Without it (--disable-interface) the headless mode and the commands.
 if HAVE_INTERFACE

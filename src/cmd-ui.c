@@ -13,7 +13,7 @@
 #include "app.h"
 #include "cmd.h"
 #include "input.h"
-#include "live.h"
+#include "headless.h"
 #include "ui.h"
 #include "take-train.h"
 
@@ -111,7 +111,7 @@ not_a_command(const char *word)
  * characters) and the nmore further ones, loaded and run.
  */
 static int
-headless_run(struct live_options *live, const char *path,
+load_and_run_headless(struct headless_options *live, const char *path,
     const char *const *more, size_t nmore, int hold_given)
 {
 	struct take t[APP_EXTRA_MAX + 1];
@@ -138,7 +138,7 @@ headless_run(struct live_options *live, const char *path,
 			n = i;
 			goto done;
 		}
-	rc = live_run(live, t, paths, n);
+	rc = headless_run(live, t, paths, n);
 done:
 	for (size_t i = 0; i < n; i++)
 		take_free(&t[i]);
@@ -148,7 +148,7 @@ done:
 static int
 cmd_ui(int argc, char **argv)
 {
-	struct live_options live = { .ninputs = 0 };
+	struct headless_options live = { .ninputs = 0 };
 	int headless = 0, hold_given = 0;
 	double hold = 2;
 	struct ui_options opt = { 0 };
@@ -232,8 +232,8 @@ cmd_ui(int argc, char **argv)
 		return cmd_usage_error(NULL, "--ascii, --no-color and "
 		    "--takes-dir are for the interface: not with --headless");
 	if (headless)
-		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
-		    nmore, hold_given);
+		return load_and_run_headless(&live, p.nrest > 0 ? path : NULL,
+		    more, nmore, hold_given);
 	if (live.duration > 0 || live.record != NULL ||
 	    (live.train_flags & TAKE_TRAIN_PAPER) || live.fast)
 		return cmd_usage_error(NULL, "--duration, --record, --fast "

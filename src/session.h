@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * session.h - one live session, shared by the interface (app.c) and the
- * headless mode (cmd-live.c): the reactors the engine plays (a cast),
+ * headless mode (headless.c): the reactors the engine plays (a cast),
  * which characters a tracker has lost and for how long, and the
  * recording, written as it goes (recorder.h) with a tracker's dropouts
  * bridged or marked (gap.h).  The front ends keep their modes and

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * cmd-live.c - puppetmaster --headless: the session of session.h driven
+ * headless.c - puppetmaster --headless: the session of session.h driven
  * by inputs with no terminal.  Inputs drive the main character (and the
  * reactor, if no behaviour synthesises it) at the behaviour's rate until
  * the duration passes, an input ends or a signal comes; --record writes
@@ -18,7 +18,7 @@
 #include <string.h>
 
 #include "cmd.h"
-#include "live.h"
+#include "headless.h"
 #include "loop.h"
 #include "session.h"
 #include "clock.h"
@@ -71,7 +71,7 @@ on_event(void *ctx, struct input *in, const struct input_event *ev)
 
 /* Open the inputs; how many, or -1 (said). */
 static int
-open_inputs(struct input *in, const struct live_options *opt,
+open_inputs(struct input *in, const struct headless_options *opt,
     const struct session *s)
 {
 	char err[512];
@@ -161,7 +161,7 @@ tick(struct live *l)
 }
 
 int
-live_run(struct live_options *opt, const struct take *beh,
+headless_run(struct headless_options *opt, const struct take *beh,
     const char *const *beh_path, size_t nbeh)
 {
 	struct input in[LOOP_INPUTS_MAX];

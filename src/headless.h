@@ -1,14 +1,14 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * live.h - the headless real-time mode (cmd-live.c).
+ * headless.h - the headless real-time mode (headless.c): the session driven by inputs with no terminal.
  */
-#ifndef LIVE_H
-#define LIVE_H
+#ifndef HEADLESS_H
+#define HEADLESS_H
 
 #include "loop.h"
 #include "take.h"
 
-struct live_options {
+struct headless_options {
 	const char *inputs[LOOP_INPUTS_MAX];	/* --input specs */
 	int ninputs;
 	double duration;	/* seconds; 0 = until an input ends */
@@ -25,7 +25,7 @@ struct live_options {
  * the further reactors as reactor2_x ...  Prints its errors; returns the
  * exit status (128 + the signal if one stopped it).
  */
-int live_run(struct live_options *opt, const struct take *beh,
+int headless_run(struct headless_options *opt, const struct take *beh,
     const char *const *beh_path, size_t nbeh);
 
 #endif
