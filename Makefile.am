@@ -152,6 +152,7 @@ SHELL_TESTS = \
 	tests/embed.sh \
 	tests/manuals.sh \
 	tests/release.sh \
+	tests/params-one-place.sh \
 	tests/readme.sh \
 	tests/licence.sh
 TESTS =
