@@ -9,7 +9,8 @@ FIDELITY=$TOP_BUILDDIR/tests/fidelity
 
 # A panel of 2 sets has 2 of this hand and 1 of each other: 4 sets of 7
 # kinds, named by hand and seed, each score, count of paths named right,
-# the puppeteer again's score and both lags the benchmark's own.
+# the puppeteer again's score and both lags the benchmark's own, then
+# jerk, flight and keep-away (the afraid keeps away, so all are there).
 begin fidelity-panel-run
 run sh "$PANEL" run -n 2 -b 2000 "$TMP/a" "$FIDELITY"
 if [ $rc -ne 0 ]; then
@@ -26,8 +27,12 @@ else
 	    t && $1 == "afraid" { lag = $7 " " $8 " " $9 " " $10; t = 0 }
 	    /^summary, /{ s = 1; next }
 	    s && $1 == "afraid" { print $2, $(NF - 1), $3, lag }' "$TMP/one")
+	want="$want $(awk '/^flight /{ f = 1 } f && $1 == "afraid" {
+	    sub(/%/, "", $2); sub(/%/, "", $3); sub(/%/, "", $9)
+	    print $2, $3, $9; exit }' "$TMP/one")"
+	want=$(echo "$want" | awk '{ $8 = $8; print }')
 	got=$(awk '$1 == "s1-2000" && $2 == "afraid" {
-	    print $3, $4, $5, $6, $7, $8, $9 }' "$TMP/a")
+	    print $3, $4, $5, $6, $7, $8, $9, $11, $12, $13 }' "$TMP/a")
 	if [ -z "$want" ] || [ "$got" != "$want" ]; then
 		fail "s1-2000 afraid $got, the benchmark says $want"
 	else
@@ -92,11 +97,18 @@ elif [ "$got" != "$want" ]; then
 elif ! awk '$1 == "sum" { exit !($2 > $3 && $3 > 0) }' "$TMP/out"; then
 	# The engine is not yet a second take, on any panel of these sets.
 	fail "sum: $(grep '^sum' "$TMP/out")"
-elif [ "$(awk '/^lag / { t = 1 } t && $1 == "afraid" { print $5, $6 }' \
+elif [ "$(awk '/^lag / { t = 1 } t && $1 == "afraid" { print $5, $6; exit }' \
     "$TMP/out")" != "$(awk '$2 == "afraid" { n++; e += $6 < 100 &&
     $6 > -100; a += $8 < 100 && $8 > -100 } END { print e "/" n, a "/" n }' \
     "$TMP/a")" ]; then
 	fail "the afraid's lags under 100 ms: $(grep -A 8 '^lag ' "$TMP/out")"
+elif [ "$(awk '/ jerk  *worst / { t = 1 } t && $1 == "afraid" {
+    print $3, $4, $5, $6, $7 }' "$TMP/out")" != "$(awk '$2 == "afraid" {
+    n++; j += $10; w = $10 > w ? $10 : w; f += $11; p += $12; k += $13 }
+    END { printf "%.2f %.2f %.0f%% %.0f%% %.1f%%", j / n, w, f / n, p / n,
+    k / n }' "$TMP/a")" ]; then
+	# Jerk, flight and keep-away, as the panel's lines have them.
+	fail "the afraid's jerk and flight: $(grep -A 8 ' jerk ' "$TMP/out")"
 else
 	cut -d' ' -f1-4 "$TMP/a" >"$TMP/old"
 	run sh "$PANEL" compare "$TMP/old" "$TMP/a"
@@ -136,16 +148,18 @@ printf 's0-1 follower 0.1\n' >"$TMP/short"
 printf 's0-1 follower 0.1 one\n' >"$TMP/word"
 printf 's0-1 follower 0.1 1/3 x 1 0.5 2 0.9\n' >"$TMP/again"
 printf 's0-1 follower 0.1 1/3 0.05\n' >"$TMP/five"
+printf 's0-1 follower 0.1 1/3 0.05 1 0.5 2 0.9 1.1 5%% 7 -\n' >"$TMP/pct"
 : >"$TMP/empty"
 for c in "run -n 1 $TMP/x $FIDELITY|-n 1: want a whole number" \
     "run -b x $TMP/x $FIDELITY|-b x: want a seed" \
     "run $TMP/x $TMP/nothing|$TMP/nothing: not an executable" \
     "run -n 2 $TMP/no/x $FIDELITY|$TMP/no/x: cannot write" \
     "compare $TMP/a $TMP/twice|$TMP/twice:2: set s0-1 kind follower twice" \
-    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
-    "compare $TMP/a $TMP/word|$TMP/word:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
-    "floor $TMP/again|$TMP/again:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
-    "compare $TMP/five $TMP/a|$TMP/five:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R]\"" \
+    "compare $TMP/short $TMP/a|$TMP/short:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R [JERK FLIGHT PUPP_FLIGHT KEEP]]\"" \
+    "compare $TMP/a $TMP/word|$TMP/word:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R [JERK FLIGHT PUPP_FLIGHT KEEP]]\"" \
+    "floor $TMP/again|$TMP/again:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R [JERK FLIGHT PUPP_FLIGHT KEEP]]\"" \
+    "compare $TMP/pct $TMP/a|$TMP/pct:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R [JERK FLIGHT PUPP_FLIGHT KEEP]]\"" \
+    "compare $TMP/five $TMP/a|$TMP/five:1: not \"SET KIND SCORE NAMED/PATHS [AGAIN LAG R AGAIN_LAG AGAIN_R [JERK FLIGHT PUPP_FLIGHT KEEP]]\"" \
     "floor $TMP/none|$TMP/none: cannot read" "floor $TMP/a $TMP/a|usage:" \
     "compare $TMP/a $TMP/empty|$TMP/empty: empty" \
     "compare $TMP/a $TMP/none|$TMP/none: cannot read" \

@@ -32,7 +32,10 @@
  * coherence loops, the mean stretch played straight on, the lag behind
  * the puppeteer, the orbit rate and standing still (extras_print()), how
  * soon each reaction answers the main character's approach
- * (response_print()), and a nearest-centroid classifier, built from
+ * (response_print()), how often it flees an approach, how well it
+ * keeps a demonstrated distance, and how its change of distance
+ * correlates with its puppeteer's (flight_print()), and a
+ * nearest-centroid classifier, built from
  * puppeteer runs only, says which kind each engine reaction looks like,
  * path by path.
  *
@@ -48,7 +51,8 @@
  * the lag and the response must see (tests/fidelity.sh);
  * --style N has other hands play every puppeteer (1 slow and wide, 2
  * quick and close: puppeteer_set_style()), puppeteers no default was
- * chosen on; --units F shows the engine the world in units F times
+ * chosen on; --tremor F their tremor F times (0 none, 2 doubled), so
+ * jerk is judged where the demonstrator is smooth; --units F shows the engine the world in units F times
  * smaller, --engine-rate R sampled R times a second
  * (tests/fidelity-units.sh, tests/fidelity-rate.sh);
  * --floor exits 1 if a floor (FLOOR_* below) is not met; --paper runs the
@@ -666,6 +670,13 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 static int hand_style;
 
 /*
+ * --tremor F: every puppeteer's tremor F times its hand's (0: none),
+ * so that jerk and jitter are judged against a smooth demonstrator too
+ * (puppeteer_set_tremor()).
+ */
+static double hand_tremor = 1;
+
+/*
  * --delay-engine S: the engine's reaction played S seconds late (its
  * first pose held meanwhile), to check that the lag and the response
  * measure a delay that is there.
@@ -1022,6 +1033,155 @@ wall_measure(const struct pm_pose *r, size_t from, size_t n, double *wall,
 }
 
 /*
+ * Flight: of the steps on which the main character, within FLIGHT_NEAR
+ * of the reactor, comes at it faster than FLIGHT_COME (along the way
+ * between them, over FLIGHT_SPAN steps), the share on which the reactor
+ * steps away along that way faster than FLIGHT_RUN.  An avoider's
+ * puppeteer flees on most; a reactor that matched its own past waited
+ * to be caught.  Counts are added to *approach and *fled.
+ */
+#define FLIGHT_NEAR	32.0	/* units */
+#define FLIGHT_COME	6.0	/* units/s */
+#define FLIGHT_RUN	10.0	/* units/s */
+#define FLIGHT_SPAN	4	/* steps, 0.1 s */
+static void
+flight_add(const struct pm_pose *m, const struct pm_pose *r, size_t from,
+    size_t n, double *approach, double *fled)
+{
+	double per_s = RATE / FLIGHT_SPAN;
+
+	for (size_t i = from < FLIGHT_SPAN ? FLIGHT_SPAN : from; i < n;
+	    i++) {
+		size_t k = i - FLIGHT_SPAN;
+		double ux = r[k].x - m[k].x, uy = r[k].y - m[k].y;
+		double d = hypot(ux, uy), come, away;
+
+		if (!(d > 1e-6 && d < FLIGHT_NEAR))
+			continue;
+		come = per_s * ((m[i].x - m[k].x) * ux +
+		    (m[i].y - m[k].y) * uy) / d;
+		away = per_s * ((r[i].x - r[k].x) * ux +
+		    (r[i].y - r[k].y) * uy) / d;
+		if (come > FLIGHT_COME) {
+			*approach += 1;
+			*fled += away > FLIGHT_RUN;
+		}
+	}
+}
+
+/*
+ * Keep-away: a demonstration whose reactor never came closer than D to
+ * the main character after the first WARMUP seconds (D at least
+ * KEEP_FROM: a reactor that keeps away at all) is played for KEEP_S
+ * against a main character standing at the stage's centre and against
+ * one that walks at the reactor at KEEP_WALK from there (where it was
+ * KEEP_SEE steps before); the share of
+ * steps after WARMUP closer than D.  The puppeteer plays the same main
+ * characters: the approaching one sees where its reactor is, so it is
+ * made KEEP_SEE steps at a time, the puppeteer played again on the
+ * path so far (it is causal: step i sees the main character up to i
+ * less its reaction time).
+ */
+#define KEEP_FROM	10.0	/* units */
+#define KEEP_S		20.0
+#define KEEP_WALK	8.0	/* units/s */
+#define KEEP_SEE	4	/* steps: it walks at where the reactor was
+				   this long ago, 0.1 s */
+
+/* The main character's pose at step i: standing, or walking at r. */
+static struct pm_pose
+keep_main(int walk, const struct pm_pose *prev, const struct pm_pose *r)
+{
+	struct pm_pose m = *prev;
+	double dx = r->x - m.x, dy = r->y - m.y, d = hypot(dx, dy);
+
+	if (walk && d > 1) {
+		m.x += KEEP_WALK / RATE * dx / d;
+		m.y += KEEP_WALK / RATE * dy / d;
+		m.dir = atan2(dy, dx);
+	}
+	return m;
+}
+
+static double
+keep_share(const struct pm_pose *m, const struct pm_pose *r, size_t n,
+    double d)
+{
+	size_t near = 0, from = (size_t)(WARMUP * RATE);
+
+	for (size_t i = from; i < n; i++)
+		near += hypot(r[i].x - m[i].x, r[i].y - m[i].y) < d;
+	return n > from ? (double)near / (double)(n - from) : 0;
+}
+
+/*
+ * Both checks for behaviour b and puppeteer k, walk 0 standing, 1
+ * approaching: the engine's share into *engine, the puppeteer's into
+ * *truth.  The engine plays as drive() plays it, a cast of one on the
+ * stage (at the benchmark's rate and units only).
+ */
+static void
+keep_measure(enum puppeteer_kind k, const struct pm_behavior *b, int walk,
+    double d, uint64_t seed, double *engine, double *truth)
+{
+	size_t n = (size_t)(KEEP_S * RATE);
+	struct pm_pose *m = xcalloc(n, sizeof *m), *r = xcalloc(n, sizeof *r);
+	struct pm_pose *rp = xcalloc(n, sizeof *rp);
+	struct pm_cast *c = NULL;
+	struct pm_step_info info;
+
+	if (pm_cast_new(&c, 1, engine_units * PUP_STAGE_W,
+	    engine_units * PUP_STAGE_H, 0) != PM_OK ||
+	    pm_cast_add(c, b, NULL) != PM_OK) {
+		fprintf(stderr, "fidelity: out of memory\n");
+		exit(2);
+	}
+	m[0] = (struct pm_pose){ PUP_STAGE_W / 2, PUP_STAGE_H / 2, 0 };
+	for (size_t i = 0; i < n; i++) {
+		struct pm_pose mu;
+
+		if (i > 0)
+			m[i] = keep_main(walk, &m[i - 1],
+			    &r[i > KEEP_SEE ? i - KEEP_SEE : 0]);
+		mu = (struct pm_pose){ engine_units * m[i].x,
+		    engine_units * m[i].y, m[i].dir };
+		pm_cast_step(c, &mu, &r[i], &info);
+		r[i].x /= engine_units;
+		r[i].y /= engine_units;
+	}
+	*engine = keep_share(m, r, n, d);
+	pm_cast_free(c);
+
+	/* KEEP_SEE steps at a time: none of them sees its own reactor. */
+	m[0] = (struct pm_pose){ PUP_STAGE_W / 2, PUP_STAGE_H / 2, 0 };
+	for (size_t i = 0; i < n; i += KEEP_SEE) {
+		size_t end = i + KEEP_SEE < n ? i + KEEP_SEE : n;
+
+		for (size_t j = i > 0 ? i : 1; j < end; j++)
+			m[j] = keep_main(walk, &m[j - 1],
+			    &rp[j > KEEP_SEE ? j - KEEP_SEE : 0]);
+		puppeteer_react(k, m, end, RATE, NULL, seed, r);
+		memcpy(rp + i, r + i, (end - i) * sizeof *rp);
+	}
+	*truth = keep_share(m, rp, n, d);
+	free(rp);
+	free(r);
+	free(m);
+}
+
+/* The nearest the reactor came to the main character after WARMUP. */
+static double
+nearest_after_warmup(const struct pm_pose *m, const struct pm_pose *r,
+    size_t n)
+{
+	double d = INFINITY;
+
+	for (size_t i = (size_t)(WARMUP * RATE); i < n; i++)
+		d = fmin(d, hypot(r[i].x - m[i].x, r[i].y - m[i].y));
+	return d;
+}
+
+/*
  * One run of a kind: a demonstration on path_a, and the new paths the
  * engine is driven on and the puppeteer plays again (seeds + kind + 64 *
  * path).
@@ -1144,6 +1304,13 @@ struct kind_result {
 	double stand[2];		/* see stand_measure(): engine, truth */
 	double wall[2];			/* see wall_measure(): engine, truth */
 	double off;			/* share of the engine's steps off stage */
+	double approach[3], fled[3];	/* see flight_add(): the engine's,
+					   the puppeteer's, the again's */
+	double keep_d;			/* see keep_measure(): D, the least
+					   over the runs; 0 if not checked */
+	double keep[2][2];		/* [standing, approaching][engine,
+					   puppeteer] shares closer than D */
+	int keep_runs;			/* runs checked */
 	int paths;			/* paths driven */
 	int named, named_again;		/* paths the classifier named right */
 	int confusion[PUP_KIND_COUNT];	/* what it named the engine's */
@@ -1202,6 +1369,31 @@ quantiles_print(enum puppeteer_kind k, const struct profile *engine,
 	}
 }
 
+/*
+ * The keep-away check of one run, if its demonstration kept away (and
+ * the engine runs at the benchmark's rate): res gets the shares summed
+ * over the runs checked, and D the least of their distances.
+ */
+static void
+keep_run(enum puppeteer_kind k, const struct pm_behavior *b,
+    const struct pm_pose *ma, const struct pm_pose *ra, size_t na,
+    uint64_t seed, struct kind_result *res)
+{
+	double d = nearest_after_warmup(ma, ra, na);
+
+	if (!(d >= KEEP_FROM) || engine_rate != RATE)
+		return;
+	for (int walk = 0; walk < 2; walk++) {
+		double e, t;
+
+		keep_measure(k, b, walk, d, seed, &e, &t);
+		res->keep[walk][0] += e;
+		res->keep[walk][1] += t;
+	}
+	res->keep_d = res->keep_runs == 0 ? d : fmin(res->keep_d, d);
+	res->keep_runs++;
+}
+
 /* Run kind k on one run of paths; add its results, weighted w, to res. */
 static void
 kind_run(enum puppeteer_kind k, const struct run_spec *sp,
@@ -1228,6 +1420,7 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 	puppeteer_react(k, ma, na, RATE, NULL, sp->react_a + (uint64_t)k, ra);
 	blind_replay(ra, na, r[A_BLIND], nb);
 	b = train(k, ma, ra, na);
+	keep_run(k, b, ma, ra, na, sp->react_c + (uint64_t)k, res);
 	for (int j = 0; j < sp->paths; j++) {
 		uint64_t seed = (uint64_t)k + 64 * (uint64_t)j;
 		double longest, reuse, se, st, wall, off;
@@ -1251,6 +1444,12 @@ kind_run(enum puppeteer_kind k, const struct run_spec *sp,
 		response_add(&response[0], m, r[A_ENGINE], warm, nb);
 		response_add(&response[1], m, r[A_TRUTH], warm, nb);
 		response_add(&response[2], m, r[A_AGAIN], warm, nb);
+		flight_add(m, r[A_ENGINE], warm, nb, &res->approach[0],
+		    &res->fled[0]);
+		flight_add(m, r[A_TRUTH], warm, nb, &res->approach[1],
+		    &res->fled[1]);
+		flight_add(m, r[A_AGAIN], warm, nb, &res->approach[2],
+		    &res->fled[2]);
 
 		loops_measure(src, nb, na, &longest, &reuse);
 		res->longest_s = fmax(res->longest_s, longest);
@@ -1344,6 +1543,8 @@ set_header(const struct set_spec *sp)
 	    r->paths > 1 ? "s" : "", r->test_s);
 	if (hand_style != 0)
 		printf(", puppeteers of style %d", hand_style);
+	if (hand_tremor != 1)
+		printf(", tremor x %g", hand_tremor);
 	printf("\n");
 }
 
@@ -1417,6 +1618,49 @@ response_print(const struct kind_result *res)
 	}
 }
 
+static double
+share_of(double part, double whole)
+{
+	return whole > 0 ? part / whole : 0;
+}
+
+/* Flight, keep-away and the lag's correlation, a line a kind. */
+static void
+flight_print(const struct kind_result *res)
+{
+	printf("\nflight (share of the steps the main character, within "
+	    "%.0f units, comes at the reactor faster than %.0f units/s on "
+	    "which the reactor steps away faster than %.0f units/s; the "
+	    "steps counted), keep-away (a demonstration never nearer than D "
+	    "after %.0f s, D %.0f units or more, played %.0f s against a "
+	    "standing and an approaching main character: the share of steps "
+	    "nearer than D) and the correlation of the change of distance "
+	    "with the puppeteer's at the lag (the again's):\n", FLIGHT_NEAR,
+	    FLIGHT_COME, FLIGHT_RUN, WARMUP, KEEP_FROM, KEEP_S);
+	printf("  %-9s %6s %6s %6s %6s %5s %6s %6s %6s %6s %5s %5s\n", "kind",
+	    "flight", "pupp", "again", "steps", "D", "stand", "pupp",
+	    "come", "pupp", "r", "again");
+	for (int k = 0; k < PUP_KIND_COUNT; k++) {
+		const struct kind_result *r = &res[k];
+
+		printf("  %-9s %5.0f%% %5.0f%% %5.0f%% %6.0f", puppeteer_name(k),
+		    100 * share_of(r->fled[0], r->approach[0]),
+		    100 * share_of(r->fled[1], r->approach[1]),
+		    100 * share_of(r->fled[2], r->approach[2]),
+		    r->approach[1]);
+		if (r->keep_runs > 0)
+			printf(" %5.1f %5.1f%% %5.1f%% %5.1f%% %5.1f%%",
+			    r->keep_d,
+			    100 * r->keep[0][0] / r->keep_runs,
+			    100 * r->keep[0][1] / r->keep_runs,
+			    100 * r->keep[1][0] / r->keep_runs,
+			    100 * r->keep[1][1] / r->keep_runs);
+		else
+			printf(" %5s %6s %6s %6s %6s", "-", "-", "-", "-", "-");
+		printf(" %5.2f %5.2f\n", r->lag_r[0], r->lag_r[1]);
+	}
+}
+
 /* The confusion of the classifier; returns the kinds recognised. */
 static int
 recognition_print(const struct config *cf, const struct kind_result *res,
@@ -1486,6 +1730,7 @@ set_report(const struct set_spec *sp, const struct config *cf,
 		kind_print(k, &res[k]);
 	extras_print(res);
 	response_print(res);
+	flight_print(res);
 	correct = recognition_print(cf, res, ref);
 	summary_print(sp, res);
 	printf("\n");
@@ -1497,7 +1742,7 @@ usage(void)
 {
 	fprintf(stderr, "usage: fidelity [--quick] [--floor] [--paper] "
 	    "[--quantiles] [--open] [--delay-engine S] [--units F] "
-	    "[--engine-rate R] [--style N] "
+	    "[--engine-rate R] [--style N] [--tremor F] "
 	    "[--evaluation-seed N] [--train S] "
 	    "[--only tuning|selection|evaluation] "
 	    "[--look normalised|bearing|auto] [--detail GAIN] [--smooth N] "
@@ -1692,6 +1937,12 @@ main(int argc, char **argv)
 			if (end == argv[i] || *end != '\0' ||
 			    puppeteer_set_style(hand_style) != 0)
 				usage();
+		}
+		else if (strcmp(argv[i], "--tremor") == 0 && i + 1 < argc) {
+			hand_tremor = number_in(argv[i], argv[i + 1], 0, 10,
+			    "a factor", "");
+			puppeteer_set_tremor(hand_tremor);
+			i++;
 		}
 		else if (strcmp(argv[i], "--evaluation-seed") == 0 &&
 		    i + 1 < argc)

@@ -352,6 +352,8 @@ static const struct pup_style pup_styles[] = {
 	{ 0.7, 1.5, 0.7, 0.8, 1.2 },	/* quick and close */
 };
 static struct pup_style pup_style = { 1, 1, 1, 1, 1 };
+/* puppeteer_set_tremor(): the tremor's scale over the style's. */
+static double pup_tremor = 1;
 
 int
 puppeteer_set_style(int style)
@@ -360,6 +362,15 @@ puppeteer_set_style(int style)
 	    style >= (int)(sizeof pup_styles / sizeof pup_styles[0]))
 		return -1;
 	pup_style = pup_styles[style];
+	return 0;
+}
+
+int
+puppeteer_set_tremor(double scale)
+{
+	if (!(scale >= 0 && scale <= 10))
+		return -1;
+	pup_tremor = scale;
 	return 0;
 }
 
@@ -372,11 +383,11 @@ puppeteer_set_style(int style)
 #define HAND_TURN_MAX		(6.0 * pup_style.accel)
 #define HAND_MOTION_WINDOW	0.2	/* s over which motion is judged */
 /* sd of the tremor at rest, units */
-#define HAND_TREMOR_REST	(0.01 * pup_style.tremor)
+#define HAND_TREMOR_REST	(0.01 * pup_style.tremor * pup_tremor)
 /* more per unit/s of speed */
-#define HAND_TREMOR_MOVE	(0.004 * pup_style.tremor)
+#define HAND_TREMOR_MOVE	(0.004 * pup_style.tremor * pup_tremor)
 /* sd of the look tremor, rad */
-#define HAND_TREMOR_LOOK	(0.015 * pup_style.tremor)
+#define HAND_TREMOR_LOOK	(0.015 * pup_style.tremor * pup_tremor)
 #define HAND_TREMOR_TAU		0.1	/* tremor memory, s */
 #define HAND_WALL_GAP		0.5	/* the body keeps this off the walls */
 

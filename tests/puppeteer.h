@@ -140,6 +140,15 @@ enum puppeteer_kind {
 int puppeteer_set_style(int style);
 
 /*
+ * The hand's tremor times scale (0 to 10; 1 as the style has it, 0 none):
+ * a smooth demonstrator, so that jerk is judged where the puppeteer's
+ * shaking is not in the denominator.  The random stream is drawn the
+ * same whatever the scale, so the puppeteer moves as before beneath it.
+ * Lasts until changed; -1 if scale is out of range.
+ */
+int puppeteer_set_tremor(double scale);
+
+/*
  * The kind's lower-case name ("follower", "avoider", "circler", "lover",
  * "bully", "friend", "afraid"); "?" if out of range.
  */

@@ -18,7 +18,11 @@
 # again's score, a second take of the same puppeteer; LAG and R: the
 # shift in ms that best aligns the reaction's distance to the main
 # character with its puppeteer's, and their correlation there; then the
-# puppeteer again's), to OUT.  `compare` pairs two such panels set
+# puppeteer again's; then JERK, the engine's path jerk over its
+# puppeteer's, FLIGHT and PUPP_FLIGHT, the % of approaches the engine
+# and the puppeteer flee, and KEEP, the % of steps nearer than the
+# demonstrated distance against an approaching main character, "-" for
+# a kind that does not keep away), to OUT.  `compare` pairs two such panels set
 # by set: the mean sums, how many sets B scores lower on, the two-sided
 # sign test's p of that, the paired t of the change, and the same per
 # hand and per kind, with the paths each kind was named right on.  Choose on one panel (BASE 2000) and confirm on another
@@ -54,12 +58,20 @@ one_set() {
 	echo $? >"$dir/$name.rc"
 	# The lag (ms) and its correlation, the engine's and the again's,
 	# are in the table of the start; the scores in the summary after it.
+	# The flight shares (engine, puppeteer) and the keep-away share
+	# against an approach ("-" where not checked) in the flight table.
 	awk -v set="$name" '/^the start /{ t = 1; next }
 	    t && /^  kind /{ next }
 	    t && /^  [a-z]+ +[0-9]/{ lag[$1] = $7 " " $8 " " $9 " " $10 }
 	    t && /^$/{ t = 0 }
+	    /^flight /{ f = 1; next }
+	    f && /^  kind /{ next }
+	    f && /^  [a-z]+ +[0-9]/{ sub(/%/, "", $2); sub(/%/, "", $3)
+		sub(/%/, "", $9); fl[$1] = $2 " " $3 " " $9 }
+	    f && /^$/{ f = 0 }
 	    /^summary, /{ s = 1; next }
-	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3, lag[$1] }' \
+	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3, lag[$1],
+		$5, fl[$1] }' \
 	    "$dir/$name.out" >"$dir/$name.rows"
 }
 
@@ -132,25 +144,35 @@ read_panels='
 	    msg > "/dev/stderr"; failed = 1; exit 1 }
 	FNR == 1 { file++ }
 	{
-		if ((NF != 4 && NF != 9) || $3 !~ /^[0-9.]+$/ ||
-		    $4 !~ /^[0-9]+\/[0-9]+$/ || (NF == 9 &&
+		if ((NF != 4 && NF != 9 && NF != 13) || $3 !~ /^[0-9.]+$/ ||
+		    $4 !~ /^[0-9]+\/[0-9]+$/ || (NF >= 9 &&
 		    ($5 !~ /^[0-9.]+$/ || $6 !~ /^-?[0-9]+$/ ||
 		    $7 !~ /^-?[0-9.]+$/ || $8 !~ /^-?[0-9]+$/ ||
-		    $9 !~ /^-?[0-9.]+$/)))
+		    $9 !~ /^-?[0-9.]+$/)) || (NF == 13 &&
+		    ($10 !~ /^[0-9.]+$/ || $11 !~ /^[0-9]+$/ ||
+		    $12 !~ /^[0-9]+$/ || $13 !~ /^([0-9.]+|-)$/)))
 			bad("not \"SET KIND SCORE NAMED/PATHS" \
-			    " [AGAIN LAG R AGAIN_LAG AGAIN_R]\"")
+			    " [AGAIN LAG R AGAIN_LAG AGAIN_R" \
+			    " [JERK FLIGHT PUPP_FLIGHT KEEP]]\"")
 		if ((file, $1, $2) in score)
 			bad("set " $1 " kind " $2 " twice")
 		score[file, $1, $2] = $3 + 0
 		split($4, part, "/")
 		named[file, $1, $2] = part[1] + 0
 		paths[file, $1, $2] = part[2] + 0
-		if (NF == 9) {
+		if (NF >= 9) {
 			again[file, $1, $2] = $5 + 0
 			lag[file, $1, $2] = $6 + 0
 			r[file, $1, $2] = $7 + 0
 			again_lag[file, $1, $2] = $8 + 0
 			again_r[file, $1, $2] = $9 + 0
+		}
+		if (NF == 13) {
+			jerk[file, $1, $2] = $10 + 0
+			flight[file, $1, $2] = $11 + 0
+			pflight[file, $1, $2] = $12 + 0
+			if ($13 != "-")
+				keep[file, $1, $2] = $13 + 0
 		}
 		sum[file, $1] += $3
 		sets[file, $1] = 1
@@ -257,7 +279,9 @@ compare() {
 # scores, the engine's as times the again's, and the sets the engine
 # scores at or below the again on; then the median size of the lag, the
 # sets it is under 100 ms on (the issue's bound), and the mean
-# correlation it was read at, each the engine's and the again's.
+# correlation it was read at, each the engine's and the again's; and,
+# for a panel that kept them, the mean and worst path jerk over the
+# puppeteer's, the mean flight shares and the keep-away share.
 floor() {
 	[ $# -eq 1 ] || usage
 	readable "$1"
@@ -302,7 +326,23 @@ floor() {
 				again_under += al[n] < 100
 				sr += r[k]
 				sar += again_r[k]
+				if (k in jerk) {
+					nj++
+					sj += jerk[k]
+					wj = jerk[k] > wj ? jerk[k] : wj
+					sf += flight[k]
+					spf += pflight[k]
+					if (k in keep) {
+						nk2++
+						sk += keep[k]
+					}
+				}
 			}
+			jl[i] = sprintf("%-9s %4d %6.2f %6.2f %5.0f%% %5.0f%% %6s",
+			    kind[i], n, sj / (n ? n : 1), wj, sf / (n ? n : 1),
+			    spf / (n ? n : 1),
+			    nk2 ? sprintf("%5.1f%%", sk / nk2) : "-")
+			sj = wj = sf = spf = sk = nk2 = 0
 			printf "%-9s %4d %7.3f %7.3f %6.2f  %d\n", kind[i], n,
 			    e / n, a / n, (a > 0 ? e / a : 0), below
 			te += e / n
@@ -318,6 +358,12 @@ floor() {
 		    "median ms", "under 100 ms", "mean r"
 		for (i = 1; i <= nk; i++)
 			print lags[i]
+		if (!nj)
+			exit 0
+		printf "\n%-9s %4s %6s %6s %6s %6s %6s\n", "kind", "sets",
+		    "jerk", "worst", "flight", "pupp", "keep"
+		for (i = 1; i <= nk; i++)
+			print jl[i]
 	}' "$1"
 }
 
