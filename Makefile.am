@@ -29,7 +29,8 @@ libpmengine_la_SOURCES = \
 	src/engine/crowd.c \
 	src/engine/cast.c \
 	src/engine/tune.c \
-	src/engine/reaction.c
+	src/engine/reaction.c \
+	src/engine/policy.c
 
 lib_LTLIBRARIES = libpuppetmaster.la
 include_HEADERS = src/engine/puppetmaster.h

@@ -55,8 +55,9 @@ __wrap_free(void *p)
 	__real_free(p);
 }
 
+/* Train on a circler's demonstration with params.policy as given. */
 static void
-test_step_does_not_allocate(void **state)
+steps_do_not_allocate(int policy)
 {
 	enum { NT = 30 * 40, NI = 60 * 40 };
 	struct pm_pose *tm = malloc(NT * sizeof *tm);
@@ -64,12 +65,14 @@ test_step_does_not_allocate(void **state)
 	struct pm_pose *im = malloc(NI * sizeof *im);
 	struct pm_behavior *b;
 	struct pm_synth *s, *probe;
+	struct pm_params par;
 
-	(void)state;
+	pm_params_default(&par);
+	par.policy = policy;
 	path_wander(tm, NT, 40, 100, 60, 1);
 	puppeteer_react(PUP_CIRCLER, tm, NT, 40, NULL, 2, tr);
 	path_wander(im, NI, 40, 100, 60, 3);
-	assert_int_equal(pm_behavior_new(&b, tm, tr, NT, NULL), PM_OK);
+	assert_int_equal(pm_behavior_new(&b, tm, tr, NT, &par), PM_OK);
 	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
 
 	/* The wrap is in place: the engine's allocations are counted. */
@@ -116,11 +119,27 @@ test_step_does_not_allocate(void **state)
 	free(im);
 }
 
+static void
+test_step_does_not_allocate(void **state)
+{
+	(void)state;
+	steps_do_not_allocate(0);
+}
+
+/* The learnt policy (params.policy 1) keeps its rings from the start. */
+static void
+test_policy_step_does_not_allocate(void **state)
+{
+	(void)state;
+	steps_do_not_allocate(1);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(test_step_does_not_allocate),
+		cmocka_unit_test(test_policy_step_does_not_allocate),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

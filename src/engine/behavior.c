@@ -43,6 +43,7 @@ pm_behavior_free(struct pm_behavior *b)
 	free(b->skipped);
 	free(b->react_fwd);
 	free(b->react_left);
+	pm_policy_free(&b->pol);
 	free(b);
 }
 
@@ -491,6 +492,8 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 	if (count_skipped(b, skip) != 0)
 		goto fail;
 	if (make_detail(b, mdir) != 0)
+		goto fail;
+	if (p->policy == 1 && pm_policy_build(b, main, reactor, skip) != 0)
 		goto fail;
 
 	free(um);

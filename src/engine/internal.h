@@ -116,6 +116,57 @@ pm_pose_scaled(const struct pm_pose *p, double f)
 	return q;
 }
 
+/*
+ * policy.c: the reaction learnt as a policy (params.policy).  Per
+ * training row, PM_POLICY_FEATS state features, already over their
+ * spread (scale), and the action: the next step in the frame from the
+ * reactor to the main character, and the looks generation may use.
+ */
+#define PM_POLICY_FEATS	9
+enum {
+	PM_POLICY_ALONG,	/* the step towards the main, units */
+	PM_POLICY_LEFT,		/* and to its left */
+	PM_POLICY_BEAR,		/* the next look less the way to the main */
+	PM_POLICY_NLOOK,	/* ... less its own heading */
+	PM_POLICY_RLOOK,	/* ... less the main's look */
+	PM_POLICY_DIST,		/* the row's distance to the main */
+	PM_POLICY_OK,		/* 1 if the row can be chosen */
+	PM_POLICY_ACTS
+};
+struct pm_policy {
+	size_t rows;
+	int span;			/* rows the velocities are taken over */
+	float scale[PM_POLICY_FEATS];	/* 1 / spread of each feature */
+	float *feat;			/* rows x PM_POLICY_FEATS */
+	float *act;			/* rows x PM_POLICY_ACTS */
+};
+
+/* What a live reactor keeps for it: the last poses, the last source. */
+struct pm_policy_live {
+	long cap, count;
+	struct pm_pose *m, *r;		/* rings of cap poses */
+	long src;			/* row played last, -1 none */
+	double lx, ly;			/* the wanted look, eased */
+};
+
+struct pm_behavior;
+int pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
+    const struct pm_pose *reactor, const unsigned char *skip);
+void pm_policy_free(struct pm_policy *t);
+int pm_policy_live_init(struct pm_policy_live *l,
+    const struct pm_behavior *b);
+void pm_policy_live_free(struct pm_policy_live *l);
+/*
+ * The reactor's pose this step, main m now and reactor r as committed
+ * last; *src gets the training row played.  Nothing is kept until
+ * pm_policy_commit() with the poses the step ended at.
+ */
+struct pm_pose pm_policy_propose(struct pm_policy_live *l,
+    const struct pm_behavior *b, const struct pm_pose *m,
+    const struct pm_pose *r, long *src);
+void pm_policy_commit(struct pm_policy_live *l, const struct pm_pose *m,
+    const struct pm_pose *r, long src);
+
 struct pm_behavior {
 	struct pm_params p;
 	size_t n;			/* training rows */
@@ -167,6 +218,7 @@ struct pm_behavior {
 	float *react_fwd, *react_left;	/* the reactor relative to the main
 					   character react_rows before, in
 					   its frame then: the targets */
+	struct pm_policy pol;		/* params.policy 1 only */
 };
 
 /*

@@ -93,6 +93,8 @@ static const struct pm_param_info params[] = {
 	    "units: a target on the main's frame goes at its place's live pace; 0 is off"),
 	D(jump_ahead, 0.1, 0, 0, 1,
 	    "s: a jump to a near world-kept target enters where it goes on; 0 off"),
+	I(policy, 0, 0, 0, 1,
+	    "0 matches windows (the paper); 1 plays the learnt policy's nearest state"),
 };
 
 #undef D

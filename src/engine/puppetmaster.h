@@ -265,6 +265,18 @@ struct pm_params {
 				   PM_AHEAD_FOLLOW) within PM_AHEAD_NEAR
 				   units of the main character; 0 = off
 				   (0.1; paper 0; after 0.7.0) */
+	int policy;		/* how a step's reaction is chosen: 0 the
+				   paper's matching of windows of the
+				   reactor's past; 1 a policy learnt from the
+				   demonstration: the training state nearest
+				   the live one (the distance to the main
+				   character, its velocity and facing and
+				   the reactor's own velocity, in the frame
+				   from the reactor to it) plays its next
+				   step, and its source plays on while it
+				   stays near the nearest; the matching's
+				   parameters are then unused (0; paper 0;
+				   after 0.7.0) */
 };
 
 /*

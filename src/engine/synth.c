@@ -51,6 +51,8 @@ struct pm_synth {
 
 	struct pm_pose pending_main;	/* between propose and commit */
 	long pending_src;
+
+	struct pm_policy_live pol;	/* params.policy 1 */
 };
 
 void
@@ -67,6 +69,7 @@ pm_synth_free(struct pm_synth *s)
 	free(s->raw);
 	free(s->look);
 	free(s->past);
+	pm_policy_live_free(&s->pol);
 	free(s);
 }
 
@@ -98,7 +101,8 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	    s->past == NULL ||
 	    pm_situation_init(&s->sit, b->n, b->p.window,
 	    !b->p.plain_search && (size_t)cap * b->n <= PM_PAIRS_MAX) != 0 ||
-	    pm_coherence_init(&s->coh, cap) != 0) {
+	    pm_coherence_init(&s->coh, cap) != 0 ||
+	    pm_policy_live_init(&s->pol, b) != 0) {
 		pm_synth_free(s);
 		return PM_ERR_NOMEM;
 	}
@@ -445,6 +449,19 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 		info->mode = PM_MODE_START;
 		info->situation = 0;
 		info->coherence = -1;
+	} else if (s->b->p.policy == 1) {
+		long last = s->pol.src;
+
+		r = pm_policy_propose(&s->pol, s->b, &m, &s->reactor_now, &src);
+		/* A source played on is the policy's coherence. */
+		info->mode = last >= 0 && src == last + 1 ? PM_MODE_COHERENCE :
+		    PM_MODE_SITUATION;
+		info->situation = 0;
+		info->coherence = -1;
+		if (info->mode == PM_MODE_COHERENCE)
+			s->n_coherence++;
+		else
+			s->n_situation++;
 	} else {
 		src = best_match(s, info);
 		if (is_jump(s, src))
@@ -470,6 +487,7 @@ pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
 	if (!(isfinite(r.x) && isfinite(r.y) && isfinite(r.dir)))
 		r = s->h.count > 0 ? s->reactor_now : s->pending_main;
 	history_push(s, &s->pending_main, &r, s->pending_src);
+	pm_policy_commit(&s->pol, &s->pending_main, &r, s->pending_src);
 }
 
 void

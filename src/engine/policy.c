@@ -1,0 +1,358 @@
+/* SPDX-License-Identifier: ISC */
+/*
+ * policy.c - the reaction as a policy learnt from the demonstration
+ * (params.policy 1), beside the paper's matching of windows.
+ *
+ * The state is what sets a reaction off, seen from the reactor: its
+ * distance to the main character (log-scaled), the main character's
+ * velocity and facing in the frame from the reactor to it, and the
+ * reactor's own velocity in that frame, now and a moment before.  The
+ * action is the reactor's next step in that frame, and its look.  Each
+ * step plays the action of the training state nearest the live one
+ * (features scaled by the take's spread, as Motion Fields and motion
+ * matching do), or goes on with the source it played last while that
+ * stays within PM_POLICY_KEEP of the nearest: one source played on keeps
+ * what a single state cannot show (a bully's wait before its charge, a
+ * zigzag's phase) and the demonstrator's spread of speeds, where a blend
+ * of neighbours averages them away.
+ *
+ * Training row i pairs the main character at i + 1 with the reactor at
+ * i, so that live, the main character's pose of this step and the
+ * reactor's of the last make the state the step answers.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include "internal.h"
+
+/* What a state is made of, in the frame from the reactor to the main. */
+enum {
+	F_DIST,			/* log(1 + distance) */
+	F_MAIN_ALONG,		/* the main's velocity away from the reactor */
+	F_MAIN_LEFT,		/* and across */
+	F_FACE_COS,		/* the main's look: 1 = at the reactor */
+	F_FACE_SIN,
+	F_OWN_ALONG,		/* the reactor's velocity towards the main */
+	F_OWN_LEFT,
+	F_PAST_ALONG,		/* the same, a span before */
+	F_PAST_LEFT,
+	F_COUNT
+};
+_Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
+
+/* Least spreads, so that a feature that hardly varies is not all. */
+#define MIN_SPREAD_LOG		0.05	/* log units */
+#define MIN_SPREAD_SPEED	0.25	/* units/s */
+#define MIN_SPREAD_FACE		0.05
+
+/* s: the span velocities are taken over, and the past one before it. */
+#define PM_POLICY_SPAN		0.1
+
+/* A source plays on while its distance is at most this times the best. */
+#define PM_POLICY_KEEP		1.2
+
+/*
+ * 1/s: a step goes towards the main character by this share a second of
+ * how much farther it is than its row was, drawn in by PM_POLICY_NEAR /
+ * (PM_POLICY_NEAR + distance): the row's step alone let a follower
+ * drift off the distance it kept (on panel 2000's first 8 sets the sum
+ * 1.42 without, 1.20 with; 8/s or no drawing in gave the avoider and
+ * the afraid jerk).
+ */
+#define PM_POLICY_PULL		4.0
+#define PM_POLICY_NEAR		8.0	/* units */
+
+/* s: the time constant the wanted look eases with. */
+#define PM_POLICY_LOOK_EASE	0.05
+
+/* Rows of the span, at least 1. */
+static int
+span_rows(double rate)
+{
+	long h = lround(PM_POLICY_SPAN * rate);
+
+	return h < 1 ? 1 : (int)h;
+}
+
+/* (x, y) turned into the frame at angle a: along it, and to its left. */
+static void
+into_frame(double a, double x, double y, double *along, double *left)
+{
+	double c = cos(a), s = sin(a);
+
+	*along = c * x + s * y;
+	*left = -s * x + c * y;
+}
+
+/*
+ * The state of main poses m (now, and span rows before) and reactor
+ * poses r (now, a span and two before), h rows a span, into f.
+ */
+static void
+state_of(const struct pm_pose *m_now, const struct pm_pose *m_then,
+    const struct pm_pose *r_now, const struct pm_pose *r_then,
+    const struct pm_pose *r_before, int h, double f[F_COUNT])
+{
+	double dx = m_now->x - r_now->x, dy = m_now->y - r_now->y;
+	double a = atan2(dy, dx), face;
+
+	f[F_DIST] = log1p(sqrt(dx * dx + dy * dy));
+	into_frame(a, (m_now->x - m_then->x) / h, (m_now->y - m_then->y) / h,
+	    &f[F_MAIN_ALONG], &f[F_MAIN_LEFT]);
+	face = m_now->dir - (a + PM_PI);
+	f[F_FACE_COS] = cos(face);
+	f[F_FACE_SIN] = sin(face);
+	into_frame(a, (r_now->x - r_then->x) / h, (r_now->y - r_then->y) / h,
+	    &f[F_OWN_ALONG], &f[F_OWN_LEFT]);
+	into_frame(a, (r_then->x - r_before->x) / h,
+	    (r_then->y - r_before->y) / h, &f[F_PAST_ALONG], &f[F_PAST_LEFT]);
+}
+
+void
+pm_policy_free(struct pm_policy *t)
+{
+	free(t->feat);
+	free(t->act);
+	t->feat = NULL;
+	t->act = NULL;
+}
+
+/* Whether rows from .. to of the demonstration hold no skipped row. */
+static int
+rows_whole(const unsigned char *skip, size_t from, size_t to)
+{
+	if (skip == NULL)
+		return 1;
+	for (size_t i = from; i <= to; i++)
+		if (skip[i])
+			return 0;
+	return 1;
+}
+
+int
+pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
+    const struct pm_pose *reactor, const unsigned char *skip)
+{
+	struct pm_policy *t = &b->pol;
+	int h = span_rows(b->p.rate);
+	size_t n = b->n, rows = 0;
+	double sum[F_COUNT] = { 0 }, sum2[F_COUNT] = { 0 };
+	const double least[F_COUNT] = { MIN_SPREAD_LOG,
+	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate,
+	    MIN_SPREAD_FACE, MIN_SPREAD_FACE,
+	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate,
+	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate };
+
+	t->span = h;
+	t->rows = n;
+	t->feat = malloc(n * F_COUNT * sizeof *t->feat);
+	t->act = malloc(n * PM_POLICY_ACTS * sizeof *t->act);
+	if (t->feat == NULL || t->act == NULL)
+		return -1;
+	for (size_t i = 0; i < n; i++) {
+		float *f = &t->feat[i * F_COUNT], *a = &t->act[i *
+		    PM_POLICY_ACTS];
+		double s[F_COUNT], ux, uy;
+
+		/* A row with no whole state or next step is never chosen. */
+		a[PM_POLICY_OK] = 0;
+		for (int d = 0; d < F_COUNT; d++)
+			f[d] = 0;
+		if (i < (size_t)(2 * h) || i + 1 >= n ||
+		    !rows_whole(skip, i - (size_t)(2 * h), i + 1))
+			continue;
+		state_of(&main[i + 1], &main[i + 1 - (size_t)h], &reactor[i],
+		    &reactor[i - (size_t)h], &reactor[i - (size_t)(2 * h)], h,
+		    s);
+		for (int d = 0; d < F_COUNT; d++) {
+			f[d] = (float)s[d];
+			sum[d] += s[d];
+			sum2[d] += s[d] * s[d];
+		}
+		ux = main[i + 1].x - reactor[i].x;
+		uy = main[i + 1].y - reactor[i].y;
+		{
+			double along, left;
+
+			into_frame(atan2(uy, ux), reactor[i + 1].x -
+			    reactor[i].x, reactor[i + 1].y - reactor[i].y,
+			    &along, &left);
+			a[PM_POLICY_ALONG] = (float)along;
+			a[PM_POLICY_LEFT] = (float)left;
+		}
+		a[PM_POLICY_BEAR] = b->bear_look[i + 1];
+		a[PM_POLICY_NLOOK] = b->coh[PM_COH_NLOOK][i + 1];
+		a[PM_POLICY_RLOOK] = b->sit[PM_SIT_LOOK][i + 1];
+		a[PM_POLICY_DIST] = (float)sqrt(ux * ux + uy * uy);
+		a[PM_POLICY_OK] = 1;
+		rows++;
+	}
+	/* Each feature over its spread: a unit is a typical variation. */
+	for (int d = 0; d < F_COUNT; d++) {
+		double mean = rows > 0 ? sum[d] / (double)rows : 0;
+		double var = rows > 0 ? sum2[d] / (double)rows - mean * mean : 0;
+		double sd = sqrt(var > 0 ? var : 0);
+
+		t->scale[d] = (float)(1 / (sd > least[d] ? sd : least[d]));
+	}
+	for (size_t i = 0; i < n; i++)
+		for (int d = 0; d < F_COUNT; d++)
+			t->feat[i * F_COUNT + d] *= t->scale[d];
+	return 0;
+}
+
+int
+pm_policy_live_init(struct pm_policy_live *l, const struct pm_behavior *b)
+{
+	l->cap = 2 * span_rows(b->p.rate) + 1;
+	l->count = 0;
+	l->src = -1;
+	l->lx = l->ly = 0;
+	l->m = malloc((size_t)l->cap * sizeof *l->m);
+	l->r = malloc((size_t)l->cap * sizeof *l->r);
+	return l->m == NULL || l->r == NULL ? -1 : 0;
+}
+
+void
+pm_policy_live_free(struct pm_policy_live *l)
+{
+	free(l->m);
+	free(l->r);
+}
+
+/* The pose `back` steps before the newest of ring p (or the oldest). */
+static const struct pm_pose *
+ring_back(const struct pm_policy_live *l, const struct pm_pose *p, long back)
+{
+	if (back > l->count - 1)
+		back = l->count - 1;
+	return &p[(l->count - 1 - back) % l->cap];
+}
+
+/* Squared distance of row j's state to q, or more than bound. */
+static float
+row_distance(const float *f, const float *q, float bound)
+{
+	float d = 0;
+
+	for (int k = 0; k < F_COUNT; k++) {
+		float e = f[k] - q[k];
+
+		d += e * e;
+		if (d > bound)
+			break;
+	}
+	return d;
+}
+
+/*
+ * The row to play: the one whose state is nearest q, or the row after
+ * the last one played while its state stays within PM_POLICY_KEEP of
+ * that nearest distance.
+ */
+static long
+choose(const struct pm_policy *t, long last, const float *q)
+{
+	const float keep2 = (float)(PM_POLICY_KEEP * PM_POLICY_KEEP);
+	float best = INFINITY, dc = INFINITY;
+	long j = -1, c = last >= 0 ? last + 1 : -1;
+
+	if (c >= 0 && (size_t)c < t->rows &&
+	    t->act[(size_t)c * PM_POLICY_ACTS + PM_POLICY_OK] != 0) {
+		dc = row_distance(&t->feat[(size_t)c * F_COUNT], q, INFINITY);
+		best = dc;
+		j = c;
+	} else
+		c = -1;
+	for (size_t i = 0; i < t->rows; i++) {
+		float d;
+
+		if (t->act[i * PM_POLICY_ACTS + PM_POLICY_OK] == 0)
+			continue;
+		d = row_distance(&t->feat[i * F_COUNT], q, best);
+		if (d < best) {
+			best = d;
+			j = (long)i;
+		}
+	}
+	if (c >= 0 && dc <= keep2 * best)
+		return c;
+	return j;
+}
+
+struct pm_pose
+pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
+    const struct pm_pose *m, const struct pm_pose *r, long *src)
+{
+	const struct pm_policy *t = &b->pol;
+	int h = t->span;
+	double s[F_COUNT], dx, dy, a, want, turn, step, along, dist, ease;
+	float q[F_COUNT];
+	const float *act;
+	struct pm_pose out = *r;
+	long j;
+
+	/* m is this step's, not in the ring yet; r is the ring's newest. */
+	state_of(m, ring_back(l, l->m, h - 1), r, ring_back(l, l->r, h),
+	    ring_back(l, l->r, 2 * h), h, s);
+	for (int d = 0; d < F_COUNT; d++)
+		q[d] = (float)(s[d] * t->scale[d]);
+	j = choose(t, l->src, q);
+	*src = j;
+	if (j < 0)
+		return out;
+	act = &t->act[(size_t)j * PM_POLICY_ACTS];
+	/*
+	 * The row's step, turned from its frame into the live one, and
+	 * drawn to the distance the row kept.  Nothing is blended at a
+	 * change of source: blending a tenth of a second made every kind
+	 * sluggish (panel 2000's first 8 sets: 1.77 against 1.45).
+	 */
+	a = atan2(m->y - r->y, m->x - r->x);
+	dist = hypot(m->y - r->y, m->x - r->x);
+	along = act[PM_POLICY_ALONG] + PM_POLICY_PULL / b->p.rate * (dist -
+	    act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR + dist);
+	dx = cos(a) * along - sin(a) * act[PM_POLICY_LEFT];
+	dy = sin(a) * along + cos(a) * act[PM_POLICY_LEFT];
+	out.x = r->x + dx;
+	out.y = r->y + dy;
+	step = sqrt(dx * dx + dy * dy);
+
+	/* The look as the demonstration held it, turning no faster. */
+	if (b->look_mode == PM_LOOK_BEARING)
+		want = atan2(m->y - out.y, m->x - out.x) + act[PM_POLICY_BEAR];
+	else if (step > b->still_step)
+		want = atan2(dy, dx) + act[PM_POLICY_NLOOK];
+	else
+		want = m->dir + act[PM_POLICY_RLOOK];
+	/*
+	 * Eased: each source's look is its own, and a change of source
+	 * turned the look by a flick (look jitter 1.2-3.1 times the
+	 * puppeteers' on the selection paths; 0.3-1.2 eased).
+	 */
+	ease = l->lx == 0 && l->ly == 0 ? 1 :
+	    1 - exp(-1 / (PM_POLICY_LOOK_EASE * b->p.rate));
+	l->lx += ease * (cos(want) - l->lx);
+	l->ly += ease * (sin(want) - l->ly);
+	if (l->lx * l->lx + l->ly * l->ly > 1e-12)
+		want = atan2(l->ly, l->lx);
+	turn = pm_wrap(want - r->dir);
+	if (turn > b->turn_step)
+		turn = b->turn_step;
+	else if (turn < -b->turn_step)
+		turn = -b->turn_step;
+	out.dir = pm_wrap(r->dir + turn);
+	return out;
+}
+
+void
+pm_policy_commit(struct pm_policy_live *l, const struct pm_pose *m,
+    const struct pm_pose *r, long src)
+{
+	long slot = l->count % l->cap;
+
+	l->m[slot] = *m;
+	l->r[slot] = *r;
+	l->count++;
+	l->src = src;
+}
