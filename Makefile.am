@@ -169,6 +169,7 @@ UNIT_TESTS = \
 	tests/test-behaviour \
 	tests/test-units \
 	tests/test-reaction \
+	tests/test-policy \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
@@ -286,6 +287,9 @@ tests_test_units_LDADD = $(TEST_LIBS)
 tests_test_reaction_SOURCES = tests/test-reaction.c tests/puppeteer.c tests/puppeteer.h
 tests_test_reaction_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_reaction_LDADD = $(TEST_LIBS)
+tests_test_policy_SOURCES = tests/test-policy.c tests/puppeteer.c tests/puppeteer.h
+tests_test_policy_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_policy_LDADD = $(TEST_LIBS)
 tests_test_trim_SOURCES = tests/test-trim.c
 tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_trim_LDADD = $(TEST_LIBS)

@@ -1,0 +1,236 @@
+/* SPDX-License-Identifier: ISC */
+/*
+ * test-policy.c - the reaction policy learnt from a demonstration
+ * (params.policy 1), through the public API: an avoider taught by a
+ * demonstrator who fled steps away when a main character comes at it,
+ * and keeps the distance it was shown; the same input gives the same
+ * output.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "engine/puppetmaster.h"
+#include "puppeteer.h"
+
+#define RATE	40.0
+#define TRAIN_S	60.0
+#define PLAY_S	20.0
+#define WALK	8.0	/* units/s: the main character coming at it */
+#define WARM_S	2.0	/* s left out, as the fidelity benchmark does */
+
+/* An avoider's demonstration, trained with params.policy as given. */
+static struct pm_behavior *
+avoider(int policy, double *nearest)
+{
+	size_t n = (size_t)(TRAIN_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
+	struct pm_behavior *b;
+	struct pm_params p;
+
+	assert_non_null(m);
+	assert_non_null(r);
+	pm_params_default(&p);
+	p.policy = policy;
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
+	puppeteer_react(PUP_AVOIDER, m, n, RATE, NULL, 10001, r);
+	*nearest = INFINITY;
+	for (size_t i = (size_t)(WARM_S * RATE); i < n; i++)
+		*nearest = fmin(*nearest, hypot(r[i].x - m[i].x,
+		    r[i].y - m[i].y));
+	assert_int_equal(pm_behavior_new(&b, m, r, n, &p), PM_OK);
+	free(m);
+	free(r);
+	return b;
+}
+
+/*
+ * Play b for PLAY_S on the stage against a main character at the
+ * centre, standing (walk 0) or walking at the reactor (1); m and r get
+ * the poses.
+ */
+static void
+play(const struct pm_behavior *b, int walk, struct pm_pose *m,
+    struct pm_pose *r, size_t n)
+{
+	struct pm_cast *c;
+	struct pm_step_info info;
+
+	assert_int_equal(pm_cast_new(&c, 1, PUP_STAGE_W, PUP_STAGE_H, 0),
+	    PM_OK);
+	assert_int_equal(pm_cast_add(c, b, NULL), PM_OK);
+	m[0] = (struct pm_pose){ PUP_STAGE_W / 2, PUP_STAGE_H / 2, 0 };
+	for (size_t i = 0; i < n; i++) {
+		if (i > 0) {
+			double dx = r[i - 1].x - m[i - 1].x;
+			double dy = r[i - 1].y - m[i - 1].y, d = hypot(dx, dy);
+
+			m[i] = m[i - 1];
+			if (walk && d > 1) {
+				m[i].x += WALK / RATE * dx / d;
+				m[i].y += WALK / RATE * dy / d;
+				m[i].dir = atan2(dy, dx);
+			}
+		}
+		pm_cast_step(c, &m[i], &r[i], &info);
+	}
+	pm_cast_free(c);
+}
+
+/*
+ * Flight, as the fidelity benchmark counts it: of the steps after the
+ * first seconds with the main character within NEAR, the share on which
+ * the reactor steps away faster than RUN (over SPAN steps); standing,
+ * *still gets its mean speed away.
+ */
+#define NEAR	32.0	/* units */
+#define RUN	10.0	/* units/s */
+#define SPAN	4	/* steps */
+static double
+flight(const struct pm_pose *m, const struct pm_pose *r, size_t n,
+    double *still)
+{
+	size_t near = 0, fled = 0, from = (size_t)(WARM_S * RATE);
+
+	*still = 0;
+	for (size_t i = from; i < n; i++) {
+		double ux = r[i - SPAN].x - m[i - SPAN].x;
+		double uy = r[i - SPAN].y - m[i - SPAN].y, d = hypot(ux, uy);
+		double away = d > 1e-6 ? RATE / SPAN * ((r[i].x -
+		    r[i - SPAN].x) * ux + (r[i].y - r[i - SPAN].y) * uy) / d : 0;
+
+		*still += away / (double)(n - from);
+		if (d < NEAR) {
+			near++;
+			fled += away > RUN;
+		}
+	}
+	return near > 0 ? (double)fled / (double)near : 0;
+}
+
+/* The share of steps after the first seconds nearer than d. */
+static double
+nearer(const struct pm_pose *m, const struct pm_pose *r, size_t n, double d)
+{
+	size_t near = 0, from = (size_t)(WARM_S * RATE);
+
+	for (size_t i = from; i < n; i++)
+		near += hypot(r[i].x - m[i].x, r[i].y - m[i].y) < d;
+	return (double)near / (double)(n - from);
+}
+
+/*
+ * Approached, the avoider runs from it on a good share of the steps it
+ * is within reach, as its demonstrator did; with the main character
+ * standing it hardly moves away at all.  The paper's matching (policy
+ * 0) on the same take waits to be caught: it runs on fewer.
+ */
+static void
+test_flees_when_approached(void **state)
+{
+	size_t n = (size_t)(PLAY_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
+	double d, still[2], away, share[2];
+
+	(void)state;
+	for (int policy = 0; policy < 2; policy++) {
+		struct pm_behavior *b = avoider(policy, &d);
+
+		play(b, 0, m, r, n);
+		flight(m, r, n, &still[policy]);
+		play(b, 1, m, r, n);
+		share[policy] = flight(m, r, n, &away);
+		pm_behavior_free(b);
+	}
+	print_message("runs on %.0f%% of the steps within reach (matching "
+	    "%.0f%%); away %.2f units/s from a standing main character\n",
+	    100 * share[1], 100 * share[0], still[1]);
+	assert_true(share[1] >= 0.3);
+	assert_true(fabs(still[1]) < 2);
+	assert_true(share[0] < share[1] - 0.1);
+	free(m);
+	free(r);
+}
+
+/*
+ * The demonstration never came nearer than D after its first seconds:
+ * nor does the policy, standing or approached, on more than a few
+ * steps.  The paper's matching (policy 0) was caught on most of them.
+ */
+static void
+test_keeps_its_distance(void **state)
+{
+	size_t n = (size_t)(PLAY_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
+	double share[2][2], d;
+
+	(void)state;
+	for (int policy = 0; policy < 2; policy++) {
+		struct pm_behavior *b = avoider(policy, &d);
+
+		for (int walk = 0; walk < 2; walk++) {
+			play(b, walk, m, r, n);
+			share[policy][walk] = nearer(m, r, n, d);
+		}
+		pm_behavior_free(b);
+	}
+	print_message("nearer than %.1f: matching %.0f%% standing, %.0f%% "
+	    "approached; policy %.0f%%, %.0f%%\n", d, 100 * share[0][0],
+	    100 * share[0][1], 100 * share[1][0], 100 * share[1][1]);
+	assert_true(d > 10);
+	assert_true(share[1][0] <= 0.05);
+	assert_true(share[1][1] <= 0.25);
+	/* The check can tell: the matching is caught. */
+	assert_true(share[0][1] > 0.5);
+	free(m);
+	free(r);
+}
+
+/* The same take and path give the same poses, reactor by reactor. */
+static void
+test_deterministic(void **state)
+{
+	size_t n = (size_t)(PLAY_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m);
+	struct pm_pose *r[2] = { malloc(n * sizeof **r), malloc(n * sizeof **r) };
+	double d;
+
+	(void)state;
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 77);
+	for (int k = 0; k < 2; k++) {
+		struct pm_behavior *b = avoider(1, &d);
+		struct pm_synth *s;
+		struct pm_step_info info;
+
+		assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+		for (size_t i = 0; i < n; i++)
+			pm_synth_step(s, &m[i], &r[k][i], &info);
+		pm_synth_free(s);
+		pm_behavior_free(b);
+	}
+	assert_memory_equal(r[0], r[1], n * sizeof *r[0]);
+	/* And it moved: a reactor that stood still is deterministic too. */
+	assert_true(hypot(r[0][n - 1].x - r[0][0].x,
+	    r[0][n - 1].y - r[0][0].y) > 1);
+	free(r[0]);
+	free(r[1]);
+	free(m);
+}
+
+int
+main(void)
+{
+	const struct CMUnitTest tests[] = {
+		cmocka_unit_test(test_flees_when_approached),
+		cmocka_unit_test(test_keeps_its_distance),
+		cmocka_unit_test(test_deterministic),
+	};
+
+	return cmocka_run_group_tests(tests, NULL, NULL);
+}
