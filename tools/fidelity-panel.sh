@@ -59,7 +59,8 @@ one_set() {
 	# The lag (ms) and its correlation, the engine's and the again's,
 	# are in the table of the start; the scores in the summary after it.
 	# The flight shares (engine, puppeteer) and the keep-away share
-	# against an approach ("-" where not checked) in the flight table.
+	# against an approach ("-" where not checked) in the flight table;
+	# a benchmark from before it had one gives the 9 fields alone.
 	awk -v set="$name" '/^the start /{ t = 1; next }
 	    t && /^  kind /{ next }
 	    t && /^  [a-z]+ +[0-9]/{ lag[$1] = $7 " " $8 " " $9 " " $10 }
@@ -70,8 +71,8 @@ one_set() {
 		sub(/%/, "", $9); fl[$1] = $2 " " $3 " " $9 }
 	    f && /^$/{ f = 0 }
 	    /^summary, /{ s = 1; next }
-	    s && /^  [a-z]+ +[0-9]/{ print set, $1, $2, $(NF - 1), $3, lag[$1],
-		$5, fl[$1] }' \
+	    s && /^  [a-z]+ +[0-9]/{ x = ($1 in fl) ? " " $5 " " fl[$1] : ""
+		print set, $1, $2, $(NF - 1), $3, lag[$1] x }' \
 	    "$dir/$name.out" >"$dir/$name.rows"
 }
 
