@@ -34,6 +34,44 @@ awk '/^  kind .*stretch/ { t = 1; next }
 	print "again jerk " $5; bad = 1 }
     END { exit bad }' "$TMP/out" >"$TMP/why" && ok || fail "$(cat "$TMP/why")"
 
+# Flight and keep-away measure: the puppeteer avoider and afraid run
+# from an approach on a good share of the steps they are within reach,
+# and, shown a demonstration that kept away, keep away (D shown, hardly
+# a step nearer, standing or approached); kinds that do not keep away
+# are not checked.  Without tremor (--tremor 0) the puppeteers are
+# smooth, and the engine's path jerk, no longer over a shaky hand's,
+# is above theirs where with tremor it was below: the follower 0.97
+# with tremor, 2.06 without.
+begin fidelity-flight-keep-away
+run "$TOP_BUILDDIR/tests/fidelity" --quick --tremor 0
+awk '/^flight / { t = 1; next }
+    t && /^  kind / { next }
+    t && NF == 0 { t = 0 }
+    t { seen++; sub(/%/, "", $3); sub(/%/, "", $8); sub(/%/, "", $10) }
+    t && ($1 == "avoider" || $1 == "afraid") &&
+	!($3 + 0 > 30 && $6 + 0 > 10 && $8 + 0 < 5 && $10 + 0 < 20) {
+	print $1 ": flight " $3 "%, D " $6 ", nearer " $8 "% " $10 "%"
+	bad = 1 }
+    t && $1 == "follower" && $6 != "-" { print "follower checked"; bad = 1 }
+    END { if (seen != 7) { print seen " rows"; bad = 1 }; exit bad }' \
+    "$TMP/quick" >"$TMP/why"
+jerk() {
+	awk '$1 == "follower" { t = 1 } t && /^  path jerk ratio/ {
+	    print $4; exit }' "$1"
+}
+if [ $rc -ne 0 ]; then
+	fail "--tremor 0: rc $rc: $(cat "$TMP/err")"
+elif [ -s "$TMP/why" ]; then
+	fail "$(cat "$TMP/why")"
+elif ! grep -q '^== tuning paths: .*, tremor x 0$' "$TMP/out"; then
+	fail "header: $(grep '^==' "$TMP/out")"
+elif ! awk -v a="$(jerk "$TMP/quick")" -v b="$(jerk "$TMP/out")" \
+    'BEGIN { exit !(a < 1.1 && b > 1.5) }'; then
+	fail "follower jerk $(jerk "$TMP/quick") with tremor, $(jerk "$TMP/out") without"
+else
+	ok
+fi
+
 # The response measure measures: the puppeteer again answers the main
 # character's approach when the puppeteer does (within 60 ms, strongly
 # correlated) for the follower, the circler and the lover.
