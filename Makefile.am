@@ -3,7 +3,8 @@
 # data, the manuals and the tests.
 
 AM_CFLAGS = $(PM_CFLAGS) $(WARN_CFLAGS)
-AM_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"'
+AM_CPPFLAGS = $(PM_CPPFLAGS) -I$(srcdir)/src -DPM_DATADIR='"$(pkgdatadir)"' \
+	$(CMOCKA_CFLAGS)
 
 # The engine: no I/O, no curses, no globals.  libpuppetmaster, shared
 # and static, with its header and pkg-config file, so games and robots
@@ -163,7 +164,16 @@ endif
 TESTS += $(SHELL_TESTS)
 check_PROGRAMS += tests/make-takes
 
+# The tests' helpers, built once: the scripted puppeteer, and what the
+# cmocka tests share.
+check_LIBRARIES = tests/libpuppeteer.a
+tests_libpuppeteer_a_SOURCES = tests/puppeteer.c tests/puppeteer.h
+TEST_HELPERS = tests/libpuppeteer.a
+
 if HAVE_CMOCKA
+check_LIBRARIES += tests/libtestutil.a
+tests_libtestutil_a_SOURCES = tests/testutil.c tests/testutil.h
+TEST_HELPERS += tests/libtestutil.a
 UNIT_TESTS = \
 	tests/test-search \
 	tests/test-take \
@@ -190,32 +200,17 @@ UNIT_TESTS = \
 if HAVE_LIBLO
 UNIT_TESTS += tests/test-tuio
 TESTS += tests/tuio-oscsend.sh
-tests_test_tuio_SOURCES = tests/test-tuio.c
-tests_test_tuio_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
-tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
-	$(GPIOD_LIBS)
+tests_test_tuio_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
 endif
 UNIT_TESTS += tests/test-quadrature tests/test-one-euro tests/test-loop \
 	tests/test-input-options
-tests_test_loop_SOURCES = tests/test-loop.c
-tests_test_loop_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_loop_LDADD = libpmui.a $(TEST_LIBS)
-tests_test_input_options_SOURCES = tests/test-input-options.c
-tests_test_input_options_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_input_options_LDADD = libpmui.a $(TEST_LIBS)
-tests_test_one_euro_SOURCES = tests/test-one-euro.c
-tests_test_one_euro_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_one_euro_LDADD = $(TEST_LIBS)
-tests_test_quadrature_SOURCES = tests/test-quadrature.c
-tests_test_quadrature_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_quadrature_LDADD = $(TEST_LIBS)
 if HAVE_LIBGPIOD
 # Every libgpiod call is wrapped by a fake chip; no -lgpiod, so a call
 # without a wrapper fails to link instead of reaching real hardware.
 UNIT_TESTS += tests/test-gpio
-tests_test_gpio_SOURCES = tests/test-gpio.c
-tests_test_gpio_CPPFLAGS = $(TEST_CPPFLAGS) $(GPIOD_CFLAGS)
-tests_test_gpio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS)
+tests_test_gpio_CPPFLAGS = $(AM_CPPFLAGS) $(GPIOD_CFLAGS)
+tests_test_gpio_LDADD = $(TEST_HELPERS) libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) \
+	$(LIBLO_LIBS)
 tests_test_gpio_LDFLAGS = -Wl,--wrap=clock_gettime \
 	-Wl,--wrap=gpiod_chip_open -Wl,--wrap=gpiod_chip_close
 if HAVE_LIBGPIOD_V2
@@ -267,79 +262,15 @@ endif
 endif
 check_PROGRAMS += $(UNIT_TESTS)
 TESTS += $(UNIT_TESTS)
-TEST_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/tests $(CMOCKA_CFLAGS)
 TEST_LIBS = libpmcore.a libpmengine.la $(CMOCKA_LIBS)
+# Every unit test is tests/NAME.c, linked with the helpers and every
+# library (a static library gives only what a test uses); only those
+# that wrap a call or need another library's flags say more above.
+LDADD = $(TEST_HELPERS) libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) \
+	$(LIBLO_LIBS) $(GPIOD_LIBS)
 
-tests_test_features_SOURCES = tests/test-features.c
-tests_test_features_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_features_LDADD = $(TEST_LIBS)
-tests_test_params_SOURCES = tests/test-params.c
-tests_test_params_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_params_LDADD = $(TEST_LIBS)
-tests_test_haar_SOURCES = tests/test-haar.c
-tests_test_haar_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_haar_LDADD = $(TEST_LIBS)
-tests_test_match_SOURCES = tests/test-match.c tests/puppeteer.c tests/puppeteer.h
-tests_test_match_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_match_LDADD = $(TEST_LIBS)
-tests_test_take_SOURCES = tests/test-take.c tests/testutil.c tests/testutil.h
-tests_test_take_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_take_LDADD = $(TEST_LIBS)
-tests_test_behaviour_SOURCES = tests/test-behaviour.c tests/puppeteer.c tests/puppeteer.h
-tests_test_behaviour_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_behaviour_LDADD = $(TEST_LIBS)
-tests_test_tune_SOURCES = tests/test-tune.c tests/puppeteer.c tests/puppeteer.h
-tests_test_tune_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_tune_LDADD = $(TEST_LIBS)
-tests_test_units_SOURCES = tests/test-units.c tests/puppeteer.c tests/puppeteer.h
-tests_test_units_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_units_LDADD = $(TEST_LIBS)
-tests_test_reaction_SOURCES = tests/test-reaction.c tests/puppeteer.c tests/puppeteer.h
-tests_test_reaction_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_reaction_LDADD = $(TEST_LIBS)
-tests_test_policy_SOURCES = tests/test-policy.c tests/puppeteer.c tests/puppeteer.h
-tests_test_policy_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_policy_LDADD = $(TEST_LIBS)
-tests_test_trim_SOURCES = tests/test-trim.c
-tests_test_trim_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_trim_LDADD = $(TEST_LIBS)
-tests_test_crowd_SOURCES = tests/test-crowd.c tests/puppeteer.c tests/puppeteer.h
-tests_test_crowd_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_crowd_LDADD = $(TEST_LIBS)
-tests_test_cast_SOURCES = tests/test-cast.c tests/puppeteer.c tests/puppeteer.h
-tests_test_cast_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_cast_LDADD = $(TEST_LIBS)
-tests_test_session_SOURCES = tests/test-session.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
-tests_test_session_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_session_LDADD = $(TEST_LIBS)
-tests_test_search_SOURCES = tests/test-search.c tests/puppeteer.c tests/puppeteer.h
-tests_test_search_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_search_LDADD = $(TEST_LIBS)
-tests_test_transitions_SOURCES = tests/test-transitions.c tests/puppeteer.c tests/puppeteer.h
-tests_test_transitions_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_transitions_LDADD = $(TEST_LIBS)
-tests_test_frame_SOURCES = tests/test-frame.c
-tests_test_frame_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_frame_LDADD = $(TEST_LIBS)
-tests_test_store_SOURCES = tests/test-store.c tests/testutil.c tests/testutil.h
-tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_store_LDADD = $(TEST_LIBS)
 # The password entry is faked, so no test looks for the real home.
 tests_test_store_LDFLAGS = -Wl,--wrap=getpwuid
-tests_test_recorder_SOURCES = tests/test-recorder.c tests/testutil.c tests/testutil.h
-tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_recorder_LDADD = $(TEST_LIBS)
-tests_test_app_SOURCES = tests/test-app.c tests/puppeteer.c tests/puppeteer.h tests/testutil.c tests/testutil.h
-tests_test_app_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_app_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
-	$(GPIOD_LIBS)
-tests_test_manual_SOURCES = tests/test-manual.c tests/testutil.c tests/testutil.h
-tests_test_manual_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_manual_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
-	$(GPIOD_LIBS)
-tests_test_noalloc_SOURCES = tests/test-noalloc.c tests/puppeteer.c tests/puppeteer.h
-tests_test_noalloc_CPPFLAGS = $(TEST_CPPFLAGS)
-tests_test_noalloc_LDADD = $(TEST_LIBS)
 tests_test_noalloc_LDFLAGS = -Wl,--wrap=malloc -Wl,--wrap=calloc \
 	-Wl,--wrap=realloc -Wl,--wrap=free
 else
@@ -362,14 +293,11 @@ tests_enospc_shim_la_LDFLAGS = -module -avoid-version -shared \
 	-rpath $(abs_builddir)/tests
 
 # The scripted puppeteer that writes demonstration takes (tests and data/).
-tests_make_takes_SOURCES = tests/make-takes.c tests/puppeteer.c tests/puppeteer.h
-tests_make_takes_LDADD = libpmcore.a libpmengine.la
+tests_make_takes_LDADD = tests/libpuppeteer.a libpmcore.a libpmengine.la
 
 # How long the takes list takes to open with 500 takes (make takes-bench).
 check_PROGRAMS += tests/takes-bench
-tests_takes_bench_SOURCES = tests/takes-bench.c tests/puppeteer.c \
-	tests/puppeteer.h
-tests_takes_bench_LDADD = libpmcore.a libpmengine.la
+tests_takes_bench_LDADD = tests/libpuppeteer.a libpmcore.a libpmengine.la
 
 # puppetmaster(3)'s list of parameters, printed from the engine's table
 # (make manual-params writes it into the page; tests/manuals.sh checks).
@@ -389,8 +317,7 @@ manual-params: tools/params-manual
 
 # The fidelity benchmark: the engine against the scripted puppeteers.
 check_PROGRAMS += tests/fidelity
-tests_fidelity_SOURCES = tests/fidelity.c tests/puppeteer.c tests/puppeteer.h
-tests_fidelity_LDADD = libpmengine.la
+tests_fidelity_LDADD = tests/libpuppeteer.a libpmengine.la
 
 # The take reader's fuzz target (tests/fuzz-take.c).  make check runs it
 # as a plain program over seeds and fixed mutations; make fuzz builds it
