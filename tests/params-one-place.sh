@@ -1,6 +1,6 @@
 #!/bin/sh
 # SPDX-License-Identifier: ISC
-# Each parameter's default is written in one place, the engine's table
+# Each parameter's default and range are written in one place, the table
 # (src/engine/params.c), and in the text made from it (puppetmaster(3)'s
 # list, between its BEGIN and END PARAMETERS marks): no other page,
 # header, source or document says "NAME ... default D" with its value,
@@ -11,6 +11,10 @@ export LC_ALL=C
 "$TOP_BUILDDIR/tools/params-manual" |
     sed -n 's/^\.BR \([a-z_0-9]*\) " ([a-z]*, default \([^;]*\);.*/\1 \2/p' |
     sed 's/\\-/-/g' >"$TMP/defaults"
+
+"$TOP_BUILDDIR/tools/params-manual" |
+    sed -n 's/^\.BR \([a-z_0-9]*\) " ([a-z]*, default [^;]*; paper [^,]*, range \([^ ]*\) to \([^),]*\).*/\1 \2 \3/p' |
+    sed 's/\\-/-/g' >"$TMP/ranges"
 
 begin the-table-is-read
 [ "$(wc -l <"$TMP/defaults")" -ge 30 ] && ok ||
@@ -38,6 +42,28 @@ defaults_in() {
 		grep -EHn -- "$pat" "$@" 2>/dev/null
 	done <"$TMP/defaults"
 }
+
+# ranges_in FILE...: the lines that write a parameter's range, "NAME
+# ... MIN to MAX" (or MIN-MAX) on one line.
+ranges_in() {
+	while read -r name lo hi; do
+		lo=$(printf '%s' "$lo" | sed 's/[.+]/\\&/g')
+		hi=$(printf '%s' "$hi" | sed 's/[.+]/\\&/g')
+		grep -EHn -- "\\b$name\\b.*(^|[^0-9.])$lo ?(to|-) ?$hi([^0-9.e]|\$)" \
+		    "$@" 2>/dev/null
+	done <"$TMP/ranges"
+}
+
+begin no-range-written-twice
+# shellcheck disable=SC2086
+found=$(ranges_in $files)
+[ -z "$found" ] && ok || fail "ranges written outside the table: $found"
+
+begin a-copied-range-is-found
+printf 'smooth, a whole number from 1 to 64, and window 1-4096\n' >"$TMP/rpage"
+printf 'look_lag 0 to 600 is no copy\n' >>"$TMP/rpage"
+n=$(ranges_in "$TMP/rpage" | wc -l)
+[ "$n" -eq 2 ] && ok || fail "$n of the 2 copies found: $(ranges_in "$TMP/rpage")"
 
 begin no-default-written-twice
 # shellcheck disable=SC2086
