@@ -10,10 +10,14 @@ command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skip"; exit 77; }
 
 SOCK="pm-test-$$"
 TAKES="$TMP/takes"
+mkdir -p "$TMP/home"
 T() { tmux -L "$SOCK" "$@"; }
 trap 'T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
 
-# start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane.
+# start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane,
+# in an environment of its own: a home and data folder in $TMP, UTC, the
+# locale from LANG alone, and no COLUMNS or LINES (curses would take them
+# over the pane's size).
 # No core dumps: where a machine writes or pipes them, a killed program
 # can take longer to die than any wait here.  EXITED goes on a line of
 # its own: the shell's "Segmentation fault ... COMMAND" before it wraps
@@ -24,7 +28,7 @@ start() {
 	shift
 	stop_server
 	T -f /dev/null new-session -d -s pm -x 80 -y 24 \
-	    "ulimit -c 0; env LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; rc=\$?; echo; echo EXITED \$rc; sleep 60"
+	    "ulimit -c 0; env -u LC_ALL -u LC_CTYPE -u COLUMNS -u LINES HOME=$TMP/home XDG_DATA_HOME=$TMP/xdg-data XDG_CONFIG_HOME=$TMP/xdg-config TZ=UTC LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; rc=\$?; echo; echo EXITED \$rc; sleep 60"
 	T set -g remain-on-exit on
 }
 
