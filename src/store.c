@@ -199,6 +199,7 @@ store_open(struct store *s, const char *dir, char *err, size_t errlen)
 	int len;
 
 	s->dir[0] = '\0';
+	s->bundled[0] = '\0';
 	if (dir != NULL) {
 		len = snprintf(s->dir, sizeof s->dir, "%s", dir);
 	} else if ((base = getenv("XDG_DATA_HOME")) != NULL &&
@@ -361,7 +362,7 @@ entry_error(const struct store *s, struct store_entry *e, const char *msg)
  * name, path and what shows a change.  0 if it is a take, 1 to skip it.
  */
 static int
-scan_one(const struct store *s, const char *fname, struct store_entry *e)
+scan_one(const char *dir, const char *fname, struct store_entry *e)
 {
 	struct stat st;
 	size_t n = strlen(fname), stem;
@@ -373,7 +374,7 @@ scan_one(const struct store *s, const char *fname, struct store_entry *e)
 		return 1;
 	memset(e, 0, sizeof *e);
 	len = snprintf(e->path, sizeof e->path, "%s/%s",
-	    strcmp(s->dir, "/") == 0 ? "" : s->dir, fname);
+	    strcmp(dir, "/") == 0 ? "" : dir, fname);
 	if (len < 0 || (size_t)len >= sizeof e->path)
 		return 1;
 	/* Follows links: a take linked in from elsewhere is a take. */
@@ -553,13 +554,16 @@ read_one(const struct store *s, struct store_entry *e)
 	}
 }
 
-/* By name, then path: two long names can share a shortened name. */
+/* The user's first, then by name, then path: two long names can share
+   a shortened name. */
 static int
 entry_cmp(const void *a, const void *b)
 {
 	const struct store_entry *x = a, *y = b;
-	int c = strcmp(x->name, y->name);
+	int c = x->bundled - y->bundled;
 
+	if (c == 0)
+		c = strcmp(x->name, y->name);
 	return c != 0 ? c : strcmp(x->path, y->path);
 }
 
@@ -590,52 +594,72 @@ store_list(const struct store *s, struct store_entry **out, size_t *n,
 	return store_relist(s, out, n, INFINITY, err, errlen);
 }
 
-int
-store_relist(const struct store *s, struct store_entry **v, size_t *n,
-    double budget, char *err, size_t errlen)
+/*
+ * Append the takes of folder dir to the listing *nv (*len of *cap), as
+ * bundled if bundled, from the cache v (n, sorted) where unchanged and
+ * reading the rest until until.  0, or an errno.
+ */
+static int
+list_folder(const struct store *s, const char *dir, int bundled,
+    struct store_entry **nv, size_t *len, size_t *cap,
+    const struct store_entry *v, size_t n, double until)
 {
-	struct store_entry *nv = NULL, *p;
+	struct store_entry *p;
 	const struct store_entry *c;
 	struct dirent *d;
-	size_t len = 0, cap = 0, ncap;
-	double until = now() + budget;
+	size_t ncap;
 	DIR *dp;
 	int e;
 
-	dp = opendir(s->dir);
-	if (dp == NULL) {
-		e = errno;
-		goto fail;
-	}
+	if ((dp = opendir(dir)) == NULL)
+		return errno;
 	for (;;) {
 		errno = 0;
 		if ((d = readdir(dp)) == NULL)
 			break;
-		if (len == cap) {
-			ncap = cap > 0 ? cap * 2 : 16;
-			p = realloc(nv, ncap * sizeof *p);
+		if (*len == *cap) {
+			ncap = *cap > 0 ? *cap * 2 : 16;
+			p = realloc(*nv, ncap * sizeof *p);
 			if (p == NULL) {
 				errno = ENOMEM;
 				break;
 			}
-			nv = p;
-			cap = ncap;
+			*nv = p;
+			*cap = ncap;
 		}
-		if (scan_one(s, d->d_name, &nv[len]) != 0)
+		p = &(*nv)[*len];
+		if (scan_one(dir, d->d_name, p) != 0)
 			continue;
+		p->bundled = bundled;
 		/* The earlier listing is sorted the same way. */
-		c = *n > 0 ? bsearch(&nv[len], *v, *n, sizeof **v, entry_cmp) :
-		    NULL;
-		if (c != NULL && same_file(c, &nv[len]))
-			nv[len] = *c;
+		c = n > 0 ? bsearch(p, v, n, sizeof *v, entry_cmp) : NULL;
+		if (c != NULL && same_file(c, p))
+			*p = *c;
 		else if (now() < until)
-			read_one(s, &nv[len]);
-		len++;
+			read_one(s, p);
+		(*len)++;
 	}
 	e = errno;
 	closedir(dp);
+	return e;
+}
+
+int
+store_relist(const struct store *s, struct store_entry **v, size_t *n,
+    double budget, char *err, size_t errlen)
+{
+	struct store_entry *nv = NULL;
+	size_t len = 0, cap = 0;
+	double until = now() + budget;
+	int e;
+
+	e = list_folder(s, s->dir, 0, &nv, &len, &cap, *v, *n, until);
 	if (e != 0)
 		goto fail;
+	/* A bundled folder that is gone lists none: it is not the user's. */
+	if (s->bundled[0] != '\0')
+		(void)list_folder(s, s->bundled, 1, &nv, &len, &cap, *v, *n,
+		    until);
 	if (len > 0)
 		qsort(nv, len, sizeof *nv, entry_cmp);
 	free(*v);
@@ -650,6 +674,29 @@ fail:
 	*v = NULL;
 	*n = 0;
 	return -1;
+}
+
+void
+store_bundle(struct store *s, const char *dir)
+{
+	struct stat a, b;
+
+	s->bundled[0] = '\0';
+	if (dir == NULL || stat(dir, &a) != 0 || stat(s->dir, &b) != 0 ||
+	    (a.st_dev == b.st_dev && a.st_ino == b.st_ino))
+		return;
+	snprintf(s->bundled, sizeof s->bundled, "%s", dir);
+}
+
+int
+store_load_entry(const struct store *s, const struct store_entry *e,
+    struct take *t, char *err, size_t errlen)
+{
+	if (e->bundled) {
+		take_init(t);
+		return take_read(e->path, t, err, errlen);
+	}
+	return store_load(s, e->name, t, err, errlen);
 }
 
 size_t
@@ -822,13 +869,28 @@ entry_file(const struct store *s, const struct store_entry *e, char *err,
 	return slash + 1;
 }
 
+/* A bundled behaviour is the program's, not the user's to change. */
+int
+store_entry_writable(const struct store_entry *e, const char *done,
+    char *err, size_t errlen)
+{
+	if (!e->bundled)
+		return 0;
+	set_error(err, errlen, "%s is bundled and read-only, not %s: Enter "
+	    "then s saves it under a name of yours", e->name, done);
+	return -1;
+}
+
 int
 store_rename_entry(const struct store *s, const struct store_entry *e,
     const char *to, char *err, size_t errlen)
 {
 	char to_path[PATH_MAX], q[QUOTE_MAX + 4];
-	const char *file = entry_file(s, e, err, errlen);
+	const char *file;
 
+	if (store_entry_writable(e, "renamed", err, errlen) != 0)
+		return -1;
+	file = entry_file(s, e, err, errlen);
 	if (file == NULL || name_path(s, to, to_path, err, errlen) != 0)
 		return -1;
 	return rename_file(s, quote(q, sizeof q, file), e->path, to, to_path,
@@ -840,8 +902,11 @@ store_delete_entry(const struct store *s, const struct store_entry *e,
     char *err, size_t errlen)
 {
 	char q[QUOTE_MAX + 4];
-	const char *file = entry_file(s, e, err, errlen);
+	const char *file;
 
+	if (store_entry_writable(e, "deleted", err, errlen) != 0)
+		return -1;
+	file = entry_file(s, e, err, errlen);
 	if (file == NULL)
 		return -1;
 	return delete_file(s, quote(q, sizeof q, file), e->path, err, errlen);

@@ -23,6 +23,9 @@
 
 struct store {
 	char dir[PATH_MAX];
+	/* The bundled behaviours' folder, listed after the user's takes and
+	   read-only; "" for none (store_bundle()). */
+	char bundled[PATH_MAX];
 };
 
 struct store_entry {
@@ -36,6 +39,8 @@ struct store_entry {
 	int badname;			/* the file name is no take name: it
 					   can only be renamed or deleted */
 	int pending;			/* not read yet (store_fill()) */
+	int bundled;			/* one of the bundled behaviours:
+					   read-only, path outside dir */
 	char error[160];
 
 	/* What shows the file changed since it was read. */
@@ -53,6 +58,22 @@ struct store_entry {
  * message in err.
  */
 int store_open(struct store *s, const char *dir, char *err, size_t errlen);
+
+/*
+ * List the takes of folder dir too (the bundled behaviours), after the
+ * user's and marked bundled; they are never renamed or deleted.  A dir
+ * that is the takes directory itself is not listed twice.
+ */
+void store_bundle(struct store *s, const char *dir);
+
+/* Whether entry e may be done (renamed, deleted) to: 0, or -1 with a
+   message for a bundled one. */
+int store_entry_writable(const struct store_entry *e, const char *done,
+    char *err, size_t errlen);
+
+/* Read the take of a listed entry, the bundled ones too.  0, or -1. */
+int store_load_entry(const struct store *s, const struct store_entry *e,
+    struct take *t, char *err, size_t errlen);
 
 /* Whether name is a valid take name: 1..STORE_NAME_MAX-1 bytes of letters,
    digits, '-', '_' and '.', not starting with '.'. */

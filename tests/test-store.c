@@ -1015,11 +1015,62 @@ list_counts_rows_by_lines(void **state)
 
 #define T(f) cmocka_unit_test_setup_teardown(f, setup, teardown)
 
+/*
+ * The bundled behaviours list after the user's takes, marked, and load;
+ * they are never renamed or deleted.  The takes folder given as the
+ * bundled one is not listed twice.
+ */
+static void
+bundled_listed_read_only(void **state)
+{
+	struct fx *fx = *state;
+	struct store b;
+	struct store_entry *e = NULL;
+	struct take t;
+	size_t n = 0;
+
+	snprintf(fx->path, sizeof fx->path, "%s/bundled", fx->dir);
+	assert_int_equal(store_open(&b, fx->path, fx->err, sizeof fx->err), 0);
+	make_take(&t, 50, 1, 3);
+	assert_int_equal(store_save(&b, "aaa", &t, 0, fx->err,
+	    sizeof fx->err), 0);
+	take_free(&t);
+	save(fx, "zzz", 50, 1, 1);
+	store_bundle(&fx->s, fx->path);
+	assert_int_equal(store_list(&fx->s, &e, &n, fx->err, sizeof fx->err),
+	    0);
+	assert_int_equal(n, 2);
+	assert_string_equal(e[0].name, "zzz");
+	assert_false(e[0].bundled);
+	assert_string_equal(e[1].name, "aaa");
+	assert_true(e[1].bundled && e[1].behaviour && e[1].rows == 50);
+	assert_int_equal(store_load_entry(&fx->s, &e[1], &t, fx->err,
+	    sizeof fx->err), 0);
+	assert_int_equal(t.n, 50);
+	take_free(&t);
+	assert_int_equal(store_delete_entry(&fx->s, &e[1], fx->err,
+	    sizeof fx->err), -1);
+	assert_non_null(strstr(fx->err, "aaa is bundled and read-only, not "
+	    "deleted"));
+	assert_int_equal(store_rename_entry(&fx->s, &e[1], "bbb", fx->err,
+	    sizeof fx->err), -1);
+	assert_non_null(strstr(fx->err, "not renamed"));
+	assert_int_equal(entries(fx->path), 1);
+	free(e);
+	store_bundle(&fx->s, fx->s.dir);
+	e = NULL;
+	assert_int_equal(store_list(&fx->s, &e, &n, fx->err, sizeof fx->err),
+	    0);
+	assert_int_equal(n, 1);
+	free(e);
+}
+
 int
 main(void)
 {
 	const struct CMUnitTest tests[] = {
 		T(open_xdg_creates),
+		T(bundled_listed_read_only),
 		T(open_home_default),
 		T(open_home_from_password_entry),
 		T(open_given_dir),
