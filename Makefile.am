@@ -59,6 +59,7 @@ libpmcore_a_SOURCES = \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
+	src/line-edit.h src/line-edit.c \
 	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c \
 	src/one-euro.h src/one-euro.c
@@ -174,6 +175,7 @@ UNIT_TESTS = \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
+	tests/test-line-edit \
 	tests/test-recorder \
 	tests/test-transitions \
 	tests/test-frame \
@@ -314,6 +316,9 @@ tests_test_store_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_store_LDADD = $(TEST_LIBS)
 # The password entry is faked, so no test looks for the real home.
 tests_test_store_LDFLAGS = -Wl,--wrap=getpwuid
+tests_test_line_edit_SOURCES = tests/test-line-edit.c tests/testutil.c tests/testutil.h
+tests_test_line_edit_CPPFLAGS = $(TEST_CPPFLAGS)
+tests_test_line_edit_LDADD = $(TEST_LIBS)
 tests_test_recorder_SOURCES = tests/test-recorder.c tests/testutil.c tests/testutil.h
 tests_test_recorder_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_recorder_LDADD = $(TEST_LIBS)

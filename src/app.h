@@ -55,14 +55,6 @@ enum prompt_for {
 	PROMPT_TRIM,		/* confirm writing the trimmed take (y/n) */
 };
 
-/* Keys beyond plain characters, as the front end reports them. */
-enum app_keycode {
-	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
-	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
-	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
-	KEY_APP_PGUP, KEY_APP_PGDN,
-};
-
 /*
  * A character moved by the user.  Terminals send no key releases: a key
  * press sets a velocity that holds for a moment (bridging the gap until

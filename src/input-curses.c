@@ -16,7 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app.h"
+#include "keys.h"
 #include "input.h"
 
 #define ANY_MOTION_ON	"\033[?1003h"
@@ -113,7 +113,8 @@ translate(int ch)
 	case KEY_PPAGE: return KEY_APP_PGUP;
 	case KEY_NPAGE: return KEY_APP_PGDN;
 	}
-	return ch >= 0x20 && ch < 0x7f ? ch : -1;
+	/* Control characters too: the prompts' editing keys (Ctrl-A...). */
+	return ch > 0 && ch < 0x7f ? ch : -1;
 }
 
 /*

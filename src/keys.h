@@ -14,6 +14,17 @@
 
 #include <stddef.h>
 
+/* Keys beyond plain characters, as the front end reports them. */
+enum app_keycode {
+	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
+	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
+	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
+	KEY_APP_PGUP, KEY_APP_PGDN,
+};
+
+/* Control characters, as the terminal sends them. */
+#define KEY_CTRL(c)	((c) & 0x1f)
+
 /* Where a key works.  The app tries several in turn (keys_find). */
 enum key_mode {
 	KEYS_ALWAYS,		/* every mode, even while recording */
