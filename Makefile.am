@@ -140,6 +140,7 @@ SHELL_TESTS = \
 	tests/fidelity-units.sh \
 	tests/tune.sh \
 	tests/cli.sh \
+	tests/widths.sh \
 	tests/nothing-lost.sh \
 	tests/nothing-lost-ui.sh \
 	tests/bad-takes.sh \

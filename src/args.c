@@ -5,9 +5,12 @@
  */
 #include "config.h"
 
+#include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "args.h"
+#include "errmsg.h"
 #include "cmd.h"
 
 /* getopt_long's value for the option at index i; a short letter's is the
@@ -152,16 +155,72 @@ cmd_args_usage(FILE *f, const struct cmd_entry *cmd)
 	    cmd->usage);
 }
 
-/* Text with '\n' in it, each further line indented by indent columns. */
+int
+cmd_columns(void)
+{
+	const char *c = getenv("COLUMNS");
+	char *end;
+	long n;
+
+	if (c == NULL || *c == '\0')
+		return 80;
+	n = strtol(c, &end, 10);
+	return *end == '\0' && n >= 20 && n <= 1000 ? (int)n : 80;
+}
+
+void
+cmd_wrap(FILE *f, const char *text, int col, int indent)
+{
+	int width = cmd_columns(), first = 1;
+	const char *s = text;
+
+	while (*s != '\0') {
+		size_t sp = strspn(s, " "), w;
+
+		if (*s == '\n') {
+			fprintf(f, "\n%*s", indent, "");
+			col = indent;
+			first = 1;
+			s++;
+			continue;
+		}
+		/* A list without spaces breaks after its commas. */
+		w = strcspn(s + sp, " \n,");
+		if (s[sp + w] == ',')
+			w++;
+		/* A word that does not fit goes on the next line. */
+		if (!first && col + (int)sp + errmsg_columns(s + sp, w) > width) {
+			fprintf(f, "\n%*s", indent, "");
+			col = indent;
+			s += sp;
+			sp = 0;
+		}
+		fprintf(f, "%.*s", (int)(sp + w), s);
+		col += (int)sp + errmsg_columns(s + sp, w);
+		s += sp + w;
+		first = 0;
+	}
+	fputc('\n', f);
+}
+
+void
+cmd_wrapf(FILE *f, int indent, const char *fmt, ...)
+{
+	char buf[2048];
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(buf, sizeof buf, fmt, ap);
+	va_end(ap);
+	cmd_wrap(f, buf, 0, indent);
+}
+
+/* Text with '\n' in it at column indent, wrapped, each further line
+   indented as much. */
 static void
 print_lines(FILE *f, const char *text, int indent)
 {
-	for (const char *s = text; *s != '\0'; s++) {
-		fputc(*s, f);
-		if (*s == '\n')
-			fprintf(f, "%*s", indent, "");
-	}
-	fputc('\n', f);
+	cmd_wrap(f, text, indent, indent);
 }
 
 /* "  -o, --output FILE" or "      --trace", as it heads a help line. */

@@ -78,4 +78,19 @@ void cmd_args_usage(FILE *f, const struct cmd_entry *cmd);
 /* Each command's usage line and summary, for the top-level --help. */
 void cmd_args_list(FILE *f, const struct cmd_entry *const *cmds);
 
+/* The output's width: $COLUMNS if it is a number from 20 on, else 80. */
+int cmd_columns(void);
+
+/*
+ * Print text at column col of a line, its words wrapped at
+ * cmd_columns() (a UTF-8 character a column), each further line, and
+ * each after a '\n' in text, indented by indent columns; ends the line.
+ * A word longer than a line is not cut.
+ */
+void cmd_wrap(FILE *f, const char *text, int col, int indent);
+
+/* The same, formatted, from the start of a line. */
+void cmd_wrapf(FILE *f, int indent, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 #endif

@@ -27,6 +27,7 @@ report(const struct take *out)
 {
 	size_t every = (size_t)(out->rate + 0.5), behind = 0, nsit = 0;
 	double dist = 0;
+	long sit;
 
 	printf("%7s  %-20s  %-20s  %6s  %7s  %s\n", "t (s)", "main x y dir",
 	    "reactor x y dir", "dist", "bearing", "mode");
@@ -45,12 +46,13 @@ report(const struct take *out)
 		    pm_wrap(m->dir) * RAD2DEG, r->x, r->y,
 		    pm_wrap(r->dir) * RAD2DEG, d, b, take_mode_name(out->mode[i]));
 	}
-	printf("\n%zu steps: mean distance %.1f units, reactor behind the "
-	    "main character %.0f%% of the time;\nmatches: %.0f%% situation, "
-	    "%.0f%% coherence.\n", out->n, dist / (double)out->n,
-	    100.0 * (double)behind / (double)out->n,
-	    100.0 * (double)nsit / (double)(out->n - 1),
-	    100.0 * (double)(out->n - 1 - nsit) / (double)(out->n - 1));
+	/* The two shares of the matches sum to 100 as printed. */
+	sit = lround(100.0 * (double)nsit / (double)(out->n - 1));
+	printf("\n");
+	cmd_wrapf(stdout, 0, "%zu steps: mean distance %.1f units, reactor "
+	    "behind the main character %.0f%% of the time;\nmatches: %ld%% "
+	    "situation, %ld%% coherence.", out->n, dist / (double)out->n,
+	    100.0 * (double)behind / (double)out->n, sit, 100 - sit);
 }
 
 static int
@@ -82,8 +84,8 @@ cmd_demo(int argc, char **argv)
 		take_free(&beh);
 		return 1;
 	}
-	printf("Puppet Master demo, headless (run puppetmaster with no "
-	    "command for the terminal interface).\n");
+	cmd_wrapf(stdout, 0, "Puppet Master demo, headless (run puppetmaster "
+	    "with no command for the terminal interface).");
 	printf("behaviour: %s (%s, %zu rows, %.1f s)\n",
 	    beh.name[0] ? beh.name : "unnamed", behpath, beh.n,
 	    (double)beh.n / beh.rate);

@@ -13,7 +13,9 @@
 
 #include "cmd.h"
 
-#define SPARK_COLUMNS	60
+#define SPARK_COLUMNS	60	/* at most */
+#define SPARK_LABEL	12	/* "  distance |" */
+#define SPARK_RANGE	28	/* "| 6.19 to 9.05 units apart", room for */
 
 /*
  * Sparkline levels, lowest first: ASCII anywhere, blocks under UTF-8.
@@ -49,11 +51,18 @@ path_speeds(const struct pm_pose *p, size_t n, double rate)
 	return s;
 }
 
-/* Columns for n rows: one per row for a short take. */
+/* Columns for n rows: one per row for a short take, and no more than
+   the width leaves beside the label and the range. */
 static size_t
 spark_columns(size_t n)
 {
-	return n < SPARK_COLUMNS ? n : SPARK_COLUMNS;
+	size_t room = (size_t)(cmd_columns() - SPARK_LABEL - SPARK_RANGE);
+
+	if (room > SPARK_COLUMNS)
+		room = SPARK_COLUMNS;
+	if (room < 10)
+		room = 10;
+	return n < room ? n : room;
 }
 
 /*
@@ -108,10 +117,10 @@ print_sparklines(const struct take *t, int blocks)
 		printf("over time: (no memory for %zu rows)\n", t->n);
 		return;
 	}
-	printf("over time: %zu columns of %.2f s, each line from its lowest "
-	    "'%s' to its highest '%s'\n", spark_columns(t->n), (double)t->n / t->rate /
-	    (double)spark_columns(t->n), blocks ? "\u2581" : ".",
-	    blocks ? "\u2588" : "@");
+	cmd_wrapf(stdout, 11, "over time: %zu columns of %.2f s, each line "
+	    "from its lowest '%s' to its highest '%s'", spark_columns(t->n),
+	    (double)t->n / t->rate / (double)spark_columns(t->n),
+	    blocks ? "\u2581" : ".", blocks ? "\u2588" : "@");
 	if (t->reactor != NULL) {
 		for (size_t i = 0; i < t->n; i++)
 			v[i] = hypot(t->reactor[i].x - t->main[i].x,
@@ -166,9 +175,9 @@ print_standing(const struct pm_behavior *b)
 	double longest;
 	int holds = pm_behavior_stand_hold(b, &longest);
 
-	printf("standing:  %s while the main character stands (its longest "
-	    "stand %.1f s)\n", holds ? "holds its place" : "moves on",
-	    longest);
+	cmd_wrapf(stdout, 11, "standing:  %s while the main character stands "
+	    "(its longest stand %.1f s)", holds ? "holds its place" :
+	    "moves on", longest);
 	if (longest < INFO_STAND_SHOWN_S)
 		printf("           a guess: show a stand of a few seconds to "
 		    "teach it\n");
@@ -189,7 +198,7 @@ print_look(const struct take *t)
 	    "relative to its own heading (looking where it goes)");
 	printf("placing:   %.2f of the main's turns followed (1: its frame, "
 	    "0: the world)\n", pm_behavior_frame_follow(b));
-	printf("units:     %.4g world unit%s to the engine's, %s\n",
+	cmd_wrapf(stdout, 11, "units:     %.4g world unit%s to the engine's, %s",
 	    pm_behavior_units(b), pm_behavior_units(b) == 1 ? "" : "s",
 	    pm_behavior_params(b)->units > 0 ?
 	    "as set" : pm_behavior_units(b) == 1 ?
@@ -217,8 +226,8 @@ print_params(const struct take *t, const struct take_tuning *tu)
 		printf(" (not tuned: %s)", tu->why);
 	printf("\n");
 	if (t->tuned)
-		printf("tuned:     held-out score %.3f, the defaults' %.3f "
-		    "(%ld trials; lower is closer)\n", t->tune_score,
+		cmd_wrapf(stdout, 11, "tuned:     held-out score %.3f, the "
+		    "defaults' %.3f (%ld trials; lower is closer)", t->tune_score,
 		    t->tune_base, t->tune_trials);
 	if (tu->tuned)
 		printf("           chosen now: the take has none of its own, "

@@ -68,9 +68,10 @@ cmd_tune(int argc, char **argv)
 		take_free(&t);
 		return 1;
 	}
-	fprintf(stderr, "puppetmaster: tuned in %d trials: held-out score "
-	    "%.3f, the defaults' %.3f; %zu parameter%s changed\n", rep.trials,
-	    rep.score, rep.base_score, t.nparam, t.nparam == 1 ? "" : "s");
+	cmd_wrapf(stderr, 14, "puppetmaster: tuned in %d trials: held-out "
+	    "score %.3f, the defaults' %.3f; %zu parameter%s changed",
+	    rep.trials, rep.score, rep.base_score, t.nparam,
+	    t.nparam == 1 ? "" : "s");
 	take_free(&t);
 	return 0;
 }

@@ -21,8 +21,10 @@ list_inputs(void)
 {
 	printf("Inputs built in (--input NAME[:OPTIONS]):\n");
 	for (const struct input_ops *const *b = input_backends; *b != NULL;
-	    b++)
-		printf("  %-8s %s\n", (*b)->name, (*b)->help);
+	    b++) {
+		printf("  %-8s ", (*b)->name);
+		cmd_wrap(stdout, (*b)->help, 11, 11);
+	}
 }
 
 /* A duration in seconds: a finite number above 0. */

@@ -26,4 +26,17 @@ void errmsg_vset(char *err, size_t errlen, const char *path, long line,
 void errmsg_set(char *err, size_t errlen, const char *path,
     const char *fmt, ...) ERRMSG_PRINTF(4, 5);
 
+/*
+ * msg shortened to fit cols columns (a UTF-8 character a column) into
+ * out, keeping its subject: what comes before the first ": " (a file and
+ * line, a name) keeps its end, the rest keeps its start and end, and
+ * "..." stands for what is left out of the middle of either.  One that
+ * fits is copied as it is.  Every message the interface shows goes
+ * through it.
+ */
+void errmsg_fit(char *out, size_t len, const char *msg, int cols);
+
+/* Columns of the n bytes at s: a UTF-8 character is one. */
+int errmsg_columns(const char *s, size_t n);
+
 #endif

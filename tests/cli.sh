@@ -286,11 +286,12 @@ run "$PM" info "$TMP/circ-info.take"
 begin info-standing
 "$MAKE_TAKES" -s 5 follower 30 31 "$TMP/stand.take" || exit 1
 "$MAKE_TAKES" -s 5 circler 30 31 "$TMP/circ-stand.take" || exit 1
-run "$PM" info "$TMP/beh.take"
+# Wide, so the line is not wrapped at 80 columns.
+run env COLUMNS=200 "$PM" info "$TMP/beh.take"
 cp "$TMP/out" "$TMP/short"
-run "$PM" info "$TMP/stand.take"
+run env COLUMNS=200 "$PM" info "$TMP/stand.take"
 cp "$TMP/out" "$TMP/long"
-run "$PM" info "$TMP/circ-stand.take"
+run env COLUMNS=200 "$PM" info "$TMP/circ-stand.take"
 if [ $rc -ne 0 ]; then fail "rc $rc"
 elif ! grep -q '^standing: *holds its place while the main character stands (its longest stand 5.0 s)$' \
     "$TMP/long"; then fail "follower: $(grep -A1 '^standing' "$TMP/long")"
@@ -400,7 +401,8 @@ spark() {
 }
 
 begin info-sparklines-ascii
-run env LC_ALL=C "$PM" info "$TMP/away.take"
+# Wide enough for all 60 columns.
+run env LC_ALL=C COLUMNS=100 "$PM" info "$TMP/away.take"
 d=$(spark distance) r=$(spark reactor) m=$(spark main)
 climbs=$(printf '%s' "$d" | fold -w 1 | awk '
     BEGIN { lv = ".:-=+*#%@" } { l = index(lv, $0); if (l < p) bad = 1; p = l }
