@@ -270,10 +270,18 @@ cmd_bench(int argc, char **argv)
 		quick = 1;	/* the only option */
 	if (c == CMD_ARGS_EXIT)
 		return p.status;
-	if (p.nrest != 0)
-		return cmd_usage_error("bench", "takes no file, got '%s'",
-		    p.rest[0]);
-	if (datadir_find(DEFAULT_BEHAVIOR, behpath, sizeof behpath) != 0 ||
+	if (p.nrest > 1)
+		return cmd_usage_error("bench", "takes one behaviour at most, "
+		    "got %d files", p.nrest);
+	/*
+	 * A take named is timed on its own main path, needing nothing
+	 * bundled; else the bundled default on the bundled walk.
+	 */
+	if (p.nrest == 1) {
+		snprintf(behpath, sizeof behpath, "%s", p.rest[0]);
+		snprintf(inpath, sizeof inpath, "%s", p.rest[0]);
+	} else if (datadir_find(DEFAULT_BEHAVIOR, behpath,
+	    sizeof behpath) != 0 ||
 	    datadir_find("walk.take", inpath, sizeof inpath) != 0)
 		return 1;
 	if (cmd_load_behavior(behpath, &beh) != 0)
@@ -296,8 +304,9 @@ cmd_bench(int argc, char **argv)
 const struct cmd_entry cmd_bench_entry = {
 	.name = "bench",
 	.run = cmd_bench,
-	.usage = "",
-	.summary = "Time the engine: cost per step by length of training "
-	    "beside the plain\nsearch, N reactors per tick, memory.",
+	.usage = "[BEHAVIOR]",
+	.summary = "Time the engine on BEHAVIOR (the bundled default if none): "
+	    "cost per step\nby length of training beside the plain search, N "
+	    "reactors per tick, memory.",
 	.options = bench_options,
 };

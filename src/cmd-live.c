@@ -247,6 +247,11 @@ live_run(struct live_options *opt, const struct take *beh,
 	if (late > 0)
 		fprintf(stderr, ", %ld tick%s late", late, late == 1 ? "" : "s");
 	fprintf(stderr, "%s\n", loop_stop ? ", stopped by a signal" : "");
+	/* Without --record a run shows nothing: say what it did. */
+	if (opt->record == NULL)
+		fprintf(stderr, "puppetmaster: %zu reactor%s played; nothing "
+		    "recorded (--record FILE keeps it)\n", l.ses.nreactors,
+		    l.ses.nreactors == 1 ? "" : "s");
 	if (closed == 1)
 		cmd_error("%s: not written: no rows (no main pose came)",
 		    opt->record);

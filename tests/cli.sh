@@ -101,7 +101,7 @@ rc=$?
 begin options-diagnosed
 bad=
 for args in "synth -o" "synth --trace=1 a b" "trim --idle" "synth -x a b" \
-    "bench x"; do
+    "bench x y"; do
 	# shellcheck disable=SC2086
 	run "$PM" $args
 	[ $rc -eq 2 ] && grep -q "Try 'puppetmaster ${args%% *} --help'" \
@@ -451,5 +451,29 @@ elif ! grep -q "$TMP/nohome (\$HOME): No such file" "$TMP/err"; then
 	fail "message: $(cat "$TMP/err")"
 elif [ -e "$TMP/nohome" ]; then fail "made the home"
 else ok; fi
+
+# The environment of the cases below, whatever the caller's.
+ENV="env HOME=$TMP/home XDG_DATA_HOME=$TMP/xdg LC_ALL=C TZ=UTC COLUMNS=80 TERM=dumb"
+
+# bench times a take named (no bundled file needed), as its message
+# without the bundled behaviours says it can.
+begin bench-names-a-take
+mkdir -p "$TMP/nodata"
+PUPPETMASTER_DATADIR="$TMP/nodata" run $ENV "$PM" bench --quick "$TMP/beh.take"
+if [ $rc -ne 0 ] || ! grep -q '^Cost of one step' "$TMP/out"; then
+	fail "rc $rc: $(cat "$TMP/err")"
+else
+	run $ENV "$PM" bench --help
+	grep -q '^Usage: puppetmaster bench \[OPTIONS\] \[BEHAVIOR\]' \
+	    "$TMP/out" && ok || fail "usage: $(head -n 1 "$TMP/out")"
+fi
+
+# A headless run without --record says what it played and that it kept
+# nothing, rather than only a row count.
+begin headless-without-record-says-so
+run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
+    --reactor "$TMP/other.take" "$TMP/beh.take"
+[ $rc -eq 0 ] && grep -qx 'puppetmaster: 2 reactors played; nothing recorded (--record FILE keeps it)' \
+    "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
 
 finish
