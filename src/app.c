@@ -605,14 +605,16 @@ prompt_confirms(enum prompt_for p)
  * review): a->trimmed holds the trimmed take until the answer.
  */
 static void
-trim_ask(struct app *a, const char *name, int review)
+trim_ask(struct app *a, const char *name, const struct store_entry *e,
+    int review)
 {
 	struct trim_result res;
 	char err[PATH_MAX + 256];
 
 	take_free(&a->trimmed);
-	if (a->store == NULL || store_load(a->store, name, &a->trimmed, err,
-	    sizeof err) != 0) {
+	if (a->store == NULL || (e != NULL ? store_load_entry(a->store, e,
+	    &a->trimmed, err, sizeof err) : store_load(a->store, name,
+	    &a->trimmed, err, sizeof err)) != 0) {
 		app_say(a, "%s", a->store == NULL ? "no takes directory" : err);
 		return;
 	}
@@ -900,7 +902,7 @@ load_selected(struct app *a, struct take *t)
 		app_say(a, "%s: n renames it", e->error);
 		return -1;
 	}
-	if (store_load(a->store, e->name, t, err, sizeof err) != 0) {
+	if (store_load_entry(a->store, e, t, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
@@ -950,11 +952,11 @@ takes_action(struct app *a, enum key_action act)
 			start_prompt(a, PROMPT_SAVE, a->active.name);
 		break;
 	case ACT_RENAME:
-		if (e != NULL)
+		if (selected_writable(a, "renamed"))
 			start_prompt(a, PROMPT_RENAME, e->name);
 		break;
 	case ACT_DELETE:
-		if (e != NULL)
+		if (selected_writable(a, "deleted"))
 			ask(a, PROMPT_DELETE, "delete %s? (y/n) ", e->name);
 		break;
 	case ACT_LOAD:
@@ -966,7 +968,7 @@ takes_action(struct app *a, enum key_action act)
 		if (e->badname)
 			app_say(a, "%s: n renames it", e->error);
 		else
-			trim_ask(a, e->name, 0);
+			trim_ask(a, e->name, e, 0);
 		break;
 	default:
 		break;
@@ -1019,6 +1021,22 @@ replay_action(struct app *a, enum key_action act)
 	    a->replay_pos;
 }
 
+/* Whether the selected take may be renamed or deleted; if not, why. */
+static int
+selected_writable(struct app *a, const char *done)
+{
+	const struct store_entry *e = selected(a);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return 0;
+	if (store_entry_writable(e, done, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return 0;
+	}
+	return 1;
+}
+
 static void
 record_action(struct app *a, enum key_action act)
 {
@@ -1034,7 +1052,10 @@ record_action(struct app *a, enum key_action act)
 		review_discard(a, act == ACT_RETRY);
 		break;
 	case ACT_TRIM_REVIEW:
-		trim_ask(a, a->review_name, 1);
+		trim_ask(a, a->review_name, NULL, 1);
+		break;
+	case ACT_DISCARD_PATH:
+		path_discard(a);
 		break;
 	case ACT_REC_SPACE:
 		record_space(a);
@@ -1266,7 +1287,7 @@ next_take(struct app *a)
 		/* One not read yet may be a behaviour: loading tells. */
 		if (e->broken || (!e->pending && !e->behaviour))
 			continue;
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0)
+		if (store_load_entry(a->store, e, &t, err, sizeof err) != 0)
 			continue;
 		if (app_activate(a, &t, e->name) == 0) {
 			take_free(&t);

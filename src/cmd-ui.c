@@ -155,7 +155,7 @@ cmd_ui(int argc, char **argv)
 	struct ui_options opt = { 0 };
 	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
 	size_t nmore = 0;
-	char def[4096], err[512];
+	char def[4096], bundled[4096], err[512];
 	struct store store;
 	struct take t;
 	struct app a;
@@ -252,6 +252,8 @@ cmd_ui(int argc, char **argv)
 		cmd_error("%s", err);
 		return 1;
 	}
+	/* The bundled behaviours are in the list too, read-only. */
+	store_bundle(&store, datadir_path("", bundled, sizeof bundled));
 	if (cmd_load_behavior(path, &t) != 0)
 		return 1;
 	/* The screen is not up yet: say why it takes a moment. */

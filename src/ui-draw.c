@@ -236,6 +236,9 @@ draw_takes(const struct ui *u, const struct app *a)
 
 		localtime_r(&e->mtime, &tm);
 		strftime(when, sizeof when, datefmt, &tm);
+		/* The bundled ones' dates are the install's: say what they are. */
+		if (e->bundled)
+			snprintf(when, sizeof when, "bundled");
 		if (e->pending)
 			snprintf(length, sizeof length, "...");
 		else if (e->broken && e->rows == 0)

@@ -393,14 +393,15 @@ cp "$TMP/two.take" "$TAKES/$long.take"
 start -- --ascii
 wait_for 'PLAY' || fail start
 keys t
-# 80x24: 17 rows shown, so a page moves 16.
-if ! wait_for ' 1/32 '; then fail "no position"
-elif ! { keys End; wait_for ' 32/32 '; } ||
-    ! screen | grep -q 'take-30 '; then fail "End"
-elif ! { keys Home; wait_for ' 1/32 '; }; then fail "Home"
-elif ! { keys NPage; wait_for ' 17/32 '; }; then fail "PgDn"
-elif ! { keys NPage; keys NPage; wait_for ' 32/32 '; }; then fail "PgDn end"
-elif ! { keys PPage; wait_for ' 16/32 '; }; then fail "PgUp"
+# 80x24: 17 rows shown, so a page moves 16.  The six bundled takes
+# come after the user's 32.
+if ! wait_for ' 1/38 '; then fail "no position"
+elif ! { keys End; wait_for ' 38/38 '; } ||
+    ! screen | grep -q 'walk .*bundled'; then fail "End"
+elif ! { keys Home; wait_for ' 1/38 '; }; then fail "Home"
+elif ! { keys NPage; wait_for ' 17/38 '; }; then fail "PgDn"
+elif ! { keys NPage; keys NPage; wait_for ' 38/38 '; }; then fail "PgDn end"
+elif ! { keys PPage; wait_for ' 22/38 '; }; then fail "PgUp"
 elif ! { keys Home; wait_for 'a-very-long-take-na~ '; }; then fail "cut name"
 else
 	keys Down
