@@ -22,6 +22,8 @@
 				   terminal's delay before auto-repeat) */
 #define KEY_DECAY	0.80	/* speed kept per step once the hold ends */
 #define TURN_STEP	(3.14159265358979323846 / 8)
+#define TURN_HOLD	0.30	/* s a look offset holds after Q/E */
+#define TURN_DECAY	0.80	/* offset kept per step after that */
 
 static void
 app_say(struct app *a, const char *fmt, ...)
@@ -105,7 +107,21 @@ static void
 drive_turn(struct drive *d, double by)
 {
 	d->look_offset = pm_wrap(d->look_offset + by);
+	d->turn_hold = TURN_HOLD;
 	d->pose.dir = pm_wrap(d->pose.dir + by);
+}
+
+/* The look offset holds while Q/E repeat, then comes back to none. */
+static void
+turn_step(struct drive *d, double dt)
+{
+	if (d->turn_hold > 0) {
+		d->turn_hold -= dt;
+		return;
+	}
+	d->look_offset *= TURN_DECAY;
+	if (fabs(d->look_offset) < 0.01)
+		d->look_offset = 0;
 }
 
 static void
@@ -143,6 +159,7 @@ drive_step(const struct app *a, struct drive *d)
 	/* It looks where it goes (turned by Q/E); standing, it keeps its look. */
 	if (v > 0.5)
 		d->pose.dir = atan2(vy, vx) + d->look_offset;
+	turn_step(d, dt);
 	clamp_pose(a, &d->pose);
 }
 
@@ -176,13 +193,23 @@ drive_action(struct drive *d, enum key_action act)
  * The character the keys drive: the main one, but the reactor in the
  * second pass of a sequential recording.
  */
+static int
+drives_reactor(const struct app *a)
+{
+	return a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
+	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR);
+}
+
 static struct drive *
 driven(struct app *a)
 {
-	if (a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
-	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR))
-		return &a->dreactor;
-	return &a->dmain;
+	return drives_reactor(a) ? &a->dreactor : &a->dmain;
+}
+
+double
+app_look_offset(const struct app *a)
+{
+	return (drives_reactor(a) ? &a->dreactor : &a->dmain)->look_offset;
 }
 
 /* Fresh live reactors: the active behaviour's first, then the others. */
@@ -293,6 +320,36 @@ start_play(struct app *a)
 		app_say(a, "no behaviour yet: press r to record one");
 }
 
+/*
+ * What behaviour b learnt from take t does, in a line: how far from you
+ * it keeps and on which side, where it looks, and what it does when you
+ * stop ("stalker: 8 units behind you, facing you, stays when you stop").
+ */
+static void
+describe(char *buf, size_t len, const struct take *t,
+    const struct pm_behavior *b)
+{
+	double dist = 0, longest;
+	size_t front = 0;
+	const char *side;
+
+	for (size_t i = 0; i < t->n; i++) {
+		double dx = t->reactor[i].x - t->main[i].x,
+		    dy = t->reactor[i].y - t->main[i].y;
+
+		dist += sqrt(dx * dx + dy * dy);
+		front += dx * cos(t->main[i].dir) + dy * sin(t->main[i].dir) > 0;
+	}
+	dist /= t->n > 0 ? (double)t->n : 1;
+	/* Two thirds of the time on one side is that side. */
+	side = 3 * front > 2 * t->n ? "in front of you" : 3 * front < t->n ?
+	    "behind you" : "from you";
+	snprintf(buf, len, "%.40s: %.0f units %s, %s, %s", t->name, dist, side,
+	    pm_behavior_look_mode(b) == PM_LOOK_BEARING ? "facing you" :
+	    "looking where it goes", pm_behavior_stand_hold(b, &longest) ?
+	    "stays when you stop" : "moves on when you stop");
+}
+
 int
 app_activate(struct app *a, struct take *t, const char *name)
 {
@@ -331,6 +388,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
 	a->active_tuned = a->active.tuned;
+	describe(a->about, sizeof a->about, &a->active, a->beh);
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
@@ -377,6 +435,9 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	 */
 	(void)relist_takes(a, 0, NULL, 0);
 	start_play(a);
+	/* The first screen: what plays against you, and where to begin. */
+	if (a->beh != NULL)
+		app_say(a, "%s", a->about);
 	return 0;
 }
 
@@ -384,7 +445,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 static void
 stop_recorder(struct app *a, struct take *into)
 {
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	if (!session_recording(&a->ses))
 		return;
@@ -522,7 +583,7 @@ record_space(struct app *a)
 		stop_recorder(a, &a->review);
 		a->rec_phase = REC_REVIEW;
 		if (a->path_name[0] != '\0') {
-			char err[256];
+			char err[PATH_MAX + 256];
 
 			/* The full take has the path too; drop its copy. */
 			store_delete(a->store, a->path_name, err, sizeof err);
@@ -550,7 +611,7 @@ review_accept(struct app *a)
 	start_play(a);
 	/* The recorder saved it untuned: save it with what it plays. */
 	if (tunes && a->active.tuned) {
-		char err[256];
+		char err[PATH_MAX + 256];
 
 		if (store_save(a->store, a->review_name, &a->active, 1, err,
 		    sizeof err) != 0) {
@@ -573,8 +634,8 @@ start_prompt(struct app *a, enum prompt_for what, const char *initial)
 {
 	a->prompt = what;
 	a->prompt_ask[0] = '\0';
-	snprintf(a->prompt_buf, sizeof a->prompt_buf, "%s", initial);
-	a->prompt_len = strlen(a->prompt_buf);
+	line_edit_start(&a->edit, initial, what == PROMPT_LOAD ? &a->paths :
+	    what == PROMPT_SAVE || what == PROMPT_RENAME ? &a->names : NULL);
 }
 
 /* A y/n prompt whose question names what it is about. */
@@ -690,7 +751,7 @@ trim_done(struct app *a, int yes)
 static void
 review_discard(struct app *a, int retry)
 {
-	char name[STORE_NAME_MAX], err[256];
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
 	int saved = a->review_saved, rc = 0;
 
 	snprintf(name, sizeof name, "%s", a->review_name);
@@ -708,6 +769,22 @@ review_discard(struct app *a, int retry)
 		app_say(a, "discarded %s", name);
 }
 
+/* x once the path is recorded: its file goes, and RECORD starts over. */
+static void
+path_discard(struct app *a)
+{
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
+	int rc;
+
+	snprintf(name, sizeof name, "%s", a->path_name);
+	rc = store_delete(a->store, name, err, sizeof err);
+	start_record_mode(a);
+	if (rc != 0)
+		app_say(a, "%s", err);
+	else
+		app_say(a, "discarded the path %s", name);
+}
+
 static void
 start_replay(struct app *a, struct take *t, const char *name)
 {
@@ -718,6 +795,8 @@ start_replay(struct app *a, struct take *t, const char *name)
 	take_free(&a->replay);
 	a->replay = *t;
 	take_init(t);
+	/* The header names what is replayed, not the active behaviour. */
+	snprintf(a->replay.name, sizeof a->replay.name, "%s", name);
 	enter_mode(a, MODE_REPLAY);
 	a->replay_pos = 0;
 	a->replay_paused = 0;
@@ -765,6 +844,19 @@ takes_scroll(struct app *a)
 		a->takes_top = a->nentries > page ? a->nentries - page : 0;
 }
 
+/* Select the user's take called name, if it is listed. */
+static void
+select_name(struct app *a, const char *name)
+{
+	for (size_t i = 0; i < a->nentries; i++)
+		if (!a->entries[i].bundled &&
+		    strcmp(a->entries[i].name, name) == 0) {
+			a->sel = i;
+			takes_scroll(a);
+			return;
+		}
+}
+
 /* List again within budget seconds, the earlier list as the cache. */
 static int
 relist_takes(struct app *a, double budget, char *err, size_t errlen)
@@ -786,7 +878,7 @@ relist_takes(struct app *a, double budget, char *err, size_t errlen)
 void
 app_refresh_takes(struct app *a)
 {
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	if (relist_takes(a, APP_LIST_BUDGET, err, sizeof err) != 0)
 		app_say(a, "%s", err);
@@ -803,13 +895,23 @@ static void
 prompt_done(struct app *a)
 {
 	const struct store_entry *e = selected(a);
-	const char *text = a->prompt_buf;
 	enum prompt_for what = a->prompt;
-	char err[256];
+	char err[PATH_MAX + 256], text[PATH_MAX];
 	struct stat st;
 	struct take t;
+	size_t n;
 
 	a->prompt = PROMPT_NONE;
+	line_edit_done(&a->edit);
+	/* A path's ~ is the home; a name typed as its file is the name. */
+	if (what == PROMPT_LOAD)
+		line_edit_expand(a->edit.buf, text, sizeof text);
+	else
+		snprintf(text, sizeof text, "%s", a->edit.buf);
+	n = strlen(text);
+	if ((what == PROMPT_SAVE || what == PROMPT_RENAME) && n > 5 &&
+	    strcmp(text + n - 5, ".take") == 0)
+		text[n - 5] = '\0';
 	switch (what) {
 	case PROMPT_SAVE:
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW) {
@@ -840,10 +942,14 @@ prompt_done(struct app *a)
 		if (e == NULL)
 			break;
 		if (store_rename_entry(a->store, e, text, err,
-		    sizeof err) != 0)
+		    sizeof err) != 0) {
 			app_say(a, "%s", err);
-		else
-			app_say(a, "renamed %s to %s", e->name, text);
+			break;
+		}
+		app_say(a, "renamed %s to %s", e->name, text);
+		/* The selection follows the take to its new place. */
+		app_refresh_takes(a);
+		select_name(a, text);
 		break;
 	case PROMPT_DELETE:
 		if (e == NULL || (text[0] != 'y' && text[0] != 'Y')) {
@@ -879,22 +985,12 @@ prompt_done(struct app *a)
 		app_refresh_takes(a);
 }
 
-static void
-prompt_type(struct app *a, int key)
-{
-	if (key >= 0x20 && key < 0x7f &&
-	    a->prompt_len + 1 < sizeof a->prompt_buf) {
-		a->prompt_buf[a->prompt_len++] = (char)key;
-		a->prompt_buf[a->prompt_len] = '\0';
-	}
-}
-
 /* The selected take, loaded into t; -1 (and a message) if none. */
 static int
 load_selected(struct app *a, struct take *t)
 {
 	const struct store_entry *e = selected(a);
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	if (e == NULL)
 		return -1;
@@ -907,6 +1003,22 @@ load_selected(struct app *a, struct take *t)
 		return -1;
 	}
 	return 0;
+}
+
+/* Whether the selected take may be renamed or deleted; if not, why. */
+static int
+selected_writable(struct app *a, const char *done)
+{
+	const struct store_entry *e = selected(a);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return 0;
+	if (store_entry_writable(e, done, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return 0;
+	}
+	return 1;
 }
 
 static void
@@ -1021,22 +1133,6 @@ replay_action(struct app *a, enum key_action act)
 	    a->replay_pos;
 }
 
-/* Whether the selected take may be renamed or deleted; if not, why. */
-static int
-selected_writable(struct app *a, const char *done)
-{
-	const struct store_entry *e = selected(a);
-	char err[PATH_MAX + 256];
-
-	if (e == NULL)
-		return 0;
-	if (store_entry_writable(e, done, err, sizeof err) != 0) {
-		app_say(a, "%s", err);
-		return 0;
-	}
-	return 1;
-}
-
 static void
 record_action(struct app *a, enum key_action act)
 {
@@ -1127,7 +1223,7 @@ act(struct app *a, enum key_action what)
 		break;
 	case ACT_REC_SPACE: case ACT_REC_KIND: case ACT_ACCEPT:
 	case ACT_RETRY: case ACT_SAVE_REVIEW: case ACT_DISCARD:
-	case ACT_TRIM_REVIEW:
+	case ACT_TRIM_REVIEW: case ACT_DISCARD_PATH:
 		record_action(a, what);
 		break;
 	case ACT_PAUSE: case ACT_STEP_BACK: case ACT_STEP_ON:
@@ -1151,10 +1247,8 @@ act(struct app *a, enum key_action what)
 		a->prompt = PROMPT_NONE;
 		app_say(a, "cancelled");
 		break;
-	case ACT_PROMPT_ERASE:
-		if (a->prompt_len > 0)
-			a->prompt_buf[--a->prompt_len] = '\0';
-		break;
+	case ACT_PROMPT_EDIT:
+		break;		/* app_key() hands the key to the editor */
 	case ACT_YES:
 	case ACT_NO:
 		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
@@ -1199,6 +1293,8 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		m[n++] = KEYS_RECORD;
 		if (a->rec_phase == REC_READY)
 			m[n++] = KEYS_RECORD_READY;
+		if (a->rec_phase == REC_READY_REACTOR)
+			m[n++] = KEYS_PATH_DONE;
 		m[n++] = a->rec_kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
 		    KEYS_DRIVE;
 		break;
@@ -1223,12 +1319,14 @@ app_key(struct app *a, int key)
 	size_t n = app_key_modes(a, m);
 	const struct key_binding *b = keys_find(m, n, key);
 
-	if (b != NULL)
+	if (b != NULL && b->action == ACT_PROMPT_EDIT)
+		line_edit_key(&a->edit, key);
+	else if (b != NULL)
 		act(a, b->action);
 	else if (prompt_confirms(a->prompt))
 		act(a, ACT_NO);		/* anything but yes is no */
 	else if (a->prompt != PROMPT_NONE)
-		prompt_type(a, key);
+		line_edit_key(&a->edit, key);	/* typed */
 	else if (a->help)
 		a->help = 0;		/* any other key closes the help */
 }
@@ -1269,7 +1367,7 @@ static void
 next_take(struct app *a)
 {
 	size_t start = 0;
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	app_refresh_takes(a);
 	if (a->nentries == 0) {
@@ -1347,6 +1445,9 @@ app_pointer(struct app *a, double x, double y)
 	d->ty = y < 0 ? 0 : y > a->stage_h ? a->stage_h : y;
 	d->hold = 0;
 	d->vx = d->vy = 0;
+	/* A pointer's walk looks where it goes. */
+	d->look_offset = 0;
+	d->turn_hold = 0;
 }
 
 /*

@@ -16,10 +16,12 @@
 #ifndef APP_H
 #define APP_H
 
+#include <limits.h>
 #include <stddef.h>
 
 #include "engine/puppetmaster.h"
 #include "keys.h"
+#include "line-edit.h"
 #include "session.h"
 #include "store.h"
 #include "take.h"
@@ -65,7 +67,14 @@ struct drive {
 	struct pm_pose pose;
 	double vx, vy;		/* world units per second */
 	double hold;		/* seconds of full speed left */
-	double look_offset;	/* look relative to the way it moves (Q/E) */
+	/*
+	 * Q/E turn the look relative to the way it walks while they
+	 * repeat; TURN_HOLD after the last one the offset decays back to
+	 * none, so a walk looks where it goes again.  Standing, the turn
+	 * stays.  A pointer's walk has none.
+	 */
+	double look_offset;	/* radians, counter-clockwise */
+	double turn_hold;	/* seconds before it starts to decay */
 	int has_target;		/* pointer target */
 	double tx, ty;
 };
@@ -79,7 +88,7 @@ struct app_extra {
 	struct pm_behavior *beh;
 	struct pm_pose pose;
 };
-#define APP_MSG_MAX 160
+#define APP_MSG_MAX (PATH_MAX + 256)	/* a path and why */
 #define APP_LIST_BUDGET 0.04	/* s of reading when the list opens */
 #define APP_FILL_BUDGET 0.005	/* s of reading per tick after that */
 
@@ -107,6 +116,7 @@ struct app {
 	/* The active behaviour, the others, and the cast playing them. */
 	struct take active;
 	char active_from[STORE_NAME_MAX];	/* store name, or "" */
+	char about[APP_MSG_MAX];	/* what it does, in the user's words */
 	struct pm_behavior *beh;
 	struct pm_step_info info;
 	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
@@ -151,11 +161,12 @@ struct app {
 	int takes_page;			/* rows shown (the front end sets it) */
 	size_t takes_pending;		/* entries not read yet */
 
-	/* Prompt: a one-line editor in the panel. */
+	/* Prompt: a one-line editor in the panel, a history for names and
+	   one for paths. */
 	enum prompt_for prompt;
 	char prompt_ask[192];		/* a question naming its take, or "" */
-	char prompt_buf[256];
-	size_t prompt_len;
+	struct line_edit edit;
+	struct line_history names, paths;
 
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
@@ -226,6 +237,10 @@ void app_input_ended(struct app *a, const char *name);
 
 /* Re-read the takes list from the store. */
 void app_refresh_takes(struct app *a);
+
+/* How far Q/E turned the driven character's look from its walk, radians
+   counter-clockwise (0 once it has come back). */
+double app_look_offset(const struct app *a);
 
 /* Short names, for the status line and panel. */
 const char *app_mode_name(enum app_mode m);

@@ -40,7 +40,7 @@ parse_seconds(const char *s, double *out)
 enum {
 	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
 	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
-	UI_FAST, UI_NO_TUNE,
+	UI_FAST, UI_NO_TUNE, UI_VERBOSE,
 };
 
 static const struct cmd_option ui_options[] = {
@@ -71,6 +71,8 @@ static const struct cmd_option ui_options[] = {
 	    "headless, script inputs only: run as fast as they go" },
 	[UI_NO_TUNE] = { "no-tune", 0, NULL,
 	    "play an untuned take on the defaults, untuned" },
+	[UI_VERBOSE] = { "verbose", 0, NULL,
+	    "the engine's figures on the status line (S:C, k)" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -172,6 +174,9 @@ cmd_ui(int argc, char **argv)
 		case UI_NO_COLOR:
 			opt.no_color = 1;
 			break;
+		case UI_VERBOSE:
+			opt.verbose = 1;
+			break;
 		case UI_TAKES_DIR:
 			dir = p.arg;
 			break;
@@ -229,9 +234,11 @@ cmd_ui(int argc, char **argv)
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
 	/* What only the terminal shows or the takes list holds. */
-	if (headless && (opt.ascii || opt.no_color || dir != NULL))
-		return cmd_usage_error(NULL, "--ascii, --no-color and "
-		    "--takes-dir are for the interface: not with --headless");
+	if (headless && (opt.ascii || opt.no_color || opt.verbose ||
+	    dir != NULL))
+		return cmd_usage_error(NULL, "--ascii, --no-color, --verbose "
+		    "and --takes-dir are for the interface: not with "
+		    "--headless");
 	if (headless)
 		return headless_run(&live, p.nrest > 0 ? path : NULL, more,
 		    nmore, hold_given);

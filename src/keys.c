@@ -17,7 +17,7 @@ const struct key_binding keys_table[] = {
 	ALSO(ALWAYS, KEY_APP_F1, HELP),
 	K(ALWAYS, 'X', QUIT, "X F10", "quit"),
 	ALSO(ALWAYS, KEY_APP_F10, QUIT),
-	K(ALWAYS, 0, NONE, "Ctrl-C", "quits too (a recording is kept)"),
+	K(ALWAYS, 0, NONE, "Ctrl-C", "quits too"),
 	K(ALWAYS, 'T', TRAIL, "T", "trail"),
 
 	K(MODES, 'p', PLAY, "p 1 Esc", "play"),
@@ -60,6 +60,7 @@ const struct key_binding keys_table[] = {
 	K(RECORD, ' ', REC_SPACE, "Space", "start/stop"),
 	K(RECORD_READY, KEY_APP_TAB, REC_KIND, "Tab",
 	    "sequential/simultaneous"),
+	K(PATH_DONE, 'x', DISCARD_PATH, "x", "discard the path"),
 
 	K(REVIEW, KEY_APP_ENTER, ACCEPT, "Enter", "accept and play"),
 	K(REVIEW, 'r', RETRY, "r", "retry"),
@@ -97,10 +98,24 @@ const struct key_binding keys_table[] = {
 
 	K(PROMPT, KEY_APP_ENTER, PROMPT_DONE, "Enter", "done"),
 	K(PROMPT, KEY_APP_ESC, PROMPT_CANCEL, "Esc", "cancel"),
-	K(PROMPT, KEY_APP_BACKSPACE, PROMPT_ERASE, "Backspace", "erase"),
+	K(PROMPT, KEY_APP_TAB, PROMPT_EDIT, "Tab", "complete"),
+	K(PROMPT, KEY_APP_UP, PROMPT_EDIT, "Up/Down", "history"),
+	ALSO(PROMPT, KEY_APP_DOWN, PROMPT_EDIT),
+	K(PROMPT, KEY_APP_LEFT, PROMPT_EDIT, "Left/Right/Home/End", "move"),
+	ALSO(PROMPT, KEY_APP_RIGHT, PROMPT_EDIT),
+	ALSO(PROMPT, KEY_APP_HOME, PROMPT_EDIT),
+	ALSO(PROMPT, KEY_APP_END, PROMPT_EDIT),
+	K(PROMPT, KEY_CTRL('a'), PROMPT_EDIT, "Ctrl-A/Ctrl-E", "either end"),
+	ALSO(PROMPT, KEY_CTRL('e'), PROMPT_EDIT),
+	K(PROMPT, KEY_APP_BACKSPACE, PROMPT_EDIT,
+	    "Backspace/Delete/Ctrl-U/Ctrl-W/Ctrl-K", "erase"),
+	ALSO(PROMPT, KEY_APP_DELETE, PROMPT_EDIT),
+	ALSO(PROMPT, KEY_CTRL('u'), PROMPT_EDIT),
+	ALSO(PROMPT, KEY_CTRL('w'), PROMPT_EDIT),
+	ALSO(PROMPT, KEY_CTRL('k'), PROMPT_EDIT),
 
 	K(CONFIRM, 'y', YES, "y", "yes"),
-	K(CONFIRM, 'n', NO, "n/Esc", "no (so does any other key)"),
+	K(CONFIRM, 'n', NO, "n/Esc", "no"),
 	ALSO(CONFIRM, KEY_APP_ESC, NO),
 
 	K(HELP, KEY_APP_UP, SCROLL_UP, "Up/Down", "scroll"),
@@ -121,12 +136,13 @@ static const struct {
 	[KEYS_DRIVE_BOTH] = { "Both at once", "RECORD" },
 	[KEYS_PLAY] = { "Play", "PLAY" },
 	[KEYS_RECORD] = { "Record", "RECORD" },
-	[KEYS_RECORD_READY] = { "Record ready", "RECORD" },
+	[KEYS_RECORD_READY] = { "Record", "RECORD" },
+	[KEYS_PATH_DONE] = { "Record", "RECORD" },
 	[KEYS_REVIEW] = { "Review", "RECORD" },
 	[KEYS_REPLAY] = { "Replay", "REPLAY" },
 	[KEYS_TAKES] = { "Takes", "TAKES" },
 	[KEYS_PROMPT] = { "Prompts", "Prompts" },
-	[KEYS_CONFIRM] = { "Yes or no", "Prompts" },
+	[KEYS_CONFIRM] = { "Prompts", "Prompts" },
 	[KEYS_HELP] = { "This help", "Help" },
 };
 
@@ -140,6 +156,22 @@ const char *
 keys_mode_manual(enum key_mode m)
 {
 	return modes[m].manual;
+}
+
+static int mouse = 1;
+
+void
+keys_mouse(int on)
+{
+	mouse = on;
+}
+
+/* Whether b is shown in the hints and the help. */
+static int
+shown(const struct key_binding *b)
+{
+	return b->label != NULL && (mouse || b->key != 0 ||
+	    strcmp(b->label, "mouse") != 0);
 }
 
 static const struct key_binding *
@@ -186,7 +218,10 @@ keys_name(int key, char *buf, size_t len)
 	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
 		if (names[i].key == key)
 			return names[i].name;
-	snprintf(buf, len, "%c", key > 0x20 && key < 0x7f ? key : '?');
+	if (key > 0 && key < 0x20)
+		snprintf(buf, len, "Ctrl-%c", key + '@');
+	else
+		snprintf(buf, len, "%c", key > 0x20 && key < 0x7f ? key : '?');
 	return buf;
 }
 
@@ -214,7 +249,7 @@ keys_hints(const enum key_mode *m, size_t n, char *buf, size_t len, int cols)
 	for (size_t i = 0; i < n; i++)
 		for (const struct key_binding *b = keys_table; b->key != -1;
 		    b++) {
-			if (b->mode != m[i] || b->label == NULL)
+			if (b->mode != m[i] || !shown(b))
 				continue;
 			/* Whole hints only: a label cut from its help reads
 			   as a key that does nothing ("?" lists them all). */
@@ -236,11 +271,15 @@ keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols)
 	if (cols > KEYS_LINE_MAX - 1)
 		cols = KEYS_LINE_MAX - 1;
 	for (int m = 0; m < KEYS_NMODES; m++) {
-		snprintf(line, sizeof line, "%-*s", TITLE_WIDTH,
-		    modes[m].title);
+		/* A mode under the heading before goes on with its line. */
+		if (m > 0 && strcmp(modes[m].title, modes[m - 1].title) == 0)
+			n--;
+		else
+			snprintf(line, sizeof line, "%-*s", TITLE_WIDTH,
+			    modes[m].title);
 		for (const struct key_binding *b = keys_table; b->key != -1;
 		    b++) {
-			if (b->mode != (enum key_mode)m || b->label == NULL)
+			if (b->mode != (enum key_mode)m || !shown(b))
 				continue;
 			hint[0] = '\0';
 			add_hint(hint, sizeof hint, b);

@@ -34,6 +34,8 @@ enum key_mode {
 	KEYS_PLAY,
 	KEYS_RECORD,		/* ready to record, or recording */
 	KEYS_RECORD_READY,	/* before the first pass starts */
+	KEYS_PATH_DONE,		/* sequential: the path recorded, the
+				   reactor's pass not started */
 	KEYS_REVIEW,		/* a recording is done */
 	KEYS_REPLAY,
 	KEYS_TAKES,
@@ -58,13 +60,15 @@ enum key_action {
 	ACT_RESTART,
 	ACT_REC_SPACE, ACT_REC_KIND,
 	ACT_ACCEPT, ACT_RETRY, ACT_SAVE_REVIEW, ACT_DISCARD, ACT_TRIM_REVIEW,
+	ACT_DISCARD_PATH,
 	ACT_PAUSE, ACT_STEP_BACK, ACT_STEP_ON, ACT_FASTER, ACT_SLOWER,
 	ACT_SECOND_BACK, ACT_SECOND_ON, ACT_TO_START, ACT_TO_END,
 	ACT_SELECT_UP, ACT_SELECT_DOWN, ACT_SELECT_PAGE_UP,
 	ACT_SELECT_PAGE_DOWN, ACT_SELECT_FIRST, ACT_SELECT_LAST,
 	ACT_USE, ACT_REPLAY_SELECTED,
 	ACT_SAVE_ACTIVE, ACT_RENAME, ACT_DELETE, ACT_LOAD, ACT_TRIM_SELECTED,
-	ACT_PROMPT_DONE, ACT_PROMPT_CANCEL, ACT_PROMPT_ERASE,
+	ACT_PROMPT_DONE, ACT_PROMPT_CANCEL,
+	ACT_PROMPT_EDIT,		/* the line editor's (line-edit.h) */
 	ACT_YES, ACT_NO,
 	ACT_SCROLL_UP, ACT_SCROLL_DOWN, ACT_PAGE_UP, ACT_PAGE_DOWN,
 };
@@ -95,10 +99,18 @@ const struct key_binding *keys_find(const enum key_mode *modes,
 /* A key's name as the manual writes it: "Space", "Up", "w", "F1". */
 const char *keys_name(int key, char *buf, size_t len);
 
-/* A mode's heading in the help ("Play") and its paragraph in the
+/* A mode's heading in the help ("Play"; modes of one heading follow
+   each other and share its lines) and its paragraph in the
    manual's Modes and keys ("PLAY"; "" for the keys of every mode). */
 const char *keys_mode_title(enum key_mode m);
 const char *keys_mode_manual(enum key_mode m);
+
+/*
+ * Whether the terminal reports the mouse (the front end says once it
+ * knows; on by default): without one, the help and the hints leave out
+ * the mouse's note.
+ */
+void keys_mouse(int on);
 
 #define KEYS_LINE_MAX 160
 

@@ -9,9 +9,11 @@
 #include <curses.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "errmsg.h"
 #include "keys.h"
 #include "ui.h"
 
@@ -19,9 +21,12 @@ enum { PAIR_MAIN = 1, PAIR_REACTOR, PAIR_TRAIL, PAIR_STATUS, PAIR_EXTRA };
 #define EXTRA_COLOURS 4		/* pairs PAIR_EXTRA .. PAIR_EXTRA + 3 */
 
 /*
- * Eight look directions, east first, counter-clockwise.  The main
- * character (you) is an arrow, a reactor a solid triangle: told apart
- * without colour.  In ASCII a reactor is an R, which has no direction.
+ * Who is who without colour (puppetmaster(1), "The stage"): the main
+ * character (you) is an arrow pointing where it looks: eight under
+ * Unicode, > ^ < v in ASCII.  A reactor is its number in the legend, 1
+ * the active behaviour's, with a mark in the next cell the way it looks
+ * (a triangle, or - | / \ in ASCII).  Two in one cell are a '*', a
+ * character lost to its tracker a '?'.
  */
 static const char *const arrows_utf8[8] = {
 	"\u2192", "\u2197", "\u2191", "\u2196",
@@ -31,49 +36,193 @@ static const char *const triangles_utf8[8] = {
 	"\u25b6", "\u25e5", "\u25b2", "\u25e4",
 	"\u25c0", "\u25e3", "\u25bc", "\u25e2"
 };
-static const char arrows_ascii[8] = { '>', '/', '^', '\\', '<', '/', 'v',
+static const char arrows_ascii[4] = { '>', '^', '<', 'v' };
+static const char marks_ascii[8] = { '-', '/', '|', '\\', '-', '/', '|',
 	'\\' };
-#define REACTOR_ASCII 'R'
+/* The next cell each way, east first, counter-clockwise (rows grow down). */
+static const int step_col[8] = { 1, 1, 0, -1, -1, -1, 0, 1 };
+static const int step_row[8] = { 0, -1, -1, -1, 0, 1, 1, 1 };
 
-/* A character's glyph; a character lost to its tracker is a '?'. */
-static void
-put_glyph(const struct ui *u, int row, int col, double dir, attr_t attr,
-    short pair, int lost, int reactor)
+#define SPOTS_MAX (APP_EXTRA_MAX + 2)
+
+/* A character where it is drawn. */
+struct spot {
+	int col, row;
+	double dir;
+	int who;		/* 0 you, else the reactor's number */
+	int lost;
+	attr_t attr;
+	short pair;
+};
+
+/* The characters on the stage now, you first; how many. */
+static size_t
+stage_spots(const struct ui *u, const struct app *a, struct spot *s)
 {
-	int o = ui_octant(dir);
+	size_t n = 0;
 
-	attr_set(attr, u->color ? pair : 0, NULL);
-	if (lost)
-		mvaddch(row, col, '?');
-	else if (u->unicode)
-		mvaddstr(row, col, reactor ? triangles_utf8[o] : arrows_utf8[o]);
+	if (!app_hidden(a, 0)) {
+		s[n] = (struct spot){ .dir = a->main.dir, .who = 0,
+		    .lost = a->ses.lost[0], .attr = A_BOLD, .pair = PAIR_MAIN };
+		ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &s[n].col,
+		    &s[n].row);
+		n++;
+	}
+	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
+		s[n] = (struct spot){ .dir = a->reactor.dir, .who = 1,
+		    .lost = a->ses.lost[1] && a->mode != MODE_PLAY,
+		    .attr = u->color ? A_BOLD : A_REVERSE,
+		    .pair = PAIR_REACTOR };
+		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y,
+		    &s[n].col, &s[n].row);
+		n++;
+	}
+	for (size_t i = 0; a->mode == MODE_PLAY && i < a->nextra; i++) {
+		const struct pm_pose *p = &a->extra[i].pose;
+
+		s[n] = (struct spot){ .dir = p->dir, .who = (int)i + 2,
+		    .attr = u->color ? A_BOLD : A_UNDERLINE,
+		    .pair = (short)(PAIR_EXTRA + i % EXTRA_COLOURS) };
+		ui_world_to_cell(&u->lay, a, p->x, p->y, &s[n].col, &s[n].row);
+		n++;
+	}
+	return n;
+}
+
+/* How many of the n spots are drawn in cell (col, row). */
+static int
+spots_at(const struct spot *s, size_t n, int col, int row)
+{
+	int k = 0;
+
+	for (size_t i = 0; i < n; i++)
+		k += s[i].col == col && s[i].row == row;
+	return k;
+}
+
+/* A reactor's look mark, in the next cell if it is free and on stage. */
+static void
+put_mark(const struct ui *u, const struct spot *s, const struct spot *all,
+    size_t n)
+{
+	const struct ui_layout *l = &u->lay;
+	int o = ui_octant(s->dir), c = s->col + step_col[o],
+	    r = s->row + step_row[o];
+
+	if (s->lost || c < l->left || c >= l->left + l->cols || r < l->top ||
+	    r >= l->top + l->rows || spots_at(all, n, c, r) > 0)
+		return;
+	attr_set(A_NORMAL, u->color ? s->pair : 0, NULL);
+	if (u->unicode)
+		mvaddstr(r, c, triangles_utf8[o]);
 	else
-		mvaddch(row, col, reactor ? REACTOR_ASCII :
-		    (chtype)arrows_ascii[o]);
+		mvaddch(r, c, (chtype)marks_ascii[o]);
 	attr_set(A_NORMAL, 0, NULL);
+}
+
+/* A character's glyph; returns whether it shares its cell. */
+static int
+put_spot(const struct ui *u, const struct spot *s, const struct spot *all,
+    size_t n)
+{
+	const double pi = 3.14159265358979323846;
+	int shared = spots_at(all, n, s->col, s->row) > 1;
+
+	attr_set(shared ? A_BOLD : s->attr, u->color && !shared ? s->pair : 0,
+	    NULL);
+	if (shared)
+		mvaddch(s->row, s->col, '*');
+	else if (s->lost)
+		mvaddch(s->row, s->col, '?');
+	else if (s->who > 0)
+		mvaddch(s->row, s->col, (chtype)(s->who < 10 ? '0' + s->who :
+		    'a' + s->who - 10));
+	else if (u->unicode)
+		mvaddstr(s->row, s->col, arrows_utf8[ui_octant(s->dir)]);
+	else
+		mvaddch(s->row, s->col, (chtype)arrows_ascii[((int)floor(
+		    pm_wrap(s->dir) / (pi / 2) + 0.5) % 4 + 4) % 4]);
+	attr_set(A_NORMAL, 0, NULL);
+	return shared;
 }
 
 #define STATUS_EVERY 10	/* frames between refreshes of the figures */
 
-static void
-draw_status(struct ui *u, const struct app *a)
+/* A reactor's name in the legend: the behaviour it plays. */
+static const char *
+reactor_name(const struct app *a, int who)
 {
-	char bal[64] = "", phase[64] = "", fps[16] = "--";
-	const char *name = a->active.n > 0 ? a->active.name : "no behaviour";
+	if (a->mode != MODE_PLAY)
+		return "reactor";
+	return who == 1 ? a->active.name : a->extra[who - 2].name;
+}
+
+/*
+ * Which glyph is who, at the right of the status line in room columns:
+ * "you >", each reactor's number and name (cut to fit), and "* shared"
+ * while two share a cell.  The columns it took, 0 if none.
+ */
+static int
+draw_legend(const struct ui *u, const struct app *a, int room, int shared)
+{
+	int n = a->mode == MODE_TAKES ? 0 : a->mode == MODE_PLAY ?
+	    (a->beh != NULL) + (int)a->nextra : a->has_reactor;
+	int namew = 24, w;
+	char item[64], legend[512];
+
+	if (a->mode == MODE_TAKES)
+		return 0;
+	/* Names shorter until it fits, but never under 6 columns. */
+	for (;;) {
+		w = 5 + (shared ? 10 : 0);
+		for (int i = 1; i <= n; i++) {
+			int l = (int)strlen(reactor_name(a, i));
+
+			w += 4 + (l < namew ? l : namew);
+		}
+		if (w <= room || namew <= 6)
+			break;
+		namew--;
+	}
+	if (w > room)
+		return 0;
+	snprintf(legend, sizeof legend, "you %s", u->unicode ? "\u2192" : ">");
+	for (int i = 1; i <= n; i++) {
+		const char *nm = reactor_name(a, i);
+		int cut = (int)strlen(nm) > namew;
+
+		snprintf(item, sizeof item, "  %c %.*s%s", i < 10 ? '0' + i :
+		    'a' + i - 10, cut ? namew - 1 : namew, nm, cut ? "~" : "");
+		strncat(legend, item, sizeof legend - strlen(legend) - 1);
+	}
+	if (shared)
+		strncat(legend, "  * shared", sizeof legend -
+		    strlen(legend) - 1);
+	mvaddstr(0, COLS - w, legend);
+	return w;
+}
+
+static void
+draw_status(struct ui *u, const struct app *a, int shared)
+{
+	char bal[64] = "", phase[64] = "", fps[16] = "--", name[160];
+	int legend;
 	long ns = a->info.situation_count, nc = a->info.coherence_count;
 
 	if (u->status[0] == '\0' || a->ticks - u->status_tick >= STATUS_EVERY ||
 	    a->ticks < u->status_tick || u->status_mode != a->mode ||
 	    a->mode == MODE_RECORD) {
-		if (a->mode == MODE_PLAY && ns + nc > 0)
-			snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f",
-			    (100 * ns + (ns + nc) / 2) / (ns + nc),
-			    (100 * nc + (ns + nc) / 2) / (ns + nc), a->info.k);
+		/* The engine's balance for those who ask (--verbose): the
+		   situation's share and the coherence's, summing to 100. */
+		if (u->opt.verbose && a->mode == MODE_PLAY && ns + nc > 0) {
+			long sp = (100 * ns + (ns + nc) / 2) / (ns + nc);
+
+			snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f", sp,
+			    100 - sp, a->info.k);
+		}
 		if (a->mode == MODE_RECORD)
 			snprintf(phase, sizeof phase, ": %s%s",
 			    app_phase_text(a), session_recording(&a->ses) ? "  [REC]" : "");
-		if (a->mode == MODE_PLAY && a->nextra > 0)
-			snprintf(phase, sizeof phase, " +%zu", a->nextra);
 		if (a->bad_inputs > 0) {
 			size_t l = strlen(bal);
 
@@ -83,16 +232,36 @@ draw_status(struct ui *u, const struct app *a)
 		/* Measured over a second: "--" until there is one, not 0. */
 		if (u->fps > 0)
 			snprintf(fps, sizeof fps, "%2.0f", u->fps);
+		if (a->mode == MODE_REPLAY)
+			snprintf(name, sizeof name, "%s", a->replay.name);
+		else if (a->active.n == 0)
+			snprintf(name, sizeof name, "no behaviour");
+		else
+			snprintf(name, sizeof name, "%s%s", a->active.name,
+			    a->active_tuned ? " (tuned)" : "");
 		snprintf(u->status, sizeof u->status,
 		    " %s  %s%s  %5.1fs  %s fps%s", name,
 		    app_mode_name(a->mode), phase,
 		    floor(a->t * 4) / 4, fps, bal);
+		snprintf(u->status_short, sizeof u->status_short, " %s  %s%s",
+		    a->mode == MODE_REPLAY ? a->replay.name : a->active.n > 0 ?
+		    a->active.name : "no behaviour", app_mode_name(a->mode),
+		    phase);
 		u->status_tick = a->ticks;
 		u->status_mode = a->mode;
 	}
 	attr_set(A_REVERSE, u->color ? PAIR_STATUS : 0, NULL);
 	mvhline(0, 0, ' ', COLS);
-	mvaddnstr(0, 0, u->status, COLS);
+	/* The legend before the clock where both do not fit. */
+	legend = draw_legend(u, a, COLS - (int)strlen(u->status) - 2, shared);
+	if (legend == 0) {
+		legend = draw_legend(u, a, COLS - 1 -
+		    (int)strlen(u->status_short), shared);
+		mvaddnstr(0, 0, legend > 0 ? u->status_short : u->status,
+		    COLS - legend);
+	} else {
+		mvaddnstr(0, 0, u->status, COLS - legend);
+	}
 	attr_set(A_NORMAL, 0, NULL);
 }
 
@@ -144,34 +313,25 @@ draw_trail(const struct ui *u, const struct app *a)
 	attr_set(A_NORMAL, 0, NULL);
 }
 
-static void
+/* The stage and its characters; whether two share a cell. */
+static int
 draw_stage(const struct ui *u, const struct app *a)
 {
-	int c, r;
+	struct spot sp[SPOTS_MAX];
+	size_t n;
+	int shared = 0;
 
 	draw_border(u);
 	if (a->trail_on)
 		draw_trail(u, a);
-	if (a->mode == MODE_PLAY) {
-		for (size_t i = 0; i < a->nextra; i++) {
-			const struct pm_pose *p = &a->extra[i].pose;
-
-			ui_world_to_cell(&u->lay, a, p->x, p->y, &c, &r);
-			put_glyph(u, r, c, p->dir, u->color ? A_BOLD :
-			    A_UNDERLINE, (short)(PAIR_EXTRA + i % EXTRA_COLOURS),
-			    0, 1);
-		}
-	}
-	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
-		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y, &c, &r);
-		put_glyph(u, r, c, a->reactor.dir,
-		    u->color ? A_BOLD : A_REVERSE, PAIR_REACTOR,
-		    a->ses.lost[1] && a->mode != MODE_PLAY, 1);
-	}
-	if (app_hidden(a, 0))
-		return;
-	ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &c, &r);
-	put_glyph(u, r, c, a->main.dir, A_BOLD, PAIR_MAIN, a->ses.lost[0], 0);
+	n = stage_spots(u, a, sp);
+	for (size_t i = 0; i < n; i++)
+		if (sp[i].who > 0)
+			put_mark(u, &sp[i], sp, n);
+	/* Reactors first, so a shared cell's '*' is what stays. */
+	for (size_t i = n; i-- > 0;)
+		shared |= put_spot(u, &sp[i], sp, n);
+	return shared;
 }
 
 /* The takes list's columns: a mark for the active take, kind, length. */
@@ -270,9 +430,8 @@ is_current(const struct app *a, enum key_action act)
 	    (act == ACT_TAKES && a->mode == MODE_TAKES);
 }
 
-/* The panel's first line: the mode keys, then the keys of any time; the
-   column where they end. */
-static int
+/* The panel's first line: the mode keys, then the keys of any time. */
+static void
 draw_mode_keys(const struct app *a, int row)
 {
 	int col = 0;
@@ -294,7 +453,6 @@ draw_mode_keys(const struct app *a, int row)
 			col += (int)strlen(item) + 2;
 		}
 	}
-	return col;
 }
 
 /* The panel's second line: the keys of the mode and phase. */
@@ -327,42 +485,83 @@ prompt_label(enum prompt_for p)
 	return "";
 }
 
-/*
- * The message from col on.  One too long loses its start, not its end:
- * "PATH: REASON" keeps the reason and the file's name.
- */
+/* The message from col on, shortened to the width keeping its subject. */
 static void
-draw_message(int row, int col, const char *msg)
+draw_message(int row, int col, int room, const char *msg)
 {
-	int room = COLS - col, len = (int)strlen(msg);
-	const char *tail;
+	char fit[APP_MSG_MAX + 8];
 
-	if (room <= 3)
-		return;
-	if (len <= room) {
-		mvaddstr(row, col, msg);
-		return;
-	}
-	tail = msg + len - (room - 3);
-	while (((unsigned char)*tail & 0xc0) == 0x80)
-		tail++;			/* not inside a UTF-8 character */
-	mvaddstr(row, col, "...");
-	addstr(tail);
+	errmsg_fit(fit, sizeof fit, msg, room);
+	mvaddstr(row, col, fit);
 }
 
-/* Which glyph is who, at the right end of the first line, after end. */
-static void
-draw_legend(const struct ui *u, int row, int end)
+/* How far Q/E turned the look from the walk, at the end of row; the
+   columns it took. */
+static int
+draw_look(const struct app *a, int row)
 {
-	char legend[64];
+	double deg = app_look_offset(a) * 180 / 3.14159265358979323846;
+	char s[32];
 	int w;
 
-	snprintf(legend, sizeof legend, "you %s  reactor %s",
-	    u->unicode ? arrows_utf8[0] : ">", u->unicode ? triangles_utf8[0] :
-	    "R");
-	w = (int)strlen(legend) - (u->unicode ? 4 : 0);	/* 3-byte glyphs */
-	if (COLS - w >= end)
-		mvaddstr(row, COLS - w, legend);
+	if (lround(deg) == 0)
+		return 0;
+	w = snprintf(s, sizeof s, "  look %ld %s", labs(lround(deg)),
+	    deg > 0 ? "left" : "right");
+	if (w >= COLS / 2)
+		return 0;
+	mvaddstr(row, COLS - w, s);
+	return w;
+}
+
+/*
+ * The prompt's question and its line being edited, the cursor a
+ * reversed cell; a value still selected (typing replaces it) is
+ * underlined.  A line too long shows the part round the cursor.
+ */
+static void
+draw_prompt(const struct app *a, int row)
+{
+	const struct line_edit *e = &a->edit;
+	const char *ask = a->prompt_ask[0] != '\0' ? a->prompt_ask :
+	    prompt_label(a->prompt);
+	char fit[APP_MSG_MAX + 8];
+	int room, col;
+	size_t from = 0;
+
+	/* A question leaves room for its answer, a name or a path more. */
+	errmsg_fit(fit, sizeof fit, ask, COLS - (e->len > 0 ||
+	    a->prompt == PROMPT_LOAD || a->prompt == PROMPT_SAVE ||
+	    a->prompt == PROMPT_RENAME ? 24 : 2));
+	attr_set(A_BOLD, 0, NULL);
+	mvaddstr(row, 0, fit);
+	attr_set(A_NORMAL, 0, NULL);
+	getyx(stdscr, row, col);
+	room = COLS - col - 1;
+	if (room < 1)
+		return;
+	while (e->cur - from >= (size_t)room)
+		from++;
+	while (from < e->cur && ((unsigned char)e->buf[from] & 0xc0) == 0x80)
+		from++;
+	attr_set(e->selected ? A_UNDERLINE : A_NORMAL, 0, NULL);
+	mvaddnstr(row, col, e->buf + from, (int)(e->cur - from));
+	attr_set(A_REVERSE, 0, NULL);
+	if (e->cur < e->len) {
+		size_t n = 1;
+
+		while (e->cur + n < e->len &&
+		    ((unsigned char)e->buf[e->cur + n] & 0xc0) == 0x80)
+			n++;
+		addnstr(e->buf + e->cur, (int)n);
+		attr_set(e->selected ? A_UNDERLINE : A_NORMAL, 0, NULL);
+		getyx(stdscr, row, col);
+		addnstr(e->buf + e->cur + n, COLS - col);
+	} else {
+		attr_set(A_NORMAL, 0, NULL);
+		addch('_');
+	}
+	attr_set(A_NORMAL, 0, NULL);
 }
 
 static void
@@ -371,15 +570,11 @@ draw_panel(const struct ui *u, const struct app *a)
 	int row = u->lay.panel_top, col;
 	char line[512];
 
-	draw_legend(u, row, draw_mode_keys(a, row));
+	draw_mode_keys(a, row);
 	draw_hints(a, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
 	if (a->prompt != PROMPT_NONE) {
-		snprintf(line, sizeof line, "%s%s_", a->prompt_ask[0] != '\0' ?
-		    a->prompt_ask : prompt_label(a->prompt), a->prompt_buf);
-		attr_set(A_BOLD, 0, NULL);
-		mvaddnstr(row + 2, 0, line, COLS);
-		attr_set(A_NORMAL, 0, NULL);
+		draw_prompt(a, row + 2);
 	} else {
 		if (a->mode == MODE_REPLAY) {
 			snprintf(line, sizeof line, "%s %.2fs / %.2fs  x%.2g  ",
@@ -392,7 +587,8 @@ draw_panel(const struct ui *u, const struct app *a)
 		} else {
 			col = 0;
 		}
-		draw_message(row + 2, col, a->message);
+		draw_message(row + 2, col, COLS - col - draw_look(a, row + 2),
+		    a->message);
 	}
 }
 
@@ -506,11 +702,13 @@ ui_draw(struct ui *u, const struct app *a)
 	if (u->lay.too_small) {
 		draw_too_small();
 	} else {
-		draw_status(u, a);
+		int shared = 0;
+
 		if (a->mode == MODE_TAKES)
 			draw_takes(u, a);
 		else
-			draw_stage(u, a);
+			shared = draw_stage(u, a);
+		draw_status(u, a, shared);
 		draw_panel(u, a);
 		if (a->help)
 			draw_help(a);

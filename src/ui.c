@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "input.h"
+#include "keys.h"
 #include "loop.h"
 #include "ui.h"
 
@@ -167,6 +168,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	    .stage_h = a->stage_h, .rate = a->rate };
 	in[0].ops->open(&in[0], "", err, sizeof err);
 	nin++;
+	keys_mouse(input_curses_mouse_off()[0] != '\0');
 	ui_restore_catch();	/* now that the mouse is on or not */
 	ui_layout(&u.lay, a, COLS, LINES);
 	a->takes_page = u.lay.rows - 1;

@@ -12,6 +12,7 @@
 struct ui_options {
 	int ascii;		/* force ASCII glyphs */
 	int no_color;		/* force monochrome */
+	int verbose;		/* the engine's figures on the status line */
 };
 
 /* Where the stage is on the screen; recomputed on every resize. */
@@ -31,6 +32,7 @@ struct ui {
 	/* The status line's figures, refreshed 4 times a second: redrawing
 	   them each frame would cost an SSH session more than the stage. */
 	char status[256];
+	char status_short[256];	/* without the figures, for a narrow one */
 	long status_tick;
 	enum app_mode status_mode;
 };

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "app.h"
+#include "errmsg.h"
 #include "puppeteer.h"
 #include "testutil.h"
 #include "ui.h"
@@ -157,6 +158,60 @@ test_keys_move_and_reactor_answers(void **state)
 		    fabs(pm_wrap(a->dmain.pose.dir - d0) -
 		    3.14159265358979 / 8) < 1e-6);
 	}
+}
+
+/*
+ * Q/E turn the look from the walk while they repeat; let go, and the
+ * walk looks where it goes again.  A pointer's walk has no offset.
+ */
+static void
+test_look_offset_decays(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	hold(a, 'e', 4);
+	assert_true(fabs(app_look_offset(a) + 3.14159265358979 / 2) < 1e-6);
+	ticks(a, 40);
+	assert_true(app_look_offset(a) == 0);
+	hold(a, KEY_APP_RIGHT, 20);
+	assert_true(fabs(a->main.dir) < 0.01);
+	/* Ten e and a q: 157.5 degrees, none of it on the pointer's way. */
+	hold(a, 'e', 10);
+	app_key(a, 'q');
+	app_pointer(a, a->main.x, a->main.y + 20);
+	assert_true(app_look_offset(a) == 0);
+	ticks(a, 10);
+	assert_true(fabs(a->main.dir - 3.14159265358979 / 2) < 0.01);
+}
+
+/* A message too long keeps its subject's end and the reason's ends. */
+static void
+test_message_fit(void **state)
+{
+	char out[256];
+
+	(void)state;
+	errmsg_fit(out, sizeof out, "short: fits", 20);
+	assert_string_equal(out, "short: fits");
+	errmsg_fit(out, sizeof out, "/a/very/long/folder/name/bad.take:4: "
+	    "missing column 't' (the header row first)", 60);
+	assert_int_equal(strlen(out), 60);
+	assert_non_null(strstr(out, "bad.take:4: missing"));
+	assert_non_null(strstr(out, "first)"));
+	assert_int_equal(strncmp(out, "/a/", 3), 0);
+	errmsg_fit(out, sizeof out, "'rec-20261224-230428-a-long-one' is not a "
+	    "take name: use up to 63 letters, digits, '-', '_' and '.' and "
+	    "start with a letter or digit", 80);
+	assert_int_equal(strlen(out), 80);
+	assert_int_equal(strncmp(out, "'rec-20261224-230428-a-long-one' is "
+	    "not a take name: use", 55), 0);
+	/* UTF-8: a character is a column and is never cut. */
+	errmsg_fit(out, sizeof out, "\u2192\u2192\u2192\u2192\u2192\u2192"
+	    "\u2192\u2192\u2192\u2192", 7);
+	assert_string_equal(out, "\u2192\u2192...\u2192\u2192");
+	errmsg_fit(out, sizeof out, "no subject but long enough", 10);
+	assert_string_equal(out, "no ...ough");
 }
 
 static void
@@ -420,7 +475,7 @@ test_takes_list(void **state)
 	assert_int_equal(a->nentries, 0);
 	app_key(a, 's');
 	assert_int_equal(a->prompt, PROMPT_SAVE);
-	assert_string_equal(a->prompt_buf, "follower");
+	assert_string_equal(a->edit.buf, "follower");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->nentries, 1);
 	assert_string_equal(a->entries[0].name, "follower");
@@ -790,11 +845,11 @@ test_prompt_types_every_letter(void **state)
 
 	app_key(a, 't');
 	app_key(a, 's');
-	while (a->prompt_len > 0)
+	while (a->edit.len > 0)
 		app_key(a, KEY_APP_BACKSPACE);
 	for (const char *c = "XTpwSq?"; *c != '\0'; c++)
 		app_key(a, *c);
-	assert_string_equal(a->prompt_buf, "XTpwSq?");
+	assert_string_equal(a->edit.buf, "XTpwSq?");
 	assert_false(a->quit);
 	assert_false(a->help);
 	app_key(a, KEY_APP_ESC);
@@ -1022,7 +1077,9 @@ test_takes_bad_file_name(void **state)
 	assert_int_equal(a->mode, MODE_TAKES);
 	assert_non_null(strstr(a->message, "n renames it"));
 	app_key(a, 'n');
-	assert_string_equal(a->prompt_buf, "bad name");
+	assert_string_equal(a->edit.buf, "bad name");
+	/* Selected: End keeps it, to edit its end. */
+	app_key(a, KEY_APP_END);
 	for (int i = 0; i < 5; i++)
 		app_key(a, KEY_APP_BACKSPACE);
 	app_key(a, '_');
@@ -1055,6 +1112,8 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		T(test_starts_playing),
 		T(test_keys_move_and_reactor_answers),
+		T(test_look_offset_decays),
+		T(test_message_fit),
 		T(test_pointer_walks_there),
 		T(test_record_accept_play),
 	T(test_record_accept_tunes),

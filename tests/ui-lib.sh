@@ -90,13 +90,15 @@ press() {
 	while [ "$i" -lt "$2" ]; do keys "$1"; sleep 0.03; i=$((i + 1)); done
 }
 
-# Positions "col row" of what is drawn inside the stage (ASCII mode; on
-# 80x24 the stage is columns 10..69, rows 2..19, counted from 0).
+# Positions "col row" of the characters drawn inside the stage (ASCII
+# mode: you an arrow, a reactor its number, '?' lost, '*' two in a cell;
+# not the reactors' look marks or the trail; on 80x24 the stage is
+# columns 10..69, rows 2..19, counted from 0).
 glyphs() {
 	screen | LC_ALL=C awk 'NR >= 3 && NR <= 20 {
 	    for (i = 11; i <= 70; i++) {
 		c = substr($0, i, 1)
-		if (c != " " && c != "") print i - 1, NR - 1
+		if (c ~ /[<>^v0-9?*]/) print i - 1, NR - 1
 	    } }'
 }
 

@@ -7,10 +7,11 @@ begin startup-screen
 start -- --ascii
 # The frame rate is measured over a second: before that it says "--",
 # not a rate of 0 that reads as a frozen screen.
-wait_for 'stalker  PLAY' && ! screen | grep -q ' 0 fps' ||
+wait_for 'stalker \(tuned\)  PLAY' && ! screen | grep -q ' 0 fps' ||
     fail "frame rate before a second: $(screen | head -n 1)"
-if wait_for 'stalker  PLAY' && wait_for 'p play  r record  v replay  t takes' &&
-    wait_for 'arrows/WASD move' && wait_for "behaviour 'stalker' is active" &&
+if wait_for 'stalker \(tuned\)  PLAY' && wait_for 'p play  r record  v replay  t takes' &&
+    wait_for 'arrows/WASD move' &&
+    wait_for '^stalker: 8 units behind you, facing you, stays when you stop$' &&
     screen | grep -q '^         +-----'; then
 	[ "$(glyphs | wc -l)" -eq 2 ] && ok || fail "want 2 glyphs: $(glyphs)"
 else fail "start-up screen"; fi
@@ -51,7 +52,7 @@ done
 begin help-overlay
 keys '?'
 if wait_for 'Puppet Master keys' && wait_for 'any other key closes *$' &&
-    wait_for '^  Any time +\? F1 help' && wait_for '^  Yes or no +y yes' &&
+    wait_for '^  Any time +\? F1 help' && wait_for '  y yes  n/Esc no *$' &&
     wait_for 'Up/Down scroll  PgUp/PgDn a page'; then
 	keys z
 	wait_gone 'Puppet Master keys' && wait_for 'arrows/WASD move' && ok ||
@@ -195,7 +196,7 @@ else
 	total=$(screen | sed -n 's/.*lines 1-8 of \([0-9]*\):.*/\1/p')
 	keys Down
 	if ! wait_for 'lines 2-9 of'; then fail "Down did not scroll"
-	elif ! screen | grep -q '^ *Ctrl-C quits too'; then fail "not one line down"
+	elif ! screen | grep -q '^ *T trail'; then fail "not one line down"
 	else
 		for i in 1 2 3 4 5; do keys NPage; done
 		if ! wait_for "lines $((total - 7))-$total of $total"; then
@@ -228,7 +229,7 @@ else fail "no arrows"; fi
 begin further-reactors
 "$MAKE_TAKES" circler 20 5 "$TMP/circle.take" || exit 1
 start -- --ascii --reactor "$TMP/circle.take"
-if wait_for 'stalker  PLAY \+1'; then
+if wait_for 'stalker.*  PLAY .*you >  1 stalker  2 circler$'; then
 	press Right 20
 	wait_glyphs 3 && ok || fail "glyphs: $(glyphs)"
 else fail "no second reactor"; fi
@@ -236,7 +237,7 @@ else fail "no second reactor"; fi
 # The README's example: the behaviour first, an option after it.
 begin readme-reactor-example
 start -- "$TOP_SRCDIR/data/bully.take" --ascii --reactor "$TOP_SRCDIR/data/lover.take"
-wait_for 'bully  PLAY \+1' && ok || fail "did not start on bully with lover"
+wait_for '^ bully \(tuned\)  PLAY .*1 bully  2 lover$' && ok || fail "did not start on bully with lover"
 
 # Another program drives the main character through a named pipe while
 # the interface runs: poses move it, "lost" shows it as lost, garbage is
@@ -338,15 +339,26 @@ if wait_for '^EXITED 131'; then
 	    fail "left as $flags"
 else fail "no SIGQUIT exit"; fi
 
-# Without colour the two characters differ in shape, and the panel says
-# which is which.
+# Without colour the characters differ in shape: you an arrow, the
+# reactor its number with a mark where it looks; the status line's
+# legend names the behaviour each plays.
 begin characters-told-apart-without-colour
-start NO_COLOR=1 -- --ascii
-if wait_for '^p play.*  you > +reactor R$' && wait_stage 'R'; then
+start NO_COLOR=1 -- --ascii --reactor "$TOP_SRCDIR/data/lover.take"
+if wait_for '^ stalker.*you > +1 stalker +2 lover$' && wait_stage '1' &&
+    wait_stage '2' && wait_stage '[-|/\\]' && ! screen | grep -q 'R'; then
 	start NO_COLOR=1 --
-	wait_for "you $(printf '\342\206\222') +reactor $(printf '\342\226\266')\$" &&
-	    wait_stage "$(printf '\342\226\266')" && ok || fail "no Unicode legend or triangle"
-else fail "no ASCII legend or R"; fi
+	wait_for "you $(printf '\342\206\222') +1 stalker\$" &&
+	    wait_stage "$(printf '\342\226')" && ok || fail "no Unicode legend or triangle"
+else fail "no ASCII legend, number or look mark"; fi
+
+# Two characters in one cell show as one '*', and the legend says so:
+# on a small stage the bully stands in front of you often enough.
+begin two-in-a-cell-shown
+start -- --ascii "$TOP_SRCDIR/data/bully.take"
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 40 -y 12
+wait_for '\* shared$' 20 && screen | sed -n 3,8p | grep -q '[*]' &&
+    ok || fail "no shared cell shown: $(screen)"
 
 # Esc back to play clears the last mode's message.
 begin esc-clears-last-message
@@ -364,17 +376,27 @@ if wait_for '^nothere\.take: No such file or directory'; then
 	    fail "message stays after Esc"
 else fail "no message"; fi
 
-# A message too long for 80 columns loses its start, not its reason.
-begin long-message-keeps-reason
-long=$TMP/a-folder-with-a-name-long-enough-to-push-the-reason-of-an-error-off-the-line
+# A message too long for 80 columns is shortened in its middle: the
+# path's start and its file's name, the reason's start and end, all kept.
+begin long-message-keeps-subject
+long=$TMP/a-folder-with-a-name-long-enough-to-push-the-reason-of-an-error-off
+mkdir -p "$long"
+{ head -n 3 "$TOP_SRCDIR/data/bully.take"; echo "garbage,line"; } \
+    >"$long/bad.take"
 keys t
 wait_for 'TAKES' || fail "no takes list"
 keys l
 wait_for 'load file: ' || fail "no prompt"
 keys -l "$long/missing.take"
 keys Enter
-wait_for '^\.\.\..*/missing\.take: No such file or directory$' && ok ||
-    fail "reason lost"
+wait_for '^/.*\.\.\..*/missing\.take: No such file or directory$' ||
+    fail "reason or subject lost"
+keys l
+wait_for 'load file: ' || fail "no prompt"
+keys -l "$long/bad.take"
+keys Enter
+wait_for "^/.*\\.\\.\\..*/bad\\.take:4: missing col.*\\.\\.\\..*header row\\)\$" &&
+    ok || fail "file:line lost"
 
 # A long list: Home, End, PgUp, PgDn and where the selection is; a file
 # whose name is no take name renamed to one; a long name whole when the
@@ -424,13 +446,13 @@ fi
 begin interface-tunes-untuned-take
 "$MAKE_TAKES" -n bully bully 30 9 "$TMP/bully30.take" || exit 1
 start PUPPETMASTER_NO_TUNE= -- --ascii "$TMP/bully30.take" "2>$TMP/ui-err"
-if ! wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s, tuned\)" 20
+if ! wait_for '^ bully \(tuned\)  PLAY' 20
 then fail "not tuned"
 elif ! grep -qx "puppetmaster: $TMP/bully30.take: tuning by its demonstration\.\.\." \
     "$TMP/ui-err"; then fail "before the screen: '$(cat "$TMP/ui-err")'"
 else
 	start -- --ascii "$TMP/bully30.take" "2>$TMP/ui-err"
-	wait_for "behaviour 'bully' is active \(1200 rows, 30.0 s\)" &&
+	wait_for '^ bully  PLAY' &&
 	    [ ! -s "$TMP/ui-err" ] && ok ||
 	    fail "PUPPETMASTER_NO_TUNE: not untuned, or '$(cat "$TMP/ui-err")'"
 fi
@@ -451,5 +473,117 @@ if wait_for "tuning 'bully' by its demonstration\.\.\." 20; then
 	wait_for "behaviour 'bully' is active \(4000 rows, 100.0 s, tuned\)" 120 &&
 	    ok || fail "not tuned after 'tuning'"
 else fail "no 'tuning' message"; fi
+
+# Q/E turn the look from the walk while they repeat, the panel says by
+# how much, and it comes back: walking east after four e looks east.
+begin look-offset-shown-and-decays
+start -- --ascii
+wait_for 'PLAY' || fail start
+press e 4
+if wait_for 'look 90 right *$' 3; then
+	sleep 1.5
+	press Right 20
+	wait_gone 'look [0-9]+ ' 3 && wait_stage '>' &&
+	    ! screen | sed -n 3,20p | grep -q 'v' && ok ||
+	    fail "look still turned: $(glyphs)"
+else fail "no look offset on the panel"; fi
+
+# Without a mouse (vt100's terminfo has none) nothing offers one.
+begin vt100-no-mouse-hint
+start TERM=vt100 -- --ascii
+if wait_for 'arrows/WASD move  Q/E turn'; then
+	keys '?'
+	wait_for 'Puppet Master keys' || fail "no help"
+	! screen | grep -q 'mouse' && ok ||
+	    fail "mouse offered: $(screen | grep mouse)"
+else fail start; fi
+
+# x once the path is recorded throws the path away, file and all.
+begin path-done-x-discards-path
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys r
+wait_for 'RECORD: ready' || fail "no record mode"
+keys Space
+wait_for 'recording the path' || fail "not recording"
+press Up 20
+keys Space
+if wait_for 'path done, ready for the reactor' &&
+    wait_for 'x discard the path'; then
+	ls "$TAKES" | grep -q -- '-path\.take$' || fail "no path file"
+	keys x
+	wait_for 'discarded the path rec-[0-9-]*-path' &&
+	    wait_for 'RECORD: ready' &&
+	    ! ls "$TAKES" | grep -q -- '-path\.take$' && ok ||
+	    fail "path kept: $(ls "$TAKES")"
+else fail "no path done, or no x"; fi
+
+# In REPLAY the header names the take replayed, not the active one.
+begin replay-header-names-replayed
+rm -rf "$TAKES"
+mkdir -p "$TAKES"
+cp "$TOP_SRCDIR/data/bully.take" "$TAKES/aaa.take"
+start -- --ascii
+wait_for 'stalker \(tuned\)  PLAY' || fail start
+keys t
+wait_for 'aaa' || fail "no aaa in the list"
+keys Home v
+wait_for '^ aaa  REPLAY' && ok || fail "header: $(screen | head -n 1)"
+rm -f "$TAKES/aaa.take"
+
+# With no takes of one's own the list shows the bundled behaviours,
+# marked; they are neither deleted nor renamed, and a message says why.
+begin bundled-in-takes-list
+rm -rf "$TAKES"
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+if wait_for 'bully +behaviour +60\.0s  bundled' &&
+    wait_for 'walk +input .*bundled'; then
+	keys Home Down x
+	wait_for 'bully is bundled and read-only, not deleted' ||
+	    fail "delete not refused"
+	keys n
+	wait_for 'bully is bundled and read-only, not renamed' ||
+	    fail "rename not refused"
+	keys Enter
+	wait_for '^ bully \(tuned\)  PLAY' && ok || fail "not usable"
+else fail "no bundled takes listed"; fi
+
+# The prompts edit: a name typed with .take is the name, the selection
+# follows the renamed take; Ctrl-U clears, ~ is the home and Tab
+# completes a path.
+begin prompt-line-editor
+rm -rf "$TAKES"
+mkdir -p "$TAKES" "$TMP/home/tk"
+cp "$TOP_SRCDIR/data/bully.take" "$TAKES/aaa.take"
+cp "$TOP_SRCDIR/data/bully.take" "$TAKES/rec-20261224-230428.take"
+cp "$TOP_SRCDIR/data/lover.take" "$TMP/home/tk/lover-1.take"
+start -- --ascii
+wait_for 'PLAY' || fail start
+keys t
+wait_for ' 1/8 ' || fail "no list"
+keys Home n
+if ! wait_for 'rename to: aaa'; then fail "no rename prompt"
+else
+	keys -l zz.take
+	keys Enter
+	if ! wait_for 'renamed aaa to zz$' || [ ! -f "$TAKES/zz.take" ]; then
+		fail "not zz: $(ls "$TAKES")"
+	elif ! wait_for ' 2/8 '; then fail "selection stayed behind"
+	else
+		keys l
+		wait_for 'load file: ' || fail "no load prompt"
+		keys -l 'junk'
+		keys C-u
+		keys -l '~/tk/lo'
+		keys Tab
+		if wait_for 'load file: ~/tk/lover-1\.take'; then
+			keys Enter
+			wait_for "behaviour 'lover' is active" && ok ||
+			    fail "~ not the home"
+		else fail "no completion"; fi
+	fi
+fi
 
 finish
