@@ -947,6 +947,13 @@ prompt_done(struct app *a)
 			break;
 		}
 		app_say(a, "renamed %s to %s", e->name, text);
+		/* The active behaviour, renamed, goes by its new name. */
+		if (!e->bundled && strcmp(e->name, a->active_from) == 0) {
+			snprintf(a->active_from, sizeof a->active_from, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			snprintf(a->active.name, sizeof a->active.name, "%s",
+			    a->active_from);
+		}
 		/* The selection follows the take to its new place. */
 		app_refresh_takes(a);
 		select_name(a, text);

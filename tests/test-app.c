@@ -491,10 +491,14 @@ test_takes_list(void **state)
 	app_key(a, 'n');
 	for (int i = 0; i < 8; i++)
 		app_key(a, KEY_APP_BACKSPACE);
-	for (const char *c = "stalky"; *c; c++)
+	/* Typed as its file's name, it is the name; the active one, renamed,
+	   goes by it. */
+	for (const char *c = "stalky.take"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
 	assert_string_equal(a->entries[0].name, "stalky");
+	assert_string_equal(a->active_from, "stalky");
+	assert_string_equal(a->active.name, "stalky");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_string_equal(a->active_from, "stalky");
