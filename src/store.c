@@ -876,8 +876,8 @@ store_entry_writable(const struct store_entry *e, const char *done,
 {
 	if (!e->bundled)
 		return 0;
-	set_error(err, errlen, "%s is bundled and read-only, not %s: Enter "
-	    "then s saves it under a name of yours", e->name, done);
+	set_error(err, errlen, "%s is bundled, read-only, not %s (Enter "
+	    "then s keeps a copy)", e->name, done);
 	return -1;
 }
 

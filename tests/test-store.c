@@ -1050,7 +1050,7 @@ bundled_listed_read_only(void **state)
 	take_free(&t);
 	assert_int_equal(store_delete_entry(&fx->s, &e[1], fx->err,
 	    sizeof fx->err), -1);
-	assert_non_null(strstr(fx->err, "aaa is bundled and read-only, not "
+	assert_non_null(strstr(fx->err, "aaa is bundled, read-only, not "
 	    "deleted"));
 	assert_int_equal(store_rename_entry(&fx->s, &e[1], "bbb", fx->err,
 	    sizeof fx->err), -1);

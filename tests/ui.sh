@@ -541,10 +541,10 @@ keys t
 if wait_for 'bully +behaviour +60\.0s  bundled' &&
     wait_for 'walk +input .*bundled'; then
 	keys Home Down x
-	wait_for 'bully is bundled and read-only, not deleted' ||
+	wait_for 'bully is bundled, read-only, not deleted' ||
 	    fail "delete not refused"
 	keys n
-	wait_for 'bully is bundled and read-only, not renamed' ||
+	wait_for 'bully is bundled, read-only, not renamed' ||
 	    fail "rename not refused"
 	keys Enter
 	wait_for '^ bully \(tuned\)  PLAY' && ok || fail "not usable"
