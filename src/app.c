@@ -396,9 +396,6 @@ app_activate(struct app *a, struct take *t, const char *name)
 	return 0;
 }
 
-static int relist_takes(struct app *a, double budget, char *err,
-    size_t errlen);
-
 int
 app_init(struct app *a, struct store *store, struct take *behaviour,
     const char *name, unsigned train_flags)
@@ -409,6 +406,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_w = 100;
 	a->stage_h = 60;
 	a->store = store;
+	takes_panel_init(&a->takes, store);
 	a->replay_speed = 1;
 	take_init(&a->active);
 	take_init(&a->rec_path);
@@ -428,12 +426,11 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->reactor = a->dreactor.pose;
 	if (behaviour != NULL && app_activate(a, behaviour, name) != 0)
 		return -1;
-	a->takes_page = 10;
 	/*
 	 * Names and dates now; the files are read a few each tick, so the
 	 * list is ready by the time it is opened.  An error shows then.
 	 */
-	(void)relist_takes(a, 0, NULL, 0);
+	(void)takes_panel_relist(&a->takes, 0, NULL, 0);
 	start_play(a);
 	/* The first screen: what plays against you, and where to begin. */
 	if (a->beh != NULL)
@@ -467,9 +464,8 @@ app_finish(struct app *a)
 	take_free(&a->review);
 	take_free(&a->trimmed);
 	take_free(&a->replay);
-	free(a->entries);
+	takes_panel_free(&a->takes);
 	a->beh = NULL;
-	a->entries = NULL;
 }
 
 /*
@@ -828,73 +824,22 @@ replay_active(struct app *a)
 	start_replay(a, &copy, a->active.name);
 }
 
-/* Keep the selection on the list and in view. */
-static void
-takes_scroll(struct app *a)
-{
-	size_t page = a->takes_page > 0 ? (size_t)a->takes_page : 1;
-
-	if (a->sel >= a->nentries)
-		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
-	if (a->sel < a->takes_top)
-		a->takes_top = a->sel;
-	else if (a->sel >= a->takes_top + page)
-		a->takes_top = a->sel - page + 1;
-	if (a->takes_top + page > a->nentries)
-		a->takes_top = a->nentries > page ? a->nentries - page : 0;
-}
-
-/* Select the user's take called name, if it is listed. */
-static void
-select_name(struct app *a, const char *name)
-{
-	for (size_t i = 0; i < a->nentries; i++)
-		if (!a->entries[i].bundled &&
-		    strcmp(a->entries[i].name, name) == 0) {
-			a->sel = i;
-			takes_scroll(a);
-			return;
-		}
-}
-
-/* List again within budget seconds, the earlier list as the cache. */
-static int
-relist_takes(struct app *a, double budget, char *err, size_t errlen)
-{
-	size_t left = 0;
-	int rc;
-
-	if (a->store == NULL)
-		return 0;
-	rc = store_relist(a->store, &a->entries, &a->nentries, budget, err,
-	    errlen);
-	for (size_t i = 0; i < a->nentries; i++)
-		left += a->entries[i].pending != 0;
-	a->takes_pending = left;
-	takes_scroll(a);
-	return rc;
-}
-
 void
 app_refresh_takes(struct app *a)
 {
 	char err[PATH_MAX + 256];
 
-	if (relist_takes(a, APP_LIST_BUDGET, err, sizeof err) != 0)
+	if (takes_panel_relist(&a->takes, TAKES_LIST_BUDGET, err,
+	    sizeof err) != 0)
 		app_say(a, "%s", err);
 }
 
-static const struct store_entry *
-selected(const struct app *a)
-{
-	return a->sel < a->nentries ? &a->entries[a->sel] : NULL;
-}
 
 /* Act on a finished prompt. */
 static void
 prompt_done(struct app *a)
 {
-	const struct store_entry *e = selected(a);
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	enum prompt_for what = a->prompt;
 	char err[PATH_MAX + 256], text[PATH_MAX];
 	struct stat st;
@@ -956,7 +901,7 @@ prompt_done(struct app *a)
 		}
 		/* The selection follows the take to its new place. */
 		app_refresh_takes(a);
-		select_name(a, text);
+		takes_panel_select(&a->takes, text);
 		break;
 	case PROMPT_DELETE:
 		if (e == NULL || (text[0] != 'y' && text[0] != 'Y')) {
@@ -996,7 +941,7 @@ prompt_done(struct app *a)
 static int
 load_selected(struct app *a, struct take *t)
 {
-	const struct store_entry *e = selected(a);
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	char err[PATH_MAX + 256];
 
 	if (e == NULL)
@@ -1016,7 +961,7 @@ load_selected(struct app *a, struct take *t)
 static int
 selected_writable(struct app *a, const char *done)
 {
-	const struct store_entry *e = selected(a);
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	char err[PATH_MAX + 256];
 
 	if (e == NULL)
@@ -1031,29 +976,12 @@ selected_writable(struct app *a, const char *done)
 static void
 takes_action(struct app *a, enum key_action act)
 {
-	const struct store_entry *e = selected(a);
-	size_t step, page = a->takes_page > 1 ? (size_t)a->takes_page - 1 : 1;
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	struct take t;
 
+	if (takes_panel_key(&a->takes, act) == PANEL_HANDLED)
+		return;
 	switch (act) {
-	case ACT_SELECT_UP:
-	case ACT_SELECT_PAGE_UP:
-		step = act == ACT_SELECT_UP ? 1 : page;
-		a->sel = a->sel > step ? a->sel - step : 0;
-		break;
-	case ACT_SELECT_DOWN:
-	case ACT_SELECT_PAGE_DOWN:
-		step = act == ACT_SELECT_DOWN ? 1 : page;
-		if (a->nentries > 0)
-			a->sel = a->sel + step < a->nentries ? a->sel + step :
-			    a->nentries - 1;
-		break;
-	case ACT_SELECT_FIRST:
-		a->sel = 0;
-		break;
-	case ACT_SELECT_LAST:
-		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
-		break;
 	case ACT_USE:
 	case ACT_REPLAY_SELECTED:
 		if (load_selected(a, &t) != 0)
@@ -1093,7 +1021,7 @@ takes_action(struct app *a, enum key_action act)
 		break;
 	}
 	if (a->mode == MODE_TAKES)
-		takes_scroll(a);
+		takes_panel_scroll(&a->takes);
 }
 
 static void
@@ -1377,16 +1305,16 @@ next_take(struct app *a)
 	char err[PATH_MAX + 256];
 
 	app_refresh_takes(a);
-	if (a->nentries == 0) {
+	if (a->takes.n == 0) {
 		app_say(a, "no saved takes");
 		return;
 	}
-	for (size_t i = 0; i < a->nentries; i++)
-		if (strcmp(a->entries[i].name, a->active_from) == 0)
+	for (size_t i = 0; i < a->takes.n; i++)
+		if (strcmp(a->takes.entries[i].name, a->active_from) == 0)
 			start = i + 1;
-	for (size_t k = 0; k < a->nentries; k++) {
+	for (size_t k = 0; k < a->takes.n; k++) {
 		const struct store_entry *e =
-		    &a->entries[(start + k) % a->nentries];
+		    &a->takes.entries[(start + k) % a->takes.n];
 		struct take t;
 
 		/* One not read yet may be a behaviour: loading tells. */
@@ -1547,9 +1475,7 @@ app_hidden(const struct app *a, int reactor)
 void
 app_tick(struct app *a)
 {
-	if (a->takes_pending > 0)
-		a->takes_pending = store_fill(a->store, a->entries,
-		    a->nentries, APP_FILL_BUDGET);
+	takes_panel_tick(&a->takes);
 	a->ticks++;
 	a->t += 1.0 / a->rate;
 	session_tick(&a->ses);

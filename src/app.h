@@ -22,6 +22,7 @@
 #include "engine/puppetmaster.h"
 #include "keys.h"
 #include "line-edit.h"
+#include "panel-takes.h"
 #include "session.h"
 #include "store.h"
 #include "take.h"
@@ -89,8 +90,6 @@ struct app_extra {
 	struct pm_pose pose;
 };
 #define APP_MSG_MAX (PATH_MAX + 256)	/* a path and why */
-#define APP_LIST_BUDGET 0.04	/* s of reading when the list opens */
-#define APP_FILL_BUDGET 0.005	/* s of reading per tick after that */
 
 struct app {
 	double rate;			/* 40 */
@@ -150,16 +149,7 @@ struct app {
 	double replay_speed;		/* 0.25 .. 4 */
 	int replay_paused;
 
-	/*
-	 * Takes list: also the cache of what was read of each file, so
-	 * listing again reads only new and changed files; those not read
-	 * yet (pending) are read a few each tick.
-	 */
-	struct store_entry *entries;
-	size_t nentries, sel;
-	size_t takes_top;		/* first row shown */
-	int takes_page;			/* rows shown (the front end sets it) */
-	size_t takes_pending;		/* entries not read yet */
+	struct takes_panel takes;	/* the takes list (panel-takes.h) */
 
 	/* Prompt: a one-line editor in the panel, a history for names and
 	   one for paths. */

@@ -334,17 +334,19 @@ draw_stage(const struct ui *u, const struct app *a)
 	return shared;
 }
 
-/* The takes list's columns: a mark for the active take, kind, length. */
+/* The takes list's columns: a mark for the active take, kind, length.
+   Drawn from the panel's state alone (panel-takes.h). */
 #define TAKES_FIXED	(1 + 1 + 9 + 1 + 8 + 2)
 #define TAKES_NAME	26	/* the name's width before the date's */
 
 static void
-draw_takes(const struct ui *u, const struct app *a)
+draw_takes(const struct ui *u, const struct takes_panel *p,
+    const char *active)
 {
 	const struct ui_layout *l = &u->lay;
 	int rows = l->rows - 1, width = l->cols - 2, longest = 4, namew;
 	int avail = width - TAKES_FIXED, more;
-	size_t first = a->takes_top;
+	size_t first = p->top;
 	const char *datefmt = "%Y-%m-%d %H:%M";
 	char line[512], when[32], pos[48], length[16];
 
@@ -352,9 +354,9 @@ draw_takes(const struct ui *u, const struct app *a)
 	 * Room first for a name of TAKES_NAME and the date to the minute;
 	 * what is left shows longer names whole, then the seconds.
 	 */
-	for (size_t i = 0; i < a->nentries; i++)
-		if ((int)strlen(a->entries[i].name) > longest)
-			longest = (int)strlen(a->entries[i].name);
+	for (size_t i = 0; i < p->n; i++)
+		if ((int)strlen(p->entries[i].name) > longest)
+			longest = (int)strlen(p->entries[i].name);
 	namew = longest < TAKES_NAME ? longest : TAKES_NAME;
 	if (namew + 16 > avail) {
 		namew = avail - 16 > 8 ? avail - 16 : 8;
@@ -372,25 +374,25 @@ draw_takes(const struct ui *u, const struct app *a)
 	mvaddnstr(l->top, l->left + 1, line, width);
 	attr_set(A_NORMAL, 0, NULL);
 	/* Where the selection is, and what is still being read. */
-	if (a->takes_pending > 0)
+	if (p->pending > 0)
 		snprintf(pos, sizeof pos, " %zu/%zu, reading %zu ",
-		    a->nentries ? a->sel + 1 : 0, a->nentries,
-		    a->takes_pending);
+		    p->n ? p->sel + 1 : 0, p->n,
+		    p->pending);
 	else
-		snprintf(pos, sizeof pos, " %zu/%zu ", a->nentries ?
-		    a->sel + 1 : 0, a->nentries);
+		snprintf(pos, sizeof pos, " %zu/%zu ", p->n ?
+		    p->sel + 1 : 0, p->n);
 	if ((int)strlen(pos) < width)
 		mvaddstr(l->top, l->left + 1 + width - (int)strlen(pos), pos);
-	if (a->nentries == 0)
+	if (p->n == 0)
 		mvaddnstr(l->top + 2, l->left + 1, "(no takes yet: press r to "
 		    "record one)", width);
 	/* The page may have shrunk since the app placed it. */
-	if (a->sel >= first + (size_t)rows)
-		first = a->sel - (size_t)rows + 1;
-	if (a->sel < first)
-		first = a->sel;
-	for (int i = 0; i < rows && first + (size_t)i < a->nentries; i++) {
-		const struct store_entry *e = &a->entries[first + (size_t)i];
+	if (p->sel >= first + (size_t)rows)
+		first = p->sel - (size_t)rows + 1;
+	if (p->sel < first)
+		first = p->sel;
+	for (int i = 0; i < rows && first + (size_t)i < p->n; i++) {
+		const struct store_entry *e = &p->entries[first + (size_t)i];
 		int cut = (int)strlen(e->name) > namew;
 		struct tm tm;
 
@@ -407,12 +409,12 @@ draw_takes(const struct ui *u, const struct app *a)
 			snprintf(length, sizeof length, "%.1fs", e->seconds);
 		/* A cut name ends in '~', which no take name has. */
 		snprintf(line, sizeof line, "%c%-*.*s%s %-9s %8s  %s",
-		    strcmp(e->name, a->active_from) == 0 ? '*' : ' ',
+		    strcmp(e->name, active) == 0 ? '*' : ' ',
 		    cut ? namew - 1 : namew, cut ? namew - 1 : namew, e->name,
 		    cut ? "~" : "", e->pending ? "..." : e->badname ?
 		    "bad name" : e->broken ? "broken" : e->behaviour ?
 		    "behaviour" : "input", length, when);
-		if (first + (size_t)i == a->sel)
+		if (first + (size_t)i == p->sel)
 			attr_set(A_REVERSE, 0, NULL);
 		mvhline(l->top + 1 + i, l->left, ' ', l->cols);
 		mvaddnstr(l->top + 1 + i, l->left + 1, line, width);
@@ -705,7 +707,7 @@ ui_draw(struct ui *u, const struct app *a)
 		int shared = 0;
 
 		if (a->mode == MODE_TAKES)
-			draw_takes(u, a);
+			draw_takes(u, &a->takes, a->active_from);
 		else
 			shared = draw_stage(u, a);
 		draw_status(u, a, shared);

@@ -76,7 +76,7 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 		break;
 	case INPUT_RESIZE:
 		ui_layout(&u->lay, a, COLS, LINES);
-		a->takes_page = u->lay.rows - 1;	/* the list's rows */
+		a->takes.page = u->lay.rows - 1;	/* the list's rows */
 		break;
 	case INPUT_POSE:
 		app_pose(a, ev->who == INPUT_REACTOR, &ev->pose);
@@ -171,7 +171,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	keys_mouse(input_curses_mouse_off()[0] != '\0');
 	ui_restore_catch();	/* now that the mouse is on or not */
 	ui_layout(&u.lay, a, COLS, LINES);
-	a->takes_page = u.lay.rows - 1;
+	a->takes.page = u.lay.rows - 1;
 
 	a->busy = draw_busy;
 	a->busy_ctx = &u;

@@ -110,8 +110,8 @@ main(int argc, char **argv)
 	    now_ms() - t0);
 	t0 = key_ms(&a, 't');
 	printf("  t at once (%3zu of %zu left pending):  %8.1f ms\n",
-	    a.takes_pending, a.nentries, t0);
-	while (a.takes_pending > 0) {
+	    a.takes.pending, a.takes.n, t0);
+	while (a.takes.pending > 0) {
 		double t1 = now_ms();
 
 		app_tick(&a);
@@ -129,7 +129,7 @@ main(int argc, char **argv)
 	app_key(&a, 'x');
 	t0 = key_ms(&a, 'y');
 	printf("  delete the last (x y):                 %8.1f ms "
-	    "(%zu left: %s)\n", t0, a.nentries, a.message);
+	    "(%zu left: %s)\n", t0, a.takes.n, a.message);
 	app_finish(&a);
 	take_free(&t);
 	/* The folder holds only the takes. */

@@ -472,21 +472,21 @@ test_takes_list(void **state)
 
 	app_key(a, 't');
 	assert_int_equal(a->mode, MODE_TAKES);
-	assert_int_equal(a->nentries, 0);
+	assert_int_equal(a->takes.n, 0);
 	app_key(a, 's');
 	assert_int_equal(a->prompt, PROMPT_SAVE);
 	assert_string_equal(a->edit.buf, "follower");
 	app_key(a, KEY_APP_ENTER);
-	assert_int_equal(a->nentries, 1);
-	assert_string_equal(a->entries[0].name, "follower");
-	assert_true(a->entries[0].behaviour);
+	assert_int_equal(a->takes.n, 1);
+	assert_string_equal(a->takes.entries[0].name, "follower");
+	assert_true(a->takes.entries[0].behaviour);
 	/* A bad name is refused with a message; the take stays. */
 	app_key(a, 'n');
 	app_key(a, KEY_APP_BACKSPACE);
 	app_key(a, '/');
 	app_key(a, KEY_APP_ENTER);
-	assert_int_equal(a->nentries, 1);
-	assert_string_equal(a->entries[0].name, "follower");
+	assert_int_equal(a->takes.n, 1);
+	assert_string_equal(a->takes.entries[0].name, "follower");
 	assert_true(a->message[0] != '\0');
 	app_key(a, 'n');
 	for (int i = 0; i < 8; i++)
@@ -496,7 +496,7 @@ test_takes_list(void **state)
 	for (const char *c = "stalky.take"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_string_equal(a->entries[0].name, "stalky");
+	assert_string_equal(a->takes.entries[0].name, "stalky");
 	assert_string_equal(a->active_from, "stalky");
 	assert_string_equal(a->active.name, "stalky");
 	app_key(a, KEY_APP_ENTER);
@@ -507,10 +507,10 @@ test_takes_list(void **state)
 	assert_int_equal(a->prompt, PROMPT_DELETE);
 	assert_string_equal(a->prompt_ask, "delete stalky? (y/n) ");
 	app_key(a, 'n');			/* no: kept */
-	assert_int_equal(a->nentries, 1);
+	assert_int_equal(a->takes.n, 1);
 	app_key(a, 'x');
 	app_key(a, 'y');
-	assert_int_equal(a->nentries, 0);
+	assert_int_equal(a->takes.n, 0);
 	/* Esc cancels a prompt; a load of a missing file says why. */
 	app_key(a, 'l');
 	for (const char *c = "/nonexistent.take"; *c; c++)
@@ -1012,20 +1012,20 @@ test_takes_list_keys(void **state)
 
 	save_takes(fx, 30);
 	app_key(a, 't');
-	assert_int_equal(a->nentries, 30);
-	a->takes_page = 10;		/* as the front end sets it */
+	assert_int_equal(a->takes.n, 30);
+	a->takes.page = 10;		/* as the front end sets it */
 	for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++) {
 		app_key(a, steps[i].key);
-		assert_int_equal(a->sel, steps[i].sel);
-		assert_int_equal(a->takes_top, steps[i].top);
+		assert_int_equal(a->takes.sel, steps[i].sel);
+		assert_int_equal(a->takes.top, steps[i].top);
 	}
 	/* Deleting the last keeps the selection on the list. */
 	app_key(a, KEY_APP_END);
 	app_key(a, 'x');
 	app_key(a, 'y');
-	assert_int_equal(a->nentries, 29);
-	assert_int_equal(a->sel, 28);
-	assert_int_equal(a->takes_top, 19);
+	assert_int_equal(a->takes.n, 29);
+	assert_int_equal(a->takes.sel, 28);
+	assert_int_equal(a->takes.top, 19);
 }
 
 /* The files are read while the program runs, not when t is pressed. */
@@ -1041,18 +1041,18 @@ test_takes_read_in_the_background(void **state)
 	make_behaviour(&t, 20 * 40);
 	assert_int_equal(app_init(a, &fx->store, &t, "follower", 0), 0);
 	/* Listed at start, none read yet. */
-	assert_int_equal(a->nentries, 5);
-	assert_int_equal(a->takes_pending, 5);
-	assert_int_equal(a->entries[0].rows, 0);
+	assert_int_equal(a->takes.n, 5);
+	assert_int_equal(a->takes.pending, 5);
+	assert_int_equal(a->takes.entries[0].rows, 0);
 	ticks(a, 5);
-	assert_int_equal(a->takes_pending, 0);
-	for (size_t i = 0; i < a->nentries; i++) {
-		assert_int_equal(a->entries[i].rows, 80);
-		assert_true(a->entries[i].behaviour);
+	assert_int_equal(a->takes.pending, 0);
+	for (size_t i = 0; i < a->takes.n; i++) {
+		assert_int_equal(a->takes.entries[i].rows, 80);
+		assert_true(a->takes.entries[i].behaviour);
 	}
 	app_key(a, 't');
-	assert_int_equal(a->takes_pending, 0);
-	assert_int_equal(a->entries[4].rows, 80);
+	assert_int_equal(a->takes.pending, 0);
+	assert_int_equal(a->takes.entries[4].rows, 80);
 }
 
 /* A file named "bad name.take" can be renamed to a take name, or deleted. */
@@ -1071,9 +1071,9 @@ test_takes_bad_file_name(void **state)
 	snprintf(to, sizeof to, "%s/also bad.take", fx->store.dir);
 	assert_int_equal(rename(from, to), 0);
 	app_key(a, 't');
-	assert_int_equal(a->nentries, 2);
-	assert_string_equal(a->entries[0].name, "also bad");
-	assert_string_equal(a->entries[1].name, "bad name");
+	assert_int_equal(a->takes.n, 2);
+	assert_string_equal(a->takes.entries[0].name, "also bad");
+	assert_string_equal(a->takes.entries[1].name, "bad name");
 
 	/* Enter cannot use it, and says to rename it. */
 	app_key(a, KEY_APP_DOWN);
@@ -1091,19 +1091,19 @@ test_takes_bad_file_name(void **state)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
 	assert_string_equal(a->message, "renamed bad name to bad_one");
-	assert_int_equal(a->nentries, 2);
-	assert_string_equal(a->entries[1].name, "bad_one");
-	assert_int_equal(a->entries[1].badname, 0);
-	assert_int_equal(a->entries[1].broken, 0);
+	assert_int_equal(a->takes.n, 2);
+	assert_string_equal(a->takes.entries[1].name, "bad_one");
+	assert_int_equal(a->takes.entries[1].badname, 0);
+	assert_int_equal(a->takes.entries[1].broken, 0);
 	assert_int_equal(access(to, F_OK), 0);	/* "also bad" stays */
 
 	app_key(a, KEY_APP_HOME);
 	app_key(a, 'x');
 	app_key(a, 'y');
 	assert_string_equal(a->message, "deleted also bad");
-	assert_int_equal(a->nentries, 1);
+	assert_int_equal(a->takes.n, 1);
 	assert_int_equal(access(to, F_OK), -1);
-	assert_string_equal(a->entries[0].name, "bad_one");
+	assert_string_equal(a->takes.entries[0].name, "bad_one");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_string_equal(a->active_from, "bad_one");

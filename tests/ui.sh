@@ -352,13 +352,22 @@ if wait_for '^ stalker.*you > +1 stalker +2 lover$' && wait_stage '1' &&
 else fail "no ASCII legend, number or look mark"; fi
 
 # Two characters in one cell show as one '*', and the legend says so:
-# on a small stage the bully stands in front of you often enough.
+# ready to record both at once, a pipe puts them in one place.
 begin two-in-a-cell-shown
-start -- --ascii "$TOP_SRCDIR/data/bully.take"
+mkfifo "$TMP/cell-fifo"
+start -- --ascii --input "lines:path=$TMP/cell-fifo,keep"
 wait_for 'PLAY' || fail start
-T resize-window -t pm -x 40 -y 12
-wait_for '\* shared$' 20 && screen | sed -n 3,8p | grep -q '[*]' &&
-    ok || fail "no shared cell shown: $(screen)"
+keys r Tab
+wait_for 'ready \(simultaneous\)' || fail "not simultaneous"
+exec 7<>"$TMP/cell-fifo"
+echo "main 30 20 0" >&7
+echo "reactor 30 20 3" >&7
+if wait_for '\* shared$' && wait_stage '[*]' && [ "$(glyphs | wc -l)" -eq 1 ]
+then
+	echo "reactor 60 40 3" >&7
+	wait_gone '\* shared$' && ok || fail "still shared"
+else fail "no shared cell shown: $(glyphs)"; fi
+exec 7>&-
 
 # Esc back to play clears the last mode's message.
 begin esc-clears-last-message
