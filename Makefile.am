@@ -60,6 +60,7 @@ libpmcore_a_SOURCES = \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
 	src/line-edit.h src/line-edit.c src/panel-takes.h src/panel-takes.c \
+	src/panel-help.h src/panel-help.c \
 	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c \
 	src/one-euro.h src/one-euro.c

@@ -304,7 +304,7 @@ enter_mode(struct app *a, enum app_mode m)
 {
 	a->mode = m;
 	a->t = 0;
-	a->help = 0;
+	a->help.on = 0;
 	trail_reset(a);
 }
 
@@ -1101,17 +1101,6 @@ record_action(struct app *a, enum key_action act)
 	}
 }
 
-/* The help overlay's scrolling, within what the front end can show. */
-static void
-help_scroll(struct app *a, int by)
-{
-	a->help_top += by;
-	if (a->help_top > a->help_max)
-		a->help_top = a->help_max;
-	if (a->help_top < 0)
-		a->help_top = 0;
-}
-
 /* Do what a key of the table stands for. */
 static void
 act(struct app *a, enum key_action what)
@@ -1120,8 +1109,7 @@ act(struct app *a, enum key_action what)
 	case ACT_NONE:
 		break;
 	case ACT_HELP:
-		a->help = !a->help;
-		a->help_top = 0;
+		help_panel_toggle(&a->help);
 		break;
 	case ACT_QUIT:
 		a->quit = 1;
@@ -1189,14 +1177,9 @@ act(struct app *a, enum key_action what)
 		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
 		prompt_done(a);
 		break;
-	case ACT_SCROLL_UP:
-	case ACT_SCROLL_DOWN:
-		help_scroll(a, what == ACT_SCROLL_UP ? -1 : 1);
-		break;
-	case ACT_PAGE_UP:
-	case ACT_PAGE_DOWN:
-		help_scroll(a, what == ACT_PAGE_UP ? -a->help_page :
-		    a->help_page);
+	case ACT_SCROLL_UP: case ACT_SCROLL_DOWN:
+	case ACT_PAGE_UP: case ACT_PAGE_DOWN:
+		(void)help_panel_key(&a->help, what);
 		break;
 	}
 }
@@ -1211,7 +1194,7 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		    KEYS_PROMPT;
 		return n;
 	}
-	if (a->help) {
+	if (a->help.on) {
 		m[n++] = KEYS_HELP;
 		return n;
 	}
@@ -1262,8 +1245,8 @@ app_key(struct app *a, int key)
 		act(a, ACT_NO);		/* anything but yes is no */
 	else if (a->prompt != PROMPT_NONE)
 		line_edit_key(&a->edit, key);	/* typed */
-	else if (a->help)
-		a->help = 0;		/* any other key closes the help */
+	else if (a->help.on)
+		a->help.on = 0;		/* any other key closes the help */
 }
 
 void

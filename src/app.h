@@ -22,6 +22,7 @@
 #include "engine/puppetmaster.h"
 #include "keys.h"
 #include "line-edit.h"
+#include "panel-help.h"
 #include "panel-takes.h"
 #include "session.h"
 #include "store.h"
@@ -161,10 +162,7 @@ struct app {
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
 	char message[APP_MSG_MAX];	/* shown in the panel */
-	int help;			/* help overlay shown */
-	int help_top;			/* its first line shown */
-	int help_max, help_page;	/* the last first line and a page's
-					   lines: the front end sets them */
+	struct help_panel help;		/* the ? overlay (panel-help.h) */
 	int quit;			/* the user asked to leave */
 };
 

@@ -596,7 +596,8 @@ draw_panel(const struct ui *u, const struct app *a)
 
 /*
  * The help overlay: the key table's text between the status line and the
- * panel, scrolled to a->help_top when the terminal cannot hold it all.
+ * panel, scrolled to the panel's first line when the terminal cannot
+ * hold it all.
  */
 #define HELP_LINES_MAX 128
 
@@ -622,25 +623,22 @@ help_box(int cols, int lines, size_t *n)
 }
 
 void
-ui_help_fit(struct app *a, int cols, int lines)
+ui_help_fit(struct help_panel *h, int cols, int lines)
 {
 	size_t n;
 	struct help_box b = help_box(cols, lines, &n);
 
-	a->help_page = b.rows > 1 ? b.rows - 1 : 1;
-	a->help_max = (int)n > b.rows ? (int)n - b.rows : 0;
-	if (a->help_top > a->help_max)
-		a->help_top = a->help_max;
+	help_panel_fit(h, (int)n, b.rows);
 }
 
 static void
-draw_help(const struct app *a)
+draw_help(const struct help_panel *h)
 {
 	static char text[HELP_LINES_MAX][KEYS_LINE_MAX];
 	size_t n;
 	struct help_box b = help_box(COLS, LINES, &n);
 	char bar[128];
-	int first = a->help_top;
+	int first = h->top;
 
 	keys_help_text(text, HELP_LINES_MAX, b.text_width);
 	if (first > (int)n - b.rows)
@@ -712,8 +710,8 @@ ui_draw(struct ui *u, const struct app *a)
 			shared = draw_stage(u, a);
 		draw_status(u, a, shared);
 		draw_panel(u, a);
-		if (a->help)
-			draw_help(a);
+		if (a->help.on)
+			draw_help(&a->help);
 	}
 	refresh();
 }

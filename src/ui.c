@@ -193,7 +193,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		/* Far behind (suspended, slow terminal): do not catch up. */
 		if (t - next > 0.5)
 			next = t + period;
-		ui_help_fit(a, COLS, LINES);
+		ui_help_fit(&a->help, COLS, LINES);
 		ui_draw(&u, a);
 		frames++;
 		if (t - fps_t >= 1.0) {

@@ -61,10 +61,10 @@ void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
 int ui_octant(double dir);
 
 /*
- * Tell a how much of the help overlay a cols x lines terminal shows, so
+ * Tell the help panel how much of it a cols x lines terminal shows, so
  * its keys scroll no further than the text goes.
  */
-void ui_help_fit(struct app *a, int cols, int lines);
+void ui_help_fit(struct help_panel *h, int cols, int lines);
 
 /*
  * A fatal signal (SIGQUIT, SIGSEGV...) puts the terminal back with its

@@ -720,9 +720,9 @@ test_help_and_quit(void **state)
 	struct app *a = &fx->a;
 
 	app_key(a, '?');
-	assert_true(a->help);
+	assert_true(a->help.on);
 	app_key(a, 'z');			/* any key closes it */
-	assert_false(a->help);
+	assert_false(a->help.on);
 	assert_false(a->quit);
 	app_key(a, 'X');
 	assert_true(a->quit);
@@ -737,27 +737,27 @@ test_help_scrolls_and_closes(void **state)
 	struct app *a = &fx->a;
 
 	app_key(a, KEY_APP_F1);
-	assert_true(a->help);
-	a->help_max = 5;
-	a->help_page = 3;
+	assert_true(a->help.on);
+	a->help.max = 5;
+	a->help.page = 3;
 	app_key(a, KEY_APP_DOWN);
-	assert_int_equal(a->help_top, 1);
+	assert_int_equal(a->help.top, 1);
 	app_key(a, KEY_APP_PGDN);
-	assert_int_equal(a->help_top, 4);
+	assert_int_equal(a->help.top, 4);
 	app_key(a, KEY_APP_PGDN);
-	assert_int_equal(a->help_top, 5);	/* no further than the end */
+	assert_int_equal(a->help.top, 5);	/* no further than the end */
 	app_key(a, KEY_APP_UP);
-	assert_int_equal(a->help_top, 4);
+	assert_int_equal(a->help.top, 4);
 	app_key(a, KEY_APP_PGUP);
 	app_key(a, KEY_APP_PGUP);
-	assert_int_equal(a->help_top, 0);
+	assert_int_equal(a->help.top, 0);
 	app_key(a, 'r');			/* closes, records nothing */
-	assert_false(a->help);
+	assert_false(a->help.on);
 	assert_int_equal(a->mode, MODE_PLAY);
 	app_key(a, '?');
-	assert_int_equal(a->help_top, 0);	/* opens at the top */
+	assert_int_equal(a->help.top, 0);	/* opens at the top */
 	app_key(a, '?');
-	assert_false(a->help);
+	assert_false(a->help.on);
 }
 
 /* Capitals mean what the small letters do, unless taken: X quits where
@@ -855,7 +855,7 @@ test_prompt_types_every_letter(void **state)
 		app_key(a, *c);
 	assert_string_equal(a->edit.buf, "XTpwSq?");
 	assert_false(a->quit);
-	assert_false(a->help);
+	assert_false(a->help.on);
 	app_key(a, KEY_APP_ESC);
 	assert_int_equal(a->prompt, PROMPT_NONE);
 	assert_string_equal(a->message, "cancelled");
