@@ -262,6 +262,22 @@ keys_hints(const enum key_mode *m, size_t n, char *buf, size_t len, int cols)
 
 #define TITLE_WIDTH 14	/* the headings' column in the help */
 
+/*
+ * Where to break hint to fit width: before its last space, or after its
+ * last '/', within width; at width if it has neither.
+ */
+static size_t
+wrap_point(const char *hint, size_t width)
+{
+	for (size_t i = width; i > 0; i--) {
+		if (hint[i] == ' ')
+			return i;
+		if (hint[i - 1] == '/')
+			return i;
+	}
+	return width;
+}
+
 size_t
 keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols)
 {
@@ -290,6 +306,23 @@ keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols)
 				if (n < max)
 					memcpy(lines[n], line, sizeof line);
 				n++;
+				snprintf(line, sizeof line, "%-*s", TITLE_WIDTH,
+				    "");
+			}
+			/* One too long for a line alone wraps at a space or
+			   after a '/': no word is cut at the box's edge. */
+			while ((int)strlen(line) == TITLE_WIDTH &&
+			    TITLE_WIDTH + (int)strlen(hint) > cols) {
+				size_t cut = wrap_point(hint,
+				    (size_t)(cols - TITLE_WIDTH));
+
+				snprintf(line + TITLE_WIDTH, sizeof line -
+				    TITLE_WIDTH, "%.*s", (int)cut, hint);
+				if (n < max)
+					memcpy(lines[n], line, sizeof line);
+				n++;
+				memmove(hint, hint + cut + (hint[cut] == ' '),
+				    strlen(hint + cut + (hint[cut] == ' ')) + 1);
 				snprintf(line, sizeof line, "%-*s", TITLE_WIDTH,
 				    "");
 			}

@@ -342,6 +342,25 @@ every_key_named_by_its_hint(void **state)
 	}
 }
 
+/* Whether hint runs over consecutive lines of text, broken at a space
+   (dropped) or after a '/'. */
+static int
+wrapped_in(char (*text)[KEYS_LINE_MAX], size_t n, const char *hint)
+{
+	static char all[128 * KEYS_LINE_MAX];
+
+	all[0] = '\0';
+	for (size_t i = 0; i < n; i++) {
+		const char *t = text[i] + (strlen(text[i]) > 14 ? 14 : 0);
+		size_t l = strlen(all);
+
+		if (l > 0 && all[l - 1] != '/')
+			strcat(all, " ");
+		strcat(all, t);
+	}
+	return strstr(all, hint) != NULL;
+}
+
 /* The overlay holds every hint, at the smallest width too. */
 static void
 overlay_holds_every_hint(void **state)
@@ -365,14 +384,14 @@ overlay_holds_every_hint(void **state)
 			    b->help);
 			for (i = 0; i < n && strstr(text[i], hint) == NULL; i++)
 				;
-			if (i == n)
+			/* A hint too long for a line goes on over the next. */
+			if (i == n && !wrapped_in(text, n, hint))
 				fail_msg("overlay at %d columns lacks '%s'",
 				    widths[w], hint);
 		}
-		/* A line is wider only if one hint alone is. */
+		/* No line is wider: a long hint wraps at its words. */
 		for (size_t i = 0; i < n; i++)
-			assert_true(strlen(text[i]) <= (size_t)widths[w] ||
-			    strstr(text[i] + 14, "  ") == NULL);
+			assert_true(strlen(text[i]) <= (size_t)widths[w]);
 	}
 }
 

@@ -595,4 +595,15 @@ else
 	fi
 fi
 
+# At 40x12 the overlay wraps a long hint at its words, cutting none.
+begin help-overlay-wraps-words-at-40
+start -- --ascii
+wait_for 'PLAY' || fail start
+T resize-window -t pm -x 40 -y 12
+keys '?'
+if wait_for 'lines 1-6 of' && { keys NPage; wait_for 'lines 6-11 of'; }; then
+	wait_for '^ +mouse walk to the *$' && wait_for '^ +pointer *$' && ok ||
+	    fail "cut: $(screen | grep -a mouse)"
+else fail "no scrolling overlay"; fi
+
 finish
