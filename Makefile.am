@@ -63,6 +63,8 @@ libpmcore_a_SOURCES = \
 	src/datadir.c \
 	src/store.h src/store.c src/recorder.h src/recorder.c \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
+	src/line-edit.h src/line-edit.c src/panel-takes.h src/panel-takes.c \
+	src/panel-help.h src/panel-help.c \
 	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c \
 	src/one-euro.h src/one-euro.c
@@ -143,6 +145,7 @@ SHELL_TESTS = \
 	tests/fidelity-units.sh \
 	tests/tune.sh \
 	tests/cli.sh \
+	tests/widths.sh \
 	tests/nothing-lost.sh \
 	tests/nothing-lost-ui.sh \
 	tests/bad-takes.sh \
@@ -189,6 +192,7 @@ UNIT_TESTS = \
 	tests/test-noalloc \
 	tests/test-app \
 	tests/test-store \
+	tests/test-line-edit \
 	tests/test-recorder \
 	tests/test-transitions \
 	tests/test-frame \

@@ -23,6 +23,8 @@
 				   terminal's delay before auto-repeat) */
 #define KEY_DECAY	0.80	/* speed kept per step once the hold ends */
 #define TURN_STEP	(3.14159265358979323846 / 8)
+#define TURN_HOLD	0.30	/* s a look offset holds after Q/E */
+#define TURN_DECAY	0.80	/* offset kept per step after that */
 
 static void
 app_say(struct app *a, const char *fmt, ...)
@@ -106,7 +108,21 @@ static void
 drive_turn(struct drive *d, double by)
 {
 	d->look_offset = pm_wrap(d->look_offset + by);
+	d->turn_hold = TURN_HOLD;
 	d->pose.dir = pm_wrap(d->pose.dir + by);
+}
+
+/* The look offset holds while Q/E repeat, then comes back to none. */
+static void
+turn_step(struct drive *d, double dt)
+{
+	if (d->turn_hold > 0) {
+		d->turn_hold -= dt;
+		return;
+	}
+	d->look_offset *= TURN_DECAY;
+	if (fabs(d->look_offset) < 0.01)
+		d->look_offset = 0;
 }
 
 static void
@@ -144,6 +160,7 @@ drive_step(const struct app *a, struct drive *d)
 	/* It looks where it goes (turned by Q/E); standing, it keeps its look. */
 	if (v > 0.5)
 		d->pose.dir = atan2(vy, vx) + d->look_offset;
+	turn_step(d, dt);
 	clamp_pose(a, &d->pose);
 }
 
@@ -177,13 +194,23 @@ drive_action(struct drive *d, enum key_action act)
  * The character the keys drive: the main one, but the reactor in the
  * second pass of a sequential recording.
  */
+static int
+drives_reactor(const struct app *a)
+{
+	return a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
+	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR);
+}
+
 static struct drive *
 driven(struct app *a)
 {
-	if (a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
-	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR))
-		return &a->dreactor;
-	return &a->dmain;
+	return drives_reactor(a) ? &a->dreactor : &a->dmain;
+}
+
+double
+app_look_offset(const struct app *a)
+{
+	return (drives_reactor(a) ? &a->dreactor : &a->dmain)->look_offset;
 }
 
 /* Fresh live reactors: the active behaviour's first, then the others. */
@@ -278,7 +305,7 @@ enter_mode(struct app *a, enum app_mode m)
 {
 	a->mode = m;
 	a->t = 0;
-	a->help = 0;
+	a->help.on = 0;
 	trail_reset(a);
 }
 
@@ -292,6 +319,36 @@ start_play(struct app *a)
 	restart_synth(a);
 	if (a->beh == NULL)
 		app_say(a, "no behaviour yet: press r to record one");
+}
+
+/*
+ * What behaviour b learnt from take t does, in a line: how far from you
+ * it keeps and on which side, where it looks, and what it does when you
+ * stop ("stalker: 8 units behind you, facing you, stays when you stop").
+ */
+static void
+describe(char *buf, size_t len, const struct take *t,
+    const struct pm_behavior *b)
+{
+	double dist = 0, longest;
+	size_t front = 0;
+	const char *side;
+
+	for (size_t i = 0; i < t->n; i++) {
+		double dx = t->reactor[i].x - t->main[i].x,
+		    dy = t->reactor[i].y - t->main[i].y;
+
+		dist += sqrt(dx * dx + dy * dy);
+		front += dx * cos(t->main[i].dir) + dy * sin(t->main[i].dir) > 0;
+	}
+	dist /= t->n > 0 ? (double)t->n : 1;
+	/* Two thirds of the time on one side is that side. */
+	side = 3 * front > 2 * t->n ? "in front of you" : 3 * front < t->n ?
+	    "behind you" : "from you";
+	snprintf(buf, len, "%.40s: %.0f units %s, %s, %s", t->name, dist, side,
+	    pm_behavior_look_mode(b) == PM_LOOK_BEARING ? "facing you" :
+	    "looking where it goes", pm_behavior_stand_hold(b, &longest) ?
+	    "stays when you stop" : "moves on when you stop");
 }
 
 int
@@ -332,15 +389,13 @@ app_activate(struct app *a, struct take *t, const char *name)
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
 	a->active_tuned = a->active.tuned;
+	describe(a->about, sizeof a->about, &a->active, a->beh);
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
 	    a->active_tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
 	return 0;
 }
-
-static int relist_takes(struct app *a, double budget, char *err,
-    size_t errlen);
 
 int
 app_init(struct app *a, struct store *store, struct take *behaviour,
@@ -352,6 +407,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_w = TAKE_STAGE_W;
 	a->stage_h = TAKE_STAGE_H;
 	a->store = store;
+	takes_panel_init(&a->takes, store);
 	a->replay_speed = 1;
 	take_init(&a->active);
 	take_init(&a->rec_path);
@@ -371,13 +427,15 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->reactor = a->dreactor.pose;
 	if (behaviour != NULL && app_activate(a, behaviour, name) != 0)
 		return -1;
-	a->takes_page = 10;
 	/*
 	 * Names and dates now; the files are read a few each tick, so the
 	 * list is ready by the time it is opened.  An error shows then.
 	 */
-	(void)relist_takes(a, 0, NULL, 0);
+	(void)takes_panel_relist(&a->takes, 0, NULL, 0);
 	start_play(a);
+	/* The first screen: what plays against you, and where to begin. */
+	if (a->beh != NULL)
+		app_say(a, "%s", a->about);
 	return 0;
 }
 
@@ -385,7 +443,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 static void
 stop_recorder(struct app *a, struct take *into)
 {
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	if (!session_recording(&a->ses))
 		return;
@@ -407,9 +465,8 @@ app_finish(struct app *a)
 	take_free(&a->review);
 	take_free(&a->trimmed);
 	take_free(&a->replay);
-	free(a->entries);
+	takes_panel_free(&a->takes);
 	a->beh = NULL;
-	a->entries = NULL;
 }
 
 /*
@@ -523,7 +580,7 @@ record_space(struct app *a)
 		stop_recorder(a, &a->review);
 		a->rec_phase = REC_REVIEW;
 		if (a->path_name[0] != '\0') {
-			char err[256];
+			char err[PATH_MAX + 256];
 
 			/* The full take has the path too; drop its copy. */
 			store_delete(a->store, a->path_name, err, sizeof err);
@@ -551,7 +608,7 @@ review_accept(struct app *a)
 	start_play(a);
 	/* The recorder saved it untuned: save it with what it plays. */
 	if (tunes && a->active.tuned) {
-		char err[256];
+		char err[PATH_MAX + 256];
 
 		if (store_save(a->store, a->review_name, &a->active, 1, err,
 		    sizeof err) != 0) {
@@ -574,8 +631,8 @@ start_prompt(struct app *a, enum prompt_for what, const char *initial)
 {
 	a->prompt = what;
 	a->prompt_ask[0] = '\0';
-	snprintf(a->prompt_buf, sizeof a->prompt_buf, "%s", initial);
-	a->prompt_len = strlen(a->prompt_buf);
+	line_edit_start(&a->edit, initial, what == PROMPT_LOAD ? &a->paths :
+	    what == PROMPT_SAVE || what == PROMPT_RENAME ? &a->names : NULL);
 }
 
 /* A y/n prompt whose question names what it is about. */
@@ -606,14 +663,16 @@ prompt_confirms(enum prompt_for p)
  * review): a->trimmed holds the trimmed take until the answer.
  */
 static void
-trim_ask(struct app *a, const char *name, int review)
+trim_ask(struct app *a, const char *name, const struct store_entry *e,
+    int review)
 {
 	struct trim_result res;
 	char err[PATH_MAX + 256];
 
 	take_free(&a->trimmed);
-	if (a->store == NULL || store_load(a->store, name, &a->trimmed, err,
-	    sizeof err) != 0) {
+	if (a->store == NULL || (e != NULL ? store_load_entry(a->store, e,
+	    &a->trimmed, err, sizeof err) : store_load(a->store, name,
+	    &a->trimmed, err, sizeof err)) != 0) {
 		app_say(a, "%s", a->store == NULL ? "no takes directory" : err);
 		return;
 	}
@@ -689,7 +748,7 @@ trim_done(struct app *a, int yes)
 static void
 review_discard(struct app *a, int retry)
 {
-	char name[STORE_NAME_MAX], err[256];
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
 	int saved = a->review_saved, rc = 0;
 
 	snprintf(name, sizeof name, "%s", a->review_name);
@@ -707,6 +766,22 @@ review_discard(struct app *a, int retry)
 		app_say(a, "discarded %s", name);
 }
 
+/* x once the path is recorded: its file goes, and RECORD starts over. */
+static void
+path_discard(struct app *a)
+{
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
+	int rc;
+
+	snprintf(name, sizeof name, "%s", a->path_name);
+	rc = store_delete(a->store, name, err, sizeof err);
+	start_record_mode(a);
+	if (rc != 0)
+		app_say(a, "%s", err);
+	else
+		app_say(a, "discarded the path %s", name);
+}
+
 static void
 start_replay(struct app *a, struct take *t, const char *name)
 {
@@ -717,6 +792,8 @@ start_replay(struct app *a, struct take *t, const char *name)
 	take_free(&a->replay);
 	a->replay = *t;
 	take_init(t);
+	/* The header names what is replayed, not the active behaviour. */
+	snprintf(a->replay.name, sizeof a->replay.name, "%s", name);
 	enter_mode(a, MODE_REPLAY);
 	a->replay_pos = 0;
 	a->replay_paused = 0;
@@ -748,67 +825,39 @@ replay_active(struct app *a)
 	start_replay(a, &copy, a->active.name);
 }
 
-/* Keep the selection on the list and in view. */
-static void
-takes_scroll(struct app *a)
-{
-	size_t page = a->takes_page > 0 ? (size_t)a->takes_page : 1;
-
-	if (a->sel >= a->nentries)
-		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
-	if (a->sel < a->takes_top)
-		a->takes_top = a->sel;
-	else if (a->sel >= a->takes_top + page)
-		a->takes_top = a->sel - page + 1;
-	if (a->takes_top + page > a->nentries)
-		a->takes_top = a->nentries > page ? a->nentries - page : 0;
-}
-
-/* List again within budget seconds, the earlier list as the cache. */
-static int
-relist_takes(struct app *a, double budget, char *err, size_t errlen)
-{
-	size_t left = 0;
-	int rc;
-
-	if (a->store == NULL)
-		return 0;
-	rc = store_relist(a->store, &a->entries, &a->nentries, budget, err,
-	    errlen);
-	for (size_t i = 0; i < a->nentries; i++)
-		left += a->entries[i].pending != 0;
-	a->takes_pending = left;
-	takes_scroll(a);
-	return rc;
-}
-
 void
 app_refresh_takes(struct app *a)
 {
-	char err[256];
+	char err[PATH_MAX + 256];
 
-	if (relist_takes(a, APP_LIST_BUDGET, err, sizeof err) != 0)
+	if (takes_panel_relist(&a->takes, TAKES_LIST_BUDGET, err,
+	    sizeof err) != 0)
 		app_say(a, "%s", err);
 }
 
-static const struct store_entry *
-selected(const struct app *a)
-{
-	return a->sel < a->nentries ? &a->entries[a->sel] : NULL;
-}
 
 /* Act on a finished prompt. */
 static void
 prompt_done(struct app *a)
 {
-	const struct store_entry *e = selected(a);
-	const char *text = a->prompt_buf;
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	enum prompt_for what = a->prompt;
-	char err[256];
+	char err[PATH_MAX + 256], text[PATH_MAX];
 	struct stat st;
 	struct take t;
+	size_t n;
 
 	a->prompt = PROMPT_NONE;
+	line_edit_done(&a->edit);
+	/* A path's ~ is the home; a name typed as its file is the name. */
+	if (what == PROMPT_LOAD)
+		line_edit_expand(a->edit.buf, text, sizeof text);
+	else
+		snprintf(text, sizeof text, "%s", a->edit.buf);
+	n = strlen(text);
+	if ((what == PROMPT_SAVE || what == PROMPT_RENAME) && n > 5 &&
+	    strcmp(text + n - 5, ".take") == 0)
+		text[n - 5] = '\0';
 	switch (what) {
 	case PROMPT_SAVE:
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW) {
@@ -839,10 +888,21 @@ prompt_done(struct app *a)
 		if (e == NULL)
 			break;
 		if (store_rename_entry(a->store, e, text, err,
-		    sizeof err) != 0)
+		    sizeof err) != 0) {
 			app_say(a, "%s", err);
-		else
-			app_say(a, "renamed %s to %s", e->name, text);
+			break;
+		}
+		app_say(a, "renamed %s to %s", e->name, text);
+		/* The active behaviour, renamed, goes by its new name. */
+		if (!e->bundled && strcmp(e->name, a->active_from) == 0) {
+			snprintf(a->active_from, sizeof a->active_from, "%.*s",
+			    STORE_NAME_MAX - 1, text);
+			snprintf(a->active.name, sizeof a->active.name, "%s",
+			    a->active_from);
+		}
+		/* The selection follows the take to its new place. */
+		app_refresh_takes(a);
+		takes_panel_select(&a->takes, text);
 		break;
 	case PROMPT_DELETE:
 		if (e == NULL || (text[0] != 'y' && text[0] != 'Y')) {
@@ -881,22 +941,12 @@ prompt_done(struct app *a)
 		app_refresh_takes(a);
 }
 
-static void
-prompt_type(struct app *a, int key)
-{
-	if (key >= 0x20 && key < 0x7f &&
-	    a->prompt_len + 1 < sizeof a->prompt_buf) {
-		a->prompt_buf[a->prompt_len++] = (char)key;
-		a->prompt_buf[a->prompt_len] = '\0';
-	}
-}
-
 /* The selected take, loaded into t; -1 (and a message) if none. */
 static int
 load_selected(struct app *a, struct take *t)
 {
-	const struct store_entry *e = selected(a);
-	char err[256];
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
 
 	if (e == NULL)
 		return -1;
@@ -905,7 +955,7 @@ load_selected(struct app *a, struct take *t)
 		return -1;
 	}
 	err[0] = '\0';
-	if (store_load(a->store, e->name, t, err, sizeof err) != 0) {
+	if (store_load_entry(a->store, e, t, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
@@ -914,32 +964,31 @@ load_selected(struct app *a, struct take *t)
 	return 0;
 }
 
+/* Whether the selected take may be renamed or deleted; if not, why. */
+static int
+selected_writable(struct app *a, const char *done)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return 0;
+	if (store_entry_writable(e, done, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return 0;
+	}
+	return 1;
+}
+
 static void
 takes_action(struct app *a, enum key_action act)
 {
-	const struct store_entry *e = selected(a);
-	size_t step, page = a->takes_page > 1 ? (size_t)a->takes_page - 1 : 1;
+	const struct store_entry *e = takes_panel_selected(&a->takes);
 	struct take t;
 
+	if (takes_panel_key(&a->takes, act) == PANEL_HANDLED)
+		return;
 	switch (act) {
-	case ACT_SELECT_UP:
-	case ACT_SELECT_PAGE_UP:
-		step = act == ACT_SELECT_UP ? 1 : page;
-		a->sel = a->sel > step ? a->sel - step : 0;
-		break;
-	case ACT_SELECT_DOWN:
-	case ACT_SELECT_PAGE_DOWN:
-		step = act == ACT_SELECT_DOWN ? 1 : page;
-		if (a->nentries > 0)
-			a->sel = a->sel + step < a->nentries ? a->sel + step :
-			    a->nentries - 1;
-		break;
-	case ACT_SELECT_FIRST:
-		a->sel = 0;
-		break;
-	case ACT_SELECT_LAST:
-		a->sel = a->nentries > 0 ? a->nentries - 1 : 0;
-		break;
 	case ACT_USE:
 	case ACT_REPLAY_SELECTED:
 		if (load_selected(a, &t) != 0)
@@ -957,11 +1006,11 @@ takes_action(struct app *a, enum key_action act)
 			start_prompt(a, PROMPT_SAVE, a->active.name);
 		break;
 	case ACT_RENAME:
-		if (e != NULL)
+		if (selected_writable(a, "renamed"))
 			start_prompt(a, PROMPT_RENAME, e->name);
 		break;
 	case ACT_DELETE:
-		if (e != NULL)
+		if (selected_writable(a, "deleted"))
 			ask(a, PROMPT_DELETE, "delete %s? (y/n) ", e->name);
 		break;
 	case ACT_LOAD:
@@ -973,13 +1022,13 @@ takes_action(struct app *a, enum key_action act)
 		if (e->badname)
 			app_say(a, "%s: n renames it", e->error);
 		else
-			trim_ask(a, e->name, 0);
+			trim_ask(a, e->name, e, 0);
 		break;
 	default:
 		break;
 	}
 	if (a->mode == MODE_TAKES)
-		takes_scroll(a);
+		takes_panel_scroll(&a->takes);
 }
 
 static void
@@ -1041,7 +1090,10 @@ record_action(struct app *a, enum key_action act)
 		review_discard(a, act == ACT_RETRY);
 		break;
 	case ACT_TRIM_REVIEW:
-		trim_ask(a, a->review_name, 1);
+		trim_ask(a, a->review_name, NULL, 1);
+		break;
+	case ACT_DISCARD_PATH:
+		path_discard(a);
 		break;
 	case ACT_REC_SPACE:
 		record_space(a);
@@ -1056,17 +1108,6 @@ record_action(struct app *a, enum key_action act)
 	}
 }
 
-/* The help overlay's scrolling, within what the front end can show. */
-static void
-help_scroll(struct app *a, int by)
-{
-	a->help_top += by;
-	if (a->help_top > a->help_max)
-		a->help_top = a->help_max;
-	if (a->help_top < 0)
-		a->help_top = 0;
-}
-
 /* Do what a key of the table stands for. */
 static void
 act(struct app *a, enum key_action what)
@@ -1075,8 +1116,7 @@ act(struct app *a, enum key_action what)
 	case ACT_NONE:
 		break;
 	case ACT_HELP:
-		a->help = !a->help;
-		a->help_top = 0;
+		help_panel_toggle(&a->help);
 		break;
 	case ACT_QUIT:
 		a->quit = 1;
@@ -1113,7 +1153,7 @@ act(struct app *a, enum key_action what)
 		break;
 	case ACT_REC_SPACE: case ACT_REC_KIND: case ACT_ACCEPT:
 	case ACT_RETRY: case ACT_SAVE_REVIEW: case ACT_DISCARD:
-	case ACT_TRIM_REVIEW:
+	case ACT_TRIM_REVIEW: case ACT_DISCARD_PATH:
 		record_action(a, what);
 		break;
 	case ACT_PAUSE: case ACT_STEP_BACK: case ACT_STEP_ON:
@@ -1137,23 +1177,16 @@ act(struct app *a, enum key_action what)
 		a->prompt = PROMPT_NONE;
 		app_say(a, "cancelled");
 		break;
-	case ACT_PROMPT_ERASE:
-		if (a->prompt_len > 0)
-			a->prompt_buf[--a->prompt_len] = '\0';
-		break;
+	case ACT_PROMPT_EDIT:
+		break;		/* app_key() hands the key to the editor */
 	case ACT_YES:
 	case ACT_NO:
 		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
 		prompt_done(a);
 		break;
-	case ACT_SCROLL_UP:
-	case ACT_SCROLL_DOWN:
-		help_scroll(a, what == ACT_SCROLL_UP ? -1 : 1);
-		break;
-	case ACT_PAGE_UP:
-	case ACT_PAGE_DOWN:
-		help_scroll(a, what == ACT_PAGE_UP ? -a->help_page :
-		    a->help_page);
+	case ACT_SCROLL_UP: case ACT_SCROLL_DOWN:
+	case ACT_PAGE_UP: case ACT_PAGE_DOWN:
+		(void)help_panel_key(&a->help, what);
 		break;
 	}
 }
@@ -1168,7 +1201,7 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		    KEYS_PROMPT;
 		return n;
 	}
-	if (a->help) {
+	if (a->help.on) {
 		m[n++] = KEYS_HELP;
 		return n;
 	}
@@ -1185,6 +1218,8 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		m[n++] = KEYS_RECORD;
 		if (a->rec_phase == REC_READY)
 			m[n++] = KEYS_RECORD_READY;
+		if (a->rec_phase == REC_READY_REACTOR)
+			m[n++] = KEYS_PATH_DONE;
 		m[n++] = a->rec_kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
 		    KEYS_DRIVE;
 		break;
@@ -1209,14 +1244,16 @@ app_key(struct app *a, int key)
 	size_t n = app_key_modes(a, m);
 	const struct key_binding *b = keys_find(m, n, key);
 
-	if (b != NULL)
+	if (b != NULL && b->action == ACT_PROMPT_EDIT)
+		line_edit_key(&a->edit, key);
+	else if (b != NULL)
 		act(a, b->action);
 	else if (prompt_confirms(a->prompt))
 		act(a, ACT_NO);		/* anything but yes is no */
 	else if (a->prompt != PROMPT_NONE)
-		prompt_type(a, key);
-	else if (a->help)
-		a->help = 0;		/* any other key closes the help */
+		line_edit_key(&a->edit, key);	/* typed */
+	else if (a->help.on)
+		a->help.on = 0;		/* any other key closes the help */
 }
 
 void
@@ -1255,25 +1292,25 @@ static void
 next_take(struct app *a)
 {
 	size_t start = 0;
-	char err[256];
+	char err[PATH_MAX + 256];
 
 	app_refresh_takes(a);
-	if (a->nentries == 0) {
+	if (a->takes.n == 0) {
 		app_say(a, "no saved takes");
 		return;
 	}
-	for (size_t i = 0; i < a->nentries; i++)
-		if (strcmp(a->entries[i].name, a->active_from) == 0)
+	for (size_t i = 0; i < a->takes.n; i++)
+		if (strcmp(a->takes.entries[i].name, a->active_from) == 0)
 			start = i + 1;
-	for (size_t k = 0; k < a->nentries; k++) {
+	for (size_t k = 0; k < a->takes.n; k++) {
 		const struct store_entry *e =
-		    &a->entries[(start + k) % a->nentries];
+		    &a->takes.entries[(start + k) % a->takes.n];
 		struct take t;
 
 		/* One not read yet may be a behaviour: loading tells. */
 		if (e->broken || (!e->pending && !e->behaviour))
 			continue;
-		if (store_load(a->store, e->name, &t, err, sizeof err) != 0)
+		if (store_load_entry(a->store, e, &t, err, sizeof err) != 0)
 			continue;
 		if (app_activate(a, &t, e->name) == 0) {
 			take_free(&t);
@@ -1333,6 +1370,9 @@ app_pointer(struct app *a, double x, double y)
 	d->ty = y < 0 ? 0 : y > a->stage_h ? a->stage_h : y;
 	d->hold = 0;
 	d->vx = d->vy = 0;
+	/* A pointer's walk looks where it goes. */
+	d->look_offset = 0;
+	d->turn_hold = 0;
 }
 
 /*
@@ -1429,9 +1469,7 @@ app_hidden(const struct app *a, int reactor)
 void
 app_tick(struct app *a)
 {
-	if (a->takes_pending > 0)
-		a->takes_pending = store_fill(a->store, a->entries,
-		    a->nentries, APP_FILL_BUDGET);
+	takes_panel_tick(&a->takes);
 	a->ticks++;
 	a->t += 1.0 / a->rate;
 	session_tick(&a->ses);

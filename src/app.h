@@ -16,10 +16,14 @@
 #ifndef APP_H
 #define APP_H
 
+#include <limits.h>
 #include <stddef.h>
 
 #include "engine/puppetmaster.h"
 #include "keys.h"
+#include "line-edit.h"
+#include "panel-help.h"
+#include "panel-takes.h"
 #include "session.h"
 #include "store.h"
 #include "take.h"
@@ -55,14 +59,6 @@ enum prompt_for {
 	PROMPT_TRIM,		/* confirm writing the trimmed take (y/n) */
 };
 
-/* Keys beyond plain characters, as the front end reports them. */
-enum app_keycode {
-	KEY_APP_UP = 0x1000, KEY_APP_DOWN, KEY_APP_LEFT, KEY_APP_RIGHT,
-	KEY_APP_ENTER, KEY_APP_ESC, KEY_APP_BACKSPACE, KEY_APP_TAB,
-	KEY_APP_HOME, KEY_APP_END, KEY_APP_DELETE, KEY_APP_F1, KEY_APP_F10,
-	KEY_APP_PGUP, KEY_APP_PGDN,
-};
-
 /*
  * A character moved by the user.  Terminals send no key releases: a key
  * press sets a velocity that holds for a moment (bridging the gap until
@@ -73,7 +69,14 @@ struct drive {
 	struct pm_pose pose;
 	double vx, vy;		/* world units per second */
 	double hold;		/* seconds of full speed left */
-	double look_offset;	/* look relative to the way it moves (Q/E) */
+	/*
+	 * Q/E turn the look relative to the way it walks while they
+	 * repeat; TURN_HOLD after the last one the offset decays back to
+	 * none, so a walk looks where it goes again.  Standing, the turn
+	 * stays.  A pointer's walk has none.
+	 */
+	double look_offset;	/* radians, counter-clockwise */
+	double turn_hold;	/* seconds before it starts to decay */
 	int has_target;		/* pointer target */
 	double tx, ty;
 };
@@ -87,9 +90,7 @@ struct app_extra {
 	struct pm_behavior *beh;
 	struct pm_pose pose;
 };
-#define APP_MSG_MAX 160
-#define APP_LIST_BUDGET 0.04	/* s of reading when the list opens */
-#define APP_FILL_BUDGET 0.005	/* s of reading per tick after that */
+#define APP_MSG_MAX (PATH_MAX + 256)	/* a path and why */
 
 struct app {
 	double rate;			/* 40 */
@@ -115,6 +116,7 @@ struct app {
 	/* The active behaviour, the others, and the cast playing them. */
 	struct take active;
 	char active_from[STORE_NAME_MAX];	/* store name, or "" */
+	char about[APP_MSG_MAX];	/* what it does, in the user's words */
 	struct pm_behavior *beh;
 	struct pm_step_info info;
 	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
@@ -148,30 +150,19 @@ struct app {
 	double replay_speed;		/* 0.25 .. 4 */
 	int replay_paused;
 
-	/*
-	 * Takes list: also the cache of what was read of each file, so
-	 * listing again reads only new and changed files; those not read
-	 * yet (pending) are read a few each tick.
-	 */
-	struct store_entry *entries;
-	size_t nentries, sel;
-	size_t takes_top;		/* first row shown */
-	int takes_page;			/* rows shown (the front end sets it) */
-	size_t takes_pending;		/* entries not read yet */
+	struct takes_panel takes;	/* the takes list (panel-takes.h) */
 
-	/* Prompt: a one-line editor in the panel. */
+	/* Prompt: a one-line editor in the panel, a history for names and
+	   one for paths. */
 	enum prompt_for prompt;
 	char prompt_ask[192];		/* a question naming its take, or "" */
-	char prompt_buf[256];
-	size_t prompt_len;
+	struct line_edit edit;
+	struct line_history names, paths;
 
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
 	char message[APP_MSG_MAX];	/* shown in the panel */
-	int help;			/* help overlay shown */
-	int help_top;			/* its first line shown */
-	int help_max, help_page;	/* the last first line and a page's
-					   lines: the front end sets them */
+	struct help_panel help;		/* the ? overlay (panel-help.h) */
 	int quit;			/* the user asked to leave */
 };
 
@@ -234,6 +225,10 @@ void app_input_ended(struct app *a, const char *name);
 
 /* Re-read the takes list from the store. */
 void app_refresh_takes(struct app *a);
+
+/* How far Q/E turned the driven character's look from its walk, radians
+   counter-clockwise (0 once it has come back). */
+double app_look_offset(const struct app *a);
 
 /* Short names, for the status line and panel. */
 const char *app_mode_name(enum app_mode m);

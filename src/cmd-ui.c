@@ -22,8 +22,10 @@ list_inputs(void)
 {
 	printf("Inputs built in (--input NAME[:OPTIONS]):\n");
 	for (const struct input_ops *const *b = input_backends; *b != NULL;
-	    b++)
-		printf("  %-8s %s\n", (*b)->name, (*b)->help);
+	    b++) {
+		printf("  %-8s ", (*b)->name);
+		cmd_wrap(stdout, (*b)->help, 11, 11);
+	}
 }
 
 /* A duration in seconds: a finite number above 0. */
@@ -39,7 +41,7 @@ parse_seconds(const char *s, double *out)
 enum {
 	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
 	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
-	UI_FAST, UI_NO_TUNE,
+	UI_FAST, UI_NO_TUNE, UI_VERBOSE,
 };
 
 static const struct cmd_option ui_options[] = {
@@ -70,6 +72,8 @@ static const struct cmd_option ui_options[] = {
 	    "headless, script inputs only: run as fast as they go" },
 	[UI_NO_TUNE] = { "no-tune", 0, NULL,
 	    "play an untuned take on the defaults, untuned" },
+	[UI_VERBOSE] = { "verbose", 0, NULL,
+	    "the engine's figures on the status line (S:C, k)" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -154,7 +158,7 @@ cmd_ui(int argc, char **argv)
 	struct ui_options opt = { 0 };
 	const char *dir = NULL, *path, *more[APP_EXTRA_MAX];
 	size_t nmore = 0;
-	char def[4096], err[512];
+	char def[4096], bundled[4096], err[512];
 	struct store store;
 	struct take t;
 	struct app a;
@@ -170,6 +174,9 @@ cmd_ui(int argc, char **argv)
 			break;
 		case UI_NO_COLOR:
 			opt.no_color = 1;
+			break;
+		case UI_VERBOSE:
+			opt.verbose = 1;
 			break;
 		case UI_TAKES_DIR:
 			dir = p.arg;
@@ -228,9 +235,11 @@ cmd_ui(int argc, char **argv)
 	    datadir_path(DEFAULT_BEHAVIOR, def, sizeof def);
 
 	/* What only the terminal shows or the takes list holds. */
-	if (headless && (opt.ascii || opt.no_color || dir != NULL))
-		return cmd_usage_error(NULL, "--ascii, --no-color and "
-		    "--takes-dir are for the interface: not with --headless");
+	if (headless && (opt.ascii || opt.no_color || opt.verbose ||
+	    dir != NULL))
+		return cmd_usage_error(NULL, "--ascii, --no-color, --verbose "
+		    "and --takes-dir are for the interface: not with "
+		    "--headless");
 	if (headless)
 		return load_and_run_headless(&live, p.nrest > 0 ? path : NULL,
 		    more, nmore, hold_given);
@@ -251,6 +260,8 @@ cmd_ui(int argc, char **argv)
 		cmd_error("%s", err);
 		return 1;
 	}
+	/* The bundled behaviours are in the list too, read-only. */
+	store_bundle(&store, datadir_path("", bundled, sizeof bundled));
 	if (cmd_load_behavior(path, &t) != 0)
 		return 1;
 	/* The screen is not up yet: say why it takes a moment. */

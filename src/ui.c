@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "input.h"
+#include "keys.h"
 #include "loop.h"
 #include "ui.h"
 #include "clock.h"
@@ -76,7 +77,7 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 		break;
 	case INPUT_RESIZE:
 		ui_layout(&u->lay, a, COLS, LINES);
-		a->takes_page = u->lay.rows - 1;	/* the list's rows */
+		a->takes.page = u->lay.rows - 1;	/* the list's rows */
 		break;
 	case INPUT_POSE:
 		app_pose(a, ev->who == INPUT_REACTOR, &ev->pose);
@@ -168,9 +169,10 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	    .stage_h = a->stage_h, .rate = a->rate };
 	in[0].ops->open(&in[0], "", err, sizeof err);
 	nin++;
+	keys_mouse(input_curses_mouse_off()[0] != '\0');
 	ui_restore_catch();	/* now that the mouse is on or not */
 	ui_layout(&u.lay, a, COLS, LINES);
-	a->takes_page = u.lay.rows - 1;
+	a->takes.page = u.lay.rows - 1;
 
 	a->busy = draw_busy;
 	a->busy_ctx = &u;
@@ -189,7 +191,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 		app_tick(a);
 		t = clock_now();
 		next = loop_next_tick(next, period, t);
-		ui_help_fit(a, COLS, LINES);
+		ui_help_fit(&a->help, COLS, LINES);
 		ui_draw(&u, a);
 		frames++;
 		if (t - fps_t >= 1.0) {

@@ -12,6 +12,7 @@
 struct ui_options {
 	int ascii;		/* force ASCII glyphs */
 	int no_color;		/* force monochrome */
+	int verbose;		/* the engine's figures on the status line */
 };
 
 /* Where the stage is on the screen; recomputed on every resize. */
@@ -31,6 +32,7 @@ struct ui {
 	/* The status line's figures, refreshed 4 times a second: redrawing
 	   them each frame would cost an SSH session more than the stage. */
 	char status[256];
+	char status_short[256];	/* without the figures, for a narrow one */
 	long status_tick;
 	enum app_mode status_mode;
 };
@@ -59,10 +61,10 @@ void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
 int ui_octant(double dir);
 
 /*
- * Tell a how much of the help overlay a cols x lines terminal shows, so
+ * Tell the help panel how much of it a cols x lines terminal shows, so
  * its keys scroll no further than the text goes.
  */
-void ui_help_fit(struct app *a, int cols, int lines);
+void ui_help_fit(struct help_panel *h, int cols, int lines);
 
 /*
  * A fatal signal (SIGQUIT, SIGSEGV...) puts the terminal back with its

@@ -101,7 +101,7 @@ rc=$?
 begin options-diagnosed
 bad=
 for args in "synth -o" "synth --trace=1 a b" "trim --idle" "synth -x a b" \
-    "bench x"; do
+    "bench x y"; do
 	# shellcheck disable=SC2086
 	run "$PM" $args
 	[ $rc -eq 2 ] && grep -q "Try 'puppetmaster ${args%% *} --help'" \
@@ -286,11 +286,12 @@ run "$PM" info "$TMP/circ-info.take"
 begin info-standing
 "$MAKE_TAKES" -s 5 follower 30 31 "$TMP/stand.take" || exit 1
 "$MAKE_TAKES" -s 5 circler 30 31 "$TMP/circ-stand.take" || exit 1
-run "$PM" info "$TMP/beh.take"
+# Wide, so the line is not wrapped at 80 columns.
+run env COLUMNS=200 "$PM" info "$TMP/beh.take"
 cp "$TMP/out" "$TMP/short"
-run "$PM" info "$TMP/stand.take"
+run env COLUMNS=200 "$PM" info "$TMP/stand.take"
 cp "$TMP/out" "$TMP/long"
-run "$PM" info "$TMP/circ-stand.take"
+run env COLUMNS=200 "$PM" info "$TMP/circ-stand.take"
 if [ $rc -ne 0 ]; then fail "rc $rc"
 elif ! grep -q '^standing: *holds its place while the main character stands (its longest stand 5.0 s)$' \
     "$TMP/long"; then fail "follower: $(grep -A1 '^standing' "$TMP/long")"
@@ -400,7 +401,8 @@ spark() {
 }
 
 begin info-sparklines-ascii
-run env LC_ALL=C "$PM" info "$TMP/away.take"
+# Wide enough for all 60 columns.
+run env LC_ALL=C COLUMNS=100 "$PM" info "$TMP/away.take"
 d=$(spark distance) r=$(spark reactor) m=$(spark main)
 climbs=$(printf '%s' "$d" | fold -w 1 | awk '
     BEGIN { lv = ".:-=+*#%@" } { l = index(lv, $0); if (l < p) bad = 1; p = l }
@@ -449,5 +451,29 @@ elif ! grep -q "$TMP/nohome (\$HOME): No such file" "$TMP/err"; then
 	fail "message: $(cat "$TMP/err")"
 elif [ -e "$TMP/nohome" ]; then fail "made the home"
 else ok; fi
+
+# The environment of the cases below, whatever the caller's.
+ENV="env HOME=$TMP/home XDG_DATA_HOME=$TMP/xdg LC_ALL=C TZ=UTC COLUMNS=80 TERM=dumb"
+
+# bench times a take named (no bundled file needed), as its message
+# without the bundled behaviours says it can.
+begin bench-names-a-take
+mkdir -p "$TMP/nodata"
+PUPPETMASTER_DATADIR="$TMP/nodata" run $ENV "$PM" bench --quick "$TMP/beh.take"
+if [ $rc -ne 0 ] || ! grep -q '^Cost of one step' "$TMP/out"; then
+	fail "rc $rc: $(cat "$TMP/err")"
+else
+	run $ENV "$PM" bench --help
+	grep -q '^Usage: puppetmaster bench \[OPTIONS\] \[BEHAVIOR\]' \
+	    "$TMP/out" && ok || fail "usage: $(head -n 1 "$TMP/out")"
+fi
+
+# A headless run without --record says what it played and that it kept
+# nothing, rather than only a row count.
+begin headless-without-record-says-so
+run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
+    --reactor "$TMP/other.take" "$TMP/beh.take"
+[ $rc -eq 0 ] && grep -qx 'puppetmaster: 2 reactors played; nothing recorded (--record FILE keeps it)' \
+    "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
 
 finish

@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include "app.h"
+#include "errmsg.h"
 #include "puppeteer.h"
 #include "testutil.h"
 #include "ui.h"
@@ -158,6 +159,60 @@ test_keys_move_and_reactor_answers(void **state)
 		    fabs(pm_wrap(a->dmain.pose.dir - d0) -
 		    3.14159265358979 / 8) < 1e-6);
 	}
+}
+
+/*
+ * Q/E turn the look from the walk while they repeat; let go, and the
+ * walk looks where it goes again.  A pointer's walk has no offset.
+ */
+static void
+test_look_offset_decays(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+
+	hold(a, 'e', 4);
+	assert_true(fabs(app_look_offset(a) + 3.14159265358979 / 2) < 1e-6);
+	ticks(a, 40);
+	assert_true(app_look_offset(a) == 0);
+	hold(a, KEY_APP_RIGHT, 20);
+	assert_true(fabs(a->main.dir) < 0.01);
+	/* Ten e and a q: 157.5 degrees, none of it on the pointer's way. */
+	hold(a, 'e', 10);
+	app_key(a, 'q');
+	app_pointer(a, a->main.x, a->main.y + 20);
+	assert_true(app_look_offset(a) == 0);
+	ticks(a, 10);
+	assert_true(fabs(a->main.dir - 3.14159265358979 / 2) < 0.01);
+}
+
+/* A message too long keeps its subject's end and the reason's ends. */
+static void
+test_message_fit(void **state)
+{
+	char out[256];
+
+	(void)state;
+	errmsg_fit(out, sizeof out, "short: fits", 20);
+	assert_string_equal(out, "short: fits");
+	errmsg_fit(out, sizeof out, "/a/very/long/folder/name/bad.take:4: "
+	    "missing column 't' (the header row first)", 60);
+	assert_int_equal(strlen(out), 60);
+	assert_non_null(strstr(out, "bad.take:4: missing"));
+	assert_non_null(strstr(out, "first)"));
+	assert_int_equal(strncmp(out, "/a/", 3), 0);
+	errmsg_fit(out, sizeof out, "'rec-20261224-230428-a-long-one' is not a "
+	    "take name: use up to 63 letters, digits, '-', '_' and '.' and "
+	    "start with a letter or digit", 80);
+	assert_int_equal(strlen(out), 80);
+	assert_int_equal(strncmp(out, "'rec-20261224-230428-a-long-one' is "
+	    "not a take name: use", 55), 0);
+	/* UTF-8: a character is a column and is never cut. */
+	errmsg_fit(out, sizeof out, "\u2192\u2192\u2192\u2192\u2192\u2192"
+	    "\u2192\u2192\u2192\u2192", 7);
+	assert_string_equal(out, "\u2192\u2192...\u2192\u2192");
+	errmsg_fit(out, sizeof out, "no subject but long enough", 10);
+	assert_string_equal(out, "no ...ough");
 }
 
 static void
@@ -418,29 +473,33 @@ test_takes_list(void **state)
 
 	app_key(a, 't');
 	assert_int_equal(a->mode, MODE_TAKES);
-	assert_int_equal(a->nentries, 0);
+	assert_int_equal(a->takes.n, 0);
 	app_key(a, 's');
 	assert_int_equal(a->prompt, PROMPT_SAVE);
-	assert_string_equal(a->prompt_buf, "follower");
+	assert_string_equal(a->edit.buf, "follower");
 	app_key(a, KEY_APP_ENTER);
-	assert_int_equal(a->nentries, 1);
-	assert_string_equal(a->entries[0].name, "follower");
-	assert_true(a->entries[0].behaviour);
+	assert_int_equal(a->takes.n, 1);
+	assert_string_equal(a->takes.entries[0].name, "follower");
+	assert_true(a->takes.entries[0].behaviour);
 	/* A bad name is refused with a message; the take stays. */
 	app_key(a, 'n');
 	app_key(a, KEY_APP_BACKSPACE);
 	app_key(a, '/');
 	app_key(a, KEY_APP_ENTER);
-	assert_int_equal(a->nentries, 1);
-	assert_string_equal(a->entries[0].name, "follower");
+	assert_int_equal(a->takes.n, 1);
+	assert_string_equal(a->takes.entries[0].name, "follower");
 	assert_true(a->message[0] != '\0');
 	app_key(a, 'n');
 	for (int i = 0; i < 8; i++)
 		app_key(a, KEY_APP_BACKSPACE);
-	for (const char *c = "stalky"; *c; c++)
+	/* Typed as its file's name, it is the name; the active one, renamed,
+	   goes by it. */
+	for (const char *c = "stalky.take"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_string_equal(a->entries[0].name, "stalky");
+	assert_string_equal(a->takes.entries[0].name, "stalky");
+	assert_string_equal(a->active_from, "stalky");
+	assert_string_equal(a->active.name, "stalky");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_string_equal(a->active_from, "stalky");
@@ -449,10 +508,10 @@ test_takes_list(void **state)
 	assert_int_equal(a->prompt, PROMPT_DELETE);
 	assert_string_equal(a->prompt_ask, "delete stalky? (y/n) ");
 	app_key(a, 'n');			/* no: kept */
-	assert_int_equal(a->nentries, 1);
+	assert_int_equal(a->takes.n, 1);
 	app_key(a, 'x');
 	app_key(a, 'y');
-	assert_int_equal(a->nentries, 0);
+	assert_int_equal(a->takes.n, 0);
 	/* Esc cancels a prompt; a load of a missing file says why. */
 	app_key(a, 'l');
 	for (const char *c = "/nonexistent.take"; *c; c++)
@@ -662,9 +721,9 @@ test_help_and_quit(void **state)
 	struct app *a = &fx->a;
 
 	app_key(a, '?');
-	assert_true(a->help);
+	assert_true(a->help.on);
 	app_key(a, 'z');			/* any key closes it */
-	assert_false(a->help);
+	assert_false(a->help.on);
 	assert_false(a->quit);
 	app_key(a, 'X');
 	assert_true(a->quit);
@@ -679,27 +738,27 @@ test_help_scrolls_and_closes(void **state)
 	struct app *a = &fx->a;
 
 	app_key(a, KEY_APP_F1);
-	assert_true(a->help);
-	a->help_max = 5;
-	a->help_page = 3;
+	assert_true(a->help.on);
+	a->help.max = 5;
+	a->help.page = 3;
 	app_key(a, KEY_APP_DOWN);
-	assert_int_equal(a->help_top, 1);
+	assert_int_equal(a->help.top, 1);
 	app_key(a, KEY_APP_PGDN);
-	assert_int_equal(a->help_top, 4);
+	assert_int_equal(a->help.top, 4);
 	app_key(a, KEY_APP_PGDN);
-	assert_int_equal(a->help_top, 5);	/* no further than the end */
+	assert_int_equal(a->help.top, 5);	/* no further than the end */
 	app_key(a, KEY_APP_UP);
-	assert_int_equal(a->help_top, 4);
+	assert_int_equal(a->help.top, 4);
 	app_key(a, KEY_APP_PGUP);
 	app_key(a, KEY_APP_PGUP);
-	assert_int_equal(a->help_top, 0);
+	assert_int_equal(a->help.top, 0);
 	app_key(a, 'r');			/* closes, records nothing */
-	assert_false(a->help);
+	assert_false(a->help.on);
 	assert_int_equal(a->mode, MODE_PLAY);
 	app_key(a, '?');
-	assert_int_equal(a->help_top, 0);	/* opens at the top */
+	assert_int_equal(a->help.top, 0);	/* opens at the top */
 	app_key(a, '?');
-	assert_false(a->help);
+	assert_false(a->help.on);
 }
 
 /* Capitals mean what the small letters do, unless taken: X quits where
@@ -791,13 +850,13 @@ test_prompt_types_every_letter(void **state)
 
 	app_key(a, 't');
 	app_key(a, 's');
-	while (a->prompt_len > 0)
+	while (a->edit.len > 0)
 		app_key(a, KEY_APP_BACKSPACE);
 	for (const char *c = "XTpwSq?"; *c != '\0'; c++)
 		app_key(a, *c);
-	assert_string_equal(a->prompt_buf, "XTpwSq?");
+	assert_string_equal(a->edit.buf, "XTpwSq?");
 	assert_false(a->quit);
-	assert_false(a->help);
+	assert_false(a->help.on);
 	app_key(a, KEY_APP_ESC);
 	assert_int_equal(a->prompt, PROMPT_NONE);
 	assert_string_equal(a->message, "cancelled");
@@ -954,20 +1013,20 @@ test_takes_list_keys(void **state)
 
 	save_takes(fx, 30);
 	app_key(a, 't');
-	assert_int_equal(a->nentries, 30);
-	a->takes_page = 10;		/* as the front end sets it */
+	assert_int_equal(a->takes.n, 30);
+	a->takes.page = 10;		/* as the front end sets it */
 	for (size_t i = 0; i < sizeof steps / sizeof steps[0]; i++) {
 		app_key(a, steps[i].key);
-		assert_int_equal(a->sel, steps[i].sel);
-		assert_int_equal(a->takes_top, steps[i].top);
+		assert_int_equal(a->takes.sel, steps[i].sel);
+		assert_int_equal(a->takes.top, steps[i].top);
 	}
 	/* Deleting the last keeps the selection on the list. */
 	app_key(a, KEY_APP_END);
 	app_key(a, 'x');
 	app_key(a, 'y');
-	assert_int_equal(a->nentries, 29);
-	assert_int_equal(a->sel, 28);
-	assert_int_equal(a->takes_top, 19);
+	assert_int_equal(a->takes.n, 29);
+	assert_int_equal(a->takes.sel, 28);
+	assert_int_equal(a->takes.top, 19);
 }
 
 /* The files are read while the program runs, not when t is pressed. */
@@ -983,18 +1042,18 @@ test_takes_read_in_the_background(void **state)
 	make_behaviour(&t, 20 * 40);
 	assert_int_equal(app_init(a, &fx->store, &t, "follower", 0), 0);
 	/* Listed at start, none read yet. */
-	assert_int_equal(a->nentries, 5);
-	assert_int_equal(a->takes_pending, 5);
-	assert_int_equal(a->entries[0].rows, 0);
+	assert_int_equal(a->takes.n, 5);
+	assert_int_equal(a->takes.pending, 5);
+	assert_int_equal(a->takes.entries[0].rows, 0);
 	ticks(a, 5);
-	assert_int_equal(a->takes_pending, 0);
-	for (size_t i = 0; i < a->nentries; i++) {
-		assert_int_equal(a->entries[i].rows, 80);
-		assert_true(a->entries[i].behaviour);
+	assert_int_equal(a->takes.pending, 0);
+	for (size_t i = 0; i < a->takes.n; i++) {
+		assert_int_equal(a->takes.entries[i].rows, 80);
+		assert_true(a->takes.entries[i].behaviour);
 	}
 	app_key(a, 't');
-	assert_int_equal(a->takes_pending, 0);
-	assert_int_equal(a->entries[4].rows, 80);
+	assert_int_equal(a->takes.pending, 0);
+	assert_int_equal(a->takes.entries[4].rows, 80);
 }
 
 /* A file named "bad name.take" can be renamed to a take name, or deleted. */
@@ -1013,9 +1072,9 @@ test_takes_bad_file_name(void **state)
 	snprintf(to, sizeof to, "%s/also bad.take", fx->store.dir);
 	assert_int_equal(rename(from, to), 0);
 	app_key(a, 't');
-	assert_int_equal(a->nentries, 2);
-	assert_string_equal(a->entries[0].name, "also bad");
-	assert_string_equal(a->entries[1].name, "bad name");
+	assert_int_equal(a->takes.n, 2);
+	assert_string_equal(a->takes.entries[0].name, "also bad");
+	assert_string_equal(a->takes.entries[1].name, "bad name");
 
 	/* Enter cannot use it, and says to rename it. */
 	app_key(a, KEY_APP_DOWN);
@@ -1023,7 +1082,9 @@ test_takes_bad_file_name(void **state)
 	assert_int_equal(a->mode, MODE_TAKES);
 	assert_non_null(strstr(a->message, "n renames it"));
 	app_key(a, 'n');
-	assert_string_equal(a->prompt_buf, "bad name");
+	assert_string_equal(a->edit.buf, "bad name");
+	/* Selected: End keeps it, to edit its end. */
+	app_key(a, KEY_APP_END);
 	for (int i = 0; i < 5; i++)
 		app_key(a, KEY_APP_BACKSPACE);
 	app_key(a, '_');
@@ -1031,19 +1092,19 @@ test_takes_bad_file_name(void **state)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
 	assert_string_equal(a->message, "renamed bad name to bad_one");
-	assert_int_equal(a->nentries, 2);
-	assert_string_equal(a->entries[1].name, "bad_one");
-	assert_int_equal(a->entries[1].badname, 0);
-	assert_int_equal(a->entries[1].broken, 0);
+	assert_int_equal(a->takes.n, 2);
+	assert_string_equal(a->takes.entries[1].name, "bad_one");
+	assert_int_equal(a->takes.entries[1].badname, 0);
+	assert_int_equal(a->takes.entries[1].broken, 0);
 	assert_int_equal(access(to, F_OK), 0);	/* "also bad" stays */
 
 	app_key(a, KEY_APP_HOME);
 	app_key(a, 'x');
 	app_key(a, 'y');
 	assert_string_equal(a->message, "deleted also bad");
-	assert_int_equal(a->nentries, 1);
+	assert_int_equal(a->takes.n, 1);
 	assert_int_equal(access(to, F_OK), -1);
-	assert_string_equal(a->entries[0].name, "bad_one");
+	assert_string_equal(a->takes.entries[0].name, "bad_one");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_string_equal(a->active_from, "bad_one");
@@ -1056,6 +1117,8 @@ main(void)
 	const struct CMUnitTest tests[] = {
 		T(test_starts_playing),
 		T(test_keys_move_and_reactor_answers),
+		T(test_look_offset_decays),
+		T(test_message_fit),
 		T(test_pointer_walks_there),
 		T(test_record_accept_play),
 	T(test_record_accept_tunes),

@@ -10,10 +10,14 @@ command -v tmux >/dev/null 2>&1 || { echo "tmux not installed: skip"; exit 77; }
 
 SOCK="pm-test-$$"
 TAKES="$TMP/takes"
+mkdir -p "$TMP/home"
 T() { tmux -L "$SOCK" "$@"; }
 trap 'T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
 
-# start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane.
+# start [ENV=VALUE...] -- ARGS...: run puppetmaster in an 80x24 pane,
+# in an environment of its own: a home and data folder in $TMP, UTC, the
+# locale from LANG alone, and no COLUMNS or LINES (curses would take them
+# over the pane's size).
 # No core dumps: where a machine writes or pipes them, a killed program
 # can take longer to die than any wait here.  EXITED goes on a line of
 # its own: the shell's "Segmentation fault ... COMMAND" before it wraps
@@ -24,7 +28,7 @@ start() {
 	shift
 	stop_server
 	T -f /dev/null new-session -d -s pm -x 80 -y 24 \
-	    "ulimit -c 0; env LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; rc=\$?; echo; echo EXITED \$rc; sleep 60"
+	    "ulimit -c 0; env -u LC_ALL -u LC_CTYPE -u COLUMNS -u LINES HOME=$TMP/home XDG_DATA_HOME=$TMP/xdg-data XDG_CONFIG_HOME=$TMP/xdg-config TZ=UTC LANG=C.UTF-8 TERM=tmux-256color $envs $PM --takes-dir $TAKES $*; rc=\$?; echo; echo EXITED \$rc; sleep 60"
 	T set -g remain-on-exit on
 }
 
@@ -86,13 +90,15 @@ press() {
 	while [ "$i" -lt "$2" ]; do keys "$1"; sleep 0.03; i=$((i + 1)); done
 }
 
-# Positions "col row" of what is drawn inside the stage (ASCII mode; on
-# 80x24 the stage is columns 10..69, rows 2..19, counted from 0).
+# Positions "col row" of the characters drawn inside the stage (ASCII
+# mode: you an arrow, a reactor its number, '?' lost, '*' two in a cell;
+# not the reactors' look marks or the trail; on 80x24 the stage is
+# columns 10..69, rows 2..19, counted from 0).
 glyphs() {
 	screen | LC_ALL=C awk 'NR >= 3 && NR <= 20 {
 	    for (i = 11; i <= 70; i++) {
 		c = substr($0, i, 1)
-		if (c != " " && c != "") print i - 1, NR - 1
+		if (c ~ /[<>^v0-9?*]/) print i - 1, NR - 1
 	    } }'
 }
 
