@@ -44,12 +44,12 @@ tell_kept(const char *path, const struct take *old, const struct take *t)
 		if (pm_params_get(&p, name, &v) != PM_OK)
 			continue;
 		if (v == old->param[i].value)
-			fprintf(stderr, "puppetmaster: %s: keeps param %s %g\n",
-			    path, name, v);
+			cmd_wrapf(stderr, 14, "puppetmaster: %s: keeps param "
+			    "%s %g", path, name, v);
 		else
-			fprintf(stderr, "puppetmaster: %s: drops param %s %g "
-			    "for %g%s\n", path, name, old->param[i].value, v,
-			    j < t->nparam ? "" : ", the default");
+			cmd_wrapf(stderr, 14, "puppetmaster: %s: drops param "
+			    "%s %g for %g%s", path, name, old->param[i].value,
+			    v, j < t->nparam ? "" : ", the default");
 	}
 }
 
