@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * input-options.c - reading an input spec's "key=value,..." options, for
- * every backend (input.h).
+ * every backend (input.h), and the outputs' (output.h) alike.
  */
 #include "config.h"
 
@@ -12,6 +12,23 @@
 #include <string.h>
 
 #include "input.h"
+
+const char *
+input_spec_split(const char *spec, const char *what, char *name,
+    size_t len, char *err, size_t errlen)
+{
+	const char *colon = strchr(spec, ':');
+	size_t n = colon != NULL ? (size_t)(colon - spec) : strlen(spec);
+
+	if (n == 0 || n >= len) {
+		snprintf(err, errlen, "'%s': not an %s (NAME[:OPTIONS])", spec,
+		    what);
+		return NULL;
+	}
+	memcpy(name, spec, n);
+	name[n] = '\0';
+	return colon != NULL ? colon + 1 : "";
+}
 
 /* Walk "k=v,k=v": the next item's key and value spans, or 0 at the end. */
 static int

@@ -40,18 +40,13 @@ int
 input_open_spec(struct input *in, const char *spec, double stage_w,
     double stage_h, double rate, char *err, size_t errlen)
 {
-	const char *colon = strchr(spec, ':');
-	size_t n = colon != NULL ? (size_t)(colon - spec) : strlen(spec);
+	const char *options;
 	char name[32], why[256];
 
 	memset(in, 0, sizeof *in);
-	if (n == 0 || n >= sizeof name) {
-		snprintf(err, errlen, "'%s': not an input (NAME[:OPTIONS])",
-		    spec);
+	if ((options = input_spec_split(spec, "input", name, sizeof name, err,
+	    errlen)) == NULL)
 		return -1;
-	}
-	memcpy(name, spec, n);
-	name[n] = '\0';
 	if ((in->ops = input_find(name)) == NULL) {
 		snprintf(err, errlen, "%s: no such input (puppetmaster "
 		    "--list-inputs lists them)", name);
@@ -60,8 +55,7 @@ input_open_spec(struct input *in, const char *spec, double stage_w,
 	in->stage_w = stage_w;
 	in->stage_h = stage_h;
 	in->rate = rate;
-	if (in->ops->open(in, colon != NULL ? colon + 1 : "", why,
-	    sizeof why) != 0) {
+	if (in->ops->open(in, options, why, sizeof why) != 0) {
 		snprintf(err, errlen, "%s: %s", name, why);
 		return -1;
 	}

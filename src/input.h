@@ -105,6 +105,15 @@ int input_open_spec(struct input *in, const char *spec, double stage_w,
     double stage_h, double rate, char *err, size_t errlen);
 
 /*
+ * A spec "NAME[:OPTIONS]" split: NAME into name (len bytes), and its
+ * options returned ("" for none).  NULL with "'SPEC': not an WHAT
+ * (NAME[:OPTIONS])" in err if it has no name, or one too long.  The
+ * outputs' specs are split so too.
+ */
+const char *input_spec_split(const char *spec, const char *what, char *name,
+    size_t len, char *err, size_t errlen);
+
+/*
  * The value of key in an option string "k=v,k=v" into buf (a key alone
  * has the value "1").  Returns 1 if found, 0 if not, -1 if the value does
  * not fit in buf.
