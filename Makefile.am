@@ -72,6 +72,7 @@ libpmui_a_SOURCES = \
 	src/ui.h src/ui-layout.c \
 	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
+	src/output.h src/output.c src/output-lines.c \
 	src/loop.h src/loop.c src/headless.h src/headless.c \
 	src/cmd-ui.c src/commands.c
 # Without it (--disable-interface) the headless mode and the commands.
@@ -134,6 +135,7 @@ AM_TESTS_ENVIRONMENT = \
 SHELL_TESTS = \
 	tests/ui.sh \
 	tests/live.sh \
+	tests/output.sh \
 	tests/fidelity-sets.sh \
 	tests/fidelity.sh \
 	tests/fidelity-panel.sh \

@@ -1420,6 +1420,20 @@ tick_replay(struct app *a)
 		a->reactor = a->replay.reactor[i];
 }
 
+/* The outputs get what the stage shows; one that ends is said. */
+static void
+show(struct app *a)
+{
+	const char *msg;
+	size_t first = a->beh != NULL;
+
+	/* The further reactors step in PLAY only. */
+	if ((msg = session_show(&a->ses, &a->main, &a->reactor,
+	    &a->ses.reactor[first], a->mode == MODE_PLAY ? a->nextra : 0)) !=
+	    NULL)
+		app_say(a, "%s", msg);
+}
+
 int
 app_hidden(const struct app *a, int reactor)
 {
@@ -1450,6 +1464,7 @@ app_tick(struct app *a)
 	case MODE_TAKES:
 		break;
 	}
+	show(a);
 	if (a->trail_on)
 		trail_push(a);
 }

@@ -14,6 +14,7 @@
 #include "cmd.h"
 #include "input.h"
 #include "headless.h"
+#include "output.h"
 #include "ui.h"
 #include "take-train.h"
 
@@ -39,7 +40,7 @@ parse_seconds(const char *s, double *out)
 enum {
 	UI_ASCII, UI_NO_COLOR, UI_TAKES_DIR, UI_REACTOR, UI_INPUT, UI_HOLD,
 	UI_LIST_INPUTS, UI_HEADLESS, UI_DURATION, UI_RECORD, UI_PAPER,
-	UI_FAST, UI_NO_TUNE,
+	UI_FAST, UI_NO_TUNE, UI_OUTPUT, UI_LIST_OUTPUTS,
 };
 
 static const struct cmd_option ui_options[] = {
@@ -70,6 +71,10 @@ static const struct cmd_option ui_options[] = {
 	    "headless, script inputs only: run as fast as they go" },
 	[UI_NO_TUNE] = { "no-tune", 0, NULL,
 	    "play an untuned take on the defaults, untuned" },
+	[UI_OUTPUT] = { "output", 0, "NAME[:OPTIONS]",
+	    "send the characters' poses out there each tick" },
+	[UI_LIST_OUTPUTS] = { "list-outputs", 0, NULL,
+	    "list the outputs built in, with their options" },
 	{ NULL, 0, NULL, NULL }
 };
 
@@ -145,6 +150,37 @@ done:
 	return rc;
 }
 
+/*
+ * The interface's outputs, opened and given to its session; 0, or -1
+ * (said).  Standard output is the terminal's here.
+ */
+static int
+open_outputs(struct app *a, const struct headless_options *live,
+    struct output *out)
+{
+	char err[512];
+
+	for (int i = 0; i < live->noutputs; i++) {
+		const char *spec = live->outputs[i];
+
+		if (strcmp(spec, "lines") == 0 || strcmp(spec, "lines:") == 0) {
+			cmd_error("--output lines: standard output is the "
+			    "terminal's; give lines:path=FIFO, or use "
+			    "--headless");
+			outputs_close(out, i);
+			return -1;
+		}
+		if (output_open_spec(&out[i], spec, a->stage_w, a->stage_h,
+		    a->rate, err, sizeof err) != 0) {
+			cmd_error("%s", err);
+			outputs_close(out, i);
+			return -1;
+		}
+	}
+	session_outputs(&a->ses, out, live->noutputs);
+	return 0;
+}
+
 static int
 cmd_ui(int argc, char **argv)
 {
@@ -158,6 +194,7 @@ cmd_ui(int argc, char **argv)
 	struct store store;
 	struct take t;
 	struct app a;
+	struct output out[OUTPUTS_MAX];
 	struct cmd_args p;
 	int c, rc;
 
@@ -182,6 +219,15 @@ cmd_ui(int argc, char **argv)
 			break;
 		case UI_LIST_INPUTS:
 			list_inputs();
+			return 0;
+		case UI_OUTPUT:
+			if (live.noutputs >= OUTPUTS_MAX)
+				return cmd_usage_error(NULL, "at most %d "
+				    "--output", OUTPUTS_MAX);
+			live.outputs[live.noutputs++] = p.arg;
+			break;
+		case UI_LIST_OUTPUTS:
+			outputs_list();
 			return 0;
 		case UI_HEADLESS:
 			headless = 1;
@@ -280,7 +326,13 @@ cmd_ui(int argc, char **argv)
 		}
 	}
 	session_set_hold(&a.ses, hold);
+	if (open_outputs(&a, &live, out) != 0) {
+		app_finish(&a);
+		return 1;
+	}
 	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
+	session_outputs(&a.ses, NULL, 0);
+	outputs_close(out, live.noutputs);
 	app_finish(&a);
 	return rc;
 }

@@ -4,7 +4,7 @@
  * by inputs with no terminal.  Inputs drive the main character (and the
  * reactor, if no behaviour synthesises it) at the behaviour's rate until
  * the duration passes, an input ends or a signal comes; --record writes
- * the session as it goes.
+ * the session as it goes, and the outputs (--output) are fed each tick.
  *
  * With script: input and a behaviour, each tick takes one row of the
  * script and steps the engine once, so the session is exactly what
@@ -20,6 +20,7 @@
 #include "cmd.h"
 #include "headless.h"
 #include "loop.h"
+#include "output.h"
 #include "session.h"
 #include "clock.h"
 
@@ -96,6 +97,23 @@ open_inputs(struct input *in, const struct headless_options *opt,
 	return -1;
 }
 
+/* Open the outputs; how many, or -1 (said). */
+static int
+open_outputs(struct output *out, const struct headless_options *opt,
+    const struct session *s)
+{
+	char err[512];
+
+	for (int i = 0; i < opt->noutputs; i++)
+		if (output_open_spec(&out[i], opt->outputs[i], s->stage_w,
+		    s->stage_h, s->rate, err, sizeof err) != 0) {
+			cmd_error("%s", err);
+			outputs_close(out, i);
+			return -1;
+		}
+	return opt->noutputs;
+}
+
 /* Whether every input is a script: a clock of its own, never lost. */
 static int
 all_scripts(const struct input *in, int n)
@@ -133,7 +151,10 @@ cast_behaviours(struct session *s, struct pm_behavior **b,
 	return 0;
 }
 
-/* One tick's row: the reactors answer, the row is recorded. */
+/*
+ * One tick's row: the reactors answer, the outputs are fed, the row is
+ * recorded.
+ */
 static void
 tick(struct live *l)
 {
@@ -147,6 +168,11 @@ tick(struct live *l)
 	}
 	if (!l->have_reactor)
 		l->reactor = l->main;	/* not seen yet: shown on main */
+	/* An output that ends is said; the run goes on without it. */
+	if ((err = session_show(&l->ses, &l->main, &l->reactor,
+	    &l->ses.reactor[1], l->ses.nreactors > 1 ? l->ses.nreactors - 1 :
+	    0)) != NULL)
+		cmd_error("%s", err);
 	if (!session_recording(&l->ses))
 		return;
 	/* A dropout is bridged or marked, as in the interface. */
@@ -165,13 +191,14 @@ headless_run(struct headless_options *opt, const struct take *beh,
     const char *const *beh_path, size_t nbeh)
 {
 	struct input in[LOOP_INPUTS_MAX];
+	struct output out[OUTPUTS_MAX];
 	struct pm_behavior *b[SESSION_REACTORS_MAX] = { NULL };
 	struct live l = { .have_main = 0 };
 	char err[512];
 	double period, next;
-	long ticks = 0, bad = 0, late = 0;
+	long ticks = 0, bad = 0, late = 0, drops;
 	size_t rows = 0;
-	int nin, rc = 1, scripts, closed = 0;
+	int nin, nout = 0, rc = 1, scripts, closed = 0;
 
 	session_init(&l.ses, nbeh > 0 ? beh[0].rate : TAKE_RATE,
 	    nbeh > 0 ? beh[0].stage_w : TAKE_STAGE_W,
@@ -189,6 +216,11 @@ headless_run(struct headless_options *opt, const struct take *beh,
 	if (cast_behaviours(&l.ses, b, beh, beh_path, nbeh,
 	    opt->train_flags) != 0)
 		goto out;
+	if ((nout = open_outputs(out, opt, &l.ses)) < 0) {
+		nout = 0;
+		goto out;
+	}
+	session_outputs(&l.ses, out, nout);
 	/*
 	 * A reactor no behaviour plays is lost until an input shows it, or
 	 * the take would teach one standing on the main character, where it
@@ -250,6 +282,11 @@ headless_run(struct headless_options *opt, const struct take *beh,
 	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
 	    "ignored, %ld command%s", rows, (double)rows * period,
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s");
+	/* What the outputs' readers did not take, when there are any. */
+	drops = session_output_drops(&l.ses);
+	if (nout > 0)
+		fprintf(stderr, ", %ld output drop%s", drops,
+		    drops == 1 ? "" : "s");
 	if (late > 0)
 		fprintf(stderr, ", %ld tick%s late", late, late == 1 ? "" : "s");
 	fprintf(stderr, "%s\n", loop_stop ? ", stopped by a signal" : "");
@@ -261,6 +298,8 @@ headless_run(struct headless_options *opt, const struct take *beh,
 	rc = closed != 0 || l.failed ? 1 : 0;
 out:
 	loop_close(in, nin);
+	session_outputs(&l.ses, NULL, 0);
+	outputs_close(out, nout);
 	session_finish(&l.ses);
 	for (size_t i = 0; i < nbeh; i++)
 		pm_behavior_free(b[i]);

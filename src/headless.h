@@ -6,11 +6,14 @@
 #define HEADLESS_H
 
 #include "loop.h"
+#include "output.h"
 #include "take.h"
 
 struct headless_options {
 	const char *inputs[LOOP_INPUTS_MAX];	/* --input specs */
 	int ninputs;
+	const char *outputs[OUTPUTS_MAX];	/* --output specs */
+	int noutputs;
 	double duration;	/* seconds; 0 = until an input ends */
 	const char *record;	/* take to write, or NULL */
 	unsigned train_flags;	/* take_train()'s (--paper) */

@@ -120,6 +120,64 @@ session_hidden(const struct session *s, int who)
 	return s->lost[who != 0] && s->lost_for[who != 0] >= s->hold;
 }
 
+void
+session_outputs(struct session *s, struct output *out, int n)
+{
+	s->out = out;
+	s->nout = n;
+}
+
+const char *
+session_show(struct session *s, const struct pm_pose *main,
+    const struct pm_pose *reactor, const struct pm_pose *more,
+    size_t nmore)
+{
+	struct pm_pose all[SESSION_REACTORS_MAX];
+	struct output_frame f = { .main = *main, .main_lost = s->lost[0],
+	    .reactor = all, .reactor_lost = s->lost[1] };
+	const char *said = NULL;
+
+	if (reactor != NULL) {
+		all[f.nreactors++] = *reactor;
+		for (size_t i = 0; i < nmore &&
+		    f.nreactors < SESSION_REACTORS_MAX; i++)
+			all[f.nreactors++] = more[i];
+	}
+	for (int i = 0; i < s->nout; i++) {
+		struct output *o = &s->out[i];
+
+		if (o->ended)
+			continue;
+		if (o->ops->write(o, &f) != 0) {
+			char msg[OUTPUT_MSG_MAX];
+
+			/* Named: the session goes on without it. */
+			snprintf(msg, sizeof msg, "%.30s: %.200s", o->ops->name,
+			    o->message);
+			snprintf(o->message, sizeof o->message, "%s", msg);
+			o->ended = 1;
+		} else
+			o->ticks++;
+	}
+	/* One ended output said a tick, each once. */
+	for (int i = 0; i < s->nout && said == NULL; i++)
+		if (s->out[i].ended == 1) {
+			s->out[i].ended = 2;
+			said = s->out[i].message;
+		}
+	return said;
+}
+
+long
+session_output_drops(const struct session *s)
+{
+	long n = 0;
+
+	for (int i = 0; i < s->nout; i++)
+		n += s->out[i].drops;
+	return n;
+}
+
 int
 session_record_open(struct session *s, const char *path, const char *name,
     unsigned flags, size_t nextra, char *err, size_t errlen)

@@ -11,8 +11,10 @@
  *	session_init(&s, rate, stage_w, stage_h);
  *	session_cast(&s, behaviours, n);	the reactors, if any
  *	session_record_open(&s, path, ...);	if recording
+ *	session_outputs(&s, out, n);		the outputs, if any
  *	each tick: session_seen()/session_lost() as inputs say,
  *		session_tick(); session_step(&s, &main) for the reactors;
+ *		session_show(&s, ...) to the outputs;
  *		session_record_row(&s, ...) if recording
  *	session_record_close(&s, ...);
  *	session_finish(&s);
@@ -24,6 +26,7 @@
 
 #include "engine/puppetmaster.h"
 #include "gap.h"
+#include "output.h"
 #include "recorder.h"
 #include "take.h"
 
@@ -58,6 +61,10 @@ struct session {
 	char message[SESSION_MSG_MAX];	/* why the recording stopped, or "" */
 	int failure_said;		/* the recorder's error was returned */
 	size_t written;			/* rows on disk when it was closed */
+
+	/* The outputs, the caller's: fed by session_show(). */
+	struct output *out;
+	int nout;
 };
 
 /* An empty session on a stage: no reactors, nobody lost, no recording. */
@@ -99,6 +106,26 @@ void session_set_hold(struct session *s, double seconds);
 
 /* Whether who is lost and has been for the hold's ticks: not shown. */
 int session_hidden(const struct session *s, int who);
+
+/*
+ * Feed the n outputs out (opened by output_open_spec(); they stay the
+ * caller's, to close) from now on; n 0 for none.
+ */
+void session_outputs(struct session *s, struct output *out, int n);
+
+/*
+ * One tick to the outputs, after the reactors have stepped: main, the
+ * reactor (NULL for none shown) and the nmore further reactors more,
+ * each marked lost as the trackers say.  An output that cannot take it
+ * now drops it (counted); the message of one that ended for good on
+ * this tick ("NAME: why"), so it is said once, or NULL.
+ */
+const char *session_show(struct session *s, const struct pm_pose *main,
+    const struct pm_pose *reactor, const struct pm_pose *more,
+    size_t nmore);
+
+/* Ticks and packets the outputs dropped, together. */
+long session_output_drops(const struct session *s);
 
 /*
  * Record to path from now on: rows with the reactor if flags has

@@ -80,6 +80,12 @@ draw_status(struct ui *u, const struct app *a)
 			snprintf(bal + l, sizeof bal - l, "  bad %ld",
 			    a->bad_inputs);
 		}
+		if (session_output_drops(&a->ses) > 0) {
+			size_t l = strlen(bal);
+
+			snprintf(bal + l, sizeof bal - l, "  drops %ld",
+			    session_output_drops(&a->ses));
+		}
 		/* Measured over a second: "--" until there is one, not 0. */
 		if (u->fps > 0)
 			snprintf(fps, sizeof fps, "%2.0f", u->fps);

@@ -75,6 +75,37 @@ input_of() {
 	    "$1" >"$2"
 }
 
+# listening PORT: someone has UDP PORT open on this machine.
+listening() {
+	hex=$(printf '%04X' "$1")
+	grep -q "^ *[0-9]*: [0-9A-F]*:$hex " /proc/net/udp /proc/net/udp6 \
+	    2>/dev/null
+}
+
+# free_port: a UDP port nobody listens on, near 41000 + pid.
+free_port() {
+	i=0
+	while [ $i -lt 100 ]; do
+		p=$((41000 + ($$ * 7 + i * 31) % 8000))
+		if ! listening "$p"; then
+			echo "$p"
+			return
+		fi
+		i=$((i + 1))
+	done
+	echo 41000
+}
+
+# within SECONDS CMD...: poll CMD until it succeeds or SECONDS pass.
+within() {
+	end=$(($(date +%s) + $1))
+	shift
+	until "$@"; do
+		[ "$(date +%s)" -ge "$end" ] && return 1
+		sleep 0.05
+	done
+}
+
 finish() {
 	[ "$failures" -eq 0 ] && exit 0
 	echo "$failures case(s) failed"

@@ -16,37 +16,6 @@ fi
 pid= spid=
 trap 'for p in $pid $spid; do kill "$p" 2>/dev/null; done; rm -rf "$TMP"' EXIT
 
-# listening PORT: someone has UDP PORT open on this machine.
-listening() {
-	hex=$(printf '%04X' "$1")
-	grep -q "^ *[0-9]*: [0-9A-F]*:$hex " /proc/net/udp /proc/net/udp6 \
-	    2>/dev/null
-}
-
-# free_port: a UDP port nobody listens on, near 41000 + pid.
-free_port() {
-	i=0
-	while [ $i -lt 100 ]; do
-		p=$((41000 + ($$ * 7 + i * 31) % 8000))
-		if ! listening "$p"; then
-			echo "$p"
-			return
-		fi
-		i=$((i + 1))
-	done
-	echo 41000
-}
-
-# within SECONDS CMD...: poll CMD until it succeeds or SECONDS pass.
-within() {
-	end=$(($(date +%s) + $1))
-	shift
-	until "$@"; do
-		[ "$(date +%s)" -ge "$end" ] && return 1
-		sleep 0.05
-	done
-}
-
 # up: the program listens on $port, or has ended.
 up() {
 	listening "$port" || ! kill -0 "$pid" 2>/dev/null

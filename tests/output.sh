@@ -1,0 +1,166 @@
+#!/bin/sh
+# SPDX-License-Identifier: ISC
+# The outputs (issue 36) through real programs: the tuio output read by
+# liblo's oscdump and by a second instance's tuio input, the lines output
+# read back by the lines input, a stalled reader and a host nobody
+# listens on costing the 40 Hz loop no late tick, a reader that goes
+# ending that output and not the session.  Loopback addresses only.
+. "${TOP_SRCDIR:?}/tests/lib.sh"
+
+export HOME="$TMP/home" XDG_DATA_HOME="$TMP/data" XDG_CONFIG_HOME="$TMP/config"
+export LC_ALL=C TERM=dumb COLUMNS=80 TZ=UTC
+DATA=${PUPPETMASTER_DATADIR:?}
+pid=
+trap 'for p in $pid; do kill "$p" 2>/dev/null; done; exec 3>&-;
+    rm -rf "$TMP"' EXIT
+
+# A walk of 4 s (160 rows): the first rows of the bundled one.
+head -n 165 "$DATA/walk.take" >"$TMP/walk.take"
+WALK=$TMP/walk.take
+# And one of 8 s (320 rows), for the loop's time.
+head -n 325 "$DATA/walk.take" >"$TMP/walk8.take"
+BEH=$DATA/stalker.take
+
+# rows TAKE: its data rows.
+rows() {
+	grep -v '^#' "$1" | tail -n +2
+}
+
+# late: the late ticks the summary in $TMP/err counts (0 if none).
+late() {
+	n=$(grep -o '[0-9]* ticks\{0,1\} late' "$TMP/err" | cut -d' ' -f1)
+	echo "${n:-0}"
+}
+
+# drops: the output drops the summary in $TMP/err counts, or "none".
+drops() {
+	n=$(grep -o '[0-9]* output drops\{0,1\}' "$TMP/err" | cut -d' ' -f1)
+	echo "${n:-none}"
+}
+
+# follows A X TOL: each row of take X not marked lost has main and
+# reactor (x, y, dir) within TOL of a row of take A, each at or after the
+# one before matched, and the last such row is A's last: "ok", or the
+# first row that is not, and how many of A's rows X matched.
+follows() {
+	rows "$1" >"$TMP/a.rows"
+	rows "$2" | awk -F, -v tol="$3" -v arows="$TMP/a.rows" '
+	    function off(a, b, d) { d = a - b; return d < 0 ? -d : d }
+	    function da(a, b, d) { d = off(a, b); while (d > 3.14159265)
+		d = off(d, 6.28318531); return d }
+	    function same(i, c) { for (c = 2; c <= 7; c++)
+		if ((c == 4 || c == 7 ? da(A[i, c], $c) : off(A[i, c], $c)) > tol)
+			return 0
+		return 1 }
+	    BEGIN { FS = ","; while ((getline line < arows) > 0) {
+		split(line, f, ","); n++; for (c = 2; c <= 7; c++) A[n, c] = f[c] }
+		j = 1; FS = "," }
+	    $8 != "" && $8 != 0 { next }
+	    { while (j <= n && !same(j)) j++
+	      if (j > n) { print "row " NR " (" $0 ") is none of A from " \
+		  last + 1; bad = 1; exit }
+	      if (j != last) matched++
+	      last = j }
+	    END { if (bad) exit; if (n == 0 || last == 0) print "no rows: " \
+		n " in A"; else if (last != n) print "ended at A row " last \
+		" of " n; else print "ok " matched " of " n }'
+}
+
+# A list that names every output.
+begin output-list-outputs
+run "$PM" --list-outputs
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -q '^  lines ' "$TMP/out"; then fail "no lines: $(cat "$TMP/out")"
+else ok; fi
+
+# Bad options: one line each, naming the output and what, exit 1; a file
+# that is not a named pipe is refused and left as it was.
+begin output-options-refused
+printf 'kept\n' >"$TMP/kept.txt"
+mkfifo "$TMP/unread"
+bad=
+for c in "nosuch|nosuch: no such output" \
+    "lines:colour=red|lines: unknown option 'colour'" \
+    "lines:path=$TMP/kept.txt|kept.txt: not a named pipe" \
+    "lines:$TMP/unread|unread: nobody reads it"; do
+	run "$PM" --headless --input "script:$WALK" --output "${c%%|*}" "$BEH"
+	[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "${c#*|}" "$TMP/err" ||
+	    bad="$bad [${c%%|*}: rc $rc: $(cat "$TMP/err")]"
+done
+[ "$(cat "$TMP/kept.txt")" = kept ] || bad="$bad [kept.txt changed]"
+[ -z "$bad" ] && ok || fail "$bad"
+
+# --output lines into a second instance's --input lines: the second
+# records the first's poses, row by row, as the first recorded them.
+# Each keeps its own 40 Hz clock, and the reader takes the latest pose of
+# its tick: a pose that comes within the clocks' jitter of a tick can
+# share a row with the next (a loaded machine merged a fifth of them), so
+# half of them are asked for, each exactly.
+begin output-lines-round-trip
+while :; do
+	"$PM" --headless --input "script:$WALK" --output lines \
+	    --record "$TMP/first.take" "$BEH" 2>"$TMP/first.err" |
+	    "$PM" --headless --input lines --record "$TMP/second.take" \
+	    2>"$TMP/err"
+	r=$(follows "$TMP/first.take" "$TMP/second.take" 0.0001)
+	# A tick more than a period late merges two poses into one row.
+	again "${r%% *}" "$(grep -o '[0-9]* ticks\{0,1\} late' \
+	    "$TMP/err" "$TMP/first.err")" || break
+done
+n=$(echo "$r" | awk '$1 == "ok" { print $2 }')
+echo "rows matched: $r"
+if [ "${r%% *}" != ok ]; then fail "$r"
+elif [ "$n" -lt 80 ]; then fail "only $r of the first's rows"
+else ok; fi
+
+# A reader that goes ends that output with one message, not the run.
+begin output-reader-gone-ends-output-only
+"$PM" --headless --input "script:$WALK" --output lines "$BEH" \
+    2>"$TMP/err" | head -n 4 >/dev/null
+if [ "$(grep -c 'lines: stdout: the reader went' "$TMP/err")" -ne 1 ]; then
+	fail "said $(grep -c 'reader went' "$TMP/err") times: $(cat "$TMP/err")"
+elif ! grep -q ': 160 rows (4.00 s)' "$TMP/err"; then
+	fail "the run did not go on: $(cat "$TMP/err")"
+else ok; fi
+
+# on_time OUTPUT...: the walk played with the outputs, in real time; r
+# is "ok", or its exit status, or how many of its ticks were late.  An
+# output that waits is late on every tick it waits, or holds the run
+# for ever; a loaded machine (10 runs on 2 cores) made one run in three
+# late by 1 to 4 ticks with or without an output.  So a run late by a
+# few ticks (a burst of 8 at most) is run again, up to 5 times, and the
+# case asks for one run with none late.
+on_time() {
+	tries=0
+	while :; do
+		# Bounded: an output that waits would hold the run for ever.
+		run timeout 30 "$PM" --headless \
+		    --input "script:$TMP/walk8.take" "$@" "$BEH"
+		tail -n 1 "$TMP/err"
+		r=ok
+		[ "$(late)" -ne 0 ] && r="$(late) ticks late"
+		[ $rc -ne 0 ] && r="rc $rc"
+		tries=$((tries + 1))
+		[ "$r" = ok ] || [ $rc -ne 0 ] || [ "$(late)" -gt 8 ] ||
+		    [ $tries -ge 5 ] && break
+		echo "inconclusive ($r): again"
+	done
+}
+
+# A named pipe its reader does not read: once it is full every tick is
+# dropped and counted, and no tick is late.
+begin output-stalled-fifo-drops-no-late-tick
+rm -f "$TMP/stalled"
+mkfifo "$TMP/stalled"
+# Held open for reading by this shell, never read; filled at once.
+exec 3<>"$TMP/stalled"
+dd if=/dev/zero of="$TMP/stalled" bs=4096 count=4096 oflag=nonblock \
+    2>/dev/null
+on_time --output "lines:$TMP/stalled"
+if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
+elif [ "$(drops)" != 320 ]; then fail "drops $(drops): $(cat "$TMP/err")"
+else ok; fi
+exec 3>&-
+
+finish
