@@ -81,7 +81,8 @@ libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
 	src/input-curses.c
 endif
 if HAVE_LIBLO
-libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c
+libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c \
+	src/output-udp.h src/output-udp.c src/output-tuio.c
 endif
 if HAVE_LIBGPIOD
 libpmui_a_SOURCES += src/input-gpio.c

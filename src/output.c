@@ -14,6 +14,9 @@
 
 const struct output_ops *const output_backends[] = {
 	&output_lines_ops,
+#ifdef HAVE_LIBLO
+	&output_tuio_ops,
+#endif
 	NULL
 };
 

@@ -71,6 +71,9 @@ begin output-list-outputs
 run "$PM" --list-outputs
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif ! grep -q '^  lines ' "$TMP/out"; then fail "no lines: $(cat "$TMP/out")"
+elif "$PM" --list-inputs | grep -q '^  tuio ' &&
+    ! grep -q '^  tuio .*port=3334' "$TMP/out"; then
+	fail "no tuio: $(cat "$TMP/out")"
 else ok; fi
 
 # Bad options: one line each, naming the output and what, exit 1; a file
@@ -88,6 +91,17 @@ for c in "nosuch|nosuch: no such output" \
 	    grep -q "${c#*|}" "$TMP/err" ||
 	    bad="$bad [${c%%|*}: rc $rc: $(cat "$TMP/err")]"
 done
+if "$PM" --list-inputs | grep -q '^  tuio '; then
+	for c in "tuio:port=0|tuio: port '0': not a port (1 to 65535)" \
+	    "tuio:port=http|tuio: port 'http'" \
+	    "tuio:host=|tuio: host ''" \
+	    "tuio:colour=red|tuio: unknown option 'colour'"; do
+		run "$PM" --headless --input "script:$WALK" --output "${c%%|*}"
+		[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+		    grep -q "${c#*|}" "$TMP/err" ||
+		    bad="$bad [${c%%|*}: rc $rc: $(cat "$TMP/err")]"
+	done
+fi
 [ "$(cat "$TMP/kept.txt")" = kept ] || bad="$bad [kept.txt changed]"
 [ -z "$bad" ] && ok || fail "$bad"
 
@@ -162,5 +176,111 @@ if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
 elif [ "$(drops)" != 320 ]; then fail "drops $(drops): $(cat "$TMP/err")"
 else ok; fi
 exec 3>&-
+
+# Built with liblo, the tuio input's library, or not.
+if ! "$PM" --list-inputs | grep -q '^  tuio '; then
+	echo "built without liblo: the tuio and osc cases skipped"
+	finish
+fi
+oscdump=$(command -v oscdump)
+[ -z "$oscdump" ] && echo "no oscdump (Debian: liblo-tools): its cases pass"
+
+# dump FILE UNTIL OUTPUT [ARGS...]: the walk played with --output
+# OUTPUT:port=P and ARGS while liblo's oscdump on a free port P writes
+# what it takes, line-buffered, into FILE, until the shell command UNTIL
+# holds (10 s at most: it prints as it takes); rc is the run's.  1 with
+# why in $r if oscdump never listens.
+dump() {
+	file=$1 until=$2 spec=$3
+	shift 3
+	port=$(free_port)
+	oscdump -L "$port" >"$file" 2>&1 &
+	pid=$!
+	if within 10 listening "$port"; then
+		run "$PM" --headless --input "script:$WALK" \
+		    --output "$spec:port=$port" "$@" "$BEH"
+		within 10 sh -c "$until"
+		r=
+	else
+		r="oscdump never listened on $port"
+	fi
+	kill "$pid"
+	wait "$pid" 2>/dev/null
+	pid=
+	[ -z "$r" ]
+}
+
+# bundles FILE: "ok N" if the dump in FILE is TUIO bundles, each source,
+# alive 1 2, a set for 1 and 2 (fiducials 0 and 1, positions within the
+# stage) and fseq, one time tag each, fseq 1, 2 ... N; else what is not.
+bundles() {
+	awk '
+	    function bad(why) { print "line " NR ": " why ": " $0; err = 1; exit }
+	    $1 != tt { if (k != 0 && k != 5) bad("a bundle of " k)
+		tt = $1; k = 0 }
+	    $2 != "/tuio/2Dobj" { bad("not 2Dobj") }
+	    k == 0 && !($3 == "ss" && $4 == "\"source\"") { bad("no source") }
+	    k == 1 && !($3 == "sii" && $4 == "\"alive\"" && $5 == 1 && $6 == 2) {
+		bad("alive") }
+	    (k == 2 || k == 3) && !($3 == "siiffffffff" && $5 == k - 1 &&
+		$6 == k - 2 && $7 >= 0 && $7 <= 1 && $8 >= 0 && $8 <= 1) {
+		bad("set") }
+	    k == 4 && !($3 == "si" && $4 == "\"fseq\"" && $5 == ++n) {
+		bad("fseq, not " n) }
+	    { k++ }
+	    END { if (!err) { if (k != 5) print "a last bundle of " k
+		else print "ok " n } }' "$1"
+}
+
+begin output-tuio-oscdump-bundle-per-tick
+if [ -z "$oscdump" ]; then ok
+elif ! dump "$TMP/dump" "grep -q '\"fseq\" 160\$' '$TMP/dump'" tuio; then
+	fail "$r"
+else
+	r=$(bundles "$TMP/dump")
+	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+	elif [ "$r" != "ok 160" ]; then fail "$r"
+	elif [ "$(drops)" != 0 ]; then fail "drops $(drops)"
+	else ok; fi
+fi
+
+# One instance's tuio output is another's tuio input: the second records
+# the first's characters within 0.01 units, row by row (half of them at
+# least, as with lines).
+begin output-tuio-round-trip
+port=$(free_port)
+"$PM" --headless --input "tuio:port=$port" --duration 600 \
+    --record "$TMP/received.take" 2>"$TMP/received.err" &
+pid=$!
+if ! within 10 listening "$port"; then
+	fail "the receiver never listened: $(cat "$TMP/received.err")"
+else
+	run "$PM" --headless --input "script:$WALK" --output "tuio:port=$port" \
+	    --record "$TMP/sent.take" "$BEH"
+	# Stopped once the take holds the rows of the last pose sent (it
+	# writes a second's rows at a time): the receiver's timeout marks
+	# the rows after it lost.
+	within 10 sh -c "grep -q ',3\$' '$TMP/received.take'"
+	kill -TERM "$pid"
+	wait "$pid"
+	pid=
+	r=$(follows "$TMP/sent.take" "$TMP/received.take" 0.01)
+	n=$(echo "$r" | awk '$1 == "ok" { print $2 }')
+	echo "rows matched within 0.01: $r"
+	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+	elif [ "${r%% *}" != ok ]; then fail "$r"
+	elif [ "$n" -lt 80 ]; then fail "only $r of the sent rows"
+	else ok; fi
+fi
+
+# Outputs to a port nobody listens on: the sends refused are dropped and
+# counted, and the loop keeps its time.
+begin output-unreachable-host-no-late-tick
+closed=$(free_port)
+on_time --output "tuio:port=$closed"
+if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
+elif [ "$(drops)" = none ] || [ "$(drops)" -lt 1 ]; then
+	fail "drops $(drops): $(cat "$TMP/err")"
+else ok; fi
 
 finish
