@@ -82,7 +82,7 @@ libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
 endif
 if HAVE_LIBLO
 libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c \
-	src/output-udp.h src/output-udp.c src/output-tuio.c
+	src/output-udp.h src/output-udp.c src/output-tuio.c src/output-osc.c
 endif
 if HAVE_LIBGPIOD
 libpmui_a_SOURCES += src/input-gpio.c

@@ -16,6 +16,7 @@ const struct output_ops *const output_backends[] = {
 	&output_lines_ops,
 #ifdef HAVE_LIBLO
 	&output_tuio_ops,
+	&output_osc_ops,
 #endif
 	NULL
 };

@@ -72,8 +72,9 @@ run "$PM" --list-outputs
 if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
 elif ! grep -q '^  lines ' "$TMP/out"; then fail "no lines: $(cat "$TMP/out")"
 elif "$PM" --list-inputs | grep -q '^  tuio ' &&
-    ! grep -q '^  tuio .*port=3334' "$TMP/out"; then
-	fail "no tuio: $(cat "$TMP/out")"
+    ! { grep -q '^  tuio .*port=3334' "$TMP/out" &&
+    grep -q '^  osc ' "$TMP/out"; }; then
+	fail "no tuio or osc: $(cat "$TMP/out")"
 else ok; fi
 
 # Bad options: one line each, naming the output and what, exit 1; a file
@@ -94,7 +95,7 @@ done
 if "$PM" --list-inputs | grep -q '^  tuio '; then
 	for c in "tuio:port=0|tuio: port '0': not a port (1 to 65535)" \
 	    "tuio:port=http|tuio: port 'http'" \
-	    "tuio:host=|tuio: host ''" \
+	    "osc:host=|osc: host ''" \
 	    "tuio:colour=red|tuio: unknown option 'colour'"; do
 		run "$PM" --headless --input "script:$WALK" --output "${c%%|*}"
 		[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
@@ -277,10 +278,30 @@ fi
 # counted, and the loop keeps its time.
 begin output-unreachable-host-no-late-tick
 closed=$(free_port)
-on_time --output "tuio:port=$closed"
+on_time --output "tuio:port=$closed" --output "osc:port=$closed"
 if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
 elif [ "$(drops)" = none ] || [ "$(drops)" -lt 1 ]; then
 	fail "drops $(drops): $(cat "$TMP/err")"
 else ok; fi
+
+# The osc output's messages, as oscdump reads them.
+begin output-osc-messages
+if [ -z "$oscdump" ]; then ok
+elif ! dump "$TMP/osc" "[ \$(grep -c reactor/2 '$TMP/osc') -ge 160 ]" osc \
+    --reactor "$BEH"; then
+	fail "$r"
+else
+	r=$(awk '$2 == "/puppetmaster/main" && $3 == "fff" { m++ }
+	    $2 == "/puppetmaster/reactor/1" && $3 == "fff" { r++ }
+	    $2 == "/puppetmaster/reactor/2" && $3 == "fff" { r2++ }
+	    END { print m + 0, r + 0, r2 + 0, NR }' "$TMP/osc")
+	last=$(rows "$WALK" | tail -n 1 | awk -F, '{ printf "%.4f", $2 }')
+	if [ "$r" != "160 160 160 480" ]; then fail "main, reactors, all: $r"
+	elif ! grep '/puppetmaster/main' "$TMP/osc" | tail -n 1 |
+	    awk -v x="$last" '{ d = $4 - x; exit !(d < 0.001 && -d < 0.001) }'
+	then
+		fail "the last main is not at x $last: $(tail -n 3 "$TMP/osc")"
+	else ok; fi
+fi
 
 finish
