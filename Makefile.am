@@ -137,6 +137,7 @@ SHELL_TESTS = \
 	tests/ui.sh \
 	tests/live.sh \
 	tests/output.sh \
+	tests/output-ui.sh \
 	tests/fidelity-sets.sh \
 	tests/fidelity.sh \
 	tests/fidelity-panel.sh \
@@ -197,7 +198,10 @@ tests_test_tuio_LDADD = libpmui.a $(TEST_LIBS) $(NCURSES_LIBS) $(LIBLO_LIBS) \
 	$(GPIOD_LIBS)
 endif
 UNIT_TESTS += tests/test-quadrature tests/test-one-euro tests/test-loop \
-	tests/test-input-options
+	tests/test-input-options tests/test-output
+tests_test_output_SOURCES = tests/test-output.c
+tests_test_output_CPPFLAGS = $(TEST_CPPFLAGS) $(LIBLO_CFLAGS)
+tests_test_output_LDADD = libpmui.a $(TEST_LIBS) $(LIBLO_LIBS)
 tests_test_loop_SOURCES = tests/test-loop.c
 tests_test_loop_CPPFLAGS = $(TEST_CPPFLAGS)
 tests_test_loop_LDADD = libpmui.a $(TEST_LIBS)

@@ -82,8 +82,11 @@ normalised(const struct output *out, const struct pm_pose *p)
 	struct pm_pose n = { fraction(p->x, out->stage_w),
 	    1 - fraction(p->y, out->stage_h), fmod(-p->dir, 2 * M_PI) };
 
+	/* Not -0, nor 2 pi from a tiny negative rounded up. */
 	if (n.dir < 0)
 		n.dir += 2 * M_PI;
+	if (!(n.dir > 0) || n.dir >= 2 * M_PI)
+		n.dir = 0;
 	return n;
 }
 
