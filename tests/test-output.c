@@ -227,17 +227,24 @@ bundle_text(unsigned char *buf, size_t n, char *text, size_t len)
 		assert_string_equal((char *)buf + off + 4, "/tuio/2Dobj");
 		a = lo_message_get_argv(m);
 		types = lo_message_get_types(m);
-		used += (size_t)snprintf(text + used, len - used, "%s", &a[0]->s);
+		/* liblo's arguments need not be aligned: copied out. */
+		used += (size_t)snprintf(text + used, len - used, "%s",
+		    (const char *)a[0]);
 		for (int i = 1; types[i] != '\0'; i++) {
+			int32_t v;
+			float f;
+
+			memcpy(&v, a[i], sizeof v);
+			memcpy(&f, a[i], sizeof f);
 			if (types[i] == 'i')
 				used += (size_t)snprintf(text + used, len - used,
-				    " %d", (int)a[i]->i);
+				    " %d", (int)v);
 			else if (types[i] == 'f')
 				used += (size_t)snprintf(text + used, len - used,
-				    " %.4f", (double)a[i]->f);
+				    " %.4f", (double)f);
 			else
 				used += (size_t)snprintf(text + used, len - used,
-				    " %s", &a[i]->s);
+				    " %s", (const char *)a[i]);
 		}
 		used += (size_t)snprintf(text + used, len - used, ";");
 		lo_message_free(m);
