@@ -176,6 +176,22 @@ on_time --output "lines:$TMP/stalled"
 if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
 elif [ "$(drops)" != 320 ]; then fail "drops $(drops): $(cat "$TMP/err")"
 else ok; fi
+
+# The same on standard output, which is shared and so never made
+# non-blocking (a pipe here; it is polled): the whole walk at once fills
+# it, the rest is dropped, and the run ends.
+begin output-stalled-stdout-drops
+# Emptied first: the case before left it full.
+dd if="$TMP/stalled" of=/dev/null bs=4096 iflag=nonblock 2>/dev/null
+timeout 30 "$PM" --headless --fast --input "script:$DATA/walk.take" \
+    --output lines "$BEH" >&3 2>"$TMP/err"
+rc=$?
+tail -n 1 "$TMP/err"
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ "$(drops)" = none ] || [ "$(drops)" -lt 1 ] ||
+    [ "$(drops)" -ge 1200 ]; then
+	fail "drops $(drops) of 1200 ticks: $(cat "$TMP/err")"
+else ok; fi
 exec 3>&-
 
 # Built with liblo, the tuio input's library, or not.
