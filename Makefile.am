@@ -76,6 +76,7 @@ libpmui_a_SOURCES = \
 	src/ui.h src/ui-layout.c \
 	src/input.h src/input.c src/input-options.c src/input-script.c \
 	src/input-lines.c \
+	src/output.h src/output.c src/output-lines.c \
 	src/loop.h src/loop.c src/headless.h src/headless.c \
 	src/cmd-ui.c src/commands.c
 # Without it (--disable-interface) the headless mode and the commands.
@@ -84,7 +85,8 @@ libpmui_a_SOURCES += src/ui.c src/ui-draw.c src/ui-restore.c \
 	src/input-curses.c
 endif
 if HAVE_LIBLO
-libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c
+libpmui_a_SOURCES += src/input-tuio.h src/input-tuio.c \
+	src/output-udp.h src/output-udp.c src/output-tuio.c src/output-osc.c
 endif
 if HAVE_LIBGPIOD
 libpmui_a_SOURCES += src/input-gpio.c
@@ -138,6 +140,8 @@ AM_TESTS_ENVIRONMENT = \
 SHELL_TESTS = \
 	tests/ui.sh \
 	tests/live.sh \
+	tests/output.sh \
+	tests/output-ui.sh \
 	tests/fidelity-sets.sh \
 	tests/fidelity.sh \
 	tests/fidelity-panel.sh \
@@ -207,7 +211,8 @@ TESTS += tests/tuio-oscsend.sh
 tests_test_tuio_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
 endif
 UNIT_TESTS += tests/test-quadrature tests/test-one-euro tests/test-loop \
-	tests/test-input-options
+	tests/test-input-options tests/test-output
+tests_test_output_CPPFLAGS = $(AM_CPPFLAGS) $(LIBLO_CFLAGS)
 if HAVE_LIBGPIOD
 # Every libgpiod call is wrapped by a fake chip; no -lgpiod, so a call
 # without a wrapper fails to link instead of reaching real hardware.
