@@ -87,12 +87,14 @@ cmd_demo(int argc, char **argv)
 	}
 	cmd_wrapf(stdout, 0, "Puppet Master demo, headless (run puppetmaster "
 	    "with no command for the terminal interface).");
-	printf("behaviour: %s (%s, %zu rows, %.1f s)\n",
+	/* A path is a word: on a line of its own if it does not fit. */
+	cmd_wrapf(stdout, 11, "behaviour: %s (%s, %zu rows, %.1f s)",
 	    beh.name[0] ? beh.name : "unnamed", behpath, beh.n,
 	    (double)beh.n / beh.rate);
-	printf("input:     %s (%s, %zu rows, %.1f s)\n\n",
+	cmd_wrapf(stdout, 11, "input:     %s (%s, %zu rows, %.1f s)",
 	    in.name[0] ? in.name : "unnamed", inpath, in.n,
 	    (double)in.n / in.rate);
+	putchar('\n');
 	if (cmd_synthesize(&beh, (const char *const[]){ behpath }, 1, &in,
 	    inpath, NULL, 1, DEFAULT_SPACING, take_train_flags(), &out) == 0) {
 		report(&out);

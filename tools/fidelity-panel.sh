@@ -92,6 +92,9 @@ run_panel() {
 	out=$1
 	shift
 	[ -x "$1" ] || die "$1: not an executable fidelity benchmark"
+	# Before the minutes of work, not after them.
+	outdir=$(dirname "$out")
+	[ -d "$outdir" ] && [ -w "$outdir" ] || die "$out: cannot write"
 	dir=$(mktemp -d "${TMPDIR:-/tmp}/$prog.XXXXXX") || exit 1
 	trap 'rm -rf "$dir"' EXIT
 	jobs=$(nproc 2>/dev/null || echo 2)
