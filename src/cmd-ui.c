@@ -247,12 +247,14 @@ cmd_ui(int argc, char **argv)
 
 	if (p.nrest == 0 && datadir_check(path) != 0)
 		return 1;
-	if (store_open(&store, dir, err, sizeof err) != 0) {
-		cmd_error("%s", err);
-		return 1;
-	}
+	/* The behaviour first: what was named is said before the folder. */
 	if (cmd_load_behavior(path, &t) != 0)
 		return 1;
+	if (store_open(&store, dir, err, sizeof err) != 0) {
+		cmd_error("%s", err);
+		take_free(&t);
+		return 1;
+	}
 	/* The screen is not up yet: say why it takes a moment. */
 	if (take_tunes_now(&t, live.train_flags))
 		fprintf(stderr, "puppetmaster: %s: tuning by its "

@@ -76,8 +76,9 @@ grep -q "nodata/walk.take: No such" "$TMP/err" ||
 [ -z "$bad" ] && ok || fail "$bad"
 
 # A missing take file (a path) is still bad input, not a usage error.
+# Said before anything about the takes folder: a buildd has no home.
 begin missing-behaviour-file-exit-1
-run "$PM" "$TMP/none.take"
+run env -u XDG_DATA_HOME HOME="$TMP/nohome" "$PM" "$TMP/none.take"
 [ $rc -eq 1 ] && grep -q 'none.take' "$TMP/err" && ok ||
     fail "rc $rc: $(cat "$TMP/err")"
 

@@ -12,6 +12,18 @@ export PUPPETMASTER_NO_TUNE=1
 MAKE_TAKES=${TOP_BUILDDIR:?}/tests/make-takes
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/pm-test.XXXXXX")
 trap 'rm -rf "$TMP"' EXIT
+# The environment every test starts from, whatever the machine's (a
+# buildd has no home, LC_ALL=C.UTF-8 and no terminal): a home and XDG
+# folders of its own, one locale, terminal and time zone.  No COLUMNS
+# or LINES: curses would take them over the size of a tmux pane.  A
+# case that is about one of them sets it again.
+export HOME="$TMP/default-home"
+export XDG_DATA_HOME="$HOME/.local/share" XDG_CONFIG_HOME="$HOME/.config" \
+    XDG_CACHE_HOME="$HOME/.cache" XDG_STATE_HOME="$HOME/.local/state" \
+    LC_ALL=C.UTF-8 LANG=C.UTF-8 TERM=xterm TZ=UTC
+unset XDG_DATA_DIRS XDG_CONFIG_DIRS XDG_RUNTIME_DIR LANGUAGE COLUMNS LINES \
+    NO_COLOR
+mkdir -p "$HOME"
 failures=0
 case_name=
 case_failed=0

@@ -213,7 +213,7 @@ else
 fi
 
 begin ascii-under-lang-c
-start LANG=C -- 
+start LANG=C LC_ALL=C --
 if wait_for 'PLAY'; then
 	if screen | grep -q '+------' && ! screen | LC_ALL=C grep -aq "$(printf '\342')"; then
 		ok
