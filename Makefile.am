@@ -125,8 +125,9 @@ AM_TESTS_ENVIRONMENT = \
 	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
 	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
 	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
+	LIBPUPPETMASTER_SONAME='$(LIBPUPPETMASTER_SONAME)'; \
 	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
-	MAKE CC CFLAGS CXX CXXFLAGS;
+	MAKE CC CFLAGS CXX CXXFLAGS LIBPUPPETMASTER_SONAME;
 
 # The longest first (ui.sh and the live ones mostly wait on the
 # terminal), so that make -j starts them at once instead of ending on
@@ -413,7 +414,7 @@ fuzz:
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
-	tools/bump-version.sh tools/buildd-check.sh \
+	tools/bump-version.sh tools/buildd-check.sh tools/abi-check.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
 	data/README.md docs/notes \

@@ -1,8 +1,9 @@
 dnl SPDX-License-Identifier: ISC
 # Puppet Master: behaviour by demonstration, in a terminal.
 AC_PREREQ([2.69])
-AC_INIT([puppetmaster], [0.7.0],
-	[maintainers@users.noreply.puppetmaster.example], [puppetmaster])
+# No bug address or home page here: the project has no host to name, so
+# both are configure settings (--with-bug-report, --with-homepage).
+AC_INIT([puppetmaster], [0.7.90], [], [puppetmaster], [])
 AC_CONFIG_SRCDIR([src/engine/puppetmaster.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_HEADERS([config.h])
@@ -18,8 +19,45 @@ LT_INIT
 PKG_PROG_PKG_CONFIG
 
 # libpuppetmaster's interface version, current:revision:age (libtool's
-# rules): change it on every release whose engine changed.
-AC_SUBST([LIBPUPPETMASTER_VERSION_INFO], [7:0:7])
+# rules), moved in the commit that changes the interface: 8:0:0 after
+# 0.7.0's 7:0:7, as pm_haar_* were removed (and struct pm_params grew).
+# The SONAME's number is current - age; the tests and tools/abi-check.sh
+# read both from here.
+LIBPUPPETMASTER_VERSION_INFO=8:0:0
+AC_SUBST([LIBPUPPETMASTER_VERSION_INFO])
+pm_lt_current=`echo "$LIBPUPPETMASTER_VERSION_INFO" | cut -d: -f1`
+pm_lt_age=`echo "$LIBPUPPETMASTER_VERSION_INFO" | cut -d: -f3`
+AC_SUBST([LIBPUPPETMASTER_SONAME],
+	[libpuppetmaster.so.`expr $pm_lt_current - $pm_lt_age`])
+
+# Where users report bugs and the home page: a distribution or a host
+# names them; the manuals, puppetmaster.pc and --version carry them.
+AC_ARG_WITH([bug-report],
+	[AS_HELP_STRING([--with-bug-report=ADDRESS],
+		[where users report bugs (default: the distributor of the copy)])],
+	[PM_BUG_REPORT=$withval], [PM_BUG_REPORT=])
+AS_IF([test "x$PM_BUG_REPORT" = xyes || test "x$PM_BUG_REPORT" = xno],
+	[AC_MSG_ERROR([--with-bug-report wants an address])])
+AC_ARG_WITH([homepage],
+	[AS_HELP_STRING([--with-homepage=URL],
+		[the project's home page (default: none named)])],
+	[PM_HOMEPAGE=$withval], [PM_HOMEPAGE=])
+AS_IF([test "x$PM_HOMEPAGE" = xyes || test "x$PM_HOMEPAGE" = xno],
+	[AC_MSG_ERROR([--with-homepage wants a URL])])
+AC_SUBST([PM_BUG_REPORT])
+AC_SUBST([PM_HOMEPAGE])
+# The manuals' lines for them: a roff comment when none is named.
+AS_IF([test -n "$PM_BUG_REPORT"],
+	[PM_MAN_BUGS="Bugs and patches: $PM_BUG_REPORT."],
+	[PM_MAN_BUGS="Bugs and patches: to whoever distributed this copy."])
+AS_IF([test -n "$PM_HOMEPAGE"], [PM_MAN_HOMEPAGE="Home page: $PM_HOMEPAGE"],
+	[PM_MAN_HOMEPAGE='.\" No home page named (configure --with-homepage).'])
+AC_SUBST([PM_MAN_BUGS])
+AC_SUBST([PM_MAN_HOMEPAGE])
+AC_DEFINE_UNQUOTED([PM_BUG_REPORT], ["$PM_BUG_REPORT"],
+	[where users report bugs (empty: not named)])
+AC_DEFINE_UNQUOTED([PM_HOMEPAGE], ["$PM_HOMEPAGE"],
+	[the home page (empty: not named)])
 
 # C11 with POSIX.1-2008, the same on gcc and clang, for every file: the
 # project's own flags, in AM_CFLAGS and AM_CPPFLAGS (Makefile.am), so the

@@ -76,7 +76,7 @@ build_and_run() {
 	elif ! grep -q "^libpuppetmaster $VERSION: 2400 training rows" \
 	    "$TMP/out"; then
 		fail "embed ($lang) printed: $(tail -n 1 "$TMP/out")"
-	elif [ "$used" != "$libdir/libpuppetmaster.so.0" ]; then
+	elif [ "$used" != "$libdir/${LIBPUPPETMASTER_SONAME:?}" ]; then
 		fail "embed ($lang) ran with '$used', not the DESTDIR copy"
 	else
 		ok

@@ -47,9 +47,45 @@ else
 	ok
 fi
 
+# The SONAME follows configure.ac's -version-info (current - age).
 begin versioned-soname
+want=${LIBPUPPETMASTER_SONAME:?run through make check}
 soname=$(readelf -d "$SO" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
-[ "$soname" = libpuppetmaster.so.0 ] && ok || fail "SONAME '$soname'"
+[ "$soname" = "$want" ] && ok || fail "SONAME '$soname', not '$want'"
+
+# A program built against a newer header (a larger struct pm_params)
+# on this library is told so, not sent to pm_params_default().
+begin explain-a-newer-callers-size
+cat >"$TMP/newer.c" <<'EOF'
+#include <stdio.h>
+#include "puppetmaster.h"
+
+int
+main(void)
+{
+	struct pm_params p;
+	char why[256] = "";
+
+	pm_params_default(&p);
+	p.size = sizeof p + 16;
+	if (pm_params_explain(&p, why, sizeof why) == PM_OK)
+		return 2;
+	printf("%s\n", why);
+	return 0;
+}
+EOF
+if ! ${CC:-cc} -I"$TOP_SRCDIR/src/engine" -o "$TMP/newer" "$TMP/newer.c" \
+    "$SO" >"$TMP/cc-err" 2>&1; then
+	fail "cc: $(head -n 3 "$TMP/cc-err")"
+else
+	LD_LIBRARY_PATH=$(dirname "$SO") run "$TMP/newer"
+	if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/out" "$TMP/err")"
+	elif ! grep -q "^size is [0-9]*: this library ([0-9.]*) knows [0-9]*\
+ bytes of struct pm_params; the program was built against a newer\
+ puppetmaster.h\$" "$TMP/out"; then
+		fail "said '$(cat "$TMP/out")'"
+	else ok; fi
+fi
 
 begin program-links-the-public-interface
 # The program's objects linked against the shared library (a libtool

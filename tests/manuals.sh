@@ -36,7 +36,7 @@ for src in "$TOP_SRCDIR"/man/*.in; do
 	grep -m 1 '^\.TH' "$src" | grep -q '@PM_DATE@ "puppetmaster @VERSION@"' ||
 	    bad="$bad $(basename "$src"):TH"
 done
-for v in @PM_PKGDATADIR@ @PACKAGE_BUGREPORT@; do
+for v in @PM_PKGDATADIR@ @PM_MAN_BUGS@ @PM_MAN_HOMEPAGE@; do
 	grep -q "$v" "$TOP_SRCDIR/man/puppetmaster.1.in" ||
 	    bad="$bad puppetmaster.1.in:$v"
 done

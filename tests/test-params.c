@@ -157,6 +157,9 @@ test_check(void **state)
 	p.size = sizeof p + 8;
 	assert_string_equal(pm_params_check_field(&p), "size");
 	pm_params_explain(&p, msg, sizeof msg);
+	assert_non_null(strstr(msg, "built against a newer puppetmaster.h"));
+	p.size = 8;
+	pm_params_explain(&p, msg, sizeof msg);
 	assert_non_null(strstr(msg, "pm_params_default()"));
 }
 

@@ -6,12 +6,23 @@
 # and PM_DATE (the manuals' date), puppetmaster.h's PM_VERSION and
 # PM_VERSION_NUMBER, and NEWS' "Since ... (not released)" heading, which
 # becomes "VERSION (DATE)".  test-params checks that the copies agree.
+#
+# bump-version.sh --development VERSION - between releases, a version
+# above the last one (0.7.90 after 0.7.0) in configure.ac and
+# puppetmaster.h only: the manuals keep the release's date and NEWS its
+# "Since ... (not released)" heading.
 set -eu
 cd "$(dirname "$0")/.."
 
 die() { echo "bump-version: $*" >&2; exit 1; }
 
-[ $# -ge 1 ] && [ $# -le 2 ] || die "usage: tools/bump-version.sh VERSION [DATE]"
+development=no
+if [ "${1:-}" = --development ]; then
+	development=yes
+	shift
+	[ $# -eq 1 ] || die "usage: tools/bump-version.sh --development VERSION"
+fi
+[ $# -ge 1 ] && [ $# -le 2 ] || die "usage: tools/bump-version.sh [--development] VERSION [DATE]"
 version=$1
 date=${2:-$(date -u +%Y-%m-%d)}
 echo "$version" | grep -Eq '^[0-9]+\.[0-9]+\.[0-9]+$' ||
@@ -37,14 +48,18 @@ sub() {
 }
 sub configure.ac "s/^AC_INIT(\[puppetmaster\], \[[0-9.]*\],/AC_INIT([puppetmaster], [$version],/" \
     "AC_INIT version" "AC_INIT(\[puppetmaster\], \[$version\],"
-sub configure.ac "s/^AC_SUBST(\[PM_DATE\], \[[0-9-]*\])/AC_SUBST([PM_DATE], [$date])/" \
-    "PM_DATE" "PM_DATE\], \[$date\]"
 sub src/engine/puppetmaster.h \
     "s/^#define PM_VERSION\([	 ]*\)\"[0-9.]*\"/#define PM_VERSION\1\"$version\"/" \
     "PM_VERSION" "PM_VERSION.*\"$version\""
 sub src/engine/puppetmaster.h \
     "s/^#define PM_VERSION_NUMBER\([	 ]*\)[0-9]*/#define PM_VERSION_NUMBER\1$number/" \
     "PM_VERSION_NUMBER" "PM_VERSION_NUMBER.*$number"
+if [ "$development" = yes ]; then
+	echo "bump-version: $version, a development version; commit it with the change of interface that asks for it"
+	exit 0
+fi
+sub configure.ac "s/^AC_SUBST(\[PM_DATE\], \[[0-9-]*\])/AC_SUBST([PM_DATE], [$date])/" \
+    "PM_DATE" "PM_DATE\], \[$date\]"
 sub NEWS "s/^Since [0-9.]* (not released)\$/$version ($date)/" \
     "'Since ... (not released)' heading" "^$version ($date)\$"
 echo "bump-version: $version ($date); now change libtool's version-info in configure.ac if the engine changed, commit, and tag v$version"

@@ -257,9 +257,17 @@ pm_params_explain(const struct pm_params *p, char *buf, size_t size)
 	buf[0] = '\0';
 	if (bad < 0)
 		return PM_OK;
+	/* Larger: a caller built against a newer header; smaller: a bad one. */
+	if (bad == (long)NPARAMS && p->size > sizeof *p) {
+		snprintf(buf, size, "size is %zu: this library (%s) knows %zu "
+		    "bytes of struct pm_params; the program was built against "
+		    "a newer puppetmaster.h", p->size, PM_VERSION, sizeof *p);
+		return PM_ERR_PARAM;
+	}
 	if (bad == (long)NPARAMS) {
 		snprintf(buf, size, "size is %zu: fill the parameters with "
-		    "pm_params_default() (at most %zu)", p->size, sizeof *p);
+		    "pm_params_default() (at least %zu)", p->size,
+		    offsetof(struct pm_params, rate) + sizeof p->rate);
 		return PM_ERR_PARAM;
 	}
 	q = &params[bad];

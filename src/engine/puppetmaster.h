@@ -44,8 +44,8 @@ extern "C" {
  * The version of this header; pm_version() gives the library's.  The
  * number is major * 10000 + minor * 100 + patch, for #if.
  */
-#define PM_VERSION		"0.7.0"
-#define PM_VERSION_NUMBER	700
+#define PM_VERSION		"0.7.90"
+#define PM_VERSION_NUMBER	790
 
 /* The library's version, PM_VERSION as it was built; never NULL. */
 const char *pm_version(void);
