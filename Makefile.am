@@ -97,8 +97,11 @@ puppetmaster_LDADD = libpmui.a libpmcore.a libpuppetmaster.la $(LIBM) \
 # build tree holds the real program, not a libtool wrapper script, and
 # the tests time and signal the program itself.  That it needs nothing
 # but the public API is checked by linking the same objects against the
-# shared library, whose only symbols are the public ones.
+# shared library, whose only symbols are the public ones.  configure
+# --enable-shared-program links it to that shared library instead.
+if !SHARED_PROGRAM
 puppetmaster_LDFLAGS = -static
+endif
 check_PROGRAMS = tests/puppetmaster-shared
 tests_puppetmaster_shared_SOURCES =
 tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
@@ -126,8 +129,9 @@ AM_TESTS_ENVIRONMENT = \
 	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
 	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
 	LIBPUPPETMASTER_SONAME='$(LIBPUPPETMASTER_SONAME)'; \
+	PM_SHARED_PROGRAM='$(PM_SHARED_PROGRAM)'; \
 	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
-	MAKE CC CFLAGS CXX CXXFLAGS LIBPUPPETMASTER_SONAME;
+	MAKE CC CFLAGS CXX CXXFLAGS LIBPUPPETMASTER_SONAME PM_SHARED_PROGRAM;
 
 # The longest first (ui.sh and the live ones mostly wait on the
 # terminal), so that make -j starts them at once instead of ending on
@@ -415,6 +419,7 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
 	tools/bump-version.sh tools/buildd-check.sh tools/abi-check.sh \
+	tools/shared-program-check.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
 	data/README.md docs/notes \

@@ -108,6 +108,18 @@ AC_ARG_ENABLE([werror],
 AS_IF([test "x$enable_werror" = xyes], [WARN_CFLAGS="$WARN_CFLAGS -Werror"])
 AC_SUBST([WARN_CFLAGS])
 
+# The program has libpuppetmaster linked in by default (one file to run
+# and time, in the build tree too); --enable-shared-program links it to
+# libpuppetmaster.so instead, so a distribution ships the engine once.
+AC_ARG_ENABLE([shared-program],
+	[AS_HELP_STRING([--enable-shared-program],
+		[link the program to the shared libpuppetmaster (default: no)])],
+	[], [enable_shared_program=no])
+AS_IF([test "x$enable_shared_program" = xyes && test "x$enable_shared" = xno],
+	[AC_MSG_ERROR([--enable-shared-program wants the shared library: not with --disable-shared])])
+AM_CONDITIONAL([SHARED_PROGRAM], [test "x$enable_shared_program" = xyes])
+AC_SUBST([PM_SHARED_PROGRAM], [$enable_shared_program])
+
 # The terminal interface needs ncursesw; the engine, the commands and the
 # headless mode do not: --disable-interface builds them alone.
 AC_ARG_ENABLE([interface],
@@ -199,6 +211,7 @@ AC_MSG_RESULT([
     compiler:  $CC $CFLAGS
     warnings:  $WARN_CFLAGS
     data:      $PM_PKGDATADIR
+    program:   linked to the shared library: $enable_shared_program
     interface: $have_interface (ncursesw)
     libgpiod:  $have_libgpiod (2.x API: $have_libgpiod_v2; gpio input)
     liblo:     $have_liblo (tuio input)

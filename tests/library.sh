@@ -87,6 +87,20 @@ else
 	else ok; fi
 fi
 
+# The program as configure was told: libpuppetmaster linked in, or
+# (--enable-shared-program) the shared library, where libtool leaves
+# the real program under .libs/ and a wrapper in its place.
+begin program-linked-as-configured
+real=$TOP_BUILDDIR/.libs/puppetmaster
+[ -f "$real" ] || real=$PM
+needed=$(readelf -d "$real" 2>/dev/null |
+    sed -n 's/.*NEEDED.*\[\(libpuppetmaster[^]]*\)\]/\1/p')
+case ${PM_SHARED_PROGRAM:?run through make check} in
+yes) [ "$needed" = "$LIBPUPPETMASTER_SONAME" ] && ok ||
+    fail "$real needs '$needed', not $LIBPUPPETMASTER_SONAME" ;;
+*) [ -z "$needed" ] && ok || fail "$real needs $needed: not linked in" ;;
+esac
+
 begin program-links-the-public-interface
 # The program's objects linked against the shared library (a libtool
 # wrapper runs it with the library from the build tree).
