@@ -116,6 +116,29 @@ dist_doc_DATA = README.md NEWS COPYING docs/design.md docs/fidelity.md \
 # The manuals: configure writes the version, date and data directory in.
 man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
 
+# A page per function (man pm_synth_step), made from puppetmaster.h's
+# own comments by tools/man-functions.sh, installed beside puppetmaster(3);
+# a function declared with others is a link to their page.
+MAN_FUNCTIONS = sh $(srcdir)/tools/man-functions.sh
+PM_HEADER = $(srcdir)/src/engine/puppetmaster.h
+man/functions.stamp: $(srcdir)/src/engine/puppetmaster.h \
+    $(srcdir)/tools/man-functions.sh
+	$(AM_V_GEN)rm -rf man/functions && \
+	$(MAN_FUNCTIONS) $(PM_HEADER) man/functions $(VERSION) $(PM_DATE) && \
+	touch $@
+all-local: man/functions.stamp
+install-data-local: man/functions.stamp
+	$(MKDIR_P) '$(DESTDIR)$(man3dir)'
+	for f in man/functions/*.3; do \
+	    if test -h "$$f"; then \
+		ln -sf "`readlink "$$f"`" '$(DESTDIR)$(man3dir)'/`basename "$$f"`; \
+	    else $(INSTALL_DATA) "$$f" '$(DESTDIR)$(man3dir)'; fi; \
+	done
+uninstall-local:
+	for f in `$(MAN_FUNCTIONS) --list $(PM_HEADER)`; do \
+	    rm -f '$(DESTDIR)$(man3dir)'/"$$f"; \
+	done
+
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
 TEST_EXTENSIONS = .sh
@@ -419,7 +442,7 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
 	tools/bump-version.sh tools/buildd-check.sh tools/abi-check.sh \
-	tools/shared-program-check.sh \
+	tools/shared-program-check.sh tools/man-functions.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
 	data/README.md docs/notes \
@@ -443,4 +466,4 @@ fidelity: tests/fidelity
 
 CLEANFILES += tests/*.tmp tests/fuzz-take-libfuzzer
 clean-local:
-	rm -rf tests/out
+	rm -rf tests/out man/functions man/functions.stamp

@@ -50,6 +50,7 @@ main(void)
 	struct pm_synth *s;
 	struct pm_pose m, r;
 	struct pm_step_info info;
+	const struct pm_param_info *q;
 	enum pm_error err;
 	char why[200];
 	double far = 0.0, d;
@@ -63,8 +64,14 @@ main(void)
 	/* The defaults, with two fields changed: directly and by name. */
 	pm_params_default(&params);
 	params.smooth = 3;
-	if (pm_params_set(&params, "look_lag", 0.1) != PM_OK ||
-	    pm_params_explain(&params, why, sizeof why) != PM_OK) {
+	q = pm_param_find("look_lag");
+	if (q == NULL || pm_params_set(&params, q->name, 0.1) != PM_OK) {
+		fprintf(stderr, "embed: look_lag: %s\n",
+		    pm_strerror(PM_ERR_PARAM));
+		return 1;
+	}
+	/* why is written whatever the answer, "" when nothing is wrong. */
+	if (pm_params_explain(&params, why, sizeof why) != PM_OK) {
 		fprintf(stderr, "embed: %s\n", why);
 		return 1;
 	}

@@ -1,8 +1,9 @@
 #!/bin/sh
 # SPDX-License-Identifier: ISC
 # Embedding the engine as its manual says: the example of puppetmaster(3)
-# is examples/embed.c, and it builds and runs as C and as C++ against a
-# copy installed with make install DESTDIR=..., found by pkg-config.
+# is examples/embed.c, and the page's text builds and runs as C and as
+# C++ against a copy installed with make install DESTDIR=..., found by
+# pkg-config; that copy's manual has a page per function.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
 EXAMPLE=$TOP_SRCDIR/examples/embed.c
@@ -56,11 +57,12 @@ else
 	ok
 fi
 
-# build_and_run LANG COMPILER FLAGS: the example as LANG, against DESTDIR.
+# build_and_run LANG COMPILER FLAGS: the page's example as LANG, against
+# DESTDIR (in C++ too it names struct pm_param_info beside the function).
 build_and_run() {
 	lang=$1 compiler=$2 flags=$3
 	src=$TMP/embed.$lang
-	cp "$EXAMPLE" "$src"
+	cp "$TMP/from-page.c" "$src"
 	# shellcheck disable=SC2086
 	if ! $compiler $flags -Wall -Wextra -Werror -o "$TMP/embed-$lang" \
 	    "$src" $(pkg-config --cflags --libs puppetmaster) -lm \
@@ -82,6 +84,25 @@ build_and_run() {
 		ok
 	fi
 }
+
+# man pm_synth_step finds its page in the installed manual, as does
+# every function the header declares.
+begin man-page-per-function-installed
+mandir=$(dirname "$(dirname "$(find "$ROOT" -name puppetmaster.3 | head -n 1)")")
+missing=
+for f in $(sed -n 's/^[a-z].*[ *]\(pm_[a-z0-9_]*\)(.*/\1/p' "$header"); do
+	[ -e "$mandir/man3/$f.3" ] || missing="$missing $f"
+done
+MANWIDTH=80 man -M "$mandir" pm_synth_step >"$TMP/page" 2>"$TMP/man-err"
+if [ -n "$missing" ]; then fail "no page for:$missing"
+elif ! grep -Eq '^ *pm_synth_step +.+ +One +time +step' "$TMP/page"; then
+	fail "man pm_synth_step: $(head -n 5 "$TMP/page" "$TMP/man-err")"
+elif ! grep -Eq 'NaN +or +infinite' "$TMP/page"; then
+	fail "pm_synth_step's page says nothing of a pose not finite"
+elif ! MANWIDTH=80 man -M "$mandir" pm_synth_commit 2>/dev/null |
+    grep -Eq 'pm_synth_propose, +pm_synth_commit'; then
+	fail "pm_synth_commit does not lead to its group's page"
+else ok; fi
 
 VERSION=$(pkg-config --modversion puppetmaster)
 begin example-as-c

@@ -27,6 +27,36 @@ for page in puppetmaster.1 puppetmaster-take.5 puppetmaster.3; do
 	fi
 done
 
+# A page per function, made from puppetmaster.h's comments: one for
+# each function it declares, each clean, each with what every page
+# carries (threads, the language standard, lifetimes).
+begin pages-per-function
+header=$TOP_SRCDIR/src/engine/puppetmaster.h
+bad=
+n=0
+for f in $(sed -n 's/^[a-z].*[ *]\(pm_[a-z0-9_]*\)(.*/\1/p' "$header"); do
+	n=$((n + 1))
+	page=$TOP_BUILDDIR/man/functions/$f.3
+	if [ ! -s "$page" ]; then bad="$bad $f:none"
+	elif ! mandoc -Tlint -Wall "$page" >"$TMP/lint" 2>&1; then
+		bad="$bad $f:$(head -n 1 "$TMP/lint")"
+	elif ! grep -q '^\.SS Threads$' "$page" ||
+	    ! grep -q '^\.SS Language$' "$page" ||
+	    ! grep -q '^\.SS Lifetimes$' "$page"; then bad="$bad $f:sections"
+	elif ! grep -m 1 "^\.TH" "$page" | grep -q "\"puppetmaster $version\""
+	then bad="$bad $f:version"
+	fi
+done
+if [ "$n" -lt 30 ]; then fail "only $n functions found in $header"
+elif [ -n "$bad" ]; then fail "$bad"
+else ok; fi
+
+# pm_behavior_params()'s page says how long its pointer lives.
+begin lifetime-of-behavior-params
+grep -q 'until pm_behavior_free(b)' \
+    "$TOP_BUILDDIR/man/functions/pm_behavior_params.3" && ok ||
+    fail "pm_behavior_params(3) says nothing of the pointer's lifetime"
+
 # The sources are not built pages: a page copied back over its source
 # (as a change to the built page can be) would fix the folder, the date
 # and the address of one build in the repository.

@@ -23,9 +23,23 @@
  *
  * Several reactors on one stage are a cast (pm_cast_new() below).
  *
- * pm_synth_step() never allocates, so it is safe in a real-time loop.  A
- * behaviour is read-only after training and may be shared by any number of
- * synthesisers, on any threads.
+ * pm_synth_step() never allocates, so it is safe in a real-time loop.
+ *
+ * Threads: the library keeps no global state, and every function may be
+ * called from any thread.  A behaviour is read-only after training and
+ * may be shared by any number of synthesisers and casts, on any threads
+ * at once.  A synthesiser, a cast, a crowd and a struct pm_params are
+ * for one thread at a time: calls on the same object from two threads
+ * need the caller's lock.
+ *
+ * Language: the header is C99 or C++11 (or later), for the comma after
+ * the last member of an enum.  In C++, the function pm_param_info()
+ * hides the type's bare name: write struct pm_param_info.
+ *
+ * Lifetimes: a pointer a function returns into an object (as
+ * pm_behavior_params()) lives as long as that object; strings the
+ * library returns (pm_version(), pm_strerror(), the table's names) are
+ * static and never freed.
  *
  * World: x to the right, y up, directions in radians counter-clockwise
  * from +x.  Any direction value is accepted and wrapped.  One step is one
@@ -460,7 +474,11 @@ double pm_behavior_reaction(const struct pm_behavior *b, double *response_s);
  */
 int pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s);
 
-/* The parameters the behaviour was trained with. */
+/*
+ * The parameters the behaviour was trained with, learnt values not
+ * filled in (-1 stays -1).  The struct is the behaviour's own: read it
+ * until pm_behavior_free(b), never write or free it.
+ */
 const struct pm_params *pm_behavior_params(const struct pm_behavior *b);
 
 /*
@@ -479,6 +497,13 @@ void pm_synth_free(struct pm_synth *s);
  * pose now.  The reactor's pose is generated from the history up to the
  * previous step (the paper's loop: new input is used from the next step
  * on).  info may be NULL.  Never allocates.
+ *
+ * A main pose with a NaN or infinite field (a lost tracker) is taken as
+ * the main character's last pose, standing still (as 0,0 looking along
+ * +x on the first step); nothing says so, and the reactor answers a
+ * main character that stands.  The same holds for pm_synth_propose()
+ * and pm_cast_step(); pm_synth_commit() keeps the reactor's last pose
+ * for a pose that is not finite.
  */
 void pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
     struct pm_pose *reactor, struct pm_step_info *info);
