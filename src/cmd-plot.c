@@ -268,16 +268,25 @@ static void
 plot_write(FILE *f, struct plot *pl)
 {
 	double w, h, legend_h;
-	size_t nextra = 0;
+	size_t nextra = 0, n = 0;
+	char title[1024] = "";
 
+	/* The document's title: what each panel shows. */
+	for (size_t i = 0; i < pl->npanels && n < sizeof title; i++) {
+		int k = snprintf(title + n, sizeof title - n, "%s%s",
+		    i > 0 ? "; " : "", pl->panel[i].heading);
+
+		n += k > 0 ? (size_t)k : 0;
+	}
 	layout(pl, &w, &h);
 	for (size_t i = 0; i < pl->npanels; i++)
 		if (pl->panel[i].t->nextra > nextra)
 			nextra = pl->panel[i].t->nextra;
 	/* Who is who (a row per panel besides main), ticks, dots. */
 	legend_h = LEGEND_ROW * (double)(3 + pl->npanels + nextra) + MARGIN;
-	svg_begin(f, fmax(w, 420), h + legend_h);
-	fputs("<style>text { font: 12px sans-serif; fill: #222 } "
+	svg_begin(f, fmax(w, 420), h + legend_h, title);
+	/* SVG 1.1 wants the style sheet's type. */
+	fputs("<style type=\"text/css\">text { font: 12px sans-serif; fill: #222 } "
 	    "text.heading { font-size: 14px; font-weight: bold } "
 	    "text.time { font-size: 10px; fill: #555 }</style>\n", f);
 	fputs("<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n", f);

@@ -9,12 +9,14 @@
 #include <stddef.h>
 
 void
-svg_begin(FILE *f, double width, double height)
+svg_begin(FILE *f, double width, double height, const char *title)
 {
 	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" "
-	    "height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n", width, height,
-	    width, height);
+	    "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
+	    "width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\">\n"
+	    "<title>", width, height, width, height);
+	svg_escape(f, title);
+	fputs("</title>\n", f);
 }
 
 void

@@ -9,8 +9,11 @@
 
 #include <stdio.h>
 
-/* The XML declaration and an <svg> root of width x height pixels. */
-void svg_begin(FILE *f, double width, double height);
+/*
+ * The XML declaration and an SVG 1.1 <svg> root of width x height
+ * pixels, with title (escaped) as the document's <title>.
+ */
+void svg_begin(FILE *f, double width, double height, const char *title);
 
 /* Close the root. */
 void svg_end(FILE *f);

@@ -229,6 +229,25 @@ run "$PM" plot -o "$TMP/no/such/dir/x.svg" "$TMP/beh.take"
 grep -q "no/such/dir/x.svg" "$TMP/err" && [ ! -e "$TMP/no" ] && ok ||
     fail "$(cat "$TMP/err")"
 
+# SVG 1.1 as its DTD has it (Debian: w3c-sgml-lib, which CI installs),
+# with a title naming what each panel shows.
+begin plot-valid-svg-1.1-with-title
+dtd=/usr/share/xml/w3c-sgml-lib/schema/dtd/REC-SVG11-20110816/svg11.dtd
+"$PM" plot -o "$TMP/v1.svg" "$TMP/beh.take" 2>"$TMP/err" &&
+"$PM" plot --synth "$TMP/beh.take" -o "$TMP/v2.svg" "$TMP/in.take" \
+    2>>"$TMP/err"
+rc=$?
+title=$(xp "$TMP/v2.svg" "string(/$(el svg)/$(el title))")
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif [ ! -f "$dtd" ]; then
+	echo "[  SKIPPED ] $case_name: no $dtd (apt-get install w3c-sgml-lib)"
+elif ! xmllint --noout --nonet --dtdvalid "$dtd" "$TMP/v1.svg" \
+    "$TMP/v2.svg" 2>"$TMP/valid"; then
+	fail "not SVG 1.1: $(head -n 3 "$TMP/valid")"
+elif [ "$title" != "demonstrated: $TMP/beh.take; synthesised along $TMP/in.take" ]
+then fail "title '$title'"
+else ok; fi
+
 begin plot-usage-errors-exit-2
 bad=
 for args in "" "a b" "--bogus $TMP/beh.take" "--ticks 0 $TMP/beh.take" \
