@@ -135,7 +135,16 @@ cmd_args_next(struct cmd_args *p)
 		return CMD_ARGS_EXIT;
 	}
 	if (c == VAL_VERSION || c == 'V') {
-		printf("puppetmaster %s\n", PACKAGE_VERSION);
+		/* As GNU programs say it; the licence is COPYING's. */
+		printf("puppetmaster %s\n"
+		    "Copyright (c) 2026 the Puppet Master authors.\n"
+		    "License ISC: the ISC licence, in the file COPYING.\n"
+		    "This is free software: you are free to change and "
+		    "redistribute it.\n"
+		    "There is NO WARRANTY, to the extent permitted by law.\n",
+		    PACKAGE_VERSION);
+		if (PM_HOMEPAGE[0] != '\0')
+			printf("Home page: %s\n", PM_HOMEPAGE);
 		return CMD_ARGS_EXIT;
 	}
 	o = option_of(p, c);

@@ -17,6 +17,19 @@ run "$PM" --version
 [ $rc -eq 0 ] && grep -q '^puppetmaster [0-9]' "$TMP/out" && ok ||
     fail "--version: rc $rc, '$(cat "$TMP/out")'"
 
+# The licence as GNU programs print it, the holder as COPYING names it.
+begin version-names-the-licence
+run "$PM" --version
+holder=$(sed -n 's/^Copyright (c) [0-9]* //p' "$TOP_SRCDIR/COPYING")
+if [ $rc -ne 0 ]; then fail "rc $rc"
+elif ! sed -n 2p "$TMP/out" | grep -qF "Copyright (c) 2026 $holder."; then
+	fail "no copyright line naming '$holder': $(sed -n 2p "$TMP/out")"
+elif ! grep -q '^License ISC: ' "$TMP/out" ||
+    ! grep -q '^There is NO WARRANTY, to the extent permitted by law\.$' \
+    "$TMP/out"; then
+	fail "no licence lines: $(cat "$TMP/out")"
+else ok; fi
+
 # --help and --version anywhere, for the interface and each command.
 begin help-anywhere
 bad=
