@@ -1,12 +1,13 @@
 #!/bin/sh
 # SPDX-License-Identifier: ISC
 # abi-check.sh [BUILD] - libpuppetmaster's interface against the last
-# release's, with abidiff (Debian: abigail-tools).  The release is the
-# tag v0.7.0 or, with no tag, the commit whose NEWS first says 0.7.0;
-# its library is built from a copy of that commit (git archive: no tag,
-# branch or worktree is made).  BUILD is a built tree of this one (the
-# source tree by default).  It fails when the change is not what the
-# -version-info of configure.ac announces, by libtool's rules:
+# release's, with abidiff (Debian: abigail-tools).  The release is NEWS'
+# newest dated heading (0.7.0): its tag (v0.7.0) or, with no tag, the
+# commit whose NEWS first says it; its library is built from a copy of
+# that commit (git archive: no tag, branch or worktree is made).  BUILD
+# is a built tree of this one (by default the current folder).  It fails
+# when the change is not what the -version-info of configure.ac
+# announces, by libtool's rules:
 #
 #	no change			anything
 #	a compatible change (added)	current up
@@ -16,14 +17,15 @@
 # and it checks itself: the same change judged under the release's own
 # version-info must fail.
 set -eu
+build=$(cd "${1:-.}" && pwd)
 cd "$(dirname "$0")/.."
 
-RELEASE=0.7.0
-build=$(cd "${1:-.}" && pwd)
+RELEASE=$(sed -n 's/^\([0-9][0-9.]*\) ([0-9-]*)$/\1/p' NEWS | head -n 1)
 work=${TMPDIR:-/tmp}/pm-abi.$$
 trap 'rm -rf "$work"' EXIT
 
 die() { echo "abi-check: $*" >&2; exit 1; }
+[ -n "$RELEASE" ] || die "NEWS names no release"
 command -v abidiff >/dev/null 2>&1 ||
     die "abidiff not found (Debian: apt-get install abigail-tools)"
 new_so=$build/.libs/libpuppetmaster.so
@@ -32,7 +34,7 @@ new_so=$build/.libs/libpuppetmaster.so
 if git rev-parse -q --verify "refs/tags/v$RELEASE" >/dev/null; then
 	base=v$RELEASE
 else
-	base=$(git log --reverse --format=%H -G"^$RELEASE \(" -- NEWS |
+	base=$(git log --reverse --format=%H -G"^$RELEASE [(]" -- NEWS |
 	    head -n 1)
 	[ -n "$base" ] || die "no tag v$RELEASE and no commit of NEWS names $RELEASE"
 fi
