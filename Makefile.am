@@ -103,8 +103,11 @@ puppetmaster_LDADD = libpmui.a libpmcore.a libpuppetmaster.la $(LIBM) \
 # build tree holds the real program, not a libtool wrapper script, and
 # the tests time and signal the program itself.  That it needs nothing
 # but the public API is checked by linking the same objects against the
-# shared library, whose only symbols are the public ones.
+# shared library, whose only symbols are the public ones.  configure
+# --enable-shared-program links it to that shared library instead.
+if !SHARED_PROGRAM
 puppetmaster_LDFLAGS = -static
+endif
 check_PROGRAMS = tests/puppetmaster-shared
 tests_puppetmaster_shared_SOURCES =
 tests_puppetmaster_shared_LDADD = src/puppetmaster-main.$(OBJEXT) \
@@ -119,6 +122,29 @@ dist_doc_DATA = README.md NEWS COPYING docs/design.md docs/fidelity.md \
 # The manuals: configure writes the version, date and data directory in.
 man_MANS = man/puppetmaster.1 man/puppetmaster-take.5 man/puppetmaster.3
 
+# A page per function (man pm_synth_step), made from puppetmaster.h's
+# own comments by tools/man-functions.sh, installed beside puppetmaster(3);
+# a function declared with others is a link to their page.
+MAN_FUNCTIONS = sh $(srcdir)/tools/man-functions.sh
+PM_HEADER = $(srcdir)/src/engine/puppetmaster.h
+man/functions.stamp: $(srcdir)/src/engine/puppetmaster.h \
+    $(srcdir)/tools/man-functions.sh
+	$(AM_V_GEN)rm -rf man/functions && \
+	$(MAN_FUNCTIONS) $(PM_HEADER) man/functions $(VERSION) $(PM_DATE) && \
+	touch $@
+all-local: man/functions.stamp
+install-data-local: man/functions.stamp
+	$(MKDIR_P) '$(DESTDIR)$(man3dir)'
+	for f in man/functions/*.3; do \
+	    if test -h "$$f"; then \
+		ln -sf "`readlink "$$f"`" '$(DESTDIR)$(man3dir)'/`basename "$$f"`; \
+	    else $(INSTALL_DATA) "$$f" '$(DESTDIR)$(man3dir)'; fi; \
+	done
+uninstall-local:
+	for f in `$(MAN_FUNCTIONS) --list $(PM_HEADER)`; do \
+	    rm -f '$(DESTDIR)$(man3dir)'/"$$f"; \
+	done
+
 # Tests: cmocka programs and shell scripts, judged by exit code (0 pass,
 # 77 skip), each under a timeout.
 TEST_EXTENSIONS = .sh
@@ -131,8 +157,10 @@ AM_TESTS_ENVIRONMENT = \
 	PUPPETMASTER_DATADIR='$(abs_top_srcdir)/data'; \
 	MAKE='$(MAKE)'; CC='$(CC)'; CFLAGS='$(CFLAGS)'; \
 	CXX='$(CXX)'; CXXFLAGS='$(CXXFLAGS)'; \
+	LIBPUPPETMASTER_SONAME='$(LIBPUPPETMASTER_SONAME)'; \
+	PM_SHARED_PROGRAM='$(PM_SHARED_PROGRAM)'; \
 	export PUPPETMASTER TOP_SRCDIR TOP_BUILDDIR PUPPETMASTER_DATADIR \
-	MAKE CC CFLAGS CXX CXXFLAGS;
+	MAKE CC CFLAGS CXX CXXFLAGS LIBPUPPETMASTER_SONAME PM_SHARED_PROGRAM;
 
 # The longest first (ui.sh and the live ones mostly wait on the
 # terminal), so that make -j starts them at once instead of ending on
@@ -354,7 +382,8 @@ fuzz:
 EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tests/lib.sh tests/ui-lib.sh tests/tuio-oscsend.sh tests/tuio-live.sh \
 	tools/setup.sh tools/bandwidth.sh tools/gpiod2-check.sh \
-	tools/bump-version.sh \
+	tools/bump-version.sh tools/buildd-check.sh tools/abi-check.sh \
+	tools/shared-program-check.sh tools/man-functions.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
 	tools/fidelity-panel.sh .ci/run \
 	data/README.md docs/notes \
@@ -378,4 +407,4 @@ fidelity: tests/fidelity
 
 CLEANFILES += tests/*.tmp tests/fuzz-take-libfuzzer
 clean-local:
-	rm -rf tests/out
+	rm -rf tests/out man/functions man/functions.stamp

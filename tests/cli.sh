@@ -17,6 +17,19 @@ run "$PM" --version
 [ $rc -eq 0 ] && grep -q '^puppetmaster [0-9]' "$TMP/out" && ok ||
     fail "--version: rc $rc, '$(cat "$TMP/out")'"
 
+# The licence as GNU programs print it, the holder as COPYING names it.
+begin version-names-the-licence
+run "$PM" --version
+holder=$(sed -n 's/^Copyright (c) [0-9]* //p' "$TOP_SRCDIR/COPYING")
+if [ $rc -ne 0 ]; then fail "rc $rc"
+elif ! sed -n 2p "$TMP/out" | grep -qF "Copyright (c) 2026 $holder."; then
+	fail "no copyright line naming '$holder': $(sed -n 2p "$TMP/out")"
+elif ! grep -q '^License ISC: ' "$TMP/out" ||
+    ! grep -q '^There is NO WARRANTY, to the extent permitted by law\.$' \
+    "$TMP/out"; then
+	fail "no licence lines: $(cat "$TMP/out")"
+else ok; fi
+
 # --help and --version anywhere, for the interface and each command.
 begin help-anywhere
 bad=
@@ -76,8 +89,9 @@ grep -q "nodata/walk.take: No such" "$TMP/err" ||
 [ -z "$bad" ] && ok || fail "$bad"
 
 # A missing take file (a path) is still bad input, not a usage error.
+# Said before anything about the takes folder: a buildd has no home.
 begin missing-behaviour-file-exit-1
-run "$PM" "$TMP/none.take"
+run env -u XDG_DATA_HOME HOME="$TMP/nohome" "$PM" "$TMP/none.take"
 [ $rc -eq 1 ] && grep -q 'none.take' "$TMP/err" && ok ||
     fail "rc $rc: $(cat "$TMP/err")"
 
