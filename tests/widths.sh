@@ -5,7 +5,14 @@
 # COLUMNS=80 (a UTF-8 character a column), and info at a narrower width.
 . "${TOP_SRCDIR:?}/tests/lib.sh"
 
-DATA=${PUPPETMASTER_DATADIR:-$TOP_SRCDIR/data}
+# The takes under short names in a folder of the test's own: a path is
+# one word, which no width can break, and a build's folder (make
+# distcheck's is 60 columns deep) is not the program's to fit.
+mkdir -p "$TMP/d"
+cp "${PUPPETMASTER_DATADIR:-$TOP_SRCDIR/data}"/*.take "$TMP/d/"
+cd "$TMP/d" || exit 1
+DATA=.
+export PUPPETMASTER_DATADIR="$TMP/d"
 mkdir -p "$TMP/home" "$TMP/xdg"
 export HOME="$TMP/home" XDG_DATA_HOME="$TMP/xdg" XDG_CONFIG_HOME="$TMP/xdg"
 export LC_ALL=C.UTF-8 TZ=UTC TERM=dumb COLUMNS=80
