@@ -146,7 +146,7 @@ struct pm_policy_live {
 	long cap, count;
 	struct pm_pose *m, *r;		/* rings of cap poses */
 	long src;			/* row played last, -1 none */
-	double lx, ly;			/* the wanted look, eased */
+	double lx, ly;			/* the look's offset, eased */
 };
 
 struct pm_behavior;

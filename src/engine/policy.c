@@ -287,6 +287,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	const struct pm_policy *t = &b->pol;
 	int h = t->span;
 	double s[F_COUNT], dx, dy, a, want, turn, step, along, dist, ease;
+	double base, off;
 	float q[F_COUNT];
 	const float *act;
 	struct pm_pose out = *r;
@@ -318,13 +319,24 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	out.y = r->y + dy;
 	step = sqrt(dx * dx + dy * dy);
 
-	/* The look as the demonstration held it, turning no faster. */
-	if (b->look_mode == PM_LOOK_BEARING)
-		want = atan2(m->y - out.y, m->x - out.x) + act[PM_POLICY_BEAR];
-	else if (step > b->still_step)
-		want = atan2(dy, dx) + act[PM_POLICY_NLOOK];
-	else
-		want = m->dir + act[PM_POLICY_RLOOK];
+	/*
+	 * The look as the demonstration held it, turning no faster: the
+	 * row's offset from its frame (the way to the main character, the
+	 * heading, or the main's look), eased, on the live frame.  Easing
+	 * the whole look made it lag a frame that turns (a close follower's
+	 * bearing): panel 2000's first 12 sets 1.271 eased whole, 1.221
+	 * the offset alone (follower 0.138, 0.115).
+	 */
+	if (b->look_mode == PM_LOOK_BEARING) {
+		base = atan2(m->y - out.y, m->x - out.x);
+		off = act[PM_POLICY_BEAR];
+	} else if (step > b->still_step) {
+		base = atan2(dy, dx);
+		off = act[PM_POLICY_NLOOK];
+	} else {
+		base = m->dir;
+		off = act[PM_POLICY_RLOOK];
+	}
 	/*
 	 * Eased: each source's look is its own, and a change of source
 	 * turned the look by a flick (look jitter 1.2-3.1 times the
@@ -332,10 +344,11 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	 */
 	ease = l->lx == 0 && l->ly == 0 ? 1 :
 	    1 - exp(-1 / (PM_POLICY_LOOK_EASE * b->p.rate));
-	l->lx += ease * (cos(want) - l->lx);
-	l->ly += ease * (sin(want) - l->ly);
+	l->lx += ease * (cos(off) - l->lx);
+	l->ly += ease * (sin(off) - l->ly);
 	if (l->lx * l->lx + l->ly * l->ly > 1e-12)
-		want = atan2(l->ly, l->lx);
+		off = atan2(l->ly, l->lx);
+	want = base + off;
 	turn = pm_wrap(want - r->dir);
 	if (turn > b->turn_step)
 		turn = b->turn_step;
