@@ -146,7 +146,10 @@ struct pm_policy_live {
 	long cap, count;
 	struct pm_pose *m, *r;		/* rings of cap poses */
 	long src;			/* row played last, -1 none */
-	double lx, ly;			/* the look's offset, eased */
+	double lx, ly;			/* the look (its offset), eased */
+	double be, bv;			/* the bearing, filtered, and its turn */
+	double ox, oy;			/* the step's offset, fading */
+	double next_ox, next_oy;	/* this step's, until committed */
 };
 
 struct pm_behavior;

@@ -65,6 +65,17 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
 /* s: the time constant the wanted look eases with. */
 #define PM_POLICY_LOOK_EASE	0.05
 
+/*
+ * The bearing to the main character a look towards it is put on, in a
+ * filter that follows a steady turn without lag (alpha-beta): a share
+ * of each step's surprise goes into the bearing, and of that a share
+ * into its turn a step.  Unfiltered, the reactor's own tremor shook the
+ * bully's look (look jitter 1.44 times its puppeteer's on the selection
+ * paths, 0.91 filtered, the scores the same).
+ */
+#define PM_POLICY_BEAR_GAIN	0.3
+#define PM_POLICY_TURN_GAIN	0.05
+
 /* Rows of the span, at least 1. */
 static int
 span_rows(double rate)
@@ -208,6 +219,8 @@ pm_policy_live_init(struct pm_policy_live *l, const struct pm_behavior *b)
 	l->count = 0;
 	l->src = -1;
 	l->lx = l->ly = 0;
+	l->ox = l->oy = l->next_ox = l->next_oy = 0;
+	l->be = l->bv = 0;
 	l->m = malloc((size_t)l->cap * sizeof *l->m);
 	l->r = malloc((size_t)l->cap * sizeof *l->r);
 	return l->m == NULL || l->r == NULL ? -1 : 0;
@@ -280,6 +293,36 @@ choose(const struct pm_policy *t, long last, const float *q)
 	return j;
 }
 
+/*
+ * Inertialization of the step (d_x, d_y) row j gives, r the reactor's
+ * last pose: at a change of source the offset from the last step to
+ * this one is kept, then fades with half-life params.policy_inertia,
+ * so the new source's motion comes in without a kick in acceleration
+ * and without the lag of a blend (a blend of a tenth of a second made
+ * every kind sluggish).
+ */
+static void
+inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
+    const struct pm_pose *r, double *d_x, double *d_y)
+{
+	const struct pm_pose *p = ring_back(l, l->r, 1);
+	double hl = b->p.policy_inertia, fade;
+
+	l->next_ox = l->next_oy = 0;
+	if (hl <= 0 || l->count < 2)
+		return;
+	if (j != l->src + 1) {
+		l->next_ox = (r->x - p->x) - *d_x;
+		l->next_oy = (r->y - p->y) - *d_y;
+	} else {
+		fade = exp(-log(2) / (hl * b->p.rate));
+		l->next_ox = l->ox * fade;
+		l->next_oy = l->oy * fade;
+	}
+	*d_x += l->next_ox;
+	*d_y += l->next_oy;
+}
+
 struct pm_pose
 pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
     const struct pm_pose *m, const struct pm_pose *r, long *src)
@@ -315,27 +358,39 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	    act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR + dist);
 	dx = cos(a) * along - sin(a) * act[PM_POLICY_LEFT];
 	dy = sin(a) * along + cos(a) * act[PM_POLICY_LEFT];
+	inertia(l, b, j, r, &dx, &dy);
 	out.x = r->x + dx;
 	out.y = r->y + dy;
 	step = sqrt(dx * dx + dy * dy);
 
 	/*
-	 * The look as the demonstration held it, turning no faster: the
-	 * row's offset from its frame (the way to the main character, the
-	 * heading, or the main's look), eased, on the live frame.  Easing
-	 * the whole look made it lag a frame that turns (a close follower's
-	 * bearing): panel 2000's first 12 sets 1.271 eased whole, 1.221
-	 * the offset alone (follower 0.138, 0.115).
+	 * The look as the demonstration held it, turning no faster.  Held
+	 * towards the main character, the row's offset from that bearing
+	 * is eased and put on the live bearing, filtered: easing the whole look made
+	 * it lag a bearing that turns (a close follower's; panel 2000's
+	 * first 12 sets 1.271 eased whole, 1.221 the offset alone, follower
+	 * 0.138, 0.115).  Along the walk or the main's look, the whole look
+	 * is eased: the step's heading shakes with the demonstrator's
+	 * tremor (the circler's look jitter 10 times its puppeteer's with
+	 * the offset alone eased).
 	 */
 	if (b->look_mode == PM_LOOK_BEARING) {
 		base = atan2(m->y - out.y, m->x - out.x);
+		if (l->lx == 0 && l->ly == 0) {
+			l->be = base;
+			l->bv = 0;
+		} else {
+			double pred = l->be + l->bv, e = pm_wrap(base - pred);
+
+			l->be = pm_wrap(pred + PM_POLICY_BEAR_GAIN * e);
+			l->bv += PM_POLICY_TURN_GAIN * e;
+		}
+		base = l->be;
 		off = act[PM_POLICY_BEAR];
-	} else if (step > b->still_step) {
-		base = atan2(dy, dx);
-		off = act[PM_POLICY_NLOOK];
 	} else {
-		base = m->dir;
-		off = act[PM_POLICY_RLOOK];
+		base = 0;
+		off = step > b->still_step ? atan2(dy, dx) +
+		    act[PM_POLICY_NLOOK] : m->dir + act[PM_POLICY_RLOOK];
 	}
 	/*
 	 * Eased: each source's look is its own, and a change of source
@@ -368,4 +423,6 @@ pm_policy_commit(struct pm_policy_live *l, const struct pm_pose *m,
 	l->r[slot] = *r;
 	l->count++;
 	l->src = src;
+	l->ox = l->next_ox;
+	l->oy = l->next_oy;
 }

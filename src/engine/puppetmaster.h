@@ -243,6 +243,10 @@ struct pm_params {
 				   step, and its source plays on while it
 				   stays near the nearest; the matching's
 				   parameters are then unused */
+	double policy_inertia;	/* s: at a change of the policy's source,
+				   the step keeps the last one's velocity
+				   and the difference fades with this
+				   half-life (inertialization); 0 = off */
 };
 
 /*
