@@ -95,7 +95,7 @@ static const struct pm_param_info params[] = {
 	    "s: a jump to a near world-kept target enters where it goes on; 0 off"),
 	I(policy, 0, 0, 0, 1,
 	    "0 matches windows (the paper); 1 plays the learnt policy's nearest state"),
-	D(policy_inertia, 0, 0, 0, 1,
+	D(policy_inertia, 0.02, 0, 0, 1,
 	    "s: half-life the policy's change of step fades in at a change of source; 0 off"),
 };
 
