@@ -223,6 +223,66 @@ test_deterministic(void **state)
 	free(m);
 }
 
+/* Mean size of the second difference of the positions, from row from. */
+static double
+path_jerk(const struct pm_pose *r, size_t from, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = from + 1; i + 1 < n; i++)
+		sum += hypot(r[i + 1].x - 2 * r[i].x + r[i - 1].x,
+		    r[i + 1].y - 2 * r[i].y + r[i - 1].y);
+	return sum / (double)(n - from - 2);
+}
+
+/*
+ * A follower shown by a demonstrator without tremor, played on a new
+ * path: where the policy changes the row it plays, the step must not
+ * kick (inertialization), so its path is about as smooth as the
+ * demonstrator's own on that path.  Playing each row's step as it is,
+ * the follower's path jerk was 1.3 to 1.5 times its puppeteer's.
+ */
+static void
+test_smooth_at_a_change_of_source(void **state)
+{
+	size_t n = (size_t)(TRAIN_S * RATE), from = (size_t)(WARM_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
+	struct pm_pose *e = malloc(n * sizeof *e);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_step_info info;
+	struct pm_params p;
+	double ratio;
+
+	(void)state;
+	assert_non_null(m);
+	assert_non_null(r);
+	assert_non_null(e);
+	assert_int_equal(puppeteer_set_tremor(0), 0);
+	pm_params_default(&p);
+	p.policy = 1;
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
+	puppeteer_react(PUP_FOLLOWER, m, n, RATE, NULL, 10001, r);
+	assert_int_equal(pm_behavior_new(&b, m, r, n, &p), PM_OK);
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 310);
+	puppeteer_react(PUP_FOLLOWER, m, n, RATE, NULL, 10011, r);
+	assert_int_equal(pm_synth_new(&s, b, NULL), PM_OK);
+	for (size_t i = 0; i < n; i++)
+		pm_synth_step(s, &m[i], &e[i], &info);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	assert_int_equal(puppeteer_set_tremor(1), 0);
+	ratio = path_jerk(e, from, n) / path_jerk(r, from, n);
+	print_message("path jerk %.2f times the demonstrator's\n", ratio);
+	assert_true(ratio < 1.2);
+	/* And it followed: a reactor that stood still would be smooth. */
+	assert_true(hypot(e[n - 1].x - m[n - 1].x, e[n - 1].y - m[n - 1].y) <
+	    30);
+	free(m);
+	free(r);
+	free(e);
+}
+
 int
 main(void)
 {
@@ -230,6 +290,7 @@ main(void)
 		cmocka_unit_test(test_flees_when_approached),
 		cmocka_unit_test(test_keeps_its_distance),
 		cmocka_unit_test(test_deterministic),
+		cmocka_unit_test(test_smooth_at_a_change_of_source),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);
