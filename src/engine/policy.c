@@ -295,15 +295,16 @@ choose(const struct pm_policy *t, long last, const float *q)
 
 /*
  * Inertialization of the step (d_x, d_y) row j gives, r the reactor's
- * last pose: at a change of source the offset from the last step to
- * this one is kept, then fades with half-life params.policy_inertia,
+ * last pose, into l->next_ox, next_oy: the offset to add to it.  At a
+ * change of source the offset from the last step to this one is kept,
+ * then fades with half-life params.policy_inertia,
  * so the new source's motion comes in without a kick in acceleration
  * and without the lag of a blend (a blend of a tenth of a second made
  * every kind sluggish).
  */
 static void
 inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
-    const struct pm_pose *r, double *d_x, double *d_y)
+    const struct pm_pose *r, double d_x, double d_y)
 {
 	const struct pm_pose *p = ring_back(l, l->r, 1);
 	double hl = b->p.policy_inertia, fade;
@@ -312,15 +313,13 @@ inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
 	if (hl <= 0 || l->count < 2)
 		return;
 	if (j != l->src + 1) {
-		l->next_ox = (r->x - p->x) - *d_x;
-		l->next_oy = (r->y - p->y) - *d_y;
+		l->next_ox = (r->x - p->x) - d_x;
+		l->next_oy = (r->y - p->y) - d_y;
 	} else {
 		fade = exp(-log(2) / (hl * b->p.rate));
 		l->next_ox = l->ox * fade;
 		l->next_oy = l->oy * fade;
 	}
-	*d_x += l->next_ox;
-	*d_y += l->next_oy;
 }
 
 struct pm_pose
@@ -358,9 +357,10 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	    act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR + dist);
 	dx = cos(a) * along - sin(a) * act[PM_POLICY_LEFT];
 	dy = sin(a) * along + cos(a) * act[PM_POLICY_LEFT];
-	inertia(l, b, j, r, &dx, &dy);
-	out.x = r->x + dx;
-	out.y = r->y + dy;
+	/* The look below goes by the row's own step, not the eased one. */
+	inertia(l, b, j, r, dx, dy);
+	out.x = r->x + dx + l->next_ox;
+	out.y = r->y + dy + l->next_oy;
 	step = sqrt(dx * dx + dy * dy);
 
 	/*
