@@ -62,8 +62,15 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
 #define PM_POLICY_PULL		4.0
 #define PM_POLICY_NEAR		8.0	/* units */
 
-/* s: the time constant the wanted look eases with. */
+/*
+ * s: the time constant the wanted look eases with; a look along the
+ * walk takes the step's heading, which shakes with the demonstrator's
+ * tremor, and eases longer (at 0.05 s the circler's look jittered 1.58
+ * times its puppeteer's on the tuning paths, 0.91 at 0.08 s; the
+ * selection paths' sum the same, 1.486 and 1.487).
+ */
 #define PM_POLICY_LOOK_EASE	0.05
+#define PM_POLICY_WALK_EASE	0.08
 
 /*
  * The bearing to the main character a look towards it is put on, in a
@@ -398,7 +405,8 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	 * puppeteers' on the selection paths; 0.3-1.2 eased).
 	 */
 	ease = l->lx == 0 && l->ly == 0 ? 1 :
-	    1 - exp(-1 / (PM_POLICY_LOOK_EASE * b->p.rate));
+	    1 - exp(-1 / ((b->look_mode == PM_LOOK_BEARING ?
+	    PM_POLICY_LOOK_EASE : PM_POLICY_WALK_EASE) * b->p.rate));
 	l->lx += ease * (cos(off) - l->lx);
 	l->ly += ease * (sin(off) - l->ly);
 	if (l->lx * l->lx + l->ly * l->ly > 1e-12)
