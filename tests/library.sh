@@ -74,8 +74,10 @@ main(void)
 	return 0;
 }
 EOF
-if ! ${CC:-cc} -I"$TOP_SRCDIR/src/engine" -o "$TMP/newer" "$TMP/newer.c" \
-    "$SO" >"$TMP/cc-err" 2>&1; then
+# With the build's flags: a sanitizer's library wants its runtime.
+# shellcheck disable=SC2086
+if ! ${CC:-cc} ${CFLAGS:-} -I"$TOP_SRCDIR/src/engine" -o "$TMP/newer" \
+    "$TMP/newer.c" "$SO" >"$TMP/cc-err" 2>&1; then
 	fail "cc: $(head -n 3 "$TMP/cc-err")"
 else
 	LD_LIBRARY_PATH=$(dirname "$SO") run "$TMP/newer"
