@@ -35,6 +35,8 @@
 #define TUIO_OUT_SOURCE	"puppetmaster"
 #define TUIO_OUT_CHARS	(1 + 9)		/* main and the reactors */
 #define TUIO_OUT_PATH	"/tuio/2Dobj"
+/* M_PI is XSI, not C11 nor POSIX.1-2008 alone. */
+#define TUIO_TWO_PI	6.28318530717958647692
 
 struct tuio_out {
 	struct output_udp u;
@@ -80,12 +82,12 @@ static struct pm_pose
 normalised(const struct output *out, const struct pm_pose *p)
 {
 	struct pm_pose n = { fraction(p->x, out->stage_w),
-	    1 - fraction(p->y, out->stage_h), fmod(-p->dir, 2 * M_PI) };
+	    1 - fraction(p->y, out->stage_h), fmod(-p->dir, TUIO_TWO_PI) };
 
 	/* Not -0, nor 2 pi from a tiny negative rounded up. */
 	if (n.dir < 0)
-		n.dir += 2 * M_PI;
-	if (!(n.dir > 0) || n.dir >= 2 * M_PI)
+		n.dir += TUIO_TWO_PI;
+	if (!(n.dir > 0) || n.dir >= TUIO_TWO_PI)
 		n.dir = 0;
 	return n;
 }
@@ -101,8 +103,8 @@ add_set(lo_bundle b, struct output *out, struct tuio_out *t, int i,
 	if (t->seen[i]) {
 		vx = (n->x - t->last[i].x) * out->rate;
 		vy = (n->y - t->last[i].y) * out->rate;
-		va = remainder(n->dir - t->last[i].dir, 2 * M_PI) /
-		    (2 * M_PI) * out->rate;
+		va = remainder(n->dir - t->last[i].dir, TUIO_TWO_PI) /
+		    TUIO_TWO_PI * out->rate;
 	}
 	lo_message_add_string(m, "set");
 	lo_message_add_int32(m, i + 1);		/* session id */
