@@ -19,9 +19,7 @@ fresh() {
 
 # record_both: a simultaneous recording, left under review.
 record_both() {
-	keys r
-	keys Tab
-	wait_for 'ready \(simultaneous\)' || fail "simultaneous"
+	record_simultaneous
 	keys Space
 	wait_for 'recording both' || fail "recording"
 	press d 40

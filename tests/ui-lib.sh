@@ -84,6 +84,14 @@ wait_stage() {
 
 keys() { T send-keys -t pm "$@"; }
 
+# record_simultaneous: from PLAY into the record panel, switched to
+# recording both characters at once, ready for Space.
+record_simultaneous() {
+	keys r
+	keys Tab
+	wait_for 'ready \(simultaneous\)' || fail "not simultaneous"
+}
+
 # press KEY N: N presses, as a held key repeats (about 30 a second).
 press() {
 	i=0

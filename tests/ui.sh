@@ -113,9 +113,7 @@ begin sighup-keeps-recording
 rm -rf "$TAKES"
 start -- --ascii
 wait_for 'PLAY' || fail "start"
-keys r
-keys Tab
-wait_for 'ready \(simultaneous\)' || fail "simultaneous"
+record_simultaneous
 keys Space
 wait_for 'recording both' || fail "recording"
 press d 40
@@ -357,8 +355,7 @@ begin two-in-a-cell-shown
 mkfifo "$TMP/cell-fifo"
 start -- --ascii --input "lines:path=$TMP/cell-fifo,keep"
 wait_for 'PLAY' || fail start
-keys r Tab
-wait_for 'ready \(simultaneous\)' || fail "not simultaneous"
+record_simultaneous
 exec 7<>"$TMP/cell-fifo"
 echo "main 30 20 0" >&7
 echo "reactor 30 20 3" >&7
