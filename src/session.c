@@ -137,6 +137,8 @@ session_show(struct session *s, const struct pm_pose *main,
 	    .reactor = all, .reactor_lost = s->lost[1] };
 	const char *said = NULL;
 
+	if (s->nout == 0)
+		return NULL;	/* the common case: no frame to build a tick */
 	if (reactor != NULL) {
 		all[f.nreactors++] = *reactor;
 		for (size_t i = 0; i < nmore &&
