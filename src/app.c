@@ -843,7 +843,6 @@ prompt_done(struct app *a)
 	const struct store_entry *e = takes_panel_selected(&a->takes);
 	enum prompt_for what = a->prompt;
 	char err[PATH_MAX + 256], text[PATH_MAX];
-	struct stat st;
 	struct take t;
 	size_t n;
 
@@ -918,12 +917,7 @@ prompt_done(struct app *a)
 		trim_done(a, text[0] == 'y' || text[0] == 'Y');
 		break;
 	case PROMPT_LOAD:
-		/* Opening a FIFO would wait for a writer, a device forever. */
-		if (stat(text, &st) == 0 && !S_ISREG(st.st_mode)) {
-			app_say(a, "%s: not a regular file", text);
-			break;
-		}
-		err[0] = '\0';
+		/* take_read() refuses a FIFO or a device, never waiting. */
 		if (take_read(text, &t, err, sizeof err) != 0) {
 			app_say(a, "%s", err);
 			break;
@@ -954,7 +948,6 @@ load_selected(struct app *a, struct take *t)
 		app_say(a, "%s: n renames it", e->error);
 		return -1;
 	}
-	err[0] = '\0';
 	if (store_load_entry(a->store, e, t, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
