@@ -15,6 +15,7 @@
 
 #include "store.h"
 #include "errmsg.h"
+#include "regular-file.h"
 #include "clock.h"
 
 #include <sys/stat.h>
@@ -459,40 +460,6 @@ head_end(const char *buf, size_t n)
 }
 
 /*
- * Open path to read if it is a regular file: never waits on a FIFO that
- * took a listed take's place (it was a file when listed), and reads no
- * device.  NULL with a message in err otherwise.
- */
-static FILE *
-open_regular(const char *path, char *err, size_t errlen)
-{
-	struct stat st;
-	FILE *f;
-	int fd, flags;
-
-	if ((fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC)) == -1)
-		goto fail;
-	if (fstat(fd, &st) != 0)
-		goto fail;
-	if (!S_ISREG(st.st_mode)) {
-		close(fd);
-		set_error(err, errlen, "%s: not a regular file", path);
-		return NULL;
-	}
-	if ((flags = fcntl(fd, F_GETFL)) == -1 ||
-	    fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == -1 ||
-	    (f = fdopen(fd, "r")) == NULL)
-		goto fail;
-	return f;
-
-fail:
-	set_error(err, errlen, "%s: %s", path, strerror(errno));
-	if (fd != -1)
-		close(fd);
-	return NULL;
-}
-
-/*
  * What the list shows of a take without reading every row, so hundreds
  * of takes list at once: the metadata, header and first rows checked by
  * the reader itself, the rows counted by their lines.  A fault further
@@ -505,10 +472,13 @@ read_one(const struct store *s, struct store_entry *e)
 	struct take t;
 	size_t n, lines, bom;
 	int at_start = 1, rc = -1;
+	const char *why;
 	FILE *f, *head;
 
 	e->pending = 0;
-	f = open_regular(e->path, err, sizeof err);
+	/* Never waits on a FIFO that took a listed take's place. */
+	if ((f = regular_fopen(e->path, &why)) == NULL)
+		set_error(err, sizeof err, "%s: %s", e->path, why);
 	if (f != NULL) {
 		n = fread(buf, 1, sizeof buf, f);
 		/* An empty file reads as one blank line: "no header row". */
