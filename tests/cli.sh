@@ -208,6 +208,38 @@ run "$PM" synth --start 10,20,1.5 "$TMP/beh.take" "$TMP/in.take"
 r0=$(grep -v '^#' "$TMP/out" | sed -n 2p | cut -d, -f5-7)
 [ "$r0" = "10.0000,20.0000,1.50000" ] && ok || fail "first reactor pose '$r0'"
 
+# A start far from the training's first pose: the reactor eases in,
+# never faster than the demonstrator's top speed nor turning faster than
+# its top turn, over the first two seconds (it used to cross 3.4 units,
+# 137 units/s, on its first step).
+begin start-far-eases-in
+# top TAKE [SECONDS]: the reactor's top speed (units/s) and top turn
+# (rad/s) over the take's rows (its first SECONDS only if given).
+top() {
+	grep -v '^#' "$1" | awk -F, -v until="${2:-1e9}" '
+	$1 == "t" { next }
+	$1 > until { exit }
+	n++ > 0 {
+		v = sqrt(($5 - x) ^ 2 + ($6 - y) ^ 2) / ($1 - t)
+		d = $7 - dir
+		while (d > 3.14159265) d -= 6.28318531
+		while (d < -3.14159265) d += 6.28318531
+		w = (d < 0 ? -d : d) / ($1 - t)
+		if (v > sv) sv = v
+		if (w > sw) sw = w
+	}
+	{ t = $1; x = $5; y = $6; dir = $7 }
+	END { printf "%.2f %.2f\n", sv, sw }'
+}
+run "$PM" synth --start 5,55,-1.57 "$TOP_SRCDIR/data/stalker.take" \
+    "$TOP_SRCDIR/data/walk.take"
+demo=$(top "$TOP_SRCDIR/data/stalker.take")
+got=$(top "$TMP/out" 2)
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif echo "$got $demo" | awk '{ exit !($1 > $3 || $2 > $4) }'; then
+	fail "first 2 s: speed, turn $got; the demonstration's top $demo"
+else ok; fi
+
 # Without --start: the training's first relative pose, on the input's
 # first main pose (the same pose if both start alike).
 begin default-start-relative-to-training

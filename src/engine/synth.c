@@ -20,6 +20,10 @@ struct pm_synth {
 
 	int has_start;
 	struct pm_pose start;
+	int easing;			/* still easing in from the start */
+	double ease_top, ease_acc;	/* the demonstration's top step and
+					   top change of step */
+	double ease_last;		/* the last eased step's length */
 	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
 	struct pm_track tm, tr;
 
@@ -73,6 +77,26 @@ pm_synth_free(struct pm_synth *s)
 	free(s);
 }
 
+/*
+ * The demonstrator's top step and top change of step between rows: a
+ * reactor easing in from its start goes no faster and speeds up no
+ * faster than it ever did.
+ */
+static void
+ease_limits(struct pm_synth *s)
+{
+	const float *v = s->b->sit[PM_SIT_SPEED_R];
+
+	s->ease_top = s->ease_acc = 0;
+	for (size_t i = 0; i < s->b->n; i++) {
+		if (v[i] > s->ease_top)
+			s->ease_top = v[i];
+		if (i > 0 && fabs(v[i] - v[i - 1]) > s->ease_acc)
+			s->ease_acc = fabs(v[i] - v[i - 1]);
+	}
+	s->easing = s->ease_top > 0 && s->ease_acc > 0;
+}
+
 enum pm_error
 pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
     const struct pm_pose *start)
@@ -109,6 +133,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	if (start != NULL) {
 		s->has_start = 1;
 		s->start = pm_pose_scaled(start, 1 / b->units);
+		ease_limits(s);
 	}
 	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
 	s->last_g = -1;
@@ -116,6 +141,37 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	s->tm.frame_keep = b->frame_keep;
 	*out = s;
 	return PM_OK;
+}
+
+/*
+ * A start far from the training's first pose leaves the reactor far from
+ * every target, and catching up would cross the stage in a step: until
+ * a step needs no limit, it speeds up from standing at most by the
+ * demonstrator's top change of step, to at most its top step, and turns
+ * its look within its turn limit.
+ */
+static void
+ease_in(struct pm_synth *s, struct pm_pose *r)
+{
+	const struct pm_pose *now = &s->reactor_now;
+	double dx = r->x - now->x, dy = r->y - now->y;
+	double d = sqrt(dx * dx + dy * dy), turn = pm_wrap(r->dir - now->dir);
+	double cap = fmin(s->ease_top, s->ease_last + s->ease_acc);
+
+	if (d <= cap && fabs(turn) <= s->b->turn_step) {
+		s->easing = 0;
+		return;
+	}
+	if (d > cap) {
+		r->x = now->x + dx * cap / d;
+		r->y = now->y + dy * cap / d;
+		d = cap;
+	}
+	if (turn > s->b->turn_step)
+		r->dir = pm_wrap(now->dir + s->b->turn_step);
+	else if (turn < -s->b->turn_step)
+		r->dir = pm_wrap(now->dir - s->b->turn_step);
+	s->ease_last = d;
 }
 
 /* The first training pose of the reactor, moved to the main's first pose. */
@@ -469,6 +525,8 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 			    s->blend[BLEND_FWD].last, s->blend[BLEND_LEFT].last);
 		r = generate(s, src, &m);
 	}
+	if (s->easing && s->h.count > 0)
+		ease_in(s, &r);
 	s->pending_main = m;
 	s->pending_src = src;
 
