@@ -321,36 +321,6 @@ start_play(struct app *a)
 		app_say(a, "no behaviour yet: press r to record one");
 }
 
-/*
- * What behaviour b learnt from take t does, in a line: how far from you
- * it keeps and on which side, where it looks, and what it does when you
- * stop ("stalker: 8 units behind you, facing you, stays when you stop").
- */
-static void
-describe(char *buf, size_t len, const struct take *t,
-    const struct pm_behavior *b)
-{
-	double dist = 0, longest;
-	size_t front = 0;
-	const char *side;
-
-	for (size_t i = 0; i < t->n; i++) {
-		double dx = t->reactor[i].x - t->main[i].x,
-		    dy = t->reactor[i].y - t->main[i].y;
-
-		dist += sqrt(dx * dx + dy * dy);
-		front += dx * cos(t->main[i].dir) + dy * sin(t->main[i].dir) > 0;
-	}
-	dist /= t->n > 0 ? (double)t->n : 1;
-	/* Two thirds of the time on one side is that side. */
-	side = 3 * front > 2 * t->n ? "in front of you" : 3 * front < t->n ?
-	    "behind you" : "from you";
-	snprintf(buf, len, "%.40s: %.0f units %s, %s, %s", t->name, dist, side,
-	    pm_behavior_look_mode(b) == PM_LOOK_BEARING ? "facing you" :
-	    "looking where it goes", pm_behavior_stand_hold(b, &longest) ?
-	    "stays when you stop" : "moves on when you stop");
-}
-
 int
 app_activate(struct app *a, struct take *t, const char *name)
 {
@@ -389,7 +359,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 	if (a->active.name[0] == '\0')
 		snprintf(a->active.name, sizeof a->active.name, "%s", name);
 	a->active_tuned = a->active.tuned;
-	describe(a->about, sizeof a->about, &a->active, a->beh);
+	take_describe(a->about, sizeof a->about, &a->active, a->beh);
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
 	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,

@@ -186,11 +186,9 @@ print_standing(const struct pm_behavior *b)
 
 /* How the engine will take the reactor's look, as it decides on training. */
 static void
-print_look(const struct take *t)
+print_look(const struct pm_behavior *b)
 {
-	struct pm_behavior *b;
-
-	if (take_train(t, 0, &b) != PM_OK) {
+	if (b == NULL) {
 		printf("look:      (too short to train)\n");
 		return;
 	}
@@ -207,7 +205,6 @@ print_look(const struct take *t)
 	    "from the main's pace");
 	print_reaction(b);
 	print_standing(b);
-	pm_behavior_free(b);
 }
 
 /*
@@ -246,7 +243,9 @@ cmd_info(int argc, char **argv)
 	struct take_tuning tu;
 	struct speeds ms, rs;
 	struct cmd_args p;
+	struct pm_behavior *b = NULL;
 	const char *path;
+	char does[128];
 	unsigned flags = take_train_flags();
 	int c, ascii = 0;
 
@@ -275,6 +274,27 @@ cmd_info(int argc, char **argv)
 	printf("stage:     %g x %g\n", t.stage_w, t.stage_h);
 	printf("kind:      %s\n", t.reactor ? "behaviour (main and reactor)"
 	    : "input (main only)");
+	if (t.reactor != NULL) {
+		/* What synth and the interface will play. */
+		take_tune_untuned(&t, flags, &tu);
+		if (take_train(&t, 0, &b) != PM_OK)
+			b = NULL;
+	}
+	/*
+	 * As the interface's first screen says it, which names a nameless
+	 * take by its file.
+	 */
+	if (b != NULL) {
+		if (t.name[0] == '\0') {
+			const char *base = strrchr(path, '/');
+
+			snprintf(t.name, sizeof t.name, "%.*s",
+			    (int)strcspn(base ? base + 1 : path, "."),
+			    base ? base + 1 : path);
+		}
+		take_describe(does, sizeof does, &t, b);
+		cmd_wrapf(stdout, 11, "does:      %s", does);
+	}
 	printf("main:      speed mean %.2f, max %.2f units/s\n", ms.mean,
 	    ms.max);
 	if (t.reactor != NULL) {
@@ -294,12 +314,11 @@ cmd_info(int argc, char **argv)
 		    rs.mean, rs.max);
 		printf("distance:  mean %.2f, min %.2f, max %.2f units\n",
 		    dmean, dmin, dmax);
-		/* What synth and the interface will play. */
-		take_tune_untuned(&t, flags, &tu);
-		print_look(&t);
+		print_look(b);
 		print_params(&t, &tu);
 	}
 	print_sparklines(&t, !ascii && locale_utf8());
+	pm_behavior_free(b);
 	take_free(&t);
 	return 0;
 }

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * take-train.c - a take's parameters, its tuning when it chose none,
- * and the behaviour trained on it (take-train.h).
+ * the behaviour trained on it and what it does, in a line
+ * (take-train.h).
  */
 #ifdef HAVE_CONFIG_H
 #include "config.h"
@@ -9,6 +10,7 @@
 
 #include "take-train.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -144,4 +146,30 @@ enum pm_error
 take_train(const struct take *t, unsigned flags, struct pm_behavior **out)
 {
 	return take_train_tuned(t, flags, out, NULL);
+}
+
+/* What a behaviour does, in a line (take-train.h). */
+void
+take_describe(char *buf, size_t len, const struct take *t,
+    const struct pm_behavior *b)
+{
+	double dist = 0, longest;
+	size_t front = 0;
+	const char *side;
+
+	for (size_t i = 0; i < t->n; i++) {
+		double dx = t->reactor[i].x - t->main[i].x,
+		    dy = t->reactor[i].y - t->main[i].y;
+
+		dist += sqrt(dx * dx + dy * dy);
+		front += dx * cos(t->main[i].dir) + dy * sin(t->main[i].dir) > 0;
+	}
+	dist /= t->n > 0 ? (double)t->n : 1;
+	/* Two thirds of the time on one side is that side. */
+	side = 3 * front > 2 * t->n ? "in front of you" : 3 * front < t->n ?
+	    "behind you" : "from you";
+	snprintf(buf, len, "%.40s: %.0f units %s, %s, %s", t->name, dist, side,
+	    pm_behavior_look_mode(b) == PM_LOOK_BEARING ? "facing you" :
+	    "looking where it goes", pm_behavior_stand_hold(b, &longest) ?
+	    "stays when you stop" : "moves on when you stop");
 }

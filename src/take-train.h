@@ -87,4 +87,14 @@ void take_tune_untuned(struct take *t, unsigned flags,
 enum pm_error take_train_tuned(const struct take *t, unsigned flags,
     struct pm_behavior **out, struct take_tuning *tu);
 
+/*
+ * What behaviour b, trained on take t, does, in a line of at most len
+ * bytes in buf: how far from you it keeps and on which side, where it
+ * looks, and what it does when you stop ("stalker: 8 units behind you,
+ * facing you, stays when you stop").  The interface's first screen and
+ * puppetmaster info say it.
+ */
+void take_describe(char *buf, size_t len, const struct take *t,
+    const struct pm_behavior *b);
+
 #endif

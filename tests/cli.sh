@@ -271,6 +271,23 @@ elif ! grep '^reaction:' "$TMP/out" | awk '{ exit !($2 >= 0 &&
 	fail "a follower's reaction: $(grep '^reaction' "$TMP/out")"
 else ok; fi
 
+# info says what the behaviour does in the line the interface's first
+# screen shows (puppetmaster(1)'s example), naming a nameless take by
+# its file.
+begin info-says-what-it-does
+run "$PM" info "$TOP_SRCDIR/data/stalker.take"
+grep -v '^# name:' "$TOP_SRCDIR/data/stalker.take" >"$TMP/nameless.take"
+"$PM" info "$TMP/nameless.take" >"$TMP/nameless.out" 2>&1
+want='stalker: 8 units behind you, facing you, stays when you stop'
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -qxF "does:      $want" "$TMP/out"; then
+	fail "no 'does:      $want' in: $(head -9 "$TMP/out")"
+elif ! grep -qxF "does:      nameless: ${want#stalker: }" "$TMP/nameless.out"
+then fail "a nameless take: $(grep '^does' "$TMP/nameless.out")"
+elif ! grep -qF "\"$want\"" "$TOP_SRCDIR/man/puppetmaster.1.in"; then
+	fail "puppetmaster(1) shows another line"
+else ok; fi
+
 # A reaction set in the take is played as set, and info says so.
 begin info-reaction-as-set
 sed '4a\
