@@ -25,6 +25,8 @@
  * at most LINES_READ_MAX bytes; an input with more to give is then read
  * once a tick, so a flood (/dev/zero) cannot hold up the loop.
  */
+#include <sys/stat.h>
+
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -59,6 +61,29 @@ bad_line(struct input *in, const struct lines *l, const char *why)
 		    l->path[0] != '\0' ? l->path : "stdin", l->line, why);
 }
 
+/*
+ * Whether fd can give lines at all: a folder, or a descriptor closed or
+ * open only for writing, is said at start (name and why, in err) rather
+ * than read as one bad line and an end the run would take for success.
+ */
+static int
+lines_readable(int fd, const char *name, char *err, size_t errlen)
+{
+	struct stat st;
+	int fl;
+
+	if (fstat(fd, &st) == 0 && (fl = fcntl(fd, F_GETFL)) >= 0) {
+		if (S_ISDIR(st.st_mode))
+			errno = EISDIR;
+		else if ((fl & O_ACCMODE) == O_WRONLY)
+			errno = EBADF;
+		else
+			return 0;
+	}
+	snprintf(err, errlen, "%s: %s", name, strerror(errno));
+	return -1;
+}
+
 static int
 lines_open(struct input *in, const char *options, char *err, size_t errlen)
 {
@@ -88,6 +113,12 @@ lines_open(struct input *in, const char *options, char *err, size_t errlen)
 		l->own = 1;
 	} else
 		l->fd = STDIN_FILENO;
+	if (lines_readable(l->fd, found ? path : "stdin", err, errlen) != 0) {
+		if (l->own)
+			close(l->fd);
+		free(l);
+		return -1;
+	}
 	in->priv = l;
 	return 0;
 }
@@ -249,7 +280,7 @@ lines_read(struct input *in, struct input_event *ev, int max)
 		} else if (errno == EAGAIN) {
 			break;		/* nothing more for now */
 		} else {
-			/* Not readable at all (a folder): said, and ended. */
+			/* Unreadable after all: said, and ended. */
 			bad_line(in, l, strerror(errno));
 			l->ended = 1;
 			ev[n++] = (struct input_event){ .type = INPUT_END };

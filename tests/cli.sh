@@ -539,4 +539,26 @@ run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
 [ $rc -eq 0 ] && grep -qx 'puppetmaster: 2 reactors played; nothing recorded (--record FILE keeps it)' \
     "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
 
+# A folder (or a closed descriptor) for the lines input is no stream of
+# lines: said in one line naming it, at start, and the run fails (it
+# used to read it as one bad line and an end, and exit 0).
+begin headless-lines-from-a-folder
+mkdir "$TMP/folder"
+bad=
+for how in stdin path closed; do
+	case $how in
+	stdin) run "$PM" --headless --input lines "$TMP/beh.take" \
+	    <"$TMP/folder"; want="stdin: Is a directory" ;;
+	path) run "$PM" --headless --input "lines:$TMP/folder" \
+	    "$TMP/beh.take"; want="$TMP/folder: Is a directory" ;;
+	closed) run "$PM" --headless --input lines "$TMP/beh.take" <&-
+	    want="stdin: Bad file descriptor" ;;
+	esac
+	if [ $rc -eq 0 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+	    ! grep -qxF "puppetmaster: lines: $want" "$TMP/err"; then
+		bad="$bad [$how: rc $rc, $(cat "$TMP/err")]"
+	fi
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
 finish
