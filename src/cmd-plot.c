@@ -3,9 +3,10 @@
  * cmd-plot.c - puppetmaster plot: a take's paths on its stage as SVG.
  *
  * One panel per take: the stage (its size from the take), each
- * character's path as a polyline, a short tick in its look direction
- * every --ticks seconds and a dot with the time every --marks seconds;
- * a legend under the panels.  With --synth, the behaviour's training and
+ * character's path as a polyline with a ring at its start, a tick in its
+ * look direction every --ticks seconds and a dot with the time every
+ * --marks seconds, the time placed where nothing else is drawn; a legend
+ * under the panels.  With --synth, the behaviour's training and
  * a run synthesised from it along the take stand side by side.  The world
  * has y up, SVG y down: rows are flipped into pixels here, so the file
  * needs no transforms and every number in it is a pixel.
@@ -27,7 +28,14 @@
 #define MARGIN		20.0
 #define HEADING		28.0	/* above each stage */
 #define LEGEND_ROW	20.0
-#define TICK_PX		12.0	/* length of a direction tick */
+#define TICK_PX		18.0	/* length of a direction tick */
+#define TICK_WIDTH	2.5	/* its stroke, on a white halo this much
+				   wider each side */
+#define TICK_HALO	1.5
+#define START_R		6.0	/* the ring at a path's start */
+#define TIME_FONT	10.0	/* pixels, as the style sheet says */
+#define TIME_CHAR	6.0	/* a time label's width per character */
+#define CELL		2.0	/* pixels of the map of what is drawn */
 #define POINTS_MAX	20000	/* per path; longer ones are thinned */
 
 #define DEFAULT_TICKS	1.0	/* seconds between direction ticks */
@@ -65,6 +73,20 @@ struct plot {
 	size_t npanels;
 };
 
+/*
+ * Which cells of a stage hold ink (a path, a tick, a dot or a label
+ * placed already), so that a time label goes where it hides nothing.
+ */
+struct ink {
+	unsigned char *cell;		/* NULL: no map, labels go anywhere */
+	long cols, rows;
+};
+
+/* A label's box on the stage, pixels. */
+struct box {
+	double x0, y0, x1, y1;
+};
+
 /* Row i of a path, in the panel's pixels. */
 static double
 px(const struct panel *p, const struct pm_pose *q)
@@ -94,6 +116,139 @@ every_rows(double period, double rate)
 	return r < 1 ? 1 : (size_t)r;
 }
 
+static long
+ink_col(const struct ink *k, double x)
+{
+	long c = (long)floor(x / CELL);
+
+	return c < 0 ? 0 : c >= k->cols ? k->cols - 1 : c;
+}
+
+static long
+ink_row(const struct ink *k, double y)
+{
+	long r = (long)floor(y / CELL);
+
+	return r < 0 ? 0 : r >= k->rows ? k->rows - 1 : r;
+}
+
+/* Ink along a segment, a cell at a time. */
+static void
+ink_line(struct ink *k, double x0, double y0, double x1, double y1)
+{
+	long n = (long)ceil(hypot(x1 - x0, y1 - y0) / (CELL / 2)) + 1;
+
+	if (k->cell == NULL)
+		return;
+	for (long i = 0; i <= n; i++) {
+		double u = (double)i / (double)n;
+
+		k->cell[ink_row(k, y0 + u * (y1 - y0)) * k->cols +
+		    ink_col(k, x0 + u * (x1 - x0))] = 1;
+	}
+}
+
+/* Ink over a box (or how many of its cells hold ink, mark 0). */
+static long
+ink_box(struct ink *k, const struct box *b, int mark)
+{
+	long n = 0;
+
+	if (k->cell == NULL)
+		return 0;
+	for (long r = ink_row(k, b->y0); r <= ink_row(k, b->y1); r++)
+		for (long c = ink_col(k, b->x0); c <= ink_col(k, b->x1); c++) {
+			n += k->cell[r * k->cols + c];
+			if (mark)
+				k->cell[r * k->cols + c] = 1;
+		}
+	return n;
+}
+
+/* Where the look tick of pose q ends, from (x, y). */
+static void
+tick_end(const struct pm_pose *q, double x, double y, double *x2,
+    double *y2)
+{
+	/* World y is up, so the tick's y goes the other way. */
+	*x2 = x + TICK_PX * cos(q->dir);
+	*y2 = y - TICK_PX * sin(q->dir);
+}
+
+/* Ink of one path as drawn: its points, its ticks, its dots. */
+static void
+ink_path(struct ink *k, const struct plot *pl, const struct panel *p,
+    const struct pm_pose *path)
+{
+	size_t n = p->t->n, step = path_step(n);
+	size_t ticks = every_rows(pl->ticks, p->t->rate);
+	size_t marks = every_rows(pl->marks, p->t->rate);
+
+	for (size_t i = 0; i + 1 < n; i += step) {
+		size_t j = i + step < n ? i + step : n - 1;
+
+		ink_line(k, px(p, &path[i]), py(p, &path[i]), px(p, &path[j]),
+		    py(p, &path[j]));
+	}
+	for (size_t i = 0; i < n; i += ticks) {
+		double x = px(p, &path[i]), y = py(p, &path[i]), x2, y2;
+
+		tick_end(&path[i], x, y, &x2, &y2);
+		ink_line(k, x, y, x2, y2);
+	}
+	for (size_t i = 0; i < n; i += marks) {
+		struct box b = { px(p, &path[i]) - 3, py(p, &path[i]) - 3,
+		    px(p, &path[i]) + 3, py(p, &path[i]) + 3 };
+
+		(void)ink_box(k, &b, 1);
+	}
+}
+
+/*
+ * Where the time label of the dot at (x, y) goes: the place nearest
+ * the dot, round it, whose box holds no ink and lies on the stage, or
+ * of those tried the one with least ink.  Its box is inked.
+ */
+static void
+place_label(struct ink *k, const struct panel *p, double x, double y,
+    const char *label, double *lx, double *ly)
+{
+	/* Round the dot: right, left, above, below, then the corners. */
+	static const double dir[8][2] = { { 1, -1 }, { 1, 1 }, { -1, -1 },
+	    { -1, 1 }, { 1, 0 }, { -1, 0 }, { 0, -1 }, { 0, 1 } };
+	static const double gap[] = { 4, 10, 18, 28 };
+	double w = TIME_CHAR * (double)strlen(label), h = TIME_FONT;
+	long least = -1;
+	struct box best = { 0, 0, 0, 0 };
+
+	for (size_t g = 0; g < sizeof gap / sizeof gap[0]; g++)
+		for (size_t d = 0; d < 8; d++) {
+			/* The box's centre, its near side gap from the dot. */
+			double cx = x + dir[d][0] * (gap[g] + w / 2),
+			    cy = y + dir[d][1] * (gap[g] + h / 2);
+			struct box b = { cx - w / 2, cy - h / 2, cx + w / 2,
+			    cy + h / 2 };
+			long n;
+
+			if (b.x0 < 0 || b.y0 < 0 || b.x1 > p->w || b.y1 > p->h)
+				continue;
+			n = ink_box(k, &b, 0);
+			if (least < 0 || n < least) {
+				least = n;
+				best = b;
+			}
+			if (n == 0)
+				goto found;
+		}
+	if (least < 0)
+		best = (struct box){ x + 4, y - 4 - h, x + 4 + w, y - 4 };
+found:
+	(void)ink_box(k, &best, 1);
+	/* Text sits on its baseline, a fifth of the size above the foot. */
+	*lx = best.x0;
+	*ly = best.y1 - 0.2 * h;
+}
+
 static void
 path_polyline(FILE *f, const struct panel *p, const struct pm_pose *path,
     const struct look *lk, const char *colour)
@@ -119,52 +274,74 @@ path_ticks(FILE *f, const struct plot *pl, const struct panel *p,
 {
 	size_t every = every_rows(pl->ticks, p->t->rate);
 
-	fprintf(f, "<g class=\"ticks %s\" stroke=\"%s\" stroke-width=\"1.5\">"
-	    "\n", lk->cls, colour);
-	for (size_t i = 0; i < p->t->n; i += every) {
-		double x = px(p, &path[i]), y = py(p, &path[i]);
+	/* A white halo first, so a tick stands out on any path. */
+	for (int halo = 1; halo >= 0; halo--) {
+		fprintf(f, "<g class=\"%s %s\" stroke=\"%s\" "
+		    "stroke-width=\"%.1f\" stroke-linecap=\"round\">\n",
+		    halo ? "tick-halos" : "ticks", lk->cls,
+		    halo ? "white" : colour,
+		    TICK_WIDTH + (halo ? 2 * TICK_HALO : 0));
+		for (size_t i = 0; i < p->t->n; i += every) {
+			double x = px(p, &path[i]), y = py(p, &path[i]), x2,
+			    y2;
 
-		/* World y is up, so the tick's y goes the other way. */
-		fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" "
-		    "y2=\"%.2f\"/>\n", x, y, x + TICK_PX * cos(path[i].dir),
-		    y - TICK_PX * sin(path[i].dir));
+			tick_end(&path[i], x, y, &x2, &y2);
+			fprintf(f, "<line x1=\"%.2f\" y1=\"%.2f\" "
+			    "x2=\"%.2f\" y2=\"%.2f\"/>\n", x, y, x2, y2);
+		}
+		fputs("</g>\n", f);
 	}
-	fputs("</g>\n", f);
 }
 
-/* A dot and the time since the take began, every so many seconds. */
+/*
+ * A dot and the time since the take began, every so many seconds, the
+ * time where it hides no ink.
+ */
 static void
 path_marks(FILE *f, const struct plot *pl, const struct panel *p,
-    const struct pm_pose *path, const struct look *lk, const char *colour)
+    const struct pm_pose *path, const struct look *lk, const char *colour,
+    struct ink *k)
 {
 	size_t every = every_rows(pl->marks, p->t->rate);
 	char label[32];
 
 	fprintf(f, "<g class=\"marks %s\" fill=\"%s\">\n", lk->cls, colour);
 	for (size_t i = 0; i < p->t->n; i += every) {
-		double x = px(p, &path[i]), y = py(p, &path[i]);
+		double x = px(p, &path[i]), y = py(p, &path[i]), lx, ly;
 
 		snprintf(label, sizeof label, "%g s", (double)i / p->t->rate);
 		fprintf(f, "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3\"/>\n", x, y);
-		svg_text(f, x + 4, y - 4, "time", label);
+		place_label(k, p, x, y, label, &lx, &ly);
+		svg_text(f, lx, ly, "time", label);
 	}
 	fputs("</g>\n", f);
 }
 
+/* A ring round the path's first point. */
 static void
-draw_character(FILE *f, const struct plot *pl, const struct panel *p,
-    const struct pm_pose *path, const struct look *lk, const char *colour)
+path_start(FILE *f, const struct panel *p, const struct pm_pose *path,
+    const struct look *lk, const char *colour)
 {
-	path_polyline(f, p, path, lk, colour);
-	path_ticks(f, pl, p, path, lk, colour);
-	path_marks(f, pl, p, path, lk, colour);
+	fprintf(f, "<circle class=\"start %s\" cx=\"%.2f\" cy=\"%.2f\" "
+	    "r=\"%.0f\" fill=\"none\" stroke=\"%s\" stroke-width=\"2\"/>\n",
+	    lk->cls, px(p, &path[0]), py(p, &path[0]), START_R, colour);
 }
+
+/* The panel's characters: path, look, how drawn, colour. */
+struct drawn {
+	const struct pm_pose *path;
+	const struct look *lk;
+	const char *colour;
+};
 
 static void
 draw_panel(FILE *f, const struct plot *pl, const struct panel *p)
 {
 	const struct take *t = p->t;
 	struct look extra = { "reactor extra", NULL, NULL, "4 2 1 2" };
+	struct drawn d[2 + TAKE_EXTRA_MAX];
+	struct ink k;
+	size_t nd = 0;
 
 	svg_text(f, p->x, p->y - 10, "heading", p->heading);
 	/* A stage of its own: its viewBox is the stage, and clips to it. */
@@ -175,16 +352,32 @@ draw_panel(FILE *f, const struct plot *pl, const struct panel *p)
 	    t->stage_w, t->stage_h, t->n, t->rate);
 	fprintf(f, "<rect class=\"stage\" x=\"0\" y=\"0\" width=\"%.2f\" "
 	    "height=\"%.2f\" fill=\"#fbfaf5\" stroke=\"#444\"/>\n", p->w, p->h);
-	if (t->n > 0) {
-		draw_character(f, pl, p, t->main, &main_look,
-		    main_look.colour);
-		if (t->reactor != NULL)
-			draw_character(f, pl, p, t->reactor, p->reactor,
-			    p->reactor->colour);
-		for (size_t k = 0; k < t->nextra; k++)
-			draw_character(f, pl, p, t->extra[k], &extra,
-			    extra_colours[k % NCOLOURS]);
+	if (t->n == 0) {
+		fputs("</svg>\n", f);
+		return;
 	}
+	d[nd++] = (struct drawn){ t->main, &main_look, main_look.colour };
+	if (t->reactor != NULL)
+		d[nd++] = (struct drawn){ t->reactor, p->reactor,
+		    p->reactor->colour };
+	for (size_t i = 0; i < t->nextra && nd < 2 + TAKE_EXTRA_MAX; i++)
+		d[nd++] = (struct drawn){ t->extra[i], &extra,
+		    extra_colours[i % NCOLOURS] };
+	/* Every path's ink is known before a time label is placed. */
+	k.cols = (long)ceil(p->w / CELL);
+	k.rows = (long)ceil(p->h / CELL);
+	k.cell = calloc((size_t)(k.cols * k.rows), 1);
+	for (size_t i = 0; i < nd; i++)
+		ink_path(&k, pl, p, d[i].path);
+	for (size_t i = 0; i < nd; i++) {
+		path_polyline(f, p, d[i].path, d[i].lk, d[i].colour);
+		path_ticks(f, pl, p, d[i].path, d[i].lk, d[i].colour);
+	}
+	for (size_t i = 0; i < nd; i++)
+		path_marks(f, pl, p, d[i].path, d[i].lk, d[i].colour, &k);
+	for (size_t i = 0; i < nd; i++)
+		path_start(f, p, d[i].path, d[i].lk, d[i].colour);
+	free(k.cell);
 	fputs("</svg>\n", f);
 }
 
@@ -233,6 +426,10 @@ draw_legend(FILE *f, const struct plot *pl, double y)
 		legend_row(f, MARGIN, y += LEGEND_ROW,
 		    extra_colours[k % NCOLOURS], "4 2 1 2", label);
 	}
+	fprintf(f, "<circle class=\"start\" cx=\"%.1f\" cy=\"%.1f\" "
+	    "r=\"%.0f\" fill=\"none\" stroke=\"#444\" stroke-width=\"2\"/>\n",
+	    MARGIN + 15, (y += LEGEND_ROW) - 4, START_R);
+	svg_text(f, MARGIN + 38, y, "legend", "start of each path");
 	snprintf(label, sizeof label, "ticks: look direction every %g s",
 	    pl->ticks);
 	svg_text(f, MARGIN, y += LEGEND_ROW, "legend", label);
@@ -282,8 +479,8 @@ plot_write(FILE *f, struct plot *pl)
 	for (size_t i = 0; i < pl->npanels; i++)
 		if (pl->panel[i].t->nextra > nextra)
 			nextra = pl->panel[i].t->nextra;
-	/* Who is who (a row per panel besides main), ticks, dots. */
-	legend_h = LEGEND_ROW * (double)(3 + pl->npanels + nextra) + MARGIN;
+	/* Who is who (a row per panel besides main), starts, ticks, dots. */
+	legend_h = LEGEND_ROW * (double)(4 + pl->npanels + nextra) + MARGIN;
 	svg_begin(f, fmax(w, 420), h + legend_h, title);
 	/* SVG 1.1 wants the style sheet's type. */
 	fputs("<style type=\"text/css\">text { font: 12px sans-serif; fill: #222 } "

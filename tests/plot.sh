@@ -110,7 +110,7 @@ else ok; fi
 
 begin plot-tick-points-the-look-direction
 # A take whose main looks straight up the stage (dir pi/2): each tick
-# goes from the character 12 pixels up the page, x unchanged.
+# goes from the character 18 pixels up the page, x unchanged.
 {
 	printf '# puppetmaster take v1\n# rate: 40\n# stage: 100 60\n'
 	printf 't,main_x,main_y,main_dir\n'
@@ -122,8 +122,95 @@ tick="(//$(el g)[@class='ticks main']/$(el line))[2]"
 dx=$(xp "$TMP/up.svg" "number($tick/@x2) - number($tick/@x1)")
 dy=$(xp "$TMP/up.svg" "number($tick/@y2) - number($tick/@y1)")
 x1=$(xp "$TMP/up.svg" "string($tick/@x1)")
-[ "$dx" = 0 ] && [ "$dy" = -12 ] && [ "$x1" = "112.00" ] && ok ||
+[ "$dx" = 0 ] && [ "$dy" = -18 ] && [ "$x1" = "112.00" ] && ok ||
     fail "tick at $x1 goes $dx, $dy"
+
+# Look ticks that stand out on any path: longer and thicker than the
+# paths' 1.5 pixels, over a white halo, one a tick.
+begin plot-ticks-legible
+w=$(xp "$S" "number(//$(el g)[@class='ticks main']/@stroke-width)")
+hw=$(xp "$S" "number(//$(el g)[@class='tick-halos main']/@stroke-width)")
+hc=$(xp "$S" "string(//$(el g)[@class='tick-halos main']/@stroke)")
+nh=$(xp "$S" "count(//$(el g)[@class='tick-halos main']/$(el line))")
+if ! awk -v w="$w" -v h="$hw" 'BEGIN { exit !(w >= 2 && h > w) }'; then
+	fail "tick width '$w', halo '$hw'"
+elif [ "$hc" != white ] || [ "$nh" != 25 ]; then fail "halo $hc, $nh lines"
+else ok; fi
+
+# Each path's start is a ring on its first point, and the legend says so.
+begin plot-start-of-each-path-marked
+bad=
+for f in "$S" "$TMP/syn.svg"; do
+	[ -f "$f" ] || "$PM" plot --synth "$TMP/beh.take" -o "$f" "$TMP/in.take"
+	nst=$(xp "$f" "count(//$(el svg)[@class='stage'])")
+	k=1
+	while [ "$k" -le "$nst" ]; do
+		stage="(//$(el svg)[@class='stage'])[$k]"
+		np=$(xp "$f" "count($stage/$(el polyline))")
+		j=1
+		while [ "$j" -le "$np" ]; do
+			first=$(xp "$f" "string(($stage/$(el polyline))[$j]/@points)" |
+			    cut -d' ' -f1)
+			ring="($stage/$(el circle)[starts-with(@class,'start')])[$j]"
+			at=$(xp "$f" "concat($ring/@cx, ',', $ring/@cy)")
+			[ "$at" = "$first" ] || bad="$bad [$f $k/$j: ring '$at', path '$first']"
+			j=$((j + 1))
+		done
+		k=$((k + 1))
+	done
+	xp "$f" "//$(el g)[@class='legend']/$(el text)/text()" |
+	    grep -qx 'start of each path' || bad="$bad [$f: no legend]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
+# labels_clear FILE: "ok" if no path's point lies under a time label (its
+# text's box: 6 pixels a character, 8 above the baseline and 2 below),
+# else the first label that hides one.
+labels_clear() {
+	nst=$(xp "$1" "count(//$(el svg)[@class='stage'])")
+	k=1 hidden=
+	while [ "$k" -le "$nst" ] && [ -z "$hidden" ]; do
+		stage="(//$(el svg)[@class='stage'])[$k]"
+		np=$(xp "$1" "count($stage/$(el polyline))")
+		nl=$(xp "$1" "count($stage//$(el text)[@class='time'])")
+		: >"$TMP/ink"
+		j=1
+		while [ "$j" -le "$np" ]; do
+			xp "$1" "string(($stage/$(el polyline))[$j]/@points)" |
+			    tr ' ' '\n' | tr ',' ' ' >>"$TMP/ink"
+			j=$((j + 1))
+		done
+		j=1
+		while [ "$j" -le "$nl" ]; do
+			lab="($stage//$(el text)[@class='time'])[$j]"
+			hidden=$(awk -v x="$(xp "$1" "number($lab/@x)")" \
+			    -v y="$(xp "$1" "number($lab/@y)")" \
+			    -v t="$(xp "$1" "string($lab)")" '
+			    $1 >= x && $1 <= x + 6 * length(t) &&
+			    $2 >= y - 8 && $2 <= y + 2 {
+				printf "stage %s: \"%s\" at %s,%s hides %s,%s",
+				    k, t, x, y, $1, $2; exit
+			    }' k="$k" "$TMP/ink")
+			[ -n "$hidden" ] && break
+			j=$((j + 1))
+		done
+		k=$((k + 1))
+	done
+	echo "${hidden:-ok}"
+}
+
+# The time labels lie where no path is: on the bundled stalker, whose
+# paths cross often, and on a synthesised run beside its training.
+begin plot-time-labels-clear-of-the-paths
+"$PM" plot "$TOP_SRCDIR/data/stalker.take" >"$TMP/stalker.svg"
+"$PM" plot --synth "$TOP_SRCDIR/data/stalker.take" \
+    "$TOP_SRCDIR/data/walk.take" >"$TMP/walk.svg"
+a=$(labels_clear "$TMP/stalker.svg")
+b=$(labels_clear "$TMP/walk.svg")
+n=$(xp "$TMP/walk.svg" "count(//$(el text)[@class='time'])")
+if [ "$a" != ok ] || [ "$b" != ok ]; then fail "stalker: $a; walk: $b"
+elif [ "$n" -lt 10 ]; then fail "only $n time labels"
+else ok; fi
 
 begin plot-legend-names-the-characters
 legend=$(xp "$S" "//$(el g)[@class='legend']/$(el text)/text()")
