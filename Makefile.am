@@ -337,19 +337,26 @@ check_PROGRAMS += tests/takes-bench
 tests_takes_bench_LDADD = tests/libpuppeteer.a libpmcore.a libpmengine.la
 
 # puppetmaster(3)'s list of parameters, printed from the engine's table
-# (make manual-params writes it into the page; tests/manuals.sh checks).
+# (make manual-params writes it into the page; tests/manuals.sh checks),
+# and puppetmaster-take(5)'s list of the tuned ones.
 check_PROGRAMS += tools/params-manual
 tools_params_manual_SOURCES = tools/params-manual.c
 tools_params_manual_CPPFLAGS = $(AM_CPPFLAGS) -I$(srcdir)/src/engine
 tools_params_manual_LDADD = libpmengine.la
 manual-params: tools/params-manual
-	$(AM_V_GEN)page=$(srcdir)/man/puppetmaster.3.in; \
-	tools/params-manual >$$page.list && \
-	awk -v list=$$page.list \
-	    '/^\.\\" END PARAMETERS/ { while ((getline l <list) > 0) \
-	    print l; skip = 0 } !skip { print } \
-	    /^\.\\" BEGIN PARAMETERS/ { skip = 1 }' $$page >$$page.tmp && \
-	mv $$page.tmp $$page && rm -f $$page.list
+	$(AM_V_GEN)set -e; \
+	for list in PARAMETERS:puppetmaster.3.in TUNED:puppetmaster-take.5.in; \
+	do \
+		mark=$${list%%:*} page=$(srcdir)/man/$${list#*:}; \
+		tools/params-manual $$mark >$$page.list; \
+		awk -v list=$$page.list -v mark=$$mark \
+		    'index($$0, ".\\\" END " mark) == 1 { \
+		    while ((getline l <list) > 0) print l; skip = 0 } \
+		    !skip { print } \
+		    index($$0, ".\\\" BEGIN " mark) == 1 { skip = 1 }' \
+		    $$page >$$page.tmp; \
+		mv $$page.tmp $$page; rm -f $$page.list; \
+	done
 .PHONY: manual-params
 
 # The fidelity benchmark: the engine against the scripted puppeteers.

@@ -81,19 +81,32 @@ for take in "$TOP_SRCDIR"/data/*.take; do
 done
 [ -z "$missing" ] && ok || fail "FILES of puppetmaster(1) lacks:$missing"
 
-# The parameters' list in puppetmaster(3) is the engine's table, as
-# tools/params-manual prints it (make manual-params writes it in).
+# marked PAGE MARK TOOL-ARGS...: the case passes if the lines between
+# PAGE's BEGIN MARK and END MARK comments are what tools/params-manual
+# prints with TOOL-ARGS (make manual-params writes them in).
+marked() {
+	page=$1 mark=$2
+	shift 2
+	sed -n "/^\\.\\\\\" BEGIN $mark/,/^\\.\\\\\" END $mark/p" \
+	    "$TOP_SRCDIR/man/$page" | sed '1d;$d' >"$TMP/page-list"
+	if ! "$TOP_BUILDDIR/tools/params-manual" "$@" >"$TMP/table-list"; then
+		fail "tools/params-manual $* failed"
+	elif [ ! -s "$TMP/page-list" ]; then
+		fail "$page has no BEGIN/END $mark list"
+	elif ! diff "$TMP/table-list" "$TMP/page-list" >"$TMP/diff"; then
+		fail "$page's list differs from the table (make manual-params): $(head -n 4 "$TMP/diff" | tr '\n' ' ')"
+	else
+		ok
+	fi
+}
+
+# The parameters' list in puppetmaster(3) is the engine's table.
 begin parameters-from-the-table
-sed -n '/^\.\\" BEGIN PARAMETERS/,/^\.\\" END PARAMETERS/p' \
-    "$TOP_SRCDIR/man/puppetmaster.3.in" | sed '1d;$d' >"$TMP/page-params"
-if ! "$TOP_BUILDDIR/tools/params-manual" >"$TMP/table-params"; then
-	fail "tools/params-manual failed"
-elif [ ! -s "$TMP/page-params" ]; then
-	fail "puppetmaster.3.in has no BEGIN/END PARAMETERS list"
-elif ! diff "$TMP/table-params" "$TMP/page-params" >"$TMP/diff"; then
-	fail "puppetmaster.3.in's list differs from the table (make manual-params): $(head -n 4 "$TMP/diff" | tr '\n' ' ')"
-else
-	ok
-fi
+marked puppetmaster.3.in PARAMETERS
+
+# The parameters puppetmaster-take(5) says the tuner chooses among are
+# its table's (src/engine/tune.c), in its order.
+begin tuned-parameters-from-the-tuner
+marked puppetmaster-take.5.in TUNED TUNED
 
 finish
