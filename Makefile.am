@@ -230,6 +230,7 @@ UNIT_TESTS = \
 	tests/test-frame \
 	tests/test-crowd \
 	tests/test-cast \
+	tests/test-start \
 	tests/test-session \
 	tests/test-trim \
 	tests/test-manual

@@ -24,6 +24,8 @@ struct pm_synth {
 	double ease_top, ease_acc;	/* the demonstration's top step and
 					   top change of step */
 	double ease_last;		/* the last eased step's length */
+	double ease_far;		/* the demonstrator's farthest from
+					   the main character */
 	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
 	struct pm_track tm, tr;
 
@@ -78,21 +80,25 @@ pm_synth_free(struct pm_synth *s)
 }
 
 /*
- * The demonstrator's top step and top change of step between rows: a
- * reactor easing in from its start goes no faster and speeds up no
- * faster than it ever did.
+ * The demonstrator's top step, top change of step between rows and
+ * farthest place from the main character: a reactor easing in from its
+ * start goes no faster and speeds up no faster than it ever did while it
+ * is farther off than it ever was.
  */
 static void
 ease_limits(struct pm_synth *s)
 {
-	const float *v = s->b->sit[PM_SIT_SPEED_R];
+	const struct pm_behavior *b = s->b;
+	const float *v = b->sit[PM_SIT_SPEED_R];
 
-	s->ease_top = s->ease_acc = 0;
-	for (size_t i = 0; i < s->b->n; i++) {
+	s->ease_top = s->ease_acc = s->ease_far = 0;
+	for (size_t i = 0; i < b->n; i++) {
 		if (v[i] > s->ease_top)
 			s->ease_top = v[i];
 		if (i > 0 && fabs(v[i] - v[i - 1]) > s->ease_acc)
 			s->ease_acc = fabs(v[i] - v[i - 1]);
+		s->ease_far = fmax(s->ease_far, hypot(b->react_fwd[i],
+		    b->react_left[i]));
 	}
 	s->easing = s->ease_top > 0 && s->ease_acc > 0;
 }
@@ -145,20 +151,22 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 
 /*
  * A start far from the training's first pose leaves the reactor far from
- * every target, and catching up would cross the stage in a step: until
- * a step needs no limit, it speeds up from standing at most by the
- * demonstrator's top change of step, to at most its top step, and turns
- * its look within its turn limit.
+ * every target, and catching up would cross the stage in a step: while
+ * it is farther from the main character m than its demonstrator ever
+ * was, and then until a step needs no limit, it speeds up from standing
+ * at most by the demonstrator's top change of step, to at most its top
+ * step, and turns its look within its turn limit.
  */
 static void
-ease_in(struct pm_synth *s, struct pm_pose *r)
+ease_in(struct pm_synth *s, struct pm_pose *r, const struct pm_pose *m)
 {
 	const struct pm_pose *now = &s->reactor_now;
 	double dx = r->x - now->x, dy = r->y - now->y;
 	double d = sqrt(dx * dx + dy * dy), turn = pm_wrap(r->dir - now->dir);
 	double cap = fmin(s->ease_top, s->ease_last + s->ease_acc);
+	int arriving = hypot(now->x - m->x, now->y - m->y) > s->ease_far;
 
-	if (d <= cap && fabs(turn) <= s->b->turn_step) {
+	if (!arriving && d <= cap && fabs(turn) <= s->b->turn_step) {
 		s->easing = 0;
 		return;
 	}
@@ -526,7 +534,7 @@ pm_synth_propose(struct pm_synth *s, const struct pm_pose *main,
 		r = generate(s, src, &m);
 	}
 	if (s->easing && s->h.count > 0)
-		ease_in(s, &r);
+		ease_in(s, &r, &m);
 	s->pending_main = m;
 	s->pending_src = src;
 
