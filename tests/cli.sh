@@ -208,6 +208,38 @@ run "$PM" synth --start 10,20,1.5 "$TMP/beh.take" "$TMP/in.take"
 r0=$(grep -v '^#' "$TMP/out" | sed -n 2p | cut -d, -f5-7)
 [ "$r0" = "10.0000,20.0000,1.50000" ] && ok || fail "first reactor pose '$r0'"
 
+# A start far from the training's first pose: the reactor eases in,
+# never faster than the demonstrator's top speed nor turning faster than
+# its top turn, over the first two seconds (it used to cross 3.4 units,
+# 137 units/s, on its first step).
+begin start-far-eases-in
+# top TAKE [SECONDS]: the reactor's top speed (units/s) and top turn
+# (rad/s) over the take's rows (its first SECONDS only if given).
+top() {
+	grep -v '^#' "$1" | awk -F, -v until="${2:-1e9}" '
+	$1 == "t" { next }
+	$1 > until { exit }
+	n++ > 0 {
+		v = sqrt(($5 - x) ^ 2 + ($6 - y) ^ 2) / ($1 - t)
+		d = $7 - dir
+		while (d > 3.14159265) d -= 6.28318531
+		while (d < -3.14159265) d += 6.28318531
+		w = (d < 0 ? -d : d) / ($1 - t)
+		if (v > sv) sv = v
+		if (w > sw) sw = w
+	}
+	{ t = $1; x = $5; y = $6; dir = $7 }
+	END { printf "%.2f %.2f\n", sv, sw }'
+}
+run "$PM" synth --start 5,55,-1.57 "$TOP_SRCDIR/data/stalker.take" \
+    "$TOP_SRCDIR/data/walk.take"
+demo=$(top "$TOP_SRCDIR/data/stalker.take")
+got=$(top "$TMP/out" 2)
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif echo "$got $demo" | awk '{ exit !($1 > $3 || $2 > $4) }'; then
+	fail "first 2 s: speed, turn $got; the demonstration's top $demo"
+else ok; fi
+
 # Without --start: the training's first relative pose, on the input's
 # first main pose (the same pose if both start alike).
 begin default-start-relative-to-training
@@ -237,6 +269,23 @@ elif ! grep '^placing:' "$TMP/out" | awk '{ exit !($2 >= 0.8) }'; then
 elif ! grep '^reaction:' "$TMP/out" | awk '{ exit !($2 >= 0 &&
     $2 <= 0.25 && / s late, learnt: the demonstrator answered in /) }'; then
 	fail "a follower's reaction: $(grep '^reaction' "$TMP/out")"
+else ok; fi
+
+# info says what the behaviour does in the line the interface's first
+# screen shows (puppetmaster(1)'s example), naming a nameless take by
+# its file.
+begin info-says-what-it-does
+run "$PM" info "$TOP_SRCDIR/data/stalker.take"
+grep -v '^# name:' "$TOP_SRCDIR/data/stalker.take" >"$TMP/nameless.take"
+"$PM" info "$TMP/nameless.take" >"$TMP/nameless.out" 2>&1
+want='stalker: 8 units behind you, facing you, stays when you stop'
+if [ $rc -ne 0 ]; then fail "rc $rc: $(cat "$TMP/err")"
+elif ! grep -qxF "does:      $want" "$TMP/out"; then
+	fail "no 'does:      $want' in: $(head -9 "$TMP/out")"
+elif ! grep -qxF "does:      nameless: ${want#stalker: }" "$TMP/nameless.out"
+then fail "a nameless take: $(grep '^does' "$TMP/nameless.out")"
+elif ! grep -qF "\"$want\"" "$TOP_SRCDIR/man/puppetmaster.1.in"; then
+	fail "puppetmaster(1) shows another line"
 else ok; fi
 
 # A reaction set in the take is played as set, and info says so.
@@ -489,5 +538,27 @@ run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
     --reactor "$TMP/other.take" "$TMP/beh.take"
 [ $rc -eq 0 ] && grep -qx 'puppetmaster: 2 reactors played; nothing recorded (--record FILE keeps it)' \
     "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
+
+# A folder (or a closed descriptor) for the lines input is no stream of
+# lines: said in one line naming it, at start, and the run fails (it
+# used to read it as one bad line and an end, and exit 0).
+begin headless-lines-from-a-folder
+mkdir "$TMP/folder"
+bad=
+for how in stdin path closed; do
+	case $how in
+	stdin) run "$PM" --headless --input lines "$TMP/beh.take" \
+	    <"$TMP/folder"; want="stdin: Is a directory" ;;
+	path) run "$PM" --headless --input "lines:$TMP/folder" \
+	    "$TMP/beh.take"; want="$TMP/folder: Is a directory" ;;
+	closed) run "$PM" --headless --input lines "$TMP/beh.take" <&-
+	    want="stdin: Bad file descriptor" ;;
+	esac
+	if [ $rc -eq 0 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+	    ! grep -qxF "puppetmaster: lines: $want" "$TMP/err"; then
+		bad="$bad [$how: rc $rc, $(cat "$TMP/err")]"
+	fi
+done
+[ -z "$bad" ] && ok || fail "$bad"
 
 finish
