@@ -499,7 +499,9 @@ const struct pm_params *pm_behavior_params(const struct pm_behavior *b);
 /*
  * Start a live reactor on behaviour b.  If start is NULL the reactor
  * begins, at the first step, in the same pose relative to the main
- * character as in the first training sample; otherwise at *start.
+ * character as in the first training sample; otherwise at *start, and
+ * from a start farther off than the demonstrator ever was it eases in:
+ * no faster than the demonstrator went, sped up or turned.
  */
 enum pm_error pm_synth_new(struct pm_synth **out,
     const struct pm_behavior *b, const struct pm_pose *start);
