@@ -88,6 +88,21 @@ grep -q "nodata/walk.take: No such" "$TMP/err" ||
     bad="$bad [walk: rc $rc $(cat "$TMP/err")]"
 [ -z "$bad" ] && ok || fail "$bad"
 
+# Before make install, a program with a data folder beside it (the
+# source tree's ./puppetmaster) plays the bundled behaviours from there.
+begin program-finds-the-data-beside-it
+if [ "$(head -c 4 "$PM" | tr -d '\177')" != ELF ]; then
+	ok # a libtool wrapper or the like: there is no program to copy
+else
+	mkdir -p "$TMP/tree/data"
+	cp "$TOP_SRCDIR/data/stalker.take" "$TOP_SRCDIR/data/walk.take" \
+	    "$TMP/tree/data/"
+	cp "$PM" "$TMP/tree/puppetmaster"
+	run env -u PUPPETMASTER_DATADIR "$TMP/tree/puppetmaster" demo
+	[ $rc -eq 0 ] && grep -q "matches:" "$TMP/out" && ok ||
+	    fail "rc $rc $(cat "$TMP/err")"
+fi
+
 # A missing take file (a path) is still bad input, not a usage error.
 # Said before anything about the takes folder: a buildd has no home.
 begin missing-behaviour-file-exit-1
