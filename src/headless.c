@@ -295,6 +295,10 @@ headless_run(struct headless_options *opt, const struct take *beh,
 		fprintf(stderr, "puppetmaster: %zu reactor%s played; nothing "
 		    "recorded (--record FILE keeps it)\n", l.ses.nreactors,
 		    l.ses.nreactors == 1 ? "" : "s");
+	else if (closed == 0)
+		fprintf(stderr, "puppetmaster: %zu reactor%s played; recorded "
+		    "in %s\n", l.ses.nreactors, l.ses.nreactors == 1 ? "" : "s",
+		    opt->record);
 	if (closed == 1)
 		cmd_error("%s: not written: no rows (no main pose came)",
 		    opt->record);

@@ -554,6 +554,14 @@ run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
 [ $rc -eq 0 ] && grep -qx 'puppetmaster: 2 reactors played; nothing recorded (--record FILE keeps it)' \
     "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
 
+# With --record it says where the run went.
+begin headless-record-says-where
+run $ENV "$PM" --headless --fast --input "script:$TMP/in.take" \
+    --record "$TMP/where.take" "$TMP/beh.take"
+[ $rc -eq 0 ] && [ -s "$TMP/where.take" ] &&
+    grep -qx "puppetmaster: 1 reactor played; recorded in $TMP/where.take" \
+    "$TMP/err" && ok || fail "rc $rc: $(cat "$TMP/err")"
+
 # A folder (or a closed descriptor) for the lines input is no stream of
 # lines: said in one line naming it, at start, and the run fails (it
 # used to read it as one bad line and an end, and exit 0).
