@@ -65,6 +65,8 @@ libpmcore_a_SOURCES = \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
 	src/line-edit.h src/line-edit.c src/panel-takes.h src/panel-takes.c \
 	src/panel-help.h src/panel-help.c \
+	src/panel-prompt.h src/panel-prompt.c \
+	src/panel-replay.h src/panel-replay.c \
 	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c \
 	src/one-euro.h src/one-euro.c
@@ -223,6 +225,7 @@ UNIT_TESTS = \
 	tests/test-policy \
 	tests/test-noalloc \
 	tests/test-app \
+	tests/test-panels \
 	tests/test-store \
 	tests/test-line-edit \
 	tests/test-recorder \

@@ -164,30 +164,114 @@ drive_step(const struct app *a, struct drive *d)
 	clamp_pose(a, &d->pose);
 }
 
-/* Walk or turn d by a driving action (keys.h). */
-static void
-drive_action(struct drive *d, enum key_action act)
-{
-	const double pi = 3.14159265358979323846;
-	const double way[4] = { 0, pi / 2, pi, -pi / 2 };	/* E N W S */
+/*
+ * The driving keys: the character the keys drive (driven()) walks one
+ * way for a moment or turns its look; the reactor's keys, while both
+ * are recorded at once, move the reactor.
+ */
+#define WAY_E	0.0
+#define WAY_N	(3.14159265358979323846 / 2)
+#define WAY_W	3.14159265358979323846
+#define WAY_S	(-3.14159265358979323846 / 2)
 
-	switch (act) {
-	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
-		drive_push(d, way[act - ACT_WALK_E]);
-		break;
-	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
-	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
-		drive_push(d, way[act - ACT_REACTOR_WALK_E]);
-		break;
-	case ACT_TURN_LEFT: case ACT_REACTOR_TURN_LEFT:
-		drive_turn(d, TURN_STEP);
-		break;
-	case ACT_TURN_RIGHT: case ACT_REACTOR_TURN_RIGHT:
-		drive_turn(d, -TURN_STEP);
-		break;
-	default:
-		break;
-	}
+static struct drive *driven(struct app *);
+
+static enum panel_result
+walk(struct drive *d, double way)
+{
+	drive_push(d, way);
+	return PANEL_HANDLED;
+}
+
+static enum panel_result
+turn(struct drive *d, double by)
+{
+	drive_turn(d, by);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+drive_north(struct app *a, int key)
+{
+	(void)key;
+	return walk(driven(a), WAY_N);
+}
+
+enum panel_result
+drive_west(struct app *a, int key)
+{
+	(void)key;
+	return walk(driven(a), WAY_W);
+}
+
+enum panel_result
+drive_south(struct app *a, int key)
+{
+	(void)key;
+	return walk(driven(a), WAY_S);
+}
+
+enum panel_result
+drive_east(struct app *a, int key)
+{
+	(void)key;
+	return walk(driven(a), WAY_E);
+}
+
+enum panel_result
+drive_turn_left(struct app *a, int key)
+{
+	(void)key;
+	return turn(driven(a), TURN_STEP);
+}
+
+enum panel_result
+drive_turn_right(struct app *a, int key)
+{
+	(void)key;
+	return turn(driven(a), -TURN_STEP);
+}
+
+enum panel_result
+reactor_north(struct app *a, int key)
+{
+	(void)key;
+	return walk(&a->dreactor, WAY_N);
+}
+
+enum panel_result
+reactor_west(struct app *a, int key)
+{
+	(void)key;
+	return walk(&a->dreactor, WAY_W);
+}
+
+enum panel_result
+reactor_south(struct app *a, int key)
+{
+	(void)key;
+	return walk(&a->dreactor, WAY_S);
+}
+
+enum panel_result
+reactor_east(struct app *a, int key)
+{
+	(void)key;
+	return walk(&a->dreactor, WAY_E);
+}
+
+enum panel_result
+reactor_turn_left(struct app *a, int key)
+{
+	(void)key;
+	return turn(&a->dreactor, TURN_STEP);
+}
+
+enum panel_result
+reactor_turn_right(struct app *a, int key)
+{
+	(void)key;
+	return turn(&a->dreactor, -TURN_STEP);
 }
 
 /*
@@ -408,12 +492,11 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	a->stage_h = TAKE_STAGE_H;
 	a->store = store;
 	takes_panel_init(&a->takes, store);
-	a->replay_speed = 1;
+	replay_panel_init(&a->replay);
 	take_init(&a->active);
 	take_init(&a->rec_path);
 	take_init(&a->review);
 	take_init(&a->trimmed);
-	take_init(&a->replay);
 	if (behaviour != NULL) {
 		a->rate = behaviour->rate;
 		a->stage_w = behaviour->stage_w;
@@ -464,7 +547,7 @@ app_finish(struct app *a)
 	take_free(&a->rec_path);
 	take_free(&a->review);
 	take_free(&a->trimmed);
-	take_free(&a->replay);
+	replay_panel_free(&a->replay);
 	takes_panel_free(&a->takes);
 	a->beh = NULL;
 }
@@ -524,7 +607,7 @@ start_record_mode(struct app *a)
 
 /* Space in RECORD: start or stop the current pass. */
 static void
-record_space(struct app *a)
+record_pass(struct app *a)
 {
 	char stamp[STORE_NAME_MAX];
 	time_t now = time(NULL);
@@ -595,7 +678,7 @@ record_space(struct app *a)
 }
 
 static void
-review_accept(struct app *a)
+accept_review(struct app *a)
 {
 	struct take t = a->review;
 	int tunes = take_tunes_now(&t, a->train_flags);
@@ -626,38 +709,6 @@ review_accept(struct app *a)
 		    a->review_name);
 }
 
-static void
-start_prompt(struct app *a, enum prompt_for what, const char *initial)
-{
-	a->prompt = what;
-	a->prompt_ask[0] = '\0';
-	line_edit_start(&a->edit, initial, what == PROMPT_LOAD ? &a->paths :
-	    what == PROMPT_SAVE || what == PROMPT_RENAME ? &a->names : NULL);
-}
-
-/* A y/n prompt whose question names what it is about. */
-static void
-ask(struct app *a, enum prompt_for what, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-
-static void
-ask(struct app *a, enum prompt_for what, const char *fmt, ...)
-{
-	va_list ap;
-
-	start_prompt(a, what, "");
-	va_start(ap, fmt);
-	vsnprintf(a->prompt_ask, sizeof a->prompt_ask, fmt, ap);
-	va_end(ap);
-}
-
-/* Whether the prompt takes y or n, anything else being no. */
-static int
-prompt_confirms(enum prompt_for p)
-{
-	return p == PROMPT_DELETE || p == PROMPT_TRIM;
-}
-
 /*
  * Ask before trimming the pauses out of take name (of the review if
  * review): a->trimmed holds the trimmed take until the answer.
@@ -686,7 +737,8 @@ trim_ask(struct app *a, const char *name, const struct store_entry *e,
 	snprintf(a->trim_from, sizeof a->trim_from, "%s", name);
 	a->trim_review = review;
 	/* An unsaved recording is trimmed in place, a saved take never. */
-	ask(a, PROMPT_TRIM, "trim %zu pause%s (%.1f s) out of %s%s? (y/n) ",
+	prompt_panel_ask(&a->prompt, PROMPT_TRIM,
+	    "trim %zu pause%s (%.1f s) out of %s%s? (y/n) ",
 	    res.stretches, res.stretches == 1 ? "" : "s",
 	    (double)res.rows / a->trimmed.rate, name,
 	    review && !a->review_saved ? "" : " into a copy");
@@ -746,7 +798,7 @@ trim_done(struct app *a, int yes)
  * then back to RECORD, saying which.
  */
 static void
-review_discard(struct app *a, int retry)
+discard_review(struct app *a, int retry)
 {
 	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
 	int saved = a->review_saved, rc = 0;
@@ -768,7 +820,7 @@ review_discard(struct app *a, int retry)
 
 /* x once the path is recorded: its file goes, and RECORD starts over. */
 static void
-path_discard(struct app *a)
+discard_path(struct app *a)
 {
 	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
 	int rc;
@@ -785,19 +837,12 @@ path_discard(struct app *a)
 static void
 start_replay(struct app *a, struct take *t, const char *name)
 {
-	if (t->n == 0) {
+	if (replay_panel_start(&a->replay, t, name) != 0) {
 		app_say(a, "nothing to replay");
 		return;
 	}
-	take_free(&a->replay);
-	a->replay = *t;
-	take_init(t);
-	/* The header names what is replayed, not the active behaviour. */
-	snprintf(a->replay.name, sizeof a->replay.name, "%s", name);
 	enter_mode(a, MODE_REPLAY);
-	a->replay_pos = 0;
-	a->replay_paused = 0;
-	a->has_reactor = a->replay.reactor != NULL;
+	a->has_reactor = a->replay.take.reactor != NULL;
 	app_say(a, "replaying %s", name);
 }
 
@@ -841,22 +886,10 @@ static void
 prompt_done(struct app *a)
 {
 	const struct store_entry *e = takes_panel_selected(&a->takes);
-	enum prompt_for what = a->prompt;
 	char err[PATH_MAX + 256], text[PATH_MAX];
+	enum prompt_for what = prompt_panel_answer(&a->prompt, text,
+	    sizeof text);
 	struct take t;
-	size_t n;
-
-	a->prompt = PROMPT_NONE;
-	line_edit_done(&a->edit);
-	/* A path's ~ is the home; a name typed as its file is the name. */
-	if (what == PROMPT_LOAD)
-		line_edit_expand(a->edit.buf, text, sizeof text);
-	else
-		snprintf(text, sizeof text, "%s", a->edit.buf);
-	n = strlen(text);
-	if ((what == PROMPT_SAVE || what == PROMPT_RENAME) && n > 5 &&
-	    strcmp(text + n - 5, ".take") == 0)
-		text[n - 5] = '\0';
 	switch (what) {
 	case PROMPT_SAVE:
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW) {
@@ -973,215 +1006,266 @@ selected_writable(struct app *a, const char *done)
 	return 1;
 }
 
-static void
-takes_action(struct app *a, enum key_action act)
+/* Enter or v in the list: the selected take made active, or replayed. */
+static enum panel_result
+use_selected(struct app *a, int replay)
 {
 	const struct store_entry *e = takes_panel_selected(&a->takes);
 	struct take t;
 
-	if (takes_panel_key(&a->takes, act) == PANEL_HANDLED)
-		return;
-	switch (act) {
-	case ACT_USE:
-	case ACT_REPLAY_SELECTED:
-		if (load_selected(a, &t) != 0)
-			break;
-		if (act == ACT_REPLAY_SELECTED)
-			start_replay(a, &t, e->name);
-		else if (app_activate(a, &t, e->name) == 0)
-			start_play(a);
-		take_free(&t);
-		break;
-	case ACT_SAVE_ACTIVE:
-		if (a->active.n == 0)
-			app_say(a, "no active behaviour to save");
-		else
-			start_prompt(a, PROMPT_SAVE, a->active.name);
-		break;
-	case ACT_RENAME:
-		if (selected_writable(a, "renamed"))
-			start_prompt(a, PROMPT_RENAME, e->name);
-		break;
-	case ACT_DELETE:
-		if (selected_writable(a, "deleted"))
-			ask(a, PROMPT_DELETE, "delete %s? (y/n) ", e->name);
-		break;
-	case ACT_LOAD:
-		start_prompt(a, PROMPT_LOAD, "");
-		break;
-	case ACT_TRIM_SELECTED:
-		if (e == NULL)
-			break;
-		if (e->badname)
-			app_say(a, "%s: n renames it", e->error);
-		else
-			trim_ask(a, e->name, e, 0);
-		break;
-	default:
-		break;
-	}
+	if (load_selected(a, &t) != 0)
+		return PANEL_HANDLED;
+	if (replay)
+		start_replay(a, &t, e->name);
+	else if (app_activate(a, &t, e->name) == 0)
+		start_play(a);
+	take_free(&t);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_use(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 0);
+}
+
+enum panel_result
+takes_replay(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 1);
+}
+
+enum panel_result
+takes_save_active(struct app *a, int key)
+{
+	(void)key;
+	if (a->active.n == 0)
+		app_say(a, "no active behaviour to save");
+	else
+		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->active.name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_rename(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "renamed"))
+		prompt_panel_start(&a->prompt, PROMPT_RENAME,
+		    takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_delete(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "deleted"))
+		prompt_panel_ask(&a->prompt, PROMPT_DELETE,
+		    "delete %s? (y/n) ", takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_load(struct app *a, int key)
+{
+	(void)key;
+	prompt_panel_start(&a->prompt, PROMPT_LOAD, "");
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_trim(struct app *a, int key)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+
+	(void)key;
+	if (e == NULL)
+		return PANEL_HANDLED;
+	if (e->badname)
+		app_say(a, "%s: n renames it", e->error);
+	else
+		trim_ask(a, e->name, e, 0);
 	if (a->mode == MODE_TAKES)
 		takes_panel_scroll(&a->takes);
+	return PANEL_HANDLED;
 }
 
-static void
-replay_action(struct app *a, enum key_action act)
+enum panel_result
+review_accept(struct app *a, int key)
 {
-	double last = a->replay.n > 0 ? (double)(a->replay.n - 1) : 0;
-
-	switch (act) {
-	case ACT_PAUSE:
-		a->replay_paused = !a->replay_paused;
-		if (!a->replay_paused && a->replay_pos >= last)
-			a->replay_pos = 0;
-		break;
-	case ACT_STEP_ON:
-		a->replay_paused = 1;
-		a->replay_pos = floor(a->replay_pos) + 1;
-		break;
-	case ACT_STEP_BACK:
-		a->replay_paused = 1;
-		a->replay_pos = ceil(a->replay_pos) - 1;
-		break;
-	case ACT_FASTER:
-		a->replay_speed = fmin(4, a->replay_speed * 2);
-		break;
-	case ACT_SLOWER:
-		a->replay_speed = fmax(0.25, a->replay_speed / 2);
-		break;
-	case ACT_SECOND_ON:
-		a->replay_pos += a->replay.rate;
-		break;
-	case ACT_SECOND_BACK:
-		a->replay_pos -= a->replay.rate;
-		break;
-	case ACT_TO_START:
-		a->replay_pos = 0;
-		break;
-	case ACT_TO_END:
-		a->replay_pos = last;
-		break;
-	default:
-		break;
-	}
-	a->replay_pos = a->replay_pos < 0 ? 0 : a->replay_pos > last ? last :
-	    a->replay_pos;
+	(void)key;
+	accept_review(a);
+	return PANEL_HANDLED;
 }
 
-static void
-record_action(struct app *a, enum key_action act)
+enum panel_result
+review_save(struct app *a, int key)
 {
-	switch (act) {
-	case ACT_ACCEPT:
-		review_accept(a);
-		break;
-	case ACT_SAVE_REVIEW:
-		start_prompt(a, PROMPT_SAVE, "");
-		break;
-	case ACT_DISCARD:
-	case ACT_RETRY:
-		review_discard(a, act == ACT_RETRY);
-		break;
-	case ACT_TRIM_REVIEW:
-		trim_ask(a, a->review_name, NULL, 1);
-		break;
-	case ACT_DISCARD_PATH:
-		path_discard(a);
-		break;
-	case ACT_REC_SPACE:
-		record_space(a);
-		break;
-	case ACT_REC_KIND:
-		a->rec_kind = a->rec_kind == REC_SEQUENTIAL ?
-		    REC_SIMULTANEOUS : REC_SEQUENTIAL;
-		a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
-		break;
-	default:
-		break;
-	}
+	(void)key;
+	prompt_panel_start(&a->prompt, PROMPT_SAVE, "");
+	return PANEL_HANDLED;
 }
 
-/* Do what a key of the table stands for. */
-static void
-act(struct app *a, enum key_action what)
+enum panel_result
+review_discard(struct app *a, int key)
 {
-	switch (what) {
-	case ACT_NONE:
-		break;
-	case ACT_HELP:
-		help_panel_toggle(&a->help);
-		break;
-	case ACT_QUIT:
-		a->quit = 1;
-		break;
-	case ACT_TRAIL:
-		a->trail_on = !a->trail_on;
-		trail_reset(a);
-		break;
-	case ACT_PLAY:
-		a->message[0] = '\0';	/* the last mode's news is old */
-		start_play(a);
-		break;
-	case ACT_RESTART:
-		start_play(a);
-		break;
-	case ACT_RECORD:
-		start_record_mode(a);
-		break;
-	case ACT_REPLAY:
-		replay_active(a);
-		break;
-	case ACT_TAKES:
-		enter_mode(a, MODE_TAKES);
-		app_refresh_takes(a);
-		break;
-	case ACT_WALK_E: case ACT_WALK_N: case ACT_WALK_W: case ACT_WALK_S:
-	case ACT_TURN_LEFT: case ACT_TURN_RIGHT:
-		drive_action(driven(a), what);
-		break;
-	case ACT_REACTOR_WALK_E: case ACT_REACTOR_WALK_N:
-	case ACT_REACTOR_WALK_W: case ACT_REACTOR_WALK_S:
-	case ACT_REACTOR_TURN_LEFT: case ACT_REACTOR_TURN_RIGHT:
-		drive_action(&a->dreactor, what);
-		break;
-	case ACT_REC_SPACE: case ACT_REC_KIND: case ACT_ACCEPT:
-	case ACT_RETRY: case ACT_SAVE_REVIEW: case ACT_DISCARD:
-	case ACT_TRIM_REVIEW: case ACT_DISCARD_PATH:
-		record_action(a, what);
-		break;
-	case ACT_PAUSE: case ACT_STEP_BACK: case ACT_STEP_ON:
-	case ACT_FASTER: case ACT_SLOWER: case ACT_SECOND_BACK:
-	case ACT_SECOND_ON: case ACT_TO_START: case ACT_TO_END:
-		replay_action(a, what);
-		break;
-	case ACT_SELECT_UP: case ACT_SELECT_DOWN: case ACT_SELECT_PAGE_UP:
-	case ACT_SELECT_PAGE_DOWN: case ACT_SELECT_FIRST: case ACT_SELECT_LAST:
-	case ACT_USE:
-	case ACT_REPLAY_SELECTED: case ACT_SAVE_ACTIVE: case ACT_RENAME:
-	case ACT_DELETE: case ACT_LOAD: case ACT_TRIM_SELECTED:
-		takes_action(a, what);
-		break;
-	case ACT_PROMPT_DONE:
-		prompt_done(a);
-		break;
-	case ACT_PROMPT_CANCEL:
-		if (a->prompt == PROMPT_TRIM)
-			take_free(&a->trimmed);
-		a->prompt = PROMPT_NONE;
-		app_say(a, "cancelled");
-		break;
-	case ACT_PROMPT_EDIT:
-		break;		/* app_key() hands the key to the editor */
-	case ACT_YES:
-	case ACT_NO:
-		start_prompt(a, a->prompt, what == ACT_YES ? "y" : "");
-		prompt_done(a);
-		break;
-	case ACT_SCROLL_UP: case ACT_SCROLL_DOWN:
-	case ACT_PAGE_UP: case ACT_PAGE_DOWN:
-		(void)help_panel_key(&a->help, what);
-		break;
-	}
+	(void)key;
+	discard_review(a, 0);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+review_retry(struct app *a, int key)
+{
+	(void)key;
+	discard_review(a, 1);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+review_trim(struct app *a, int key)
+{
+	(void)key;
+	trim_ask(a, a->review_name, NULL, 1);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+record_discard_path(struct app *a, int key)
+{
+	(void)key;
+	discard_path(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+record_space(struct app *a, int key)
+{
+	(void)key;
+	record_pass(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+record_kind(struct app *a, int key)
+{
+	(void)key;
+	a->rec_kind = a->rec_kind == REC_SEQUENTIAL ? REC_SIMULTANEOUS :
+	    REC_SEQUENTIAL;
+	a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+play_restart(struct app *a, int key)
+{
+	(void)key;
+	start_play(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_help(struct app *a, int key)
+{
+	(void)key;
+	help_panel_toggle(&a->help);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_quit(struct app *a, int key)
+{
+	(void)key;
+	a->quit = 1;
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_trail(struct app *a, int key)
+{
+	(void)key;
+	a->trail_on = !a->trail_on;
+	trail_reset(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_to_play(struct app *a, int key)
+{
+	(void)key;
+	a->message[0] = '\0';	/* the last mode's news is old */
+	start_play(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_to_record(struct app *a, int key)
+{
+	(void)key;
+	start_record_mode(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_to_replay(struct app *a, int key)
+{
+	(void)key;
+	replay_active(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+app_to_takes(struct app *a, int key)
+{
+	(void)key;
+	enter_mode(a, MODE_TAKES);
+	app_refresh_takes(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+prompt_enter(struct app *a, int key)
+{
+	(void)key;
+	prompt_done(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+prompt_escape(struct app *a, int key)
+{
+	(void)key;
+	if (a->prompt.what == PROMPT_TRIM)
+		take_free(&a->trimmed);
+	prompt_panel_cancel(&a->prompt);
+	app_say(a, "cancelled");
+	return PANEL_HANDLED;
+}
+
+/* y or n to a question: its answer, as if typed and entered. */
+static enum panel_result
+answer(struct app *a, const char *yes_no)
+{
+	prompt_panel_start(&a->prompt, a->prompt.what, yes_no);
+	prompt_done(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+prompt_yes(struct app *a, int key)
+{
+	(void)key;
+	return answer(a, "y");
+}
+
+enum panel_result
+prompt_no(struct app *a, int key)
+{
+	(void)key;
+	return answer(a, "");
 }
 
 size_t
@@ -1189,8 +1273,8 @@ app_key_modes(const struct app *a, enum key_mode *m)
 {
 	size_t n = 0;
 
-	if (a->prompt != PROMPT_NONE) {
-		m[n++] = prompt_confirms(a->prompt) ? KEYS_CONFIRM :
+	if (a->prompt.what != PROMPT_NONE) {
+		m[n++] = prompt_panel_confirms(&a->prompt) ? KEYS_CONFIRM :
 		    KEYS_PROMPT;
 		return n;
 	}
@@ -1237,14 +1321,12 @@ app_key(struct app *a, int key)
 	size_t n = app_key_modes(a, m);
 	const struct key_binding *b = keys_find(m, n, key);
 
-	if (b != NULL && b->action == ACT_PROMPT_EDIT)
-		line_edit_key(&a->edit, key);
-	else if (b != NULL)
-		act(a, b->action);
-	else if (prompt_confirms(a->prompt))
-		act(a, ACT_NO);		/* anything but yes is no */
-	else if (a->prompt != PROMPT_NONE)
-		line_edit_key(&a->edit, key);	/* typed */
+	if (b != NULL && b->cmd(a, key) == PANEL_HANDLED)
+		return;
+	if (prompt_panel_confirms(&a->prompt))
+		(void)prompt_no(a, key);	/* anything but yes is no */
+	else if (a->prompt.what != PROMPT_NONE)
+		(void)prompt_panel_edit(&a->prompt, key);	/* typed */
 	else if (a->help.on)
 		a->help.on = 0;		/* any other key closes the help */
 }
@@ -1323,17 +1405,17 @@ app_command(struct app *a, int command)
 		if (a->mode != MODE_RECORD || a->rec_phase == REC_REVIEW)
 			start_record_mode(a);
 		else if (!session_recording(&a->ses))
-			record_space(a);
+			record_pass(a);
 		break;
 	case 1:			/* play: accept what was recorded, or play */
 		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW)
-			review_accept(a);
+			accept_review(a);
 		else if (!session_recording(&a->ses))
 			start_play(a);
 		break;
 	case 2:			/* stop a recording */
 		if (session_recording(&a->ses))
-			record_space(a);
+			record_pass(a);
 		break;
 	case 3:
 		if (!session_recording(&a->ses))
@@ -1384,12 +1466,12 @@ rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 	    (a->rec_phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
 	if (err != NULL) {
 		/* The recorder stopped (a full disk): so does the pass. */
-		record_space(a);
+		record_pass(a);
 		app_say(a, "%s", err);
 		return;
 	}
 	if (session_record_rows(&a->ses) + 1 >= a->ses.rows_max) {
-		record_space(a);
+		record_pass(a);
 		app_say(a, "the take limit of %zu rows is reached: pass ended",
 		    a->ses.rows_max);
 	}
@@ -1420,7 +1502,7 @@ tick_record(struct app *a)
 		a->main = a->rec_path.main[a->rec_pos];
 		rec_row(a, &a->main, &a->reactor);
 		if (++a->rec_pos >= a->rec_path.n)
-			record_space(a);	/* the path is over */
+			record_pass(a);	/* the path is over */
 		break;
 	case REC_BOTH:
 		drive_step(a, &a->dmain);
@@ -1432,25 +1514,6 @@ tick_record(struct app *a)
 	case REC_REVIEW:
 		break;
 	}
-}
-
-static void
-tick_replay(struct app *a)
-{
-	size_t i;
-	double last = (double)(a->replay.n - 1);
-
-	if (!a->replay_paused) {
-		a->replay_pos += a->replay_speed;
-		if (a->replay_pos >= last) {
-			a->replay_pos = last;
-			a->replay_paused = 1;
-		}
-	}
-	i = (size_t)a->replay_pos;
-	a->main = a->replay.main[i];
-	if (a->replay.reactor != NULL)
-		a->reactor = a->replay.reactor[i];
 }
 
 /* The outputs get what the stage shows; one that ends is said. */
@@ -1490,7 +1553,7 @@ app_tick(struct app *a)
 		tick_record(a);
 		break;
 	case MODE_REPLAY:
-		tick_replay(a);
+		replay_panel_tick(&a->replay, &a->main, &a->reactor);
 		break;
 	case MODE_TAKES:
 		break;

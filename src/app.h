@@ -23,6 +23,8 @@
 #include "keys.h"
 #include "line-edit.h"
 #include "panel-help.h"
+#include "panel-prompt.h"
+#include "panel-replay.h"
 #include "panel-takes.h"
 #include "session.h"
 #include "store.h"
@@ -49,15 +51,6 @@ enum rec_phase {
 	REC_REVIEW,		/* done: accept, retry, save or discard */
 };
 
-/* What a prompt's answer is for. */
-enum prompt_for {
-	PROMPT_NONE,
-	PROMPT_SAVE,		/* save the take under review or the active one */
-	PROMPT_RENAME,		/* rename the selected take */
-	PROMPT_LOAD,		/* load a take file from a path */
-	PROMPT_DELETE,		/* confirm deleting the selected take (y/n) */
-	PROMPT_TRIM,		/* confirm writing the trimmed take (y/n) */
-};
 
 /*
  * A character moved by the user.  Terminals send no key releases: a key
@@ -144,20 +137,11 @@ struct app {
 	char trim_from[STORE_NAME_MAX];
 	int trim_review;		/* of the take under review */
 
-	/* Replay. */
-	struct take replay;
-	double replay_pos;		/* row, fractional */
-	double replay_speed;		/* 0.25 .. 4 */
-	int replay_paused;
+	struct replay_panel replay;	/* REPLAY (panel-replay.h) */
 
 	struct takes_panel takes;	/* the takes list (panel-takes.h) */
 
-	/* Prompt: a one-line editor in the panel, a history for names and
-	   one for paths. */
-	enum prompt_for prompt;
-	char prompt_ask[192];		/* a question naming its take, or "" */
-	struct line_edit edit;
-	struct line_history names, paths;
+	struct prompt_panel prompt;	/* a name, path or y/n asked for */
 
 	long bad_inputs;		/* dropped as malformed, all inputs */
 
@@ -180,7 +164,8 @@ int app_init(struct app *a, struct store *store, struct take *behaviour,
 /* Close a recording in progress (it stays on disk) and free everything. */
 void app_finish(struct app *a);
 
-/* One key (a character or an enum app_keycode), as keys.c binds it. */
+/* One key (a character or an enum app_keycode): the command keys.c
+   binds it to in the panel on top. */
 void app_key(struct app *a, int key);
 
 /*
@@ -229,6 +214,23 @@ void app_refresh_takes(struct app *a);
 /* How far Q/E turned the driven character's look from its walk, radians
    counter-clockwise (0 once it has come back). */
 double app_look_offset(const struct app *a);
+
+/*
+ * The keys that go from one panel to another or act on what they share
+ * (keys.c binds them; a panel's own are in its header).
+ */
+key_cmd app_help, app_quit, app_trail;
+key_cmd app_to_play, app_to_record, app_to_replay, app_to_takes;
+key_cmd drive_north, drive_west, drive_south, drive_east, drive_turn_left,
+    drive_turn_right;
+key_cmd reactor_north, reactor_west, reactor_south, reactor_east,
+    reactor_turn_left, reactor_turn_right;
+key_cmd play_restart, record_space, record_kind, record_discard_path;
+key_cmd review_accept, review_retry, review_save, review_discard,
+    review_trim;
+key_cmd takes_use, takes_replay, takes_save_active, takes_rename,
+    takes_delete, takes_load, takes_trim;
+key_cmd prompt_enter, prompt_escape, prompt_yes, prompt_no;
 
 /* Short names, for the status line and panel. */
 const char *app_mode_name(enum app_mode m);

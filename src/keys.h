@@ -5,7 +5,7 @@
  * (tmux's key-bindings.c with its notes is the model).
  *
  * app.c asks keys_find() what a key means in the modes that apply and
- * does the action; ui-draw.c draws the panel's hints and the overlay
+ * runs its command; ui-draw.c draws the panel's hints and the overlay
  * from the same table; tests/test-manual.c checks it against
  * puppetmaster(1).
  */
@@ -45,33 +45,19 @@ enum key_mode {
 	KEYS_NMODES
 };
 
-enum key_action {
-	ACT_NONE,		/* a note in the help only */
-	ACT_HELP, ACT_QUIT, ACT_TRAIL,
-	ACT_PLAY, ACT_RECORD, ACT_REPLAY, ACT_TAKES,
-	/* Walking, in the order of their directions: east, north, west,
-	   south; the REACTOR_ ones move the reactor while both are
-	   recorded at once. */
-	ACT_WALK_E, ACT_WALK_N, ACT_WALK_W, ACT_WALK_S,
-	ACT_TURN_LEFT, ACT_TURN_RIGHT,
-	ACT_REACTOR_WALK_E, ACT_REACTOR_WALK_N, ACT_REACTOR_WALK_W,
-	ACT_REACTOR_WALK_S,
-	ACT_REACTOR_TURN_LEFT, ACT_REACTOR_TURN_RIGHT,
-	ACT_RESTART,
-	ACT_REC_SPACE, ACT_REC_KIND,
-	ACT_ACCEPT, ACT_RETRY, ACT_SAVE_REVIEW, ACT_DISCARD, ACT_TRIM_REVIEW,
-	ACT_DISCARD_PATH,
-	ACT_PAUSE, ACT_STEP_BACK, ACT_STEP_ON, ACT_FASTER, ACT_SLOWER,
-	ACT_SECOND_BACK, ACT_SECOND_ON, ACT_TO_START, ACT_TO_END,
-	ACT_SELECT_UP, ACT_SELECT_DOWN, ACT_SELECT_PAGE_UP,
-	ACT_SELECT_PAGE_DOWN, ACT_SELECT_FIRST, ACT_SELECT_LAST,
-	ACT_USE, ACT_REPLAY_SELECTED,
-	ACT_SAVE_ACTIVE, ACT_RENAME, ACT_DELETE, ACT_LOAD, ACT_TRIM_SELECTED,
-	ACT_PROMPT_DONE, ACT_PROMPT_CANCEL,
-	ACT_PROMPT_EDIT,		/* the line editor's (line-edit.h) */
-	ACT_YES, ACT_NO,
-	ACT_SCROLL_UP, ACT_SCROLL_DOWN, ACT_PAGE_UP, ACT_PAGE_DOWN,
+/* What a panel's key handler did with a key (htop's HandlerResult). */
+enum panel_result {
+	PANEL_IGNORED,		/* not the panel's: the caller's */
+	PANEL_HANDLED,		/* done; the panel is drawn anew */
 };
+
+/*
+ * A key's command (tmux's key bindings: a binding names the function it
+ * runs).  It is handed the app the panels live in and the key pressed,
+ * does what the key is for and says whether it took the key.
+ */
+struct app;
+typedef enum panel_result key_cmd(struct app *, int key);
 
 /*
  * One key.  Rows that share a hint follow each other: the first has the
@@ -81,7 +67,7 @@ enum key_action {
 struct key_binding {
 	enum key_mode mode;
 	int key;		/* a character or an enum app_keycode */
-	enum key_action action;
+	key_cmd *cmd;		/* NULL for a note */
 	const char *label;	/* the keys as the panel names them */
 	const char *help;	/* what they do, a few words */
 };

@@ -2,6 +2,7 @@
 /*
  * panel-help.c - the ? overlay's state and scrolling (see panel-help.h).
  */
+#include "app.h"
 #include "panel-help.h"
 
 void
@@ -31,23 +32,29 @@ help_panel_fit(struct help_panel *h, int lines, int rows)
 }
 
 enum panel_result
-help_panel_key(struct help_panel *h, enum key_action act)
+help_panel_key(struct help_panel *h, int key)
 {
-	switch (act) {
-	case ACT_SCROLL_UP:
+	switch (key) {
+	case KEY_APP_UP:
 		scroll(h, -1);
 		break;
-	case ACT_SCROLL_DOWN:
+	case KEY_APP_DOWN:
 		scroll(h, 1);
 		break;
-	case ACT_PAGE_UP:
+	case KEY_APP_PGUP:
 		scroll(h, -h->page);
 		break;
-	case ACT_PAGE_DOWN:
+	case KEY_APP_PGDN:
 		scroll(h, h->page);
 		break;
 	default:
 		return PANEL_IGNORED;
 	}
 	return PANEL_HANDLED;
+}
+
+enum panel_result
+help_scroll(struct app *a, int key)
+{
+	return help_panel_key(&a->help, key);
 }

@@ -10,7 +10,6 @@
 #define PANEL_HELP_H
 
 #include "keys.h"
-#include "panel-takes.h"	/* enum panel_result */
 
 struct help_panel {
 	int on;			/* the overlay is shown */
@@ -27,6 +26,9 @@ void help_panel_fit(struct help_panel *h, int lines, int rows);
 
 /* A scrolling key (Up, Down, PgUp, PgDn): PANEL_HANDLED, else
    PANEL_IGNORED. */
-enum panel_result help_panel_key(struct help_panel *h, enum key_action act);
+enum panel_result help_panel_key(struct help_panel *h, int key);
+
+/* The overlay's scrolling keys (keys.c binds them). */
+key_cmd help_scroll;
 
 #endif

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app.h"
 #include "panel-takes.h"
 
 void
@@ -83,27 +84,27 @@ takes_panel_select(struct takes_panel *p, const char *name)
 }
 
 enum panel_result
-takes_panel_key(struct takes_panel *p, enum key_action act)
+takes_panel_key(struct takes_panel *p, int key)
 {
 	size_t page = p->page > 1 ? (size_t)p->page - 1 : 1, step;
 
-	switch (act) {
-	case ACT_SELECT_UP:
-	case ACT_SELECT_PAGE_UP:
-		step = act == ACT_SELECT_UP ? 1 : page;
+	switch (key) {
+	case KEY_APP_UP:
+	case KEY_APP_PGUP:
+		step = key == KEY_APP_UP ? 1 : page;
 		p->sel = p->sel > step ? p->sel - step : 0;
 		break;
-	case ACT_SELECT_DOWN:
-	case ACT_SELECT_PAGE_DOWN:
-		step = act == ACT_SELECT_DOWN ? 1 : page;
+	case KEY_APP_DOWN:
+	case KEY_APP_PGDN:
+		step = key == KEY_APP_DOWN ? 1 : page;
 		if (p->n > 0)
 			p->sel = p->sel + step < p->n ? p->sel + step :
 			    p->n - 1;
 		break;
-	case ACT_SELECT_FIRST:
+	case KEY_APP_HOME:
 		p->sel = 0;
 		break;
-	case ACT_SELECT_LAST:
+	case KEY_APP_END:
 		p->sel = p->n > 0 ? p->n - 1 : 0;
 		break;
 	default:
@@ -111,4 +112,10 @@ takes_panel_key(struct takes_panel *p, enum key_action act)
 	}
 	takes_panel_scroll(p);
 	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_move(struct app *a, int key)
+{
+	return takes_panel_key(&a->takes, key);
 }

@@ -10,7 +10,7 @@
  *	takes_panel_init(&p, store);
  *	takes_panel_relist(&p, budget, ...) when the list opens or changes;
  *	takes_panel_tick(&p) each tick: files not read yet, a few at a time;
- *	takes_panel_key(&p, action) for a key of the list;
+ *	takes_panel_key(&p, key) for a moving key of the list;
  *	takes_panel_free(&p);
  */
 #ifndef PANEL_TAKES_H
@@ -20,12 +20,6 @@
 
 #include "keys.h"
 #include "store.h"
-
-/* What a panel's key handler did with a key (htop's HandlerResult). */
-enum panel_result {
-	PANEL_IGNORED,		/* not the panel's: the caller's */
-	PANEL_HANDLED,		/* done; the panel is drawn anew */
-};
 
 #define TAKES_LIST_BUDGET 0.04	/* s of reading when the list opens */
 #define TAKES_FILL_BUDGET 0.005	/* s of reading per tick after that */
@@ -65,7 +59,13 @@ void takes_panel_scroll(struct takes_panel *p);
 
 /* A moving key of the list (Up, PgDn, Home...): PANEL_HANDLED, or
    PANEL_IGNORED for any other. */
-enum panel_result takes_panel_key(struct takes_panel *p,
-    enum key_action act);
+enum panel_result takes_panel_key(struct takes_panel *p, int key);
+
+/*
+ * The keys of the list (keys.c binds them): takes_move moves in it; the
+ * others are the app's (app.h), since what a take is chosen for goes
+ * beyond the list.
+ */
+key_cmd takes_move;
 
 #endif

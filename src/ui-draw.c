@@ -239,7 +239,7 @@ draw_status(struct ui *u, const struct app *a, int shared)
 		if (u->fps > 0)
 			snprintf(fps, sizeof fps, "%2.0f", u->fps);
 		if (a->mode == MODE_REPLAY)
-			snprintf(name, sizeof name, "%s", a->replay.name);
+			snprintf(name, sizeof name, "%s", a->replay.take.name);
 		else if (a->active.n == 0)
 			snprintf(name, sizeof name, "no behaviour");
 		else
@@ -250,9 +250,9 @@ draw_status(struct ui *u, const struct app *a, int shared)
 		    app_mode_name(a->mode), phase,
 		    floor(a->t * 4) / 4, fps, bal);
 		snprintf(u->status_short, sizeof u->status_short, " %s  %s%s",
-		    a->mode == MODE_REPLAY ? a->replay.name : a->active.n > 0 ?
-		    a->active.name : "no behaviour", app_mode_name(a->mode),
-		    phase);
+		    a->mode == MODE_REPLAY ? a->replay.take.name :
+		    a->active.n > 0 ? a->active.name : "no behaviour",
+		    app_mode_name(a->mode), phase);
 		u->status_tick = a->ticks;
 		u->status_mode = a->mode;
 	}
@@ -428,14 +428,14 @@ draw_takes(const struct ui *u, const struct takes_panel *p,
 	}
 }
 
-/* Whether a mode key's action is the mode the app is in. */
+/* Whether a mode key's command is the mode the app is in. */
 static int
-is_current(const struct app *a, enum key_action act)
+is_current(const struct app *a, key_cmd *cmd)
 {
-	return (act == ACT_PLAY && a->mode == MODE_PLAY) ||
-	    (act == ACT_RECORD && a->mode == MODE_RECORD) ||
-	    (act == ACT_REPLAY && a->mode == MODE_REPLAY) ||
-	    (act == ACT_TAKES && a->mode == MODE_TAKES);
+	return (cmd == app_to_play && a->mode == MODE_PLAY) ||
+	    (cmd == app_to_record && a->mode == MODE_RECORD) ||
+	    (cmd == app_to_replay && a->mode == MODE_REPLAY) ||
+	    (cmd == app_to_takes && a->mode == MODE_TAKES);
 }
 
 /* The panel's first line: the mode keys, then the keys of any time. */
@@ -454,7 +454,7 @@ draw_mode_keys(const struct app *a, int row)
 				continue;
 			snprintf(item, sizeof item, "%s %s",
 			    keys_name(b->key, name, sizeof name), b->help);
-			attr_set(is_current(a, b->action) ? A_REVERSE :
+			attr_set(is_current(a, b->cmd) ? A_REVERSE :
 			    A_NORMAL, 0, NULL);
 			mvaddnstr(row, col, item, COLS - col);
 			attr_set(A_NORMAL, 0, NULL);
@@ -528,19 +528,18 @@ draw_look(const struct app *a, int row)
  * underlined.  A line too long shows the part round the cursor.
  */
 static void
-draw_prompt(const struct app *a, int row)
+draw_prompt(const struct prompt_panel *p, int row)
 {
-	const struct line_edit *e = &a->edit;
-	const char *ask = a->prompt_ask[0] != '\0' ? a->prompt_ask :
-	    prompt_label(a->prompt);
+	const struct line_edit *e = &p->edit;
+	const char *ask = p->ask[0] != '\0' ? p->ask : prompt_label(p->what);
 	char fit[APP_MSG_MAX + 8];
 	int room, col;
 	size_t from = 0;
 
 	/* A question leaves room for its answer, a name or a path more. */
 	errmsg_fit(fit, sizeof fit, ask, COLS - (e->len > 0 ||
-	    a->prompt == PROMPT_LOAD || a->prompt == PROMPT_SAVE ||
-	    a->prompt == PROMPT_RENAME ? 24 : 2));
+	    p->what == PROMPT_LOAD || p->what == PROMPT_SAVE ||
+	    p->what == PROMPT_RENAME ? 24 : 2));
 	attr_set(A_BOLD, 0, NULL);
 	mvaddstr(row, 0, fit);
 	attr_set(A_NORMAL, 0, NULL);
@@ -572,29 +571,32 @@ draw_prompt(const struct app *a, int row)
 	attr_set(A_NORMAL, 0, NULL);
 }
 
+/* Where the replay is and how fast, from row's start; its columns. */
+static int
+draw_replay(const struct replay_panel *p, int row)
+{
+	char line[128];
+
+	snprintf(line, sizeof line, "%s %.2fs / %.2fs  x%.2g  ",
+	    p->paused ? "paused" : "playing", p->pos / p->take.rate,
+	    (double)(p->take.n - 1) / p->take.rate, p->speed);
+	mvaddnstr(row, 0, line, COLS);
+	return (int)strlen(line);
+}
+
 static void
 draw_panel(const struct ui *u, const struct app *a)
 {
 	int row = u->lay.panel_top, col;
-	char line[512];
 
 	draw_mode_keys(a, row);
 	draw_hints(a, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
-	if (a->prompt != PROMPT_NONE) {
-		draw_prompt(a, row + 2);
+	if (a->prompt.what != PROMPT_NONE) {
+		draw_prompt(&a->prompt, row + 2);
 	} else {
-		if (a->mode == MODE_REPLAY) {
-			snprintf(line, sizeof line, "%s %.2fs / %.2fs  x%.2g  ",
-			    a->replay_paused ? "paused" : "playing",
-			    a->replay_pos / a->replay.rate,
-			    (double)(a->replay.n - 1) / a->replay.rate,
-			    a->replay_speed);
-			mvaddnstr(row + 2, 0, line, COLS);
-			col = (int)strlen(line);
-		} else {
-			col = 0;
-		}
+		col = a->mode == MODE_REPLAY ? draw_replay(&a->replay, row + 2) :
+		    0;
 		draw_message(row + 2, col, COLS - col - draw_look(a, row + 2),
 		    a->message);
 	}

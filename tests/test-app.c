@@ -414,11 +414,11 @@ test_save_as_after_recording(void **state)
 	ticks(a, 60);
 	app_key(a, ' ');
 	app_key(a, 's');
-	assert_int_equal(a->prompt, PROMPT_SAVE);
+	assert_int_equal(a->prompt.what, PROMPT_SAVE);
 	for (const char *c = "shy-one"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_int_equal(a->prompt.what, PROMPT_NONE);
 	assert_int_equal(store_load(&fx->store, "shy-one", &t, err,
 	    sizeof err), 0);
 	assert_string_equal(t.name, "shy-one");
@@ -438,30 +438,30 @@ test_replay_controls(void **state)
 	app_key(a, 'v');
 	assert_int_equal(a->mode, MODE_REPLAY);
 	ticks(a, 10);
-	assert_true(a->replay_pos == 10);
+	assert_true(a->replay.pos == 10);
 	assert_true(a->main.x == a->active.main[10].x);
 	assert_true(a->reactor.y == a->active.reactor[10].y);
 	app_key(a, ' ');			/* pause */
 	ticks(a, 10);
-	assert_true(a->replay_pos == 10);
+	assert_true(a->replay.pos == 10);
 	app_key(a, '.');
 	app_key(a, '.');
-	assert_true(a->replay_pos == 12);
+	assert_true(a->replay.pos == 12);
 	app_key(a, ',');
-	assert_true(a->replay_pos == 11);
+	assert_true(a->replay.pos == 11);
 	app_key(a, KEY_APP_RIGHT);		/* one second on */
-	assert_true(a->replay_pos == 51);
+	assert_true(a->replay.pos == 51);
 	app_key(a, KEY_APP_LEFT);
 	app_key(a, KEY_APP_LEFT);
-	assert_true(a->replay_pos == 0);
+	assert_true(a->replay.pos == 0);
 	app_key(a, '+');
 	app_key(a, ' ');
 	ticks(a, 5);
-	assert_true(a->replay_pos == 10);	/* twice as fast */
+	assert_true(a->replay.pos == 10);	/* twice as fast */
 	app_key(a, KEY_APP_END);
 	ticks(a, 3);
-	assert_true(a->replay_paused);		/* stops at the end */
-	assert_true(a->replay_pos == (double)(a->active.n - 1));
+	assert_true(a->replay.paused);		/* stops at the end */
+	assert_true(a->replay.pos == (double)(a->active.n - 1));
 }
 
 /* The takes list: save the active one, rename, use, delete. */
@@ -475,8 +475,8 @@ test_takes_list(void **state)
 	assert_int_equal(a->mode, MODE_TAKES);
 	assert_int_equal(a->takes.n, 0);
 	app_key(a, 's');
-	assert_int_equal(a->prompt, PROMPT_SAVE);
-	assert_string_equal(a->edit.buf, "follower");
+	assert_int_equal(a->prompt.what, PROMPT_SAVE);
+	assert_string_equal(a->prompt.edit.buf, "follower");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->takes.n, 1);
 	assert_string_equal(a->takes.entries[0].name, "follower");
@@ -505,8 +505,8 @@ test_takes_list(void **state)
 	assert_string_equal(a->active_from, "stalky");
 	app_key(a, 't');
 	app_key(a, 'x');
-	assert_int_equal(a->prompt, PROMPT_DELETE);
-	assert_string_equal(a->prompt_ask, "delete stalky? (y/n) ");
+	assert_int_equal(a->prompt.what, PROMPT_DELETE);
+	assert_string_equal(a->prompt.ask, "delete stalky? (y/n) ");
 	app_key(a, 'n');			/* no: kept */
 	assert_int_equal(a->takes.n, 1);
 	app_key(a, 'x');
@@ -520,7 +520,7 @@ test_takes_list(void **state)
 	assert_non_null(strstr(a->message, "No such file"));
 	app_key(a, 'l');
 	app_key(a, KEY_APP_ESC);
-	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_int_equal(a->prompt.what, PROMPT_NONE);
 	assert_int_equal(a->mode, MODE_TAKES);
 }
 
@@ -633,8 +633,8 @@ test_trim_in_review(void **state)
 	assert_int_equal(a->rec_phase, REC_REVIEW);
 	assert_true(a->review.n > 230);
 	app_key(a, 'i');
-	assert_int_equal(a->prompt, PROMPT_TRIM);
-	assert_non_null(strstr(a->prompt_ask, "trim 1 pause ("));
+	assert_int_equal(a->prompt.what, PROMPT_TRIM);
+	assert_non_null(strstr(a->prompt.ask, "trim 1 pause ("));
 	app_key(a, 'n');
 	assert_true(a->review.n > 230);
 	assert_string_equal(a->message, "not trimmed");
@@ -662,7 +662,7 @@ test_trim_in_review(void **state)
 	app_key(a, KEY_APP_ENTER);
 	assert_true(a->review_saved);
 	app_key(a, 'i');
-	assert_non_null(strstr(a->prompt_ask, "out of mine into a copy?"));
+	assert_non_null(strstr(a->prompt.ask, "out of mine into a copy?"));
 	app_key(a, 'y');
 	assert_string_equal(a->review_name, "mine-trimmed");
 	assert_int_equal(store_load(&fx->store, "mine", &back, err,
@@ -825,9 +825,9 @@ test_delete_confirm(void **state)
 		static const int no[] = { 'n', KEY_APP_ESC, 'q' };
 
 		app_key(a, KEY_APP_DELETE);
-		assert_int_equal(a->prompt, PROMPT_DELETE);
+		assert_int_equal(a->prompt.what, PROMPT_DELETE);
 		app_key(a, no[i]);
-		assert_int_equal(a->prompt, PROMPT_NONE);
+		assert_int_equal(a->prompt.what, PROMPT_NONE);
 		assert_string_equal(a->message, "not deleted");
 		assert_int_equal(count_takes(fx, 1), 1);
 	}
@@ -850,15 +850,15 @@ test_prompt_types_every_letter(void **state)
 
 	app_key(a, 't');
 	app_key(a, 's');
-	while (a->edit.len > 0)
+	while (a->prompt.edit.len > 0)
 		app_key(a, KEY_APP_BACKSPACE);
 	for (const char *c = "XTpwSq?"; *c != '\0'; c++)
 		app_key(a, *c);
-	assert_string_equal(a->edit.buf, "XTpwSq?");
+	assert_string_equal(a->prompt.edit.buf, "XTpwSq?");
 	assert_false(a->quit);
 	assert_false(a->help.on);
 	app_key(a, KEY_APP_ESC);
-	assert_int_equal(a->prompt, PROMPT_NONE);
+	assert_int_equal(a->prompt.what, PROMPT_NONE);
 	assert_string_equal(a->message, "cancelled");
 }
 
@@ -1082,7 +1082,7 @@ test_takes_bad_file_name(void **state)
 	assert_int_equal(a->mode, MODE_TAKES);
 	assert_non_null(strstr(a->message, "n renames it"));
 	app_key(a, 'n');
-	assert_string_equal(a->edit.buf, "bad name");
+	assert_string_equal(a->prompt.edit.buf, "bad name");
 	/* Selected: End keeps it, to edit its end. */
 	app_key(a, KEY_APP_END);
 	for (int i = 0; i < 5; i++)
