@@ -65,8 +65,11 @@ libpmcore_a_SOURCES = \
 	src/app.h src/app.c src/keys.h src/keys.c src/session.h src/session.c \
 	src/line-edit.h src/line-edit.c src/panel-takes.h src/panel-takes.c \
 	src/panel-help.h src/panel-help.c \
+	src/panel-play.h src/panel-play.c \
 	src/panel-prompt.h src/panel-prompt.c \
+	src/panel-record.h src/panel-record.c \
 	src/panel-replay.h src/panel-replay.c \
+	src/panel-review.h src/panel-review.c \
 	src/gap.h src/gap.c \
 	src/quadrature.h src/quadrature.c \
 	src/one-euro.h src/one-euro.c

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * app.c - modes, the record/replay panel, the takes list and the user's
- * characters, as plain C (see app.h).
+ * app.c - which panel is on top, the commands that go from one panel
+ * to another or act on what they share, and the user's characters, as
+ * plain C (see app.h).
  */
 #include <sys/stat.h>
 
@@ -36,7 +37,7 @@ app_say(struct app *a, const char *fmt, ...)
 	va_list ap;
 
 	va_start(ap, fmt);
-	vsnprintf(a->message, sizeof a->message, fmt, ap);
+	vsnprintf(a->sh.message, sizeof a->sh.message, fmt, ap);
 	va_end(ap);
 }
 
@@ -56,32 +57,11 @@ app_mode_name(enum app_mode m)
 	return "?";
 }
 
-const char *
-app_phase_text(const struct app *a)
-{
-	switch (a->rec_phase) {
-	case REC_READY:
-		return a->rec_kind == REC_SEQUENTIAL ? "ready (sequential)" :
-		    "ready (simultaneous)";
-	case REC_MAIN:
-		return "recording the path";
-	case REC_READY_REACTOR:
-		return "path done, ready for the reactor";
-	case REC_REACTOR:
-		return "recording the reactor";
-	case REC_BOTH:
-		return "recording both";
-	case REC_REVIEW:
-		return "review";
-	}
-	return "";
-}
-
 /* The stage clamps every character. */
 static void
 clamp_pose(const struct app *a, struct pm_pose *p)
 {
-	pm_keep_on_stage(p, 1, a->stage_w, a->stage_h);
+	pm_keep_on_stage(p, 1, a->sh.stage_w, a->sh.stage_h);
 	p->dir = pm_wrap(p->dir);
 }
 
@@ -128,7 +108,7 @@ turn_step(struct drive *d, double dt)
 static void
 drive_step(const struct app *a, struct drive *d)
 {
-	double dt = 1.0 / a->rate, vx, vy, v;
+	double dt = 1.0 / a->sh.rate, vx, vy, v;
 
 	if (d->has_target) {
 		double dx = d->tx - d->pose.x, dy = d->ty - d->pose.y;
@@ -236,42 +216,42 @@ enum panel_result
 reactor_north(struct app *a, int key)
 {
 	(void)key;
-	return walk(&a->dreactor, WAY_N);
+	return walk(&a->sh.dreactor, WAY_N);
 }
 
 enum panel_result
 reactor_west(struct app *a, int key)
 {
 	(void)key;
-	return walk(&a->dreactor, WAY_W);
+	return walk(&a->sh.dreactor, WAY_W);
 }
 
 enum panel_result
 reactor_south(struct app *a, int key)
 {
 	(void)key;
-	return walk(&a->dreactor, WAY_S);
+	return walk(&a->sh.dreactor, WAY_S);
 }
 
 enum panel_result
 reactor_east(struct app *a, int key)
 {
 	(void)key;
-	return walk(&a->dreactor, WAY_E);
+	return walk(&a->sh.dreactor, WAY_E);
 }
 
 enum panel_result
 reactor_turn_left(struct app *a, int key)
 {
 	(void)key;
-	return turn(&a->dreactor, TURN_STEP);
+	return turn(&a->sh.dreactor, TURN_STEP);
 }
 
 enum panel_result
 reactor_turn_right(struct app *a, int key)
 {
 	(void)key;
-	return turn(&a->dreactor, -TURN_STEP);
+	return turn(&a->sh.dreactor, -TURN_STEP);
 }
 
 /*
@@ -281,64 +261,48 @@ reactor_turn_right(struct app *a, int key)
 static int
 drives_reactor(const struct app *a)
 {
-	return a->mode == MODE_RECORD && a->rec_kind == REC_SEQUENTIAL &&
-	    (a->rec_phase == REC_READY_REACTOR || a->rec_phase == REC_REACTOR);
+	return a->mode == MODE_RECORD && record_panel_drives_reactor(&a->rec);
 }
 
 static struct drive *
 driven(struct app *a)
 {
-	return drives_reactor(a) ? &a->dreactor : &a->dmain;
+	return drives_reactor(a) ? &a->sh.dreactor : &a->sh.dmain;
 }
 
 double
 app_look_offset(const struct app *a)
 {
-	return (drives_reactor(a) ? &a->dreactor : &a->dmain)->look_offset;
+	return (drives_reactor(a) ? &a->sh.dreactor :
+	    &a->sh.dmain)->look_offset;
 }
 
 /* Fresh live reactors: the active behaviour's first, then the others. */
 static void
 restart_synth(struct app *a)
 {
-	struct pm_behavior *b[APP_EXTRA_MAX + 1];
+	struct pm_behavior *b[PLAY_EXTRA_MAX + 1];
 	size_t n = 0;
 
-	a->has_reactor = 0;
-	memset(&a->info, 0, sizeof a->info);
-	if (a->beh != NULL)
-		b[n++] = a->beh;
-	for (size_t i = 0; i < a->nextra; i++)
-		b[n++] = a->extra[i].beh;
-	if (session_cast(&a->ses, b, n) != 0) {
-		app_say(a, "%s", a->ses.message);
+	a->sh.has_reactor = 0;
+	memset(&a->play.info, 0, sizeof a->play.info);
+	if (a->sh.beh != NULL)
+		b[n++] = a->sh.beh;
+	for (size_t i = 0; i < a->play.nextra; i++)
+		b[n++] = a->play.extra[i].beh;
+	if (session_cast(&a->sh.ses, b, n) != 0) {
+		app_say(a, "%s", a->sh.ses.message);
 		return;
 	}
-	a->has_reactor = a->beh != NULL;
+	a->sh.has_reactor = a->sh.beh != NULL;
 }
 
 int
 app_add_reactor(struct app *a, const struct take *t, const char *name)
 {
-	struct app_extra *e = &a->extra[a->nextra];
-	enum pm_error err;
-
-	if (a->nextra >= APP_EXTRA_MAX) {
-		app_say(a, "at most %d more reactors", APP_EXTRA_MAX);
+	if (play_panel_add(&a->play, t, name, a->sh.train_flags, a->sh.message,
+	    sizeof a->sh.message) != 0)
 		return -1;
-	}
-	if (t->reactor == NULL) {
-		app_say(a, "'%s' has no reactor: not a behaviour", name);
-		return -1;
-	}
-	memset(e, 0, sizeof *e);
-	err = take_train(t, a->train_flags, &e->beh);
-	if (err != PM_OK) {
-		app_say(a, "'%s': %s", name, pm_strerror(err));
-		return -1;
-	}
-	snprintf(e->name, sizeof e->name, "%s", name);
-	a->nextra++;
 	/* It joins the reactors at once if they are playing. */
 	if (a->mode == MODE_PLAY)
 		restart_synth(a);
@@ -351,44 +315,44 @@ step_reactors(struct app *a)
 {
 	size_t n = 0;
 
-	if (a->ses.nreactors == 0)
+	if (a->sh.ses.nreactors == 0)
 		return;
-	session_step(&a->ses, &a->main);
+	session_step(&a->sh.ses, &a->sh.main);
 	/* The cast was made with beh, if any, first; beh has not changed. */
-	if (a->beh != NULL) {
-		a->reactor = a->ses.reactor[n];
-		a->info = a->ses.info[n++];
+	if (a->sh.beh != NULL) {
+		a->sh.reactor = a->sh.ses.reactor[n];
+		a->play.info = a->sh.ses.info[n++];
 	}
-	for (size_t i = 0; i < a->nextra; i++)
-		a->extra[i].pose = a->ses.reactor[n++];
+	for (size_t i = 0; i < a->play.nextra; i++)
+		a->play.extra[i].pose = a->sh.ses.reactor[n++];
 }
 
 static void
 trail_reset(struct app *a)
 {
-	a->trail_len = 0;
+	a->sh.trail_len = 0;
 }
 
 static void
 trail_push(struct app *a)
 {
-	if (a->ticks % 2 != 0)
+	if (a->sh.ticks % 2 != 0)
 		return;
-	memmove(a->trail_main + 1, a->trail_main,
-	    (APP_TRAIL - 1) * sizeof *a->trail_main);
-	memmove(a->trail_reactor + 1, a->trail_reactor,
-	    (APP_TRAIL - 1) * sizeof *a->trail_reactor);
-	a->trail_main[0] = a->main;
-	a->trail_reactor[0] = a->reactor;
-	if (a->trail_len < APP_TRAIL)
-		a->trail_len++;
+	memmove(a->sh.trail_main + 1, a->sh.trail_main,
+	    (APP_TRAIL - 1) * sizeof *a->sh.trail_main);
+	memmove(a->sh.trail_reactor + 1, a->sh.trail_reactor,
+	    (APP_TRAIL - 1) * sizeof *a->sh.trail_reactor);
+	a->sh.trail_main[0] = a->sh.main;
+	a->sh.trail_reactor[0] = a->sh.reactor;
+	if (a->sh.trail_len < APP_TRAIL)
+		a->sh.trail_len++;
 }
 
 static void
 enter_mode(struct app *a, enum app_mode m)
 {
 	a->mode = m;
-	a->t = 0;
+	a->sh.t = 0;
 	a->help.on = 0;
 	trail_reset(a);
 }
@@ -397,11 +361,11 @@ static void
 start_play(struct app *a)
 {
 	enter_mode(a, MODE_PLAY);
-	drive_place(&a->dmain, a->dmain.pose.x, a->dmain.pose.y,
-	    a->dmain.pose.dir);
-	a->main = a->dmain.pose;
+	drive_place(&a->sh.dmain, a->sh.dmain.pose.x, a->sh.dmain.pose.y,
+	    a->sh.dmain.pose.dir);
+	a->sh.main = a->sh.dmain.pose;
 	restart_synth(a);
-	if (a->beh == NULL)
+	if (a->sh.beh == NULL)
 		app_say(a, "no behaviour yet: press r to record one");
 }
 
@@ -450,34 +414,36 @@ app_activate(struct app *a, struct take *t, const char *name)
 	 * Tuned in place, so that the take saved or shown later carries
 	 * what it plays; say so first, since it stalls the loop.
 	 */
-	if (take_tunes_now(t, a->train_flags)) {
+	if (take_tunes_now(t, a->sh.train_flags)) {
 		app_say(a, "tuning '%s' by its demonstration...", name);
 		if (a->busy != NULL)
 			a->busy(a, a->busy_ctx);
 	}
-	take_tune_untuned(t, a->train_flags, &tu);
-	e = take_train(t, a->train_flags & ~TAKE_TRAIN_TUNE, &b);
+	take_tune_untuned(t, a->sh.train_flags, &tu);
+	e = take_train(t, a->sh.train_flags & ~TAKE_TRAIN_TUNE, &b);
 	if (e != PM_OK) {
 		app_say(a, "'%s': %s%s", name, pm_strerror(e),
 		    e == PM_ERR_SHORT ? " (record at least 1 s)" : "");
 		return -1;
 	}
 	/* The reactors play the old behaviour: they go first. */
-	(void)session_cast(&a->ses, NULL, 0);
-	pm_behavior_free(a->beh);
-	take_free(&a->active);
-	a->beh = b;
-	a->active = *t;
+	(void)session_cast(&a->sh.ses, NULL, 0);
+	pm_behavior_free(a->sh.beh);
+	take_free(&a->sh.active);
+	a->sh.beh = b;
+	a->sh.active = *t;
 	take_init(t);
-	snprintf(a->active_from, sizeof a->active_from, "%s", name);
-	if (a->active.name[0] == '\0')
-		snprintf(a->active.name, sizeof a->active.name, "%s", name);
-	a->active_tuned = a->active.tuned;
-	describe(a->about, sizeof a->about, &a->active, a->beh);
+	snprintf(a->sh.active_from, sizeof a->sh.active_from, "%s", name);
+	if (a->sh.active.name[0] == '\0')
+		snprintf(a->sh.active.name, sizeof a->sh.active.name, "%s",
+		    name);
+	a->sh.active_tuned = a->sh.active.tuned;
+	describe(a->sh.about, sizeof a->sh.about, &a->sh.active, a->sh.beh);
 	/* Why it is not tuned is for info to say: the line is short. */
 	app_say(a, "behaviour '%s' is active (%zu rows, %.1f s%s)",
-	    a->active.name, a->active.n, (double)a->active.n / a->active.rate,
-	    a->active_tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
+	    a->sh.active.name, a->sh.active.n,
+	    (double)a->sh.active.n / a->sh.active.rate,
+	    a->sh.active_tuned ? ", tuned" : tu.why[0] ? ", not tuned" : "");
 	return 0;
 }
 
@@ -486,28 +452,28 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
     const char *name, unsigned train_flags)
 {
 	memset(a, 0, sizeof *a);
-	a->train_flags = train_flags;
-	a->rate = TAKE_RATE;
-	a->stage_w = TAKE_STAGE_W;
-	a->stage_h = TAKE_STAGE_H;
-	a->store = store;
+	a->sh.train_flags = train_flags;
+	a->sh.rate = TAKE_RATE;
+	a->sh.stage_w = TAKE_STAGE_W;
+	a->sh.stage_h = TAKE_STAGE_H;
+	a->sh.store = store;
 	takes_panel_init(&a->takes, store);
 	replay_panel_init(&a->replay);
-	take_init(&a->active);
-	take_init(&a->rec_path);
-	take_init(&a->review);
-	take_init(&a->trimmed);
+	take_init(&a->sh.active);
+	record_panel_init(&a->rec);
+	review_panel_init(&a->review);
+	take_init(&a->sh.trimmed);
 	if (behaviour != NULL) {
-		a->rate = behaviour->rate;
-		a->stage_w = behaviour->stage_w;
-		a->stage_h = behaviour->stage_h;
+		a->sh.rate = behaviour->rate;
+		a->sh.stage_w = behaviour->stage_w;
+		a->sh.stage_h = behaviour->stage_h;
 	}
-	session_init(&a->ses, a->rate, a->stage_w, a->stage_h);
-	drive_place(&a->dmain, a->stage_w / 2, a->stage_h / 2, 0);
-	drive_place(&a->dreactor, a->stage_w * 0.75, a->stage_h / 2,
+	session_init(&a->sh.ses, a->sh.rate, a->sh.stage_w, a->sh.stage_h);
+	drive_place(&a->sh.dmain, a->sh.stage_w / 2, a->sh.stage_h / 2, 0);
+	drive_place(&a->sh.dreactor, a->sh.stage_w * 0.75, a->sh.stage_h / 2,
 	    3.14159265358979323846);
-	a->main = a->dmain.pose;
-	a->reactor = a->dreactor.pose;
+	a->sh.main = a->sh.dmain.pose;
+	a->sh.reactor = a->sh.dreactor.pose;
 	if (behaviour != NULL && app_activate(a, behaviour, name) != 0)
 		return -1;
 	/*
@@ -517,8 +483,8 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	(void)takes_panel_relist(&a->takes, 0, NULL, 0);
 	start_play(a);
 	/* The first screen: what plays against you, and where to begin. */
-	if (a->beh != NULL)
-		app_say(a, "%s", a->about);
+	if (a->sh.beh != NULL)
+		app_say(a, "%s", a->sh.about);
 	return 0;
 }
 
@@ -528,9 +494,9 @@ stop_recorder(struct app *a, struct take *into)
 {
 	char err[PATH_MAX + 256];
 
-	if (!session_recording(&a->ses))
+	if (!session_recording(&a->sh.ses))
 		return;
-	if (session_record_close(&a->ses, into, 0, err, sizeof err) != 0)
+	if (session_record_close(&a->sh.ses, into, 0, err, sizeof err) != 0)
 		app_say(a, "%s", err);
 }
 
@@ -538,18 +504,16 @@ void
 app_finish(struct app *a)
 {
 	stop_recorder(a, NULL);
-	session_finish(&a->ses);
-	pm_behavior_free(a->beh);
-	for (size_t i = 0; i < a->nextra; i++)
-		pm_behavior_free(a->extra[i].beh);
-	a->nextra = 0;
-	take_free(&a->active);
-	take_free(&a->rec_path);
-	take_free(&a->review);
-	take_free(&a->trimmed);
+	session_finish(&a->sh.ses);
+	pm_behavior_free(a->sh.beh);
+	play_panel_free(&a->play);
+	take_free(&a->sh.active);
+	record_panel_free(&a->rec);
+	review_panel_free(&a->review);
+	take_free(&a->sh.trimmed);
 	replay_panel_free(&a->replay);
 	takes_panel_free(&a->takes);
-	a->beh = NULL;
+	a->sh.beh = NULL;
 }
 
 /*
@@ -566,18 +530,18 @@ record_open(struct app *a, const char *stem, char *name, int pass)
 	char path[PATH_MAX], file[STORE_NAME_MAX + 8], err[PATH_MAX + 256];
 	struct stat st;
 
-	if (a->store == NULL) {
+	if (a->sh.store == NULL) {
 		app_say(a, "no takes directory: cannot record");
 		return -1;
 	}
 	for (int tries = 0; tries < 10; tries++) {
-		if (store_free_name(a->store, stem, pass == 2 ? NULL : "-path",
-		    name, err, sizeof err) != 0)
+		if (store_free_name(a->sh.store, stem, pass == 2 ? NULL :
+		    "-path", name, err, sizeof err) != 0)
 			break;
 		snprintf(file, sizeof file, "%s%s", name, pass == 1 ? "-path" :
 		    "");
-		store_path(a->store, file, path, sizeof path);
-		if (session_record_open(&a->ses, path, file, pass == 1 ? 0 :
+		store_path(a->sh.store, file, path, sizeof path);
+		if (session_record_open(&a->sh.ses, path, file, pass == 1 ? 0 :
 		    RECORDER_REACTOR, 0, err, sizeof err) == 0)
 			return 0;
 		if (lstat(path, &st) != 0)
@@ -591,18 +555,15 @@ static void
 start_record_mode(struct app *a)
 {
 	stop_recorder(a, NULL);
-	take_free(&a->rec_path);
-	take_free(&a->review);
-	a->review_name[0] = '\0';
-	a->review_saved = 0;
-	(void)session_cast(&a->ses, NULL, 0);
+	record_panel_ready(&a->rec);
+	review_panel_start(&a->review, "");
+	(void)session_cast(&a->sh.ses, NULL, 0);
 	enter_mode(a, MODE_RECORD);
-	a->rec_phase = REC_READY;
-	a->path_name[0] = '\0';
-	a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
-	drive_place(&a->dreactor, a->reactor.x, a->reactor.y, a->reactor.dir);
-	clamp_pose(a, &a->dreactor.pose);
-	a->message[0] = '\0';
+	a->sh.has_reactor = a->rec.kind == REC_SIMULTANEOUS;
+	drive_place(&a->sh.dreactor, a->sh.reactor.x, a->sh.reactor.y,
+	    a->sh.reactor.dir);
+	clamp_pose(a, &a->sh.dreactor.pose);
+	a->sh.message[0] = '\0';
 }
 
 /* Space in RECORD: start or stop the current pass. */
@@ -613,64 +574,65 @@ record_pass(struct app *a)
 	time_t now = time(NULL);
 	struct tm tm;
 
-	switch (a->rec_phase) {
+	switch (a->rec.phase) {
 	case REC_READY:
 		localtime_r(&now, &tm);
 		strftime(stamp, sizeof stamp, "rec-%Y%m%d-%H%M%S", &tm);
-		if (record_open(a, stamp, a->review_name,
-		    a->rec_kind == REC_SIMULTANEOUS ? 0 : 1) != 0)
+		if (record_open(a, stamp, a->review.name,
+		    a->rec.kind == REC_SIMULTANEOUS ? 0 : 1) != 0)
 			return;
-		if (a->rec_kind == REC_SIMULTANEOUS) {
-			a->rec_phase = REC_BOTH;
+		if (a->rec.kind == REC_SIMULTANEOUS) {
+			a->rec.phase = REC_BOTH;
 		} else {
 			/* The free name left room for it. */
-			snprintf(a->path_name, sizeof a->path_name, "%.*s-path",
-			    STORE_NAME_MAX - 6, a->review_name);
-			a->rec_phase = REC_MAIN;
+			snprintf(a->rec.path_name, sizeof a->rec.path_name,
+			    "%.*s-path", STORE_NAME_MAX - 6, a->review.name);
+			a->rec.phase = REC_MAIN;
 		}
-		a->t = 0;
+		a->sh.t = 0;
 		trail_reset(a);
-		app_say(a, "recording to %s", a->rec_phase == REC_MAIN ?
-		    a->path_name : a->review_name);
+		app_say(a, "recording to %s", a->rec.phase == REC_MAIN ?
+		    a->rec.path_name : a->review.name);
 		break;
 	case REC_MAIN:
-		stop_recorder(a, &a->rec_path);
-		if (a->rec_path.n < 2) {
+		stop_recorder(a, &a->rec.path);
+		if (a->rec.path.n < 2) {
 			app_say(a, "the path is too short; press Space to "
 			    "record again");
-			a->rec_phase = REC_READY;
+			a->rec.phase = REC_READY;
 			break;
 		}
-		a->rec_phase = REC_READY_REACTOR;
-		a->has_reactor = 1;
-		a->main = a->rec_path.main[0];
-		a->dmain.pose = a->main;
+		a->rec.phase = REC_READY_REACTOR;
+		a->sh.has_reactor = 1;
+		a->sh.main = a->rec.path.main[0];
+		a->sh.dmain.pose = a->sh.main;
 		app_say(a, "path of %.1f s recorded; Space: perform the "
-		    "reactor while it replays", (double)a->rec_path.n /
-		    a->rate);
+		    "reactor while it replays", (double)a->rec.path.n /
+		    a->sh.rate);
 		break;
 	case REC_READY_REACTOR:
-		snprintf(stamp, sizeof stamp, "%s", a->review_name);
-		if (record_open(a, stamp, a->review_name, 2) != 0)
+		snprintf(stamp, sizeof stamp, "%s", a->review.name);
+		if (record_open(a, stamp, a->review.name, 2) != 0)
 			return;
-		a->rec_pos = 0;
-		a->rec_phase = REC_REACTOR;
-		a->t = 0;
+		a->rec.pos = 0;
+		a->rec.phase = REC_REACTOR;
+		a->sh.t = 0;
 		trail_reset(a);
 		break;
 	case REC_REACTOR:
 	case REC_BOTH:
-		stop_recorder(a, &a->review);
-		a->rec_phase = REC_REVIEW;
-		if (a->path_name[0] != '\0') {
+		stop_recorder(a, &a->review.take);
+		a->rec.phase = REC_REVIEW;
+		if (a->rec.path_name[0] != '\0') {
 			char err[PATH_MAX + 256];
 
 			/* The full take has the path too; drop its copy. */
-			store_delete(a->store, a->path_name, err, sizeof err);
-			a->path_name[0] = '\0';
+			store_delete(a->sh.store, a->rec.path_name, err,
+			    sizeof err);
+			a->rec.path_name[0] = '\0';
 		}
-		app_say(a, "recorded %.1f s as %s", (double)a->review.n /
-		    a->rate, a->review_name);
+		app_say(a, "recorded %.1f s as %s", (double)a->review.take.n /
+		    a->sh.rate, a->review.name);
 		break;
 	case REC_REVIEW:
 		break;
@@ -680,38 +642,38 @@ record_pass(struct app *a)
 static void
 accept_review(struct app *a)
 {
-	struct take t = a->review;
-	int tunes = take_tunes_now(&t, a->train_flags);
+	struct take t = a->review.take;
+	int tunes = take_tunes_now(&t, a->sh.train_flags);
 
-	take_init(&a->review);
-	if (app_activate(a, &t, a->review_name) != 0) {
-		a->review = t;		/* keep it for a save or a retry */
+	take_init(&a->review.take);
+	if (app_activate(a, &t, a->review.name) != 0) {
+		a->review.take = t;		/* keep it for a save or a retry */
 		return;
 	}
 	start_play(a);
 	/* The recorder saved it untuned: save it with what it plays. */
-	if (tunes && a->active.tuned) {
+	if (tunes && a->sh.active.tuned) {
 		char err[PATH_MAX + 256];
 
-		if (store_save(a->store, a->review_name, &a->active, 1, err,
-		    sizeof err) != 0) {
-			app_say(a, "accepted %s, tuned, but %s", a->review_name,
+		if (store_save(a->sh.store, a->review.name, &a->sh.active, 1,
+		    err, sizeof err) != 0) {
+			app_say(a, "accepted %s, tuned, but %s", a->review.name,
 			    err);
 			return;
 		}
 	}
-	if (strcmp(a->active.name, a->review_name) == 0)
+	if (strcmp(a->sh.active.name, a->review.name) == 0)
 		app_say(a, "accepted %s%s: play against it (saved)",
-		    a->active.name, a->active_tuned ? ", tuned" : "");
+		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "");
 	else
 		app_say(a, "accepted %s%s: play against it (saved as %s)",
-		    a->active.name, a->active_tuned ? ", tuned" : "",
-		    a->review_name);
+		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "",
+		    a->review.name);
 }
 
 /*
  * Ask before trimming the pauses out of take name (of the review if
- * review): a->trimmed holds the trimmed take until the answer.
+ * review): a->sh.trimmed holds the trimmed take until the answer.
  */
 static void
 trim_ask(struct app *a, const char *name, const struct store_entry *e,
@@ -720,28 +682,29 @@ trim_ask(struct app *a, const char *name, const struct store_entry *e,
 	struct trim_result res;
 	char err[PATH_MAX + 256];
 
-	take_free(&a->trimmed);
-	if (a->store == NULL || (e != NULL ? store_load_entry(a->store, e,
-	    &a->trimmed, err, sizeof err) : store_load(a->store, name,
-	    &a->trimmed, err, sizeof err)) != 0) {
-		app_say(a, "%s", a->store == NULL ? "no takes directory" : err);
+	take_free(&a->sh.trimmed);
+	if (a->sh.store == NULL || (e != NULL ? store_load_entry(a->sh.store, e,
+	    &a->sh.trimmed, err, sizeof err) : store_load(a->sh.store, name,
+	    &a->sh.trimmed, err, sizeof err)) != 0) {
+		app_say(a, "%s", a->sh.store == NULL ? "no takes directory" :
+		    err);
 		return;
 	}
-	take_trim_idle(&a->trimmed, TRIM_IDLE, TRIM_KEEP, TRIM_STILL_SPEED,
+	take_trim_idle(&a->sh.trimmed, TRIM_IDLE, TRIM_KEEP, TRIM_STILL_SPEED,
 	    TRIM_STILL_TURN, &res);
 	if (res.stretches == 0) {
-		take_free(&a->trimmed);
+		take_free(&a->sh.trimmed);
 		app_say(a, "no pause longer than %g s in %s", TRIM_IDLE, name);
 		return;
 	}
-	snprintf(a->trim_from, sizeof a->trim_from, "%s", name);
-	a->trim_review = review;
+	snprintf(a->sh.trim_from, sizeof a->sh.trim_from, "%s", name);
+	a->sh.trim_review = review;
 	/* An unsaved recording is trimmed in place, a saved take never. */
 	prompt_panel_ask(&a->prompt, PROMPT_TRIM,
 	    "trim %zu pause%s (%.1f s) out of %s%s? (y/n) ",
 	    res.stretches, res.stretches == 1 ? "" : "s",
-	    (double)res.rows / a->trimmed.rate, name,
-	    review && !a->review_saved ? "" : " into a copy");
+	    (double)res.rows / a->sh.trimmed.rate, name,
+	    review && !a->review.saved ? "" : " into a copy");
 }
 
 /*
@@ -754,43 +717,44 @@ trim_done(struct app *a, int yes)
 {
 	char name[STORE_NAME_MAX], stem[STORE_NAME_MAX + 8];
 	char err[PATH_MAX + 256];
-	int in_place = a->trim_review && !a->review_saved;
+	int in_place = a->sh.trim_review && !a->review.saved;
 
 	if (!yes) {
-		take_free(&a->trimmed);
+		take_free(&a->sh.trimmed);
 		app_say(a, "not trimmed");
 		return;
 	}
-	a->trimmed.nparam = 0;
-	a->trimmed.tuned = 0;
-	snprintf(stem, sizeof stem, "%s-trimmed", a->trim_from);
+	a->sh.trimmed.nparam = 0;
+	a->sh.trimmed.tuned = 0;
+	snprintf(stem, sizeof stem, "%s-trimmed", a->sh.trim_from);
 	if (in_place)
-		snprintf(name, sizeof name, "%s", a->trim_from);
-	else if (store_free_name(a->store, stem, NULL, name, err,
+		snprintf(name, sizeof name, "%s", a->sh.trim_from);
+	else if (store_free_name(a->sh.store, stem, NULL, name, err,
 	    sizeof err) != 0) {
-		take_free(&a->trimmed);
+		take_free(&a->sh.trimmed);
 		app_say(a, "%s", err);
 		return;
 	}
-	if (store_save(a->store, name, &a->trimmed, in_place, err,
+	if (store_save(a->sh.store, name, &a->sh.trimmed, in_place, err,
 	    sizeof err) != 0) {
-		take_free(&a->trimmed);
+		take_free(&a->sh.trimmed);
 		app_say(a, "%s", err);
 		return;
 	}
-	if (a->trim_review) {
-		take_free(&a->review);
-		a->review = a->trimmed;
-		take_init(&a->trimmed);
-		snprintf(a->review_name, sizeof a->review_name, "%s", name);
+	if (a->sh.trim_review) {
+		take_free(&a->review.take);
+		a->review.take = a->sh.trimmed;
+		take_init(&a->sh.trimmed);
 		snprintf(a->review.name, sizeof a->review.name, "%s", name);
+		snprintf(a->review.take.name, sizeof a->review.take.name, "%s",
+		    name);
 	}
-	take_free(&a->trimmed);
+	take_free(&a->sh.trimmed);
 	if (in_place)
 		app_say(a, "trimmed %s", name);
 	else
-		app_say(a, "trimmed %s into %s (%s kept)", a->trim_from, name,
-		    a->trim_from);
+		app_say(a, "trimmed %s into %s (%s kept)", a->sh.trim_from,
+		    name, a->sh.trim_from);
 }
 
 /*
@@ -801,13 +765,14 @@ static void
 discard_review(struct app *a, int retry)
 {
 	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
-	int saved = a->review_saved, rc = 0;
+	enum review_outcome done;
+	int saved;
 
-	snprintf(name, sizeof name, "%s", a->review_name);
-	if (!saved)
-		rc = store_delete(a->store, name, err, sizeof err);
+	snprintf(name, sizeof name, "%s", a->review.name);
+	done = review_panel_drop(&a->review, a->sh.store, err, sizeof err);
+	saved = done == REVIEW_KEPT;
 	start_record_mode(a);
-	if (rc != 0)
+	if (done == REVIEW_FAILED)
 		app_say(a, "%s", err);
 	else if (retry)
 		app_say(a, "retry: Space to record again%s%s%s", saved ?
@@ -825,8 +790,8 @@ discard_path(struct app *a)
 	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
 	int rc;
 
-	snprintf(name, sizeof name, "%s", a->path_name);
-	rc = store_delete(a->store, name, err, sizeof err);
+	snprintf(name, sizeof name, "%s", a->rec.path_name);
+	rc = store_delete(a->sh.store, name, err, sizeof err);
 	start_record_mode(a);
 	if (rc != 0)
 		app_say(a, "%s", err);
@@ -842,7 +807,7 @@ start_replay(struct app *a, struct take *t, const char *name)
 		return;
 	}
 	enter_mode(a, MODE_REPLAY);
-	a->has_reactor = a->replay.take.reactor != NULL;
+	a->sh.has_reactor = a->replay.take.reactor != NULL;
 	app_say(a, "replaying %s", name);
 }
 
@@ -852,22 +817,23 @@ replay_active(struct app *a)
 {
 	struct take copy;
 
-	if (a->active.n == 0) {
+	if (a->sh.active.n == 0) {
 		app_say(a, "no behaviour to replay");
 		return;
 	}
 	take_init(&copy);
-	copy.rate = a->active.rate;
-	copy.stage_w = a->active.stage_w;
-	copy.stage_h = a->active.stage_h;
-	memcpy(copy.name, a->active.name, sizeof copy.name);
-	if (take_alloc(&copy, a->active.n, 1) != 0) {
+	copy.rate = a->sh.active.rate;
+	copy.stage_w = a->sh.active.stage_w;
+	copy.stage_h = a->sh.active.stage_h;
+	memcpy(copy.name, a->sh.active.name, sizeof copy.name);
+	if (take_alloc(&copy, a->sh.active.n, 1) != 0) {
 		app_say(a, "out of memory");
 		return;
 	}
-	memcpy(copy.main, a->active.main, copy.n * sizeof *copy.main);
-	memcpy(copy.reactor, a->active.reactor, copy.n * sizeof *copy.reactor);
-	start_replay(a, &copy, a->active.name);
+	memcpy(copy.main, a->sh.active.main, copy.n * sizeof *copy.main);
+	memcpy(copy.reactor, a->sh.active.reactor,
+	    copy.n * sizeof *copy.reactor);
+	start_replay(a, &copy, a->sh.active.name);
 }
 
 void
@@ -892,45 +858,39 @@ prompt_done(struct app *a)
 	struct take t;
 	switch (what) {
 	case PROMPT_SAVE:
-		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW) {
-			if (store_rename(a->store, a->review_name, text, err,
-			    sizeof err) != 0) {
+		if (a->mode == MODE_RECORD && a->rec.phase == REC_REVIEW) {
+			if (review_panel_save_as(&a->review, a->sh.store, text,
+			    err, sizeof err) != 0) {
 				app_say(a, "%s", err);
 				return;
 			}
-			/* The store took the name, so it fits. */
-			snprintf(a->review_name, sizeof a->review_name, "%.*s",
-			    STORE_NAME_MAX - 1, text);
-			snprintf(a->review.name, sizeof a->review.name, "%.*s",
-			    STORE_NAME_MAX - 1, text);
-			a->review_saved = 1;
 			app_say(a, "saved as %s", text);
-		} else if (store_save(a->store, text, &a->active, 0, err,
+		} else if (store_save(a->sh.store, text, &a->sh.active, 0, err,
 		    sizeof err) != 0) {
 			app_say(a, "%s", err);
 		} else {
-			snprintf(a->active_from, sizeof a->active_from, "%.*s",
-			    STORE_NAME_MAX - 1, text);
-			snprintf(a->active.name, sizeof a->active.name, "%.*s",
-			    STORE_NAME_MAX - 1, text);
+			snprintf(a->sh.active_from, sizeof a->sh.active_from,
+			    "%.*s", STORE_NAME_MAX - 1, text);
+			snprintf(a->sh.active.name, sizeof a->sh.active.name,
+			    "%.*s", STORE_NAME_MAX - 1, text);
 			app_say(a, "saved the active behaviour as %s", text);
 		}
 		break;
 	case PROMPT_RENAME:
 		if (e == NULL)
 			break;
-		if (store_rename_entry(a->store, e, text, err,
+		if (store_rename_entry(a->sh.store, e, text, err,
 		    sizeof err) != 0) {
 			app_say(a, "%s", err);
 			break;
 		}
 		app_say(a, "renamed %s to %s", e->name, text);
 		/* The active behaviour, renamed, goes by its new name. */
-		if (!e->bundled && strcmp(e->name, a->active_from) == 0) {
-			snprintf(a->active_from, sizeof a->active_from, "%.*s",
-			    STORE_NAME_MAX - 1, text);
-			snprintf(a->active.name, sizeof a->active.name, "%s",
-			    a->active_from);
+		if (!e->bundled && strcmp(e->name, a->sh.active_from) == 0) {
+			snprintf(a->sh.active_from, sizeof a->sh.active_from,
+			    "%.*s", STORE_NAME_MAX - 1, text);
+			snprintf(a->sh.active.name, sizeof a->sh.active.name,
+			    "%s", a->sh.active_from);
 		}
 		/* The selection follows the take to its new place. */
 		app_refresh_takes(a);
@@ -941,7 +901,7 @@ prompt_done(struct app *a)
 			app_say(a, "not deleted");
 			break;
 		}
-		if (store_delete_entry(a->store, e, err, sizeof err) != 0)
+		if (store_delete_entry(a->sh.store, e, err, sizeof err) != 0)
 			app_say(a, "%s", err);
 		else
 			app_say(a, "deleted %s", e->name);
@@ -981,7 +941,7 @@ load_selected(struct app *a, struct take *t)
 		app_say(a, "%s: n renames it", e->error);
 		return -1;
 	}
-	if (store_load_entry(a->store, e, t, err, sizeof err) != 0) {
+	if (store_load_entry(a->sh.store, e, t, err, sizeof err) != 0) {
 		app_say(a, "%s", err);
 		return -1;
 	}
@@ -1041,10 +1001,10 @@ enum panel_result
 takes_save_active(struct app *a, int key)
 {
 	(void)key;
-	if (a->active.n == 0)
+	if (a->sh.active.n == 0)
 		app_say(a, "no active behaviour to save");
 	else
-		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->active.name);
+		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
 	return PANEL_HANDLED;
 }
 
@@ -1129,7 +1089,7 @@ enum panel_result
 review_trim(struct app *a, int key)
 {
 	(void)key;
-	trim_ask(a, a->review_name, NULL, 1);
+	trim_ask(a, a->review.name, NULL, 1);
 	return PANEL_HANDLED;
 }
 
@@ -1153,9 +1113,8 @@ enum panel_result
 record_kind(struct app *a, int key)
 {
 	(void)key;
-	a->rec_kind = a->rec_kind == REC_SEQUENTIAL ? REC_SIMULTANEOUS :
-	    REC_SEQUENTIAL;
-	a->has_reactor = a->rec_kind == REC_SIMULTANEOUS;
+	record_panel_switch_kind(&a->rec);
+	a->sh.has_reactor = a->rec.kind == REC_SIMULTANEOUS;
 	return PANEL_HANDLED;
 }
 
@@ -1187,7 +1146,7 @@ enum panel_result
 app_trail(struct app *a, int key)
 {
 	(void)key;
-	a->trail_on = !a->trail_on;
+	a->sh.trail_on = !a->sh.trail_on;
 	trail_reset(a);
 	return PANEL_HANDLED;
 }
@@ -1196,7 +1155,7 @@ enum panel_result
 app_to_play(struct app *a, int key)
 {
 	(void)key;
-	a->message[0] = '\0';	/* the last mode's news is old */
+	a->sh.message[0] = '\0';	/* the last mode's news is old */
 	start_play(a);
 	return PANEL_HANDLED;
 }
@@ -1239,7 +1198,7 @@ prompt_escape(struct app *a, int key)
 {
 	(void)key;
 	if (a->prompt.what == PROMPT_TRIM)
-		take_free(&a->trimmed);
+		take_free(&a->sh.trimmed);
 	prompt_panel_cancel(&a->prompt);
 	app_say(a, "cancelled");
 	return PANEL_HANDLED;
@@ -1288,16 +1247,16 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		m[n++] = KEYS_PLAY;
 		break;
 	case MODE_RECORD:
-		if (a->rec_phase == REC_REVIEW) {
+		if (a->rec.phase == REC_REVIEW) {
 			m[n++] = KEYS_REVIEW;
 			break;
 		}
 		m[n++] = KEYS_RECORD;
-		if (a->rec_phase == REC_READY)
+		if (a->rec.phase == REC_READY)
 			m[n++] = KEYS_RECORD_READY;
-		if (a->rec_phase == REC_READY_REACTOR)
+		if (a->rec.phase == REC_READY_REACTOR)
 			m[n++] = KEYS_PATH_DONE;
-		m[n++] = a->rec_kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
+		m[n++] = a->rec.kind == REC_SIMULTANEOUS ? KEYS_DRIVE_BOTH :
 		    KEYS_DRIVE;
 		break;
 	case MODE_REPLAY:
@@ -1309,7 +1268,7 @@ app_key_modes(const struct app *a, enum key_mode *m)
 	}
 	m[n++] = KEYS_ALWAYS;
 	/* While recording, the mode keys wait: stop with Space first. */
-	if (!(a->mode == MODE_RECORD && session_recording(&a->ses)))
+	if (!(a->mode == MODE_RECORD && session_recording(&a->sh.ses)))
 		m[n++] = KEYS_MODES;
 	return n;
 }
@@ -1334,14 +1293,14 @@ app_key(struct app *a, int key)
 void
 app_pose(struct app *a, int reactor, const struct pm_pose *p)
 {
-	struct drive *d = reactor ? &a->dreactor : &a->dmain;
+	struct drive *d = reactor ? &a->sh.dreactor : &a->sh.dmain;
 
 	/* While playing, the reactor is the engine's. */
 	if (reactor && a->mode == MODE_PLAY)
 		return;
 	if (!(isfinite(p->x) && isfinite(p->y) && isfinite(p->dir)))
 		return;
-	session_seen(&a->ses, reactor);
+	session_seen(&a->sh.ses, reactor);
 	d->pose = *p;
 	clamp_pose(a, &d->pose);
 	d->vx = d->vy = 0;
@@ -1353,10 +1312,10 @@ app_pose(struct app *a, int reactor, const struct pm_pose *p)
 void
 app_lost(struct app *a, int reactor)
 {
-	struct drive *d = reactor ? &a->dreactor : &a->dmain;
+	struct drive *d = reactor ? &a->sh.dreactor : &a->sh.dmain;
 
 	/* Held where it was last seen, standing. */
-	session_lost(&a->ses, reactor);
+	session_lost(&a->sh.ses, reactor);
 	d->vx = d->vy = 0;
 	d->hold = 0;
 	d->has_target = 0;
@@ -1375,7 +1334,7 @@ next_take(struct app *a)
 		return;
 	}
 	for (size_t i = 0; i < a->takes.n; i++)
-		if (strcmp(a->takes.entries[i].name, a->active_from) == 0)
+		if (strcmp(a->takes.entries[i].name, a->sh.active_from) == 0)
 			start = i + 1;
 	for (size_t k = 0; k < a->takes.n; k++) {
 		const struct store_entry *e =
@@ -1385,7 +1344,7 @@ next_take(struct app *a)
 		/* One not read yet may be a behaviour: loading tells. */
 		if (e->broken || (!e->pending && !e->behaviour))
 			continue;
-		if (store_load_entry(a->store, e, &t, err, sizeof err) != 0)
+		if (store_load_entry(a->sh.store, e, &t, err, sizeof err) != 0)
 			continue;
 		if (app_activate(a, &t, e->name) == 0) {
 			take_free(&t);
@@ -1402,23 +1361,23 @@ app_command(struct app *a, int command)
 {
 	switch (command) {
 	case 0:			/* record: the mode, then start */
-		if (a->mode != MODE_RECORD || a->rec_phase == REC_REVIEW)
+		if (a->mode != MODE_RECORD || a->rec.phase == REC_REVIEW)
 			start_record_mode(a);
-		else if (!session_recording(&a->ses))
+		else if (!session_recording(&a->sh.ses))
 			record_pass(a);
 		break;
 	case 1:			/* play: accept what was recorded, or play */
-		if (a->mode == MODE_RECORD && a->rec_phase == REC_REVIEW)
+		if (a->mode == MODE_RECORD && a->rec.phase == REC_REVIEW)
 			accept_review(a);
-		else if (!session_recording(&a->ses))
+		else if (!session_recording(&a->sh.ses))
 			start_play(a);
 		break;
 	case 2:			/* stop a recording */
-		if (session_recording(&a->ses))
+		if (session_recording(&a->sh.ses))
 			record_pass(a);
 		break;
 	case 3:
-		if (!session_recording(&a->ses))
+		if (!session_recording(&a->sh.ses))
 			next_take(a);
 		break;
 	}
@@ -1433,16 +1392,16 @@ app_input_ended(struct app *a, const char *name)
 void
 app_pointer(struct app *a, double x, double y)
 {
-	struct drive *d = &a->dmain;
+	struct drive *d = &a->sh.dmain;
 
-	if (a->mode == MODE_RECORD && (a->rec_phase == REC_READY_REACTOR ||
-	    a->rec_phase == REC_REACTOR))
-		d = &a->dreactor;
+	if (a->mode == MODE_RECORD && (a->rec.phase == REC_READY_REACTOR ||
+	    a->rec.phase == REC_REACTOR))
+		d = &a->sh.dreactor;
 	else if (a->mode != MODE_PLAY && a->mode != MODE_RECORD)
 		return;
 	d->has_target = 1;
-	d->tx = x < 0 ? 0 : x > a->stage_w ? a->stage_w : x;
-	d->ty = y < 0 ? 0 : y > a->stage_h ? a->stage_h : y;
+	d->tx = x < 0 ? 0 : x > a->sh.stage_w ? a->sh.stage_w : x;
+	d->ty = y < 0 ? 0 : y > a->sh.stage_h ? a->sh.stage_h : y;
 	d->hold = 0;
 	d->vx = d->vy = 0;
 	/* A pointer's walk looks where it goes. */
@@ -1461,55 +1420,55 @@ rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 {
 	const char *err;
 
-	err = session_record_row(&a->ses, m, r,
-	    (a->rec_phase != REC_REACTOR ? TAKE_LOST_MAIN : 0) |
-	    (a->rec_phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
+	err = session_record_row(&a->sh.ses, m, r,
+	    (a->rec.phase != REC_REACTOR ? TAKE_LOST_MAIN : 0) |
+	    (a->rec.phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
 	if (err != NULL) {
 		/* The recorder stopped (a full disk): so does the pass. */
 		record_pass(a);
 		app_say(a, "%s", err);
 		return;
 	}
-	if (session_record_rows(&a->ses) + 1 >= a->ses.rows_max) {
+	if (session_record_rows(&a->sh.ses) + 1 >= a->sh.ses.rows_max) {
 		record_pass(a);
 		app_say(a, "the take limit of %zu rows is reached: pass ended",
-		    a->ses.rows_max);
+		    a->sh.ses.rows_max);
 	}
 }
 
 static void
 tick_record(struct app *a)
 {
-	switch (a->rec_phase) {
+	switch (a->rec.phase) {
 	case REC_READY:
 	case REC_MAIN:
-		drive_step(a, &a->dmain);
-		a->main = a->dmain.pose;
-		if (a->rec_kind == REC_SIMULTANEOUS) {
-			drive_step(a, &a->dreactor);
-			a->reactor = a->dreactor.pose;
+		drive_step(a, &a->sh.dmain);
+		a->sh.main = a->sh.dmain.pose;
+		if (a->rec.kind == REC_SIMULTANEOUS) {
+			drive_step(a, &a->sh.dreactor);
+			a->sh.reactor = a->sh.dreactor.pose;
 		}
-		if (a->rec_phase == REC_MAIN)
-			rec_row(a, &a->main, NULL);
+		if (a->rec.phase == REC_MAIN)
+			rec_row(a, &a->sh.main, NULL);
 		break;
 	case REC_READY_REACTOR:
-		drive_step(a, &a->dreactor);
-		a->reactor = a->dreactor.pose;
+		drive_step(a, &a->sh.dreactor);
+		a->sh.reactor = a->sh.dreactor.pose;
 		break;
 	case REC_REACTOR:
-		drive_step(a, &a->dreactor);
-		a->reactor = a->dreactor.pose;
-		a->main = a->rec_path.main[a->rec_pos];
-		rec_row(a, &a->main, &a->reactor);
-		if (++a->rec_pos >= a->rec_path.n)
+		drive_step(a, &a->sh.dreactor);
+		a->sh.reactor = a->sh.dreactor.pose;
+		a->sh.main = a->rec.path.main[a->rec.pos];
+		rec_row(a, &a->sh.main, &a->sh.reactor);
+		if (++a->rec.pos >= a->rec.path.n)
 			record_pass(a);	/* the path is over */
 		break;
 	case REC_BOTH:
-		drive_step(a, &a->dmain);
-		drive_step(a, &a->dreactor);
-		a->main = a->dmain.pose;
-		a->reactor = a->dreactor.pose;
-		rec_row(a, &a->main, &a->reactor);
+		drive_step(a, &a->sh.dmain);
+		drive_step(a, &a->sh.dreactor);
+		a->sh.main = a->sh.dmain.pose;
+		a->sh.reactor = a->sh.dreactor.pose;
+		rec_row(a, &a->sh.main, &a->sh.reactor);
 		break;
 	case REC_REVIEW:
 		break;
@@ -1521,11 +1480,12 @@ static void
 show(struct app *a)
 {
 	const char *msg;
-	size_t first = a->beh != NULL;
+	size_t first = a->sh.beh != NULL;
 
 	/* The further reactors step in PLAY only. */
-	if ((msg = session_show(&a->ses, &a->main, &a->reactor,
-	    &a->ses.reactor[first], a->mode == MODE_PLAY ? a->nextra : 0)) !=
+	if ((msg = session_show(&a->sh.ses, &a->sh.main, &a->sh.reactor,
+	    &a->sh.ses.reactor[first], a->mode == MODE_PLAY ? a->play.nextra :
+	    0)) !=
 	    NULL)
 		app_say(a, "%s", msg);
 }
@@ -1533,32 +1493,32 @@ show(struct app *a)
 int
 app_hidden(const struct app *a, int reactor)
 {
-	return session_hidden(&a->ses, reactor);
+	return session_hidden(&a->sh.ses, reactor);
 }
 
 void
 app_tick(struct app *a)
 {
 	takes_panel_tick(&a->takes);
-	a->ticks++;
-	a->t += 1.0 / a->rate;
-	session_tick(&a->ses);
+	a->sh.ticks++;
+	a->sh.t += 1.0 / a->sh.rate;
+	session_tick(&a->sh.ses);
 	switch (a->mode) {
 	case MODE_PLAY:
-		drive_step(a, &a->dmain);
-		a->main = a->dmain.pose;
+		drive_step(a, &a->sh.dmain);
+		a->sh.main = a->sh.dmain.pose;
 		step_reactors(a);
 		break;
 	case MODE_RECORD:
 		tick_record(a);
 		break;
 	case MODE_REPLAY:
-		replay_panel_tick(&a->replay, &a->main, &a->reactor);
+		replay_panel_tick(&a->replay, &a->sh.main, &a->sh.reactor);
 		break;
 	case MODE_TAKES:
 		break;
 	}
 	show(a);
-	if (a->trail_on)
+	if (a->sh.trail_on)
 		trail_push(a);
 }

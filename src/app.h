@@ -3,10 +3,14 @@
  * app.h - the interactive program's state and logic, without a terminal.
  *
  * The front end (ui.c) turns what the user does into app_key() and
- * app_pointer() calls, calls app_tick() 40 times a second, and draws what
- * the app holds.  Everything here is plain C that the tests drive
- * directly: modes, the record/replay panel, the takes list, prompts, and
- * the characters' motion under keys and mouse.
+ * app_pointer() calls, calls app_tick() 40 times a second, and draws the
+ * panel on top from that panel's state (ui-draw.c).  Each mode is a
+ * panel of its own, with its state and keys (panel-*.h, htop's Panels);
+ * the app holds which is on top, the panels, and what they share
+ * (struct shared: the stage, the characters' motion under keys and
+ * mouse, the active behaviour, the session and the takes folder).  A key
+ * runs the command keys.c binds it to in the panel on top.  Everything
+ * here is plain C that the tests drive directly.
  *
  * Call order:
  *	app_init(&a, &store, behaviour_take_or_NULL, path);
@@ -23,8 +27,11 @@
 #include "keys.h"
 #include "line-edit.h"
 #include "panel-help.h"
+#include "panel-play.h"
 #include "panel-prompt.h"
+#include "panel-record.h"
 #include "panel-replay.h"
+#include "panel-review.h"
 #include "panel-takes.h"
 #include "session.h"
 #include "store.h"
@@ -36,21 +43,6 @@ enum app_mode {
 	MODE_REPLAY,		/* play a take back */
 	MODE_TAKES,		/* the list of takes */
 };
-
-enum rec_kind {
-	REC_SEQUENTIAL,		/* main's path first, then the reactor */
-	REC_SIMULTANEOUS,	/* both at once, one set of keys each */
-};
-
-enum rec_phase {
-	REC_READY,		/* waiting for Space to start */
-	REC_MAIN,		/* sequential pass 1: recording main's path */
-	REC_READY_REACTOR,	/* pass 1 done, waiting to start pass 2 */
-	REC_REACTOR,		/* pass 2: main replays, user is the reactor */
-	REC_BOTH,		/* simultaneous: recording both */
-	REC_REVIEW,		/* done: accept, retry, save or discard */
-};
-
 
 /*
  * A character moved by the user.  Terminals send no key releases: a key
@@ -75,29 +67,20 @@ struct drive {
 };
 
 #define APP_TRAIL 24		/* trail length, samples */
-#define APP_EXTRA_MAX 8		/* reactors besides the active behaviour's */
-
-/* A further reactor, with its own behaviour, answering the same main. */
-struct app_extra {
-	char name[TAKE_NAME_MAX];
-	struct pm_behavior *beh;
-	struct pm_pose pose;
-};
+#define APP_EXTRA_MAX PLAY_EXTRA_MAX
 #define APP_MSG_MAX (PATH_MAX + 256)	/* a path and why */
 
-struct app {
+/*
+ * What every panel is handed: the stage and its characters, the active
+ * behaviour, the session playing and recording them, the takes folder
+ * and the message of the moment.
+ */
+struct shared {
 	double rate;			/* 40 */
 	double stage_w, stage_h;
-	enum app_mode mode;
 	unsigned train_flags;		/* take_train()'s, for every behaviour */
 	int active_tuned;		/* the active behaviour plays tuned */
-	/*
-	 * Called (if set) before work that stalls the loop, such as
-	 * tuning, so that the front end can show a->message first.
-	 */
-	void (*busy)(struct app *, void *);
-	void *busy_ctx;
-	double t;			/* seconds since the mode began */
+	double t;			/* s since the panel came on top */
 	long ticks;
 
 	struct pm_pose main, reactor;	/* what is drawn */
@@ -106,47 +89,47 @@ struct app {
 	struct pm_pose trail_main[APP_TRAIL], trail_reactor[APP_TRAIL];
 	int trail_len, trail_on;
 
-	/* The active behaviour, the others, and the cast playing them. */
+	/* The active behaviour. */
 	struct take active;
 	char active_from[STORE_NAME_MAX];	/* store name, or "" */
 	char about[APP_MSG_MAX];	/* what it does, in the user's words */
 	struct pm_behavior *beh;
-	struct pm_step_info info;
-	struct app_extra extra[APP_EXTRA_MAX];	/* shown in PLAY */
-	size_t nextra;
 	/*
 	 * What the interface shares with the headless mode: in PLAY, the
-	 * reactors (beh first, then extra); who a tracker lost and how
-	 * long a lost one is shown (ses.hold); the recording.
+	 * reactors (beh first, then PLAY's further ones); who a tracker
+	 * lost and how long a lost one is shown (ses.hold); the recording.
 	 */
 	struct session ses;
-
-	/* Recording. */
-	struct store *store;
-	enum rec_kind rec_kind;
-	enum rec_phase rec_phase;
-	struct take rec_path;		/* sequential pass 1, main only */
-	size_t rec_pos;			/* pass 2: row of the path replayed */
-	struct take review;		/* the finished recording */
-	char review_name[STORE_NAME_MAX]; /* its store name (rec-...) */
-	char path_name[STORE_NAME_MAX];	/* pass 1 file's store name */
-	int review_saved;		/* s named it: it is the user's now */
+	struct store *store;		/* NULL: no saving */
 
 	/* Trim: the trimmed take while its prompt asks, and whose it is. */
 	struct take trimmed;
 	char trim_from[STORE_NAME_MAX];
 	int trim_review;		/* of the take under review */
 
-	struct replay_panel replay;	/* REPLAY (panel-replay.h) */
-
-	struct takes_panel takes;	/* the takes list (panel-takes.h) */
-
-	struct prompt_panel prompt;	/* a name, path or y/n asked for */
-
 	long bad_inputs;		/* dropped as malformed, all inputs */
-
 	char message[APP_MSG_MAX];	/* shown in the panel */
+};
+
+/* The front end's: which panel is on top, the panels, what they share. */
+struct app {
+	enum app_mode mode;		/* the panel on top, under any prompt
+					   or help */
+	struct play_panel play;		/* PLAY's further reactors */
+	struct record_panel rec;	/* RECORD (panel-record.h) */
+	struct review_panel review;	/* a recording done */
+	struct replay_panel replay;	/* REPLAY (panel-replay.h) */
+	struct takes_panel takes;	/* the takes list (panel-takes.h) */
+	struct prompt_panel prompt;	/* a name, path or y/n asked for */
 	struct help_panel help;		/* the ? overlay (panel-help.h) */
+	struct shared sh;
+
+	/*
+	 * Called (if set) before work that stalls the loop, such as
+	 * tuning, so that the front end can show sh.message first.
+	 */
+	void (*busy)(struct app *, void *);
+	void *busy_ctx;
 	int quit;			/* the user asked to leave */
 };
 
@@ -156,7 +139,7 @@ struct app {
  * train_flags (take_train()'s: TAKE_TRAIN_TUNE tunes untuned ones).  The
  * app takes ownership of *behaviour (it is moved, and *behaviour left
  * empty).  store may be NULL (no saving).  Returns 0, or -1 with a
- * message in a->message.
+ * message in a->sh.message.
  */
 int app_init(struct app *a, struct store *store, struct take *behaviour,
     const char *name, unsigned train_flags);
@@ -187,7 +170,7 @@ int app_activate(struct app *a, struct take *t, const char *name);
 
 /*
  * Add a further reactor playing behaviour t (trained here; t is left as
- * it is) in PLAY.  0, or -1 with a message in a->message.
+ * it is) in PLAY.  0, or -1 with a message in a->sh.message.
  */
 int app_add_reactor(struct app *a, const struct take *t, const char *name);
 
@@ -234,6 +217,5 @@ key_cmd prompt_enter, prompt_escape, prompt_yes, prompt_no;
 
 /* Short names, for the status line and panel. */
 const char *app_mode_name(enum app_mode m);
-const char *app_phase_text(const struct app *a);
 
 #endif

@@ -174,14 +174,14 @@ open_outputs(struct app *a, const struct headless_options *live,
 			outputs_close(out, i);
 			return -1;
 		}
-		if (output_open_spec(&out[i], spec, a->stage_w, a->stage_h,
-		    a->rate, err, sizeof err) != 0) {
+		if (output_open_spec(&out[i], spec, a->sh.stage_w,
+		    a->sh.stage_h, a->sh.rate, err, sizeof err) != 0) {
 			cmd_error("%s", err);
 			outputs_close(out, i);
 			return -1;
 		}
 	}
-	session_outputs(&a->ses, out, live->noutputs);
+	session_outputs(&a->sh.ses, out, live->noutputs);
 	return 0;
 }
 
@@ -318,7 +318,7 @@ cmd_ui(int argc, char **argv)
 		    "demonstration...\n", path);
 	if (app_init(&a, &store, &t, t.name[0] ? t.name : "behaviour",
 	    live.train_flags) != 0) {
-		cmd_error("%s: %s", path, a.message);
+		cmd_error("%s: %s", path, a.sh.message);
 		take_free(&t);
 		app_finish(&a);
 		return 1;
@@ -333,18 +333,18 @@ cmd_ui(int argc, char **argv)
 		rc = app_add_reactor(&a, &m, m.name[0] ? m.name : more[i]);
 		take_free(&m);
 		if (rc != 0) {
-			cmd_error("%s: %s", more[i], a.message);
+			cmd_error("%s: %s", more[i], a.sh.message);
 			app_finish(&a);
 			return 1;
 		}
 	}
-	session_set_hold(&a.ses, hold);
+	session_set_hold(&a.sh.ses, hold);
 	if (open_outputs(&a, &live, out) != 0) {
 		app_finish(&a);
 		return 1;
 	}
 	rc = ui_run(&a, &opt, live.inputs, live.ninputs);
-	session_outputs(&a.ses, NULL, 0);
+	session_outputs(&a.sh.ses, NULL, 0);
 	outputs_close(out, live.noutputs);
 	app_finish(&a);
 	return rc;

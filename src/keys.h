@@ -1,8 +1,8 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * keys.h - every key of the interface, once: which mode it works in,
- * what it does, and how the panel, the ? overlay and the manual name it
- * (tmux's key-bindings.c with its notes is the model).
+ * the function it runs, and how the panel, the ? overlay and the manual
+ * name it (tmux's key-bindings.c with its notes is the model).
  *
  * app.c asks keys_find() what a key means in the modes that apply and
  * runs its command; ui-draw.c draws the panel's hints and the overlay

@@ -43,7 +43,7 @@ static const char marks_ascii[8] = { '-', '/', '|', '\\', '-', '/', '|',
 static const int step_col[8] = { 1, 1, 0, -1, -1, -1, 0, 1 };
 static const int step_row[8] = { 0, -1, -1, -1, 0, 1, 1, 1 };
 
-#define SPOTS_MAX (APP_EXTRA_MAX + 2)
+#define SPOTS_MAX (PLAY_EXTRA_MAX + 2)
 
 /* A character where it is drawn. */
 struct spot {
@@ -55,35 +55,43 @@ struct spot {
 	short pair;
 };
 
-/* The characters on the stage now, you first; how many. */
+/*
+ * The characters on the stage now, you first; how many.  PLAY's further
+ * reactors are there when play is (PLAY on top); a reactor a tracker
+ * lost shows as lost only where it is not the engine's, outside PLAY.
+ */
 static size_t
-stage_spots(const struct ui *u, const struct app *a, struct spot *s)
+stage_spots(const struct ui *u, const struct shared *sh,
+    const struct play_panel *play, struct spot *s)
 {
 	size_t n = 0;
 
-	if (!app_hidden(a, 0)) {
-		s[n] = (struct spot){ .dir = a->main.dir, .who = 0,
-		    .lost = a->ses.lost[0], .attr = A_BOLD, .pair = PAIR_MAIN };
-		ui_world_to_cell(&u->lay, a, a->main.x, a->main.y, &s[n].col,
-		    &s[n].row);
-		n++;
-	}
-	if (a->has_reactor && !(a->mode != MODE_PLAY && app_hidden(a, 1))) {
-		s[n] = (struct spot){ .dir = a->reactor.dir, .who = 1,
-		    .lost = a->ses.lost[1] && a->mode != MODE_PLAY,
-		    .attr = u->color ? A_BOLD : A_REVERSE,
-		    .pair = PAIR_REACTOR };
-		ui_world_to_cell(&u->lay, a, a->reactor.x, a->reactor.y,
+	if (!session_hidden(&sh->ses, 0)) {
+		s[n] = (struct spot){ .dir = sh->main.dir, .who = 0,
+		    .lost = sh->ses.lost[0], .attr = A_BOLD,
+		    .pair = PAIR_MAIN };
+		ui_world_to_cell(&u->lay, sh, sh->main.x, sh->main.y,
 		    &s[n].col, &s[n].row);
 		n++;
 	}
-	for (size_t i = 0; a->mode == MODE_PLAY && i < a->nextra; i++) {
-		const struct pm_pose *p = &a->extra[i].pose;
+	if (sh->has_reactor && !(play == NULL &&
+	    session_hidden(&sh->ses, 1))) {
+		s[n] = (struct spot){ .dir = sh->reactor.dir, .who = 1,
+		    .lost = sh->ses.lost[1] && play == NULL,
+		    .attr = u->color ? A_BOLD : A_REVERSE,
+		    .pair = PAIR_REACTOR };
+		ui_world_to_cell(&u->lay, sh, sh->reactor.x, sh->reactor.y,
+		    &s[n].col, &s[n].row);
+		n++;
+	}
+	for (size_t i = 0; play != NULL && i < play->nextra; i++) {
+		const struct pm_pose *p = &play->extra[i].pose;
 
 		s[n] = (struct spot){ .dir = p->dir, .who = (int)i + 2,
 		    .attr = u->color ? A_BOLD : A_UNDERLINE,
 		    .pair = (short)(PAIR_EXTRA + i % EXTRA_COLOURS) };
-		ui_world_to_cell(&u->lay, a, p->x, p->y, &s[n].col, &s[n].row);
+		ui_world_to_cell(&u->lay, sh, p->x, p->y, &s[n].col,
+		    &s[n].row);
 		n++;
 	}
 	return n;
@@ -148,13 +156,28 @@ put_spot(const struct ui *u, const struct spot *s, const struct spot *all,
 
 #define STATUS_EVERY 10	/* frames between refreshes of the figures */
 
+/*
+ * What the status line says of the panel on top, taken from that
+ * panel's state by ui_draw().
+ */
+struct header {
+	enum app_mode mode;
+	const char *name;	/* what plays, or is replayed; NULL: none */
+	int tuned;		/* it plays tuned */
+	const char *phase;	/* RECORD's phase, or NULL */
+	const struct pm_step_info *info;	/* PLAY's last step, or NULL */
+	int reactors;		/* in the legend; 0: no legend */
+	const struct play_panel *play;	/* their names, or NULL: "reactor" */
+	const char *active;	/* the active behaviour's name, reactor 1's */
+};
+
 /* A reactor's name in the legend: the behaviour it plays. */
 static const char *
-reactor_name(const struct app *a, int who)
+reactor_name(const struct header *h, int who)
 {
-	if (a->mode != MODE_PLAY)
+	if (h->play == NULL)
 		return "reactor";
-	return who == 1 ? a->active.name : a->extra[who - 2].name;
+	return play_panel_name(h->play, who, h->active);
 }
 
 /*
@@ -163,20 +186,19 @@ reactor_name(const struct app *a, int who)
  * while two share a cell.  The columns it took, 0 if none.
  */
 static int
-draw_legend(const struct ui *u, const struct app *a, int room, int shared)
+draw_legend(const struct ui *u, const struct header *h, int room, int shared)
 {
-	int n = a->mode == MODE_TAKES ? 0 : a->mode == MODE_PLAY ?
-	    (a->beh != NULL) + (int)a->nextra : a->has_reactor;
+	int n = h->reactors;
 	int namew = 24, w;
 	char item[64], legend[512];
 
-	if (a->mode == MODE_TAKES)
+	if (h->mode == MODE_TAKES)
 		return 0;
 	/* Names shorter until it fits, but never under 6 columns. */
 	for (;;) {
 		w = 5 + (shared ? 10 : 0);
 		for (int i = 1; i <= n; i++) {
-			int l = (int)strlen(reactor_name(a, i));
+			int l = (int)strlen(reactor_name(h, i));
 
 			w += 4 + (l < namew ? l : namew);
 		}
@@ -188,7 +210,7 @@ draw_legend(const struct ui *u, const struct app *a, int room, int shared)
 		return 0;
 	snprintf(legend, sizeof legend, "you %s", u->unicode ? "\u2192" : ">");
 	for (int i = 1; i <= n; i++) {
-		const char *nm = reactor_name(a, i);
+		const char *nm = reactor_name(h, i);
 		int cut = (int)strlen(nm) > namew;
 
 		snprintf(item, sizeof item, "  %c %.*s%s", i < 10 ? '0' + i :
@@ -203,65 +225,62 @@ draw_legend(const struct ui *u, const struct app *a, int room, int shared)
 }
 
 static void
-draw_status(struct ui *u, const struct app *a, int shared)
+draw_status(struct ui *u, const struct header *h, const struct shared *sh,
+    int shared)
 {
 	char bal[64] = "", phase[64] = "", fps[16] = "--", name[160];
 	int legend;
-	long ns = a->info.situation_count, nc = a->info.coherence_count;
+	long ns = h->info != NULL ? h->info->situation_count : 0,
+	    nc = h->info != NULL ? h->info->coherence_count : 0;
 
-	if (u->status[0] == '\0' || a->ticks - u->status_tick >= STATUS_EVERY ||
-	    a->ticks < u->status_tick || u->status_mode != a->mode ||
-	    a->mode == MODE_RECORD) {
+	if (u->status[0] == '\0' ||
+	    sh->ticks - u->status_tick >= STATUS_EVERY ||
+	    sh->ticks < u->status_tick || u->status_mode != h->mode ||
+	    h->phase != NULL) {
 		/* The engine's balance for those who ask (--verbose): the
 		   situation's share and the coherence's, summing to 100. */
-		if (u->opt.verbose && a->mode == MODE_PLAY && ns + nc > 0) {
+		if (u->opt.verbose && ns + nc > 0) {
 			long sp = (100 * ns + (ns + nc) / 2) / (ns + nc);
 
 			snprintf(bal, sizeof bal, "  S:C %ld:%ld  k %.2f", sp,
-			    100 - sp, a->info.k);
+			    100 - sp, h->info->k);
 		}
-		if (a->mode == MODE_RECORD)
-			snprintf(phase, sizeof phase, ": %s%s",
-			    app_phase_text(a), session_recording(&a->ses) ? "  [REC]" : "");
-		if (a->bad_inputs > 0) {
+		if (h->phase != NULL)
+			snprintf(phase, sizeof phase, ": %s%s", h->phase,
+			    session_recording(&sh->ses) ? "  [REC]" : "");
+		if (sh->bad_inputs > 0) {
 			size_t l = strlen(bal);
 
 			snprintf(bal + l, sizeof bal - l, "  bad %ld",
-			    a->bad_inputs);
+			    sh->bad_inputs);
 		}
-		if (session_output_drops(&a->ses) > 0) {
+		if (session_output_drops(&sh->ses) > 0) {
 			size_t l = strlen(bal);
 
 			snprintf(bal + l, sizeof bal - l, "  drops %ld",
-			    session_output_drops(&a->ses));
+			    session_output_drops(&sh->ses));
 		}
 		/* Measured over a second: "--" until there is one, not 0. */
 		if (u->fps > 0)
 			snprintf(fps, sizeof fps, "%2.0f", u->fps);
-		if (a->mode == MODE_REPLAY)
-			snprintf(name, sizeof name, "%s", a->replay.take.name);
-		else if (a->active.n == 0)
-			snprintf(name, sizeof name, "no behaviour");
-		else
-			snprintf(name, sizeof name, "%s%s", a->active.name,
-			    a->active_tuned ? " (tuned)" : "");
+		snprintf(name, sizeof name, "%s%s", h->name != NULL ? h->name :
+		    "no behaviour", h->tuned ? " (tuned)" : "");
 		snprintf(u->status, sizeof u->status,
 		    " %s  %s%s  %5.1fs  %s fps%s", name,
-		    app_mode_name(a->mode), phase,
-		    floor(a->t * 4) / 4, fps, bal);
+		    app_mode_name(h->mode), phase,
+		    floor(sh->t * 4) / 4, fps, bal);
 		snprintf(u->status_short, sizeof u->status_short, " %s  %s%s",
-		    a->mode == MODE_REPLAY ? a->replay.take.name :
-		    a->active.n > 0 ? a->active.name : "no behaviour",
-		    app_mode_name(a->mode), phase);
-		u->status_tick = a->ticks;
-		u->status_mode = a->mode;
+		    h->name != NULL ? h->name : "no behaviour",
+		    app_mode_name(h->mode), phase);
+		u->status_tick = sh->ticks;
+		u->status_mode = h->mode;
 	}
 	attr_set(A_REVERSE, u->color ? PAIR_STATUS : 0, NULL);
 	mvhline(0, 0, ' ', COLS);
 	/* The legend before the clock where both do not fit. */
-	legend = draw_legend(u, a, COLS - (int)strlen(u->status) - 2, shared);
+	legend = draw_legend(u, h, COLS - (int)strlen(u->status) - 2, shared);
 	if (legend == 0) {
-		legend = draw_legend(u, a, COLS - 1 -
+		legend = draw_legend(u, h, COLS - 1 -
 		    (int)strlen(u->status_short), shared);
 		mvaddnstr(0, 0, legend > 0 ? u->status_short : u->status,
 		    COLS - legend);
@@ -300,37 +319,39 @@ draw_border(const struct ui *u)
 }
 
 static void
-draw_trail(const struct ui *u, const struct app *a)
+draw_trail(const struct ui *u, const struct shared *sh)
 {
-	for (int i = a->trail_len - 1; i > 0; i--) {
+	for (int i = sh->trail_len - 1; i > 0; i--) {
 		int c, r;
-		attr_t at = i > a->trail_len / 2 ? A_DIM : A_NORMAL;
+		attr_t at = i > sh->trail_len / 2 ? A_DIM : A_NORMAL;
 
 		attr_set(at, u->color ? PAIR_TRAIL : 0, NULL);
-		ui_world_to_cell(&u->lay, a, a->trail_main[i].x,
-		    a->trail_main[i].y, &c, &r);
+		ui_world_to_cell(&u->lay, sh, sh->trail_main[i].x,
+		    sh->trail_main[i].y, &c, &r);
 		mvaddch(r, c, '.');
-		if (a->has_reactor) {
-			ui_world_to_cell(&u->lay, a, a->trail_reactor[i].x,
-			    a->trail_reactor[i].y, &c, &r);
+		if (sh->has_reactor) {
+			ui_world_to_cell(&u->lay, sh, sh->trail_reactor[i].x,
+			    sh->trail_reactor[i].y, &c, &r);
 			mvaddch(r, c, '.');
 		}
 	}
 	attr_set(A_NORMAL, 0, NULL);
 }
 
-/* The stage and its characters; whether two share a cell. */
+/* The stage and its characters (play: PLAY's, or NULL); whether two
+   share a cell. */
 static int
-draw_stage(const struct ui *u, const struct app *a)
+draw_stage(const struct ui *u, const struct shared *sh,
+    const struct play_panel *play)
 {
 	struct spot sp[SPOTS_MAX];
 	size_t n;
 	int shared = 0;
 
 	draw_border(u);
-	if (a->trail_on)
-		draw_trail(u, a);
-	n = stage_spots(u, a, sp);
+	if (sh->trail_on)
+		draw_trail(u, sh);
+	n = stage_spots(u, sh, play, sp);
 	for (size_t i = 0; i < n; i++)
 		if (sp[i].who > 0)
 			put_mark(u, &sp[i], sp, n);
@@ -428,19 +449,19 @@ draw_takes(const struct ui *u, const struct takes_panel *p,
 	}
 }
 
-/* Whether a mode key's command is the mode the app is in. */
+/* Whether a mode key's command is the panel on top. */
 static int
-is_current(const struct app *a, key_cmd *cmd)
+is_current(enum app_mode mode, key_cmd *cmd)
 {
-	return (cmd == app_to_play && a->mode == MODE_PLAY) ||
-	    (cmd == app_to_record && a->mode == MODE_RECORD) ||
-	    (cmd == app_to_replay && a->mode == MODE_REPLAY) ||
-	    (cmd == app_to_takes && a->mode == MODE_TAKES);
+	return (cmd == app_to_play && mode == MODE_PLAY) ||
+	    (cmd == app_to_record && mode == MODE_RECORD) ||
+	    (cmd == app_to_replay && mode == MODE_REPLAY) ||
+	    (cmd == app_to_takes && mode == MODE_TAKES);
 }
 
 /* The panel's first line: the mode keys, then the keys of any time. */
 static void
-draw_mode_keys(const struct app *a, int row)
+draw_mode_keys(enum app_mode mode, int row)
 {
 	int col = 0;
 	char item[64], name[8];
@@ -454,7 +475,7 @@ draw_mode_keys(const struct app *a, int row)
 				continue;
 			snprintf(item, sizeof item, "%s %s",
 			    keys_name(b->key, name, sizeof name), b->help);
-			attr_set(is_current(a, b->cmd) ? A_REVERSE :
+			attr_set(is_current(mode, b->cmd) ? A_REVERSE :
 			    A_NORMAL, 0, NULL);
 			mvaddnstr(row, col, item, COLS - col);
 			attr_set(A_NORMAL, 0, NULL);
@@ -463,12 +484,12 @@ draw_mode_keys(const struct app *a, int row)
 	}
 }
 
-/* The panel's second line: the keys of the mode and phase. */
+/* The panel's second line: the keys of the n modes that apply. */
 static void
-draw_hints(const struct app *a, int row)
+draw_hints(const enum key_mode *m, size_t n, int row)
 {
-	enum key_mode m[APP_KEY_MODES], own[APP_KEY_MODES];
-	size_t n = app_key_modes(a, m), k = 0;
+	enum key_mode own[APP_KEY_MODES];
+	size_t k = 0;
 	char line[512];
 
 	for (size_t i = 0; i < n; i++)
@@ -503,12 +524,12 @@ draw_message(int row, int col, int room, const char *msg)
 	mvaddstr(row, col, fit);
 }
 
-/* How far Q/E turned the look from the walk, at the end of row; the
-   columns it took. */
+/* How far Q/E turned the look from the walk (offset, radians), at the
+   end of row; the columns it took. */
 static int
-draw_look(const struct app *a, int row)
+draw_look(double offset, int row)
 {
-	double deg = app_look_offset(a) * 180 / 3.14159265358979323846;
+	double deg = offset * 180 / 3.14159265358979323846;
 	char s[32];
 	int w;
 
@@ -587,18 +608,20 @@ draw_replay(const struct replay_panel *p, int row)
 static void
 draw_panel(const struct ui *u, const struct app *a)
 {
+	enum key_mode m[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m);
 	int row = u->lay.panel_top, col;
 
-	draw_mode_keys(a, row);
-	draw_hints(a, row + 1);
+	draw_mode_keys(a->mode, row);
+	draw_hints(m, n, row + 1);
 	mvhline(row + 2, 0, ' ', COLS);
 	if (a->prompt.what != PROMPT_NONE) {
 		draw_prompt(&a->prompt, row + 2);
 	} else {
 		col = a->mode == MODE_REPLAY ? draw_replay(&a->replay, row + 2) :
 		    0;
-		draw_message(row + 2, col, COLS - col - draw_look(a, row + 2),
-		    a->message);
+		draw_message(row + 2, col, COLS - col -
+		    draw_look(app_look_offset(a), row + 2), a->sh.message);
 	}
 }
 
@@ -703,6 +726,41 @@ draw_too_small(void)
 	}
 }
 
+/* What the status line says of the panel on top. */
+static struct header
+header(const struct app *a)
+{
+	const struct shared *sh = &a->sh;
+	struct header h = { .mode = a->mode, .active = sh->active.name };
+
+	switch (a->mode) {
+	case MODE_PLAY:
+		h.info = &a->play.info;
+		h.play = &a->play;
+		h.reactors = (sh->beh != NULL) + (int)a->play.nextra;
+		break;
+	case MODE_RECORD:
+		h.phase = record_panel_phase_text(&a->rec);
+		h.reactors = sh->has_reactor;
+		break;
+	case MODE_REPLAY:
+		h.name = a->replay.take.name;
+		h.reactors = sh->has_reactor;
+		break;
+	case MODE_TAKES:
+		break;
+	}
+	if (a->mode != MODE_REPLAY && sh->active.n > 0) {
+		h.name = sh->active.name;
+		h.tuned = sh->active_tuned;
+	}
+	return h;
+}
+
+/*
+ * The front end's: the panel on top drawn from its own state and what
+ * the panels share, then the status line, the keys and any overlay.
+ */
 void
 ui_draw(struct ui *u, const struct app *a)
 {
@@ -710,13 +768,15 @@ ui_draw(struct ui *u, const struct app *a)
 	if (u->lay.too_small) {
 		draw_too_small();
 	} else {
+		struct header h = header(a);
 		int shared = 0;
 
 		if (a->mode == MODE_TAKES)
-			draw_takes(u, &a->takes, a->active_from);
+			draw_takes(u, &a->takes, a->sh.active_from);
 		else
-			shared = draw_stage(u, a);
-		draw_status(u, a, shared);
+			shared = draw_stage(u, &a->sh, a->mode == MODE_PLAY ?
+			    &a->play : NULL);
+		draw_status(u, &h, &a->sh, shared);
 		draw_panel(u, a);
 		if (a->help.on)
 			draw_help(&a->help);

@@ -13,7 +13,8 @@
 #define PANEL_ROWS	3
 
 void
-ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows)
+ui_layout(struct ui_layout *l, const struct shared *sh, int cols,
+    int rows)
 {
 	int avail_cols = cols - 2, avail_rows = rows - STATUS_ROWS -
 	    PANEL_ROWS - 2;
@@ -29,12 +30,12 @@ ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows)
 		return;
 	}
 	/* World units per column: whichever axis is the tighter fit. */
-	s = fmax(a->stage_w / avail_cols,
-	    a->stage_h / (avail_rows * CELL_ASPECT));
+	s = fmax(sh->stage_w / avail_cols,
+	    sh->stage_h / (avail_rows * CELL_ASPECT));
 	l->sx = s;
 	l->sy = s * CELL_ASPECT;
-	l->cols = (int)ceil(a->stage_w / l->sx - 1e-9);
-	l->rows = (int)ceil(a->stage_h / l->sy - 1e-9);
+	l->cols = (int)ceil(sh->stage_w / l->sx - 1e-9);
+	l->rows = (int)ceil(sh->stage_h / l->sy - 1e-9);
 	if (l->cols > avail_cols)
 		l->cols = avail_cols;
 	if (l->rows > avail_rows)
@@ -44,18 +45,18 @@ ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows)
 }
 
 void
-ui_cell_to_world(const struct ui_layout *l, const struct app *a, int col,
-    int row, double *x, double *y)
+ui_cell_to_world(const struct ui_layout *l, const struct shared *sh,
+    int col, int row, double *x, double *y)
 {
 	*x = (col - l->left + 0.5) * l->sx;
-	*y = a->stage_h - (row - l->top + 0.5) * l->sy;
+	*y = sh->stage_h - (row - l->top + 0.5) * l->sy;
 }
 
 void
-ui_world_to_cell(const struct ui_layout *l, const struct app *a, double x,
-    double y, int *col, int *row)
+ui_world_to_cell(const struct ui_layout *l, const struct shared *sh,
+    double x, double y, int *col, int *row)
 {
-	int c = (int)floor(x / l->sx), r = (int)floor((a->stage_h - y) /
+	int c = (int)floor(x / l->sx), r = (int)floor((sh->stage_h - y) /
 	    l->sy);
 
 	c = c < 0 ? 0 : c >= l->cols ? l->cols - 1 : c;

@@ -72,11 +72,11 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 	case INPUT_POINTER:
 		if (u->lay.too_small)
 			break;
-		ui_cell_to_world(&u->lay, a, ev->col, ev->row, &x, &y);
+		ui_cell_to_world(&u->lay, &a->sh, ev->col, ev->row, &x, &y);
 		app_pointer(a, x, y);
 		break;
 	case INPUT_RESIZE:
-		ui_layout(&u->lay, a, COLS, LINES);
+		ui_layout(&u->lay, &a->sh, COLS, LINES);
 		a->takes.page = u->lay.rows - 1;	/* the list's rows */
 		break;
 	case INPUT_POSE:
@@ -110,7 +110,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	struct input in[LOOP_INPUTS_MAX];
 	SCREEN *scr;
 	char err[512];
-	double period = 1.0 / a->rate, next, fps_t;
+	double period = 1.0 / a->sh.rate, next, fps_t;
 	int frames = 0, nin = 0;
 
 	setlocale(LC_ALL, "");
@@ -132,8 +132,8 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 			loop_close(in + 1, nin);
 			return 1;
 		}
-		if (input_open_spec(&in[1 + nin], specs[i], a->stage_w,
-		    a->stage_h, a->rate, err, sizeof err) != 0) {
+		if (input_open_spec(&in[1 + nin], specs[i], a->sh.stage_w,
+		    a->sh.stage_h, a->sh.rate, err, sizeof err) != 0) {
 			fprintf(stderr, "puppetmaster: %s\n", err);
 			loop_close(in + 1, nin);
 			return 1;
@@ -165,13 +165,14 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	curs_set(0);
 	set_escdelay(25);
 	init_colors(&u);
-	in[0] = (struct input){ .ops = &input_curses_ops, .stage_w = a->stage_w,
-	    .stage_h = a->stage_h, .rate = a->rate };
+	in[0] = (struct input){ .ops = &input_curses_ops,
+	    .stage_w = a->sh.stage_w, .stage_h = a->sh.stage_h,
+	    .rate = a->sh.rate };
 	in[0].ops->open(&in[0], "", err, sizeof err);
 	nin++;
 	keys_mouse(input_curses_mouse_off()[0] != '\0');
 	ui_restore_catch();	/* now that the mouse is on or not */
-	ui_layout(&u.lay, a, COLS, LINES);
+	ui_layout(&u.lay, &a->sh, COLS, LINES);
 	a->takes.page = u.lay.rows - 1;
 
 	a->busy = draw_busy;
@@ -187,7 +188,7 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 			break;
 		for (int i = 0; i < nin; i++)
 			bad += in[i].bad;
-		a->bad_inputs = bad;
+		a->sh.bad_inputs = bad;
 		app_tick(a);
 		t = clock_now();
 		next = loop_next_tick(next, period, t);

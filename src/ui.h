@@ -48,13 +48,14 @@ struct ui {
 int ui_run(struct app *a, const struct ui_options *opt,
     const char *const *specs, int nspecs);
 
-/* Fit the stage of a into a cols x rows terminal. */
-void ui_layout(struct ui_layout *l, const struct app *a, int cols, int rows);
+/* Fit the stage of sh into a cols x rows terminal. */
+void ui_layout(struct ui_layout *l, const struct shared *sh, int cols,
+    int rows);
 
 /* World position of a screen cell's centre, and the cell of a position. */
-void ui_cell_to_world(const struct ui_layout *l, const struct app *a,
+void ui_cell_to_world(const struct ui_layout *l, const struct shared *sh,
     int col, int row, double *x, double *y);
-void ui_world_to_cell(const struct ui_layout *l, const struct app *a,
+void ui_world_to_cell(const struct ui_layout *l, const struct shared *sh,
     double x, double y, int *col, int *row);
 
 /* Which of 8 glyphs shows direction dir: 0 east, counter-clockwise. */

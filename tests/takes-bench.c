@@ -129,7 +129,7 @@ main(int argc, char **argv)
 	app_key(&a, 'x');
 	t0 = key_ms(&a, 'y');
 	printf("  delete the last (x y):                 %8.1f ms "
-	    "(%zu left: %s)\n", t0, a.takes.n, a.message);
+	    "(%zu left: %s)\n", t0, a.takes.n, a.sh.message);
 	app_finish(&a);
 	take_free(&t);
 	/* The folder holds only the takes. */

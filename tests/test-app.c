@@ -109,12 +109,12 @@ test_starts_playing(void **state)
 	struct app *a = &fx->a;
 
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(a->has_reactor);
-	assert_string_equal(a->active.name, "follower");
-	assert_true(a->main.x == 50 && a->main.y == 30);
+	assert_true(a->sh.has_reactor);
+	assert_string_equal(a->sh.active.name, "follower");
+	assert_true(a->sh.main.x == 50 && a->sh.main.y == 30);
 	ticks(a, 80);
-	assert_int_equal(a->info.situation_count + a->info.coherence_count,
-	    79);
+	assert_int_equal(a->play.info.situation_count +
+	    a->play.info.coherence_count, 79);
 }
 
 /* Keys move the main character; the reactor answers and follows. */
@@ -123,40 +123,41 @@ test_keys_move_and_reactor_answers(void **state)
 {
 	struct fx *fx = *state;
 	struct app *a = &fx->a;
-	double x0 = a->main.x, y0;
+	double x0 = a->sh.main.x, y0;
 
 	ticks(a, 40);
 	hold(a, KEY_APP_RIGHT, 40);		/* 2 s walking east */
-	assert_true(a->main.x > x0 + 25);
-	assert_true(fabs(a->main.dir) < 0.01);	/* looks where it goes */
-	y0 = a->main.y;
+	assert_true(a->sh.main.x > x0 + 25);
+	/* It looks where it goes. */
+	assert_true(fabs(a->sh.main.dir) < 0.01);
+	y0 = a->sh.main.y;
 	hold(a, 'w', 20);			/* WASD too: north */
-	assert_true(a->main.y > y0 + 10);
+	assert_true(a->sh.main.y > y0 + 10);
 	/* The follower ends up behind and near. */
 	hold(a, KEY_APP_LEFT, 60);
 	{
-		double dx = a->reactor.x - a->main.x;
-		double dy = a->reactor.y - a->main.y;
+		double dx = a->sh.reactor.x - a->sh.main.x;
+		double dy = a->sh.reactor.y - a->sh.main.y;
 
 		assert_true(sqrt(dx * dx + dy * dy) < 20);
 		assert_true(dx > 0);		/* behind a westward walker */
 	}
 	/* No key: it glides briefly, then stands. */
-	x0 = a->main.x;
+	x0 = a->sh.main.x;
 	ticks(a, 4);
-	assert_true(a->main.x < x0);
+	assert_true(a->sh.main.x < x0);
 	ticks(a, 40);
-	x0 = a->main.x;
+	x0 = a->sh.main.x;
 	ticks(a, 10);
-	assert_true(a->main.x == x0);
+	assert_true(a->sh.main.x == x0);
 	/* Q turns the look while standing. */
 	{
-		double d0 = a->main.dir;
+		double d0 = a->sh.main.dir;
 
 		app_key(a, 'q');
-		assert_true(fabs(pm_wrap(a->main.dir - d0) -
+		assert_true(fabs(pm_wrap(a->sh.main.dir - d0) -
 		    3.14159265358979 / 8) < 1e-6 ||
-		    fabs(pm_wrap(a->dmain.pose.dir - d0) -
+		    fabs(pm_wrap(a->sh.dmain.pose.dir - d0) -
 		    3.14159265358979 / 8) < 1e-6);
 	}
 }
@@ -176,14 +177,14 @@ test_look_offset_decays(void **state)
 	ticks(a, 40);
 	assert_true(app_look_offset(a) == 0);
 	hold(a, KEY_APP_RIGHT, 20);
-	assert_true(fabs(a->main.dir) < 0.01);
+	assert_true(fabs(a->sh.main.dir) < 0.01);
 	/* Ten e and a q: 157.5 degrees, none of it on the pointer's way. */
 	hold(a, 'e', 10);
 	app_key(a, 'q');
-	app_pointer(a, a->main.x, a->main.y + 20);
+	app_pointer(a, a->sh.main.x, a->sh.main.y + 20);
 	assert_true(app_look_offset(a) == 0);
 	ticks(a, 10);
-	assert_true(fabs(a->main.dir - 3.14159265358979 / 2) < 0.01);
+	assert_true(fabs(a->sh.main.dir - 3.14159265358979 / 2) < 0.01);
 }
 
 /* A message too long keeps its subject's end and the reason's ends. */
@@ -223,14 +224,15 @@ test_pointer_walks_there(void **state)
 
 	app_pointer(a, 80, 10);
 	ticks(a, 10);
-	assert_true(a->main.x > 50 && a->main.y < 30);
-	assert_true(fabs(pm_wrap(a->main.dir - atan2(-20, 30))) < 0.05);
+	assert_true(a->sh.main.x > 50 && a->sh.main.y < 30);
+	assert_true(fabs(pm_wrap(a->sh.main.dir - atan2(-20, 30))) < 0.05);
 	ticks(a, 80);
-	assert_true(fabs(a->main.x - 80) < 1e-6 && fabs(a->main.y - 10) < 1e-6);
+	assert_true(fabs(a->sh.main.x - 80) < 1e-6 &&
+	    fabs(a->sh.main.y - 10) < 1e-6);
 	/* Off the stage: clamped to its edge. */
 	app_pointer(a, 500, -5);
 	ticks(a, 200);
-	assert_true(a->main.x == 100 && a->main.y == 0);
+	assert_true(a->sh.main.x == 100 && a->sh.main.y == 0);
 }
 
 /* Sequential: path, then reactor, review, accept, play against it. */
@@ -243,43 +245,43 @@ test_record_accept_play(void **state)
 
 	app_key(a, 'r');
 	assert_int_equal(a->mode, MODE_RECORD);
-	assert_int_equal(a->rec_phase, REC_READY);
+	assert_int_equal(a->rec.phase, REC_READY);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_MAIN);
+	assert_int_equal(a->rec.phase, REC_MAIN);
 	hold(a, KEY_APP_RIGHT, 30);
 	hold(a, KEY_APP_UP, 20);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_READY_REACTOR);
-	assert_true(a->rec_path.n >= 95 && a->rec_path.n <= 105);
+	assert_int_equal(a->rec.phase, REC_READY_REACTOR);
+	assert_true(a->rec.path.n >= 95 && a->rec.path.n <= 105);
 	/* The path file is on disk meanwhile, as an input take. */
 	assert_int_equal(count_takes(fx, 0) - count_takes(fx, 1), 1);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_REACTOR);
+	assert_int_equal(a->rec.phase, REC_REACTOR);
 	/* Be the reactor until the path has replayed: it ends by itself. */
-	for (int i = 0; i < 80 && a->rec_phase == REC_REACTOR; i++)
+	for (int i = 0; i < 80 && a->rec.phase == REC_REACTOR; i++)
 		hold(a, KEY_APP_DOWN, 1);
-	assert_int_equal(a->rec_phase, REC_REVIEW);
-	assert_int_equal(a->review.n, a->rec_path.n);
-	assert_non_null(a->review.reactor);
+	assert_int_equal(a->rec.phase, REC_REVIEW);
+	assert_int_equal(a->review.take.n, a->rec.path.n);
+	assert_non_null(a->review.take.reactor);
 	/* The main character in the take is the recorded path. */
-	assert_true(a->review.main[50].x == a->rec_path.main[50].x);
+	assert_true(a->review.take.main[50].x == a->rec.path.main[50].x);
 	/* The path copy is gone; the full take is in the store. */
 	assert_int_equal(count_takes(fx, 0), count_takes(fx, 1));
 	assert_int_equal(count_takes(fx, 1), before + 1);
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
-	assert_int_equal(a->active.n, a->rec_path.n);
+	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
+	assert_int_equal(a->sh.active.n, a->rec.path.n);
 	ticks(a, 40);
-	assert_true(a->has_reactor);
-	assert_true(a->info.situation_count > 0);
+	assert_true(a->sh.has_reactor);
+	assert_true(a->play.info.situation_count > 0);
 }
 
 /* A front end's busy hook: keeps the message it was called with. */
 static void
 note_busy(struct app *a, void *ctx)
 {
-	snprintf(ctx, sizeof a->message, "%s", a->message);
+	snprintf(ctx, sizeof a->sh.message, "%s", a->sh.message);
 }
 
 /*
@@ -296,21 +298,21 @@ test_record_accept_tunes(void **state)
 	struct app *a = &fx->a;
 	static const int walk[] = { KEY_APP_RIGHT, KEY_APP_UP, KEY_APP_LEFT,
 	    KEY_APP_DOWN };
-	char name[STORE_NAME_MAX], err[256], busy[sizeof a->message] = "";
+	char name[STORE_NAME_MAX], err[256], busy[sizeof a->sh.message] = "";
 	struct take back;
 
-	a->train_flags = TAKE_TRAIN_TUNE;
+	a->sh.train_flags = TAKE_TRAIN_TUNE;
 	app_key(a, 'r');
 	app_key(a, ' ');
 	for (int i = 0; i < 8; i++)
 		hold(a, walk[i % 4], i % 2 == 0 ? 120 : 60);
 	app_key(a, ' ');
 	app_key(a, ' ');
-	for (int i = 0; i < 2000 && a->rec_phase == REC_REACTOR; i++)
+	for (int i = 0; i < 2000 && a->rec.phase == REC_REACTOR; i++)
 		hold(a, walk[(i / 40) % 4], 1);
-	assert_int_equal(a->rec_phase, REC_REVIEW);
-	assert_true(a->review.n >= 16 * 40);
-	snprintf(name, sizeof name, "%s", a->review_name);
+	assert_int_equal(a->rec.phase, REC_REVIEW);
+	assert_true(a->review.take.n >= 16 * 40);
+	snprintf(name, sizeof name, "%s", a->review.name);
 	assert_int_equal(store_load(&fx->store, name, &back, err, sizeof err),
 	    0);
 	assert_false(back.tuned);	/* the recorder saved it untuned */
@@ -323,30 +325,31 @@ test_record_accept_tunes(void **state)
 	if (strstr(busy, "tuning") == NULL || strstr(busy, name) == NULL)
 		fail_msg("before tuning: '%s'", busy);
 	assert_int_equal(a->mode, MODE_PLAY);
-	if (strstr(a->message, ", tuned: play against it") == NULL)
-		fail_msg("%s", a->message);
+	if (strstr(a->sh.message, ", tuned: play against it") == NULL)
+		fail_msg("%s", a->sh.message);
 	/* What it plays is saved with it: loaded again, it is not retuned. */
-	assert_true(a->active.tuned);
+	assert_true(a->sh.active.tuned);
 	assert_int_equal(store_load(&fx->store, name, &back, err, sizeof err),
 	    0);
 	assert_true(back.tuned);
-	assert_int_equal(back.nparam, a->active.nparam);
-	assert_int_equal(back.n, a->active.n);
+	assert_int_equal(back.nparam, a->sh.active.nparam);
+	assert_int_equal(back.n, a->sh.active.n);
 	for (size_t i = 0; i < back.nparam; i++) {
-		assert_string_equal(back.param[i].name, a->active.param[i].name);
-		assert_true(back.param[i].value == a->active.param[i].value);
+		assert_string_equal(back.param[i].name,
+		    a->sh.active.param[i].name);
+		assert_true(back.param[i].value == a->sh.active.param[i].value);
 	}
 	ticks(a, 40);
-	assert_true(a->info.situation_count > 0);
+	assert_true(a->play.info.situation_count > 0);
 	busy[0] = '\0';
-	assert_false(take_tunes_now(&back, a->train_flags));
+	assert_false(take_tunes_now(&back, a->sh.train_flags));
 	a->busy = note_busy;
 	assert_int_equal(app_activate(a, &back, name), 0);
 	a->busy = NULL;
 	assert_string_equal(busy, "");
-	assert_true(a->active_tuned);
-	if (strstr(a->message, ", tuned)") == NULL)
-		fail_msg("%s", a->message);
+	assert_true(a->sh.active_tuned);
+	if (strstr(a->sh.message, ", tuned)") == NULL)
+		fail_msg("%s", a->sh.message);
 }
 
 /* Simultaneous recording with a key set each; discard removes it. */
@@ -360,24 +363,24 @@ test_record_simultaneous_discard(void **state)
 
 	app_key(a, 'r');
 	app_key(a, KEY_APP_TAB);
-	assert_int_equal(a->rec_kind, REC_SIMULTANEOUS);
+	assert_int_equal(a->rec.kind, REC_SIMULTANEOUS);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_BOTH);
-	rx = a->reactor.x;
+	assert_int_equal(a->rec.phase, REC_BOTH);
+	rx = a->sh.reactor.x;
 	for (int i = 0; i < 30; i++) {
 		app_key(a, 'd');		/* main east */
 		app_key(a, KEY_APP_LEFT);	/* reactor west */
 		ticks(a, 2);
 	}
-	assert_true(a->main.x > 60 && a->reactor.x < rx - 10);
+	assert_true(a->sh.main.x > 60 && a->sh.reactor.x < rx - 10);
 	app_key(a, 'p');			/* mode keys wait while recording */
 	assert_int_equal(a->mode, MODE_RECORD);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_int_equal(a->rec.phase, REC_REVIEW);
 	assert_int_equal(count_takes(fx, 0), before + 1);
 	app_key(a, 'x');
 	assert_int_equal(count_takes(fx, 0), before);
-	assert_int_equal(a->rec_phase, REC_READY);
+	assert_int_equal(a->rec.phase, REC_READY);
 }
 
 /* Too short to be a behaviour: refused, kept for a retry or a save. */
@@ -394,9 +397,9 @@ test_short_recording_refused(void **state)
 	app_key(a, ' ');
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_RECORD);
-	assert_int_equal(a->rec_phase, REC_REVIEW);
-	assert_non_null(strstr(a->message, "shorter than the window"));
-	assert_string_equal(a->active.name, "follower");
+	assert_int_equal(a->rec.phase, REC_REVIEW);
+	assert_non_null(strstr(a->sh.message, "shorter than the window"));
+	assert_string_equal(a->sh.active.name, "follower");
 }
 
 /* Save the reviewed take under a name of one's own. */
@@ -422,11 +425,11 @@ test_save_as_after_recording(void **state)
 	assert_int_equal(store_load(&fx->store, "shy-one", &t, err,
 	    sizeof err), 0);
 	assert_string_equal(t.name, "shy-one");
-	assert_int_equal(t.n, a->review.n);
+	assert_int_equal(t.n, a->review.take.n);
 	take_free(&t);
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_string_equal(a->active_from, "shy-one");
+	assert_string_equal(a->sh.active_from, "shy-one");
 }
 
 static void
@@ -439,8 +442,8 @@ test_replay_controls(void **state)
 	assert_int_equal(a->mode, MODE_REPLAY);
 	ticks(a, 10);
 	assert_true(a->replay.pos == 10);
-	assert_true(a->main.x == a->active.main[10].x);
-	assert_true(a->reactor.y == a->active.reactor[10].y);
+	assert_true(a->sh.main.x == a->sh.active.main[10].x);
+	assert_true(a->sh.reactor.y == a->sh.active.reactor[10].y);
 	app_key(a, ' ');			/* pause */
 	ticks(a, 10);
 	assert_true(a->replay.pos == 10);
@@ -461,7 +464,7 @@ test_replay_controls(void **state)
 	app_key(a, KEY_APP_END);
 	ticks(a, 3);
 	assert_true(a->replay.paused);		/* stops at the end */
-	assert_true(a->replay.pos == (double)(a->active.n - 1));
+	assert_true(a->replay.pos == (double)(a->sh.active.n - 1));
 }
 
 /* The takes list: save the active one, rename, use, delete. */
@@ -488,7 +491,7 @@ test_takes_list(void **state)
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->takes.n, 1);
 	assert_string_equal(a->takes.entries[0].name, "follower");
-	assert_true(a->message[0] != '\0');
+	assert_true(a->sh.message[0] != '\0');
 	app_key(a, 'n');
 	for (int i = 0; i < 8; i++)
 		app_key(a, KEY_APP_BACKSPACE);
@@ -498,11 +501,11 @@ test_takes_list(void **state)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
 	assert_string_equal(a->takes.entries[0].name, "stalky");
-	assert_string_equal(a->active_from, "stalky");
-	assert_string_equal(a->active.name, "stalky");
+	assert_string_equal(a->sh.active_from, "stalky");
+	assert_string_equal(a->sh.active.name, "stalky");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_string_equal(a->active_from, "stalky");
+	assert_string_equal(a->sh.active_from, "stalky");
 	app_key(a, 't');
 	app_key(a, 'x');
 	assert_int_equal(a->prompt.what, PROMPT_DELETE);
@@ -517,7 +520,7 @@ test_takes_list(void **state)
 	for (const char *c = "/nonexistent.take"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_non_null(strstr(a->message, "No such file"));
+	assert_non_null(strstr(a->sh.message, "No such file"));
 	app_key(a, 'l');
 	app_key(a, KEY_APP_ESC);
 	assert_int_equal(a->prompt.what, PROMPT_NONE);
@@ -556,8 +559,8 @@ test_dropout_while_recording(void **state)
 	app_pose(a, 0, &p);
 	app_tick(a);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_REVIEW);
-	t = a->review;
+	assert_int_equal(a->rec.phase, REC_REVIEW);
+	t = a->review.take;
 	assert_int_equal(t.n, 10 + 9 + 1 + 30 + 1);
 	assert_non_null(t.lost);
 	/* The short gap: evenly spaced from 25 to 30, nothing marked. */
@@ -580,7 +583,7 @@ test_dropout_while_recording(void **state)
 		struct take back;
 		char err[256];
 
-		assert_int_equal(store_load(&fx->store, a->review_name, &back,
+		assert_int_equal(store_load(&fx->store, a->review.name, &back,
 		    err, sizeof err), 0);
 		assert_non_null(back.lost);
 		assert_memory_equal(back.lost, t.lost, t.n);
@@ -598,15 +601,15 @@ test_lost_hold(void **state)
 
 	app_pose(a, 0, &p);
 	app_tick(a);
-	assert_false(a->ses.lost[0]);
+	assert_false(a->sh.ses.lost[0]);
 	app_lost(a, 0);
 	ticks(a, 40);
-	assert_true(a->ses.lost[0] && !app_hidden(a, 0));
-	assert_true(a->main.x == 40 && a->main.y == 20);	/* held */
+	assert_true(a->sh.ses.lost[0] && !app_hidden(a, 0));
+	assert_true(a->sh.main.x == 40 && a->sh.main.y == 20);	/* held */
 	ticks(a, 41);
 	assert_true(app_hidden(a, 0));
 	app_pose(a, 0, &p);
-	assert_false(a->ses.lost[0]);
+	assert_false(a->sh.ses.lost[0]);
 	assert_false(app_hidden(a, 0));
 }
 
@@ -630,24 +633,24 @@ test_trim_in_review(void **state)
 	ticks(a, 160);				/* stop: stand 4 s */
 	hold(a, 'd', 20);
 	app_key(a, ' ');
-	assert_int_equal(a->rec_phase, REC_REVIEW);
-	assert_true(a->review.n > 230);
+	assert_int_equal(a->rec.phase, REC_REVIEW);
+	assert_true(a->review.take.n > 230);
 	app_key(a, 'i');
 	assert_int_equal(a->prompt.what, PROMPT_TRIM);
 	assert_non_null(strstr(a->prompt.ask, "trim 1 pause ("));
 	app_key(a, 'n');
-	assert_true(a->review.n > 230);
-	assert_string_equal(a->message, "not trimmed");
+	assert_true(a->review.take.n > 230);
+	assert_string_equal(a->sh.message, "not trimmed");
 	app_key(a, 'i');
 	app_key(a, 'y');
-	assert_non_null(strstr(a->message, "trimmed rec-"));
-	assert_true(a->review.n < 120);
-	assert_int_equal(store_load(&fx->store, a->review_name, &back, err,
+	assert_non_null(strstr(a->sh.message, "trimmed rec-"));
+	assert_true(a->review.take.n < 120);
+	assert_int_equal(store_load(&fx->store, a->review.name, &back, err,
 	    sizeof err), 0);
-	assert_int_equal(back.n, a->review.n);
+	assert_int_equal(back.n, a->review.take.n);
 	take_free(&back);
 	app_key(a, 'i');			/* nothing more to trim */
-	assert_non_null(strstr(a->message, "no pause"));
+	assert_non_null(strstr(a->sh.message, "no pause"));
 
 	/* Saved: trimmed beside it, and x keeps it. */
 	app_key(a, 'r');
@@ -660,17 +663,17 @@ test_trim_in_review(void **state)
 	for (const char *c = "mine"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_true(a->review_saved);
+	assert_true(a->review.saved);
 	app_key(a, 'i');
 	assert_non_null(strstr(a->prompt.ask, "out of mine into a copy?"));
 	app_key(a, 'y');
-	assert_string_equal(a->review_name, "mine-trimmed");
+	assert_string_equal(a->review.name, "mine-trimmed");
 	assert_int_equal(store_load(&fx->store, "mine", &back, err,
 	    sizeof err), 0);
 	assert_true(back.n > 230);
 	take_free(&back);
 	app_key(a, 'x');
-	assert_int_equal(a->rec_phase, REC_READY);
+	assert_int_equal(a->rec.phase, REC_READY);
 	assert_int_equal(store_load(&fx->store, "mine", &back, err,
 	    sizeof err), 0);
 	take_free(&back);
@@ -690,15 +693,15 @@ test_commands(void **state)
 	assert_int_equal(a->mode, MODE_RECORD);
 	app_key(a, KEY_APP_TAB);
 	app_command(a, 0);			/* record: start */
-	assert_int_equal(a->rec_phase, REC_BOTH);
+	assert_int_equal(a->rec.phase, REC_BOTH);
 	ticks(a, 60);
 	app_command(a, 1);			/* play waits while recording */
-	assert_int_equal(a->rec_phase, REC_BOTH);
+	assert_int_equal(a->rec.phase, REC_BOTH);
 	app_command(a, 2);			/* stop */
-	assert_int_equal(a->rec_phase, REC_REVIEW);
+	assert_int_equal(a->rec.phase, REC_REVIEW);
 	app_command(a, 1);			/* play: accept */
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
+	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
 	/* next: back to another saved behaviour (the follower, saved). */
 	app_key(a, 't');
 	app_key(a, 's');
@@ -709,9 +712,9 @@ test_commands(void **state)
 	app_key(a, KEY_APP_ENTER);
 	app_command(a, 3);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(strncmp(a->active_from, "rec-", 4) == 0);
+	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
 	app_command(a, 3);
-	assert_string_equal(a->active_from, "saved");
+	assert_string_equal(a->sh.active_from, "saved");
 }
 
 static void
@@ -771,31 +774,31 @@ test_capitals(void **state)
 	double y0, x0, dir0;
 
 	ticks(a, 40);
-	y0 = a->main.y;
+	y0 = a->sh.main.y;
 	hold(a, 'W', 20);
-	assert_true(a->main.y > y0 + 10);
-	x0 = a->main.x;
+	assert_true(a->sh.main.y > y0 + 10);
+	x0 = a->sh.main.x;
 	hold(a, 'A', 20);
-	assert_true(a->main.x < x0 - 10);
-	y0 = a->main.y;
+	assert_true(a->sh.main.x < x0 - 10);
+	y0 = a->sh.main.y;
 	hold(a, 'S', 20);
-	assert_true(a->main.y < y0 - 10);
-	x0 = a->main.x;
+	assert_true(a->sh.main.y < y0 - 10);
+	x0 = a->sh.main.x;
 	hold(a, 'D', 20);
-	assert_true(a->main.x > x0 + 10);
+	assert_true(a->sh.main.x > x0 + 10);
 	ticks(a, 40);				/* stands still */
-	dir0 = a->dmain.pose.dir;
+	dir0 = a->sh.dmain.pose.dir;
 	app_key(a, 'Q');
-	assert_true(fabs(pm_wrap(a->dmain.pose.dir - dir0 - 3.14159265 / 8)) <
-	    1e-6);
+	assert_true(fabs(pm_wrap(a->sh.dmain.pose.dir - dir0 -
+	    3.14159265 / 8)) < 1e-6);
 	app_key(a, 'E');
-	assert_true(fabs(pm_wrap(a->dmain.pose.dir - dir0)) < 1e-6);
+	assert_true(fabs(pm_wrap(a->sh.dmain.pose.dir - dir0)) < 1e-6);
 
 	app_key(a, 'x');			/* nothing in PLAY */
 	assert_false(a->quit);
 	assert_int_equal(a->mode, MODE_PLAY);
 	app_key(a, 'T');
-	assert_true(a->trail_on);
+	assert_true(a->sh.trail_on);
 	assert_int_equal(a->mode, MODE_PLAY);
 	app_key(a, 'R');			/* record, as r */
 	assert_int_equal(a->mode, MODE_RECORD);
@@ -828,7 +831,7 @@ test_delete_confirm(void **state)
 		assert_int_equal(a->prompt.what, PROMPT_DELETE);
 		app_key(a, no[i]);
 		assert_int_equal(a->prompt.what, PROMPT_NONE);
-		assert_string_equal(a->message, "not deleted");
+		assert_string_equal(a->sh.message, "not deleted");
 		assert_int_equal(count_takes(fx, 1), 1);
 	}
 	app_key(a, 'x');
@@ -859,7 +862,7 @@ test_prompt_types_every_letter(void **state)
 	assert_false(a->help.on);
 	app_key(a, KEY_APP_ESC);
 	assert_int_equal(a->prompt.what, PROMPT_NONE);
-	assert_string_equal(a->message, "cancelled");
+	assert_string_equal(a->sh.message, "cancelled");
 }
 
 /* The modes that apply follow the state; the panel's hints come from
@@ -941,7 +944,7 @@ test_layout(void **state)
 	int c, r;
 	double x, y;
 
-	ui_layout(&l, a, 80, 24);
+	ui_layout(&l, &a->sh, 80, 24);
 	assert_false(l.too_small);
 	assert_int_equal(l.cols, 60);
 	assert_int_equal(l.rows, 18);
@@ -949,23 +952,23 @@ test_layout(void **state)
 	assert_true(fabs(l.sy - 2 * l.sx) < 1e-12);
 	assert_true(l.top >= 2 && l.top + l.rows < l.panel_top);
 	assert_true(l.left >= 1 && l.left + l.cols < 80);
-	ui_world_to_cell(&l, a, 0, 60, &c, &r);
+	ui_world_to_cell(&l, &a->sh, 0, 60, &c, &r);
 	assert_int_equal(c, l.left);
 	assert_int_equal(r, l.top);
-	ui_world_to_cell(&l, a, 100, 0, &c, &r);
+	ui_world_to_cell(&l, &a->sh, 100, 0, &c, &r);
 	assert_int_equal(c, l.left + l.cols - 1);
 	assert_int_equal(r, l.top + l.rows - 1);
-	ui_cell_to_world(&l, a, l.left + 30, l.top + 9, &x, &y);
-	ui_world_to_cell(&l, a, x, y, &c, &r);
+	ui_cell_to_world(&l, &a->sh, l.left + 30, l.top + 9, &x, &y);
+	ui_world_to_cell(&l, &a->sh, x, y, &c, &r);
 	assert_int_equal(c, l.left + 30);
 	assert_int_equal(r, l.top + 9);
 	/* A wide terminal: height bounds it. */
-	ui_layout(&l, a, 200, 30);
+	ui_layout(&l, &a->sh, 200, 30);
 	assert_int_equal(l.rows, 24);
 	assert_int_equal(l.cols, 80);
-	ui_layout(&l, a, 39, 24);
+	ui_layout(&l, &a->sh, 39, 24);
 	assert_true(l.too_small);
-	ui_layout(&l, a, 80, 11);
+	ui_layout(&l, &a->sh, 80, 11);
 	assert_true(l.too_small);
 	assert_int_equal(ui_octant(0), 0);
 	assert_int_equal(ui_octant(3.14159265 / 2), 2);
@@ -1080,7 +1083,7 @@ test_takes_bad_file_name(void **state)
 	app_key(a, KEY_APP_DOWN);
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_TAKES);
-	assert_non_null(strstr(a->message, "n renames it"));
+	assert_non_null(strstr(a->sh.message, "n renames it"));
 	app_key(a, 'n');
 	assert_string_equal(a->prompt.edit.buf, "bad name");
 	/* Selected: End keeps it, to edit its end. */
@@ -1091,7 +1094,7 @@ test_takes_bad_file_name(void **state)
 	for (const char *c = "one"; *c; c++)
 		app_key(a, *c);
 	app_key(a, KEY_APP_ENTER);
-	assert_string_equal(a->message, "renamed bad name to bad_one");
+	assert_string_equal(a->sh.message, "renamed bad name to bad_one");
 	assert_int_equal(a->takes.n, 2);
 	assert_string_equal(a->takes.entries[1].name, "bad_one");
 	assert_int_equal(a->takes.entries[1].badname, 0);
@@ -1101,13 +1104,13 @@ test_takes_bad_file_name(void **state)
 	app_key(a, KEY_APP_HOME);
 	app_key(a, 'x');
 	app_key(a, 'y');
-	assert_string_equal(a->message, "deleted also bad");
+	assert_string_equal(a->sh.message, "deleted also bad");
 	assert_int_equal(a->takes.n, 1);
 	assert_int_equal(access(to, F_OK), -1);
 	assert_string_equal(a->takes.entries[0].name, "bad_one");
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_string_equal(a->active_from, "bad_one");
+	assert_string_equal(a->sh.active_from, "bad_one");
 }
 
 int

@@ -1,8 +1,9 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * test-panels.c - each panel's own state driven directly, without the
- * app: the prompt's line and answer, the replay's position, the takes
- * list's selection, the help's scrolling; and the key table, whose
+ * app: the prompt's line and answer, the replay's position, what review
+ * keeps and deletes, the record phases, the takes list's selection, the
+ * help's scrolling; and the key table, whose
  * every binding names the function it runs.
  */
 #include <stdarg.h>
@@ -11,15 +12,20 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "app.h"
 #include "keys.h"
 #include "panel-help.h"
 #include "panel-prompt.h"
+#include "panel-record.h"
 #include "panel-replay.h"
+#include "panel-review.h"
 #include "panel-takes.h"
+#include "testutil.h"
 
 /* Every key runs a function; every hint says what it does; a note
    (key 0) runs nothing, and a row sharing the hint above is its mode's. */
@@ -170,6 +176,98 @@ test_replay_plays_to_its_end(void **state)
 	replay_panel_free(&p);
 }
 
+/* Whether the store holds a file called name.take. */
+static int
+stored(const struct store *s, const char *name)
+{
+	char path[PATH_MAX];
+
+	store_path(s, name, path, sizeof path);
+	return access(path, F_OK) == 0;
+}
+
+/*
+ * x or r on a recording the recorder wrote deletes it; once s saved it
+ * under the user's name it is kept, and says so; a recording gone from
+ * under it is an error, not a deletion.
+ */
+static void
+test_review_keeps_what_was_saved(void **state)
+{
+	char dir[64], err[PATH_MAX + 256], path[PATH_MAX];
+	struct store st;
+	struct review_panel p;
+	struct take t;
+
+	(void)state;
+	assert_int_equal(make_temp_dir(dir, sizeof dir, "pm-panels"), 0);
+	assert_int_equal(store_open(&st, dir, err, sizeof err), 0);
+	make_take(&t, 10);
+	review_panel_init(&p);
+
+	review_panel_start(&p, "rec-1");
+	assert_int_equal(store_save(&st, "rec-1", &t, 0, err, sizeof err), 0);
+	assert_int_equal(review_panel_drop(&p, &st, err, sizeof err),
+	    REVIEW_DELETED);
+	assert_false(stored(&st, "rec-1"));
+
+	review_panel_start(&p, "rec-2");
+	assert_false(p.saved);
+	assert_int_equal(store_save(&st, "rec-2", &t, 0, err, sizeof err), 0);
+	assert_int_equal(review_panel_save_as(&p, &st, "mine", err,
+	    sizeof err), 0);
+	assert_true(p.saved);
+	assert_string_equal(p.name, "mine");
+	assert_false(stored(&st, "rec-2"));
+	assert_int_equal(review_panel_drop(&p, &st, err, sizeof err),
+	    REVIEW_KEPT);
+	assert_true(stored(&st, "mine"));
+
+	/* A name taken is refused, and the recording stays the recorder's. */
+	review_panel_start(&p, "rec-3");
+	assert_int_equal(store_save(&st, "rec-3", &t, 0, err, sizeof err), 0);
+	assert_int_equal(review_panel_save_as(&p, &st, "mine", err,
+	    sizeof err), -1);
+	assert_false(p.saved);
+	assert_string_equal(p.name, "rec-3");
+	store_path(&st, "rec-3", path, sizeof path);
+	assert_int_equal(unlink(path), 0);
+	assert_int_equal(review_panel_drop(&p, &st, err, sizeof err),
+	    REVIEW_FAILED);
+	assert_true(err[0] != '\0');
+
+	review_panel_free(&p);
+	take_free(&t);
+	assert_int_equal(remove_tree(dir), 0);
+}
+
+/* Tab switches the kind; the keys drive the reactor in the second
+   pass of a sequential recording only; the phase is said in words. */
+static void
+test_record_phases(void **state)
+{
+	struct record_panel p;
+
+	(void)state;
+	record_panel_init(&p);
+	assert_string_equal(record_panel_phase_text(&p), "ready (sequential)");
+	assert_false(record_panel_drives_reactor(&p));
+	p.phase = REC_READY_REACTOR;
+	assert_true(record_panel_drives_reactor(&p));
+	assert_string_equal(record_panel_phase_text(&p),
+	    "path done, ready for the reactor");
+	record_panel_ready(&p);
+	assert_int_equal(p.phase, REC_READY);
+	record_panel_switch_kind(&p);
+	assert_string_equal(record_panel_phase_text(&p),
+	    "ready (simultaneous)");
+	p.phase = REC_BOTH;
+	assert_false(record_panel_drives_reactor(&p));
+	record_panel_switch_kind(&p);
+	assert_int_equal(p.kind, REC_SEQUENTIAL);
+	record_panel_free(&p);
+}
+
 /* The list's selection moves within it and keeps in view. */
 static void
 test_takes_selection(void **state)
@@ -236,6 +334,8 @@ main(void)
 		cmocka_unit_test(test_prompt_load_expands_home),
 		cmocka_unit_test(test_prompt_asks),
 		cmocka_unit_test(test_replay_plays_to_its_end),
+		cmocka_unit_test(test_review_keeps_what_was_saved),
+		cmocka_unit_test(test_record_phases),
 		cmocka_unit_test(test_takes_selection),
 		cmocka_unit_test(test_help_scrolls),
 	};
