@@ -27,11 +27,7 @@
 #define TURN_HOLD	0.30	/* s a look offset holds after Q/E */
 #define TURN_DECAY	0.80	/* offset kept per step after that */
 
-static void
-app_say(struct app *a, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-
-static void
+void
 app_say(struct app *a, const char *fmt, ...)
 {
 	va_list ap;
@@ -357,8 +353,8 @@ enter_mode(struct app *a, enum app_mode m)
 	trail_reset(a);
 }
 
-static void
-start_play(struct app *a)
+void
+app_play(struct app *a)
 {
 	enter_mode(a, MODE_PLAY);
 	drive_place(&a->sh.dmain, a->sh.dmain.pose.x, a->sh.dmain.pose.y,
@@ -481,7 +477,7 @@ app_init(struct app *a, struct store *store, struct take *behaviour,
 	 * list is ready by the time it is opened.  An error shows then.
 	 */
 	(void)takes_panel_relist(&a->takes, 0, NULL, 0);
-	start_play(a);
+	app_play(a);
 	/* The first screen: what plays against you, and where to begin. */
 	if (a->sh.beh != NULL)
 		app_say(a, "%s", a->sh.about);
@@ -551,8 +547,8 @@ record_open(struct app *a, const char *stem, char *name, int pass)
 	return -1;
 }
 
-static void
-start_record_mode(struct app *a)
+void
+app_record(struct app *a)
 {
 	stop_recorder(a, NULL);
 	record_panel_ready(&a->rec);
@@ -567,8 +563,8 @@ start_record_mode(struct app *a)
 }
 
 /* Space in RECORD: start or stop the current pass. */
-static void
-record_pass(struct app *a)
+void
+app_record_pass(struct app *a)
 {
 	char stamp[STORE_NAME_MAX];
 	time_t now = time(NULL);
@@ -639,44 +635,12 @@ record_pass(struct app *a)
 	}
 }
 
-static void
-accept_review(struct app *a)
-{
-	struct take t = a->review.take;
-	int tunes = take_tunes_now(&t, a->sh.train_flags);
-
-	take_init(&a->review.take);
-	if (app_activate(a, &t, a->review.name) != 0) {
-		a->review.take = t;		/* keep it for a save or a retry */
-		return;
-	}
-	start_play(a);
-	/* The recorder saved it untuned: save it with what it plays. */
-	if (tunes && a->sh.active.tuned) {
-		char err[PATH_MAX + 256];
-
-		if (store_save(a->sh.store, a->review.name, &a->sh.active, 1,
-		    err, sizeof err) != 0) {
-			app_say(a, "accepted %s, tuned, but %s", a->review.name,
-			    err);
-			return;
-		}
-	}
-	if (strcmp(a->sh.active.name, a->review.name) == 0)
-		app_say(a, "accepted %s%s: play against it (saved)",
-		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "");
-	else
-		app_say(a, "accepted %s%s: play against it (saved as %s)",
-		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "",
-		    a->review.name);
-}
-
 /*
  * Ask before trimming the pauses out of take name (of the review if
  * review): a->sh.trimmed holds the trimmed take until the answer.
  */
-static void
-trim_ask(struct app *a, const char *name, const struct store_entry *e,
+void
+app_trim_ask(struct app *a, const char *name, const struct store_entry *e,
     int review)
 {
 	struct trim_result res;
@@ -757,50 +721,8 @@ trim_done(struct app *a, int yes)
 		    name, a->sh.trim_from);
 }
 
-/*
- * x or r in review: the recording goes, unless s saved it as the user's;
- * then back to RECORD, saying which.
- */
-static void
-discard_review(struct app *a, int retry)
-{
-	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
-	enum review_outcome done;
-	int saved;
-
-	snprintf(name, sizeof name, "%s", a->review.name);
-	done = review_panel_drop(&a->review, a->sh.store, err, sizeof err);
-	saved = done == REVIEW_KEPT;
-	start_record_mode(a);
-	if (done == REVIEW_FAILED)
-		app_say(a, "%s", err);
-	else if (retry)
-		app_say(a, "retry: Space to record again%s%s%s", saved ?
-		    " (" : "", saved ? name : "", saved ? " is kept)" : "");
-	else if (saved)
-		app_say(a, "%s is kept: x in the takes list deletes it", name);
-	else
-		app_say(a, "discarded %s", name);
-}
-
-/* x once the path is recorded: its file goes, and RECORD starts over. */
-static void
-discard_path(struct app *a)
-{
-	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
-	int rc;
-
-	snprintf(name, sizeof name, "%s", a->rec.path_name);
-	rc = store_delete(a->sh.store, name, err, sizeof err);
-	start_record_mode(a);
-	if (rc != 0)
-		app_say(a, "%s", err);
-	else
-		app_say(a, "discarded the path %s", name);
-}
-
-static void
-start_replay(struct app *a, struct take *t, const char *name)
+void
+app_replay(struct app *a, struct take *t, const char *name)
 {
 	if (replay_panel_start(&a->replay, t, name) != 0) {
 		app_say(a, "nothing to replay");
@@ -833,7 +755,7 @@ replay_active(struct app *a)
 	memcpy(copy.main, a->sh.active.main, copy.n * sizeof *copy.main);
 	memcpy(copy.reactor, a->sh.active.reactor,
 	    copy.n * sizeof *copy.reactor);
-	start_replay(a, &copy, a->sh.active.name);
+	app_replay(a, &copy, a->sh.active.name);
 }
 
 void
@@ -916,7 +838,7 @@ prompt_done(struct app *a)
 			break;
 		}
 		if (app_activate(a, &t, t.name[0] ? t.name : "loaded") == 0)
-			start_play(a);
+			app_play(a);
 		if (err[0] != '\0')	/* a last row cut short, left out */
 			app_say(a, "%s", err);
 		take_free(&t);
@@ -926,204 +848,6 @@ prompt_done(struct app *a)
 	}
 	if (a->mode == MODE_TAKES)
 		app_refresh_takes(a);
-}
-
-/* The selected take, loaded into t; -1 (and a message) if none. */
-static int
-load_selected(struct app *a, struct take *t)
-{
-	const struct store_entry *e = takes_panel_selected(&a->takes);
-	char err[PATH_MAX + 256];
-
-	if (e == NULL)
-		return -1;
-	if (e->badname) {
-		app_say(a, "%s: n renames it", e->error);
-		return -1;
-	}
-	if (store_load_entry(a->sh.store, e, t, err, sizeof err) != 0) {
-		app_say(a, "%s", err);
-		return -1;
-	}
-	if (err[0] != '\0')	/* a last row cut short, left out */
-		app_say(a, "%s", err);
-	return 0;
-}
-
-/* Whether the selected take may be renamed or deleted; if not, why. */
-static int
-selected_writable(struct app *a, const char *done)
-{
-	const struct store_entry *e = takes_panel_selected(&a->takes);
-	char err[PATH_MAX + 256];
-
-	if (e == NULL)
-		return 0;
-	if (store_entry_writable(e, done, err, sizeof err) != 0) {
-		app_say(a, "%s", err);
-		return 0;
-	}
-	return 1;
-}
-
-/* Enter or v in the list: the selected take made active, or replayed. */
-static enum panel_result
-use_selected(struct app *a, int replay)
-{
-	const struct store_entry *e = takes_panel_selected(&a->takes);
-	struct take t;
-
-	if (load_selected(a, &t) != 0)
-		return PANEL_HANDLED;
-	if (replay)
-		start_replay(a, &t, e->name);
-	else if (app_activate(a, &t, e->name) == 0)
-		start_play(a);
-	take_free(&t);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-takes_use(struct app *a, int key)
-{
-	(void)key;
-	return use_selected(a, 0);
-}
-
-enum panel_result
-takes_replay(struct app *a, int key)
-{
-	(void)key;
-	return use_selected(a, 1);
-}
-
-enum panel_result
-takes_save_active(struct app *a, int key)
-{
-	(void)key;
-	if (a->sh.active.n == 0)
-		app_say(a, "no active behaviour to save");
-	else
-		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-takes_rename(struct app *a, int key)
-{
-	(void)key;
-	if (selected_writable(a, "renamed"))
-		prompt_panel_start(&a->prompt, PROMPT_RENAME,
-		    takes_panel_selected(&a->takes)->name);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-takes_delete(struct app *a, int key)
-{
-	(void)key;
-	if (selected_writable(a, "deleted"))
-		prompt_panel_ask(&a->prompt, PROMPT_DELETE,
-		    "delete %s? (y/n) ", takes_panel_selected(&a->takes)->name);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-takes_load(struct app *a, int key)
-{
-	(void)key;
-	prompt_panel_start(&a->prompt, PROMPT_LOAD, "");
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-takes_trim(struct app *a, int key)
-{
-	const struct store_entry *e = takes_panel_selected(&a->takes);
-
-	(void)key;
-	if (e == NULL)
-		return PANEL_HANDLED;
-	if (e->badname)
-		app_say(a, "%s: n renames it", e->error);
-	else
-		trim_ask(a, e->name, e, 0);
-	if (a->mode == MODE_TAKES)
-		takes_panel_scroll(&a->takes);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-review_accept(struct app *a, int key)
-{
-	(void)key;
-	accept_review(a);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-review_save(struct app *a, int key)
-{
-	(void)key;
-	prompt_panel_start(&a->prompt, PROMPT_SAVE, "");
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-review_discard(struct app *a, int key)
-{
-	(void)key;
-	discard_review(a, 0);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-review_retry(struct app *a, int key)
-{
-	(void)key;
-	discard_review(a, 1);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-review_trim(struct app *a, int key)
-{
-	(void)key;
-	trim_ask(a, a->review.name, NULL, 1);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-record_discard_path(struct app *a, int key)
-{
-	(void)key;
-	discard_path(a);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-record_space(struct app *a, int key)
-{
-	(void)key;
-	record_pass(a);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-record_kind(struct app *a, int key)
-{
-	(void)key;
-	record_panel_switch_kind(&a->rec);
-	a->sh.has_reactor = a->rec.kind == REC_SIMULTANEOUS;
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-play_restart(struct app *a, int key)
-{
-	(void)key;
-	start_play(a);
-	return PANEL_HANDLED;
 }
 
 enum panel_result
@@ -1156,7 +880,7 @@ app_to_play(struct app *a, int key)
 {
 	(void)key;
 	a->sh.message[0] = '\0';	/* the last mode's news is old */
-	start_play(a);
+	app_play(a);
 	return PANEL_HANDLED;
 }
 
@@ -1164,7 +888,7 @@ enum panel_result
 app_to_record(struct app *a, int key)
 {
 	(void)key;
-	start_record_mode(a);
+	app_record(a);
 	return PANEL_HANDLED;
 }
 
@@ -1348,7 +1072,7 @@ next_take(struct app *a)
 			continue;
 		if (app_activate(a, &t, e->name) == 0) {
 			take_free(&t);
-			start_play(a);
+			app_play(a);
 			return;
 		}
 		take_free(&t);
@@ -1362,19 +1086,19 @@ app_command(struct app *a, int command)
 	switch (command) {
 	case 0:			/* record: the mode, then start */
 		if (a->mode != MODE_RECORD || a->rec.phase == REC_REVIEW)
-			start_record_mode(a);
+			app_record(a);
 		else if (!session_recording(&a->sh.ses))
-			record_pass(a);
+			app_record_pass(a);
 		break;
 	case 1:			/* play: accept what was recorded, or play */
 		if (a->mode == MODE_RECORD && a->rec.phase == REC_REVIEW)
-			accept_review(a);
+			(void)review_accept(a, 0);
 		else if (!session_recording(&a->sh.ses))
-			start_play(a);
+			app_play(a);
 		break;
 	case 2:			/* stop a recording */
 		if (session_recording(&a->sh.ses))
-			record_pass(a);
+			app_record_pass(a);
 		break;
 	case 3:
 		if (!session_recording(&a->sh.ses))
@@ -1425,12 +1149,12 @@ rec_row(struct app *a, const struct pm_pose *m, const struct pm_pose *r)
 	    (a->rec.phase != REC_MAIN ? TAKE_LOST_REACTOR : 0));
 	if (err != NULL) {
 		/* The recorder stopped (a full disk): so does the pass. */
-		record_pass(a);
+		app_record_pass(a);
 		app_say(a, "%s", err);
 		return;
 	}
 	if (session_record_rows(&a->sh.ses) + 1 >= a->sh.ses.rows_max) {
-		record_pass(a);
+		app_record_pass(a);
 		app_say(a, "the take limit of %zu rows is reached: pass ended",
 		    a->sh.ses.rows_max);
 	}
@@ -1461,7 +1185,7 @@ tick_record(struct app *a)
 		a->sh.main = a->rec.path.main[a->rec.pos];
 		rec_row(a, &a->sh.main, &a->sh.reactor);
 		if (++a->rec.pos >= a->rec.path.n)
-			record_pass(a);	/* the path is over */
+			app_record_pass(a);	/* the path is over */
 		break;
 	case REC_BOTH:
 		drive_step(a, &a->sh.dmain);

@@ -2,8 +2,8 @@
 /*
  * panel-help.c - the ? overlay's state and scrolling (see panel-help.h).
  */
-#include "app.h"
 #include "panel-help.h"
+#include "app.h"
 
 void
 help_panel_toggle(struct help_panel *h)

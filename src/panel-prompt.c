@@ -6,8 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "app.h"
 #include "panel-prompt.h"
+#include "app.h"
 
 void
 prompt_panel_start(struct prompt_panel *p, enum prompt_for what,

@@ -5,8 +5,8 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "app.h"
 #include "panel-replay.h"
+#include "app.h"
 
 void
 replay_panel_init(struct replay_panel *p)

@@ -1,13 +1,14 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * panel-takes.c - the takes list's own state and moving keys (see
+ * panel-takes.c - the takes list's own state and keys (see
  * panel-takes.h).
  */
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "app.h"
 #include "panel-takes.h"
+#include "app.h"
 
 void
 takes_panel_init(struct takes_panel *p, struct store *store)
@@ -118,4 +119,129 @@ enum panel_result
 takes_move(struct app *a, int key)
 {
 	return takes_panel_key(&a->takes, key);
+}
+
+/* The selected take, loaded into t; -1 (and a message) if none. */
+static int
+load_selected(struct app *a, struct take *t)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return -1;
+	if (e->badname) {
+		app_say(a, "%s: n renames it", e->error);
+		return -1;
+	}
+	if (store_load_entry(a->sh.store, e, t, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return -1;
+	}
+	if (err[0] != '\0')	/* a last row cut short, left out */
+		app_say(a, "%s", err);
+	return 0;
+}
+
+/* Whether the selected take may be renamed or deleted; if not, why. */
+static int
+selected_writable(struct app *a, const char *done)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return 0;
+	if (store_entry_writable(e, done, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return 0;
+	}
+	return 1;
+}
+
+/* Enter or v in the list: the selected take made active, or replayed. */
+static enum panel_result
+use_selected(struct app *a, int replay)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	struct take t;
+
+	if (load_selected(a, &t) != 0)
+		return PANEL_HANDLED;
+	if (replay)
+		app_replay(a, &t, e->name);
+	else if (app_activate(a, &t, e->name) == 0)
+		app_play(a);
+	take_free(&t);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_use(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 0);
+}
+
+enum panel_result
+takes_replay(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 1);
+}
+
+enum panel_result
+takes_save_active(struct app *a, int key)
+{
+	(void)key;
+	if (a->sh.active.n == 0)
+		app_say(a, "no active behaviour to save");
+	else
+		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_rename(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "renamed"))
+		prompt_panel_start(&a->prompt, PROMPT_RENAME,
+		    takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_delete(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "deleted"))
+		prompt_panel_ask(&a->prompt, PROMPT_DELETE,
+		    "delete %s? (y/n) ", takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_load(struct app *a, int key)
+{
+	(void)key;
+	prompt_panel_start(&a->prompt, PROMPT_LOAD, "");
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_trim(struct app *a, int key)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+
+	(void)key;
+	if (e == NULL)
+		return PANEL_HANDLED;
+	if (e->badname)
+		app_say(a, "%s: n renames it", e->error);
+	else
+		app_trim_ask(a, e->name, e, 0);
+	if (a->mode == MODE_TAKES)
+		takes_panel_scroll(&a->takes);
+	return PANEL_HANDLED;
 }

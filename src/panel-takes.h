@@ -1,10 +1,8 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * panel-takes.h - the takes list as a panel of its own (htop's Panel is
- * the model): its state, the keys that move in it, and the listing it
- * keeps of the store.  The app does what a chosen take is for (use it,
- * replay it, rename it); ui-draw.c draws the list from this state
- * alone.
+ * the model): its state, its keys, and the listing it keeps of the
+ * store.  ui-draw.c draws the list from this state alone.
  *
  * Call order:
  *	takes_panel_init(&p, store);
@@ -63,9 +61,10 @@ enum panel_result takes_panel_key(struct takes_panel *p, int key);
 
 /*
  * The keys of the list (keys.c binds them): takes_move moves in it; the
- * others are the app's (app.h), since what a take is chosen for goes
- * beyond the list.
+ * others use the selected take (make it active, replay it), open a
+ * prompt about it, or load one from a path.
  */
-key_cmd takes_move;
+key_cmd takes_move, takes_use, takes_replay, takes_save_active,
+    takes_rename, takes_delete, takes_load, takes_trim;
 
 #endif
