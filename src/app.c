@@ -27,7 +27,11 @@
 #define TURN_HOLD	0.30	/* s a look offset holds after Q/E */
 #define TURN_DECAY	0.80	/* offset kept per step after that */
 
-void
+static void
+app_say(struct app *a, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+static void
 app_say(struct app *a, const char *fmt, ...)
 {
 	va_list ap;
@@ -353,7 +357,7 @@ enter_mode(struct app *a, enum app_mode m)
 	trail_reset(a);
 }
 
-void
+static void
 app_play(struct app *a)
 {
 	enter_mode(a, MODE_PLAY);
@@ -547,7 +551,7 @@ record_open(struct app *a, const char *stem, char *name, int pass)
 	return -1;
 }
 
-void
+static void
 app_record(struct app *a)
 {
 	stop_recorder(a, NULL);
@@ -563,7 +567,7 @@ app_record(struct app *a)
 }
 
 /* Space in RECORD: start or stop the current pass. */
-void
+static void
 app_record_pass(struct app *a)
 {
 	char stamp[STORE_NAME_MAX];
@@ -639,7 +643,7 @@ app_record_pass(struct app *a)
  * Ask before trimming the pauses out of take name (of the review if
  * review): a->sh.trimmed holds the trimmed take until the answer.
  */
-void
+static void
 app_trim_ask(struct app *a, const char *name, const struct store_entry *e,
     int review)
 {
@@ -721,7 +725,7 @@ trim_done(struct app *a, int yes)
 		    name, a->sh.trim_from);
 }
 
-void
+static void
 app_replay(struct app *a, struct take *t, const char *name)
 {
 	if (replay_panel_start(&a->replay, t, name) != 0) {
@@ -951,6 +955,273 @@ prompt_no(struct app *a, int key)
 	return answer(a, "");
 }
 
+/* The selected take, loaded into t; -1 (and a message) if none. */
+static int
+load_selected(struct app *a, struct take *t)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return -1;
+	if (e->badname) {
+		app_say(a, "%s: n renames it", e->error);
+		return -1;
+	}
+	if (store_load_entry(a->sh.store, e, t, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return -1;
+	}
+	if (err[0] != '\0')	/* a last row cut short, left out */
+		app_say(a, "%s", err);
+	return 0;
+}
+
+/* Whether the selected take may be renamed or deleted; if not, why. */
+static int
+selected_writable(struct app *a, const char *done)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	char err[PATH_MAX + 256];
+
+	if (e == NULL)
+		return 0;
+	if (store_entry_writable(e, done, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return 0;
+	}
+	return 1;
+}
+
+/* Enter or v in the list: the selected take made active, or replayed. */
+static enum panel_result
+use_selected(struct app *a, int replay)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+	struct take t;
+
+	if (load_selected(a, &t) != 0)
+		return PANEL_HANDLED;
+	if (replay)
+		app_replay(a, &t, e->name);
+	else if (app_activate(a, &t, e->name) == 0)
+		app_play(a);
+	take_free(&t);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_use(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 0);
+}
+
+enum panel_result
+takes_replay(struct app *a, int key)
+{
+	(void)key;
+	return use_selected(a, 1);
+}
+
+enum panel_result
+takes_save_active(struct app *a, int key)
+{
+	(void)key;
+	if (a->sh.active.n == 0)
+		app_say(a, "no active behaviour to save");
+	else
+		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_rename(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "renamed"))
+		prompt_panel_start(&a->prompt, PROMPT_RENAME,
+		    takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_delete(struct app *a, int key)
+{
+	(void)key;
+	if (selected_writable(a, "deleted"))
+		prompt_panel_ask(&a->prompt, PROMPT_DELETE,
+		    "delete %s? (y/n) ", takes_panel_selected(&a->takes)->name);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_load(struct app *a, int key)
+{
+	(void)key;
+	prompt_panel_start(&a->prompt, PROMPT_LOAD, "");
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+takes_trim(struct app *a, int key)
+{
+	const struct store_entry *e = takes_panel_selected(&a->takes);
+
+	(void)key;
+	if (e == NULL)
+		return PANEL_HANDLED;
+	if (e->badname)
+		app_say(a, "%s: n renames it", e->error);
+	else
+		app_trim_ask(a, e->name, e, 0);
+	if (a->mode == MODE_TAKES)
+		takes_panel_scroll(&a->takes);
+	return PANEL_HANDLED;
+}
+/*
+ * Enter: the recording becomes the active behaviour and PLAY comes on
+ * top; a take tuned on the way is saved again with what it plays.
+ */
+enum panel_result
+review_accept(struct app *a, int key)
+{
+	struct take t = a->review.take;
+	int tunes = take_tunes_now(&t, a->sh.train_flags);
+
+	(void)key;
+	take_init(&a->review.take);
+	if (app_activate(a, &t, a->review.name) != 0) {
+		/* Kept for a save or a retry. */
+		a->review.take = t;
+		return PANEL_HANDLED;
+	}
+	app_play(a);
+	/* The recorder saved it untuned: save it with what it plays. */
+	if (tunes && a->sh.active.tuned) {
+		char err[PATH_MAX + 256];
+
+		if (store_save(a->sh.store, a->review.name, &a->sh.active, 1,
+		    err, sizeof err) != 0) {
+			app_say(a, "accepted %s, tuned, but %s", a->review.name,
+			    err);
+			return PANEL_HANDLED;
+		}
+	}
+	if (strcmp(a->sh.active.name, a->review.name) == 0)
+		app_say(a, "accepted %s%s: play against it (saved)",
+		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "");
+	else
+		app_say(a, "accepted %s%s: play against it (saved as %s)",
+		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "",
+		    a->review.name);
+	return PANEL_HANDLED;
+}
+
+/*
+ * x or r in review: the recording goes, unless s saved it as the user's;
+ * then back to RECORD, saying which.
+ */
+static void
+discard_review(struct app *a, int retry)
+{
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
+	enum review_outcome done;
+	int saved;
+
+	snprintf(name, sizeof name, "%s", a->review.name);
+	done = review_panel_drop(&a->review, a->sh.store, err, sizeof err);
+	saved = done == REVIEW_KEPT;
+	app_record(a);
+	if (done == REVIEW_FAILED)
+		app_say(a, "%s", err);
+	else if (retry)
+		app_say(a, "retry: Space to record again%s%s%s", saved ?
+		    " (" : "", saved ? name : "", saved ? " is kept)" : "");
+	else if (saved)
+		app_say(a, "%s is kept: x in the takes list deletes it", name);
+	else
+		app_say(a, "discarded %s", name);
+}
+
+enum panel_result
+review_save(struct app *a, int key)
+{
+	(void)key;
+	prompt_panel_start(&a->prompt, PROMPT_SAVE, "");
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+review_discard(struct app *a, int key)
+{
+	(void)key;
+	discard_review(a, 0);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+review_retry(struct app *a, int key)
+{
+	(void)key;
+	discard_review(a, 1);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+review_trim(struct app *a, int key)
+{
+	(void)key;
+	app_trim_ask(a, a->review.name, NULL, 1);
+	return PANEL_HANDLED;
+}
+/* x once the path is recorded: its file goes, and RECORD starts over. */
+static void
+discard_path(struct app *a)
+{
+	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
+	int rc;
+
+	snprintf(name, sizeof name, "%s", a->rec.path_name);
+	rc = store_delete(a->sh.store, name, err, sizeof err);
+	app_record(a);
+	if (rc != 0)
+		app_say(a, "%s", err);
+	else
+		app_say(a, "discarded the path %s", name);
+}
+
+enum panel_result
+record_discard_path(struct app *a, int key)
+{
+	(void)key;
+	discard_path(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+record_space(struct app *a, int key)
+{
+	(void)key;
+	app_record_pass(a);
+	return PANEL_HANDLED;
+}
+
+enum panel_result
+record_kind(struct app *a, int key)
+{
+	(void)key;
+	record_panel_switch_kind(&a->rec);
+	a->sh.has_reactor = a->rec.kind == REC_SIMULTANEOUS;
+	return PANEL_HANDLED;
+}
+enum panel_result
+play_restart(struct app *a, int key)
+{
+	(void)key;
+	app_play(a);
+	return PANEL_HANDLED;
+}
 size_t
 app_key_modes(const struct app *a, enum key_mode *m)
 {
@@ -995,23 +1266,6 @@ app_key_modes(const struct app *a, enum key_mode *m)
 	if (!(a->mode == MODE_RECORD && session_recording(&a->sh.ses)))
 		m[n++] = KEYS_MODES;
 	return n;
-}
-
-void
-app_key(struct app *a, int key)
-{
-	enum key_mode m[APP_KEY_MODES];
-	size_t n = app_key_modes(a, m);
-	const struct key_binding *b = keys_find(m, n, key);
-
-	if (b != NULL && b->cmd(a, key) == PANEL_HANDLED)
-		return;
-	if (prompt_panel_confirms(&a->prompt))
-		(void)prompt_no(a, key);	/* anything but yes is no */
-	else if (a->prompt.what != PROMPT_NONE)
-		(void)prompt_panel_edit(&a->prompt, key);	/* typed */
-	else if (a->help.on)
-		a->help.on = 0;		/* any other key closes the help */
 }
 
 void

@@ -148,7 +148,8 @@ int app_init(struct app *a, struct store *store, struct take *behaviour,
 void app_finish(struct app *a);
 
 /* One key (a character or an enum app_keycode): the command keys.c
-   binds it to in the panel on top. */
+   binds it to in the panel on top (defined in keys.c, beside the table,
+   so that no command calls back into the file that runs it). */
 void app_key(struct app *a, int key);
 
 /*
@@ -208,23 +209,12 @@ key_cmd drive_north, drive_west, drive_south, drive_east, drive_turn_left,
     drive_turn_right;
 key_cmd reactor_north, reactor_west, reactor_south, reactor_east,
     reactor_turn_left, reactor_turn_right;
+key_cmd play_restart, record_space, record_kind, record_discard_path;
+key_cmd review_accept, review_retry, review_save, review_discard,
+    review_trim;
+key_cmd takes_use, takes_replay, takes_save_active, takes_rename,
+    takes_delete, takes_load, takes_trim;
 key_cmd prompt_enter, prompt_escape, prompt_yes, prompt_no;
-
-/*
- * What a panel's command asks of the app, which owns the panel on top:
- * a message; PLAY on top, its reactors fresh; RECORD on top, ready; the
- * recording's pass started or stopped (Space); REPLAY on top playing t
- * (moved in, under name); the question whether to trim the pauses out
- * of take name (of store entry e, else of the review if review).
- */
-void app_say(struct app *a, const char *fmt, ...)
-    __attribute__((format(printf, 2, 3)));
-void app_play(struct app *a);
-void app_record(struct app *a);
-void app_record_pass(struct app *a);
-void app_replay(struct app *a, struct take *t, const char *name);
-void app_trim_ask(struct app *a, const char *name,
-    const struct store_entry *e, int review);
 
 /* Short names, for the status line and panel. */
 const char *app_mode_name(enum app_mode m);

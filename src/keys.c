@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * keys.c - the interface's keys, one table (see keys.h), and the texts
- * made from it.
+ * keys.c - the interface's keys, one table (see keys.h), the texts made
+ * from it, and app_key(), which runs a key's command.  The commands are
+ * the panels' and the app's; none of them calls back in here, so no
+ * source file calls another in a circle (tests/no-cycles.sh).
  */
 #include <stdio.h>
 #include <string.h>
@@ -335,4 +337,26 @@ keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols)
 		n++;
 	}
 	return n;
+}
+
+/*
+ * The first binding of the key in the modes that apply runs; a key none
+ * binds is typed into a prompt, answers no to a question, or closes the
+ * help.
+ */
+void
+app_key(struct app *a, int key)
+{
+	enum key_mode m[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m);
+	const struct key_binding *b = keys_find(m, n, key);
+
+	if (b != NULL && b->cmd(a, key) == PANEL_HANDLED)
+		return;
+	if (prompt_panel_confirms(&a->prompt))
+		(void)prompt_no(a, key);	/* anything but yes is no */
+	else if (a->prompt.what != PROMPT_NONE)
+		(void)prompt_panel_edit(&a->prompt, key);	/* typed */
+	else if (a->help.on)
+		a->help.on = 0;		/* any other key closes the help */
 }

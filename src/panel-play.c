@@ -1,12 +1,11 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * panel-play.c - PLAY's further reactors and its key (see panel-play.h).
+ * panel-play.c - PLAY's further reactors (see panel-play.h).
  */
 #include <stdio.h>
 #include <string.h>
 
 #include "panel-play.h"
-#include "app.h"
 #include "take-train.h"
 
 void
@@ -50,12 +49,4 @@ const char *
 play_panel_name(const struct play_panel *p, int who, const char *active)
 {
 	return who == 1 ? active : p->extra[who - 2].name;
-}
-
-enum panel_result
-play_restart(struct app *a, int key)
-{
-	(void)key;
-	app_play(a);
-	return PANEL_HANDLED;
 }

@@ -11,7 +11,6 @@
 #include <stddef.h>
 
 #include "engine/puppetmaster.h"
-#include "keys.h"
 #include "take.h"
 
 #define PLAY_EXTRA_MAX 8	/* reactors besides the active behaviour's */
@@ -43,9 +42,5 @@ int play_panel_add(struct play_panel *p, const struct take *t,
    active; 2 on the further ones). */
 const char *play_panel_name(const struct play_panel *p, int who,
     const char *active);
-
-/* PLAY's own key (keys.c binds it): Space restarts the reactors; the
-   driving keys are the app's, since RECORD drives too. */
-key_cmd play_restart;
 
 #endif

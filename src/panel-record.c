@@ -1,11 +1,8 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * panel-record.c - RECORD's state and keys (see panel-record.h).
+ * panel-record.c - RECORD's state (see panel-record.h).
  */
-#include <stdio.h>
-
 #include "panel-record.h"
-#include "app.h"
 
 void
 record_panel_init(struct record_panel *p)
@@ -63,45 +60,4 @@ record_panel_phase_text(const struct record_panel *p)
 		return "review";
 	}
 	return "";
-}
-
-/* x once the path is recorded: its file goes, and RECORD starts over. */
-static void
-discard_path(struct app *a)
-{
-	char name[STORE_NAME_MAX], err[PATH_MAX + 256];
-	int rc;
-
-	snprintf(name, sizeof name, "%s", a->rec.path_name);
-	rc = store_delete(a->sh.store, name, err, sizeof err);
-	app_record(a);
-	if (rc != 0)
-		app_say(a, "%s", err);
-	else
-		app_say(a, "discarded the path %s", name);
-}
-
-enum panel_result
-record_discard_path(struct app *a, int key)
-{
-	(void)key;
-	discard_path(a);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-record_space(struct app *a, int key)
-{
-	(void)key;
-	app_record_pass(a);
-	return PANEL_HANDLED;
-}
-
-enum panel_result
-record_kind(struct app *a, int key)
-{
-	(void)key;
-	record_panel_switch_kind(&a->rec);
-	a->sh.has_reactor = a->rec.kind == REC_SIMULTANEOUS;
-	return PANEL_HANDLED;
 }

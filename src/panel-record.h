@@ -10,7 +10,6 @@
 
 #include <stddef.h>
 
-#include "keys.h"
 #include "store.h"
 #include "take.h"
 
@@ -51,9 +50,5 @@ int record_panel_drives_reactor(const struct record_panel *p);
 
 /* The phase in the user's words ("path done, ready for the reactor"). */
 const char *record_panel_phase_text(const struct record_panel *p);
-
-/* The keys of RECORD (keys.c binds them): Space starts or stops a pass,
-   Tab switches the kind, x discards a recorded path. */
-key_cmd record_space, record_kind, record_discard_path;
 
 #endif

@@ -2,15 +2,15 @@
 /*
  * panel-review.h - a finished recording under review as a panel of its
  * own: the take, its name in the store, and whether the user saved it.
- * What it keeps and what it deletes is decided here, the rest of its
- * keys asking the app (app_activate(), app_play(), app_record()).
+ * What it keeps and what it deletes is decided here; its keys are the
+ * app's (app.h), since accepting it makes it the active behaviour and
+ * each of them puts another panel on top.
  */
 #ifndef PANEL_REVIEW_H
 #define PANEL_REVIEW_H
 
 #include <stddef.h>
 
-#include "keys.h"
 #include "store.h"
 #include "take.h"
 
@@ -41,10 +41,5 @@ enum review_outcome review_panel_drop(struct review_panel *p,
    0, or -1 with a message in err. */
 int review_panel_save_as(struct review_panel *p, struct store *s,
     const char *name, char *err, size_t errlen);
-
-/* The keys of a review (keys.c binds them): accept it and play, retry,
-   save it under a name, discard it, trim its pauses. */
-key_cmd review_accept, review_retry, review_save, review_discard,
-    review_trim;
 
 #endif

@@ -60,11 +60,10 @@ void takes_panel_scroll(struct takes_panel *p);
 enum panel_result takes_panel_key(struct takes_panel *p, int key);
 
 /*
- * The keys of the list (keys.c binds them): takes_move moves in it; the
- * others use the selected take (make it active, replay it), open a
- * prompt about it, or load one from a path.
+ * The list's moving keys (keys.c binds them).  Its other keys, which
+ * use the selected take or open a prompt about it, are the app's
+ * (app.h).
  */
-key_cmd takes_move, takes_use, takes_replay, takes_save_active,
-    takes_rename, takes_delete, takes_load, takes_trim;
+key_cmd takes_move;
 
 #endif
