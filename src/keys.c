@@ -1,7 +1,9 @@
 /* SPDX-License-Identifier: ISC */
 /*
- * keys.c - the interface's keys, one table (see keys.h), and the texts
- * made from it.
+ * keys.c - the interface's keys, one table (see keys.h), the texts made
+ * from it, and app_key(), which runs a key's command.  The commands are
+ * the panels' and the app's; none of them calls back in here, so no
+ * source file calls another in a circle (tests/no-cycles.sh).
  */
 #include <stdio.h>
 #include <string.h>
@@ -9,122 +11,122 @@
 #include "app.h"
 #include "keys.h"
 
-#define K(m, k, act, label, help) { KEYS_##m, k, ACT_##act, label, help }
-#define ALSO(m, k, act) { KEYS_##m, k, ACT_##act, NULL, NULL }
+#define K(m, k, cmd, label, help) { KEYS_##m, k, cmd, label, help }
+#define ALSO(m, k, cmd) { KEYS_##m, k, cmd, NULL, NULL }
 
 const struct key_binding keys_table[] = {
-	K(ALWAYS, '?', HELP, "? F1", "help"),
-	ALSO(ALWAYS, KEY_APP_F1, HELP),
-	K(ALWAYS, 'X', QUIT, "X F10", "quit"),
-	ALSO(ALWAYS, KEY_APP_F10, QUIT),
-	K(ALWAYS, 0, NONE, "Ctrl-C", "quits too"),
-	K(ALWAYS, 'T', TRAIL, "T", "trail"),
+	K(ALWAYS, '?', app_help, "? F1", "help"),
+	ALSO(ALWAYS, KEY_APP_F1, app_help),
+	K(ALWAYS, 'X', app_quit, "X F10", "quit"),
+	ALSO(ALWAYS, KEY_APP_F10, app_quit),
+	K(ALWAYS, 0, NULL, "Ctrl-C", "quits too"),
+	K(ALWAYS, 'T', app_trail, "T", "trail"),
 
-	K(MODES, 'p', PLAY, "p 1 Esc", "play"),
-	ALSO(MODES, '1', PLAY),
-	ALSO(MODES, KEY_APP_ESC, PLAY),
-	K(MODES, 'r', RECORD, "r 2", "record"),
-	ALSO(MODES, '2', RECORD),
-	K(MODES, 'v', REPLAY, "v 3", "replay"),
-	ALSO(MODES, '3', REPLAY),
-	K(MODES, 't', TAKES, "t 4", "takes"),
-	ALSO(MODES, '4', TAKES),
+	K(MODES, 'p', app_to_play, "p 1 Esc", "play"),
+	ALSO(MODES, '1', app_to_play),
+	ALSO(MODES, KEY_APP_ESC, app_to_play),
+	K(MODES, 'r', app_to_record, "r 2", "record"),
+	ALSO(MODES, '2', app_to_record),
+	K(MODES, 'v', app_to_replay, "v 3", "replay"),
+	ALSO(MODES, '3', app_to_replay),
+	K(MODES, 't', app_to_takes, "t 4", "takes"),
+	ALSO(MODES, '4', app_to_takes),
 
-	K(DRIVE, KEY_APP_UP, WALK_N, "arrows/WASD", "move"),
-	ALSO(DRIVE, KEY_APP_LEFT, WALK_W),
-	ALSO(DRIVE, KEY_APP_DOWN, WALK_S),
-	ALSO(DRIVE, KEY_APP_RIGHT, WALK_E),
-	ALSO(DRIVE, 'w', WALK_N),
-	ALSO(DRIVE, 'a', WALK_W),
-	ALSO(DRIVE, 's', WALK_S),
-	ALSO(DRIVE, 'd', WALK_E),
-	K(DRIVE, 'q', TURN_LEFT, "Q/E", "turn"),
-	ALSO(DRIVE, 'e', TURN_RIGHT),
-	K(DRIVE, 0, NONE, "mouse", "walk to the pointer"),
+	K(DRIVE, KEY_APP_UP, drive_north, "arrows/WASD", "move"),
+	ALSO(DRIVE, KEY_APP_LEFT, drive_west),
+	ALSO(DRIVE, KEY_APP_DOWN, drive_south),
+	ALSO(DRIVE, KEY_APP_RIGHT, drive_east),
+	ALSO(DRIVE, 'w', drive_north),
+	ALSO(DRIVE, 'a', drive_west),
+	ALSO(DRIVE, 's', drive_south),
+	ALSO(DRIVE, 'd', drive_east),
+	K(DRIVE, 'q', drive_turn_left, "Q/E", "turn"),
+	ALSO(DRIVE, 'e', drive_turn_right),
+	K(DRIVE, 0, NULL, "mouse", "walk to the pointer"),
 
-	K(DRIVE_BOTH, 'w', WALK_N, "WASD+Q/E", "main"),
-	ALSO(DRIVE_BOTH, 'a', WALK_W),
-	ALSO(DRIVE_BOTH, 's', WALK_S),
-	ALSO(DRIVE_BOTH, 'd', WALK_E),
-	ALSO(DRIVE_BOTH, 'q', TURN_LEFT),
-	ALSO(DRIVE_BOTH, 'e', TURN_RIGHT),
-	K(DRIVE_BOTH, KEY_APP_UP, REACTOR_WALK_N, "arrows+,/.", "reactor"),
-	ALSO(DRIVE_BOTH, KEY_APP_LEFT, REACTOR_WALK_W),
-	ALSO(DRIVE_BOTH, KEY_APP_DOWN, REACTOR_WALK_S),
-	ALSO(DRIVE_BOTH, KEY_APP_RIGHT, REACTOR_WALK_E),
-	ALSO(DRIVE_BOTH, ',', REACTOR_TURN_LEFT),
-	ALSO(DRIVE_BOTH, '.', REACTOR_TURN_RIGHT),
+	K(DRIVE_BOTH, 'w', drive_north, "WASD+Q/E", "main"),
+	ALSO(DRIVE_BOTH, 'a', drive_west),
+	ALSO(DRIVE_BOTH, 's', drive_south),
+	ALSO(DRIVE_BOTH, 'd', drive_east),
+	ALSO(DRIVE_BOTH, 'q', drive_turn_left),
+	ALSO(DRIVE_BOTH, 'e', drive_turn_right),
+	K(DRIVE_BOTH, KEY_APP_UP, reactor_north, "arrows+,/.", "reactor"),
+	ALSO(DRIVE_BOTH, KEY_APP_LEFT, reactor_west),
+	ALSO(DRIVE_BOTH, KEY_APP_DOWN, reactor_south),
+	ALSO(DRIVE_BOTH, KEY_APP_RIGHT, reactor_east),
+	ALSO(DRIVE_BOTH, ',', reactor_turn_left),
+	ALSO(DRIVE_BOTH, '.', reactor_turn_right),
 
-	K(PLAY, ' ', RESTART, "Space", "restart the reactor"),
+	K(PLAY, ' ', play_restart, "Space", "restart the reactor"),
 
-	K(RECORD, ' ', REC_SPACE, "Space", "start/stop"),
-	K(RECORD_READY, KEY_APP_TAB, REC_KIND, "Tab",
+	K(RECORD, ' ', record_space, "Space", "start/stop"),
+	K(RECORD_READY, KEY_APP_TAB, record_kind, "Tab",
 	    "sequential/simultaneous"),
-	K(PATH_DONE, 'x', DISCARD_PATH, "x", "discard the path"),
+	K(PATH_DONE, 'x', record_discard_path, "x", "discard the path"),
 
-	K(REVIEW, KEY_APP_ENTER, ACCEPT, "Enter", "accept and play"),
-	K(REVIEW, 'r', RETRY, "r", "retry"),
-	K(REVIEW, 's', SAVE_REVIEW, "s", "save as"),
-	K(REVIEW, 'x', DISCARD, "x", "discard"),
-	K(REVIEW, 'i', TRIM_REVIEW, "i", "trim pauses"),
+	K(REVIEW, KEY_APP_ENTER, review_accept, "Enter", "accept and play"),
+	K(REVIEW, 'r', review_retry, "r", "retry"),
+	K(REVIEW, 's', review_save, "s", "save as"),
+	K(REVIEW, 'x', review_discard, "x", "discard"),
+	K(REVIEW, 'i', review_trim, "i", "trim pauses"),
 
-	K(REPLAY, ' ', PAUSE, "Space", "pause"),
-	K(REPLAY, ',', STEP_BACK, ",/.", "step"),
-	ALSO(REPLAY, '.', STEP_ON),
-	K(REPLAY, '+', FASTER, "+/-", "speed (= is +)"),
-	ALSO(REPLAY, '=', FASTER),
-	ALSO(REPLAY, '-', SLOWER),
-	K(REPLAY, KEY_APP_LEFT, SECOND_BACK, "Left/Right", "1 s"),
-	ALSO(REPLAY, KEY_APP_RIGHT, SECOND_ON),
-	K(REPLAY, KEY_APP_HOME, TO_START, "Home/End", "either end"),
-	ALSO(REPLAY, KEY_APP_END, TO_END),
+	K(REPLAY, ' ', replay_pause, "Space", "pause"),
+	K(REPLAY, ',', replay_step_back, ",/.", "step"),
+	ALSO(REPLAY, '.', replay_step_on),
+	K(REPLAY, '+', replay_faster, "+/-", "speed (= is +)"),
+	ALSO(REPLAY, '=', replay_faster),
+	ALSO(REPLAY, '-', replay_slower),
+	K(REPLAY, KEY_APP_LEFT, replay_second_back, "Left/Right", "1 s"),
+	ALSO(REPLAY, KEY_APP_RIGHT, replay_second_on),
+	K(REPLAY, KEY_APP_HOME, replay_to_start, "Home/End", "either end"),
+	ALSO(REPLAY, KEY_APP_END, replay_to_end),
 
-	K(TAKES, KEY_APP_ENTER, USE, "Enter", "use"),
-	K(TAKES, 'v', REPLAY_SELECTED, "v", "replay"),
-	K(TAKES, 's', SAVE_ACTIVE, "s", "save active"),
-	K(TAKES, 'n', RENAME, "n", "rename"),
-	K(TAKES, 'x', DELETE, "x/Delete", "delete"),
-	ALSO(TAKES, KEY_APP_DELETE, DELETE),
-	K(TAKES, 'l', LOAD, "l", "load a file"),
-	K(TAKES, 'i', TRIM_SELECTED, "i", "trim pauses"),
+	K(TAKES, KEY_APP_ENTER, takes_use, "Enter", "use"),
+	K(TAKES, 'v', takes_replay, "v", "replay"),
+	K(TAKES, 's', takes_save_active, "s", "save active"),
+	K(TAKES, 'n', takes_rename, "n", "rename"),
+	K(TAKES, 'x', takes_delete, "x/Delete", "delete"),
+	ALSO(TAKES, KEY_APP_DELETE, takes_delete),
+	K(TAKES, 'l', takes_load, "l", "load a file"),
+	K(TAKES, 'i', takes_trim, "i", "trim pauses"),
 	/* Last, so the ? overlay still fits 80x24. */
-	K(TAKES, KEY_APP_UP, SELECT_UP, "Up/Down/PgUp/PgDn/Home/End",
+	K(TAKES, KEY_APP_UP, takes_move, "Up/Down/PgUp/PgDn/Home/End",
 	    "move"),
-	ALSO(TAKES, KEY_APP_DOWN, SELECT_DOWN),
-	ALSO(TAKES, KEY_APP_PGUP, SELECT_PAGE_UP),
-	ALSO(TAKES, KEY_APP_PGDN, SELECT_PAGE_DOWN),
-	ALSO(TAKES, KEY_APP_HOME, SELECT_FIRST),
-	ALSO(TAKES, KEY_APP_END, SELECT_LAST),
+	ALSO(TAKES, KEY_APP_DOWN, takes_move),
+	ALSO(TAKES, KEY_APP_PGUP, takes_move),
+	ALSO(TAKES, KEY_APP_PGDN, takes_move),
+	ALSO(TAKES, KEY_APP_HOME, takes_move),
+	ALSO(TAKES, KEY_APP_END, takes_move),
 
-	K(PROMPT, KEY_APP_ENTER, PROMPT_DONE, "Enter", "done"),
-	K(PROMPT, KEY_APP_ESC, PROMPT_CANCEL, "Esc", "cancel"),
-	K(PROMPT, KEY_APP_TAB, PROMPT_EDIT, "Tab", "complete"),
-	K(PROMPT, KEY_APP_UP, PROMPT_EDIT, "Up/Down", "history"),
-	ALSO(PROMPT, KEY_APP_DOWN, PROMPT_EDIT),
-	K(PROMPT, KEY_APP_LEFT, PROMPT_EDIT, "Left/Right/Home/End", "move"),
-	ALSO(PROMPT, KEY_APP_RIGHT, PROMPT_EDIT),
-	ALSO(PROMPT, KEY_APP_HOME, PROMPT_EDIT),
-	ALSO(PROMPT, KEY_APP_END, PROMPT_EDIT),
-	K(PROMPT, KEY_CTRL('a'), PROMPT_EDIT, "Ctrl-A/Ctrl-E", "either end"),
-	ALSO(PROMPT, KEY_CTRL('e'), PROMPT_EDIT),
-	K(PROMPT, KEY_APP_BACKSPACE, PROMPT_EDIT,
+	K(PROMPT, KEY_APP_ENTER, prompt_enter, "Enter", "done"),
+	K(PROMPT, KEY_APP_ESC, prompt_escape, "Esc", "cancel"),
+	K(PROMPT, KEY_APP_TAB, prompt_key, "Tab", "complete"),
+	K(PROMPT, KEY_APP_UP, prompt_key, "Up/Down", "history"),
+	ALSO(PROMPT, KEY_APP_DOWN, prompt_key),
+	K(PROMPT, KEY_APP_LEFT, prompt_key, "Left/Right/Home/End", "move"),
+	ALSO(PROMPT, KEY_APP_RIGHT, prompt_key),
+	ALSO(PROMPT, KEY_APP_HOME, prompt_key),
+	ALSO(PROMPT, KEY_APP_END, prompt_key),
+	K(PROMPT, KEY_CTRL('a'), prompt_key, "Ctrl-A/Ctrl-E", "either end"),
+	ALSO(PROMPT, KEY_CTRL('e'), prompt_key),
+	K(PROMPT, KEY_APP_BACKSPACE, prompt_key,
 	    "Backspace/Delete/Ctrl-U/Ctrl-W/Ctrl-K", "erase"),
-	ALSO(PROMPT, KEY_APP_DELETE, PROMPT_EDIT),
-	ALSO(PROMPT, KEY_CTRL('u'), PROMPT_EDIT),
-	ALSO(PROMPT, KEY_CTRL('w'), PROMPT_EDIT),
-	ALSO(PROMPT, KEY_CTRL('k'), PROMPT_EDIT),
+	ALSO(PROMPT, KEY_APP_DELETE, prompt_key),
+	ALSO(PROMPT, KEY_CTRL('u'), prompt_key),
+	ALSO(PROMPT, KEY_CTRL('w'), prompt_key),
+	ALSO(PROMPT, KEY_CTRL('k'), prompt_key),
 
-	K(CONFIRM, 'y', YES, "y", "yes"),
-	K(CONFIRM, 'n', NO, "n/Esc", "no"),
-	ALSO(CONFIRM, KEY_APP_ESC, NO),
+	K(CONFIRM, 'y', prompt_yes, "y", "yes"),
+	K(CONFIRM, 'n', prompt_no, "n/Esc", "no"),
+	ALSO(CONFIRM, KEY_APP_ESC, prompt_no),
 
-	K(HELP, KEY_APP_UP, SCROLL_UP, "Up/Down", "scroll"),
-	ALSO(HELP, KEY_APP_DOWN, SCROLL_DOWN),
-	K(HELP, KEY_APP_PGUP, PAGE_UP, "PgUp/PgDn", "a page"),
-	ALSO(HELP, KEY_APP_PGDN, PAGE_DOWN),
-	K(HELP, 0, NONE, "any other key", "closes the help"),
+	K(HELP, KEY_APP_UP, help_scroll, "Up/Down", "scroll"),
+	ALSO(HELP, KEY_APP_DOWN, help_scroll),
+	K(HELP, KEY_APP_PGUP, help_scroll, "PgUp/PgDn", "a page"),
+	ALSO(HELP, KEY_APP_PGDN, help_scroll),
+	K(HELP, 0, NULL, "any other key", "closes the help"),
 
-	{ KEYS_NMODES, -1, ACT_NONE, NULL, NULL }
+	{ KEYS_NMODES, -1, NULL, NULL, NULL }
 };
 
 static const struct {
@@ -335,4 +337,26 @@ keys_help_text(char (*lines)[KEYS_LINE_MAX], size_t max, int cols)
 		n++;
 	}
 	return n;
+}
+
+/*
+ * The first binding of the key in the modes that apply runs; a key none
+ * binds is typed into a prompt, answers no to a question, or closes the
+ * help.
+ */
+void
+app_key(struct app *a, int key)
+{
+	enum key_mode m[APP_KEY_MODES];
+	size_t n = app_key_modes(a, m);
+	const struct key_binding *b = keys_find(m, n, key);
+
+	if (b != NULL && b->cmd(a, key) == PANEL_HANDLED)
+		return;
+	if (prompt_panel_confirms(&a->prompt))
+		(void)prompt_no(a, key);	/* anything but yes is no */
+	else if (a->prompt.what != PROMPT_NONE)
+		(void)prompt_panel_edit(&a->prompt, key);	/* typed */
+	else if (a->help.on)
+		a->help.on = 0;		/* any other key closes the help */
 }

@@ -1,16 +1,14 @@
 /* SPDX-License-Identifier: ISC */
 /*
  * panel-takes.h - the takes list as a panel of its own (htop's Panel is
- * the model): its state, the keys that move in it, and the listing it
- * keeps of the store.  The app does what a chosen take is for (use it,
- * replay it, rename it); ui-draw.c draws the list from this state
- * alone.
+ * the model): its state, its keys, and the listing it keeps of the
+ * store.  ui-draw.c draws the list from this state alone.
  *
  * Call order:
  *	takes_panel_init(&p, store);
  *	takes_panel_relist(&p, budget, ...) when the list opens or changes;
  *	takes_panel_tick(&p) each tick: files not read yet, a few at a time;
- *	takes_panel_key(&p, action) for a key of the list;
+ *	takes_panel_key(&p, key) for a moving key of the list;
  *	takes_panel_free(&p);
  */
 #ifndef PANEL_TAKES_H
@@ -20,12 +18,6 @@
 
 #include "keys.h"
 #include "store.h"
-
-/* What a panel's key handler did with a key (htop's HandlerResult). */
-enum panel_result {
-	PANEL_IGNORED,		/* not the panel's: the caller's */
-	PANEL_HANDLED,		/* done; the panel is drawn anew */
-};
 
 #define TAKES_LIST_BUDGET 0.04	/* s of reading when the list opens */
 #define TAKES_FILL_BUDGET 0.005	/* s of reading per tick after that */
@@ -65,7 +57,13 @@ void takes_panel_scroll(struct takes_panel *p);
 
 /* A moving key of the list (Up, PgDn, Home...): PANEL_HANDLED, or
    PANEL_IGNORED for any other. */
-enum panel_result takes_panel_key(struct takes_panel *p,
-    enum key_action act);
+enum panel_result takes_panel_key(struct takes_panel *p, int key);
+
+/*
+ * The list's moving keys (keys.c binds them).  Its other keys, which
+ * use the selected take or open a prompt about it, are the app's
+ * (app.h).
+ */
+key_cmd takes_move;
 
 #endif
