@@ -995,7 +995,10 @@ joy_held(const struct gpio *g)
 	return 0;
 }
 
-/* Tick while a joystick line is held or events wait; quiet otherwise. */
+/*
+ * Tick while a joystick line is held or events wait; quiet otherwise.
+ * The first tick comes at once: what is waiting is given now.
+ */
 static void
 timer_set(struct input *in, struct gpio *g, int on)
 {
@@ -1009,7 +1012,7 @@ timer_set(struct input *in, struct gpio *g, int on)
 		its.it_interval.tv_sec = (time_t)period;
 		its.it_interval.tv_nsec =
 		    (long)((period - (double)(time_t)period) * 1e9);
-		its.it_value = its.it_interval;
+		its.it_value.tv_nsec = 1;
 	}
 	if (timerfd_settime(g->timerfd, 0, &its, NULL) == 0)
 		g->timer_armed = on;
@@ -1044,6 +1047,16 @@ find_chip(struct gpio *g, const char *label, const char *line)
 		gpiod_chip_close(c);
 	}
 	return -1;
+}
+
+/* Whether the lines move who (encoders or a joystick). */
+static int
+drives(const struct gpio *g, int who)
+{
+	for (int ax = 0; ax < 3; ax++)
+		if (g->enc[who][ax].used)
+			return 1;
+	return g->joy[who];
 }
 
 /* A line given by name, not offset, or NULL. */
@@ -1131,10 +1144,16 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 	free(opts);
 	opts = NULL;
 
+	/*
+	 * Encoders count from where the characters start, mid-stage, and
+	 * say so at once: a still puck is still a pose (a session records
+	 * from its first tick, not from the first edge).
+	 */
 	for (int i = 0; i < 2; i++) {
 		g->pose[i].x = in->stage_w / 2;
 		g->pose[i].y = in->stage_h / 2;
 		g->pose[i].dir = 0;
+		g->dirty[i] = drives(g, i);
 	}
 	if ((g->epfd = epoll_create1(EPOLL_CLOEXEC)) < 0 ||
 	    (g->timerfd = timerfd_create(CLOCK_MONOTONIC,
@@ -1172,7 +1191,7 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 				    g->lines[e->b].level);
 		}
 	g->joy_t_ns = clock_now_ns();
-	timer_set(in, g, joy_held(g));
+	timer_set(in, g, joy_held(g) || g->dirty[0] || g->dirty[1]);
 	return 0;
 fail:
 	free(opts);

@@ -738,8 +738,11 @@ teardown(void **state)
 
 static struct input in;
 
+static int read_events(struct input_event *ev, int max);
+
+/* Open, and leave the first poses unread. */
 static void
-open_ok(const char *opts)
+open_only(const char *opts)
 {
 	char err[256] = "";
 	int r;
@@ -753,6 +756,31 @@ open_ok(const char *opts)
 	if (r != 0)
 		fail_msg("open '%s': %s", opts, err);
 	assert_true(in.ops->fd(&in) >= 0);
+}
+
+/* The first read after open: who the lines drive, at mid-stage; how many. */
+static int
+first_poses(void)
+{
+	struct input_event ev[4];
+	int n = read_events(ev, 4);
+
+	assert_true(n <= 2);
+	for (int i = 0; i < n; i++) {
+		assert_int_equal(ev[i].type, INPUT_POSE);
+		assert_true(fabs(ev[i].pose.x - STAGE_W / 2) < 1e-9);
+		assert_true(fabs(ev[i].pose.y - STAGE_H / 2) < 1e-9);
+		assert_true(fabs(ev[i].pose.dir) < 1e-9);
+	}
+	return n;
+}
+
+/* Open, the first poses taken (test_first_pose_at_once checks them). */
+static void
+open_ok(const char *opts)
+{
+	open_only(opts);
+	first_poses();
 }
 
 /* Open must fail, with a message holding each of the words. */
@@ -841,7 +869,7 @@ test_open_valid(void **state)
 		assert_int_equal(fake.requested[i], i == MX_A || i == MX_B ||
 		    i == MD_A || i == MD_B || i == RX_A || i == RX_B ||
 		    i == B_REC || i == B_PLAY || i == B_STOP);
-	/* Nothing happened: nothing to say. */
+	/* Nothing happened since the first poses: nothing to say. */
 	assert_int_equal(read_events(ev, 8), 0);
 	assert_int_equal(in.bad, 0);
 	close_it();
@@ -882,6 +910,35 @@ test_encoder_forward_back(void **state)
 	assert_true(last_pose(ev, n, INPUT_REACTOR, &p));
 	assert_true(fabs(p.x - (STAGE_W / 2 + 1)) < 1e-9);
 	assert_int_equal(in.bad, 0);
+	close_it();
+}
+
+/*
+ * With no edge at all, the characters the lines drive are at mid-stage
+ * from the start, said at once; buttons alone move nobody.
+ */
+static void
+test_first_pose_at_once(void **state)
+{
+	struct input_event ev[8];
+	struct pollfd pfd;
+
+	(void)state;
+	open_only("main-x=MX_A/MX_B,record=BTN_REC");
+	pfd.fd = in.ops->fd(&in);
+	pfd.events = POLLIN;
+	assert_int_equal(poll(&pfd, 1, 500), 1);
+	assert_int_equal(read_events(ev, 8), 1);
+	assert_int_equal(ev[0].who, INPUT_MAIN);
+	close_it();
+	open_only(ENCODERS);
+	assert_int_equal(first_poses(), 2);
+	/* Said once: then quiet until an edge. */
+	assert_int_equal(poll(&pfd, 1, 100), 0);
+	assert_int_equal(read_events(ev, 8), 0);
+	close_it();
+	open_only("record=BTN_REC,play=BTN_PLAY");
+	assert_int_equal(read_events(ev, 8), 0);
 	close_it();
 }
 
@@ -1332,6 +1389,8 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_open_valid, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_encoder_forward_back,
+		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_first_pose_at_once,
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_encoder_clamped, setup,
 		    teardown),
