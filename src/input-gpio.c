@@ -16,9 +16,11 @@
  * descriptor fd returns is an epoll set of the line descriptors (one a
  * line in 1.6, one for the request in 2.x) and a timer that ticks at the
  * front end's rate while a joystick line is held (or events wait for
- * room), so held lines move the character without edges.  A line bouncing
- * into a level the filter then hides is put right by that line's next
- * kept edge.
+ * room), so held lines move the character without edges.  A line whose
+ * last edge was a bounce may have settled at the level the filter hid:
+ * the debounce time after the last bounce a one-shot timer (in the same
+ * set) has it read again, and a changed level is taken as an edge then,
+ * not at the line's next edge.
  *
  * A line is an offset or a name, with its own bias and polarity after a
  * colon if it needs them; the chip a path, a name under /dev, a number
@@ -50,6 +52,7 @@
 #define CMD_QUEUE	EDGE_BATCH	/* room for a batch of presses */
 #define TAG_TIMER	UINT32_MAX
 #define TAG_REQUEST	(UINT32_MAX - 1)
+#define TAG_SETTLE	(UINT32_MAX - 2)
 #define PI		3.14159265358979323846
 #define SPEC_MAX	48	/* a line as given, with its :flags */
 
@@ -82,6 +85,7 @@ struct line {
 	int what;
 	int level;		/* 1 active */
 	struct quad_filter filter;	/* the debounce */
+	int unsettled;		/* its last edge was dropped: read it again */
 #ifndef HAVE_LIBGPIOD_V2
 	struct gpiod_line *line;
 #endif
@@ -110,6 +114,8 @@ struct gpio {
 	int chip_given;		/* chip= was given */
 	int epfd, timerfd;
 	int timer_armed;
+	int settlefd;		/* the debounce time after a bounce */
+	int bounced;		/* an edge was dropped in this read */
 	int dead;
 
 	struct line lines[MAX_LINES];
@@ -516,6 +522,23 @@ fail:
 	return NULL;
 }
 
+static int hw_value(struct gpio *g, const struct line *l);
+
+/* A line's level as it is requested, or a message naming it. */
+static int
+hw_first_value(struct gpio *g, struct line *l, char *err, size_t errlen)
+{
+	int v = hw_value(g, l);
+
+	if (v < 0) {
+		snprintf(err, errlen, "line %s (%s) on chip %s: cannot read: "
+		    "%s", l->spec, l->label, g->chip_name, strerror(errno));
+		return -1;
+	}
+	l->level = v;
+	return 0;
+}
+
 /* The hardware: the libgpiod 2.x API. */
 #ifdef HAVE_LIBGPIOD_V2
 
@@ -596,6 +619,18 @@ busy_message(struct gpio *g, char *err, size_t errlen)
 	snprintf(err, errlen, "lines on chip %s are busy", g->chip_name);
 }
 
+/* A requested line's level, 1 active; -1 (errno) if it cannot be read. */
+static int
+hw_value(struct gpio *g, const struct line *l)
+{
+	enum gpiod_line_value v = gpiod_line_request_get_value(g->req,
+	    l->offset);
+
+	if (v == GPIOD_LINE_VALUE_ERROR)
+		return -1;
+	return v == GPIOD_LINE_VALUE_ACTIVE;
+}
+
 static int
 hw_request(struct gpio *g, char *err, size_t errlen)
 {
@@ -641,18 +676,9 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 			    "lines: %s", g->chip_name, strerror(saved));
 		goto out;
 	}
-	for (int i = 0; i < g->nlines; i++) {
-		int v = (int)gpiod_line_request_get_value(g->req,
-		    g->lines[i].offset);
-
-		if (v < 0) {
-			snprintf(err, errlen, "line %s (%s) on chip %s: "
-			    "cannot read: %s", g->lines[i].spec,
-			    g->lines[i].label, g->chip_name, strerror(errno));
+	for (int i = 0; i < g->nlines; i++)
+		if (hw_first_value(g, &g->lines[i], err, errlen) != 0)
 			goto out;
-		}
-		g->lines[i].level = v == GPIOD_LINE_VALUE_ACTIVE;
-	}
 	if ((g->buf = gpiod_edge_event_buffer_new(EDGE_BATCH)) == NULL) {
 		snprintf(err, errlen, "out of memory");
 		goto out;
@@ -757,6 +783,14 @@ hw_resolve(struct gpio *g, struct line *l, char *err, size_t errlen)
 	return 0;
 }
 
+/* A requested line's level, 1 active; -1 (errno) if it cannot be read. */
+static int
+hw_value(struct gpio *g, const struct line *l)
+{
+	(void)g;
+	return gpiod_line_get_value(l->line);
+}
+
 static int
 hw_request(struct gpio *g, char *err, size_t errlen)
 {
@@ -774,7 +808,6 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 	for (int i = 0; i < g->nlines; i++) {
 		struct line *l = &g->lines[i];
 		struct epoll_event ev = { .events = EPOLLIN };
-		int v;
 
 		rc.flags = bias[l->bias] |
 		    (l->active_low ? GPIOD_LINE_REQUEST_FLAG_ACTIVE_LOW : 0);
@@ -788,13 +821,8 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 				    g->chip_name, strerror(errno));
 			return -1;
 		}
-		if ((v = gpiod_line_get_value(l->line)) < 0) {
-			snprintf(err, errlen, "line %s (%s) on chip %s: "
-			    "cannot read: %s", l->spec, l->label,
-			    g->chip_name, strerror(errno));
+		if (hw_first_value(g, l, err, errlen) != 0)
 			return -1;
-		}
-		l->level = v == 1;
 		ev.data.u32 = (uint32_t)i;
 		if (epoll_ctl(g->epfd, EPOLL_CTL_ADD,
 		    gpiod_line_event_get_fd(l->line), &ev) != 0) {
@@ -826,8 +854,8 @@ hw_read(struct gpio *g, struct edge *out, int max)
 			struct gpiod_line_event le;
 			uint32_t tag = ev[i].data.u32;
 
-			if (tag == TAG_TIMER)
-				continue;
+			if (tag >= (uint32_t)g->nlines)
+				continue;	/* a timer's */
 			if ((ev[i].events & (EPOLLERR | EPOLLHUP)) ||
 			    gpiod_line_event_read(g->lines[tag].line,
 			    &le) != 0)
@@ -958,11 +986,13 @@ edges_apply(struct input *in, struct gpio *g, const struct edge *e, int n,
 		struct encoder *enc = line_encoder(g, l);
 		int changed = 1;
 
-		/* A bounce: dropped, and counted. */
-		if (!quad_filter_accept(&l->filter, e[i].t_ns,
-		    g->debounce_us)) {
+		/* A bounce: dropped, and counted; read again once settled. */
+		l->unsettled = !quad_filter_accept(&l->filter, e[i].t_ns,
+		    g->debounce_us);
+		if (l->unsettled) {
 			changed = 0;
 			in->bad++;
+			g->bounced = 1;
 		}
 		if (l->level == e[i].level)
 			changed = 0;
@@ -1016,6 +1046,47 @@ timer_set(struct input *in, struct gpio *g, int on)
 	}
 	if (timerfd_settime(g->timerfd, 0, &its, NULL) == 0)
 		g->timer_armed = on;
+}
+
+/* After a bounce, wait the debounce time from now (again). */
+static void
+settle_arm(struct gpio *g)
+{
+	struct itimerspec its;
+
+	memset(&its, 0, sizeof its);
+	its.it_value.tv_sec = (time_t)(g->debounce_us / 1000000);
+	its.it_value.tv_nsec = (long)(g->debounce_us % 1000000) * 1000 + 1;
+	timerfd_settime(g->settlefd, 0, &its, NULL);
+}
+
+/*
+ * The debounce time passed since the last bounce: each line whose last
+ * edge was dropped is read, and where it settled is an edge now (lines
+ * of one encoder at once, as one sample).
+ */
+static void
+settle_lines(struct input *in, struct gpio *g, uint64_t now)
+{
+	struct edge e[MAX_LINES];
+	int n = 0, v;
+
+	for (int i = 0; i < g->nlines; i++) {
+		struct line *l = &g->lines[i];
+
+		if (!l->unsettled)
+			continue;
+		l->unsettled = 0;
+		if ((v = hw_value(g, l)) < 0 || v == l->level)
+			continue;
+		e[n].line = i;
+		e[n].level = v;
+		e[n++].t_ns = now;
+	}
+	/* Where a line settled is its level, whatever the filter says. */
+	for (int i = 0; i < n; i++)
+		quad_filter_init(&g->lines[e[i].line].filter);
+	edges_apply(in, g, e, n, now);
 }
 
 /* Finding the chip. */
@@ -1128,7 +1199,7 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 		snprintf(err, errlen, "out of memory");
 		return -1;
 	}
-	g->epfd = g->timerfd = -1;
+	g->epfd = g->timerfd = g->settlefd = -1;
 	in->priv = g;
 	r = input_option(options, "config", path, sizeof path);
 	if (r < 0) {
@@ -1157,6 +1228,8 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 	}
 	if ((g->epfd = epoll_create1(EPOLL_CLOEXEC)) < 0 ||
 	    (g->timerfd = timerfd_create(CLOCK_MONOTONIC,
+	    TFD_NONBLOCK | TFD_CLOEXEC)) < 0 ||
+	    (g->settlefd = timerfd_create(CLOCK_MONOTONIC,
 	    TFD_NONBLOCK | TFD_CLOEXEC)) < 0) {
 		snprintf(err, errlen, "cannot make descriptors: %s",
 		    strerror(errno));
@@ -1164,6 +1237,11 @@ gpio_open(struct input *in, const char *options, char *err, size_t errlen)
 	}
 	ev.data.u32 = TAG_TIMER;
 	if (epoll_ctl(g->epfd, EPOLL_CTL_ADD, g->timerfd, &ev) != 0) {
+		snprintf(err, errlen, "epoll: %s", strerror(errno));
+		goto fail;
+	}
+	ev.data.u32 = TAG_SETTLE;
+	if (epoll_ctl(g->epfd, EPOLL_CTL_ADD, g->settlefd, &ev) != 0) {
 		snprintf(err, errlen, "epoll: %s", strerror(errno));
 		goto fail;
 	}
@@ -1213,13 +1291,15 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 	struct gpio *g = in->priv;
 	struct edge edges[EDGE_BATCH];
 	uint64_t ticks, now = clock_now_ns();
-	int n = 0, k, room;
+	int n = 0, k, room, settled;
 
 	if (g->dead)
 		return 0;
-	/* Clear the tick; EAGAIN when it has not fired is fine. */
+	/* Clear the ticks; EAGAIN when one has not fired is fine. */
 	if (read(g->timerfd, &ticks, sizeof ticks) < 0)
 		ticks = 0;
+	settled = read(g->settlefd, &ticks, sizeof ticks) > 0;
+	g->bounced = 0;
 	/* An edge makes at most one command. */
 	room = CMD_QUEUE - g->ncmds;
 	if (room > EDGE_BATCH)
@@ -1229,6 +1309,7 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 			g->dead = 1;
 			timer_set(in, g, 0);
 			epoll_ctl(g->epfd, EPOLL_CTL_DEL, g->timerfd, NULL);
+			epoll_ctl(g->epfd, EPOLL_CTL_DEL, g->settlefd, NULL);
 #ifdef HAVE_LIBGPIOD_V2
 			epoll_ctl(g->epfd, EPOLL_CTL_DEL,
 			    gpiod_line_request_get_fd(g->req), NULL);
@@ -1247,6 +1328,14 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 		}
 		edges_apply(in, g, edges, k, now);
 	}
+	/*
+	 * A bounce now waits its own debounce time, as do lines whose edges
+	 * wait for room; else read the lines.
+	 */
+	if (g->bounced || (settled && room <= 0))
+		settle_arm(g);
+	else if (settled)
+		settle_lines(in, g, now);
 	joy_advance(in, g, now);
 
 	k = 0;
@@ -1283,6 +1372,8 @@ gpio_close(struct input *in)
 		gpiod_chip_close(g->chip);
 	if (g->timerfd >= 0)
 		close(g->timerfd);
+	if (g->settlefd >= 0)
+		close(g->settlefd);
 	if (g->epfd >= 0)
 		close(g->epfd);
 	free(g);

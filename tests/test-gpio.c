@@ -1029,6 +1029,52 @@ test_bounce_ignored(void **state)
 	close_it();
 }
 
+/*
+ * A burst that ends in a dropped edge leaves the line where the filter
+ * did not look: the debounce time after it, the line is read again and
+ * the pose follows where it settled, with no further edge.
+ */
+static void
+test_bounce_settles(void **state)
+{
+	struct input_event ev[8];
+	struct pm_pose p = { 0, 0, 0 };
+	struct pollfd pfd;
+	int n;
+
+	(void)state;
+	open_ok(ENCODERS ",record=BTN_REC");
+	pfd.fd = in.ops->fd(&in);
+	pfd.events = POLLIN;
+	/* B rises (a step), falls back within 0.3 ms, and stays. */
+	edge(MX_B, 1, 2000000);
+	edge(MX_B, 0, 2000300);
+	assert_true(last_pose(ev, read_events(ev, 8), INPUT_MAIN, &p));
+	assert_true(fabs(p.x - (STAGE_W / 2 + 0.5)) < 1e-9);
+	assert_int_equal(in.bad, 1);
+	/* A button's press bounces back to released too. */
+	edge(B_REC, 1, 2010000);
+	edge(B_REC, 0, 2010400);
+	n = read_events(ev, 8);
+	assert_int_equal(n, 1);
+	assert_int_equal(ev[0].command, INPUT_CMD_RECORD);
+	/* 2 ms on, the settled levels: back at the start, no command. */
+	assert_int_equal(poll(&pfd, 1, 500), 1);
+	n = read_events(ev, 8);
+	assert_int_equal(n, 1);
+	assert_true(last_pose(ev, n, INPUT_MAIN, &p));
+	assert_true(fabs(p.x - STAGE_W / 2) < 1e-9);
+	assert_int_equal(in.bad, 2);
+	/* Once: then quiet. */
+	assert_int_equal(poll(&pfd, 1, 100), 0);
+	/* Decoding goes on from there: forward 2. */
+	turn(MX_A, MX_B, 2, 2100000);
+	assert_true(last_pose(ev, read_events(ev, 8), INPUT_MAIN, &p));
+	assert_true(fabs(p.x - (STAGE_W / 2 + 1)) < 1e-9);
+	assert_int_equal(in.bad, 2);
+	close_it();
+}
+
 /* debounce= reaches the filter (1.6) or the kernel (2.x). */
 static void
 test_debounce_option(void **state)
@@ -1392,6 +1438,8 @@ main(void)
 		    setup, teardown),
 		cmocka_unit_test_setup_teardown(test_first_pose_at_once,
 		    setup, teardown),
+		cmocka_unit_test_setup_teardown(test_bounce_settles, setup,
+		    teardown),
 		cmocka_unit_test_setup_teardown(test_encoder_clamped, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_invalid_transition,
