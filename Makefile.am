@@ -385,7 +385,8 @@ EXTRA_DIST = $(SHELL_TESTS) tests/run-test.sh tests/need-cmocka.sh \
 	tools/bump-version.sh tools/buildd-check.sh tools/abi-check.sh \
 	tools/shared-program-check.sh tools/man-functions.sh \
 	tools/reproducible.sh tools/no-interface-check.sh \
-	tools/fidelity-panel.sh .ci/run \
+	tools/fidelity-panel.sh tools/gpio-sim-check.sh tools/gpio-sim \
+	.ci/run \
 	data/README.md docs/notes \
 	man/puppetmaster.1.in man/puppetmaster-take.5.in man/puppetmaster.3.in \
 	examples/embed.c
