@@ -185,6 +185,7 @@ SHELL_TESTS = \
 	tests/widths.sh \
 	tests/nothing-lost.sh \
 	tests/nothing-lost-ui.sh \
+	tests/ui-first-session.sh \
 	tests/bad-takes.sh \
 	tests/output-paths.sh \
 	tests/determinism.sh \

@@ -404,6 +404,7 @@ app_activate(struct app *a, struct take *t, const char *name)
 	a->sh.active = *t;
 	take_init(t);
 	snprintf(a->sh.active_from, sizeof a->sh.active_from, "%s", name);
+	a->sh.active_saved = 0;		/* the caller knows if it is */
 	if (a->sh.active.name[0] == '\0')
 		snprintf(a->sh.active.name, sizeof a->sh.active.name, "%s",
 		    name);
@@ -589,6 +590,10 @@ app_record_pass(struct app *a)
 		a->rec.phase = REC_REACTOR;
 		a->sh.t = 0;
 		trail_reset(a);
+		/* What happens now and the keys for it, not the last step's. */
+		app_say(a, "the path replays (%.1f s): perform the reactor with "
+		    "arrows/WASD; Space stops", (double)a->rec.path.n /
+		    a->sh.rate);
 		break;
 	case REC_REACTOR:
 	case REC_BOTH:
@@ -744,6 +749,55 @@ app_refresh_takes(struct app *a)
 }
 
 
+/* The active behaviour is now the user's take name. */
+static void
+active_renamed(struct app *a, const char *name)
+{
+	snprintf(a->sh.active_from, sizeof a->sh.active_from, "%.*s",
+	    STORE_NAME_MAX - 1, name);
+	snprintf(a->sh.active.name, sizeof a->sh.active.name, "%s",
+	    a->sh.active_from);
+	a->sh.active_saved = 1;
+}
+
+/* Whether the active behaviour is a take of the user's still on disk. */
+static int
+active_is_saved(const struct app *a)
+{
+	char path[PATH_MAX];
+	struct stat st;
+
+	if (!a->sh.active_saved || a->sh.store == NULL)
+		return 0;
+	store_path(a->sh.store, a->sh.active_from, path, sizeof path);
+	return lstat(path, &st) == 0;
+}
+
+/*
+ * s on the active behaviour saved already: its one file renamed to name,
+ * never onto another take (store_rename() refuses one that exists).
+ */
+static void
+save_active_renamed(struct app *a, const char *name)
+{
+	char err[PATH_MAX + 256], from[STORE_NAME_MAX];
+
+	if (strcmp(name, a->sh.active_from) == 0) {
+		app_say(a, "%s is saved already", name);
+		return;
+	}
+	snprintf(from, sizeof from, "%s", a->sh.active_from);
+	if (store_rename(a->sh.store, from, name, err, sizeof err) != 0) {
+		app_say(a, "%s", err);
+		return;
+	}
+	active_renamed(a, name);
+	app_say(a, "renamed %s to %s (saved once, under its new name)", from,
+	    name);
+	app_refresh_takes(a);
+	takes_panel_select(&a->takes, name);
+}
+
 /* Act on a finished prompt. */
 static void
 prompt_done(struct app *a)
@@ -762,14 +816,13 @@ prompt_done(struct app *a)
 				return;
 			}
 			app_say(a, "saved as %s", text);
+		} else if (active_is_saved(a)) {
+			save_active_renamed(a, text);
 		} else if (store_save(a->sh.store, text, &a->sh.active, 0, err,
 		    sizeof err) != 0) {
 			app_say(a, "%s", err);
 		} else {
-			snprintf(a->sh.active_from, sizeof a->sh.active_from,
-			    "%.*s", STORE_NAME_MAX - 1, text);
-			snprintf(a->sh.active.name, sizeof a->sh.active.name,
-			    "%.*s", STORE_NAME_MAX - 1, text);
+			active_renamed(a, text);
 			app_say(a, "saved the active behaviour as %s", text);
 		}
 		break;
@@ -783,12 +836,8 @@ prompt_done(struct app *a)
 		}
 		app_say(a, "renamed %s to %s", e->name, text);
 		/* The active behaviour, renamed, goes by its new name. */
-		if (!e->bundled && strcmp(e->name, a->sh.active_from) == 0) {
-			snprintf(a->sh.active_from, sizeof a->sh.active_from,
-			    "%.*s", STORE_NAME_MAX - 1, text);
-			snprintf(a->sh.active.name, sizeof a->sh.active.name,
-			    "%s", a->sh.active_from);
-		}
+		if (!e->bundled && strcmp(e->name, a->sh.active_from) == 0)
+			active_renamed(a, text);
 		/* The selection follows the take to its new place. */
 		app_refresh_takes(a);
 		takes_panel_select(&a->takes, text);
@@ -798,10 +847,14 @@ prompt_done(struct app *a)
 			app_say(a, "not deleted");
 			break;
 		}
-		if (store_delete_entry(a->sh.store, e, err, sizeof err) != 0)
+		if (store_delete_entry(a->sh.store, e, err, sizeof err) != 0) {
 			app_say(a, "%s", err);
-		else
-			app_say(a, "deleted %s", e->name);
+			break;
+		}
+		/* Still active, but no longer saved: s saves it again. */
+		if (!e->bundled && strcmp(e->name, a->sh.active_from) == 0)
+			a->sh.active_saved = 0;
+		app_say(a, "deleted %s", e->name);
 		break;
 	case PROMPT_TRIM:
 		trim_done(a, text[0] == 'y' || text[0] == 'Y');
@@ -973,10 +1026,12 @@ use_selected(struct app *a, int replay)
 
 	if (load_selected(a, &t) != 0)
 		return PANEL_HANDLED;
-	if (replay)
+	if (replay) {
 		app_replay(a, &t, e->name);
-	else if (app_activate(a, &t, e->name) == 0)
+	} else if (app_activate(a, &t, e->name) == 0) {
+		a->sh.active_saved = !e->bundled && !e->badname;
 		app_play(a);
+	}
 	take_free(&t);
 	return PANEL_HANDLED;
 }
@@ -999,10 +1054,15 @@ enum panel_result
 takes_save_active(struct app *a, int key)
 {
 	(void)key;
-	if (a->sh.active.n == 0)
+	if (a->sh.active.n == 0) {
 		app_say(a, "no active behaviour to save");
-	else
-		prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
+		return PANEL_HANDLED;
+	}
+	prompt_panel_start(&a->prompt, PROMPT_SAVE, a->sh.active.name);
+	/* Saved already: a second file would be a copy nobody asked for. */
+	if (active_is_saved(a))
+		snprintf(a->prompt.ask, sizeof a->prompt.ask, "saved as %s; "
+		    "rename to: ", a->sh.active_from);
 	return PANEL_HANDLED;
 }
 
@@ -1050,6 +1110,18 @@ takes_trim(struct app *a, int key)
 		takes_panel_scroll(&a->takes);
 	return PANEL_HANDLED;
 }
+/* What the active behaviour does, without its name (take_describe()). */
+static const char *
+about_what(const struct app *a)
+{
+	size_t n = strlen(a->sh.active.name);
+
+	if (strncmp(a->sh.about, a->sh.active.name, n) == 0 &&
+	    strncmp(a->sh.about + n, ": ", 2) == 0)
+		return a->sh.about + n + 2;
+	return a->sh.about;
+}
+
 /*
  * Enter: the recording becomes the active behaviour and PLAY comes on
  * top; a take tuned on the way is saved again with what it plays.
@@ -1068,6 +1140,7 @@ review_accept(struct app *a, int key)
 		return PANEL_HANDLED;
 	}
 	app_play(a);
+	a->sh.active_saved = 1;		/* the recorder wrote it */
 	/* The recorder saved it untuned: save it with what it plays. */
 	if (tunes && a->sh.active.tuned) {
 		char err[PATH_MAX + 256];
@@ -1079,13 +1152,10 @@ review_accept(struct app *a, int key)
 			return PANEL_HANDLED;
 		}
 	}
-	if (strcmp(a->sh.active.name, a->review.name) == 0)
-		app_say(a, "accepted %s%s: play against it (saved)",
-		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "");
-	else
-		app_say(a, "accepted %s%s: play against it (saved as %s)",
-		    a->sh.active.name, a->sh.active_tuned ? ", tuned" : "",
-		    a->review.name);
+	/* What it does, as the first screen says of the bundled one; the
+	   header names it. */
+	app_say(a, "accepted%s, saved: %s", a->sh.active_tuned ? ", tuned" :
+	    "", about_what(a));
 	return PANEL_HANDLED;
 }
 
@@ -1203,8 +1273,10 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		    KEYS_PROMPT;
 		return n;
 	}
+	/* The overlay's own keys, then those it lists as any time's. */
 	if (a->help.on) {
 		m[n++] = KEYS_HELP;
+		m[n++] = KEYS_ALWAYS;
 		return n;
 	}
 	switch (a->mode) {

@@ -92,6 +92,8 @@ struct shared {
 	/* The active behaviour. */
 	struct take active;
 	char active_from[STORE_NAME_MAX];	/* store name, or "" */
+	int active_saved;		/* it is the user's take active_from,
+					   so s renames that, not copies it */
 	char about[APP_MSG_MAX];	/* what it does, in the user's words */
 	struct pm_behavior *beh;
 	/*

@@ -689,8 +689,8 @@ draw_help(const struct help_panel *h)
 	if ((int)n > b.rows)
 		snprintf(bar, sizeof bar, " lines %d-%d of %zu: Up/Down "
 		    "scroll ", first + 1, first + b.rows, n);
-	else
-		snprintf(bar, sizeof bar, " any other key closes ");
+	else	/* the last line says what closes it */
+		bar[0] = '\0';
 	mvaddnstr(b.top + b.rows + 1, b.left + 1, bar, b.width - 2);
 	attr_set(A_NORMAL, 0, NULL);
 }
@@ -742,6 +742,9 @@ header(const struct app *a)
 	case MODE_RECORD:
 		h.phase = record_panel_phase_text(&a->rec);
 		h.reactors = sh->has_reactor;
+		/* Once recording, the recording is what the panel is about. */
+		if (a->rec.phase != REC_READY && a->review.name[0] != '\0')
+			h.name = a->review.name;
 		break;
 	case MODE_REPLAY:
 		h.name = a->replay.take.name;
@@ -750,7 +753,7 @@ header(const struct app *a)
 	case MODE_TAKES:
 		break;
 	}
-	if (a->mode != MODE_REPLAY && sh->active.n > 0) {
+	if (h.name == NULL && sh->active.n > 0) {
 		h.name = sh->active.name;
 		h.tuned = sh->active_tuned;
 	}

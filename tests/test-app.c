@@ -325,7 +325,9 @@ test_record_accept_tunes(void **state)
 	if (strstr(busy, "tuning") == NULL || strstr(busy, name) == NULL)
 		fail_msg("before tuning: '%s'", busy);
 	assert_int_equal(a->mode, MODE_PLAY);
-	if (strstr(a->sh.message, ", tuned: play against it") == NULL)
+	/* It says what the behaviour does, as the first screen does. */
+	if (strncmp(a->sh.message, "accepted, tuned, saved: ", 24) != 0 ||
+	    strstr(a->sh.message, " units ") == NULL)
 		fail_msg("%s", a->sh.message);
 	/* What it plays is saved with it: loaded again, it is not retuned. */
 	assert_true(a->sh.active.tuned);
@@ -688,6 +690,7 @@ test_commands(void **state)
 {
 	struct fx *fx = *state;
 	struct app *a = &fx->a;
+	char err[PATH_MAX + 256];
 
 	app_command(a, 0);			/* record: the mode */
 	assert_int_equal(a->mode, MODE_RECORD);
@@ -702,19 +705,16 @@ test_commands(void **state)
 	app_command(a, 1);			/* play: accept */
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
-	/* next: back to another saved behaviour (the follower, saved). */
+	/* next: back to another saved behaviour (a copy, saved beside it:
+	   s would rename the accepted take, saved already). */
+	assert_int_equal(store_save(&fx->store, "saved", &a->sh.active, 0,
+	    err, sizeof err), 0);
 	app_key(a, 't');
-	app_key(a, 's');
-	for (int i = 0; i < 40; i++)
-		app_key(a, KEY_APP_BACKSPACE);
-	for (const char *c = "saved"; *c; c++)
-		app_key(a, *c);
-	app_key(a, KEY_APP_ENTER);
 	app_command(a, 3);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
-	app_command(a, 3);
 	assert_string_equal(a->sh.active_from, "saved");
+	app_command(a, 3);
+	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
 }
 
 static void
@@ -728,6 +728,11 @@ test_help_and_quit(void **state)
 	app_key(a, 'z');			/* any key closes it */
 	assert_false(a->help.on);
 	assert_false(a->quit);
+	app_key(a, 'X');
+	assert_true(a->quit);
+	/* The overlay lists X under "Any time": it quits from there too. */
+	a->quit = 0;
+	app_key(a, '?');
 	app_key(a, 'X');
 	assert_true(a->quit);
 }

@@ -51,7 +51,7 @@ done
 # to last, with nothing to scroll; any other key closes it.
 begin help-overlay
 keys '?'
-if wait_for 'Puppet Master keys' && wait_for 'any other key closes *$' &&
+if wait_for 'Puppet Master keys' && wait_for 'any other key closes the help' &&
     wait_for '^  Any time +\? F1 help' && wait_for '  y yes  n/Esc no *$' &&
     wait_for 'Up/Down scroll  PgUp/PgDn a page'; then
 	keys z
@@ -89,7 +89,8 @@ begin takes-list-save-and-load
 keys t
 if wait_for 'TAKES' && wait_for 'rec-[0-9-]* +behaviour'; then
 	keys s
-	wait_for 'save as: ' || fail "no prompt"
+	# The accepted take is saved already: s renames it.
+	wait_for 'rename to: ' || fail "no prompt"
 	keys C-u
 	for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22; do
 		keys BSpace
