@@ -222,8 +222,15 @@ test_pointer_walks_there(void **state)
 	struct fx *fx = *state;
 	struct app *a = &fx->a;
 
+	/* Turned by Q/E first (10 e and a q: 158 degrees), the pointer's
+	   walk still looks where it goes, from its first step. */
+	for (int i = 0; i < 10; i++)
+		app_key(a, 'e');
+	app_key(a, 'q');
 	app_pointer(a, 80, 10);
-	ticks(a, 10);
+	ticks(a, 1);
+	assert_true(fabs(pm_wrap(a->sh.main.dir - atan2(-20, 30))) < 0.05);
+	ticks(a, 9);
 	assert_true(a->sh.main.x > 50 && a->sh.main.y < 30);
 	assert_true(fabs(pm_wrap(a->sh.main.dir - atan2(-20, 30))) < 0.05);
 	ticks(a, 80);

@@ -593,6 +593,23 @@ else
 	fi
 fi
 
+# The first screen speaks the user's words: the engine's figures (the
+# situation's share and the coherence's, the distance k) only with
+# --verbose, and then the two shares sum to 100.
+begin engine-figures-only-verbose
+start -- --ascii
+if wait_for 'stalker \(tuned\)  PLAY .* fps' && sleep 2 &&
+    ! screen | head -n 1 | grep -Eq 'S:C| k [0-9]'; then
+	start -- --ascii --verbose
+	press Right 20
+	if wait_for 'PLAY .*S:C [0-9]+:[0-9]+  k [0-9.]+' 5; then
+		sum=$(screen | head -n 1 |
+		    sed -n 's/.*S:C \([0-9]*\):\([0-9]*\).*/\1 \2/p' |
+		    awk '{ print $1 + $2 }')
+		[ "$sum" = 100 ] && ok || fail "shares sum to $sum"
+	else fail "no figures with --verbose"; fi
+else fail "figures without --verbose: $(screen | head -n 1)"; fi
+
 # At 40x12 the overlay wraps a long hint at its words, cutting none.
 begin help-overlay-wraps-words-at-40
 start -- --ascii
