@@ -792,7 +792,7 @@ save_active_renamed(struct app *a, const char *name)
 		return;
 	}
 	active_renamed(a, name);
-	app_say(a, "renamed %s to %s (saved once, under its new name)", from,
+	app_say(a, "renamed %s to %s: it was saved already, so no copy", from,
 	    name);
 	app_refresh_takes(a);
 	takes_panel_select(&a->takes, name);
