@@ -217,4 +217,5 @@ const struct input_ops input_curses_ops = {
 	.read = curses_read,
 	.close = curses_close,
 	.buffered = 1,
+	.terminal = 1,
 };

@@ -84,16 +84,27 @@ lines_readable(int fd, const char *name, char *err, size_t errlen)
 	return -1;
 }
 
+static const char *const lines_known[] = { "path", "keep", NULL };
+
+/* Without a path it reads standard input (options in error: open says). */
+static int
+lines_reads_stdin(const char *options)
+{
+	char path[4096], err[256];
+
+	return input_options_main(options, lines_known, "path", path,
+	    sizeof path, err, sizeof err) == 0;
+}
+
 static int
 lines_open(struct input *in, const char *options, char *err, size_t errlen)
 {
-	static const char *const known[] = { "path", "keep", NULL };
 	char path[4096], flag[8];
 	struct lines *l;
 	int found;
 
 	/* lines:FIFO is lines:path=FIFO. */
-	if ((found = input_options_main(options, known, "path", path,
+	if ((found = input_options_main(options, lines_known, "path", path,
 	    sizeof path, err, errlen)) < 0)
 		return -1;
 	if ((l = calloc(1, sizeof *l)) == NULL) {
@@ -311,4 +322,5 @@ const struct input_ops input_lines_ops = {
 	.fd = lines_fd,
 	.read = lines_read,
 	.close = lines_close,
+	.reads_stdin = lines_reads_stdin,
 };

@@ -61,3 +61,20 @@ input_open_spec(struct input *in, const char *spec, double stage_w,
 	}
 	return 0;
 }
+
+enum input_source
+input_spec_source(const char *spec)
+{
+	const struct input_ops *ops;
+	const char *options;
+	char name[32], err[256];
+
+	if ((options = input_spec_split(spec, "input", name, sizeof name, err,
+	    sizeof err)) == NULL || (ops = input_find(name)) == NULL)
+		return INPUT_ELSEWHERE;
+	if (ops->terminal)
+		return INPUT_TERMINAL;
+	if (ops->reads_stdin != NULL && ops->reads_stdin(options))
+		return INPUT_STDIN;
+	return INPUT_ELSEWHERE;
+}

@@ -80,6 +80,15 @@ struct input_ops {
 	 * nothing arrives on the terminal to say so.
 	 */
 	int buffered;
+	/*
+	 * Whether, opened with options, it reads standard input: the
+	 * terminal interface keeps that for its keys and refuses such an
+	 * input.  NULL: it never does.
+	 */
+	int (*reads_stdin)(const char *options);
+	/* 1 for the terminal itself, which the interface opens once curses
+	   is set up, whatever --input says. */
+	int terminal;
 };
 
 struct input {
@@ -103,6 +112,19 @@ const struct input_ops *input_find(const char *name);
  */
 int input_open_spec(struct input *in, const char *spec, double stage_w,
     double stage_h, double rate, char *err, size_t errlen);
+
+/*
+ * Where the backend a spec names reads, as the terminal interface must
+ * know before it opens it: the terminal itself, standard input (the
+ * terminal's too), or elsewhere (a spec that names none included: its
+ * opening says what is wrong).
+ */
+enum input_source {
+	INPUT_ELSEWHERE,
+	INPUT_TERMINAL,
+	INPUT_STDIN,
+};
+enum input_source input_spec_source(const char *spec);
 
 /*
  * A spec "NAME[:OPTIONS]" split: NAME into name (len bytes), and its

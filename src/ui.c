@@ -121,14 +121,15 @@ ui_run(struct app *a, const struct ui_options *opt, const char *const *specs,
 	}
 	/* Other inputs first: their errors are easier read without curses. */
 	for (int i = 0; i < nspecs; i++) {
-		if (strncmp(specs[i], "curses", 6) == 0)
+		enum input_source src = input_spec_source(specs[i]);
+
+		if (src == INPUT_TERMINAL)
 			continue;	/* always there */
 		/* Standard input is the terminal's here. */
-		if (strncmp(specs[i], "lines", 5) == 0 &&
-		    strstr(specs[i], "path=") == NULL) {
-			fprintf(stderr, "puppetmaster: lines: standard input is "
-			    "the terminal's; give lines:path=FIFO, or use "
-			    "--headless\n");
+		if (src == INPUT_STDIN) {
+			fprintf(stderr, "puppetmaster: %.*s: standard input is "
+			    "the terminal's: give a path or --headless\n",
+			    (int)strcspn(specs[i], ":"), specs[i]);
 			loop_close(in + 1, nin);
 			return 1;
 		}

@@ -258,8 +258,23 @@ exec 7>&-
 
 begin lines-on-stdin-refused
 start -- --input lines
-wait_for 'EXITED 1' && wait_for "standard input is the terminal's" && ok ||
+wait_for 'EXITED 1' && wait_for "standard input is the terminal's" ||
     fail "not refused"
+start -- --input lines:keep
+wait_for 'EXITED 1' && wait_for "^puppetmaster: lines: standard input is the terminal's" &&
+    ok || fail "lines:keep not refused"
+
+# The input table says which backend reads standard input, and when:
+# lines:FIFO is lines:path=FIFO, so it leaves the terminal's alone.
+begin lines-bare-path-in-the-interface
+mkfifo "$TMP/bare-fifo"
+start -- --ascii --input "lines:$TMP/bare-fifo"
+exec 7<>"$TMP/bare-fifo"
+if wait_for 'PLAY' 5; then
+	echo "main 10 10 0" >&7
+	wait_stage '>' && ok || fail "no main from the pipe: $(glyphs)"
+else fail "refused: $(screen | grep -a puppetmaster)"; fi
+exec 7>&-
 
 begin colour-unless-no-color
 start -- 
