@@ -441,6 +441,51 @@ test_save_as_after_recording(void **state)
 	assert_string_equal(a->sh.active_from, "shy-one");
 }
 
+/* s on a take saved already (an accepted recording) renames its one
+   file, and never onto another take. */
+static void
+test_save_renames_saved_take(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct take t;
+	char err[256], rec[STORE_NAME_MAX];
+	size_t before;
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	ticks(a, 60);
+	app_key(a, ' ');
+	app_key(a, KEY_APP_ENTER);
+	snprintf(rec, sizeof rec, "%s", a->sh.active_from);
+	assert_true(strncmp(rec, "rec-", 4) == 0);
+	assert_int_equal(store_save(&fx->store, "taken", &a->sh.active, 0,
+	    err, sizeof err), 0);
+	before = count_takes(fx, 0);
+	app_key(a, 't');
+	app_key(a, 's');
+	assert_int_equal(a->prompt.what, PROMPT_SAVE);
+	assert_non_null(strstr(a->prompt.ask, "rename to"));
+	for (const char *c = "taken"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_non_null(strstr(a->sh.message, "already exists"));
+	assert_string_equal(a->sh.active_from, rec);
+	assert_int_equal(count_takes(fx, 0), before);
+	app_key(a, 's');
+	for (const char *c = "mine"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_string_equal(a->sh.active_from, "mine");
+	assert_string_equal(a->sh.active.name, "mine");
+	assert_int_equal(count_takes(fx, 0), before);	/* no copy */
+	assert_int_equal(store_load(&fx->store, "mine", &t, err, sizeof err),
+	    0);
+	take_free(&t);
+	assert_int_equal(store_load(&fx->store, rec, &t, err, sizeof err), -1);
+}
+
 static void
 test_replay_controls(void **state)
 {
@@ -1140,6 +1185,7 @@ main(void)
 		T(test_record_simultaneous_discard),
 		T(test_short_recording_refused),
 		T(test_save_as_after_recording),
+		T(test_save_renames_saved_take),
 		T(test_replay_controls),
 		T(test_takes_list),
 		T(test_takes_list_keys),
