@@ -222,8 +222,15 @@ test_pointer_walks_there(void **state)
 	struct fx *fx = *state;
 	struct app *a = &fx->a;
 
+	/* Turned by Q/E first (10 e and a q: 158 degrees), the pointer's
+	   walk still looks where it goes, from its first step. */
+	for (int i = 0; i < 10; i++)
+		app_key(a, 'e');
+	app_key(a, 'q');
 	app_pointer(a, 80, 10);
-	ticks(a, 10);
+	ticks(a, 1);
+	assert_true(fabs(pm_wrap(a->sh.main.dir - atan2(-20, 30))) < 0.05);
+	ticks(a, 9);
 	assert_true(a->sh.main.x > 50 && a->sh.main.y < 30);
 	assert_true(fabs(pm_wrap(a->sh.main.dir - atan2(-20, 30))) < 0.05);
 	ticks(a, 80);
@@ -325,7 +332,9 @@ test_record_accept_tunes(void **state)
 	if (strstr(busy, "tuning") == NULL || strstr(busy, name) == NULL)
 		fail_msg("before tuning: '%s'", busy);
 	assert_int_equal(a->mode, MODE_PLAY);
-	if (strstr(a->sh.message, ", tuned: play against it") == NULL)
+	/* It says what the behaviour does, as the first screen does. */
+	if (strncmp(a->sh.message, "accepted, tuned, saved: ", 24) != 0 ||
+	    strstr(a->sh.message, " units ") == NULL)
 		fail_msg("%s", a->sh.message);
 	/* What it plays is saved with it: loaded again, it is not retuned. */
 	assert_true(a->sh.active.tuned);
@@ -430,6 +439,51 @@ test_save_as_after_recording(void **state)
 	app_key(a, KEY_APP_ENTER);
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_string_equal(a->sh.active_from, "shy-one");
+}
+
+/* s on a take saved already (an accepted recording) renames its one
+   file, and never onto another take. */
+static void
+test_save_renames_saved_take(void **state)
+{
+	struct fx *fx = *state;
+	struct app *a = &fx->a;
+	struct take t;
+	char err[256], rec[STORE_NAME_MAX];
+	size_t before;
+
+	app_key(a, 'r');
+	app_key(a, KEY_APP_TAB);
+	app_key(a, ' ');
+	ticks(a, 60);
+	app_key(a, ' ');
+	app_key(a, KEY_APP_ENTER);
+	snprintf(rec, sizeof rec, "%s", a->sh.active_from);
+	assert_true(strncmp(rec, "rec-", 4) == 0);
+	assert_int_equal(store_save(&fx->store, "taken", &a->sh.active, 0,
+	    err, sizeof err), 0);
+	before = count_takes(fx, 0);
+	app_key(a, 't');
+	app_key(a, 's');
+	assert_int_equal(a->prompt.what, PROMPT_SAVE);
+	assert_non_null(strstr(a->prompt.ask, "rename to"));
+	for (const char *c = "taken"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_non_null(strstr(a->sh.message, "already exists"));
+	assert_string_equal(a->sh.active_from, rec);
+	assert_int_equal(count_takes(fx, 0), before);
+	app_key(a, 's');
+	for (const char *c = "mine"; *c; c++)
+		app_key(a, *c);
+	app_key(a, KEY_APP_ENTER);
+	assert_string_equal(a->sh.active_from, "mine");
+	assert_string_equal(a->sh.active.name, "mine");
+	assert_int_equal(count_takes(fx, 0), before);	/* no copy */
+	assert_int_equal(store_load(&fx->store, "mine", &t, err, sizeof err),
+	    0);
+	take_free(&t);
+	assert_int_equal(store_load(&fx->store, rec, &t, err, sizeof err), -1);
 }
 
 static void
@@ -688,6 +742,7 @@ test_commands(void **state)
 {
 	struct fx *fx = *state;
 	struct app *a = &fx->a;
+	char err[PATH_MAX + 256];
 
 	app_command(a, 0);			/* record: the mode */
 	assert_int_equal(a->mode, MODE_RECORD);
@@ -702,19 +757,16 @@ test_commands(void **state)
 	app_command(a, 1);			/* play: accept */
 	assert_int_equal(a->mode, MODE_PLAY);
 	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
-	/* next: back to another saved behaviour (the follower, saved). */
+	/* next: back to another saved behaviour (a copy, saved beside it:
+	   s would rename the accepted take, saved already). */
+	assert_int_equal(store_save(&fx->store, "saved", &a->sh.active, 0,
+	    err, sizeof err), 0);
 	app_key(a, 't');
-	app_key(a, 's');
-	for (int i = 0; i < 40; i++)
-		app_key(a, KEY_APP_BACKSPACE);
-	for (const char *c = "saved"; *c; c++)
-		app_key(a, *c);
-	app_key(a, KEY_APP_ENTER);
 	app_command(a, 3);
 	assert_int_equal(a->mode, MODE_PLAY);
-	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
-	app_command(a, 3);
 	assert_string_equal(a->sh.active_from, "saved");
+	app_command(a, 3);
+	assert_true(strncmp(a->sh.active_from, "rec-", 4) == 0);
 }
 
 static void
@@ -728,6 +780,11 @@ test_help_and_quit(void **state)
 	app_key(a, 'z');			/* any key closes it */
 	assert_false(a->help.on);
 	assert_false(a->quit);
+	app_key(a, 'X');
+	assert_true(a->quit);
+	/* The overlay lists X under "Any time": it quits from there too. */
+	a->quit = 0;
+	app_key(a, '?');
 	app_key(a, 'X');
 	assert_true(a->quit);
 }
@@ -1128,6 +1185,7 @@ main(void)
 		T(test_record_simultaneous_discard),
 		T(test_short_recording_refused),
 		T(test_save_as_after_recording),
+		T(test_save_renames_saved_take),
 		T(test_replay_controls),
 		T(test_takes_list),
 		T(test_takes_list_keys),

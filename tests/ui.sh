@@ -51,7 +51,7 @@ done
 # to last, with nothing to scroll; any other key closes it.
 begin help-overlay
 keys '?'
-if wait_for 'Puppet Master keys' && wait_for 'any other key closes *$' &&
+if wait_for 'Puppet Master keys' && wait_for 'any other key closes the help' &&
     wait_for '^  Any time +\? F1 help' && wait_for '  y yes  n/Esc no *$' &&
     wait_for 'Up/Down scroll  PgUp/PgDn a page'; then
 	keys z
@@ -89,7 +89,8 @@ begin takes-list-save-and-load
 keys t
 if wait_for 'TAKES' && wait_for 'rec-[0-9-]* +behaviour'; then
 	keys s
-	wait_for 'save as: ' || fail "no prompt"
+	# The accepted take is saved already: s renames it.
+	wait_for 'rename to: ' || fail "no prompt"
 	keys C-u
 	for i in 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22; do
 		keys BSpace
@@ -257,8 +258,23 @@ exec 7>&-
 
 begin lines-on-stdin-refused
 start -- --input lines
-wait_for 'EXITED 1' && wait_for "standard input is the terminal's" && ok ||
+wait_for 'EXITED 1' && wait_for "standard input is the terminal's" ||
     fail "not refused"
+start -- --input lines:keep
+wait_for 'EXITED 1' && wait_for "^puppetmaster: lines: standard input is the terminal's" &&
+    ok || fail "lines:keep not refused"
+
+# The input table says which backend reads standard input, and when:
+# lines:FIFO is lines:path=FIFO, so it leaves the terminal's alone.
+begin lines-bare-path-in-the-interface
+mkfifo "$TMP/bare-fifo"
+start -- --ascii --input "lines:$TMP/bare-fifo"
+exec 7<>"$TMP/bare-fifo"
+if wait_for 'PLAY' 5; then
+	echo "main 10 10 0" >&7
+	wait_stage '>' && ok || fail "no main from the pipe: $(glyphs)"
+else fail "refused: $(screen | grep -a puppetmaster)"; fi
+exec 7>&-
 
 begin colour-unless-no-color
 start -- 
@@ -591,6 +607,23 @@ else
 		else fail "no completion"; fi
 	fi
 fi
+
+# The first screen speaks the user's words: the engine's figures (the
+# situation's share and the coherence's, the distance k) only with
+# --verbose, and then the two shares sum to 100.
+begin engine-figures-only-verbose
+start -- --ascii
+if wait_for 'stalker \(tuned\)  PLAY .* fps' && sleep 2 &&
+    ! screen | head -n 1 | grep -Eq 'S:C| k [0-9]'; then
+	start -- --ascii --verbose
+	press Right 20
+	if wait_for 'PLAY .*S:C [0-9]+:[0-9]+  k [0-9.]+' 5; then
+		sum=$(screen | head -n 1 |
+		    sed -n 's/.*S:C \([0-9]*\):\([0-9]*\).*/\1 \2/p' |
+		    awk '{ print $1 + $2 }')
+		[ "$sum" = 100 ] && ok || fail "shares sum to $sum"
+	else fail "no figures with --verbose"; fi
+else fail "figures without --verbose: $(screen | head -n 1)"; fi
 
 # At 40x12 the overlay wraps a long hint at its words, cutting none.
 begin help-overlay-wraps-words-at-40
