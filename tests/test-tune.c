@@ -160,33 +160,79 @@ test_budget(void **state)
 	assert_true(r.score == r.base_score);
 }
 
+/* Whether pm_tune_param() names parameter name. */
+static int
+is_tuned(const char *name)
+{
+	for (size_t j = 0; pm_tune_param(j) != NULL; j++)
+		if (strcmp(pm_tune_param(j), name) == 0)
+			return 1;
+	return 0;
+}
+
+/* Whether name is one of the policy's own parameters. */
+static int
+is_policys(const char *name)
+{
+	return strncmp(name, "policy_", 7) == 0;
+}
+
+/*
+ * Tune *p on d's demonstration with trials, into *r; every parameter for
+ * which may() is 0 stays as it was.
+ */
+static void
+tune_changing_only(const struct demo *d, struct pm_params *p, int trials,
+    struct pm_tune_report *r, int (*may)(const char *))
+{
+	const struct pm_param_info *info;
+	struct pm_params start = *p;
+
+	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, p, trials, r),
+	    PM_OK);
+	for (size_t i = 0; (info = pm_param_info(i)) != NULL; i++) {
+		double a, b;
+
+		assert_int_equal(pm_params_get(p, info->name, &a), PM_OK);
+		assert_int_equal(pm_params_get(&start, info->name, &b), PM_OK);
+		if (!may(info->name))
+			assert_true(a == b);
+	}
+}
+
 /* Only the parameters pm_tune_param() names ever change. */
 static void
 test_only_tuned_change(void **state)
 {
-	const struct demo *d = *state;
-	struct pm_params p, start;
+	struct pm_params p;
 	struct pm_tune_report r;
-	const struct pm_param_info *info;
 
 	pm_params_default(&p);
 	p.still_speed = 0.7;
-	start = p;
-	assert_int_equal(pm_tune(d->main, d->reactor, NULL, N, &p, 12, &r),
-	    PM_OK);
-	for (size_t i = 0; (info = pm_param_info(i)) != NULL; i++) {
-		double a, b;
-		int tuned = 0;
-
-		for (size_t j = 0; pm_tune_param(j) != NULL; j++)
-			tuned |= strcmp(pm_tune_param(j), info->name) == 0;
-		assert_int_equal(pm_params_get(&p, info->name, &a), PM_OK);
-		assert_int_equal(pm_params_get(&start, info->name, &b), PM_OK);
-		if (!tuned)
-			assert_true(a == b);
-	}
+	tune_changing_only(*state, &p, 12, &r, is_tuned);
 	for (size_t j = 0; pm_tune_param(j) != NULL; j++)
 		assert_non_null(pm_param_find(pm_tune_param(j)));
+}
+
+/*
+ * With params.policy 1, tuning moves the policy's own parameters, which
+ * are what play (the matching's are unused there), and lowers the
+ * held-out score: this follower's demonstration asks a stronger pull to
+ * the distance its rows kept than the default.
+ */
+static void
+test_policy_tuned(void **state)
+{
+	struct pm_params p;
+	struct pm_tune_report r;
+
+	pm_params_default(&p);
+	p.policy = 1;
+	tune_changing_only(*state, &p, PM_TUNE_TRIALS, &r, is_policys);
+	print_message("policy: held-out score %.4f from the start's %.4f, "
+	    "pull %g keep %g inertia %g\n", r.score, r.base_score,
+	    p.policy_pull, p.policy_keep, p.policy_inertia);
+	assert_true(r.score < 0.99 * r.base_score);
 }
 
 /* What cannot be tuned is refused, and *p is left as it was. */
@@ -240,6 +286,7 @@ main(void)
 		cmocka_unit_test(test_look_jitter_costs),
 		cmocka_unit_test(test_budget),
 		cmocka_unit_test(test_only_tuned_change),
+		cmocka_unit_test(test_policy_tuned),
 		cmocka_unit_test(test_refuses),
 		cmocka_unit_test(test_skip),
 	};

@@ -97,6 +97,10 @@ static const struct pm_param_info params[] = {
 	    "0 matches windows (the paper); 1 plays the learnt policy's nearest state"),
 	D(policy_inertia, 0.02, 0, 0, 1,
 	    "s: half-life the policy's change of step fades in at a change of source; 0 off"),
+	D(policy_keep, 1.2, 1.2, 1, 4,
+	    "the policy's source plays on within this times the nearest's distance"),
+	D(policy_pull, 4, 4, 0, 100,
+	    "1/s: share a second of the gap to its row's distance a policy step closes"),
 };
 
 #undef D

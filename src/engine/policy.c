@@ -11,10 +11,10 @@
  * step plays the action of the training state nearest the live one
  * (features scaled by the take's spread, as Motion Fields and motion
  * matching do), or goes on with the source it played last while that
- * stays within PM_POLICY_KEEP of the nearest: one source played on keeps
- * what a single state cannot show (a bully's wait before its charge, a
- * zigzag's phase) and the demonstrator's spread of speeds, where a blend
- * of neighbours averages them away.
+ * stays within params.policy_keep of the nearest: one source played on
+ * keeps what a single state cannot show (a bully's wait before its
+ * charge, a zigzag's phase) and the demonstrator's spread of speeds,
+ * where a blend of neighbours averages them away.
  *
  * Training row i pairs the main character at i + 1 with the reactor at
  * i, so that live, the main character's pose of this step and the
@@ -48,18 +48,15 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
 /* s: the span velocities are taken over, and the past one before it. */
 #define PM_POLICY_SPAN		0.1
 
-/* A source plays on while its distance is at most this times the best. */
-#define PM_POLICY_KEEP		1.2
-
 /*
- * 1/s: a step goes towards the main character by this share a second of
- * how much farther it is than its row was, drawn in by PM_POLICY_NEAR /
- * (PM_POLICY_NEAR + distance): the row's step alone let a follower
- * drift off the distance it kept (on panel 2000's first 8 sets the sum
- * 1.42 without, 1.20 with; 8/s or no drawing in gave the avoider and
- * the afraid jerk).
+ * A source plays on while its distance is at most params.policy_keep
+ * times the best.  A step goes towards the main character by
+ * params.policy_pull a second of how much farther it is than its row
+ * was, drawn in by PM_POLICY_NEAR / (PM_POLICY_NEAR + distance): the
+ * row's step alone let a follower drift off the distance it kept (on
+ * panel 2000's first 8 sets the sum 1.42 without, 1.20 with 4/s; 8/s or
+ * no drawing in gave the avoider and the afraid jerk).
  */
-#define PM_POLICY_PULL		4.0
 #define PM_POLICY_NEAR		8.0	/* units */
 
 /*
@@ -267,13 +264,13 @@ row_distance(const float *f, const float *q, float bound)
 
 /*
  * The row to play: the one whose state is nearest q, or the row after
- * the last one played while its state stays within PM_POLICY_KEEP of
- * that nearest distance.
+ * the last one played while its state stays within keep times that
+ * nearest distance.
  */
 static long
-choose(const struct pm_policy *t, long last, const float *q)
+choose(const struct pm_policy *t, long last, const float *q, double keep)
 {
-	const float keep2 = (float)(PM_POLICY_KEEP * PM_POLICY_KEEP);
+	const float keep2 = (float)(keep * keep);
 	float best = INFINITY, dc = INFINITY;
 	long j = -1, c = last >= 0 ? last + 1 : -1;
 
@@ -347,7 +344,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	    ring_back(l, l->r, 2 * h), h, s);
 	for (int d = 0; d < F_COUNT; d++)
 		q[d] = (float)(s[d] * t->scale[d]);
-	j = choose(t, l->src, q);
+	j = choose(t, l->src, q, b->p.policy_keep);
 	*src = j;
 	if (j < 0)
 		return out;
@@ -360,7 +357,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	 */
 	a = atan2(m->y - r->y, m->x - r->x);
 	dist = hypot(m->y - r->y, m->x - r->x);
-	along = act[PM_POLICY_ALONG] + PM_POLICY_PULL / b->p.rate * (dist -
+	along = act[PM_POLICY_ALONG] + b->p.policy_pull / b->p.rate * (dist -
 	    act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR + dist);
 	dx = cos(a) * along - sin(a) * act[PM_POLICY_LEFT];
 	dy = sin(a) * along + cos(a) * act[PM_POLICY_LEFT];

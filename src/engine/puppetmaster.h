@@ -261,6 +261,15 @@ struct pm_params {
 				   the step keeps the last one's velocity
 				   and the difference fades with this
 				   half-life (inertialization); 0 = off */
+	double policy_keep;	/* the policy's source plays on while its
+				   state is within this times the nearest
+				   state's distance of the live one; 1 =
+				   the nearest every step */
+	double policy_pull;	/* 1/s: the policy's step goes towards the
+				   main character by this share a second of
+				   how much farther it is than its row was
+				   (drawn in by 8 / (8 + distance) units);
+				   0 = the row's step alone */
 };
 
 /*
@@ -634,9 +643,11 @@ void pm_cast_step(struct pm_cast *c, const struct pm_pose *main,
  * synthesis is jerkier than the demonstrator and of the look jitter
  * ratio where its look shakes more (lower is closer; 0 would
  * be the demonstrator itself).  Starting from *p, it
- * walks the parameters pm_tune_param() names, one grid step at a time,
- * keeping what lowers the score, and writes the chosen values into *p
- * (its other fields are left as they were).  At most max_trials
+ * walks the parameters pm_tune_param() names that p->policy uses (the
+ * matching's with 0, the policy's with 1), one grid step at a time,
+ * keeping what lowers the score (with policy 1, not a step that makes
+ * the held-out path more than a tenth jerkier), and writes the chosen
+ * values into *p (its other fields are left as they were).  At most max_trials
  * parameter sets are tried, the starting one included, and each costs at
  * most a fixed number of held-out steps times training rows, so a long
  * take (over about 4 minutes) holds out samples of itself: a trial

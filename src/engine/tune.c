@@ -39,33 +39,47 @@
 #define TUNE_MARGIN	0.01	/* share of the score a change must gain */
 #define TUNE_AGREE	3	/* blocks whose own score it must lower */
 #define TUNE_JERK_WEIGHT 0.25	/* weight of each log ratio, if above 0 */
+/*
+ * The most a change of the policy's parameters may raise the held-out
+ * path jerk by, over the current choice's, and still be taken: the log
+ * ratio above the demonstrator's is weighed in the score, but a choice
+ * that cuts the error and shakes the path a fifth more is no gain to a
+ * viewer.  (On the matching it would stop every gain test-tune's
+ * follower makes: those all shake the path more.)
+ */
+#define TUNE_JERK_RISE	1.1
 
 /*
- * What is tuned, in this order, and the values tried.  A name the engine
- * does not have is passed over, so the table can name parameters that
- * come and go.
+ * What is tuned, in this order, and the values tried: the matching's
+ * parameters when params.policy is 0, the policy's when it is 1 (each
+ * leaves the other's unused).  A name the engine does not have is
+ * passed over, so the table can name parameters that come and go.
  */
 #define TUNE_GRID_MAX	6
 static const struct tune_axis {
 	const char *name;
+	int policy;			/* the params.policy it is used with */
 	int count;
 	double grid[TUNE_GRID_MAX];
 } tune_axes[] = {
-	{ "smooth", 6, { 1, 2, 3, 4, 5, 8 } },
-	{ "blend_halflife", 5, { 0, 0.05, 0.1, 0.2, 0.4 } },
-	{ "min_stretch", 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
-	{ "leave_cost", 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
-	{ "look_lag", 5, { 0, 0.05, 0.1, 0.15, 0.3 } },
-	{ "near_scale", 5, { 0, 2.5, 5, 10, 20 } },
-	{ "w_present", 4, { 0, 0.5, 1, 2 } },
-	{ "detail_gain", 6, { 0, 0.1, 0.2, 0.3, 0.6, 1 } },
-	{ "balance_target", 5, { 0.2, 0.35, 0.5, 0.65, 0.8 } },
-	{ "window", 4, { 20, 30, 40, 50 } },
-	{ "w_relpos", 4, { 0.5, 1, 2, 4 } },
-	{ "w_speed", 4, { 0.25, 0.5, 1, 2 } },
-	{ "w_rellook", 4, { 0.25, 0.5, 1, 2 } },
-	{ "w_normlook", 4, { 0.25, 0.5, 1, 2 } },
-	{ "w_deltadir", 4, { 0.25, 0.5, 1, 2 } },
+	{ "smooth", 0, 6, { 1, 2, 3, 4, 5, 8 } },
+	{ "blend_halflife", 0, 5, { 0, 0.05, 0.1, 0.2, 0.4 } },
+	{ "min_stretch", 0, 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
+	{ "leave_cost", 0, 5, { 0, 0.1, 0.2, 0.4, 0.8 } },
+	{ "look_lag", 0, 5, { 0, 0.05, 0.1, 0.15, 0.3 } },
+	{ "near_scale", 0, 5, { 0, 2.5, 5, 10, 20 } },
+	{ "w_present", 0, 4, { 0, 0.5, 1, 2 } },
+	{ "detail_gain", 0, 6, { 0, 0.1, 0.2, 0.3, 0.6, 1 } },
+	{ "balance_target", 0, 5, { 0.2, 0.35, 0.5, 0.65, 0.8 } },
+	{ "window", 0, 4, { 20, 30, 40, 50 } },
+	{ "w_relpos", 0, 4, { 0.5, 1, 2, 4 } },
+	{ "w_speed", 0, 4, { 0.25, 0.5, 1, 2 } },
+	{ "w_rellook", 0, 4, { 0.25, 0.5, 1, 2 } },
+	{ "w_normlook", 0, 4, { 0.25, 0.5, 1, 2 } },
+	{ "w_deltadir", 0, 4, { 0.25, 0.5, 1, 2 } },
+	{ "policy_pull", 1, 5, { 1, 2, 4, 6, 8 } },
+	{ "policy_keep", 1, 5, { 1, 1.1, 1.2, 1.3, 1.5 } },
+	{ "policy_inertia", 1, 4, { 0, 0.01, 0.02, 0.04 } },
 };
 #define TUNE_AXES (sizeof tune_axes / sizeof tune_axes[0])
 
@@ -114,6 +128,7 @@ struct tuner {
 	double jitter_truth;		/* mean |d2 look| */
 	double jitter_fold[TUNE_FOLDS];	/* the same, block by block */
 	double best_fold[TUNE_FOLDS];	/* the best trial's, by block */
+	double best_jerk;		/* and its mean |d2 position| */
 	struct pm_tune_report *rep;
 };
 
@@ -290,7 +305,7 @@ block_synth(struct tuner *t, const struct pm_behavior *b, int f, size_t at,
  */
 static double
 trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
-    enum pm_error *err)
+    double *jerk_mean, enum pm_error *err)
 {
 	size_t at = 0, seg = t->count / TUNE_FOLDS;
 	double jerk = 0, jf[TUNE_FOLDS], jitter = 0, lf[TUNE_FOLDS];
@@ -320,6 +335,7 @@ trial(struct tuner *t, const struct pm_params *p, double fold[TUNE_FOLDS],
 		at += seg;
 	}
 	settle(t, t->synth);
+	*jerk_mean = jerk / (double)t->count;
 	for (int f = 0; f < TUNE_FOLDS; f++)
 		fold[f] = score_of(t, (size_t)f * seg, seg, jf[f] /
 		    (double)seg, t->jerk_fold[f], lf[f] / (double)seg,
@@ -428,7 +444,7 @@ walk_axis(struct tuner *t, const struct tune_axis *a, struct pm_params *cur,
 		for (; j >= 0 && j < a->count; j += dir) {
 			struct pm_params cand = *cur;
 			enum pm_error e;
-			double s, fold[TUNE_FOLDS];
+			double s, fold[TUNE_FOLDS], jerk;
 			int agree = 0;
 
 			if (t->rep->trials >= max_trials)
@@ -436,15 +452,18 @@ walk_axis(struct tuner *t, const struct tune_axis *a, struct pm_params *cur,
 			if (pm_params_set(&cand, a->name, a->grid[j]) != PM_OK ||
 			    pm_params_check(&cand) != PM_OK)
 				break;
-			s = trial(t, &cand, fold, &e);
+			s = trial(t, &cand, fold, &jerk, &e);
 			if (e != PM_OK)
 				return e;
 			for (int f = 0; f < TUNE_FOLDS; f++)
 				agree += fold[f] < t->best_fold[f];
 			if (!(s < *best * (1 - TUNE_MARGIN) &&
-			    agree >= TUNE_AGREE))
+			    agree >= TUNE_AGREE &&
+			    (a->policy == 0 ||
+			    jerk <= t->best_jerk * TUNE_JERK_RISE)))
 				break;
 			memcpy(t->best_fold, fold, sizeof fold);
+			t->best_jerk = jerk;
 			*cur = cand;
 			*best = s;
 			*moved = went = 1;
@@ -495,7 +514,7 @@ pm_tune(const struct pm_pose *main, const struct pm_pose *reactor,
 		    cur.rate;
 	e = tuner_init(&t, main, reactor, skip, n, cur.rate, rep);
 	if (e == PM_OK) {
-		best = trial(&t, &cur, t.best_fold, &e);
+		best = trial(&t, &cur, t.best_fold, &t.best_jerk, &e);
 		if (e == PM_OK && !isfinite(best))
 			e = PM_ERR_SHORT;
 	}
@@ -507,7 +526,8 @@ pm_tune(const struct pm_pose *main, const struct pm_pose *reactor,
 	while (moved && rep->trials < max_trials && e == PM_OK) {
 		moved = 0;
 		for (size_t i = 0; i < TUNE_AXES && e == PM_OK; i++)
-			if (pm_param_find(tune_axes[i].name) != NULL)
+			if (tune_axes[i].policy == cur.policy &&
+			    pm_param_find(tune_axes[i].name) != NULL)
 				e = walk_axis(&t, &tune_axes[i], &cur, &best,
 				    max_trials, &moved);
 	}
