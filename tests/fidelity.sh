@@ -40,8 +40,9 @@ awk '/^  kind .*stretch/ { t = 1; next }
 # a step nearer, standing or approached); kinds that do not keep away
 # are not checked.  Without tremor (--tremor 0) the puppeteers are
 # smooth, and the engine's path jerk, no longer over a shaky hand's,
-# is above theirs where with tremor it was below: the follower 0.97
-# with tremor, 2.06 without.
+# is above theirs where with tremor it was below: the follower 0.86
+# with tremor, 1.55 without (2.06 with params.live_pace, off since the
+# audit in docs/notes/fidelity-parameter-audit.md).
 begin fidelity-flight-keep-away
 run "$TOP_BUILDDIR/tests/fidelity" --quick --tremor 0
 awk '/^flight / { t = 1; next }
@@ -72,6 +73,14 @@ else
 	ok
 fi
 
+# On a steady hand the follower's path is not much jerkier than its
+# puppeteer's: 1.55 times here, 2.06 with params.live_pace, which was on
+# by default until docs/notes/fidelity-parameter-audit.md turned it off.
+begin fidelity-steady-follower
+j=$(jerk "$TMP/out")
+awk -v j="$j" 'BEGIN { exit !(j != "" && j < 1.8) }' && ok ||
+    fail "follower jerk $j times its puppeteer's without tremor"
+
 # The response measure measures: the puppeteer again answers the main
 # character's approach when the puppeteer does (within 60 ms, strongly
 # correlated) for the follower, the circler and the lover.
@@ -90,8 +99,8 @@ awk '/^response to the main/ { t = 1; next }
 # The engine answers an approach about when its puppeteer does
 # (params.reaction, learnt): within 60 ms for the circler and the lover,
 # as the puppeteer again does, and within 100 ms (the issue's bound on
-# lag) for the follower, which since params.live_pace goes at the pace
-# its place moves and answers 82 ms sooner here (53 without).  Placing
+# lag) for the follower, which answers 53 ms sooner here (82 with
+# params.live_pace, which goes at the pace its place moves).  Placing
 # targets on the main character as it is (reaction 0) answers the
 # follower's sooner still (more than 100 ms).
 begin fidelity-engine-answers-in-time
@@ -115,8 +124,8 @@ awk '/^response to the main/ { t = 1; next }
 
 # A stretch the coherence chose yields to the situation's choice once the
 # live situation has left it (params.drift_share): on the quick paths the
-# seven kinds sum 0.961, against 1.008 without (the follower 0.060
-# against 0.076).  Fails if the veto is gone or reversed.
+# seven kinds sum 0.989, against 1.027 without (the follower 0.080
+# against 0.105).  Fails if the veto is gone or reversed.
 begin fidelity-drift-share
 run "$TOP_BUILDDIR/tests/fidelity" --quick --set drift_share=0
 sum7() {

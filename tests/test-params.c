@@ -88,7 +88,6 @@ test_table(void **state)
 	assert_int_equal(paper.smooth, 3);
 	assert_true(def.detail_gain == 0.1 && paper.detail_gain == 1);
 	assert_true(def.drift_share == 0.67 && paper.drift_share == 0);
-	assert_true(def.live_pace == 20 && paper.live_pace == 0);
 	assert_true(def.jump_ahead == 0.1 && paper.jump_ahead == 0);
 	assert_true(def.blend_halflife == 0.1 && paper.blend_halflife == 0);
 }
