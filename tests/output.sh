@@ -143,9 +143,10 @@ else ok; fi
 # is "ok", or its exit status, or how many of its ticks were late.  An
 # output that waits is late on every tick it waits, or holds the run
 # for ever; a loaded machine (10 runs on 2 cores) made one run in three
-# late by 1 to 4 ticks with or without an output.  So a run late by a
-# few ticks (a burst of 8 at most) is run again, up to 5 times, and the
-# case asks for one run with none late.
+# late by 1 to 4 ticks with or without an output, and one under a CI
+# sanitizer build beside a benchmark was late by 1 five times in a row.
+# So a run late by 2 ticks of its 320 or fewer is on time; one late by
+# a few more (a burst of 8 at most) is run again, up to 5 times.
 on_time() {
 	tries=0
 	while :; do
@@ -154,7 +155,7 @@ on_time() {
 		    --input "script:$TMP/walk8.take" "$@" "$BEH"
 		tail -n 1 "$TMP/err"
 		r=ok
-		[ "$(late)" -ne 0 ] && r="$(late) ticks late"
+		[ "$(late)" -gt 2 ] && r="$(late) ticks late"
 		[ $rc -ne 0 ] && r="rc $rc"
 		tries=$((tries + 1))
 		[ "$r" = ok ] || [ $rc -ne 0 ] || [ "$(late)" -gt 8 ] ||
