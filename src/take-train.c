@@ -26,6 +26,9 @@ take_params(const struct take *t, unsigned flags, struct pm_params *p)
 			take_apply_params(t, p);
 	}
 	p->rate = t->rate;
+	/* The policy's walls are the take's stage's. */
+	p->stage_w = t->stage_w;
+	p->stage_h = t->stage_h;
 	p->plain_search = (flags & TAKE_TRAIN_PLAIN) != 0;
 }
 

@@ -641,6 +641,9 @@ train(enum puppeteer_kind k, const struct pm_pose *ma,
 	free(rs);
 	free(ms);
 	p.rate = engine_rate;
+	/* The puppeteers' stage, as a take's # stage: line gives it. */
+	p.stage_w = engine_units * PUP_STAGE_W;
+	p.stage_h = engine_units * PUP_STAGE_H;
 
 	if (tune_trials > 0) {
 		struct pm_tune_report rep;

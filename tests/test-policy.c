@@ -4,7 +4,8 @@
  * (params.policy 1), through the public API: an avoider taught by a
  * demonstrator who fled steps away when a main character comes at it,
  * and keeps the distance it was shown; the same input gives the same
- * output.
+ * output; the stage it sees the walls of is the training's, or a
+ * cast's own.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -25,9 +26,12 @@
 #define WALK	8.0	/* units/s: the main character coming at it */
 #define WARM_S	2.0	/* s left out, as the fidelity benchmark does */
 
-/* An avoider's demonstration, trained with params.policy as given. */
+/*
+ * An avoider's demonstration, trained with params.policy as given, on a
+ * stage of w x h (0: unknown).
+ */
 static struct pm_behavior *
-avoider(int policy, double *nearest)
+avoider_on(int policy, double w, double h, double *nearest)
 {
 	size_t n = (size_t)(TRAIN_S * RATE);
 	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
@@ -38,6 +42,8 @@ avoider(int policy, double *nearest)
 	assert_non_null(r);
 	pm_params_default(&p);
 	p.policy = policy;
+	p.stage_w = w;
+	p.stage_h = h;
 	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
 	puppeteer_react(PUP_AVOIDER, m, n, RATE, NULL, 10001, r);
 	*nearest = INFINITY;
@@ -48,6 +54,13 @@ avoider(int policy, double *nearest)
 	free(m);
 	free(r);
 	return b;
+}
+
+/* The same with no stage. */
+static struct pm_behavior *
+avoider(int policy, double *nearest)
+{
+	return avoider_on(policy, 0, 0, nearest);
 }
 
 /*
@@ -283,6 +296,87 @@ test_smooth_at_a_change_of_source(void **state)
 	free(e);
 }
 
+/*
+ * Play b along m (n rows) into r: alone (w 0), or in a cast of one on a
+ * w x h stage.
+ */
+static void
+drive(const struct pm_behavior *b, double w, double h,
+    const struct pm_pose *m, struct pm_pose *r, size_t n)
+{
+	struct pm_cast *c = NULL;
+	struct pm_synth *s = NULL;
+	struct pm_step_info info;
+	/* On the stage, off the main character's start. */
+	struct pm_pose start = { PUP_STAGE_W / 2, PUP_STAGE_H / 2, 0 };
+
+	if (w > 0) {
+		assert_int_equal(pm_cast_new(&c, 1, w, h, 0), PM_OK);
+		assert_int_equal(pm_cast_add(c, b, &start), PM_OK);
+	} else
+		assert_int_equal(pm_synth_new(&s, b, &start), PM_OK);
+	for (size_t i = 0; i < n; i++)
+		if (c != NULL)
+			pm_cast_step(c, &m[i], &r[i], &info);
+		else
+			pm_synth_step(s, &m[i], &r[i], &info);
+	pm_cast_free(c);
+	pm_synth_free(s);
+}
+
+/* Rows from the start on which r stays within the w x h stage. */
+static size_t
+rows_on_stage(const struct pm_pose *r, size_t n, double w, double h)
+{
+	size_t i = 0;
+
+	while (i < n && r[i].x > 0 && r[i].x < w && r[i].y > 0 && r[i].y < h)
+		i++;
+	return i;
+}
+
+/*
+ * The policy sees the walls of the stage it plays on: trained knowing
+ * the stage, alone it plays on the training's (as a cast of that stage
+ * does, while no wall has held it), and a cast on a larger stage plays
+ * otherwise before any wall holds it.  Trained with the stage unknown,
+ * the stage does not matter until a wall holds the reactor.
+ */
+static void
+test_walls_of_the_live_stage(void **state)
+{
+	size_t n = (size_t)(PLAY_S * RATE), on;
+	struct pm_pose *m = malloc(n * sizeof *m);
+	struct pm_pose *r[3] = { malloc(n * sizeof **r),
+	    malloc(n * sizeof **r), malloc(n * sizeof **r) };
+	struct pm_behavior *b;
+	double d;
+
+	(void)state;
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 77);
+	b = avoider_on(1, PUP_STAGE_W, PUP_STAGE_H, &d);
+	drive(b, 0, 0, m, r[0], n);
+	drive(b, PUP_STAGE_W, PUP_STAGE_H, m, r[1], n);
+	drive(b, 2 * PUP_STAGE_W, 2 * PUP_STAGE_H, m, r[2], n);
+	pm_behavior_free(b);
+	on = rows_on_stage(r[0], n, PUP_STAGE_W, PUP_STAGE_H);
+	print_message("on the stage for %zu rows\n", on);
+	assert_true(on > RATE);
+	assert_memory_equal(r[0], r[1], on * sizeof *r[0]);
+	assert_memory_not_equal(r[1], r[2], on * sizeof *r[0]);
+
+	b = avoider_on(1, 0, 0, &d);
+	drive(b, PUP_STAGE_W, PUP_STAGE_H, m, r[1], n);
+	drive(b, 2 * PUP_STAGE_W, 2 * PUP_STAGE_H, m, r[2], n);
+	pm_behavior_free(b);
+	on = rows_on_stage(r[1], n, PUP_STAGE_W, PUP_STAGE_H);
+	assert_true(on > RATE);
+	assert_memory_equal(r[1], r[2], on * sizeof *r[1]);
+	for (int k = 0; k < 3; k++)
+		free(r[k]);
+	free(m);
+}
+
 int
 main(void)
 {
@@ -291,6 +385,7 @@ main(void)
 		cmocka_unit_test(test_keeps_its_distance),
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_smooth_at_a_change_of_source),
+		cmocka_unit_test(test_walls_of_the_live_stage),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -74,6 +74,7 @@ pm_cast_add(struct pm_cast *c, const struct pm_behavior *b,
 		return PM_ERR_PARAM;
 	if ((e = pm_synth_new(&c->syn[c->n], b, start)) != PM_OK)
 		return e;
+	pm_synth_set_stage(c->syn[c->n], c->w, c->h);
 	c->beh[c->n] = b;
 	c->has_start[c->n] = start != NULL;
 	if (start != NULL)
@@ -99,6 +100,7 @@ pm_cast_restart(struct pm_cast *c)
 		/* Built before the old is freed: one that fails goes on. */
 		if (e != PM_OK)
 			return e;
+		pm_synth_set_stage(s, c->w, c->h);
 		pm_synth_free(c->syn[i]);
 		c->syn[i] = s;
 	}

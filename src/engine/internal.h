@@ -122,7 +122,7 @@ pm_pose_scaled(const struct pm_pose *p, double f)
  * spread (scale), and the action: the next step in the frame from the
  * reactor to the main character, and the looks generation may use.
  */
-#define PM_POLICY_FEATS	9
+#define PM_POLICY_FEATS	12
 enum {
 	PM_POLICY_ALONG,	/* the step towards the main, units */
 	PM_POLICY_LEFT,		/* and to its left */
@@ -150,6 +150,7 @@ struct pm_policy_live {
 	double be, bv;			/* the bearing, filtered, and its turn */
 	double ox, oy;			/* the step's offset, fading */
 	double next_ox, next_oy;	/* this step's, until committed */
+	double sw, sh;			/* the live stage, behaviour units */
 };
 
 struct pm_behavior;
@@ -169,6 +170,12 @@ struct pm_pose pm_policy_propose(struct pm_policy_live *l,
     const struct pm_pose *r, long *src);
 void pm_policy_commit(struct pm_policy_live *l, const struct pm_pose *m,
     const struct pm_pose *r, long src);
+
+/*
+ * synth.c: the stage s plays on, w x h world units from (0, 0), for the
+ * policy's walls (a cast's own; by default the training's).
+ */
+void pm_synth_set_stage(struct pm_synth *s, double w, double h);
 
 struct pm_behavior {
 	struct pm_params p;

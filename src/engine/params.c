@@ -101,6 +101,10 @@ static const struct pm_param_info params[] = {
 	    "the policy's source plays on within this times the nearest's distance"),
 	D(policy_pull, 4, 4, 0, 100,
 	    "1/s: share a second of the gap to its row's distance a policy step closes"),
+	D(stage_w, 0, 0, 0, 1e6,
+	    "world units: the training's stage width; 0 unknown: the policy sees no walls"),
+	D(stage_h, 0, 0, 0, 1e6,
+	    "world units: the training's stage height; 0 unknown"),
 };
 
 #undef D

@@ -6,7 +6,9 @@
  * The state is what sets a reaction off, seen from the reactor: its
  * distance to the main character (log-scaled), the main character's
  * velocity and facing in the frame from the reactor to it, and the
- * reactor's own velocity in that frame, now and a moment before.  The
+ * reactor's own velocity in that frame, now and a moment before, and,
+ * when the stage is known, the room it has to the stage's edge straight
+ * away from the main character and to either side.  The
  * action is the reactor's next step in that frame, and its look.  Each
  * step plays the action of the training state nearest the live one
  * (features scaled by the take's spread, as Motion Fields and motion
@@ -36,6 +38,9 @@ enum {
 	F_OWN_LEFT,
 	F_PAST_ALONG,		/* the same, a span before */
 	F_PAST_LEFT,
+	F_ROOM_AWAY,		/* log(1 + room to the edge), away from the main */
+	F_ROOM_LEFT,		/* ... to the left of the way to the main */
+	F_ROOM_RIGHT,		/* ... to its right */
 	F_COUNT
 };
 _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
@@ -44,6 +49,16 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
 #define MIN_SPREAD_LOG		0.05	/* log units */
 #define MIN_SPREAD_SPEED	0.25	/* units/s */
 #define MIN_SPREAD_FACE		0.05
+
+/*
+ * units: room to a wall beyond this is this; the walls weigh this
+ * times the distance's spread (their own spread, with most rows at the
+ * cap, left the few near a wall far from every other state).  Panel
+ * 2000: at 30 units and weight 1 over their own spread the sum 1.247
+ * -> 1.435; this, 1.244 (docs/notes/fidelity-iii-policy.md, round 4).
+ */
+#define PM_POLICY_ROOM_CAP	5.0
+#define PM_POLICY_ROOM_WEIGHT	0.3
 
 /* s: the span velocities are taken over, and the past one before it. */
 #define PM_POLICY_SPAN		0.1
@@ -123,6 +138,56 @@ state_of(const struct pm_pose *m_now, const struct pm_pose *m_then,
 	    (r_then->y - r_before->y) / h, &f[F_PAST_ALONG], &f[F_PAST_LEFT]);
 }
 
+/*
+ * How far from (x, y) along the unit (ux, uy) the edge of the w x h
+ * stage (from 0,0) is, at most PM_POLICY_ROOM_CAP; 0 off the stage.
+ */
+static double
+room_along(double x, double y, double ux, double uy, double w, double h)
+{
+	double t = PM_POLICY_ROOM_CAP;
+
+	if (x < 0 || y < 0 || x > w || y > h)
+		return 0;
+	if (ux > 1e-9)
+		t = fmin(t, (w - x) / ux);
+	else if (ux < -1e-9)
+		t = fmin(t, -x / ux);
+	if (uy > 1e-9)
+		t = fmin(t, (h - y) / uy);
+	else if (uy < -1e-9)
+		t = fmin(t, -y / uy);
+	return t;
+}
+
+/*
+ * The room features of reactor r with main m on a w x h stage into f;
+ * with the training's stage unknown (known 0), the cap, so that they
+ * never tell states apart.
+ */
+static void
+room_of(const struct pm_pose *m, const struct pm_pose *r, int known,
+    double w, double h, double f[F_COUNT])
+{
+	double a = atan2(m->y - r->y, m->x - r->x), c = cos(a), s = sin(a);
+
+	if (!known || !(w > 0 && h > 0)) {
+		f[F_ROOM_AWAY] = f[F_ROOM_LEFT] = f[F_ROOM_RIGHT] =
+		    log1p(PM_POLICY_ROOM_CAP);
+		return;
+	}
+	f[F_ROOM_AWAY] = log1p(room_along(r->x, r->y, -c, -s, w, h));
+	f[F_ROOM_LEFT] = log1p(room_along(r->x, r->y, -s, c, w, h));
+	f[F_ROOM_RIGHT] = log1p(room_along(r->x, r->y, s, -c, w, h));
+}
+
+/* Whether b was trained knowing its stage. */
+static int
+stage_known(const struct pm_behavior *b)
+{
+	return b->p.stage_w > 0 && b->p.stage_h > 0;
+}
+
 void
 pm_policy_free(struct pm_policy *t)
 {
@@ -152,11 +217,12 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 	int h = span_rows(b->p.rate);
 	size_t n = b->n, rows = 0;
 	double sum[F_COUNT] = { 0 }, sum2[F_COUNT] = { 0 };
-	const double least[F_COUNT] = { MIN_SPREAD_LOG,
+	const double least[F_ROOM_AWAY] = { MIN_SPREAD_LOG,
 	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate,
 	    MIN_SPREAD_FACE, MIN_SPREAD_FACE,
 	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate,
 	    MIN_SPREAD_SPEED / b->p.rate, MIN_SPREAD_SPEED / b->p.rate };
+	double sw = b->p.stage_w / b->units, sh = b->p.stage_h / b->units;
 
 	t->span = h;
 	t->rows = n;
@@ -179,6 +245,7 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 		state_of(&main[i + 1], &main[i + 1 - (size_t)h], &reactor[i],
 		    &reactor[i - (size_t)h], &reactor[i - (size_t)(2 * h)], h,
 		    s);
+		room_of(&main[i + 1], &reactor[i], stage_known(b), sw, sh, s);
 		for (int d = 0; d < F_COUNT; d++) {
 			f[d] = (float)s[d];
 			sum[d] += s[d];
@@ -202,14 +269,19 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 		a[PM_POLICY_OK] = 1;
 		rows++;
 	}
-	/* Each feature over its spread: a unit is a typical variation. */
-	for (int d = 0; d < F_COUNT; d++) {
+	/*
+	 * Each feature over its spread: a unit is a typical variation; the
+	 * walls' room, a log distance too, over the distance's.
+	 */
+	for (int d = 0; d < F_ROOM_AWAY; d++) {
 		double mean = rows > 0 ? sum[d] / (double)rows : 0;
 		double var = rows > 0 ? sum2[d] / (double)rows - mean * mean : 0;
 		double sd = sqrt(var > 0 ? var : 0);
 
 		t->scale[d] = (float)(1 / (sd > least[d] ? sd : least[d]));
 	}
+	for (int d = F_ROOM_AWAY; d < F_COUNT; d++)
+		t->scale[d] = (float)PM_POLICY_ROOM_WEIGHT * t->scale[F_DIST];
 	for (size_t i = 0; i < n; i++)
 		for (int d = 0; d < F_COUNT; d++)
 			t->feat[i * F_COUNT + d] *= t->scale[d];
@@ -225,6 +297,8 @@ pm_policy_live_init(struct pm_policy_live *l, const struct pm_behavior *b)
 	l->lx = l->ly = 0;
 	l->ox = l->oy = l->next_ox = l->next_oy = 0;
 	l->be = l->bv = 0;
+	l->sw = b->p.stage_w / b->units;
+	l->sh = b->p.stage_h / b->units;
 	l->m = malloc((size_t)l->cap * sizeof *l->m);
 	l->r = malloc((size_t)l->cap * sizeof *l->r);
 	return l->m == NULL || l->r == NULL ? -1 : 0;
@@ -342,6 +416,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	/* m is this step's, not in the ring yet; r is the ring's newest. */
 	state_of(m, ring_back(l, l->m, h - 1), r, ring_back(l, l->r, h),
 	    ring_back(l, l->r, 2 * h), h, s);
+	room_of(m, r, stage_known(b), l->sw, l->sh, s);
 	for (int d = 0; d < F_COUNT; d++)
 		q[d] = (float)(s[d] * t->scale[d]);
 	j = choose(t, l->src, q, b->p.policy_keep);

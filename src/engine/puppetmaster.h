@@ -270,6 +270,13 @@ struct pm_params {
 				   how much farther it is than its row was
 				   (drawn in by 8 / (8 + distance) units);
 				   0 = the row's step alone */
+	double stage_w;		/* world units: the stage the demonstration
+				   was made on, from (0, 0) to (stage_w,
+				   stage_h); the policy's state holds the
+				   room to its walls.  0 = unknown: no
+				   walls (a pm_cast's stage is the live
+				   one, else this) */
+	double stage_h;
 };
 
 /*

@@ -557,6 +557,13 @@ pm_synth_commit(struct pm_synth *s, const struct pm_pose *reactor)
 }
 
 void
+pm_synth_set_stage(struct pm_synth *s, double w, double h)
+{
+	s->pol.sw = w / s->b->units;
+	s->pol.sh = h / s->b->units;
+}
+
+void
 pm_synth_step(struct pm_synth *s, const struct pm_pose *main,
     struct pm_pose *reactor, struct pm_step_info *info)
 {
