@@ -361,7 +361,7 @@ test_walls_of_the_live_stage(void **state)
 	pm_behavior_free(b);
 	on = rows_on_stage(r[0], n, PUP_STAGE_W, PUP_STAGE_H);
 	print_message("on the stage for %zu rows\n", on);
-	assert_true(on > RATE);
+	assert_true(on > (size_t)RATE);
 	assert_memory_equal(r[0], r[1], on * sizeof *r[0]);
 	assert_memory_not_equal(r[1], r[2], on * sizeof *r[0]);
 
@@ -370,7 +370,7 @@ test_walls_of_the_live_stage(void **state)
 	drive(b, 2 * PUP_STAGE_W, 2 * PUP_STAGE_H, m, r[2], n);
 	pm_behavior_free(b);
 	on = rows_on_stage(r[1], n, PUP_STAGE_W, PUP_STAGE_H);
-	assert_true(on > RATE);
+	assert_true(on > (size_t)RATE);
 	assert_memory_equal(r[1], r[2], on * sizeof *r[1]);
 	for (int k = 0; k < 3; k++)
 		free(r[k]);
