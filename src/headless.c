@@ -279,8 +279,9 @@ headless_run(struct headless_options *opt, const struct take *beh,
 			fprintf(stderr, "puppetmaster: %s: %s\n",
 			    in[i].ops->name, in[i].bad_what);
 	}
-	fprintf(stderr, "puppetmaster: %zu rows (%.2f s), %ld bad input%s "
-	    "ignored, %ld command%s", rows, (double)rows * period,
+	fprintf(stderr, "puppetmaster: %zu row%s (%.2f s), %ld bad input%s "
+	    "ignored, %ld command%s", rows, rows == 1 ? "" : "s",
+	    (double)rows * period,
 	    bad, bad == 1 ? "" : "s", l.commands, l.commands == 1 ? "" : "s");
 	/* What the outputs' readers did not take, when there are any. */
 	drops = session_output_drops(&l.ses);
