@@ -20,6 +20,10 @@
 #include "engine/puppetmaster.h"
 #include "puppeteer.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 #define RATE	40.0
 #define TRAIN_S	60.0
 #define PLAY_S	20.0
@@ -377,6 +381,73 @@ test_walls_of_the_live_stage(void **state)
 	free(m);
 }
 
+/*
+ * The demonstration's last row has no row after it to play on, so a
+ * state nearest it takes it again step after step.  Taken again, it is
+ * still the row's step drawn to the row's distance: it was taken as a
+ * change of source, whose offset keeps the last step, so the reactor
+ * kept its last step for as long as the row (on the fidelity
+ * benchmark's evaluation set 5500 a follower walked off into a corner
+ * of the stage and stood there 20 s, 90 units from the main character).
+ * Here a follower's take ends with it backing off slowly from a main
+ * character standing, FAR away and more, the take's farthest rows;
+ * played from farther still, the reactor stands where the row's step
+ * off and its draw to the row's distance balance, a few units past it
+ * (it kept backing off at 1 unit/s, 79 units away after 20 s).
+ */
+#define LAST_S	3.0	/* s */
+#define FAR	60.0	/* units */
+#define BACK	1.0	/* units/s */
+static void
+test_last_row_taken_again(void **state)
+{
+	size_t n = (size_t)(TRAIN_S * RATE), k = (size_t)(LAST_S * RATE);
+	size_t play_n = (size_t)(PLAY_S * RATE);
+	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
+	/* The main character looking at the reactor, as in the take. */
+	struct pm_pose stand = { 30, 30, 0 }, start = { 30 + FAR + 10, 30,
+	    M_PI }, e, was = start;
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_step_info info;
+	struct pm_params p;
+	double d, speed;
+
+	(void)state;
+	assert_non_null(m);
+	assert_non_null(r);
+	pm_params_default(&p);
+	p.policy = 1;
+	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
+	puppeteer_react(PUP_FOLLOWER, m, n, RATE, NULL, 10001, r);
+	for (size_t i = n - k; i < n; i++) {
+		double at = FAR + BACK * (double)(i - (n - k)) / RATE;
+
+		m[i] = m[n - k];
+		r[i].x = m[i].x + at * cos(m[i].dir);
+		r[i].y = m[i].y + at * sin(m[i].dir);
+		r[i].dir = m[i].dir + M_PI;
+	}
+	assert_int_equal(pm_behavior_new(&b, m, r, n, &p), PM_OK);
+	assert_int_equal(pm_synth_new(&s, b, &start), PM_OK);
+	for (size_t i = 0; i < play_n; i++) {
+		if (i == play_n - (size_t)RATE)
+			was = e;
+		pm_synth_step(s, &stand, &e, &info);
+	}
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	d = hypot(e.x - stand.x, e.y - stand.y);
+	speed = hypot(e.x - was.x, e.y - was.y);
+	print_message("%.1f units from the main character after %.0f s, "
+	    "%.2f units/s (row %ld of %zu)\n", d, PLAY_S, speed,
+	    info.source, n);
+	assert_true(d > FAR && d < FAR + BACK * LAST_S + 5);
+	assert_true(speed < 0.5);
+	free(m);
+	free(r);
+}
+
 int
 main(void)
 {
@@ -386,6 +457,7 @@ main(void)
 		cmocka_unit_test(test_deterministic),
 		cmocka_unit_test(test_smooth_at_a_change_of_source),
 		cmocka_unit_test(test_walls_of_the_live_stage),
+		cmocka_unit_test(test_last_row_taken_again),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

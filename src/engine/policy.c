@@ -378,7 +378,10 @@ choose(const struct pm_policy *t, long last, const float *q, double keep)
  * then fades with half-life params.policy_inertia,
  * so the new source's motion comes in without a kick in acceleration
  * and without the lag of a blend (a blend of a tenth of a second made
- * every kind sluggish).
+ * every kind sluggish).  A row taken again at once (the take's last,
+ * with no row after it) is no change: taken for one at every step, the
+ * offset kept the last step for good, and a follower walked off the main
+ * character into a corner (panel 4000's set 5500: 0.143 -> 1.472).
  */
 static void
 inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
@@ -390,7 +393,7 @@ inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
 	l->next_ox = l->next_oy = 0;
 	if (hl <= 0 || l->count < 2)
 		return;
-	if (j != l->src + 1) {
+	if (j != l->src + 1 && j != l->src) {
 		l->next_ox = (r->x - p->x) - d_x;
 		l->next_oy = (r->y - p->y) - d_y;
 	} else {
