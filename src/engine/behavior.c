@@ -267,6 +267,28 @@ pm_behavior_stand_hold(const struct pm_behavior *b, double *longest_s)
 	return b->stand_hold;
 }
 
+/*
+ * The demonstrator's top step, top change of step between rows and
+ * farthest place from the main character: a reactor easing in from a
+ * start (pm_synth_new()) goes no faster and speeds up no faster than it
+ * ever did while it is farther off than it ever was.
+ */
+static void
+ease_limits(struct pm_behavior *b)
+{
+	const float *v = b->sit[PM_SIT_SPEED_R];
+
+	b->ease_top = b->ease_acc = b->ease_far = 0;
+	for (size_t i = 0; i < b->n; i++) {
+		if (v[i] > b->ease_top)
+			b->ease_top = v[i];
+		if (i > 0 && fabs(v[i] - v[i - 1]) > b->ease_acc)
+			b->ease_acc = fabs(v[i] - v[i - 1]);
+		b->ease_far = fmax(b->ease_far, hypot(b->react_fwd[i],
+		    b->react_left[i]));
+	}
+}
+
 enum pm_error
 pm_behavior_new(struct pm_behavior **out, const struct pm_pose *main,
     const struct pm_pose *reactor, size_t n, const struct pm_params *p)
@@ -469,6 +491,7 @@ pm_behavior_new_masked(struct pm_behavior **out, const struct pm_pose *main,
 		    scratch);
 	}
 	b->turn_step = turn_limit(b, reactor, scratch);
+	ease_limits(b);
 	b->look_mode = resolve_look(b, scratch);
 	b->stand_hold = stand_holds(b, scratch);
 	b->frame_follow = frame_follow(b);

@@ -207,6 +207,10 @@ struct pm_behavior {
 	double still_step;		/* params.still_speed per step */
 	int look_mode;			/* params.look_mode, AUTO resolved */
 	double turn_step;		/* look turn limit per step */
+	double ease_top, ease_acc;	/* the reactor's top step and top
+					   change of step between rows */
+	double ease_far;		/* its farthest from the main
+					   character: a start beyond eases in */
 	double look_ease;		/* share of the way the look turns in
 					   a step (params.look_lag), 1 = all */
 	double blend_keep;		/* share of a jump's offset kept each

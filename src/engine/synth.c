@@ -21,11 +21,7 @@ struct pm_synth {
 	int has_start;
 	struct pm_pose start;
 	int easing;			/* still easing in from the start */
-	double ease_top, ease_acc;	/* the demonstration's top step and
-					   top change of step */
 	double ease_last;		/* the last eased step's length */
-	double ease_far;		/* the demonstrator's farthest from
-					   the main character */
 	struct pm_pose main_now, reactor_now;	/* I[t], R[t] */
 	struct pm_track tm, tr;
 
@@ -79,30 +75,6 @@ pm_synth_free(struct pm_synth *s)
 	free(s);
 }
 
-/*
- * The demonstrator's top step, top change of step between rows and
- * farthest place from the main character: a reactor easing in from its
- * start goes no faster and speeds up no faster than it ever did while it
- * is farther off than it ever was.
- */
-static void
-ease_limits(struct pm_synth *s)
-{
-	const struct pm_behavior *b = s->b;
-	const float *v = b->sit[PM_SIT_SPEED_R];
-
-	s->ease_top = s->ease_acc = s->ease_far = 0;
-	for (size_t i = 0; i < b->n; i++) {
-		if (v[i] > s->ease_top)
-			s->ease_top = v[i];
-		if (i > 0 && fabs(v[i] - v[i - 1]) > s->ease_acc)
-			s->ease_acc = fabs(v[i] - v[i - 1]);
-		s->ease_far = fmax(s->ease_far, hypot(b->react_fwd[i],
-		    b->react_left[i]));
-	}
-	s->easing = s->ease_top > 0 && s->ease_acc > 0;
-}
-
 enum pm_error
 pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
     const struct pm_pose *start)
@@ -139,7 +111,7 @@ pm_synth_new(struct pm_synth **out, const struct pm_behavior *b,
 	if (start != NULL) {
 		s->has_start = 1;
 		s->start = pm_pose_scaled(start, 1 / b->units);
-		ease_limits(s);
+		s->easing = b->ease_top > 0 && b->ease_acc > 0;
 	}
 	s->patch_pos = b->p.detail_patch;	/* pick a patch at once */
 	s->last_g = -1;
@@ -163,8 +135,8 @@ ease_in(struct pm_synth *s, struct pm_pose *r, const struct pm_pose *m)
 	const struct pm_pose *now = &s->reactor_now;
 	double dx = r->x - now->x, dy = r->y - now->y;
 	double d = sqrt(dx * dx + dy * dy), turn = pm_wrap(r->dir - now->dir);
-	double cap = fmin(s->ease_top, s->ease_last + s->ease_acc);
-	int arriving = hypot(now->x - m->x, now->y - m->y) > s->ease_far;
+	double cap = fmin(s->b->ease_top, s->ease_last + s->b->ease_acc);
+	int arriving = hypot(now->x - m->x, now->y - m->y) > s->b->ease_far;
 
 	if (!arriving && d <= cap && fabs(turn) <= s->b->turn_step) {
 		s->easing = 0;
