@@ -1301,6 +1301,9 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		m[n++] = KEYS_REPLAY;
 		break;
 	case MODE_TAKES:
+		/* First, so the hint names what s does now. */
+		m[n++] = active_is_saved(a) ? KEYS_TAKES_SAVED :
+		    KEYS_TAKES_UNSAVED;
 		m[n++] = KEYS_TAKES;
 		break;
 	}

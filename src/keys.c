@@ -62,7 +62,8 @@ const struct key_binding keys_table[] = {
 	K(RECORD, ' ', record_space, "Space", "start/stop"),
 	K(RECORD_READY, KEY_APP_TAB, record_kind, "Tab",
 	    "sequential/simultaneous"),
-	K(PATH_DONE, 'x', record_discard_path, "x", "discard the path"),
+	/* "discard path", not "the path": the help's Record line holds it. */
+	K(PATH_DONE, 'x', record_discard_path, "x", "discard path"),
 
 	K(REVIEW, KEY_APP_ENTER, review_accept, "Enter", "accept and play"),
 	K(REVIEW, 'r', review_retry, "r", "retry"),
@@ -81,9 +82,11 @@ const struct key_binding keys_table[] = {
 	K(REPLAY, KEY_APP_HOME, replay_to_start, "Home/End", "either end"),
 	ALSO(REPLAY, KEY_APP_END, replay_to_end),
 
+	/* s saves the active behaviour, or renames the file it has. */
+	K(TAKES_UNSAVED, 's', takes_save_active, "s", "save active"),
+	K(TAKES_SAVED, 's', takes_save_active, "s", "rename active"),
 	K(TAKES, KEY_APP_ENTER, takes_use, "Enter", "use"),
 	K(TAKES, 'v', takes_replay, "v", "replay"),
-	K(TAKES, 's', takes_save_active, "s", "save active"),
 	K(TAKES, 'n', takes_rename, "n", "rename"),
 	K(TAKES, 'x', takes_delete, "x/Delete", "delete"),
 	ALSO(TAKES, KEY_APP_DELETE, takes_delete),
@@ -142,6 +145,8 @@ static const struct {
 	[KEYS_PATH_DONE] = { "Record", "RECORD" },
 	[KEYS_REVIEW] = { "Review", "RECORD" },
 	[KEYS_REPLAY] = { "Replay", "REPLAY" },
+	[KEYS_TAKES_UNSAVED] = { "Takes", "TAKES" },
+	[KEYS_TAKES_SAVED] = { "Takes", "TAKES" },
 	[KEYS_TAKES] = { "Takes", "TAKES" },
 	[KEYS_PROMPT] = { "Prompts", "Prompts" },
 	[KEYS_CONFIRM] = { "Prompts", "Prompts" },

@@ -38,6 +38,10 @@ enum key_mode {
 				   reactor's pass not started */
 	KEYS_REVIEW,		/* a recording is done */
 	KEYS_REPLAY,
+	KEYS_TAKES_UNSAVED,	/* the takes list, the active behaviour
+				   not a saved take of the user's */
+	KEYS_TAKES_SAVED,	/* the takes list, the active behaviour
+				   saved already */
 	KEYS_TAKES,
 	KEYS_PROMPT,		/* typing a name or a path */
 	KEYS_CONFIRM,		/* answering yes or no */

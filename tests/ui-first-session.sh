@@ -50,12 +50,18 @@ if wait_for '^ rec-[0-9-]+  PLAY'; then
 	    ok || fail "message: $(message)"
 else fail "not playing the recording"; fi
 
+# The takes list's hint says what s does: the accepted take is saved
+# already, so s renames it (its hint no longer "save active").
+begin takes-hint-says-s-renames
+keys t
+wait_for 'TAKES' || fail "no takes list"
+wait_for '^s rename active  Enter use  v replay  n rename' 3 && ok ||
+    fail "hint: $(screen | sed -n 23p)"
+
 # s on the accepted take, saved already, renames its one file: never
 # onto another take, and no second copy beside it.
 begin save-renames-the-saved-take
 rec=$(ls "$TAKES" | grep '^rec-.*\.take$')
-keys t
-wait_for 'TAKES' || fail "no takes list"
 keys s
 if wait_for 'save as: |rename to: ' 3; then
 	keys -l other
@@ -77,9 +83,16 @@ else fail "no prompt: $(message)"; fi
 
 # The overlay says once that any other key closes it, and X, which it
 # lists under "Any time" as quit, quits from it.
-begin help-closes-said-once
+# On a bundled behaviour, not saved as a take of the user's, s saves.
+begin takes-hint-says-s-saves
 start -- --ascii
 wait_for 'PLAY' || fail start
+keys t
+wait_for 'TAKES' || fail "no takes list"
+wait_for '^s save active  Enter use  v replay  n rename' 3 && ok ||
+    fail "hint: $(screen | sed -n 23p)"
+
+begin help-closes-said-once
 keys '?'
 if wait_for 'Puppet Master keys'; then
 	n=$(screen | sed -n 2,21p | grep -c 'any other key closes')

@@ -531,7 +531,7 @@ wait_for 'recording the path' || fail "not recording"
 press Up 20
 keys Space
 if wait_for 'path done, ready for the reactor' &&
-    wait_for 'x discard the path'; then
+    wait_for 'x discard path'; then
 	ls "$TAKES" | grep -q -- '-path\.take$' || fail "no path file"
 	keys x
 	wait_for 'discarded the path rec-[0-9-]*-path' &&
