@@ -333,8 +333,14 @@ endif
 
 # A full disk for one file, preloaded by nothing-lost.sh.
 check_LTLIBRARIES = tests/enospc-shim.la
-tests_enospc_shim_la_SOURCES = tests/enospc-shim.c
+tests_enospc_shim_la_SOURCES = tests/enospc-shim.c tests/shim.h
 tests_enospc_shim_la_LDFLAGS = -module -avoid-version -shared \
+	-rpath $(abs_builddir)/tests
+
+# An input that fails to read, preloaded by read-errors*.sh.
+check_LTLIBRARIES += tests/eio-shim.la
+tests_eio_shim_la_SOURCES = tests/eio-shim.c tests/shim.h
+tests_eio_shim_la_LDFLAGS = -module -avoid-version -shared \
 	-rpath $(abs_builddir)/tests
 
 # The scripted puppeteer that writes demonstration takes (tests and data/).

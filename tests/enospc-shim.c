@@ -15,11 +15,10 @@
 
 #include <dlfcn.h>
 #include <errno.h>
-#include <limits.h>
-#include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
 #include <unistd.h>
+
+#include "shim.h"
 
 ssize_t write(int, const void *, size_t);
 ssize_t writev(int, const struct iovec *, int);
@@ -31,23 +30,16 @@ static int
 is_full_file(int fd)
 {
 	const char *want = getenv("ENOSPC_NAME");
-	char link[64], name[PATH_MAX];
-	ssize_t n;
 
 	if (want == NULL || *want == '\0' || getenv("ENOSPC_BYTES") == NULL)
 		return 0;
-	snprintf(link, sizeof link, "/proc/self/fd/%d", fd);
-	if ((n = readlink(link, name, sizeof name - 1)) < 0)
-		return 0;
-	name[n] = '\0';
-	return strstr(name, want) != NULL;
+	return shim_fd_named(fd, want);
 }
 
 ssize_t
 write(int fd, const void *buf, size_t n)
 {
 	static ssize_t (*real)(int, const void *, size_t);
-	unsigned long long max;
 	ssize_t w;
 
 	if (real == NULL)
@@ -55,13 +47,10 @@ write(int fd, const void *buf, size_t n)
 		    "write");
 	if (n == 0 || !is_full_file(fd))
 		return real(fd, buf, n);
-	max = strtoull(getenv("ENOSPC_BYTES"), NULL, 10);
-	if (used >= max) {
+	if ((n = shim_allowed("ENOSPC_BYTES", used, n)) == 0) {
 		errno = ENOSPC;
 		return -1;
 	}
-	if (n > max - used)
-		n = (size_t)(max - used);
 	if ((w = real(fd, buf, n)) > 0)
 		used += (unsigned long long)w;
 	return w;
