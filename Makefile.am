@@ -185,6 +185,8 @@ SHELL_TESTS = \
 	tests/widths.sh \
 	tests/nothing-lost.sh \
 	tests/nothing-lost-ui.sh \
+	tests/read-errors.sh \
+	tests/read-errors-ui.sh \
 	tests/ui-first-session.sh \
 	tests/bad-takes.sh \
 	tests/output-paths.sh \

@@ -1408,9 +1408,12 @@ app_command(struct app *a, int command)
 }
 
 void
-app_input_ended(struct app *a, const char *name)
+app_input_ended(struct app *a, const char *name, const char *failed)
 {
-	app_say(a, "input %s ended", name);
+	if (failed[0] != '\0')
+		app_say(a, "input %s: %s", name, failed);
+	else
+		app_say(a, "input %s ended", name);
 }
 
 void

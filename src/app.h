@@ -191,8 +191,9 @@ int app_hidden(const struct app *a, int reactor);
 /* A command from a device or script: an enum input_command. */
 void app_command(struct app *a, int command);
 
-/* An input other than the terminal ended. */
-void app_input_ended(struct app *a, const char *name);
+/* An input other than the terminal ended, or failed: why (input.h's
+   failed), "" if it just ended. */
+void app_input_ended(struct app *a, const char *name, const char *failed);
 
 /* Re-read the takes list from the store. */
 void app_refresh_takes(struct app *a);

@@ -198,7 +198,7 @@ headless_run(struct headless_options *opt, const struct take *beh,
 	double period, next;
 	long ticks = 0, bad = 0, late = 0, drops;
 	size_t rows = 0;
-	int nin, nout = 0, rc = 1, scripts, closed = 0;
+	int nin, nout = 0, rc = 1, scripts, closed = 0, failed = 0;
 
 	session_init(&l.ses, nbeh > 0 ? beh[0].rate : TAKE_RATE,
 	    nbeh > 0 ? beh[0].stage_w : TAKE_STAGE_W,
@@ -276,8 +276,12 @@ headless_run(struct headless_options *opt, const struct take *beh,
 		bad += in[i].bad;
 		/* The first bad input of each, said where it was. */
 		if (in[i].bad_what[0] != '\0')
-			fprintf(stderr, "puppetmaster: %s: %s\n",
-			    in[i].ops->name, in[i].bad_what);
+			cmd_error("%s: %s", in[i].ops->name, in[i].bad_what);
+		/* An input that failed: the run did not end as asked. */
+		if (in[i].failed[0] != '\0') {
+			cmd_error("%s: %s", in[i].ops->name, in[i].failed);
+			failed = 1;
+		}
 	}
 	fprintf(stderr, "puppetmaster: %zu row%s (%.2f s), %ld bad input%s "
 	    "ignored, %ld command%s", rows, rows == 1 ? "" : "s",
@@ -305,7 +309,7 @@ headless_run(struct headless_options *opt, const struct take *beh,
 		    opt->record);
 	else if (closed != 0 && !l.failed)
 		cmd_error("%s", err);	/* a failure already said is not again */
-	rc = closed != 0 || l.failed ? 1 : 0;
+	rc = closed != 0 || l.failed || failed ? 1 : 0;
 out:
 	loop_close(in, nin);
 	session_outputs(&l.ses, NULL, 0);

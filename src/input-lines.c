@@ -52,13 +52,20 @@ struct lines {
 	int more;		/* the last read stopped at its limit */
 };
 
+/* What the input reads, as its messages name it. */
+static const char *
+lines_name(const struct lines *l)
+{
+	return l->path[0] != '\0' ? l->path : "stdin";
+}
+
 /* A line dropped as bad: counted, and the first said with where it is. */
 static void
 bad_line(struct input *in, const struct lines *l, const char *why)
 {
 	if (in->bad++ == 0)
 		snprintf(in->bad_what, sizeof in->bad_what, "%.160s:%ld: %s",
-		    l->path[0] != '\0' ? l->path : "stdin", l->line, why);
+		    lines_name(l), l->line, why);
 }
 
 /*
@@ -291,8 +298,11 @@ lines_read(struct input *in, struct input_event *ev, int max)
 		} else if (errno == EAGAIN) {
 			break;		/* nothing more for now */
 		} else {
-			/* Unreadable after all: said, and ended. */
-			bad_line(in, l, strerror(errno));
+			/* Unreadable after all: a failure, not an end; a
+			   line begun is not whole, so it goes. */
+			snprintf(in->failed, sizeof in->failed, "%.160s:%ld: "
+			    "read error: %s", lines_name(l), l->line,
+			    strerror(errno));
 			l->ended = 1;
 			ev[n++] = (struct input_event){ .type = INPUT_END };
 		}

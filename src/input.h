@@ -68,7 +68,8 @@ struct input_ops {
 	/*
 	 * Read up to max pending events without blocking; the count.  What
 	 * cannot be understood (a bad packet, a garbage line) is dropped
-	 * and counted in in->bad, never fatal.
+	 * and counted in in->bad, never fatal.  An input that cannot go on
+	 * (a read error) says why in in->failed and ends (INPUT_END).
 	 */
 	int (*read)(struct input *in, struct input_event *ev, int max);
 	/* Close and free what open made.  May be NULL. */
@@ -98,6 +99,12 @@ struct input {
 	double rate;		/* the tick, Hz */
 	long bad;		/* inputs dropped as malformed */
 	char bad_what[256];	/* the first of them said, or "" */
+	/*
+	 * Why the input failed ("stdin:4: read error: ..."), or "": its
+	 * INPUT_END then is no end of its own but an error, which the
+	 * front end says and a headless run ends non-zero on.
+	 */
+	char failed[256];
 };
 
 /* The backends built in, NULL-terminated. */

@@ -89,7 +89,7 @@ handle(void *ctx, struct input *in, const struct input_event *ev)
 		app_command(a, (int)ev->command);
 		break;
 	case INPUT_END:
-		app_input_ended(a, in->ops->name);
+		app_input_ended(a, in->ops->name, in->failed);
 		break;
 	}
 }
