@@ -167,10 +167,12 @@ open_outputs(struct app *a, const struct headless_options *live,
 	for (int i = 0; i < live->noutputs; i++) {
 		const char *spec = live->outputs[i];
 
-		if (strcmp(spec, "lines") == 0 || strcmp(spec, "lines:") == 0) {
-			cmd_error("--output lines: standard output is the "
-			    "terminal's; give lines:path=FIFO, or use "
-			    "--headless");
+		if (output_spec_writes_stdout(spec)) {
+			int len = (int)strcspn(spec, ":");
+
+			cmd_error("--output %.*s: standard output is the "
+			    "terminal's; give %.*s:path=FIFO, or use "
+			    "--headless", len, spec, len, spec);
 			outputs_close(out, i);
 			return -1;
 		}

@@ -93,14 +93,11 @@ lines_readable(int fd, const char *name, char *err, size_t errlen)
 
 static const char *const lines_known[] = { "path", "keep", NULL };
 
-/* Without a path it reads standard input (options in error: open says). */
+/* Without a path it reads standard input. */
 static int
 lines_reads_stdin(const char *options)
 {
-	char path[4096], err[256];
-
-	return input_options_main(options, lines_known, "path", path,
-	    sizeof path, err, sizeof err) == 0;
+	return input_options_main_absent(options, lines_known, "path");
 }
 
 static int

@@ -134,6 +134,16 @@ input_options_main(const char *options, const char *const *known,
 }
 
 int
+input_options_main_absent(const char *options, const char *const *known,
+    const char *key)
+{
+	char buf[4096], err[256];
+
+	return input_options_main(options, known, key, buf, sizeof buf, err,
+	    sizeof err) == 0;
+}
+
+int
 input_option_string(const char *options, const char *key, const char *def,
     char *buf, size_t len, char *err, size_t errlen)
 {

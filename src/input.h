@@ -168,6 +168,14 @@ int input_options_main(const char *options, const char *const *known,
     const char *key, char *buf, size_t len, char *err, size_t errlen);
 
 /*
+ * Whether options are good ones that give the main option key no value:
+ * a backend given none uses standard input or output (options in error
+ * are not: opening says what is wrong).
+ */
+int input_options_main_absent(const char *options, const char *const *known,
+    const char *key);
+
+/*
  * Typed options, with one wording for every backend.  Each leaves its
  * default when the key is absent; 0, or -1 with "KEY: ..." in err.
  * input_option_string(): the value into buf ("KEY: value too long").

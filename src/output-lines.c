@@ -41,18 +41,26 @@ struct lines_out {
 	int fd, own;
 };
 
+static const char *const lines_known[] = { "path", NULL };
+
+/* Without a path it writes standard output. */
+static int
+lines_writes_stdout(const char *options)
+{
+	return input_options_main_absent(options, lines_known, "path");
+}
+
 static int
 lines_open(struct output *out, const char *options, char *err,
     size_t errlen)
 {
-	static const char *const known[] = { "path", NULL };
 	char path[4096];
 	struct lines_out *l;
 	struct stat st;
 	int found;
 
 	/* lines:FIFO is lines:path=FIFO. */
-	if ((found = input_options_main(options, known, "path", path,
+	if ((found = input_options_main(options, lines_known, "path", path,
 	    sizeof path, err, errlen)) < 0)
 		return -1;
 	if ((l = calloc(1, sizeof *l)) == NULL) {
@@ -160,4 +168,5 @@ const struct output_ops output_lines_ops = {
 	.open = lines_open,
 	.write = lines_write,
 	.close = lines_close,
+	.writes_stdout = lines_writes_stdout,
 };

@@ -58,6 +58,19 @@ output_open_spec(struct output *out, const char *spec, double stage_w,
 	return 0;
 }
 
+int
+output_spec_writes_stdout(const char *spec)
+{
+	const struct output_ops *ops;
+	const char *options;
+	char name[32], err[256];
+
+	if ((options = input_spec_split(spec, "output", name, sizeof name, err,
+	    sizeof err)) == NULL || (ops = output_find(name)) == NULL)
+		return 0;
+	return ops->writes_stdout != NULL && ops->writes_stdout(options);
+}
+
 void
 outputs_close(struct output *out, int n)
 {

@@ -54,6 +54,12 @@ struct output_ops {
 	int (*write)(struct output *out, const struct output_frame *f);
 	/* Close and free what open made.  May be NULL. */
 	void (*close)(struct output *out);
+	/*
+	 * Whether, opened with options, it writes standard output: the
+	 * terminal interface draws there and refuses such an output.
+	 * NULL: it never does.
+	 */
+	int (*writes_stdout)(const char *options);
 };
 
 struct output {
@@ -80,6 +86,13 @@ const struct output_ops *output_find(const char *name);
  */
 int output_open_spec(struct output *out, const char *spec, double stage_w,
     double stage_h, double rate, char *err, size_t errlen);
+
+/*
+ * Whether the output a spec names writes standard output, as the
+ * terminal interface must know before it opens it (0 for a spec that
+ * names none: its opening says what is wrong).
+ */
+int output_spec_writes_stdout(const char *spec);
 
 /* Close the n outputs. */
 void outputs_close(struct output *out, int n);

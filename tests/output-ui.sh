@@ -12,12 +12,17 @@ reader=
 trap 'for p in $reader; do kill "$p" 2>/dev/null; done;
     T kill-server 2>/dev/null; rm -rf "$TMP"' EXIT
 
-begin output-ui-stdout-refused
-run env TERM=xterm "$PM" --takes-dir "$TMP/takes" --output lines
-if [ $rc -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
-    ! grep -q 'output lines: standard output is the terminal' "$TMP/err"; then
-	fail "rc $rc: $(cat "$TMP/err")"
-else ok; fi
+# Every spelling that leaves out the path writes standard output (the
+# output says so, not its name spelt one way): "lines:," too.
+for spec in lines lines: lines:,; do
+	begin "output-ui-stdout-refused-$spec"
+	run env TERM=xterm "$PM" --takes-dir "$TMP/takes" --output "$spec"
+	if [ $rc -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+	    ! grep -qx "puppetmaster: --output lines: standard output is the terminal's; give lines:path=FIFO, or use --headless" \
+	    "$TMP/err"; then
+		fail "rc $rc: $(cat "$TMP/err")"
+	else ok; fi
+done
 
 # A reader that reads a while, then goes: the poses came as lines while
 # it read; then one message, and the interface plays on.
