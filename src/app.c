@@ -1301,6 +1301,9 @@ app_key_modes(const struct app *a, enum key_mode *m)
 		m[n++] = KEYS_REPLAY;
 		break;
 	case MODE_TAKES:
+		/* First, so the hint names what s does now. */
+		m[n++] = active_is_saved(a) ? KEYS_TAKES_SAVED :
+		    KEYS_TAKES_UNSAVED;
 		m[n++] = KEYS_TAKES;
 		break;
 	}
@@ -1405,9 +1408,12 @@ app_command(struct app *a, int command)
 }
 
 void
-app_input_ended(struct app *a, const char *name)
+app_input_ended(struct app *a, const char *name, const char *failed)
 {
-	app_say(a, "input %s ended", name);
+	if (failed[0] != '\0')
+		app_say(a, "input %s: %s", name, failed);
+	else
+		app_say(a, "input %s ended", name);
 }
 
 void

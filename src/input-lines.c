@@ -52,13 +52,20 @@ struct lines {
 	int more;		/* the last read stopped at its limit */
 };
 
+/* What the input reads, as its messages name it. */
+static const char *
+lines_name(const struct lines *l)
+{
+	return l->path[0] != '\0' ? l->path : "stdin";
+}
+
 /* A line dropped as bad: counted, and the first said with where it is. */
 static void
 bad_line(struct input *in, const struct lines *l, const char *why)
 {
 	if (in->bad++ == 0)
 		snprintf(in->bad_what, sizeof in->bad_what, "%.160s:%ld: %s",
-		    l->path[0] != '\0' ? l->path : "stdin", l->line, why);
+		    lines_name(l), l->line, why);
 }
 
 /*
@@ -86,14 +93,11 @@ lines_readable(int fd, const char *name, char *err, size_t errlen)
 
 static const char *const lines_known[] = { "path", "keep", NULL };
 
-/* Without a path it reads standard input (options in error: open says). */
+/* Without a path it reads standard input. */
 static int
 lines_reads_stdin(const char *options)
 {
-	char path[4096], err[256];
-
-	return input_options_main(options, lines_known, "path", path,
-	    sizeof path, err, sizeof err) == 0;
+	return input_options_main_absent(options, lines_known, "path");
 }
 
 static int
@@ -291,8 +295,11 @@ lines_read(struct input *in, struct input_event *ev, int max)
 		} else if (errno == EAGAIN) {
 			break;		/* nothing more for now */
 		} else {
-			/* Unreadable after all: said, and ended. */
-			bad_line(in, l, strerror(errno));
+			/* Unreadable after all: a failure, not an end; a
+			   line begun is not whole, so it goes. */
+			snprintf(in->failed, sizeof in->failed, "%.160s:%ld: "
+			    "read error: %s", lines_name(l), l->line,
+			    strerror(errno));
 			l->ended = 1;
 			ev[n++] = (struct input_event){ .type = INPUT_END };
 		}
