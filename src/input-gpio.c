@@ -111,6 +111,7 @@ struct gpio {
 	struct gpiod_edge_event_buffer *buf;
 #endif
 	char chip_name[64];
+	char chip_path[80];	/* as opened, for what the read says */
 	int chip_given;		/* chip= was given */
 	int epfd, timerfd;
 	int timer_armed;
@@ -524,6 +525,20 @@ fail:
 
 static int hw_value(struct gpio *g, const struct line *l);
 
+/*
+ * Whether a line descriptor's events say its chip is gone: the kernel
+ * hangs up a request whose chip was removed (errno ENODEV, as its read
+ * would fail).
+ */
+static int
+hung_up(uint32_t events)
+{
+	if ((events & (EPOLLERR | EPOLLHUP)) == 0)
+		return 0;
+	errno = ENODEV;
+	return 1;
+}
+
 /* A line's level as it is requested, or a message naming it. */
 static int
 hw_first_value(struct gpio *g, struct line *l, char *err, size_t errlen)
@@ -698,7 +713,10 @@ out:
 	return rv;
 }
 
-/* Pending edges, oldest first, up to max; -1 if the device failed. */
+/*
+ * Pending edges, oldest first, up to max; -1 (errno) if the device
+ * failed.
+ */
 static int
 hw_read(struct gpio *g, struct edge *out, int max)
 {
@@ -708,7 +726,7 @@ hw_read(struct gpio *g, struct edge *out, int max)
 	n = epoll_wait(g->epfd, ev, 2, 0);
 	for (int i = 0; i < n; i++)
 		if (ev[i].data.u32 == TAG_REQUEST) {
-			if (ev[i].events & (EPOLLERR | EPOLLHUP))
+			if (hung_up(ev[i].events))
 				return -1;
 			ready = 1;
 		}
@@ -835,8 +853,8 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 }
 
 /*
- * Pending edges, oldest first, up to max; -1 if the device failed.  Each
- * line has its own descriptor: take one edge from each ready line a
+ * Pending edges, oldest first, up to max; -1 (errno) if the device
+ * failed.  Each line has its own descriptor: take one edge from each ready line a
  * round, never more than is ready (a read would block), then put the
  * lines' edges in time order.
  */
@@ -856,7 +874,7 @@ hw_read(struct gpio *g, struct edge *out, int max)
 
 			if (tag >= (uint32_t)g->nlines)
 				continue;	/* a timer's */
-			if ((ev[i].events & (EPOLLERR | EPOLLHUP)) ||
+			if (hung_up(ev[i].events) ||
 			    gpiod_line_event_read(g->lines[tag].line,
 			    &le) != 0)
 				return -1;
@@ -1113,6 +1131,8 @@ find_chip(struct gpio *g, const char *label, const char *line)
 			g->chip = c;
 			snprintf(g->chip_name, sizeof g->chip_name,
 			    "gpiochip%d", k);
+			snprintf(g->chip_path, sizeof g->chip_path, "%s",
+			    path);
 			return 0;
 		}
 		gpiod_chip_close(c);
@@ -1150,7 +1170,8 @@ static int
 open_chip(struct gpio *g, char *err, size_t errlen)
 {
 	const struct line *named = first_named(g);
-	char path[sizeof g->chip_name + 16];
+	char *path = g->chip_path;
+	size_t len = sizeof g->chip_path;
 	unsigned k;
 	int e;
 
@@ -1162,11 +1183,11 @@ open_chip(struct gpio *g, char *err, size_t errlen)
 		return -1;
 	}
 	if (strchr(g->chip_name, '/') != NULL)
-		snprintf(path, sizeof path, "%s", g->chip_name);
+		snprintf(path, len, "%s", g->chip_name);
 	else if (is_offset(g->chip_name, &k))
-		snprintf(path, sizeof path, "/dev/gpiochip%u", k);
+		snprintf(path, len, "/dev/gpiochip%u", k);
 	else
-		snprintf(path, sizeof path, "/dev/%s", g->chip_name);
+		snprintf(path, len, "/dev/%s", g->chip_name);
 	if ((g->chip = gpiod_chip_open(path)) != NULL)
 		return 0;
 	e = errno;
@@ -1306,6 +1327,9 @@ gpio_read(struct input *in, struct input_event *ev, int max)
 		room = EDGE_BATCH;
 	if (room > 0) {
 		if ((k = hw_read(g, edges, room)) < 0) {
+			/* Said once; the events end with it. */
+			snprintf(in->failed, sizeof in->failed, "%s: read "
+			    "error: %s", g->chip_path, strerror(errno));
 			g->dead = 1;
 			timer_set(in, g, 0);
 			epoll_ctl(g->epfd, EPOLL_CTL_DEL, g->timerfd, NULL);

@@ -76,6 +76,7 @@ static struct {
 	/* 2.x: the kernel's debounce, per line. */
 	uint64_t last_edge_ns[NLINES];
 	int edge_seen[NLINES];
+	int read_errno;			/* reading edges fails so, or 0 */
 } fake;
 
 static void
@@ -128,6 +129,25 @@ edge(unsigned offset, int level, uint64_t t_us)
 	fake_poke(fake.req_pipe[1]);
 #else
 	fake_poke(fake.pipe[offset][1]);
+#endif
+}
+
+/*
+ * The chip is removed: the kernel hangs up the line descriptors (each
+ * line's in 1.6, the request's in 2.x).
+ */
+static void
+fake_hang_up(void)
+{
+#ifdef HAVE_LIBGPIOD_V2
+	close(fake.req_pipe[1]);
+	fake.req_pipe[1] = -1;
+#else
+	for (int i = 0; i < NLINES; i++)
+		if (fake.requested[i]) {
+			close(fake.pipe[i][1]);
+			fake.pipe[i][1] = -1;
+		}
 #endif
 }
 
@@ -520,6 +540,10 @@ __wrap_gpiod_line_request_read_edge_events(struct gpiod_line_request *r,
     struct gpiod_edge_event_buffer *b, size_t max)
 {
 	(void)r;
+	if (fake.read_errno != 0) {
+		errno = fake.read_errno;
+		return -1;
+	}
 	/* Reading with nothing queued would block: the backend must not. */
 	assert_true(fake.nq > 0);
 	if (max > b->capacity)
@@ -699,6 +723,10 @@ __wrap_gpiod_line_event_read(struct gpiod_line *line,
 {
 	struct fake_edge e = { 0, 0, 0 };
 
+	if (fake.read_errno != 0) {
+		errno = fake.read_errno;
+		return -1;
+	}
 	/* Reading with nothing queued would block: the backend must not. */
 	assert_true(fake_pop((int)line->offset, &e));
 	fake_drain(fake.pipe[line->offset][0]);
@@ -1364,6 +1392,57 @@ test_bad_options(void **state)
 	open_fails("scale=2", "no lines", NULL);
 }
 
+/*
+ * After a read of the chip failed: the input ended, said why once, naming
+ * the chip and the error, and is quiet from then on.
+ */
+static void
+ended_failed(const char *why)
+{
+	struct input_event ev[8];
+	struct pollfd pfd;
+	int n;
+
+	pfd.fd = in.ops->fd(&in);
+	pfd.events = POLLIN;
+	n = read_events(ev, 8);
+	assert_int_equal(n, 1);
+	assert_int_equal(ev[0].type, INPUT_END);
+	assert_string_equal(in.failed, why);
+	assert_int_equal(in.bad, 0);
+	assert_int_equal(poll(&pfd, 1, 100), 0);
+	assert_int_equal(read_events(ev, 8), 0);
+}
+
+/*
+ * The chip goes away part-way (unplugged, its driver unbound): a failure,
+ * not an end, so a headless run exits 1; the edges before it counted.
+ */
+static void
+test_chip_gone(void **state)
+{
+	struct input_event ev[8];
+	struct pm_pose p = { 0, 0, 0 };
+
+	(void)state;
+	/* Its read fails. */
+	open_ok(ENCODERS ",record=BTN_REC");
+	turn(MX_A, MX_B, 2, 2000000);
+	assert_true(last_pose(ev, read_events(ev, 8), INPUT_MAIN, &p));
+	assert_true(fabs(p.x - (STAGE_W / 2 + 1)) < 1e-9);
+	fake.read_errno = ENODEV;
+	edge(B_REC, 1, 2100000);
+	ended_failed("/dev/gpiochip0: read error: No such device");
+	close_it();
+	/* Its descriptors hang up; the chip as found by a line's name. */
+	fake.read_errno = 0;
+	fake.path = "/dev/gpiochip2";
+	open_ok("main-x=MX_A/MX_B,record=BTN_REC");
+	fake_hang_up();
+	ended_failed("/dev/gpiochip2: read error: No such device");
+	close_it();
+}
+
 /* A config file in a temporary directory; its path into path. */
 static void
 write_config(char *path, size_t len, const char *text)
@@ -1472,6 +1551,8 @@ main(void)
 		cmocka_unit_test_setup_teardown(test_bad_options, setup,
 		    teardown),
 		cmocka_unit_test_setup_teardown(test_config_file, setup,
+		    teardown),
+		cmocka_unit_test_setup_teardown(test_chip_gone, setup,
 		    teardown),
 	};
 
