@@ -96,6 +96,25 @@ ui_more_help(FILE *f)
 }
 
 /*
+ * An --input or --output spec (what names which) with an option given
+ * empty, path= above all: said on one line naming it, before anything is
+ * opened (the file "" would be tried, or a whole run trained first).
+ */
+static int
+spec_empty(const char *what, const char *spec)
+{
+	char name[64], key[64], err[256];
+	const char *options;
+
+	if ((options = input_spec_split(spec, what, name, sizeof name, err,
+	    sizeof err)) == NULL || !input_options_empty(options, key,
+	    sizeof key))
+		return 0;	/* a bad name is said where it is opened */
+	cmd_error("--%s %s: %s= is empty", what, name, key);
+	return 1;
+}
+
+/*
  * A word that is no file and looks like no path was meant as a command
  * (puppetmaster help): a usage error naming the commands.
  */
@@ -224,6 +243,8 @@ cmd_ui(int argc, char **argv)
 			if (live.ninputs >= LOOP_INPUTS_MAX - 1)
 				return cmd_usage_error(NULL, "at most %d "
 				    "--input", LOOP_INPUTS_MAX - 1);
+			if (spec_empty("input", p.arg))
+				return 1;
 			live.inputs[live.ninputs++] = p.arg;
 			break;
 		case UI_LIST_INPUTS:
@@ -233,6 +254,8 @@ cmd_ui(int argc, char **argv)
 			if (live.noutputs >= OUTPUTS_MAX)
 				return cmd_usage_error(NULL, "at most %d "
 				    "--output", OUTPUTS_MAX);
+			if (spec_empty("output", p.arg))
+				return 1;
 			live.outputs[live.noutputs++] = p.arg;
 			break;
 		case UI_LIST_OUTPUTS:
@@ -247,6 +270,10 @@ cmd_ui(int argc, char **argv)
 				    "wants seconds above 0, not '%s'", p.arg);
 			break;
 		case UI_RECORD:
+			if (p.arg[0] == '\0') {
+				cmd_error("--record: the file name is empty");
+				return 1;
+			}
 			live.record = p.arg;
 			break;
 		case UI_PAPER:

@@ -134,6 +134,20 @@ input_options_main(const char *options, const char *const *known,
 }
 
 int
+input_options_empty(const char *options, char *key, size_t len)
+{
+	const char *p = options, *k, *v;
+	size_t klen, vlen;
+
+	while (next_item(&p, &k, &klen, &v, &vlen))
+		if (vlen == 0) {
+			snprintf(key, len, "%.*s", (int)klen, k);
+			return 1;
+		}
+	return 0;
+}
+
+int
 input_options_main_absent(const char *options, const char *const *known,
     const char *key)
 {

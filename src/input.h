@@ -168,6 +168,14 @@ int input_options_main(const char *options, const char *const *known,
     const char *key, char *buf, size_t len, char *err, size_t errlen);
 
 /*
+ * The first key options give as "key=" with nothing after it, into key
+ * (len bytes, cut to fit): 1, or 0 if none.  No option means anything
+ * empty (a path, a host, a number), so the front end refuses such a
+ * spec before it opens anything.
+ */
+int input_options_empty(const char *options, char *key, size_t len);
+
+/*
  * Whether options are good ones that give the main option key no value:
  * a backend given none uses standard input or output (options in error
  * are not: opening says what is wrong).

@@ -584,4 +584,25 @@ for how in stdin path closed; do
 done
 [ -z "$bad" ] && ok || fail "$bad"
 
+# An input's path (any option) given empty, or --record '', is refused at
+# once on one line naming the option, before any behaviour is trained;
+# the file "" was tried ("lines: : No such file or directory").
+begin empty-path-refused
+bad=
+for c in "lines:path=|--input lines: path= is empty" \
+    "script:file=|--input script: file= is empty" \
+    "lines:keep,path=|--input lines: path= is empty"; do
+	for mode in --headless --ascii; do
+		run "$PM" $mode --input "${c%%|*}" "$TMP/beh.take" </dev/null
+		[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+		    grep -qxF "puppetmaster: ${c#*|}" "$TMP/err" ||
+		    bad="$bad [$mode ${c%%|*}: rc $rc: $(cat "$TMP/err")]"
+	done
+done
+run "$PM" --headless --input "script:$TMP/in.take" --record '' "$TMP/beh.take"
+[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+    grep -qxF "puppetmaster: --record: the file name is empty" "$TMP/err" ||
+    bad="$bad [--record '': rc $rc: $(cat "$TMP/err")]"
+[ -z "$bad" ] && ok || fail "$bad"
+
 finish

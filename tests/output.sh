@@ -95,7 +95,7 @@ done
 if "$PM" --list-inputs | grep -q '^  tuio '; then
 	for c in "tuio:port=0|tuio: port '0': not a port (1 to 65535)" \
 	    "tuio:port=http|tuio: port 'http'" \
-	    "osc:host=|osc: host ''" \
+	    "osc:host=|osc: host= is empty" \
 	    "tuio:colour=red|tuio: unknown option 'colour'"; do
 		run "$PM" --headless --input "script:$WALK" --output "${c%%|*}"
 		[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
@@ -104,6 +104,20 @@ if "$PM" --list-inputs | grep -q '^  tuio '; then
 	done
 fi
 [ "$(cat "$TMP/kept.txt")" = kept ] || bad="$bad [kept.txt changed]"
+[ -z "$bad" ] && ok || fail "$bad"
+
+# An empty path (any option given empty) is refused at once on one line
+# naming the output, headless or not, before any behaviour is trained;
+# the file "" was tried ("lines: : No such file or directory").
+begin output-empty-path-refused
+bad=
+for mode in --headless --ascii; do
+	run "$PM" $mode --input "script:$WALK" --output lines:path= "$BEH" \
+	    </dev/null
+	[ $rc -eq 1 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -qxF "puppetmaster: --output lines: path= is empty" \
+	    "$TMP/err" || bad="$bad [$mode: rc $rc: $(cat "$TMP/err")]"
+done
 [ -z "$bad" ] && ok || fail "$bad"
 
 # --output lines into a second instance's --input lines: the second
