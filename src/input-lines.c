@@ -288,6 +288,12 @@ lines_read(struct input *in, struct input_event *ev, int max)
 				l->fd = fd;
 				break;
 			}
+			/* Asked to keep it and cannot: a failure, no end. */
+			if (l->keep && l->own)
+				snprintf(in->failed, sizeof in->failed,
+				    "%.160s: cannot open it again for the "
+				    "next writer: %s", l->path,
+				    strerror(errno));
 			l->ended = 1;
 			ev[n++] = (struct input_event){ .type = INPUT_END };
 		} else if (errno == EINTR) {

@@ -70,4 +70,28 @@ if [ $rc -ne 0 ]; then fail "exit $rc: $(cat "$TMP/err")"
 elif grep -q 'error' "$TMP/err"; then fail "an error said: $(cat "$TMP/err")"
 else ok; fi
 
+# A named pipe kept open for the next writer (keep) that cannot be opened
+# again when its writer goes (removed meanwhile) fails too: said on one
+# line, exit 1, the take kept; it used to end as if asked to, exit 0.
+begin lines-keep-cannot-reopen-fails
+mkfifo "$TMP/fifo"
+"$PM" --headless --duration 20 --input "lines:$TMP/fifo,keep" \
+    --record "$TMP/kept.take" "$D/stalker.take" >"$TMP/out" 2>"$TMP/err" &
+pm=$!
+{
+	for i in 1 2 3 4 5 6 7 8 9 10; do
+		echo "main $((5 + i)).5 5.25 0"
+		sleep 0.05
+	done
+	rm "$TMP/fifo"
+} >"$TMP/fifo"
+wait $pm
+rc=$?
+if [ $rc -eq 0 ]; then fail "exit 0: $(cat "$TMP/err")"
+elif ! grep -qxF "puppetmaster: lines: $TMP/fifo: cannot open it again for the next writer: No such file or directory" \
+    "$TMP/err"; then fail "message: $(cat "$TMP/err")"
+elif ! "$PM" info "$TMP/kept.take" >/dev/null 2>&1; then
+	fail "the take is not kept: $(cat "$TMP/err")"
+else ok; fi
+
 finish
