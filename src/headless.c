@@ -283,6 +283,12 @@ headless_run(struct headless_options *opt, const struct take *beh,
 			failed = 1;
 		}
 	}
+	/* Why an output's sends first failed, with how many did. */
+	for (int i = 0; i < nout; i++)
+		if (out[i].drop_what[0] != '\0')
+			cmd_error("%s: %s (the first of %ld drop%s)",
+			    out[i].ops->name, out[i].drop_what, out[i].drops,
+			    out[i].drops == 1 ? "" : "s");
 	fprintf(stderr, "puppetmaster: %zu row%s (%.2f s), %ld bad input%s "
 	    "ignored, %ld command%s", rows, rows == 1 ? "" : "s",
 	    (double)rows * period,

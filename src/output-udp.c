@@ -77,6 +77,7 @@ output_udp_open(struct output_udp *u, const char *options,
 	}
 	if ((u->sock = udp_connect(host, port, err, errlen)) < 0)
 		return -1;
+	snprintf(u->peer, sizeof u->peer, "%.100s port %s", host, port);
 	return 0;
 }
 
@@ -101,8 +102,12 @@ output_udp_send(struct output *out, struct output_udp *u, const char *path,
 	    errno == EINTR)
 		continue;
 	/* Refused, full, unreachable: this packet is lost, not the output. */
-	if (n != (ssize_t)len)
-		out->drops++;
+	if (n == (ssize_t)len)
+		return;
+	if (n < 0 && out->drop_what[0] == '\0')
+		snprintf(out->drop_what, sizeof out->drop_what, "%s: %s",
+		    u->peer, strerror(errno));
+	out->drops++;
 }
 
 void

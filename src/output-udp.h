@@ -14,6 +14,7 @@
 
 struct output_udp {
 	int sock;
+	char peer[128];			/* "host port P", for messages */
 	unsigned char buf[4096];	/* one packet, serialised */
 };
 

@@ -72,6 +72,12 @@ struct output {
 	int ended;		/* write said -1: written no more (2:
 				   and session_show() said so) */
 	char message[OUTPUT_MSG_MAX];	/* why it ended */
+	/*
+	 * Why a send first failed ("127.0.0.1 port 9000: Connection
+	 * refused"), or "": a drop not the reader's pace, which nothing
+	 * else would name; a headless run says it once, at the end.
+	 */
+	char drop_what[OUTPUT_MSG_MAX];
 };
 
 /* The outputs built in, NULL-terminated. */

@@ -306,13 +306,20 @@ else
 fi
 
 # Outputs to a port nobody listens on: the sends refused are dropped and
-# counted, and the loop keeps its time.
+# counted, and the loop keeps its time; why, once for each output, at the
+# end (the summary only counted them).
 begin output-unreachable-host-no-late-tick
 closed=$(free_port)
 on_time --output "tuio:port=$closed" --output "osc:port=$closed"
+why=
+for o in tuio osc; do
+	[ "$(grep -c "^puppetmaster: $o: 127\.0\.0\.1 port $closed: Connection refused (the first of [1-9][0-9]* drops)\$" \
+	    "$TMP/err")" -eq 1 ] || why="$why $o"
+done
 if [ "$r" != ok ]; then fail "$r: $(cat "$TMP/err")"
 elif [ "$(drops)" = none ] || [ "$(drops)" -lt 1 ]; then
 	fail "drops $(drops): $(cat "$TMP/err")"
+elif [ -n "$why" ]; then fail "not said once for$why: $(cat "$TMP/err")"
 else ok; fi
 
 # The osc output's messages, as oscdump reads them.
