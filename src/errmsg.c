@@ -18,6 +18,9 @@ errmsg_vset(char *err, size_t errlen, const char *path, long line, long col,
 
 	if (err == NULL || errlen == 0)
 		return;
+	/* An empty name (synth -o '') said as ": No such file" named nothing. */
+	if (path[0] == '\0')
+		path = "'' (an empty file name)";
 	if (line > 0 && col > 0)
 		n = snprintf(err, errlen, "%s:%ld:%ld: ", path, line, col);
 	else if (line > 0)

@@ -605,4 +605,16 @@ run "$PM" --headless --input "script:$TMP/in.take" --record '' "$TMP/beh.take"
     bad="$bad [--record '': rc $rc: $(cat "$TMP/err")]"
 [ -z "$bad" ] && ok || fail "$bad"
 
+# A command's file given empty says so, not ": No such file or directory".
+begin empty-file-name-said
+bad=
+for c in "synth -o '' $TMP/beh.take $TMP/in.take" "info ''" \
+    "trim -o '' $TMP/beh.take" "plot -o '' $TMP/beh.take"; do
+	eval run "\"\$PM\"" $c
+	[ $rc -ne 0 ] && [ "$(wc -l <"$TMP/err")" -eq 1 ] &&
+	    grep -q "^puppetmaster: '' (an empty file name): " "$TMP/err" ||
+	    bad="$bad [$c: rc $rc: $(cat "$TMP/err")]"
+done
+[ -z "$bad" ] && ok || fail "$bad"
+
 finish
