@@ -91,6 +91,15 @@ lines_readable(int fd, const char *name, char *err, size_t errlen)
 	return -1;
 }
 
+/* Whether fd is a named pipe. */
+static int
+is_fifo(int fd)
+{
+	struct stat st;
+
+	return fstat(fd, &st) == 0 && S_ISFIFO(st.st_mode);
+}
+
 static const char *const lines_known[] = { "path", "keep", NULL };
 
 /* Without a path it reads standard input. */
@@ -126,6 +135,14 @@ lines_open(struct input *in, const char *options, char *err, size_t errlen)
 			return -1;
 		}
 		l->own = 1;
+		/* keep on a file replayed it from the start at each end. */
+		if (l->keep && !is_fifo(l->fd)) {
+			snprintf(err, errlen, "%s: keep waits for a named "
+			    "pipe's next writer, and this is no pipe", path);
+			close(l->fd);
+			free(l);
+			return -1;
+		}
 	} else
 		l->fd = STDIN_FILENO;
 	if (lines_readable(l->fd, found ? path : "stdin", err, errlen) != 0) {

@@ -94,4 +94,15 @@ elif ! "$PM" info "$TMP/kept.take" >/dev/null 2>&1; then
 	fail "the take is not kept: $(cat "$TMP/err")"
 else ok; fi
 
+# keep waits for a pipe's next writer; on a regular file it replayed the
+# file from its start at each end, for good: refused at start instead.
+begin lines-keep-on-a-file-refused
+feed >"$TMP/feed.lines"
+run "$PM" --headless --duration 2 --input "lines:$TMP/feed.lines,keep" \
+    "$D/stalker.take"
+if [ $rc -ne 1 ] || [ "$(wc -l <"$TMP/err")" -ne 1 ] ||
+    ! grep -qF "lines: $TMP/feed.lines: keep waits for a named pipe" \
+    "$TMP/err"; then fail "rc $rc: $(cat "$TMP/err")"
+else ok; fi
+
 finish
