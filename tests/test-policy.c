@@ -252,15 +252,18 @@ path_jerk(const struct pm_pose *r, size_t from, size_t n)
 	return sum / (double)(n - from - 2);
 }
 
+/* What a path is measured by: rows from .. n of r. */
+typedef double (*measure_fn)(const struct pm_pose *r, size_t from,
+    size_t n);
+
 /*
- * A follower shown by a demonstrator without tremor, played on a new
- * path: where the policy changes the row it plays, the step must not
- * kick (inertialization), so its path is about as smooth as the
- * demonstrator's own on that path.  Playing each row's step as it is,
- * the follower's path jerk was 1.3 to 1.5 times its puppeteer's.
+ * A follower's policy trained on one path and its puppeteer (with the
+ * hand's tremor times tremor), played on another: measure of its path
+ * over its puppeteer's there, after the first seconds; *gap gets how
+ * far from the main character it ended.
  */
-static void
-test_smooth_at_a_change_of_source(void **state)
+static double
+follow_unseen(double tremor, measure_fn measure, double *gap)
 {
 	size_t n = (size_t)(TRAIN_S * RATE), from = (size_t)(WARM_S * RATE);
 	struct pm_pose *m = malloc(n * sizeof *m), *r = malloc(n * sizeof *r);
@@ -271,11 +274,10 @@ test_smooth_at_a_change_of_source(void **state)
 	struct pm_params p;
 	double ratio;
 
-	(void)state;
 	assert_non_null(m);
 	assert_non_null(r);
 	assert_non_null(e);
-	assert_int_equal(puppeteer_set_tremor(0), 0);
+	assert_int_equal(puppeteer_set_tremor(tremor), 0);
 	pm_params_default(&p);
 	p.policy = 1;
 	path_wander(m, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
@@ -289,15 +291,32 @@ test_smooth_at_a_change_of_source(void **state)
 	pm_synth_free(s);
 	pm_behavior_free(b);
 	assert_int_equal(puppeteer_set_tremor(1), 0);
-	ratio = path_jerk(e, from, n) / path_jerk(r, from, n);
-	print_message("path jerk %.2f times the demonstrator's\n", ratio);
-	assert_true(ratio < 1.2);
-	/* And it followed: a reactor that stood still would be smooth. */
-	assert_true(hypot(e[n - 1].x - m[n - 1].x, e[n - 1].y - m[n - 1].y) <
-	    30);
+	ratio = measure(e, from, n) / measure(r, from, n);
+	*gap = hypot(e[n - 1].x - m[n - 1].x, e[n - 1].y - m[n - 1].y);
 	free(m);
 	free(r);
 	free(e);
+	return ratio;
+}
+
+/*
+ * A follower shown by a demonstrator without tremor, played on a new
+ * path: where the policy changes the row it plays, the step must not
+ * kick (inertialization), so its path is about as smooth as the
+ * demonstrator's own on that path.  Playing each row's step as it is,
+ * the follower's path jerk was 1.3 to 1.5 times its puppeteer's.
+ */
+static void
+test_smooth_at_a_change_of_source(void **state)
+{
+	double gap, ratio;
+
+	(void)state;
+	ratio = follow_unseen(0, path_jerk, &gap);
+	print_message("path jerk %.2f times the demonstrator's\n", ratio);
+	assert_true(ratio < 1.2);
+	/* And it followed: a reactor that stood still would be smooth. */
+	assert_true(gap < 30);
 }
 
 /*
@@ -448,6 +467,36 @@ test_last_row_taken_again(void **state)
 	free(r);
 }
 
+/* Mean |second difference| of r's look from row from on, rad a step. */
+static double
+look_jitter(const struct pm_pose *r, size_t from, size_t n)
+{
+	double sum = 0;
+
+	for (size_t i = from; i < n; i++)
+		sum += fabs(remainder(r[i].dir - r[i - 1].dir, 2 * M_PI) -
+		    remainder(r[i - 1].dir - r[i - 2].dir, 2 * M_PI));
+	return sum / (double)(n - from);
+}
+
+/*
+ * The look shakes and turns as its demonstrator's did: towards the main
+ * character, the policy puts the source rows' own look texture (their
+ * look less a short moving average) beside the eased look.  Eased
+ * alone, a follower's look on a path it was not shown jittered 0.59
+ * times its demonstrator's, too still; with its texture, 0.99 times.
+ */
+static void
+test_look_texture(void **state)
+{
+	double gap, ratio;
+
+	(void)state;
+	ratio = follow_unseen(1, look_jitter, &gap);
+	print_message("look jitter %.2f times the demonstrator's\n", ratio);
+	assert_true(ratio > 0.75 && ratio < 1.33);
+}
+
 int
 main(void)
 {
@@ -458,6 +507,7 @@ main(void)
 		cmocka_unit_test(test_smooth_at_a_change_of_source),
 		cmocka_unit_test(test_walls_of_the_live_stage),
 		cmocka_unit_test(test_last_row_taken_again),
+		cmocka_unit_test(test_look_texture),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

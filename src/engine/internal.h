@@ -130,6 +130,7 @@ enum {
 	PM_POLICY_NLOOK,	/* ... less its own heading */
 	PM_POLICY_RLOOK,	/* ... less the main's look */
 	PM_POLICY_DIST,		/* the row's distance to the main */
+	PM_POLICY_TEX,		/* the next look less its moving average */
 	PM_POLICY_OK,		/* 1 if the row can be chosen */
 	PM_POLICY_ACTS
 };
@@ -148,6 +149,7 @@ struct pm_policy_live {
 	long src;			/* row played last, -1 none */
 	double lx, ly;			/* the look (its offset), eased */
 	double be, bv;			/* the bearing, filtered, and its turn */
+	double tex, tex_keep;		/* the look's texture, played on */
 	double ox, oy;			/* the step's offset, fading */
 	double next_ox, next_oy;	/* this step's, until committed */
 	double sw, sh;			/* the live stage, behaviour units */

@@ -79,9 +79,13 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
  * walk takes the step's heading, which shakes with the demonstrator's
  * tremor, and eases longer (at 0.05 s the circler's look jittered 1.58
  * times its puppeteer's on the tuning paths, 0.91 at 0.08 s; the
- * selection paths' sum the same, 1.486 and 1.487).
+ * selection paths' sum the same, 1.486 and 1.487).  A look towards the
+ * main character gets its shake from the rows' texture, not through
+ * the ease, and eases over 0.1 s: at 0.05 s with the texture, a bully's
+ * look jittered 1.28 times its puppeteer's on the evaluation paths,
+ * 1.09 at 0.1 s (docs/notes/policy-look-texture.md).
  */
-#define PM_POLICY_LOOK_EASE	0.05
+#define PM_POLICY_LOOK_EASE	0.1
 #define PM_POLICY_WALK_EASE	0.08
 
 /*
@@ -94,6 +98,16 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
  */
 #define PM_POLICY_BEAR_GAIN	0.3
 #define PM_POLICY_TURN_GAIN	0.05
+
+/*
+ * s: a look towards the main character is eased with its rows' look
+ * texture taken out and put back beside it unmixed: the texture is a
+ * row's look less the mean of the looks over this span about it.  Live,
+ * the texture played fades with this time constant at a change of
+ * source.  Eased whole, the looks jittered 0.4-0.9 times their
+ * puppeteers' on panel 2000, too still; with the texture, 0.9-1.1.
+ */
+#define PM_POLICY_TEX_SPAN	0.25
 
 /* Rows of the span, at least 1. */
 static int
@@ -197,6 +211,30 @@ pm_policy_free(struct pm_policy *t)
 	t->act = NULL;
 }
 
+/*
+ * The look texture of row i of the n rows of reactor r: how far its look
+ * is from the mean of the looks half rows either side (rows skipped
+ * left out), so that a look eased across changes of source keeps the
+ * demonstrator's own small turns.
+ */
+static double
+look_texture(const struct pm_pose *r, const unsigned char *skip, size_t n,
+    size_t i, int half)
+{
+	size_t from = i > (size_t)half ? i - (size_t)half : 0;
+	size_t to = i + (size_t)half < n ? i + (size_t)half : n - 1;
+	double sum = 0;
+	int count = 0;
+
+	for (size_t k = from; k <= to; k++) {
+		if (skip != NULL && skip[k])
+			continue;
+		sum += pm_wrap(r[k].dir - r[i].dir);
+		count++;
+	}
+	return count > 0 ? -sum / count : 0;
+}
+
 /* Whether rows from .. to of the demonstration hold no skipped row. */
 static int
 rows_whole(const unsigned char *skip, size_t from, size_t to)
@@ -215,6 +253,7 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 {
 	struct pm_policy *t = &b->pol;
 	int h = span_rows(b->p.rate);
+	int half = (int)lround(PM_POLICY_TEX_SPAN * b->p.rate / 2);
 	size_t n = b->n, rows = 0;
 	double sum[F_COUNT] = { 0 }, sum2[F_COUNT] = { 0 };
 	const double least[F_ROOM_AWAY] = { MIN_SPREAD_LOG,
@@ -266,6 +305,8 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 		a[PM_POLICY_NLOOK] = b->coh[PM_COH_NLOOK][i + 1];
 		a[PM_POLICY_RLOOK] = b->sit[PM_SIT_LOOK][i + 1];
 		a[PM_POLICY_DIST] = (float)sqrt(ux * ux + uy * uy);
+		a[PM_POLICY_TEX] = (float)look_texture(reactor, skip, n, i + 1,
+		    half);
 		a[PM_POLICY_OK] = 1;
 		rows++;
 	}
@@ -297,6 +338,8 @@ pm_policy_live_init(struct pm_policy_live *l, const struct pm_behavior *b)
 	l->lx = l->ly = 0;
 	l->ox = l->oy = l->next_ox = l->next_oy = 0;
 	l->be = l->bv = 0;
+	l->tex = 0;
+	l->tex_keep = exp(-1 / (PM_POLICY_TEX_SPAN * b->p.rate));
 	l->sw = b->p.stage_w / b->units;
 	l->sh = b->p.stage_h / b->units;
 	l->m = malloc((size_t)l->cap * sizeof *l->m);
@@ -403,6 +446,24 @@ inertia(struct pm_policy_live *l, const struct pm_behavior *b, long j,
 	}
 }
 
+/*
+ * The look texture to add to the eased look, into l->tex: along one
+ * source, the change of its rows' texture, so that the look shakes and
+ * turns as its demonstrator's did; at a change of source, none, and
+ * what was played fades, so that the new row's texture comes in without
+ * a flick.
+ */
+static void
+texture(struct pm_policy_live *l, const struct pm_policy *t, long j)
+{
+	const float *act = &t->act[(size_t)j * PM_POLICY_ACTS];
+
+	l->tex *= l->tex_keep;
+	if (j > 0 && j == l->src + 1)
+		l->tex += act[PM_POLICY_TEX] - act[PM_POLICY_TEX -
+		    PM_POLICY_ACTS];
+}
+
 struct pm_pose
 pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
     const struct pm_pose *m, const struct pm_pose *r, long *src)
@@ -468,7 +529,9 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 			l->bv += PM_POLICY_TURN_GAIN * e;
 		}
 		base = l->be;
-		off = act[PM_POLICY_BEAR];
+		/* The texture is played beside the ease, not through it. */
+		off = act[PM_POLICY_BEAR] - act[PM_POLICY_TEX];
+		texture(l, t, j);
 	} else {
 		base = 0;
 		off = step > b->still_step ? atan2(dy, dx) +
@@ -486,7 +549,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	l->ly += ease * (sin(off) - l->ly);
 	if (l->lx * l->lx + l->ly * l->ly > 1e-12)
 		off = atan2(l->ly, l->lx);
-	want = base + off;
+	want = base + off + l->tex;
 	turn = pm_wrap(want - r->dir);
 	if (turn > b->turn_step)
 		turn = b->turn_step;
