@@ -5,7 +5,8 @@
  * demonstrator who fled steps away when a main character comes at it,
  * and keeps the distance it was shown; the same input gives the same
  * output; the stage it sees the walls of is the training's, or a
- * cast's own.
+ * cast's own; a follower shown a slow main character keeps to its
+ * distance on a faster one.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -448,6 +449,97 @@ test_last_row_taken_again(void **state)
 	free(r);
 }
 
+/* The pace a follower is shown at, and how far off it may keep. */
+#define SHOWN		0.5
+#define FOLLOW_OFF	2.5	/* units */
+
+/*
+ * How far, on average after the first seconds, a follower trained by
+ * the puppeteer against train_m keeps from the main character of path
+ * on other than the puppeteer does on it (n poses each), into *off.
+ */
+static void
+follow_off(const struct pm_pose *train_m, const struct pm_pose *path,
+    size_t n, double *off)
+{
+	struct pm_pose *r = malloc(n * sizeof *r), *e = malloc(n * sizeof *e);
+	struct pm_behavior *b;
+	struct pm_synth *s;
+	struct pm_step_info info;
+	struct pm_params p;
+	double sum = 0;
+	size_t from = (size_t)(WARM_S * RATE);
+
+	assert_non_null(r);
+	assert_non_null(e);
+	pm_params_default(&p);
+	p.policy = 1;
+	/* One world: a slower pace must not be read as other units. */
+	p.units = 1;
+	puppeteer_react(PUP_FOLLOWER, train_m, n, RATE, NULL, 10001, r);
+	assert_int_equal(pm_behavior_new(&b, train_m, r, n, &p), PM_OK);
+	puppeteer_react(PUP_FOLLOWER, path, n, RATE, NULL, 10002, r);
+	assert_int_equal(pm_synth_new(&s, b, &r[0]), PM_OK);
+	for (size_t i = 0; i < n; i++)
+		pm_synth_step(s, &path[i], &e[i], &info);
+	pm_synth_free(s);
+	pm_behavior_free(b);
+	for (size_t i = from; i < n; i++)
+		sum += fabs(hypot(e[i].x - path[i].x, e[i].y - path[i].y) -
+		    hypot(r[i].x - path[i].x, r[i].y - path[i].y));
+	*off = sum / (double)(n - from);
+	free(r);
+	free(e);
+}
+
+/*
+ * A follower shown only a main character that walks at SHOWN times
+ * its usual pace, played on a path at the full pace: its step answers
+ * the faster main character as the demonstration's did around each
+ * state (the gains learnt at training), so that it keeps within
+ * FOLLOW_OFF of its puppeteer's distance on that path, on average.
+ * Each row's step alone, drawn to its distance, was 3.2 units off (0.8
+ * shown the full pace; now 1.9 and 0.7).
+ */
+static void
+test_answers_a_faster_main(void **state)
+{
+	size_t n = (size_t)(TRAIN_S * RATE);
+	struct pm_pose *full = malloc(n * sizeof *full);
+	struct pm_pose *slow = malloc(n * sizeof *slow);
+	struct pm_pose *path = malloc(n * sizeof *path);
+	double off_slow, off_full;
+
+	(void)state;
+	assert_non_null(full);
+	assert_non_null(slow);
+	assert_non_null(path);
+	path_wander(full, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 300);
+	/* The same wander at SHOWN the pace: each row SHOWN of one on. */
+	for (size_t i = 0; i < n; i++) {
+		double at = SHOWN * (double)i, f = at - floor(at);
+		size_t k = (size_t)at;
+
+		slow[i] = full[k];
+		if (k + 1 < n) {
+			slow[i].x += f * (full[k + 1].x - full[k].x);
+			slow[i].y += f * (full[k + 1].y - full[k].y);
+		}
+	}
+	path_wander(path, n, RATE, PUP_STAGE_W, PUP_STAGE_H, 77);
+	follow_off(slow, path, n, &off_slow);
+	follow_off(full, path, n, &off_full);
+	print_message("off its puppeteer's distance by %.2f units shown %.1f "
+	    "of the pace, %.2f shown the full pace\n", off_slow, SHOWN,
+	    off_full);
+	assert_true(off_slow < FOLLOW_OFF);
+	/* The check can tell: shown the full pace, it keeps to it. */
+	assert_true(off_full < 1);
+	free(full);
+	free(slow);
+	free(path);
+}
+
 int
 main(void)
 {
@@ -458,6 +550,7 @@ main(void)
 		cmocka_unit_test(test_smooth_at_a_change_of_source),
 		cmocka_unit_test(test_walls_of_the_live_stage),
 		cmocka_unit_test(test_last_row_taken_again),
+		cmocka_unit_test(test_answers_a_faster_main),
 	};
 
 	return cmocka_run_group_tests(tests, NULL, NULL);

@@ -130,6 +130,10 @@ enum {
 	PM_POLICY_NLOOK,	/* ... less its own heading */
 	PM_POLICY_RLOOK,	/* ... less the main's look */
 	PM_POLICY_DIST,		/* the row's distance to the main */
+	PM_POLICY_GAIN_AA,	/* the step's answer to the main's velocity: */
+	PM_POLICY_GAIN_AL,	/* along from along, along from left, */
+	PM_POLICY_GAIN_LA,	/* left from along, */
+	PM_POLICY_GAIN_LL,	/* left from left */
 	PM_POLICY_OK,		/* 1 if the row can be chosen */
 	PM_POLICY_ACTS
 };
@@ -150,6 +154,8 @@ struct pm_policy_live {
 	double be, bv;			/* the bearing, filtered, and its turn */
 	double ox, oy;			/* the step's offset, fading */
 	double next_ox, next_oy;	/* this step's, until committed */
+	double cx, cy;			/* the answer to the main's velocity */
+	double next_cx, next_cy;	/* this step's, eased, until committed */
 	double sw, sh;			/* the live stage, behaviour units */
 };
 

@@ -95,6 +95,37 @@ _Static_assert(F_COUNT == PM_POLICY_FEATS, "the state's size");
 #define PM_POLICY_BEAR_GAIN	0.3
 #define PM_POLICY_TURN_GAIN	0.05
 
+/*
+ * How much the demonstrator's step answers the main character's
+ * velocity, learnt around each state: over the row's PM_POLICY_GAIN_K
+ * nearest states in where the two are (the distance, the main's look,
+ * the walls; not the velocities, which carry the answer), none within
+ * PM_POLICY_GAIN_APART s of it, a ridge regression of the step
+ * PM_POLICY_GAIN_LAG s on (the demonstrator answers a reaction time
+ * late) on the main's velocity, both in the frame to it, shrunk by
+ * PM_POLICY_GAIN_RIDGE times the velocity's spread squared, each gain
+ * within PM_POLICY_GAIN_MAX.  Live, the step adds the gains times the
+ * live main's velocity less the row's, eased over PM_POLICY_GAIN_EASE
+ * s.  Fitted at most at PM_POLICY_GAIN_ANCHORS rows (each holds to the
+ * next) over at most PM_POLICY_GAIN_POOL, so that an hour of training
+ * costs what ten minutes do.  Panel 2000 (docs/notes/
+ * policy-answers-the-approach.md): the whole difference added (a gain
+ * of 1, round two) +67%; fitted with the reactor's own velocity in the
+ * neighbourhood, its step is already told by it (gains near 0: -1.0%,
+ * noise); at once, -1.4%, tremor 0 -2.4% with the tremor-free jerk
+ * 1.35 -> 1.60 (avoider); eased over 0.1 s, -3.0%, tremor 0 -2.8%, but
+ * the avoider named on 82 paths of 120, not 89; over 0.2 s, -2.9%,
+ * tremor 0 -2.5%, jerk 1.41, named 90.
+ */
+#define PM_POLICY_GAIN_K	48
+#define PM_POLICY_GAIN_APART	0.5	/* s */
+#define PM_POLICY_GAIN_LAG	0.3	/* s */
+#define PM_POLICY_GAIN_RIDGE	0.25
+#define PM_POLICY_GAIN_MAX	1.0
+#define PM_POLICY_GAIN_EASE	0.2	/* s */
+#define PM_POLICY_GAIN_ANCHORS	2400
+#define PM_POLICY_GAIN_POOL	24000
+
 /* Rows of the span, at least 1. */
 static int
 span_rows(double rate)
@@ -209,6 +240,142 @@ rows_whole(const unsigned char *skip, size_t from, size_t to)
 	return 1;
 }
 
+/* Squared distance of state f to q in where the two are, or more. */
+static float
+context_distance(const float *f, const float *q, float bound)
+{
+	float d = 0;
+
+	for (int k = 0; k < F_COUNT; k++) {
+		float e = f[k] - q[k];
+
+		if ((k >= F_MAIN_ALONG && k <= F_MAIN_LEFT) ||
+		    (k >= F_OWN_ALONG && k <= F_PAST_LEFT))
+			continue;
+		d += e * e;
+		if (d > bound)
+			break;
+	}
+	return d;
+}
+
+/* Whether row i of t can be chosen. */
+static int
+row_ok(const struct pm_policy *t, size_t i)
+{
+	return t->act[i * PM_POLICY_ACTS + PM_POLICY_OK] != 0;
+}
+
+/*
+ * The gains of the step on the main's velocity around row i, into g
+ * (along from along, along from left, left from along, left from
+ * left), from the rows of every pool-th one, none nearer than apart.
+ */
+static void
+fit_gain(const struct pm_policy *t, size_t i, size_t pool, size_t apart,
+    size_t lag, double g[4])
+{
+	const float *q = &t->feat[i * F_COUNT];
+	float nd[PM_POLICY_GAIN_K];
+	size_t ni[PM_POLICY_GAIN_K];
+	int k = 0;
+	double mx[2] = { 0 }, my[2] = { 0 }, cxx[3] = { 0 }, cyx[2][2] = {
+	    { 0 } }, det, inv[3];
+
+	g[0] = g[1] = g[2] = g[3] = 0;
+	for (size_t j = 0; j < t->rows; j += pool) {
+		float d;
+		int at;
+
+		if (!row_ok(t, j) || j + lag >= t->rows || !row_ok(t, j +
+		    lag) || (j != i && (j > i ? j - i : i - j) < apart))
+			continue;
+		d = context_distance(&t->feat[j * F_COUNT], q,
+		    k == PM_POLICY_GAIN_K ? nd[k - 1] : INFINITY);
+		if (k == PM_POLICY_GAIN_K && d >= nd[k - 1])
+			continue;
+		/* Into the sorted list of the nearest. */
+		at = k < PM_POLICY_GAIN_K ? k++ : k - 1;
+		for (; at > 0 && nd[at - 1] > d; at--) {
+			nd[at] = nd[at - 1];
+			ni[at] = ni[at - 1];
+		}
+		nd[at] = d;
+		ni[at] = j;
+	}
+	if (k < 4)
+		return;
+	for (int n = 0; n < k; n++) {
+		const float *f = &t->feat[ni[n] * F_COUNT];
+		const float *a = &t->act[(ni[n] + lag) * PM_POLICY_ACTS];
+
+		mx[0] += f[F_MAIN_ALONG] / k;
+		mx[1] += f[F_MAIN_LEFT] / k;
+		my[0] += a[PM_POLICY_ALONG] / k;
+		my[1] += a[PM_POLICY_LEFT] / k;
+	}
+	for (int n = 0; n < k; n++) {
+		const float *f = &t->feat[ni[n] * F_COUNT];
+		const float *a = &t->act[(ni[n] + lag) * PM_POLICY_ACTS];
+		double x[2] = { f[F_MAIN_ALONG] - mx[0], f[F_MAIN_LEFT] -
+		    mx[1] }, y[2] = { a[PM_POLICY_ALONG] - my[0],
+		    a[PM_POLICY_LEFT] - my[1] };
+
+		cxx[0] += x[0] * x[0] / k;
+		cxx[1] += x[0] * x[1] / k;
+		cxx[2] += x[1] * x[1] / k;
+		for (int r = 0; r < 2; r++)
+			for (int c = 0; c < 2; c++)
+				cyx[r][c] += y[r] * x[c] / k;
+	}
+	/* (cxx + ridge)^-1; the features are over their spread already. */
+	cxx[0] += PM_POLICY_GAIN_RIDGE;
+	cxx[2] += PM_POLICY_GAIN_RIDGE;
+	det = cxx[0] * cxx[2] - cxx[1] * cxx[1];
+	inv[0] = cxx[2] / det;
+	inv[1] = -cxx[1] / det;
+	inv[2] = cxx[0] / det;
+	for (int r = 0; r < 2; r++) {
+		double ga = cyx[r][0] * inv[0] + cyx[r][1] * inv[1];
+		double gl = cyx[r][0] * inv[1] + cyx[r][1] * inv[2];
+
+		/* Per unit of the velocity itself, not of its spread. */
+		g[2 * r] = fmax(-PM_POLICY_GAIN_MAX, fmin(PM_POLICY_GAIN_MAX,
+		    ga * t->scale[F_MAIN_ALONG]));
+		g[2 * r + 1] = fmax(-PM_POLICY_GAIN_MAX,
+		    fmin(PM_POLICY_GAIN_MAX, gl * t->scale[F_MAIN_LEFT]));
+	}
+}
+
+/* Every row's gains (fit_gain()), fitted at anchors, held to the next. */
+static void
+policy_gains(struct pm_policy *t, double rate, size_t valid)
+{
+	size_t every = (valid + PM_POLICY_GAIN_ANCHORS - 1) /
+	    PM_POLICY_GAIN_ANCHORS, pool = (t->rows + PM_POLICY_GAIN_POOL -
+	    1) / PM_POLICY_GAIN_POOL, apart = (size_t)lround(
+	    PM_POLICY_GAIN_APART * rate), m = 0, lag = (size_t)lround(
+	    PM_POLICY_GAIN_LAG * rate);
+	double g[4] = { 0 };
+
+	if (every < 1)
+		every = 1;
+	if (pool < 1)
+		pool = 1;
+	for (size_t i = 0; i < t->rows; i++) {
+		float *a = &t->act[i * PM_POLICY_ACTS];
+
+		if (!row_ok(t, i))
+			continue;
+		if (m++ % every == 0)
+			fit_gain(t, i, pool, apart, lag, g);
+		a[PM_POLICY_GAIN_AA] = (float)g[0];
+		a[PM_POLICY_GAIN_AL] = (float)g[1];
+		a[PM_POLICY_GAIN_LA] = (float)g[2];
+		a[PM_POLICY_GAIN_LL] = (float)g[3];
+	}
+}
+
 int
 pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
     const struct pm_pose *reactor, const unsigned char *skip)
@@ -237,6 +404,8 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 
 		/* A row with no whole state or next step is never chosen. */
 		a[PM_POLICY_OK] = 0;
+		a[PM_POLICY_GAIN_AA] = a[PM_POLICY_GAIN_AL] =
+		    a[PM_POLICY_GAIN_LA] = a[PM_POLICY_GAIN_LL] = 0;
 		for (int d = 0; d < F_COUNT; d++)
 			f[d] = 0;
 		if (i < (size_t)(2 * h) || i + 1 >= n ||
@@ -285,6 +454,7 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 	for (size_t i = 0; i < n; i++)
 		for (int d = 0; d < F_COUNT; d++)
 			t->feat[i * F_COUNT + d] *= t->scale[d];
+	policy_gains(t, b->p.rate, rows);
 	return 0;
 }
 
@@ -296,6 +466,7 @@ pm_policy_live_init(struct pm_policy_live *l, const struct pm_behavior *b)
 	l->src = -1;
 	l->lx = l->ly = 0;
 	l->ox = l->oy = l->next_ox = l->next_oy = 0;
+	l->cx = l->cy = l->next_cx = l->next_cy = 0;
 	l->be = l->bv = 0;
 	l->sw = b->p.stage_w / b->units;
 	l->sh = b->p.stage_h / b->units;
@@ -410,7 +581,7 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	const struct pm_policy *t = &b->pol;
 	int h = t->span;
 	double s[F_COUNT], dx, dy, a, want, turn, step, along, dist, ease;
-	double base, off;
+	double base, off, dva, dvl, left, ca, cl;
 	float q[F_COUNT];
 	const float *act;
 	struct pm_pose out = *r;
@@ -435,10 +606,31 @@ pm_policy_propose(struct pm_policy_live *l, const struct pm_behavior *b,
 	 */
 	a = atan2(m->y - r->y, m->x - r->x);
 	dist = hypot(m->y - r->y, m->x - r->x);
-	along = act[PM_POLICY_ALONG] + b->p.policy_pull / b->p.rate * (dist -
-	    act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR + dist);
-	dx = cos(a) * along - sin(a) * act[PM_POLICY_LEFT];
-	dy = sin(a) * along + cos(a) * act[PM_POLICY_LEFT];
+	/*
+	 * The step answers how much faster the live main character comes
+	 * than the row's did, as the demonstration answered it around the
+	 * row (policy_gains()).
+	 */
+	dva = s[F_MAIN_ALONG] - t->feat[(size_t)j * F_COUNT + F_MAIN_ALONG] /
+	    t->scale[F_MAIN_ALONG];
+	dvl = s[F_MAIN_LEFT] - t->feat[(size_t)j * F_COUNT + F_MAIN_LEFT] /
+	    t->scale[F_MAIN_LEFT];
+	ca = act[PM_POLICY_GAIN_AA] * dva + act[PM_POLICY_GAIN_AL] * dvl;
+	cl = act[PM_POLICY_GAIN_LA] * dva + act[PM_POLICY_GAIN_LL] * dvl;
+	{
+		double e = 1 - exp(-1 / (PM_POLICY_GAIN_EASE * b->p.rate));
+
+		/* Eased in the world: the frame turns with the bearing. */
+		l->next_cx = l->cx + e * (cos(a) * ca - sin(a) * cl - l->cx);
+		l->next_cy = l->cy + e * (sin(a) * ca + cos(a) * cl - l->cy);
+		into_frame(a, l->next_cx, l->next_cy, &ca, &cl);
+	}
+	along = act[PM_POLICY_ALONG] + ca + b->p.policy_pull / b->p.rate *
+	    (dist - act[PM_POLICY_DIST]) * PM_POLICY_NEAR / (PM_POLICY_NEAR +
+	    dist);
+	left = act[PM_POLICY_LEFT] + cl;
+	dx = cos(a) * along - sin(a) * left;
+	dy = sin(a) * along + cos(a) * left;
 	/* The look below goes by the row's own step, not the eased one. */
 	inertia(l, b, j, r, dx, dy);
 	out.x = r->x + dx + l->next_ox;
@@ -508,4 +700,6 @@ pm_policy_commit(struct pm_policy_live *l, const struct pm_pose *m,
 	l->src = src;
 	l->ox = l->next_ox;
 	l->oy = l->next_oy;
+	l->cx = l->next_cx;
+	l->cy = l->next_cy;
 }
