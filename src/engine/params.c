@@ -105,6 +105,8 @@ static const struct pm_param_info params[] = {
 	    "world units: the training's stage width; 0 unknown: the policy sees no walls"),
 	D(stage_h, 0, 0, 0, 1e6,
 	    "world units: the training's stage height; 0 unknown"),
+	D(policy_answer, 0, 0, 0, 1,
+	    "share of its demonstrator's answer to the main's velocity a policy step adds"),
 };
 
 #undef D

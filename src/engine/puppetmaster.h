@@ -277,6 +277,12 @@ struct pm_params {
 				   walls (a pm_cast's stage is the live
 				   one, else this) */
 	double stage_h;
+	double policy_answer;	/* share of the answer to the main's
+				   velocity the policy's step adds: the
+				   demonstrator's step's gain on it, learnt
+				   around each row, times how much the live
+				   main moves otherwise than the row's;
+				   0 = the row's step alone (the default) */
 };
 
 /*

@@ -80,6 +80,7 @@ static const struct tune_axis {
 	{ "policy_pull", 1, 5, { 1, 2, 4, 6, 8 } },
 	{ "policy_keep", 1, 5, { 1, 1.1, 1.2, 1.3, 1.5 } },
 	{ "policy_inertia", 1, 4, { 0, 0.01, 0.02, 0.04 } },
+	{ "policy_answer", 1, 3, { 0, 0.5, 1 } },
 };
 #define TUNE_AXES (sizeof tune_axes / sizeof tune_axes[0])
 
