@@ -71,10 +71,12 @@ bad_line(struct input *in, const struct lines *l, const char *why)
 /*
  * Whether fd can give lines at all: a folder, or a descriptor closed or
  * open only for writing, is said at start (name and why, in err) rather
- * than read as one bad line and an end the run would take for success.
+ * than read as one bad line and an end the run would take for success;
+ * so is one kept for the next writer (keep) that is no named pipe: a file
+ * was replayed from its start at each end, for good.
  */
 static int
-lines_readable(int fd, const char *name, char *err, size_t errlen)
+lines_readable(int fd, const char *name, int keep, char *err, size_t errlen)
 {
 	struct stat st;
 	int fl;
@@ -84,20 +86,15 @@ lines_readable(int fd, const char *name, char *err, size_t errlen)
 			errno = EISDIR;
 		else if ((fl & O_ACCMODE) == O_WRONLY)
 			errno = EBADF;
-		else
+		else if (keep && !S_ISFIFO(st.st_mode)) {
+			snprintf(err, errlen, "%s: keep waits for a named "
+			    "pipe's next writer, and this is no pipe", name);
+			return -1;
+		} else
 			return 0;
 	}
 	snprintf(err, errlen, "%s: %s", name, strerror(errno));
 	return -1;
-}
-
-/* Whether fd is a named pipe. */
-static int
-is_fifo(int fd)
-{
-	struct stat st;
-
-	return fstat(fd, &st) == 0 && S_ISFIFO(st.st_mode);
 }
 
 static const char *const lines_known[] = { "path", "keep", NULL };
@@ -135,17 +132,10 @@ lines_open(struct input *in, const char *options, char *err, size_t errlen)
 			return -1;
 		}
 		l->own = 1;
-		/* keep on a file replayed it from the start at each end. */
-		if (l->keep && !is_fifo(l->fd)) {
-			snprintf(err, errlen, "%s: keep waits for a named "
-			    "pipe's next writer, and this is no pipe", path);
-			close(l->fd);
-			free(l);
-			return -1;
-		}
 	} else
 		l->fd = STDIN_FILENO;
-	if (lines_readable(l->fd, found ? path : "stdin", err, errlen) != 0) {
+	if (lines_readable(l->fd, lines_name(l), l->keep && l->own, err,
+	    errlen) != 0) {
 		if (l->own)
 			close(l->fd);
 		free(l);
