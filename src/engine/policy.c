@@ -495,7 +495,9 @@ pm_policy_build(struct pm_behavior *b, const struct pm_pose *main,
 	for (size_t i = 0; i < n; i++)
 		for (int d = 0; d < F_COUNT; d++)
 			t->feat[i * F_COUNT + d] *= t->scale[d];
-	policy_gains(t, b->p.rate, rows);
+	/* Weighed 0 they are never played (a tuner's trial trains anew). */
+	if (b->p.policy_answer > 0)
+		policy_gains(t, b->p.rate, rows);
 	return 0;
 }
 
