@@ -854,9 +854,9 @@ hw_request(struct gpio *g, char *err, size_t errlen)
 
 /*
  * Pending edges, oldest first, up to max; -1 (errno) if the device
- * failed.  Each line has its own descriptor: take one edge from each ready line a
- * round, never more than is ready (a read would block), then put the
- * lines' edges in time order.
+ * failed.  Each line has its own descriptor: take one edge from each
+ * ready line a round, never more than is ready (a read would block),
+ * then put the lines' edges in time order.
  */
 static int
 hw_read(struct gpio *g, struct edge *out, int max)
